@@ -1,0 +1,216 @@
+#include "core/config.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/yaml_reader.h"
+
+namespace tandem {
+
+int SimConfig::decimation() const { return static_cast<int>(std::lround(1.0 / (hl_rate_hz * dt))); }
+
+namespace {
+
+const Bound kPos = Bound::positive();
+const Bound kNonNeg = Bound::non_negative();
+const Bound kProb = Bound::closed(0.0, 1.0);
+
+void require_order(const YamlMap& m, const std::string& lo_key, double lo, const std::string& hi_key,
+                   double hi) {
+  if (lo > hi) m.fail(hi_key, fmt::format("must be >= {} ({}), got {}", lo_key, lo, hi));
+}
+
+SystemConfig read_system(const YamlMap& m) {
+  SystemConfig c;
+  c.L = m.number("L", kPos);
+  c.bar_radius = m.number("bar_radius", kPos);
+  c.bar_mass = m.number("bar_mass", kPos);
+  c.bar_height = m.number("bar_height", kPos);
+  c.base_length = m.number("base_length", kPos);
+  c.base_width = m.number("base_width", kPos);
+  c.base_height = m.number("base_height", kPos);
+  c.base_thickness = m.number("base_thickness", kPos);
+  c.base_mass = m.number("base_mass", kPos);
+  if (c.L <= c.base_length) m.fail("L", fmt::format("must exceed base_length ({}) so the robots do not overlap, got {}", c.base_length, c.L));
+  m.finish();
+  return c;
+}
+
+TerrainConfig read_terrain(const YamlMap& m) {
+  TerrainConfig c;
+  c.N_C = m.integer("N_C", Bound::at_least(1));
+  c.D_max = m.number("D_max", Bound::closed(0.0, 0.6));
+  c.H_obs = m.number("H_obs", kPos);
+  c.s_min = m.number("s_min", kPos);
+  c.s_max = m.number("s_max", kPos);
+  require_order(m, "s_min", c.s_min, "s_max", c.s_max);
+  c.sub_terrain_size = m.number("sub_terrain_size", kPos);
+  if (c.sub_terrain_size < 2.0 * c.s_max)
+    m.fail("sub_terrain_size", fmt::format("must be >= 2 * s_max ({}), got {}", 2.0 * c.s_max, c.sub_terrain_size));
+  c.rows = m.integer("rows", Bound::at_least(1));
+  c.border = m.number("border", kNonNeg);
+  c.grid_resolution = m.number("grid_resolution", Bound::closed(0.01, 1.0));
+  m.finish();
+  return c;
+}
+
+PathConfig read_paths(const YamlMap& m) {
+  PathConfig c;
+  c.n_p = m.integer("n_p", Bound::at_least(2));
+  c.d_s_wp = m.number("d_s_wp", kNonNeg);
+  c.N_P = m.integer("N_P", Bound::at_least(1));
+  c.l_min = m.number("l_min", kPos);
+  c.l_max = m.number("l_max", kPos);
+  require_order(m, "l_min", c.l_min, "l_max", c.l_max);
+  c.R_wp = m.number("R_wp", kPos);
+  c.connect_radius = m.number("connect_radius", kPos);
+  c.paths_per_source = m.integer("paths_per_source", Bound::at_least(1));
+  m.finish();
+  return c;
+}
+
+ObservationConfig read_observation(const YamlMap& m) {
+  ObservationConfig c;
+  const auto hw = m.numbers("HxW", 2, kPos);
+  c.H = hw[0];
+  c.W = hw[1];
+  c.h_res = m.number("h_res", kPos);
+  if (c.h_res > std::min(c.H, c.W)) m.fail("h_res", fmt::format("must be <= min(H, W) = {}, got {}", std::min(c.H, c.W), c.h_res));
+  const YamlMap n = m.map("noise");
+  c.noise_lin_vel = n.number("lin_vel", kNonNeg);
+  c.noise_ang_vel = n.number("ang_vel", kNonNeg);
+  c.noise_yaw = n.number("yaw", kNonNeg);
+  c.noise_height = n.number("height", kNonNeg);
+  c.height_outlier_prob = n.number("height_outlier_prob", kProb);
+  c.bar_artifact_prob = n.number("bar_artifact_prob", kProb);
+  c.bar_artifact_height = n.number("bar_artifact_height", kNonNeg);
+  n.finish();
+  m.finish();
+  return c;
+}
+
+ActionConfig read_action(const YamlMap& m) {
+  ActionConfig c;
+  c.v_min = m.number("v_min");
+  c.v_max = m.number("v_max");
+  if (c.v_min >= c.v_max) m.fail("v_max", fmt::format("must be > v_min ({}), got {}", c.v_min, c.v_max));
+  m.finish();
+  return c;
+}
+
+RewardConfig read_rewards(const YamlMap& m) {
+  RewardConfig c;
+  c.w_1 = m.number("w_1");
+  c.w_2 = m.number("w_2");
+  c.w_3 = m.number("w_3");
+  c.w_4 = m.number("w_4");
+  c.w_5 = m.number("w_5");
+  c.w_6 = m.number("w_6");
+  c.w_7 = m.number("w_7");
+  c.w_8 = m.number("w_8");
+  c.w_9 = m.number("w_9");
+  c.alpha = m.number("alpha", kNonNeg);
+  c.d_s_base = m.number("d_s_base", kNonNeg);
+  c.d_s_obj = m.number("d_s_obj", kNonNeg);
+  c.delta = m.number("delta", kPos);
+  c.beta = m.number("beta", kNonNeg);
+  c.T_stand = m.integer("T_stand", Bound::at_least(1));
+  c.tau = m.number("tau", kPos);
+  c.contact_threshold = m.number("contact_threshold", kNonNeg);
+  c.contact_mode = m.text("contact_mode", {"count", "force"});
+  c.tracking_min_speed = m.number("tracking_min_speed", kPos);
+  m.finish();
+  return c;
+}
+
+TerminationConfig read_terminations(const YamlMap& m) {
+  TerminationConfig c;
+  c.gamma = m.number("gamma", Bound{0.0, 3.14159265358979, true, false});
+  c.T_h = m.number("T_h", kNonNeg);
+  c.episode_length_s = m.number("episode_length_s", kPos);
+  m.finish();
+  return c;
+}
+
+SimConfig read_sim(const YamlMap& m) {
+  SimConfig c;
+  c.dt = m.number("dt", Bound{0.0, 0.05, true, false});
+  c.hl_rate_hz = m.number("hl_rate_hz", kPos);
+  const double ratio = 1.0 / (c.hl_rate_hz * c.dt);
+  if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6)
+    m.fail("hl_rate_hz", fmt::format("must divide the physics rate 1/dt = {} Hz into a whole number of steps, got {}", 1.0 / c.dt, c.hl_rate_hz));
+  c.box_slots = m.integer("box_slots", Bound::closed(0, 256));
+  c.near_field_radius = m.number("near_field_radius", kPos);
+  m.finish();
+  return c;
+}
+
+LocomotionConfig read_locomotion(const YamlMap& m) {
+  LocomotionConfig c;
+  c.model = m.text("model", {"reduced_order"});
+  c.lag_tau_lin = m.number("lag_tau_lin", kNonNeg);
+  c.lag_tau_ang = m.number("lag_tau_ang", kNonNeg);
+  c.acc_limit_lin = m.number("acc_limit_lin", kPos);
+  c.acc_limit_ang = m.number("acc_limit_ang", kPos);
+  c.kv_lin = m.number("kv_lin", kPos);
+  c.kv_ang = m.number("kv_ang", kPos);
+  c.force_limit = m.number("force_limit", kPos);
+  c.torque_limit = m.number("torque_limit", kPos);
+  c.cmd_noise_lin = m.number("cmd_noise_lin", kNonNeg);
+  c.cmd_noise_ang = m.number("cmd_noise_ang", kNonNeg);
+  m.finish();
+  return c;
+}
+
+CurriculumConfig read_curriculum(const YamlMap& m, int N_C) {
+  CurriculumConfig c;
+  c.init_max_level = m.integer("init_max_level", Bound::closed(0, N_C - 1));
+  c.promote_fraction = m.number("promote_fraction", kProb);
+  c.demote_fraction = m.number("demote_fraction", kProb);
+  require_order(m, "demote_fraction", c.demote_fraction, "promote_fraction", c.promote_fraction);
+  m.finish();
+  return c;
+}
+
+SpawnConfig read_spawn(const YamlMap& m) {
+  SpawnConfig c;
+  c.yaw_range_deg = m.number("yaw_range_deg", Bound::closed(0.0, 180.0));
+  c.attempts = m.integer("attempts", Bound::at_least(1));
+  c.pos_jitter = m.number("pos_jitter", kNonNeg);
+  c.yaw_jitter_deg = m.number("yaw_jitter_deg", kNonNeg);
+  m.finish();
+  return c;
+}
+
+Config read_config(const YamlMap& root) {
+  Config c;
+  c.source = root.file();
+  c.system = read_system(root.map("system"));
+  c.terrain = read_terrain(root.map("terrain"));
+  c.paths = read_paths(root.map("paths"));
+  c.observation = read_observation(root.map("observation"));
+  c.action = read_action(root.map("action"));
+  c.rewards = read_rewards(root.map("rewards"));
+  c.terminations = read_terminations(root.map("terminations"));
+  c.sim = read_sim(root.map("sim"));
+  c.locomotion = read_locomotion(root.map("locomotion"));
+  c.curriculum = read_curriculum(root.map("curriculum"), c.terrain.N_C);
+  c.spawn = read_spawn(root.map("spawn"));
+  c.seed = static_cast<std::uint64_t>(root.integer("seed", Bound::at_least(0)));
+  c.num_envs = root.integer("num_envs", Bound::at_least(1));
+  c.num_threads = root.integer("num_threads", Bound::closed(1, 256));
+  root.finish();
+  return c;
+}
+
+}  // namespace
+
+Config load_config(const std::string& path) { return read_config(YamlMap::load_file(path)); }
+
+Config load_config_from_string(const std::string& text, const std::string& name) {
+  return read_config(YamlMap::from_string(text, name));
+}
+
+}  // namespace tandem

@@ -1,0 +1,143 @@
+#pragma once
+// Typed configuration: the paper's appendix table under the paper's names, plus what the paper leaves out.
+// Loaded strictly from YAML (configs/paper.yaml); see that file for the meaning and unit of every value.
+#include <cstdint>
+#include <string>
+
+namespace tandem {
+
+/// The carried system: bar length L and the robots' planar footprint and masses.
+struct SystemConfig {
+  double L = 2.0;              ///< bar length between the two spherical joints [m]
+  double bar_radius = 0.03;    ///< bar capsule radius [m]
+  double bar_mass = 3.0;       ///< [kg]
+  double bar_height = 0.85;    ///< height of the bar axis above ground [m]
+  double base_length = 0.9;    ///< robot footprint along base x [m]
+  double base_width = 0.5;     ///< robot footprint along base y [m]
+  double base_height = 0.5;    ///< height of the base centre above ground [m]
+  double base_thickness = 0.3; ///< vertical size of the base collision box [m]
+  double base_mass = 45.0;     ///< [kg]
+};
+
+/// Curriculum terrain (paper III-B): N_C levels of box clutter from 0 to D_max.
+struct TerrainConfig {
+  int N_C = 50;
+  double D_max = 0.1;
+  double H_obs = 1.0;
+  double s_min = 1.0, s_max = 1.5;
+  double sub_terrain_size = 10.0;  ///< side of one square sub-terrain [m]
+  int rows = 4;                    ///< sub-terrains per level (independent random draws)
+  double border = 3.0;             ///< free margin around the whole terrain [m]
+  double grid_resolution = 0.1;    ///< height grid and distance field cell size [m]
+};
+
+/// Path commands (paper III-C).
+struct PathConfig {
+  int n_p = 2000;
+  double d_s_wp = 0.75;
+  int N_P = 1500;
+  double l_min = 5.0, l_max = 12.0;
+  double R_wp = 0.5;
+  double connect_radius = 2.5;  ///< free points closer than this are graph neighbours [m]
+  int paths_per_source = 4;     ///< Dijkstra targets kept per source node
+};
+
+/// Observation (paper III-D) and its noise augmentation.
+struct ObservationConfig {
+  double H = 4.0, W = 6.0;  ///< height-map extent along object x and object y [m]
+  double h_res = 0.3;
+  double noise_lin_vel = 0.05;      ///< std of additive noise on linear velocities [m/s]
+  double noise_ang_vel = 0.05;      ///< [rad/s]
+  double noise_yaw = 0.02;          ///< on relative yaws [rad]
+  double noise_height = 0.02;       ///< per-cell height noise std [m]
+  double height_outlier_prob = 0.005;  ///< chance a cell reads a random height in [0, H_obs]
+  double bar_artifact_prob = 0.05;  ///< chance per step that the bar shows up in the height map
+  double bar_artifact_height = 0.9; ///< height the bar artefact reads [m]
+};
+
+/// Action (paper III-D): six base velocities in the object frame, squashed by a scaled tanh.
+struct ActionConfig {
+  double v_min = -0.8, v_max = 0.8;
+};
+
+/// Reward terms (paper III-F). Sign convention: positive weights pay, negative weights charge.
+struct RewardConfig {
+  double w_1 = 0.5, w_2 = -0.5, w_3 = -7.5, w_4 = -0.2, w_5 = -2.5, w_6 = -0.1, w_7 = -0.001,
+         w_8 = -0.0005, w_9 = -0.1;
+  double alpha = 10.0;
+  double d_s_base = 0.6, d_s_obj = 0.2;
+  double delta = 2.0;
+  double beta = 15.0;
+  int T_stand = 10;
+  double tau = 0.15;
+  double contact_threshold = 1.0;   ///< |F| above which a body counts as in contact [N]
+  std::string contact_mode = "count";  ///< "count" (bodies in contact) or "force" (sum of |F|)
+  double tracking_min_speed = 0.05; ///< below this speed the velocity is normalised by it [m/s]
+};
+
+/// Terminations (paper III-G).
+struct TerminationConfig {
+  double gamma = 0.7;
+  double T_h = 0.15;
+  double episode_length_s = 40.0;
+};
+
+/// Simulation: physics step, high-level rate, obstacle slots of the MuJoCo world.
+struct SimConfig {
+  double dt = 0.01;            ///< physics step [s]
+  double hl_rate_hz = 20.0;    ///< high-level policy rate [Hz]
+  int box_slots = 12;          ///< box geoms in each world, filled with the obstacles nearest the system
+  double near_field_radius = 4.0;  ///< obstacles within this distance of the object get a slot [m]
+  int decimation() const;      ///< physics steps per high-level step
+};
+
+/// The low level (DESIGN.md section 3). Only "reduced_order" exists so far.
+struct LocomotionConfig {
+  std::string model = "reduced_order";
+  double lag_tau_lin = 0.3, lag_tau_ang = 0.3;     ///< first-order command lag [s]
+  double acc_limit_lin = 2.0, acc_limit_ang = 3.0; ///< limit on the tracked command's rate [m/s^2, rad/s^2]
+  double kv_lin = 1500.0, kv_ang = 150.0;          ///< velocity-tracking gains [N/(m/s), N m/(rad/s)]
+  double force_limit = 300.0, torque_limit = 120.0;  ///< [N, N m]
+  double cmd_noise_lin = 0.03, cmd_noise_ang = 0.03; ///< std of tracking noise per high-level step
+};
+
+/// Curriculum rules (paper III-C).
+struct CurriculumConfig {
+  int init_max_level = 4;        ///< envs start uniformly on levels [0, init_max_level]
+  double promote_fraction = 0.5;
+  double demote_fraction = 0.25;
+};
+
+/// Episode start: the object sits at the path start with a random yaw that keeps the system clear.
+struct SpawnConfig {
+  double yaw_range_deg = 180.0;  ///< object yaw drawn from +-this around the first path segment
+  int attempts = 16;
+  double pos_jitter = 0.1;       ///< scenario start jitter [m]
+  double yaw_jitter_deg = 5.0;   ///< scenario start jitter [deg]
+};
+
+/// Everything, as loaded from one file.
+struct Config {
+  SystemConfig system;
+  TerrainConfig terrain;
+  PathConfig paths;
+  ObservationConfig observation;
+  ActionConfig action;
+  RewardConfig rewards;
+  TerminationConfig terminations;
+  SimConfig sim;
+  LocomotionConfig locomotion;
+  CurriculumConfig curriculum;
+  SpawnConfig spawn;
+  std::uint64_t seed = 1;
+  int num_envs = 512;
+  int num_threads = 2;
+  std::string source = "<defaults>";  ///< file it was loaded from
+};
+
+/// Loads and validates a config file; any problem is a UserError naming file, line and key.
+Config load_config(const std::string& path);
+/// The same from YAML text (for tests); `name` stands for the file in messages.
+Config load_config_from_string(const std::string& text, const std::string& name);
+
+}  // namespace tandem

@@ -1,0 +1,45 @@
+#pragma once
+// Path commands (paper III-C): free points with clearance d_s_wp, a graph of collision-free neighbours,
+// Dijkstra shortest paths, N_P of them kept with lengths in [l_min, l_max], each tagged with the level of
+// its start.
+#include <random>
+#include <vector>
+
+#include "core/config.h"
+#include "core/geometry.h"
+#include "terrain/terrain.h"
+
+namespace tandem {
+
+/// One path: waypoints in world xy (the first is the start), its length and its curriculum level.
+struct Path {
+  std::vector<Vec2> waypoints;
+  double length = 0.0;
+  int level = 0;
+};
+
+/// Statistics of a path library build, for `tandem terrain --json` and tests.
+struct PathStats {
+  int free_points = 0;
+  int edges = 0;
+  int paths = 0;
+  double min_length = 0.0, max_length = 0.0, mean_length = 0.0;
+  double min_clearance = 0.0;  ///< smallest distance-field value along any kept path
+};
+
+/// All kept paths, indexed by level.
+struct PathLibrary {
+  std::vector<Path> paths;
+  std::vector<std::vector<int>> by_level;  ///< path indices per level
+  /// A random path of `level`, or of the nearest level that has one. Requires a non-empty library.
+  const Path& sample(int level, std::mt19937& rng) const;
+};
+
+/// Clearance of the straight segment a-b: the smallest distance-field value sampled along it.
+double segment_clearance(const DistanceField& field, const Vec2& a, const Vec2& b, double step);
+
+/// Builds the library on the curriculum terrain. Deterministic given `rng`.
+PathLibrary build_path_library(const CurriculumTerrain& terrain, const PathConfig& cfg, std::mt19937_64& rng,
+                               PathStats* stats = nullptr);
+
+}  // namespace tandem

@@ -1,0 +1,105 @@
+#pragma once
+// Obstacles and the fields derived from them: boxes, a height grid for the height-map observation and a
+// Euclidean distance field for the d_min queries of the distance penalty (paper III-B and III-F).
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "core/config.h"
+#include "core/geometry.h"
+
+namespace tandem {
+
+/// A box obstacle standing on the ground; sizes are full side lengths, yaw about world z [rad].
+struct Box {
+  double x = 0.0, y = 0.0;
+  double size_x = 1.0, size_y = 1.0, height = 1.0;
+  double yaw = 0.0;
+  /// True when the world point lies inside the box footprint.
+  bool contains(const Vec2& p) const;
+  /// Distance from a world point to the box footprint (0 inside).
+  double distance(const Vec2& p) const;
+};
+
+/// Axis-aligned world rectangle [min_x, max_x] x [min_y, max_y].
+struct Rect {
+  double min_x = 0.0, min_y = 0.0, max_x = 0.0, max_y = 0.0;
+  bool contains(const Vec2& p) const { return p.x() >= min_x && p.x() <= max_x && p.y() >= min_y && p.y() <= max_y; }
+  double width() const { return max_x - min_x; }
+  double height() const { return max_y - min_y; }
+};
+
+/// Heights on a regular grid; cell (ix, iy) covers [x0 + ix r, x0 + (ix+1) r) x [y0 + iy r, ...).
+class HeightGrid {
+ public:
+  HeightGrid() = default;
+  HeightGrid(const Rect& bounds, double resolution);
+  /// Raises every cell whose centre lies inside a box to that box's height.
+  void rasterize(const std::vector<Box>& boxes);
+  /// Height at a world point (nearest cell); 0 outside the grid.
+  float sample(double x, double y) const;
+  float at(int ix, int iy) const { return h_[static_cast<std::size_t>(iy) * nx_ + ix]; }
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+  double resolution() const { return res_; }
+  const Rect& bounds() const { return bounds_; }
+  /// Fraction of cells inside `r` whose height exceeds `threshold`.
+  double occupancy(const Rect& r, float threshold = 1e-3f) const;
+
+ private:
+  Rect bounds_;
+  double res_ = 0.1;
+  int nx_ = 0, ny_ = 0;
+  std::vector<float> h_;
+};
+
+/// Exact Euclidean distance transform of the occupied cells of a HeightGrid (Felzenszwalb-Huttenlocher),
+/// queried with bilinear interpolation: distance from a point to the nearest obstacle, 0 inside one.
+class DistanceField {
+ public:
+  DistanceField() = default;
+  explicit DistanceField(const HeightGrid& grid, float threshold = 1e-3f);
+  /// Distance [m] from a world point to the nearest occupied cell; outside the grid, the distance to the
+  /// grid's edge is added to the value at the nearest edge cell.
+  double query(double x, double y) const;
+  /// Largest value the field holds (for tests and pictures).
+  double max_value() const;
+
+ private:
+  Rect bounds_;
+  double res_ = 0.1;
+  int nx_ = 0, ny_ = 0;
+  std::vector<float> d_;
+};
+
+/// Static obstacles with their height grid and distance field, over `bounds`.
+struct Terrain {
+  std::vector<Box> boxes;
+  Rect bounds;
+  HeightGrid height;
+  DistanceField distance;
+};
+
+/// Builds the grid and field for `boxes` over `bounds` at `resolution`.
+Terrain make_terrain(std::vector<Box> boxes, const Rect& bounds, double resolution);
+
+/// The training terrain: N_C levels along world x, `rows` sub-terrains per level along world y.
+struct CurriculumTerrain {
+  Terrain terrain;
+  int levels = 0;
+  int rows = 0;
+  double sub_size = 0.0;
+  double border = 0.0;
+  std::vector<double> target_occupancy;    ///< D_l = D_max * l / (N_C - 1), per level
+  std::vector<double> measured_occupancy;  ///< measured on the height grid, per level (mean over rows)
+  /// Curriculum level of the sub-terrain holding a point (clamped to [0, levels-1]).
+  int level_at(const Vec2& p) const;
+  /// The rectangle of sub-terrain (level, row).
+  Rect sub_terrain(int level, int row) const;
+};
+
+/// Generates the curriculum terrain: random boxes of sides in [s_min, s_max] until each sub-terrain's
+/// covered fraction is as close as one box allows to its level's target. Deterministic given `rng`.
+CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt19937_64& rng);
+
+}  // namespace tandem

@@ -1,0 +1,39 @@
+#pragma once
+// Figures a person can open: top-down pictures of the curriculum terrain with its paths and of a rollout
+// (boxes, waypoints as red stars, object path in black, agents in colour, system footprints), as PNG or SVG
+// chosen by the file extension. Drawn with cairo.
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+#include "paths/paths.h"
+#include "scenarios/scenario.h"
+#include "terrain/terrain.h"
+
+namespace tandem {
+
+/// One recorded instant of a rollout: poses of the object frame and both bases in world.
+struct TrajectorySample {
+  double t = 0.0;
+  SE2 object, base1, base2;
+};
+
+/// What a rollout figure draws beside the scenario: the samples and the system's dimensions.
+struct Trajectory {
+  std::vector<TrajectorySample> samples;
+  double bar_length = 2.0;
+  double base_length = 0.9, base_width = 0.5;
+};
+
+/// Draws the curriculum terrain (levels left to right, boxes shaded by height) and up to `max_paths`
+/// sampled paths coloured by level. Writes PNG or SVG by `path`'s extension; a bad extension is a UserError.
+void draw_terrain_figure(const std::string& path, const CurriculumTerrain& terrain, const PathLibrary& paths,
+                         int max_paths);
+
+/// Draws a rollout over its scenario: static boxes (moving boxes at their first and last keyframe, dashed),
+/// waypoints as red stars, the object path in black, agent 1 and agent 2 in colour, and the system's
+/// footprint (both bases and the bar) every `snapshot_every_s` seconds.
+void draw_rollout_figure(const std::string& path, const Scenario& scenario, const Trajectory& trajectory,
+                         double snapshot_every_s);
+
+}  // namespace tandem
