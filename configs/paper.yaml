@@ -30,7 +30,7 @@ paths:
   l_min: 5.0             # shortest path kept (paper: l_min)
   l_max: 12.0            # longest path kept (paper: l_max)
   R_wp: 0.5              # a waypoint is reached within this radius of the object frame (paper: R_wp)
-  connect_radius: 2.5    # graph edge between free points closer than this (ours)
+  connect_radius: 3.5    # graph edge between free points closer than this; 3.5 gives every level paths (ours)
   paths_per_source: 4    # Dijkstra targets kept per source node, for variety (ours)
 
 observation:
@@ -72,6 +72,7 @@ rewards:
   contact_threshold: 1.0 # a body is in contact above this force, N (paper)
   contact_mode: count    # count: bodies in contact, as Isaac Lab's undesired_contacts; force: sum of |F| in N
   tracking_min_speed: 0.05  # velocity normalised by max(|v|, this) so a standing system earns ~0 (ours)
+  scale_by_dt: true      # each term is multiplied by the 0.05 s high-level step, as Isaac Lab's manager does
 
 terminations:
   gamma: 0.7             # base tilt limit (paper: gamma); never fires on the planar reduced-order model
@@ -83,6 +84,7 @@ sim:
   hl_rate_hz: 20.0       # high-level policy rate (paper: 20 Hz): 5 physics steps per decision
   box_slots: 12          # box geoms per MuJoCo world, streamed with the obstacles nearest the system (ours)
   near_field_radius: 4.0 # obstacles within this distance of the object are given a slot (ours)
+  contact_friction: 0.5  # sliding friction between the system and the boxes (ours)
 
 locomotion:
   model: reduced_order   # planar base with velocity tracking (DESIGN.md section 3)
@@ -107,6 +109,15 @@ spawn:
   attempts: 16           # spawn yaws tried before taking the one with the most clearance
   pos_jitter: 0.1        # scenario start position jitter per trial (issue: +-0.1 m)
   yaw_jitter_deg: 5.0    # scenario start yaw jitter per trial (issue: +-5 deg)
+
+scripted:                # the demo controller of `tandem rollout` (not the paper's policy)
+  speed: 0.5             # object speed toward the next waypoint, m/s
+  k_align: 1.0           # yaw-rate gain turning the bar along the command, 1/s
+  align_bar: true        # turn the bar along the command, as R_a pays for
+  k_psi: 1.0             # gain turning each base back to face object +x, 1/s
+  repulsion_gain: 0.4    # potential-field gain, m^2/s
+  influence_radius: 1.5  # height-map cells closer than this repel, m
+  obstacle_height: 0.3   # a cell above this height is an obstacle, m
 
 seed: 1                  # base seed; env i uses seed + i
 num_envs: 512            # vectorized envs for training and benchmarks

@@ -4,7 +4,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config
-  libmujoco-dev
+  libmujoco-dev libqhull-dev   # Debian's mujocoConfig.cmake names /usr/include/libqhull_r
   libtorch-dev libopenblas0-pthread
   libompl-dev
   libeigen3-dev

@@ -121,6 +121,7 @@ RewardConfig read_rewards(const YamlMap& m) {
   c.contact_threshold = m.number("contact_threshold", kNonNeg);
   c.contact_mode = m.text("contact_mode", {"count", "force"});
   c.tracking_min_speed = m.number("tracking_min_speed", kPos);
+  c.scale_by_dt = m.boolean("scale_by_dt");
   m.finish();
   return c;
 }
@@ -143,6 +144,7 @@ SimConfig read_sim(const YamlMap& m) {
     m.fail("hl_rate_hz", fmt::format("must divide the physics rate 1/dt = {} Hz into a whole number of steps, got {}", 1.0 / c.dt, c.hl_rate_hz));
   c.box_slots = m.integer("box_slots", Bound::closed(0, 256));
   c.near_field_radius = m.number("near_field_radius", kPos);
+  c.contact_friction = m.number("contact_friction", kNonNeg);
   m.finish();
   return c;
 }
@@ -184,6 +186,19 @@ SpawnConfig read_spawn(const YamlMap& m) {
   return c;
 }
 
+ScriptedConfig read_scripted(const YamlMap& m) {
+  ScriptedConfig c;
+  c.speed = m.number("speed", kPos);
+  c.k_align = m.number("k_align", kNonNeg);
+  c.align_bar = m.boolean("align_bar");
+  c.k_psi = m.number("k_psi", kNonNeg);
+  c.repulsion_gain = m.number("repulsion_gain", kNonNeg);
+  c.influence_radius = m.number("influence_radius", kPos);
+  c.obstacle_height = m.number("obstacle_height", kPos);
+  m.finish();
+  return c;
+}
+
 Config read_config(const YamlMap& root) {
   Config c;
   c.source = root.file();
@@ -198,6 +213,7 @@ Config read_config(const YamlMap& root) {
   c.locomotion = read_locomotion(root.map("locomotion"));
   c.curriculum = read_curriculum(root.map("curriculum"), c.terrain.N_C);
   c.spawn = read_spawn(root.map("spawn"));
+  c.scripted = read_scripted(root.map("scripted"));
   c.seed = static_cast<std::uint64_t>(root.integer("seed", Bound::at_least(0)));
   c.num_envs = root.integer("num_envs", Bound::at_least(1));
   c.num_threads = root.integer("num_threads", Bound::closed(1, 256));

@@ -73,6 +73,7 @@ struct RewardConfig {
   double contact_threshold = 1.0;   ///< |F| above which a body counts as in contact [N]
   std::string contact_mode = "count";  ///< "count" (bodies in contact) or "force" (sum of |F|)
   double tracking_min_speed = 0.05; ///< below this speed the velocity is normalised by it [m/s]
+  bool scale_by_dt = true;          ///< multiply every term by the high-level step, as Isaac Lab does
 };
 
 /// Terminations (paper III-G).
@@ -88,6 +89,7 @@ struct SimConfig {
   double hl_rate_hz = 20.0;    ///< high-level policy rate [Hz]
   int box_slots = 12;          ///< box geoms in each world, filled with the obstacles nearest the system
   double near_field_radius = 4.0;  ///< obstacles within this distance of the object get a slot [m]
+  double contact_friction = 0.5;   ///< sliding friction between the system and obstacles
   int decimation() const;      ///< physics steps per high-level step
 };
 
@@ -116,6 +118,17 @@ struct SpawnConfig {
   double yaw_jitter_deg = 5.0;   ///< scenario start jitter [deg]
 };
 
+/// The scripted demo controller (not the paper's policy): command following with potential-field avoidance.
+struct ScriptedConfig {
+  double speed = 0.5;             ///< object speed toward the waypoint [m/s]
+  double k_align = 1.0;           ///< yaw-rate gain turning the bar along the command [1/s]
+  bool align_bar = true;          ///< turn the bar along the command (what R_a pays for)
+  double k_psi = 1.0;             ///< gain turning each base back to face object +x [1/s]
+  double repulsion_gain = 0.4;    ///< potential-field gain [m^2/s]
+  double influence_radius = 1.5;  ///< cells closer than this to a base or the object repel it [m]
+  double obstacle_height = 0.3;   ///< a height-map cell above this is an obstacle [m]
+};
+
 /// Everything, as loaded from one file.
 struct Config {
   SystemConfig system;
@@ -129,6 +142,7 @@ struct Config {
   LocomotionConfig locomotion;
   CurriculumConfig curriculum;
   SpawnConfig spawn;
+  ScriptedConfig scripted;
   std::uint64_t seed = 1;
   int num_envs = 512;
   int num_threads = 2;

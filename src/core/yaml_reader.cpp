@@ -209,8 +209,11 @@ std::vector<YamlMap> YamlMap::maps(const std::string& key) const {
 }
 
 void YamlMap::finish() const {
+  std::set<std::string> seen;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string k = it->first.Scalar();
+    if (!seen.insert(k).second)
+      throw UserError(fmt::format("{}:{}: duplicate key '{}'", file_, it->first.Mark().line + 1, full(k)));
     if (!used_.count(k))
       throw UserError(fmt::format("{}:{}: unknown key '{}'{}", file_, it->first.Mark().line + 1, full(k),
                                   prefix_.empty() ? "" : " (in " + prefix_ + ")"));

@@ -55,7 +55,7 @@ class YamlMap {
   /// A list of mappings, e.g. a scenario's obstacles.
   std::vector<YamlMap> maps(const std::string& key) const;
 
-  /// Rejects every key that was not read, naming the first one and its line.
+  /// Rejects every key that was not read and every duplicated key, naming the first one and its line.
   void finish() const;
   /// Throws a UserError "file:line: prefix.key <what>" located at `key` (or at the map when absent).
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;

@@ -1,6 +1,7 @@
 #pragma once
 // Scenarios as YAML files (configs/scenarios/*.yaml): start pose, waypoints, static, moving and random
-// obstacles, duration, optional bar length. See the README for the schema.
+// obstacles, duration, optional bar length. See the README for the schema. Angles are degrees in the files
+// (keys ending in _deg) and radians in these structs.
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ struct Keyframe {
 struct MovingBox {
   double size_x = 1.0, size_y = 1.0, height = 1.0;
   std::vector<Keyframe> keyframes;  ///< strictly increasing t
+  /// The box at time `t`: x, y and yaw interpolated linearly (yaw as given, not wrapped). Needs a keyframe.
   Box at(double t) const;
 };
 
@@ -42,6 +44,7 @@ struct Scenario {
   std::vector<MovingBox> moving_obstacles;
   std::optional<RandomObstacles> random_obstacles;  ///< as given in the file (expanded into obstacles)
   std::string source;                ///< file it was loaded from
+  std::string description;           ///< optional free text from the file (empty when absent)
 };
 
 /// Loads a scenario; every problem is a UserError naming file, line and key.
@@ -49,8 +52,22 @@ Scenario load_scenario(const std::string& path);
 /// The same from YAML text; `name` stands for the file in messages.
 Scenario load_scenario_from_string(const std::string& text, const std::string& name);
 
-/// Scatters boxes for a RandomObstacles spec (deterministic by its seed).
+/// Scatters boxes for a RandomObstacles spec (deterministic by its seed): axis-aligned boxes, each side
+/// uniform in [size_min, size_max], centre uniform so the box lies inside `region`, overlap allowed, added
+/// until their summed area reaches density * region area. Keeps no clearance from anything.
 std::vector<Box> expand_random_obstacles(const RandomObstacles& spec);
+/// The same, but a drawn box whose footprint comes within kRandomStartClearance of `start` or within
+/// kRandomWaypointClearance of a waypoint is re-drawn (at most kRandomMaxDraws tries per box), so that
+/// the start and the waypoints stay free. When a box cannot be placed the boxes so far are returned,
+/// short of the target area (load_scenario reports that as a UserError).
+std::vector<Box> expand_random_obstacles(const RandomObstacles& spec, const Vec2& start,
+                                         const std::vector<Vec2>& waypoints);
+/// Clearance [m] of a random box's footprint from the start position (about a bar plus a robot).
+inline constexpr double kRandomStartClearance = 1.5;
+/// Clearance [m] of a random box's footprint from every waypoint (the paper's d_s,wp).
+inline constexpr double kRandomWaypointClearance = 0.75;
+/// Draws tried for one random box before giving up on the target area.
+inline constexpr int kRandomMaxDraws = 1000;
 
 /// The static terrain of a scenario: its boxes over the bounding rectangle of start, waypoints and boxes
 /// grown by `margin`.

@@ -53,6 +53,10 @@ class HeightGrid {
   std::vector<float> h_;
 };
 
+/// Value every DistanceField query returns when its grid holds no occupied cell [m]: "no obstacle", kept
+/// finite so that sums and comparisons stay well defined.
+inline constexpr double kNoObstacleDistance = 1e6;
+
 /// Exact Euclidean distance transform of the occupied cells of a HeightGrid (Felzenszwalb-Huttenlocher),
 /// queried with bilinear interpolation: distance from a point to the nearest obstacle, 0 inside one.
 class DistanceField {

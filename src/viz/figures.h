@@ -25,6 +25,22 @@ struct Trajectory {
   double base_length = 0.9, base_width = 0.5;
 };
 
+/// Where a figure puts the world, in image pixels: u = origin_u + scale x, v = origin_v - scale y (y up).
+struct FigureLayout {
+  int width = 0, height = 0;              ///< image size [px]
+  double scale = 1.0;                     ///< pixels per metre (equal along x and y)
+  double origin_u = 0.0, origin_v = 0.0;  ///< pixel of the world origin
+  Rect world;                             ///< the world rectangle the plot area shows
+  /// Pixel coordinates (u right, v down) of a world point.
+  Vec2 to_pixel(const Vec2& p) const { return {origin_u + scale * p.x(), origin_v - scale * p.y()}; }
+};
+
+/// The layout draw_terrain_figure uses for `terrain` (about 2400 px of plot width, aspect kept).
+FigureLayout terrain_figure_layout(const CurriculumTerrain& terrain);
+
+/// The layout draw_rollout_figure uses: boxes, waypoints, start and samples grown by 1 m.
+FigureLayout rollout_figure_layout(const Scenario& scenario, const Trajectory& trajectory);
+
 /// Draws the curriculum terrain (levels left to right, boxes shaded by height) and up to `max_paths`
 /// sampled paths coloured by level. Writes PNG or SVG by `path`'s extension; a bad extension is a UserError.
 void draw_terrain_figure(const std::string& path, const CurriculumTerrain& terrain, const PathLibrary& paths,

@@ -1,0 +1,281 @@
+#include "env/carry_env.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "env/curriculum.h"
+
+namespace tandem {
+
+const char* end_reason_name(EndReason r) {
+  switch (r) {
+    case EndReason::kNone: return "none";
+    case EndReason::kGoal: return "goal";
+    case EndReason::kTimeOut: return "time_out";
+    case EndReason::kTilt: return "tilt";
+    case EndReason::kHeight: return "height";
+    case EndReason::kOutOfBounds: return "out_of_bounds";
+    case EndReason::kInvalidAction: return "invalid_action";
+    case EndReason::kDiverged: return "diverged";
+  }
+  return "unknown";
+}
+
+double squash_action(double raw, const ActionConfig& cfg) {
+  return cfg.v_min + 0.5 * (std::tanh(raw) + 1.0) * (cfg.v_max - cfg.v_min);
+}
+
+CarryEnv::CarryEnv(const Config& cfg, std::shared_ptr<const EpisodeSource> source,
+                   std::shared_ptr<const mjModel> prototype, int env_id, std::uint64_t seed)
+    : cfg_(cfg),
+      source_(std::move(source)),
+      layout_(ObsLayout::from_config(cfg.observation)),
+      terms_(make_reward_terms(cfg.rewards)),
+      env_id_(env_id),
+      rng_(static_cast<std::mt19937::result_type>(seed + static_cast<std::uint64_t>(env_id))) {
+  TANDEM_CHECK(source_ != nullptr, "an env needs an episode source");
+  const WorldSpec spec = WorldSpec::from_config(cfg, source_->bar_length());
+  L_ = spec.system.L;
+  world_ = std::make_unique<World>(std::move(prototype), spec);
+  TANDEM_CHECK(world_->num_box_slots() == cfg.sim.box_slots, "prototype built for another slot count");
+  loco_ = make_locomotion_model(cfg.locomotion);
+  decimation_ = cfg.sim.decimation();
+  dt_hl_ = decimation_ * cfg.sim.dt;
+  moving_slots_ = static_cast<int>(source_->moving_obstacles().size());
+  TANDEM_CHECK(moving_slots_ <= cfg.sim.box_slots, "more moving boxes than slots passed validation");
+  slot_box_.assign(cfg.sim.box_slots, -1);
+  obj_history_.assign(cfg.rewards.T_stand + 1, Vec2::Zero());
+  term_sums_.assign(terms_.size(), 0.0);
+  last_terms_.assign(terms_.size(), 0.0);
+  if (source_->uses_curriculum())
+    level_ = std::uniform_int_distribution<int>(0, std::min(cfg.curriculum.init_max_level, source_->num_levels() - 1))(rng_);
+}
+
+void CarryEnv::set_level(int level) {
+  TANDEM_CHECK(level >= 0 && level < source_->num_levels(), fmt::format("level {} out of range", level));
+  level_ = level;
+}
+
+std::optional<EpisodeLog> CarryEnv::take_finished_episode() {
+  std::optional<EpisodeLog> out;
+  out.swap(finished_);
+  return out;
+}
+
+std::vector<Box> CarryEnv::moving_boxes_now(double t) const {
+  std::vector<Box> out;
+  for (const MovingBox& m : source_->moving_obstacles()) out.push_back(m.at(t));
+  return out;
+}
+
+double CarryEnv::min_distance(const Vec2& p, const std::vector<Box>& moving) const {
+  double d = source_->terrain().distance.query(p.x(), p.y());
+  for (const Box& b : moving) d = std::min(d, b.distance(p));
+  return d;
+}
+
+void CarryEnv::reset(float* obs) {
+  start_episode();
+  write_observation(obs);
+}
+
+void CarryEnv::start_episode() {
+  episode_ = source_->sample(level_, rng_);
+  world_->reset(episode_.start, 0.0, 0.0);
+  loco_->reset(*world_);
+  steps_ = 0;
+  next_wp_ = 1;
+  action_ = {};
+  last_action_ = {};
+  return_ = 0.0;
+  contact_steps_ = 0;
+  std::fill(term_sums_.begin(), term_sums_.end(), 0.0);
+  std::fill(last_terms_.begin(), last_terms_.end(), 0.0);
+  std::fill(slot_box_.begin(), slot_box_.end(), -1);
+  contact_force_ = {};
+  bar_force_ = 0.0;
+  moving_now_ = moving_boxes_now(0.0);
+  for (int k = 0; k < moving_slots_; ++k) world_->set_box(k, moving_now_[k]);
+  compute_state();
+  stream_obstacles();
+  v_obj_in_obj_prev_ = v_obj_in_obj_;
+  obj_history_[0] = object_.position();
+  history_count_ = 1;
+}
+
+void CarryEnv::stream_obstacles() {
+  const int K = static_cast<int>(slot_box_.size());
+  source_->box_index().query(object_.position(), cfg_.sim.near_field_radius, near_);
+  const int wanted = std::min(static_cast<int>(near_.size()), K - moving_slots_);
+  if (static_cast<int>(near_.size()) > wanted) ++slot_overflows_;
+  auto is_wanted = [&](int box) {
+    for (int w = 0; w < wanted; ++w)
+      if (near_[w].second == box) return true;
+    return false;
+  };
+  for (int s = moving_slots_; s < K; ++s)
+    if (slot_box_[s] >= 0 && !is_wanted(slot_box_[s])) {
+      world_->clear_box(s);
+      slot_box_[s] = -1;
+    }
+  const auto& boxes = source_->terrain().boxes;
+  for (int w = 0; w < wanted; ++w) {
+    const int box = near_[w].second;
+    if (std::find(slot_box_.begin() + moving_slots_, slot_box_.end(), box) != slot_box_.end()) continue;
+    const auto free_slot = std::find(slot_box_.begin() + moving_slots_, slot_box_.end(), -1);
+    TANDEM_CHECK(free_slot != slot_box_.end(), "no free slot although the wanted set fits");
+    *free_slot = box;
+    world_->set_box(static_cast<int>(free_slot - slot_box_.begin()), boxes[box]);
+  }
+}
+
+void CarryEnv::compute_state() {
+  object_ = world_->object_pose();
+  v_obj_in_obj_ = world_->object_twist_in_world().expressed_in_rotated(object_.yaw);
+  d_min_[0] = min_distance(world_->base_pose(0).position(), moving_now_);
+  d_min_[1] = min_distance(world_->base_pose(1).position(), moving_now_);
+  d_min_[2] = min_distance(object_.position(), moving_now_);
+  const int n = static_cast<int>(episode_.path.size());
+  while (next_wp_ < n && (episode_.path[next_wp_] - object_.position()).norm() < cfg_.paths.R_wp) ++next_wp_;
+  const Vec2 to_wp = episode_.path[std::min(next_wp_, n - 1)] - object_.position();
+  if (to_wp.norm() > 1e-9) c_obj_ = rotate(to_wp, -object_.yaw).normalized();
+}
+
+void CarryEnv::write_observation(float* obs) {
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const ObservationConfig& nc = cfg_.observation;
+  auto put_twist = [&](int at, const Twist2& v) {
+    obs[at] = static_cast<float>(v.vx + nc.noise_lin_vel * n01(rng_));
+    obs[at + 1] = static_cast<float>(v.vy + nc.noise_lin_vel * n01(rng_));
+    obs[at + 2] = static_cast<float>(v.wz + nc.noise_ang_vel * n01(rng_));
+  };
+  put_twist(ObsLayout::kObjTwist, v_obj_in_obj_);
+  obs[ObsLayout::kCommand] = static_cast<float>(c_obj_.x());
+  obs[ObsLayout::kCommand + 1] = static_cast<float>(c_obj_.y());
+  for (int k = 0; k < ObsLayout::kActionDim; ++k) obs[ObsLayout::kLastAction + k] = static_cast<float>(action_[k]);
+  put_twist(ObsLayout::kBase1Twist, world_->base_twist_in_world(0).expressed_in_rotated(object_.yaw));
+  put_twist(ObsLayout::kBase2Twist, world_->base_twist_in_world(1).expressed_in_rotated(object_.yaw));
+  obs[ObsLayout::kPsi1] = static_cast<float>(wrap_angle(world_->base_pose(0).yaw - object_.yaw) + nc.noise_yaw * n01(rng_));
+  obs[ObsLayout::kPsi2] = static_cast<float>(wrap_angle(world_->base_pose(1).yaw - object_.yaw) + nc.noise_yaw * n01(rng_));
+  float* z = obs + ObsLayout::kHeightMap;
+  sample_height_map(layout_, object_, source_->terrain(), moving_now_, z);
+  augment_height_map(layout_, nc, cfg_.terrain.H_obs, L_, rng_, z);
+}
+
+StepResult CarryEnv::step(const float* action, float* obs) {
+  StepResult r;
+  for (int k = 0; k < ObsLayout::kActionDim; ++k)
+    if (!std::isfinite(action[k])) {
+      ++invalid_action_resets_;
+      finish_episode(EndReason::kInvalidAction, obs, r);
+      return r;
+    }
+  last_action_ = action_;
+  for (int k = 0; k < ObsLayout::kActionDim; ++k)
+    action_[k] = std::clamp(static_cast<double>(action[k]), cfg_.action.v_min, cfg_.action.v_max);
+
+  // The action is each base's velocity in the object frame; the low level wants it in its base frame.
+  std::array<Twist2, 2> cmd_in_base;
+  for (int i = 0; i < 2; ++i) {
+    const double psi_obj_base = wrap_angle(world_->base_pose(i).yaw - object_.yaw);
+    const Vec2 v_in_base = rotate({action_[3 * i], action_[3 * i + 1]}, -psi_obj_base);
+    cmd_in_base[i] = {v_in_base.x(), v_in_base.y(), action_[3 * i + 2]};
+  }
+  loco_->set_command(cmd_in_base, rng_);
+  stream_obstacles();
+
+  contact_force_ = {};
+  bar_force_ = 0.0;
+  const double t0 = episode_time();
+  for (int k = 0; k < decimation_; ++k) {
+    if (moving_slots_ > 0) {
+      const std::vector<Box> now = moving_boxes_now(t0 + k * cfg_.sim.dt);
+      for (int s = 0; s < moving_slots_; ++s) world_->set_box(s, now[s]);
+    }
+    loco_->pre_physics_step(*world_, cfg_.sim.dt);
+    world_->step();
+    const auto f = world_->contact_forces();
+    for (int b = 0; b < 3; ++b) contact_force_[b] = std::max(contact_force_[b], f[b]);
+    bar_force_ = std::max(bar_force_, world_->bar_constraint_force());
+  }
+  if (world_->diverged()) {
+    ++diverged_resets_;
+    finish_episode(EndReason::kDiverged, obs, r);
+    return r;
+  }
+  ++steps_;
+  moving_now_ = moving_boxes_now(episode_time());
+  v_obj_in_obj_prev_ = v_obj_in_obj_;
+  compute_state();
+
+  // Stand-in-place history: the accumulated |increments| of the object over the last T_stand steps.
+  const int T = cfg_.rewards.T_stand;
+  obj_history_[history_count_ % (T + 1)] = object_.position();
+  ++history_count_;
+  RewardState s;
+  const int n_inc = std::min(history_count_ - 1, T);
+  for (int k = 0; k < n_inc; ++k) {
+    const Vec2 d = obj_history_[(history_count_ - 1 - k) % (T + 1)] - obj_history_[(history_count_ - 2 - k) % (T + 1)];
+    s.stand_dx += std::abs(d.x());
+    s.stand_dy += std::abs(d.y());
+  }
+  s.stand_history_full = n_inc >= T;
+  s.c_obj = c_obj_;
+  s.v_obj_in_obj = v_obj_in_obj_;
+  s.v_obj_in_obj_prev = v_obj_in_obj_prev_;
+  s.dt_hl = dt_hl_;
+  s.d_min = d_min_;
+  s.action = action_;
+  s.last_action = last_action_;
+  s.contact_force = contact_force_;
+  s.w_base1_z = world_->base_twist_in_world(0).wz;
+  s.w_base2_z = world_->base_twist_in_world(1).wz;
+  r.reward = evaluate_rewards(terms_, s, cfg_.rewards, last_terms_.data());
+  for (std::size_t k = 0; k < terms_.size(); ++k) term_sums_[k] += last_terms_[k];
+  return_ += r.reward;
+  if (*std::max_element(contact_force_.begin(), contact_force_.end()) > cfg_.rewards.contact_threshold) ++contact_steps_;
+
+  EndReason reason = EndReason::kNone;
+  if (next_wp_ >= static_cast<int>(episode_.path.size())) {
+    reason = EndReason::kGoal;
+  } else if (std::max(world_->base_tilt(0), world_->base_tilt(1)) > cfg_.terminations.gamma) {
+    reason = EndReason::kTilt;
+  } else if (std::min(world_->base_height(0), world_->base_height(1)) < cfg_.terminations.T_h) {
+    reason = EndReason::kHeight;
+  } else if (source_->uses_curriculum() && !source_->terrain().bounds.contains(object_.position())) {
+    reason = EndReason::kOutOfBounds;
+  } else if (episode_time() >= episode_.duration_s - 1e-9) {
+    reason = EndReason::kTimeOut;
+  }
+  if (reason != EndReason::kNone) {
+    finish_episode(reason, obs, r);
+  } else {
+    write_observation(obs);
+  }
+  return r;
+}
+
+void CarryEnv::finish_episode(EndReason reason, float* obs, StepResult& r) {
+  EpisodeLog log;
+  log.env_id = env_id_;
+  log.level = episode_.level;
+  log.steps = steps_;
+  log.episode_return = return_;
+  log.success = reason == EndReason::kGoal;
+  log.progress = log.success ? 1.0 : path_progress(episode_.path, next_wp_, object_.position());
+  log.reason = reason;
+  log.term_sums = term_sums_;
+  log.contact_steps = contact_steps_;
+  finished_ = log;
+  r.time_out = reason == EndReason::kTimeOut;
+  r.terminated = !r.time_out;
+  if (source_->uses_curriculum())
+    level_ = next_level(level_, log.progress, source_->num_levels(), cfg_.curriculum, rng_);
+  if (auto_reset_) start_episode();
+  write_observation(obs);
+}
+
+}  // namespace tandem

@@ -1,0 +1,134 @@
+#include "env/episode_source.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/error.h"
+
+namespace tandem {
+
+namespace {
+// Bar clearance is checked at this many points between the mounts.
+constexpr int kBarSamples = 9;
+// A spawn yaw is taken at once when the system keeps at least this gap to every obstacle [m].
+constexpr double kSpawnComfortGap = 0.15;
+}  // namespace
+
+BoxIndex::BoxIndex(const std::vector<Box>& boxes, double cell) : boxes_(&boxes), cell_(cell) {
+  if (boxes.empty()) return;
+  double x1 = -std::numeric_limits<double>::infinity(), y1 = x1;
+  x0_ = y0_ = std::numeric_limits<double>::infinity();
+  for (const Box& b : boxes) {
+    max_half_diagonal_ = std::max(max_half_diagonal_, 0.5 * std::hypot(b.size_x, b.size_y));
+    x0_ = std::min(x0_, b.x);
+    y0_ = std::min(y0_, b.y);
+    x1 = std::max(x1, b.x);
+    y1 = std::max(y1, b.y);
+  }
+  nx_ = static_cast<int>((x1 - x0_) / cell_) + 1;
+  ny_ = static_cast<int>((y1 - y0_) / cell_) + 1;
+  buckets_.assign(static_cast<std::size_t>(nx_) * ny_, {});
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    const int ix = static_cast<int>((boxes[k].x - x0_) / cell_), iy = static_cast<int>((boxes[k].y - y0_) / cell_);
+    buckets_[static_cast<std::size_t>(iy) * nx_ + ix].push_back(static_cast<int>(k));
+  }
+}
+
+void BoxIndex::query(const Vec2& p, double radius, std::vector<std::pair<double, int>>& out) const {
+  out.clear();
+  if (!boxes_ || boxes_->empty()) return;
+  // Boxes are bucketed by centre, so the search is widened by the largest half-diagonal.
+  const double reach = radius + max_half_diagonal_;
+  const int ix0 = std::max(0, static_cast<int>(std::floor((p.x() - reach - x0_) / cell_)));
+  const int ix1 = std::min(nx_ - 1, static_cast<int>(std::floor((p.x() + reach - x0_) / cell_)));
+  const int iy0 = std::max(0, static_cast<int>(std::floor((p.y() - reach - y0_) / cell_)));
+  const int iy1 = std::min(ny_ - 1, static_cast<int>(std::floor((p.y() + reach - y0_) / cell_)));
+  for (int iy = iy0; iy <= iy1; ++iy)
+    for (int ix = ix0; ix <= ix1; ++ix)
+      for (int k : buckets_[static_cast<std::size_t>(iy) * nx_ + ix]) {
+        const double d = (*boxes_)[k].distance(p);
+        if (d <= radius) out.emplace_back(d, k);
+      }
+  std::sort(out.begin(), out.end());
+}
+
+double system_clearance(const Terrain& terrain, const SE2& object, const SystemConfig& sys) {
+  const double half = 0.5 * sys.L;
+  const double r_base = 0.5 * std::hypot(sys.base_length, sys.base_width);
+  double gap = std::numeric_limits<double>::infinity();
+  for (double y : {-half, half}) {
+    const Vec2 p = object.transform({0.0, y});
+    gap = std::min(gap, terrain.distance.query(p.x(), p.y()) - r_base);
+  }
+  for (int k = 0; k < kBarSamples; ++k) {
+    const double y = -half + sys.L * k / (kBarSamples - 1);
+    const Vec2 p = object.transform({0.0, y});
+    gap = std::min(gap, terrain.distance.query(p.x(), p.y()) - sys.bar_radius);
+  }
+  return gap;
+}
+
+CurriculumSource::CurriculumSource(const Config& cfg, std::uint64_t seed) : cfg_(cfg) {
+  std::mt19937_64 rng(seed);
+  curriculum_ = generate_curriculum_terrain(cfg.terrain, rng);
+  paths_ = build_path_library(curriculum_, cfg.paths, rng, &stats_);
+  if (paths_.paths.empty())
+    throw UserError(fmt::format("{}: the curriculum terrain yields no path with length in [l_min, l_max] = [{}, {}]; "
+                                "lower paths.l_min or raise paths.n_p",
+                                cfg.source, cfg.paths.l_min, cfg.paths.l_max));
+  index_ = BoxIndex(curriculum_.terrain.boxes, cfg.terrain.s_max);
+}
+
+EpisodeSpec CurriculumSource::sample(int level, std::mt19937& rng) const {
+  const Path& p = paths_.sample(level, rng);
+  EpisodeSpec e;
+  e.path = p.waypoints;
+  e.path_length = p.length;
+  e.level = p.level;
+  e.duration_s = cfg_.terminations.episode_length_s;
+  const Vec2 d = p.waypoints[1] - p.waypoints[0];
+  const double heading = std::atan2(d.y(), d.x());
+  std::uniform_real_distribution<double> yaw_offset(-cfg_.spawn.yaw_range_deg, cfg_.spawn.yaw_range_deg);
+  double best_gap = -std::numeric_limits<double>::infinity();
+  for (int a = 0; a < cfg_.spawn.attempts; ++a) {
+    const SE2 pose{p.waypoints[0].x(), p.waypoints[0].y(),
+                   wrap_angle(heading + yaw_offset(rng) * std::numbers::pi / 180.0)};
+    const double gap = system_clearance(curriculum_.terrain, pose, cfg_.system);
+    if (gap > best_gap) {
+      best_gap = gap;
+      e.start = pose;
+    }
+    if (gap >= kSpawnComfortGap) break;
+  }
+  return e;
+}
+
+ScenarioSource::ScenarioSource(const Config& cfg, Scenario scenario) : cfg_(cfg), scenario_(std::move(scenario)) {
+  // The margin keeps the height map and distance field defined wherever the system can be at the edges.
+  const double margin = 0.5 * std::hypot(cfg.observation.H, cfg.observation.W) + cfg.system.L;
+  terrain_ = scenario_terrain(scenario_, cfg.terrain.grid_resolution, margin);
+  index_ = BoxIndex(terrain_.boxes, cfg.terrain.s_max);
+  if (static_cast<int>(scenario_.moving_obstacles.size()) > cfg.sim.box_slots)
+    throw UserError(fmt::format("{}: {} moving obstacles need as many box slots, but sim.box_slots is {} ({})",
+                                scenario_.source, scenario_.moving_obstacles.size(), cfg.sim.box_slots, cfg.source));
+}
+
+EpisodeSpec ScenarioSource::sample(int, std::mt19937& rng) const {
+  EpisodeSpec e;
+  e.path.push_back(scenario_.start.position());
+  for (const Vec2& w : scenario_.waypoints) e.path.push_back(w);
+  for (std::size_t k = 1; k < e.path.size(); ++k) e.path_length += (e.path[k] - e.path[k - 1]).norm();
+  e.duration_s = scenario_.duration_s;
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  e.start = scenario_.start;
+  e.start.x += cfg_.spawn.pos_jitter * u(rng);
+  e.start.y += cfg_.spawn.pos_jitter * u(rng);
+  e.start.yaw = wrap_angle(e.start.yaw + cfg_.spawn.yaw_jitter_deg * std::numbers::pi / 180.0 * u(rng));
+  return e;
+}
+
+}  // namespace tandem

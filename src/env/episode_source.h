@@ -1,0 +1,104 @@
+#pragma once
+// Where episodes come from: the curriculum (training terrain and its path library) or a scenario file.
+// Sources are immutable once built and shared by every env.
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "core/config.h"
+#include "paths/paths.h"
+#include "scenarios/scenario.h"
+#include "terrain/terrain.h"
+
+namespace tandem {
+
+/// One episode's task: the path (path[0] is the start), its level and duration, and the start pose.
+struct EpisodeSpec {
+  std::vector<Vec2> path;
+  double path_length = 0.0;
+  int level = 0;
+  double duration_s = 40.0;
+  SE2 start;  ///< object frame at t = 0
+};
+
+/// A bucket grid over static boxes for "which boxes lie within r of p" queries.
+class BoxIndex {
+ public:
+  BoxIndex() = default;
+  BoxIndex(const std::vector<Box>& boxes, double cell);
+  /// Indices of boxes whose footprint comes within `radius` of p, nearest first.
+  void query(const Vec2& p, double radius, std::vector<std::pair<double, int>>& out) const;
+
+ private:
+  const std::vector<Box>* boxes_ = nullptr;
+  double cell_ = 2.0, x0_ = 0.0, y0_ = 0.0;
+  double max_half_diagonal_ = 0.0;
+  int nx_ = 0, ny_ = 0;
+  std::vector<std::vector<int>> buckets_;
+};
+
+/// The smallest gap [m] between the system's footprint (both bases as discs of their half-diagonal, the bar
+/// as sampled points of its radius) and the terrain's obstacles, for an object pose with both bases aligned.
+double system_clearance(const Terrain& terrain, const SE2& object, const SystemConfig& sys);
+
+/// Episode provider shared by every env.
+class EpisodeSource {
+ public:
+  virtual ~EpisodeSource() = default;
+  virtual const Terrain& terrain() const = 0;
+  virtual const BoxIndex& box_index() const = 0;
+  /// Obstacles that move with time (scenarios only).
+  virtual const std::vector<MovingBox>& moving_obstacles() const { return no_moving_; }
+  virtual int num_levels() const { return 1; }
+  /// True for the curriculum: levels change with progress and leaving the terrain ends an episode.
+  virtual bool uses_curriculum() const { return false; }
+  /// Bar length this source asks for, or 0 for the config's L.
+  virtual double bar_length() const { return 0.0; }
+  /// Draws an episode of `level` (its start pose included).
+  virtual EpisodeSpec sample(int level, std::mt19937& rng) const = 0;
+
+ private:
+  std::vector<MovingBox> no_moving_;
+};
+
+/// The training curriculum: terrain and path library generated from the config's seed.
+class CurriculumSource final : public EpisodeSource {
+ public:
+  CurriculumSource(const Config& cfg, std::uint64_t seed);
+  const Terrain& terrain() const override { return curriculum_.terrain; }
+  const BoxIndex& box_index() const override { return index_; }
+  int num_levels() const override { return curriculum_.levels; }
+  bool uses_curriculum() const override { return true; }
+  EpisodeSpec sample(int level, std::mt19937& rng) const override;
+  const CurriculumTerrain& curriculum() const { return curriculum_; }
+  const PathLibrary& paths() const { return paths_; }
+  const PathStats& path_stats() const { return stats_; }
+
+ private:
+  Config cfg_;
+  CurriculumTerrain curriculum_;
+  PathLibrary paths_;
+  PathStats stats_;
+  BoxIndex index_;
+};
+
+/// A fixed scenario: its boxes, moving boxes and waypoints; the start is jittered per episode.
+class ScenarioSource final : public EpisodeSource {
+ public:
+  ScenarioSource(const Config& cfg, Scenario scenario);
+  const Terrain& terrain() const override { return terrain_; }
+  const BoxIndex& box_index() const override { return index_; }
+  const std::vector<MovingBox>& moving_obstacles() const override { return scenario_.moving_obstacles; }
+  double bar_length() const override { return scenario_.bar_length.value_or(0.0); }
+  EpisodeSpec sample(int level, std::mt19937& rng) const override;
+  const Scenario& scenario() const { return scenario_; }
+
+ private:
+  Config cfg_;
+  Scenario scenario_;
+  Terrain terrain_;
+  BoxIndex index_;
+};
+
+}  // namespace tandem

@@ -1,0 +1,65 @@
+#include "env/observation.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace tandem {
+
+ObsLayout ObsLayout::from_config(const ObservationConfig& cfg) {
+  ObsLayout l;
+  // A small epsilon keeps 6.0 / 0.3 = 19.999... from losing its last point.
+  l.nx = static_cast<int>(std::floor(cfg.H / cfg.h_res + 1e-6)) + 1;
+  l.ny = static_cast<int>(std::floor(cfg.W / cfg.h_res + 1e-6)) + 1;
+  l.h_res = cfg.h_res;
+  return l;
+}
+
+std::vector<std::string> ObsLayout::names() const {
+  std::vector<std::string> n = {"v_obj_in_obj.vx", "v_obj_in_obj.vy", "v_obj_in_obj.wz", "c_obj.x", "c_obj.y"};
+  for (int b = 1; b <= 2; ++b)
+    for (const char* a : {"vx", "vy", "wz"}) n.push_back(fmt::format("last_action.base{}.{}", b, a));
+  for (int b = 1; b <= 2; ++b)
+    for (const char* a : {"vx", "vy", "wz"}) n.push_back(fmt::format("v_base{}_in_obj.{}", b, a));
+  n.push_back("psi_obj_base1");
+  n.push_back("psi_obj_base2");
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j) n.push_back(fmt::format("z[{},{}]", i, j));
+  return n;
+}
+
+void sample_height_map(const ObsLayout& layout, const SE2& object, const Terrain& terrain,
+                       const std::vector<Box>& moving, float* z) {
+  const double c = std::cos(object.yaw), s = std::sin(object.yaw);
+  for (int i = 0; i < layout.nx; ++i) {
+    for (int j = 0; j < layout.ny; ++j) {
+      const Vec2 p = layout.point_in_obj(i, j);
+      const double wx = object.x + c * p.x() - s * p.y();
+      const double wy = object.y + s * p.x() + c * p.y();
+      float h = terrain.height.sample(wx, wy);
+      for (const Box& b : moving)
+        if (b.contains({wx, wy})) h = std::max(h, static_cast<float>(b.height));
+      z[i * layout.ny + j] = h;
+    }
+  }
+}
+
+void augment_height_map(const ObsLayout& layout, const ObservationConfig& cfg, double H_obs, double L,
+                        std::mt19937& rng, float* z) {
+  std::normal_distribution<float> noise(0.0f, static_cast<float>(cfg.noise_height));
+  std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+  const int n = layout.height_points();
+  for (int k = 0; k < n; ++k) {
+    z[k] += noise(rng);
+    if (u01(rng) < cfg.height_outlier_prob) z[k] = u01(rng) * static_cast<float>(H_obs);
+  }
+  if (u01(rng) < cfg.bar_artifact_prob) {
+    // The bar enters the cameras' view: the cells on the object's y-axis between the mounts read high.
+    const int i_mid = layout.nx / 2;
+    for (int j = 0; j < layout.ny; ++j)
+      if (std::abs(layout.point_in_obj(i_mid, j).y()) <= 0.5 * L)
+        z[i_mid * layout.ny + j] = static_cast<float>(cfg.bar_artifact_height);
+  }
+}
+
+}  // namespace tandem

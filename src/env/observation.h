@@ -1,0 +1,59 @@
+#pragma once
+// The centralized observation of paper III-D: its exact index layout (written once, here, and in the
+// README), the height-map sampler and the noise augmentation.
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+#include "core/geometry.h"
+#include "terrain/terrain.h"
+
+namespace tandem {
+
+/// Index layout of the observation vector.
+///   [0, 3)    v_obj_in_obj       object twist (v_x, v_y, w_z) in the object frame
+///   [3, 5)    c_obj              command: unit direction to the next waypoint, object frame
+///   [5, 11)   last_action        a^{t-1}: (v_x, v_y, w_z) of base 1, then base 2, object frame
+///   [11, 14)  v_base1_in_obj     base 1 twist in the object frame
+///   [14, 17)  v_base2_in_obj     base 2 twist in the object frame
+///   [17]      psi_obj_base1      yaw of base 1 relative to the object frame [rad]
+///   [18]      psi_obj_base2      yaw of base 2 relative to the object frame [rad]
+///   [19, 19 + nx*ny)  z          heights [m]; point (i, j) at index 19 + i*ny + j lies at object-frame
+///                                x = (i - (nx-1)/2) h_res, y = (j - (ny-1)/2) h_res
+struct ObsLayout {
+  static constexpr int kObjTwist = 0;
+  static constexpr int kCommand = 3;
+  static constexpr int kLastAction = 5;
+  static constexpr int kBase1Twist = 11;
+  static constexpr int kBase2Twist = 14;
+  static constexpr int kPsi1 = 17;
+  static constexpr int kPsi2 = 18;
+  static constexpr int kHeightMap = 19;
+  static constexpr int kActionDim = 6;
+
+  int nx = 14;  ///< points along object x: floor(H / h_res) + 1
+  int ny = 21;  ///< points along object y: floor(W / h_res) + 1
+  double h_res = 0.3;
+
+  static ObsLayout from_config(const ObservationConfig& cfg);
+  int height_points() const { return nx * ny; }
+  int dim() const { return kHeightMap + height_points(); }
+  /// Object-frame position of height-map point (i, j).
+  Vec2 point_in_obj(int i, int j) const {
+    return {(i - 0.5 * (nx - 1)) * h_res, (j - 0.5 * (ny - 1)) * h_res};
+  }
+  /// A name per index, e.g. "v_obj_in_obj.vx", "z[3,7]" (for logs and the README).
+  std::vector<std::string> names() const;
+};
+
+/// Writes the noiseless height map seen from `object`: the static terrain plus the moving boxes.
+void sample_height_map(const ObsLayout& layout, const SE2& object, const Terrain& terrain,
+                       const std::vector<Box>& moving, float* z);
+
+/// Perception augmentation of the height map (hardware section): per-cell Gaussian noise, rare outliers,
+/// and, with probability bar_artifact_prob, the bar seen as an obstacle along the object's y-axis.
+void augment_height_map(const ObsLayout& layout, const ObservationConfig& cfg, double H_obs, double L,
+                        std::mt19937& rng, float* z);
+
+}  // namespace tandem

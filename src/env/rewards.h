@@ -1,0 +1,64 @@
+#pragma once
+// The reward terms of paper III-F as a table of named pure functions, each paired with its weight from the
+// config (the way manager-based environments declare them). A term returns its magnitude; the weight's sign
+// makes it a reward (> 0) or a penalty (< 0). All quantities are in the object frame unless named otherwise.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+#include "core/geometry.h"
+
+namespace tandem {
+
+/// Everything the reward terms read at one high-level step.
+struct RewardState {
+  Vec2 c_obj{1.0, 0.0};          ///< command: unit direction to the next waypoint, object frame
+  Twist2 v_obj_in_obj;           ///< object twist now
+  Twist2 v_obj_in_obj_prev;      ///< object twist one high-level step earlier
+  double dt_hl = 0.05;           ///< high-level step [s]
+  std::array<double, 3> d_min{};    ///< distance to the nearest obstacle of base1, base2, object [m]
+  std::array<double, 6> action{};   ///< a^t: (vx, vy, wz) of base 1 then base 2, object frame
+  std::array<double, 6> last_action{};  ///< a^{t-1}
+  std::array<double, 3> contact_force{};  ///< per body (base1, base2, bar) [N]
+  bool stand_history_full = false;  ///< T_stand increments recorded
+  double stand_dx = 0.0, stand_dy = 0.0;  ///< accumulated |increments| of the object along x, y [m]
+  double w_base1_z = 0.0, w_base2_z = 0.0;  ///< base yaw rates [rad/s]
+};
+
+/// R_t = c . v_obj_xy / max(|v_obj_xy|, tracking_min_speed)  (w_1).
+double tracking_command(const RewardState& s, const RewardConfig& cfg);
+/// R_a = (|atan2(c_y, c_x)| - pi/2)^2: zero when the bar (object y) lies along the command  (w_2).
+double align_object_to_command(const RewardState& s, const RewardConfig& cfg);
+/// P_dist = sum over base1, base2, object of exp(-alpha (d_min_i - d_s_i)) where d_min_i < delta  (w_3).
+double distance_from_obstacles(const RewardState& s, const RewardConfig& cfg);
+/// P_int = exp(|a_2 - a_5| - 1): the two bases pulling apart along the bar  (w_4).
+double internal_forces(const RewardState& s, const RewardConfig& cfg);
+/// P_C: bodies whose contact force exceeds the threshold (count) or the sum of those forces (force)  (w_5).
+double undesired_contacts(const RewardState& s, const RewardConfig& cfg);
+/// P_stand = exp(-beta sqrt(Dx^2 + Dy^2)) when Dx < tau and Dy < tau over the last T_stand steps  (w_6).
+double stand_in_place(const RewardState& s, const RewardConfig& cfg);
+/// P_obj_acc = |dv_obj/dt|^2 over (v_x, v_y, w_z)  (w_7).
+double object_acceleration(const RewardState& s, const RewardConfig& cfg);
+/// P_a_rate = |a^{t-1} - a^t|  (w_8).
+double action_rate(const RewardState& s, const RewardConfig& cfg);
+/// P_ang_vel = w_base1_z^2 + w_base2_z^2  (w_9).
+double base_angular_velocity(const RewardState& s, const RewardConfig& cfg);
+
+/// One row of the reward table.
+struct RewardTerm {
+  std::string name;    ///< e.g. "tracking_command"
+  std::string symbol;  ///< the paper's weight, e.g. "w_1"
+  double weight = 0.0;
+  double (*fn)(const RewardState&, const RewardConfig&) = nullptr;
+};
+
+/// The paper's nine terms with their weights from `cfg`, in the paper's order.
+std::vector<RewardTerm> make_reward_terms(const RewardConfig& cfg);
+
+/// Evaluates every term: writes weight * value (times dt_hl when cfg.scale_by_dt) into `out` (one per
+/// term) and returns their sum.
+double evaluate_rewards(const std::vector<RewardTerm>& terms, const RewardState& s, const RewardConfig& cfg,
+                        double* out);
+
+}  // namespace tandem

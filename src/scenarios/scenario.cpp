@@ -1,0 +1,239 @@
+#include "scenarios/scenario.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+
+#include "core/error.h"
+#include "core/yaml_reader.h"
+
+namespace tandem {
+
+namespace {
+
+/// Largest random-obstacle area fraction accepted (beyond it the region is mostly wall).
+constexpr double kMaxRandomDensity = 0.6;
+
+const Bound kPos = Bound::positive();
+
+double deg_to_rad(double deg) { return deg * std::numbers::pi / 180.0; }
+
+/// Distance from `p` to the footprint of an axis-aligned box centred at (cx, cy) with sides sx, sy.
+double axis_aligned_distance(double cx, double cy, double sx, double sy, const Vec2& p) {
+  const double dx = std::max(std::abs(p.x() - cx) - 0.5 * sx, 0.0);
+  const double dy = std::max(std::abs(p.y() - cy) - 0.5 * sy, 0.0);
+  return std::hypot(dx, dy);
+}
+
+/// The four footprint corners of a box in world coordinates.
+std::array<Vec2, 4> corners(const Box& b) {
+  const double hx = 0.5 * b.size_x, hy = 0.5 * b.size_y;
+  const SE2 pose{b.x, b.y, b.yaw};
+  return {pose.transform({hx, hy}), pose.transform({-hx, hy}), pose.transform({-hx, -hy}),
+          pose.transform({hx, -hy})};
+}
+
+Box read_box(const YamlMap& m) {
+  Box b;
+  b.x = m.number("x");
+  b.y = m.number("y");
+  b.size_x = m.number("size_x", kPos);
+  b.size_y = m.number("size_y", kPos);
+  b.height = m.number("height", kPos);
+  b.yaw = deg_to_rad(m.number_or("yaw_deg", 0.0));
+  m.finish();
+  return b;
+}
+
+MovingBox read_moving_box(const YamlMap& m) {
+  MovingBox mb;
+  mb.size_x = m.number("size_x", kPos);
+  mb.size_y = m.number("size_y", kPos);
+  mb.height = m.number("height", kPos);
+  const std::vector<YamlMap> kfs = m.maps("keyframes");
+  if (kfs.empty()) m.fail("keyframes", "must list at least one keyframe");
+  for (const YamlMap& k : kfs) {
+    Keyframe f;
+    f.t = k.number("t", Bound::non_negative());
+    f.x = k.number("x");
+    f.y = k.number("y");
+    f.yaw = deg_to_rad(k.number_or("yaw_deg", 0.0));
+    if (!mb.keyframes.empty() && f.t <= mb.keyframes.back().t)
+      k.fail("t", fmt::format("must be strictly greater than the previous keyframe's t ({}), got {}",
+                              mb.keyframes.back().t, f.t));
+    k.finish();
+    mb.keyframes.push_back(f);
+  }
+  m.finish();
+  return mb;
+}
+
+RandomObstacles read_random(const YamlMap& m) {
+  RandomObstacles r;
+  r.density = m.number("density", Bound::closed(0.0, kMaxRandomDensity));
+  r.seed = static_cast<unsigned>(m.integer("seed", Bound::non_negative()));
+  const std::vector<double> reg = m.numbers("region", 4);
+  if (reg[0] >= reg[2] || reg[1] >= reg[3])
+    m.fail("region", fmt::format("must be [min_x, min_y, max_x, max_y] with min_x < max_x and min_y < max_y, "
+                                 "got [{}, {}, {}, {}]", reg[0], reg[1], reg[2], reg[3]));
+  r.region = {reg[0], reg[1], reg[2], reg[3]};
+  const std::vector<double> size = m.numbers("size", 2, kPos);
+  if (size[0] > size[1])
+    m.fail("size", fmt::format("must be [min, max] with min <= max, got [{}, {}]", size[0], size[1]));
+  r.size_min = size[0];
+  r.size_max = size[1];
+  if (r.size_max > r.region.width() || r.size_max > r.region.height())
+    m.fail("region", fmt::format("must be at least size max ({}) wide and high, got {} x {}", r.size_max,
+                                 r.region.width(), r.region.height()));
+  r.height = m.number("height", kPos);
+  m.finish();
+  return r;
+}
+
+double summed_area(const std::vector<Box>& boxes) {
+  double a = 0.0;
+  for (const Box& b : boxes) a += b.size_x * b.size_y;
+  return a;
+}
+
+std::vector<Box> scatter(const RandomObstacles& spec, const Vec2* start, const std::vector<Vec2>& waypoints) {
+  std::mt19937 rng(spec.seed);
+  std::uniform_real_distribution<double> side(spec.size_min, spec.size_max);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const Rect& reg = spec.region;
+  const double target = spec.density * reg.width() * reg.height();
+  std::vector<Box> boxes;
+  double area = 0.0;
+  while (area < target) {
+    bool placed = false;
+    for (int draw = 0; draw < kRandomMaxDraws && !placed; ++draw) {
+      Box b;
+      b.size_x = side(rng);
+      b.size_y = side(rng);
+      b.height = spec.height;
+      b.x = reg.min_x + 0.5 * b.size_x + unit(rng) * (reg.width() - b.size_x);
+      b.y = reg.min_y + 0.5 * b.size_y + unit(rng) * (reg.height() - b.size_y);
+      bool clear = true;
+      if (start && axis_aligned_distance(b.x, b.y, b.size_x, b.size_y, *start) < kRandomStartClearance)
+        clear = false;
+      for (const Vec2& w : waypoints)
+        if (axis_aligned_distance(b.x, b.y, b.size_x, b.size_y, w) < kRandomWaypointClearance) clear = false;
+      if (!clear) continue;
+      boxes.push_back(b);
+      area += b.size_x * b.size_y;
+      placed = true;
+    }
+    if (!placed) break;
+  }
+  return boxes;
+}
+
+Scenario read_scenario(const YamlMap& m, const std::string& source) {
+  Scenario s;
+  s.source = source;
+  s.name = m.text("name");
+  if (s.name.find_first_not_of(" \t") == std::string::npos) m.fail("name", "must not be empty");
+  s.description = m.text_or("description", "");
+  s.duration_s = m.number("duration_s", kPos);
+  if (m.has("bar_length")) s.bar_length = m.number("bar_length", kPos);
+
+  const YamlMap st = m.map("start");
+  s.start.x = st.number("x");
+  s.start.y = st.number("y");
+  s.start.yaw = deg_to_rad(st.number_or("yaw_deg", 0.0));
+  st.finish();
+
+  for (const auto& row : m.number_rows("waypoints", 2)) s.waypoints.emplace_back(row[0], row[1]);
+  if (s.waypoints.empty()) m.fail("waypoints", "must list at least one waypoint [x, y]");
+
+  if (m.has("obstacles"))
+    for (const YamlMap& o : m.maps("obstacles")) s.obstacles.push_back(read_box(o));
+  if (m.has("moving_obstacles"))
+    for (const YamlMap& o : m.maps("moving_obstacles")) s.moving_obstacles.push_back(read_moving_box(o));
+
+  if (const auto r = m.map_opt("random_obstacles")) {
+    s.random_obstacles = read_random(*r);
+    const std::vector<Box> scattered = expand_random_obstacles(*s.random_obstacles, s.start.position(), s.waypoints);
+    const RandomObstacles& spec = *s.random_obstacles;
+    const double target = spec.density * spec.region.width() * spec.region.height();
+    if (summed_area(scattered) < target)
+      r->fail("density", fmt::format("cannot be reached: boxes must keep {} m from the start and {} m from every "
+                                     "waypoint, and only {:.2f} of {:.2f} m^2 fit in the region",
+                                     kRandomStartClearance, kRandomWaypointClearance, summed_area(scattered), target));
+    s.obstacles.insert(s.obstacles.end(), scattered.begin(), scattered.end());
+  }
+  m.finish();
+  return s;
+}
+
+}  // namespace
+
+Box MovingBox::at(double t) const {
+  TANDEM_CHECK(!keyframes.empty(), "a MovingBox needs at least one keyframe");
+  Box b;
+  b.size_x = size_x;
+  b.size_y = size_y;
+  b.height = height;
+  const auto next = std::upper_bound(keyframes.begin(), keyframes.end(), t,
+                                     [](double tt, const Keyframe& k) { return tt < k.t; });
+  Keyframe k;
+  if (next == keyframes.begin()) {
+    k = keyframes.front();
+  } else if (next == keyframes.end()) {
+    k = keyframes.back();
+  } else {
+    const Keyframe& a = *(next - 1);
+    const Keyframe& c = *next;
+    const double u = (t - a.t) / (c.t - a.t);
+    k = {t, a.x + u * (c.x - a.x), a.y + u * (c.y - a.y), a.yaw + u * (c.yaw - a.yaw)};
+  }
+  b.x = k.x;
+  b.y = k.y;
+  b.yaw = k.yaw;
+  return b;
+}
+
+Scenario load_scenario(const std::string& path) { return read_scenario(YamlMap::load_file(path), path); }
+
+Scenario load_scenario_from_string(const std::string& text, const std::string& name) {
+  return read_scenario(YamlMap::from_string(text, name), name);
+}
+
+std::vector<Box> expand_random_obstacles(const RandomObstacles& spec) { return scatter(spec, nullptr, {}); }
+
+std::vector<Box> expand_random_obstacles(const RandomObstacles& spec, const Vec2& start,
+                                         const std::vector<Vec2>& waypoints) {
+  return scatter(spec, &start, waypoints);
+}
+
+Terrain scenario_terrain(const Scenario& scenario, double resolution, double margin) {
+  TANDEM_CHECK(resolution > 0.0, "terrain resolution must be positive");
+  TANDEM_CHECK(margin >= 0.0, "terrain margin must be non-negative");
+  const double inf = std::numeric_limits<double>::infinity();
+  Rect r{inf, inf, -inf, -inf};
+  const auto grow = [&r](const Vec2& p) {
+    r.min_x = std::min(r.min_x, p.x());
+    r.min_y = std::min(r.min_y, p.y());
+    r.max_x = std::max(r.max_x, p.x());
+    r.max_y = std::max(r.max_y, p.y());
+  };
+  grow(scenario.start.position());
+  for (const Vec2& w : scenario.waypoints) grow(w);
+  for (const Box& b : scenario.obstacles)
+    for (const Vec2& c : corners(b)) grow(c);
+  for (const MovingBox& mb : scenario.moving_obstacles)
+    for (const Keyframe& k : mb.keyframes)
+      for (const Vec2& c : corners(Box{k.x, k.y, mb.size_x, mb.size_y, mb.height, k.yaw})) grow(c);
+  r.min_x -= margin;
+  r.min_y -= margin;
+  r.max_x += margin;
+  r.max_y += margin;
+  return make_terrain(scenario.obstacles, r, resolution);
+}
+
+}  // namespace tandem

@@ -1,0 +1,285 @@
+#include "sim/world.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "core/error.h"
+
+namespace tandem {
+
+namespace {
+
+// Contact bitmasks: system geoms collide with obstacles and each other; obstacles never with each other.
+constexpr int kSystemContype = 1, kSystemConaffinity = 3;
+constexpr int kObstacleContype = 2, kObstacleConaffinity = 1;
+// Parking place of an unused obstacle slot: far below and away from anything.
+constexpr double kParkDistance = 1.0e4;
+constexpr double kParkDepth = -10.0;
+constexpr int kMaxContacts = 64;
+constexpr int kMaxConstraintRows = 400;
+
+struct MjVfsDeleter {
+  void operator()(mjVFS* v) const {
+    mj_deleteVFS(v);
+    delete v;
+  }
+};
+
+}  // namespace
+
+WorldSpec WorldSpec::from_config(const Config& cfg, double bar_length) {
+  WorldSpec s;
+  s.system = cfg.system;
+  if (bar_length > 0.0) s.system.L = bar_length;
+  s.locomotion = cfg.locomotion;
+  s.dt = cfg.sim.dt;
+  s.contact_friction = cfg.sim.contact_friction;
+  s.box_slots = cfg.sim.box_slots;
+  return s;
+}
+
+std::string build_world_mjcf(const WorldSpec& spec) {
+  const SystemConfig& sys = spec.system;
+  const LocomotionConfig& lo = spec.locomotion;
+  const double L = sys.L;
+  const double mount_dz = sys.bar_height - sys.base_height;
+  const double mu = spec.contact_friction;
+  std::string x;
+  x += "<mujoco model=\"tandem_reduced_order\">\n";
+  x += "  <compiler angle=\"radian\"/>\n";
+  x += fmt::format("  <option timestep=\"{}\" integrator=\"Euler\" cone=\"pyramidal\" gravity=\"0 0 -9.81\"/>\n",
+                   spec.dt);
+  x += fmt::format("  <size njmax=\"{}\" nconmax=\"{}\"/>\n", kMaxConstraintRows, kMaxContacts);
+  x += "  <visual><global offwidth=\"1280\" offheight=\"720\"/></visual>\n";
+  x += "  <asset>\n"
+       "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\".85 .85 .85\" rgb2=\".75 .75 .75\" width=\"64\" height=\"64\"/>\n"
+       "    <material name=\"grid\" texture=\"grid\" texrepeat=\"1 1\" texuniform=\"true\"/>\n"
+       "  </asset>\n";
+  x += "  <worldbody>\n";
+  x += "    <light pos=\"0 0 20\" dir=\"0 0 -1\" directional=\"true\"/>\n";
+  x += "    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\" material=\"grid\" contype=\"0\" conaffinity=\"0\"/>\n";
+  const std::string base_geom = fmt::format(
+      "type=\"box\" size=\"{} {} {}\" mass=\"{}\" friction=\"{} 0.005 0.0001\" contype=\"{}\" conaffinity=\"{}\"",
+      0.5 * sys.base_length, 0.5 * sys.base_width, 0.5 * sys.base_thickness, sys.base_mass, mu, kSystemContype,
+      kSystemConaffinity);
+  for (int i = 1; i <= 2; ++i) {
+    const double y0 = (i == 1 ? -0.5 : 0.5) * L;
+    x += fmt::format("    <body name=\"base{}\" pos=\"0 {} {}\">\n", i, y0, sys.base_height);
+    x += fmt::format("      <joint name=\"base{}_x\" type=\"slide\" axis=\"1 0 0\"/>\n", i);
+    x += fmt::format("      <joint name=\"base{}_y\" type=\"slide\" axis=\"0 1 0\"/>\n", i);
+    x += fmt::format("      <joint name=\"base{}_yaw\" type=\"hinge\" axis=\"0 0 1\"/>\n", i);
+    x += fmt::format("      <geom name=\"base{}\" {} rgba=\"{}\"/>\n", i, base_geom,
+                     i == 1 ? "0.12 0.47 0.71 1" : "1.0 0.5 0.05 1");
+    x += fmt::format("      <geom name=\"mount{}\" type=\"cylinder\" size=\"0.04 {}\" pos=\"0 0 {}\" contype=\"0\" conaffinity=\"0\" mass=\"0\" rgba=\".3 .3 .3 1\"/>\n",
+                     i, 0.5 * mount_dz, 0.5 * mount_dz);
+    if (i == 1) {
+      x += fmt::format("      <body name=\"bar\" pos=\"0 0 {}\">\n", mount_dz);
+      x += "        <joint name=\"bar_yaw\" type=\"hinge\" axis=\"0 0 1\"/>\n";
+      x += fmt::format(
+          "        <geom name=\"bar\" type=\"capsule\" fromto=\"0 0 0 0 {} 0\" size=\"{}\" mass=\"{}\" friction=\"{} 0.005 0.0001\" contype=\"{}\" conaffinity=\"{}\" rgba=\".2 .2 .2 1\"/>\n",
+          L, sys.bar_radius, sys.bar_mass, mu, kSystemContype, kSystemConaffinity);
+      x += "      </body>\n";
+    }
+    x += "    </body>\n";
+  }
+  for (int k = 0; k < spec.box_slots; ++k) {
+    x += fmt::format("    <body name=\"box{}\" mocap=\"true\" pos=\"{} {} {}\">\n", k, -kParkDistance - 10.0 * k,
+                     -kParkDistance, kParkDepth);
+    x += fmt::format(
+        "      <geom name=\"box{}\" type=\"box\" size=\"0.5 0.5 0.5\" friction=\"{} 0.005 0.0001\" contype=\"{}\" conaffinity=\"{}\" rgba=\".55 .45 .35 1\"/>\n",
+        k, mu, kObstacleContype, kObstacleConaffinity);
+    x += "    </body>\n";
+  }
+  x += "  </worldbody>\n";
+  x += "  <contact><exclude body1=\"bar\" body2=\"base2\"/></contact>\n";
+  x += fmt::format("  <equality><connect name=\"bar_to_base2\" body1=\"bar\" body2=\"base2\" anchor=\"0 {} 0\"/></equality>\n", L);
+  x += "  <actuator>\n";
+  for (int i = 1; i <= 2; ++i) {
+    for (const char* ax : {"x", "y"})
+      x += fmt::format("    <velocity name=\"base{0}_v{1}\" joint=\"base{0}_{1}\" kv=\"{2}\" forcelimited=\"true\" forcerange=\"{3} {4}\"/>\n",
+                       i, ax, lo.kv_lin, -lo.force_limit, lo.force_limit);
+    x += fmt::format("    <velocity name=\"base{0}_wz\" joint=\"base{0}_yaw\" kv=\"{1}\" forcelimited=\"true\" forcerange=\"{2} {3}\"/>\n",
+                     i, lo.kv_ang, -lo.torque_limit, lo.torque_limit);
+  }
+  x += "  </actuator>\n";
+  x += "</mujoco>\n";
+  return x;
+}
+
+std::shared_ptr<const mjModel> compile_world_model(const WorldSpec& spec) {
+  const std::string xml = build_world_mjcf(spec);
+  std::unique_ptr<mjVFS, MjVfsDeleter> vfs(new mjVFS);
+  mj_defaultVFS(vfs.get());
+  const char* name = "tandem_world.xml";
+  TANDEM_CHECK(mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) == 0, "VFS is full");
+  const int idx = mj_findFileVFS(vfs.get(), name);
+  TANDEM_CHECK(idx >= 0, "VFS lost the world file");
+  std::memcpy(vfs->filedata[idx], xml.data(), xml.size());
+  char error[1024] = {0};
+  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof(error));
+  if (!m) panic(fmt::format("generated MJCF does not compile: {}\n{}", error, xml));
+  return std::shared_ptr<const mjModel>(m, [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
+}
+
+World::World(std::shared_ptr<const mjModel> prototype, const WorldSpec& spec)
+    : prototype_(std::move(prototype)), spec_(spec) {
+  m_ = mj_copyModel(nullptr, prototype_.get());
+  d_ = mj_makeData(m_);
+  TANDEM_CHECK(m_ && d_, "out of memory building a world");
+  for (int i = 0; i < 2; ++i) {
+    const std::string b = fmt::format("base{}", i + 1);
+    body_base_[i] = mj_name2id(m_, mjOBJ_BODY, b.c_str());
+    TANDEM_CHECK(body_base_[i] >= 0, "missing body " + b);
+    base_home_[i] = {m_->body_pos[3 * body_base_[i]], m_->body_pos[3 * body_base_[i] + 1]};
+    const char* axes[3] = {"_x", "_y", "_yaw"};
+    const char* acts[3] = {"_vx", "_vy", "_wz"};
+    for (int a = 0; a < 3; ++a) {
+      const int j = mj_name2id(m_, mjOBJ_JOINT, (b + axes[a]).c_str());
+      TANDEM_CHECK(j >= 0, "missing joint");
+      dof_base_[i][a] = m_->jnt_dofadr[j];
+      qpos_base_[i][a] = m_->jnt_qposadr[j];
+      actuator_[i][a] = mj_name2id(m_, mjOBJ_ACTUATOR, (b + acts[a]).c_str());
+      TANDEM_CHECK(actuator_[i][a] >= 0, "missing actuator");
+    }
+  }
+  body_bar_ = mj_name2id(m_, mjOBJ_BODY, "bar");
+  qpos_bar_ = m_->jnt_qposadr[mj_name2id(m_, mjOBJ_JOINT, "bar_yaw")];
+  eq_close_ = mj_name2id(m_, mjOBJ_EQUALITY, "bar_to_base2");
+  geom_system_body_.assign(m_->ngeom, -1);
+  for (int g = 0; g < m_->ngeom; ++g) {
+    const int b = m_->geom_bodyid[g];
+    if (b == body_base_[0]) geom_system_body_[g] = kBase1;
+    if (b == body_base_[1]) geom_system_body_[g] = kBase2;
+    if (b == body_bar_) geom_system_body_[g] = kBar;
+  }
+  for (int k = 0; k < spec_.box_slots; ++k) {
+    const std::string n = fmt::format("box{}", k);
+    const int g = mj_name2id(m_, mjOBJ_GEOM, n.c_str());
+    const int b = mj_name2id(m_, mjOBJ_BODY, n.c_str());
+    TANDEM_CHECK(g >= 0 && b >= 0 && m_->body_mocapid[b] >= 0, "missing box slot " + n);
+    slot_geoms_.push_back(g);
+    slot_mocap_.push_back(m_->body_mocapid[b]);
+  }
+  reset(SE2{}, 0.0, 0.0);
+}
+
+World::~World() {
+  mj_deleteData(d_);
+  mj_deleteModel(m_);
+}
+
+void World::reset(const SE2& object, double psi_obj_base1, double psi_obj_base2) {
+  mj_resetData(m_, d_);
+  for (int k = 0; k < num_box_slots(); ++k) clear_box(k);
+  const double half = 0.5 * spec_.system.L;
+  const std::array<Vec2, 2> r = {object.transform({0.0, -half}), object.transform({0.0, half})};
+  const std::array<double, 2> yaw = {object.yaw + psi_obj_base1, object.yaw + psi_obj_base2};
+  for (int i = 0; i < 2; ++i) {
+    d_->qpos[qpos_base_[i][0]] = r[i].x() - base_home_[i].x();
+    d_->qpos[qpos_base_[i][1]] = r[i].y() - base_home_[i].y();
+    d_->qpos[qpos_base_[i][2]] = yaw[i];
+  }
+  // The bar's world yaw is base 1's yaw plus the hinge: it must equal the object yaw.
+  d_->qpos[qpos_bar_] = -psi_obj_base1;
+  mj_forward(m_, d_);
+}
+
+void World::set_base_velocity_target(int i, const Vec2& v_in_world, double wz) {
+  d_->ctrl[actuator_[i][0]] = v_in_world.x();
+  d_->ctrl[actuator_[i][1]] = v_in_world.y();
+  d_->ctrl[actuator_[i][2]] = wz;
+}
+
+void World::step() { mj_step(m_, d_); }
+
+SE2 World::base_pose(int i) const {
+  return {base_home_[i].x() + d_->qpos[qpos_base_[i][0]], base_home_[i].y() + d_->qpos[qpos_base_[i][1]],
+          wrap_angle(d_->qpos[qpos_base_[i][2]])};
+}
+
+Twist2 World::base_twist_in_world(int i) const {
+  return {d_->qvel[dof_base_[i][0]], d_->qvel[dof_base_[i][1]], d_->qvel[dof_base_[i][2]]};
+}
+
+SE2 World::object_pose() const {
+  return object_frame_from_mounts(base_pose(0).position(), base_pose(1).position());
+}
+
+Twist2 World::object_twist_in_world() const {
+  const Vec2 v1 = base_twist_in_world(0).linear(), v2 = base_twist_in_world(1).linear();
+  const Vec2 r = base_pose(1).position() - base_pose(0).position();
+  const Vec2 v = 0.5 * (v1 + v2);
+  const Vec2 perp(-r.y(), r.x());
+  const double wz = (v2 - v1).dot(perp) / std::max(r.squaredNorm(), 1e-12);
+  return {v.x(), v.y(), wz};
+}
+
+void World::set_box(int k, const Box& box) {
+  TANDEM_CHECK(k >= 0 && k < num_box_slots(), "slot out of range");
+  const int g = slot_geoms_[k];
+  const double hx = 0.5 * box.size_x, hy = 0.5 * box.size_y, hz = 0.5 * box.height;
+  m_->geom_size[3 * g] = hx;
+  m_->geom_size[3 * g + 1] = hy;
+  m_->geom_size[3 * g + 2] = hz;
+  m_->geom_rbound[g] = std::sqrt(hx * hx + hy * hy + hz * hz);
+  mjtNum* p = d_->mocap_pos + 3 * slot_mocap_[k];
+  p[0] = box.x;
+  p[1] = box.y;
+  p[2] = hz;
+  mjtNum* q = d_->mocap_quat + 4 * slot_mocap_[k];
+  q[0] = std::cos(0.5 * box.yaw);
+  q[1] = 0.0;
+  q[2] = 0.0;
+  q[3] = std::sin(0.5 * box.yaw);
+}
+
+void World::clear_box(int k) {
+  mjtNum* p = d_->mocap_pos + 3 * slot_mocap_[k];
+  p[0] = -kParkDistance - 10.0 * k;
+  p[1] = -kParkDistance;
+  p[2] = kParkDepth;
+}
+
+std::array<double, kNumSystemBodies> World::contact_forces() const {
+  std::array<double, kNumSystemBodies> f{};
+  for (int c = 0; c < d_->ncon; ++c) {
+    const mjContact& con = d_->contact[c];
+    const int b1 = geom_system_body_[con.geom1], b2 = geom_system_body_[con.geom2];
+    if ((b1 >= 0) == (b2 >= 0)) continue;  // only system-versus-environment contacts
+    mjtNum f6[6];
+    mj_contactForce(m_, d_, c, f6);
+    const double n = std::sqrt(f6[0] * f6[0] + f6[1] * f6[1] + f6[2] * f6[2]);
+    const int b = b1 >= 0 ? b1 : b2;
+    f[b] += n;
+  }
+  return f;
+}
+
+double World::bar_constraint_force() const {
+  double s = 0.0;
+  for (int r = 0; r < d_->nefc; ++r)
+    if (d_->efc_type[r] == mjCNSTR_EQUALITY && d_->efc_id[r] == eq_close_) s += d_->efc_force[r] * d_->efc_force[r];
+  return std::sqrt(s);
+}
+
+double World::base_tilt(int i) const {
+  return std::acos(std::clamp(d_->xmat[9 * body_base_[i] + 8], -1.0, 1.0));
+}
+
+double World::base_height(int i) const { return d_->xpos[3 * body_base_[i] + 2]; }
+
+bool World::diverged() const {
+  if (d_->warning[mjWARN_BADQACC].number > 0 || d_->warning[mjWARN_BADQPOS].number > 0 ||
+      d_->warning[mjWARN_BADQVEL].number > 0)
+    return true;
+  for (int i = 0; i < m_->nq; ++i)
+    if (!std::isfinite(d_->qpos[i])) return true;
+  for (int i = 0; i < m_->nv; ++i)
+    if (!std::isfinite(d_->qvel[i])) return true;
+  return false;
+}
+
+}  // namespace tandem

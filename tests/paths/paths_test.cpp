@@ -1,0 +1,214 @@
+#include "paths/paths.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <set>
+
+#include "core/config.h"
+
+namespace tandem {
+namespace {
+
+/// Error of the distance field against the exact box distance: 1.5 cells (see terrain_test's
+/// DistanceField.MatchesAnalyticBoxDistance for where it comes from).
+double field_tolerance(double resolution) { return 1.5 * resolution; }
+
+double nearest_box_distance(const std::vector<Box>& boxes, const Vec2& p) {
+  double d = std::numeric_limits<double>::infinity();
+  for (const Box& b : boxes) d = std::min(d, b.distance(p));
+  return d;
+}
+
+TerrainConfig small_terrain() {
+  TerrainConfig c;
+  c.N_C = 6;
+  c.rows = 2;
+  c.sub_terrain_size = 10.0;
+  return c;
+}
+
+PathConfig small_paths() {
+  PathConfig c;
+  c.n_p = 400;  // 60 m x 20 m of sub-terrains: ~6 neighbours per point within connect_radius
+  c.N_P = 200;
+  return c;
+}
+
+TEST(SegmentClearance, MinimumOverSamplesIncludingEnds) {
+  const Terrain t = make_terrain({{5.0, 5.0, 1.0, 1.0, 1.0, 0.0}}, {0.0, 0.0, 10.0, 10.0}, 0.1);
+  const double tol = field_tolerance(0.1);
+  // Parallel to the box's top face at 2 m: the minimum is the face distance.
+  EXPECT_NEAR(segment_clearance(t.distance, {3.0, 7.5}, {7.0, 7.5}, 0.05), 2.0, tol);
+  // Pointing away from the box: the minimum sits at the first end.
+  const double c = segment_clearance(t.distance, {5.0, 6.0}, {5.0, 9.0}, 0.7);
+  EXPECT_DOUBLE_EQ(c, t.distance.query(5.0, 6.0));
+  // Through the box: zero.
+  EXPECT_DOUBLE_EQ(segment_clearance(t.distance, {2.0, 5.0}, {8.0, 5.0}, 0.05), 0.0);
+  // A degenerate segment is its point.
+  EXPECT_DOUBLE_EQ(segment_clearance(t.distance, {1.0, 1.0}, {1.0, 1.0}, 0.1), t.distance.query(1.0, 1.0));
+}
+
+TEST(PathLibrary, InvariantsOnSmallTerrain) {
+  std::mt19937_64 rng(3);
+  const CurriculumTerrain ct = generate_curriculum_terrain(small_terrain(), rng);
+  const PathConfig cfg = small_paths();
+  PathStats stats;
+  const PathLibrary lib = build_path_library(ct, cfg, rng, &stats);
+  const double r = ct.terrain.height.resolution();
+  const double tol = field_tolerance(r);
+  const DistanceField& field = ct.terrain.distance;
+
+  EXPECT_EQ(stats.free_points, cfg.n_p);
+  EXPECT_GT(stats.edges, 0);
+  ASSERT_EQ(static_cast<int>(lib.paths.size()), cfg.N_P);
+  EXPECT_EQ(stats.paths, cfg.N_P);
+  ASSERT_EQ(static_cast<int>(lib.by_level.size()), ct.levels);
+
+  double min_len = 1e9, max_len = 0.0, sum_len = 0.0, min_clear = 1e9;
+  for (const Path& p : lib.paths) {
+    ASSERT_GE(p.waypoints.size(), 2u);
+    EXPECT_GE(p.length, cfg.l_min);
+    EXPECT_LE(p.length, cfg.l_max);
+    double len = 0.0;
+    for (std::size_t w = 1; w < p.waypoints.size(); ++w) {
+      const Vec2 &a = p.waypoints[w - 1], &b = p.waypoints[w];
+      len += (b - a).norm();
+      EXPECT_LT((b - a).norm(), cfg.connect_radius);
+      // The build's own check, at half a cell: exact.
+      const double c = segment_clearance(field, a, b, 0.5 * r);
+      EXPECT_GE(c, cfg.d_s_wp);
+      min_clear = std::min(min_clear, c);
+      // Finer sampling of the field, and the exact box distance: within the field's tolerance.
+      EXPECT_GE(segment_clearance(field, a, b, 0.01), cfg.d_s_wp - tol);
+      for (int k = 0; k <= 50; ++k)
+        EXPECT_GE(nearest_box_distance(ct.terrain.boxes, a + (b - a) * (k / 50.0)), cfg.d_s_wp - tol);
+    }
+    EXPECT_NEAR(p.length, len, 1e-9);
+    for (const Vec2& w : p.waypoints) {
+      EXPECT_GE(field.query(w.x(), w.y()), cfg.d_s_wp);
+      EXPECT_TRUE(ct.terrain.bounds.contains(w));
+    }
+    EXPECT_EQ(p.level, ct.level_at(p.waypoints.front()));
+    min_len = std::min(min_len, p.length);
+    max_len = std::max(max_len, p.length);
+    sum_len += p.length;
+  }
+  EXPECT_DOUBLE_EQ(stats.min_length, min_len);
+  EXPECT_DOUBLE_EQ(stats.max_length, max_len);
+  EXPECT_NEAR(stats.mean_length, sum_len / lib.paths.size(), 1e-9);
+  EXPECT_DOUBLE_EQ(stats.min_clearance, min_clear);
+
+  std::set<int> seen;
+  for (int l = 0; l < ct.levels; ++l)
+    for (const int i : lib.by_level[l]) {
+      ASSERT_GE(i, 0);
+      ASSERT_LT(i, static_cast<int>(lib.paths.size()));
+      EXPECT_EQ(lib.paths[i].level, l);
+      EXPECT_TRUE(seen.insert(i).second) << "path " << i << " indexed twice";
+    }
+  EXPECT_EQ(seen.size(), lib.paths.size());
+}
+
+TEST(PathLibrary, DeterministicGivenTheSeed) {
+  auto build = [](std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    const CurriculumTerrain ct = generate_curriculum_terrain(small_terrain(), rng);
+    return build_path_library(ct, small_paths(), rng);
+  };
+  const PathLibrary a = build(9), b = build(9);
+  ASSERT_EQ(a.paths.size(), b.paths.size());
+  for (std::size_t i = 0; i < a.paths.size(); ++i) {
+    EXPECT_EQ(a.paths[i].waypoints, b.paths[i].waypoints);
+    EXPECT_EQ(a.paths[i].level, b.paths[i].level);
+  }
+}
+
+TEST(PathLibrary, FewerPointsWhenFreeSpaceRunsOut) {
+  std::mt19937_64 rng(4);
+  const CurriculumTerrain ct = generate_curriculum_terrain(small_terrain(), rng);
+  PathConfig cfg = small_paths();
+  cfg.d_s_wp = 100.0;  // nowhere is that far from every box
+  PathStats stats;
+  const PathLibrary lib = build_path_library(ct, cfg, rng, &stats);
+  EXPECT_EQ(stats.free_points, 0);
+  EXPECT_TRUE(lib.paths.empty());
+  EXPECT_EQ(static_cast<int>(lib.by_level.size()), ct.levels);
+}
+
+PathLibrary library_with_levels(int levels, const std::vector<int>& path_levels) {
+  PathLibrary lib;
+  lib.by_level.resize(levels);
+  for (const int l : path_levels) {
+    lib.by_level[l].push_back(static_cast<int>(lib.paths.size()));
+    lib.paths.push_back({{Vec2(l, 0.0), Vec2(l, 1.0)}, 1.0, l});
+  }
+  return lib;
+}
+
+TEST(PathLibrary, SampleFallsBackToTheNearestLevel) {
+  const PathLibrary lib = library_with_levels(7, {1, 3, 3, 6});
+  std::mt19937 rng(0);
+  EXPECT_EQ(lib.sample(3, rng).level, 3);
+  EXPECT_EQ(lib.sample(0, rng).level, 1);
+  EXPECT_EQ(lib.sample(2, rng).level, 1);   // 1 and 3 are both one away: lower first
+  EXPECT_EQ(lib.sample(4, rng).level, 3);
+  EXPECT_EQ(lib.sample(5, rng).level, 6);
+  EXPECT_EQ(lib.sample(99, rng).level, 6);  // clamped to the last level
+  EXPECT_EQ(lib.sample(-4, rng).level, 1);
+  std::set<const Path*> drawn;
+  for (int k = 0; k < 64; ++k) drawn.insert(&lib.sample(3, rng));
+  EXPECT_EQ(drawn.size(), 2u) << "both level-3 paths are drawn";
+}
+
+TEST(PathLibraryDeathTest, SampleFromEmptyLibraryAborts) {
+  const PathLibrary lib = library_with_levels(3, {});
+  std::mt19937 rng(0);
+  EXPECT_DEATH(lib.sample(0, rng), "empty path library");
+}
+
+TEST(PathLibrary, PaperConfigBuildsQuickly) {
+  const Config cfg = load_config(std::string(TANDEM_SOURCE_DIR) + "/configs/paper.yaml");
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  std::mt19937_64 rng(cfg.seed);
+  const CurriculumTerrain ct = generate_curriculum_terrain(cfg.terrain, rng);
+  const auto t1 = Clock::now();
+  PathStats stats;
+  const PathLibrary lib = build_path_library(ct, cfg.paths, rng, &stats);
+  const auto t2 = Clock::now();
+  const double terrain_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  const double paths_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
+
+  double worst_occupancy_error = 0.0;
+  for (int l = 0; l < ct.levels; ++l)
+    worst_occupancy_error =
+        std::max(worst_occupancy_error, std::abs(ct.measured_occupancy[l] - ct.target_occupancy[l]));
+  int levels_with_paths = 0;
+  for (const auto& ids : lib.by_level) levels_with_paths += ids.empty() ? 0 : 1;
+  std::printf(
+      "paper config: terrain %.1f ms (%zu boxes, %d x %d cells), paths %.1f ms; worst |occupancy - D_l| %.4f; "
+      "%d free points, %d edges, %d paths, length [%.2f, %.2f] mean %.2f m, min clearance %.3f m, %d/%d levels "
+      "with paths\n",
+      terrain_ms, ct.terrain.boxes.size(), ct.terrain.height.nx(), ct.terrain.height.ny(), paths_ms,
+      worst_occupancy_error, stats.free_points, stats.edges, stats.paths, stats.min_length, stats.max_length,
+      stats.mean_length, stats.min_clearance, levels_with_paths, ct.levels);
+
+  EXPECT_EQ(ct.levels, cfg.terrain.N_C);
+  const double S = cfg.terrain.sub_terrain_size;
+  EXPECT_LE(worst_occupancy_error,
+            cfg.terrain.s_max * cfg.terrain.s_max / (S * S) + cfg.terrain.grid_resolution / S);
+  EXPECT_EQ(stats.free_points, cfg.paths.n_p);
+  EXPECT_GT(stats.paths, 0);
+  EXPECT_GE(stats.min_length, cfg.paths.l_min);
+  EXPECT_LE(stats.max_length, cfg.paths.l_max);
+  EXPECT_GE(stats.min_clearance, cfg.paths.d_s_wp);
+  EXPECT_LT(terrain_ms + paths_ms, 3000.0);
+}
+
+}  // namespace
+}  // namespace tandem
