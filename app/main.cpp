@@ -1,27 +1,309 @@
-// The tandem command line: a thin shell over the library. Every verb lives in app/verbs.
+// The tandem command line: a thin shell over the library. Each verb parses its flags, calls the library,
+// prints a human table and, with --json, writes machine-readable results. Bad input exits with code 2.
 #include <CLI/CLI.hpp>
-#include <cstdio>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <random>
+
+#include "bench/env_bench.h"
 #include "core/config.h"
 #include "core/error.h"
+#include "env/episode_source.h"
+#include "env/rollout.h"
+#include "env/scripted.h"
+#include "scenarios/scenario.h"
+#include "sim/world.h"
+#include "viz/figures.h"
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using namespace tandem;
+
+namespace {
+
+void write_text(const fs::path& path, const std::string& text) {
+  if (path.has_parent_path()) {
+    std::error_code ec;
+    fs::create_directories(path.parent_path(), ec);
+    if (ec) throw UserError(fmt::format("cannot create directory {}: {}", path.parent_path().string(), ec.message()));
+  }
+  std::ofstream out(path);
+  if (!out) throw UserError(fmt::format("cannot write {}", path.string()));
+  out << text;
+}
+
+void make_dir(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw UserError(fmt::format("cannot create directory {}: {}", dir.string(), ec.message()));
+}
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+json pose_json(const SE2& p) { return {p.x, p.y, p.yaw}; }
+
+// ---- tandem check -------------------------------------------------------------------------------------
+int run_check(const std::string& config_path, const std::vector<std::string>& scenarios) {
+  const Config cfg = load_config(config_path);
+  std::printf("%s: ok (L = %.2f m, N_C = %d, %d physics steps per %.0f Hz decision)\n", config_path.c_str(),
+              cfg.system.L, cfg.terrain.N_C, cfg.sim.decimation(), cfg.sim.hl_rate_hz);
+  for (const std::string& s : scenarios) {
+    const Scenario sc = load_scenario(s);
+    std::printf("%s: ok (%s, %zu waypoints, %zu boxes, %zu moving)\n", s.c_str(), sc.name.c_str(), sc.waypoints.size(),
+                sc.obstacles.size(), sc.moving_obstacles.size());
+  }
+  return 0;
+}
+
+// ---- tandem world --export ----------------------------------------------------------------------------
+int run_world(const std::string& config_path, const std::string& scenario_path, const std::string& out) {
+  const Config cfg = load_config(config_path);
+  std::vector<Box> boxes;
+  SE2 start;
+  double bar_length = 0.0;
+  if (!scenario_path.empty()) {
+    const Scenario sc = load_scenario(scenario_path);
+    boxes = sc.obstacles;
+    for (const MovingBox& m : sc.moving_obstacles) boxes.push_back(m.at(0.0));
+    start = sc.start;
+    bar_length = sc.bar_length.value_or(0.0);
+  }
+  write_text(out, export_world_mjcf(WorldSpec::from_config(cfg, bar_length), boxes, start));
+  std::printf("wrote %s (%zu boxes; open with: mujoco-simulate %s, keyframe 'start')\n", out.c_str(), boxes.size(),
+              out.c_str());
+  return 0;
+}
+
+// ---- tandem terrain -----------------------------------------------------------------------------------
+int run_terrain(const std::string& config_path, const std::string& out_dir, int max_paths, bool want_json) {
+  const Config cfg = load_config(config_path);
+  const auto t0 = std::chrono::steady_clock::now();
+  const CurriculumSource source(cfg, cfg.seed);
+  const double build_s = since(t0);
+  const CurriculumTerrain& ct = source.curriculum();
+  const PathLibrary& lib = source.paths();
+  const PathStats& st = source.path_stats();
+  make_dir(out_dir);
+  const fs::path png = fs::path(out_dir) / "terrain.png", svg = fs::path(out_dir) / "terrain.svg";
+  draw_terrain_figure(png.string(), ct, lib, max_paths);
+  draw_terrain_figure(svg.string(), ct, lib, max_paths);
+
+  std::printf("curriculum terrain: %d levels x %d rows of %.0f m, %zu boxes, built with %zu paths in %.2f s\n", ct.levels,
+              ct.rows, ct.sub_size, ct.terrain.boxes.size(), lib.paths.size(), build_s);
+  std::printf("%6s %10s %10s %8s\n", "level", "target", "measured", "paths");
+  json levels = json::array();
+  double worst = 0.0;
+  for (int l = 0; l < ct.levels; ++l) {
+    const int n = static_cast<int>(lib.by_level[l].size());
+    worst = std::max(worst, std::abs(ct.measured_occupancy[l] - ct.target_occupancy[l]));
+    if (l % std::max(1, ct.levels / 10) == 0 || l == ct.levels - 1)
+      std::printf("%6d %10.4f %10.4f %8d\n", l, ct.target_occupancy[l], ct.measured_occupancy[l], n);
+    levels.push_back({{"level", l}, {"target_occupancy", ct.target_occupancy[l]},
+                      {"measured_occupancy", ct.measured_occupancy[l]}, {"paths", n}});
+  }
+  std::printf("worst occupancy error %.4f; %d free points, %d edges; path length %.2f..%.2f m (mean %.2f), "
+              "min clearance %.3f m\n", worst, st.free_points, st.edges, st.min_length, st.max_length, st.mean_length,
+              st.min_clearance);
+  std::printf("wrote %s and %s\n", png.c_str(), svg.c_str());
+  if (want_json) {
+    const json j = {{"config", cfg.source}, {"seed", cfg.seed}, {"levels", ct.levels}, {"rows", ct.rows},
+                    {"sub_terrain_size", ct.sub_size}, {"boxes", ct.terrain.boxes.size()},
+                    {"build_seconds", build_s}, {"occupancy_worst_error", worst}, {"per_level", levels},
+                    {"paths", {{"count", st.paths}, {"free_points", st.free_points}, {"edges", st.edges},
+                               {"min_length", st.min_length}, {"max_length", st.max_length},
+                               {"mean_length", st.mean_length}, {"min_clearance", st.min_clearance}}}};
+    const fs::path jp = fs::path(out_dir) / "terrain.json";
+    write_text(jp, j.dump(2) + "\n");
+    std::printf("wrote %s\n", jp.c_str());
+  }
+  return 0;
+}
+
+// ---- tandem rollout -----------------------------------------------------------------------------------
+int run_rollout_verb(const std::string& config_path, const std::string& scenario_path, const std::string& out_dir,
+                     std::uint64_t seed, double duration, double snapshot_s) {
+  const Config cfg = load_config(config_path);
+  Scenario sc = load_scenario(scenario_path);
+  if (duration > 0.0) sc.duration_s = duration;
+  auto source = std::make_shared<const ScenarioSource>(cfg, sc);
+  const ObsLayout layout = ObsLayout::from_config(cfg.observation);
+  const double L = source->bar_length() > 0.0 ? source->bar_length() : cfg.system.L;
+  const ScriptedController controller(cfg.scripted, layout, cfg.action, L);
+  const auto t0 = std::chrono::steady_clock::now();
+  const RolloutResult r = run_rollout(cfg, source, [&](const float* o) { return controller.act(o); }, seed);
+  const double wall = since(t0);
+
+  make_dir(out_dir);
+  const fs::path csv = fs::path(out_dir) / "trajectory.csv";
+  std::string text = "t,obj_x,obj_y,obj_yaw,base1_x,base1_y,base1_yaw,base2_x,base2_y,base2_yaw,"
+                     "a1_vx,a1_vy,a1_wz,a2_vx,a2_vy,a2_wz,reward,d_min_base1,d_min_base2,d_min_obj,"
+                     "f_base1,f_base2,f_bar,f_bar_joint,next_waypoint\n";
+  for (const RolloutSample& s : r.samples) {
+    text += fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}", s.t, s.object.x,
+                        s.object.y, s.object.yaw, s.base1.x, s.base1.y, s.base1.yaw, s.base2.x, s.base2.y, s.base2.yaw);
+    for (float a : s.action) text += fmt::format(",{:.4f}", a);
+    text += fmt::format(",{:.5f},{:.4f},{:.4f},{:.4f},{:.2f},{:.2f},{:.2f},{:.2f},{}\n", s.reward, s.d_min[0], s.d_min[1],
+                        s.d_min[2], s.contact_force[0], s.contact_force[1], s.contact_force[2], s.bar_force,
+                        s.next_waypoint);
+  }
+  write_text(csv, text);
+  Trajectory traj;
+  traj.bar_length = L;
+  traj.base_length = cfg.system.base_length;
+  traj.base_width = cfg.system.base_width;
+  for (const RolloutSample& s : r.samples) traj.samples.push_back({s.t, s.object, s.base1, s.base2});
+  const fs::path png = fs::path(out_dir) / "rollout.png", svg = fs::path(out_dir) / "rollout.svg";
+  draw_rollout_figure(png.string(), sc, traj, snapshot_s);
+  draw_rollout_figure(svg.string(), sc, traj, snapshot_s);
+
+  json terms = json::object();
+  for (std::size_t k = 0; k < r.term_names.size(); ++k) terms[r.term_names[k]] = r.term_sums[k];
+  json samples = json::array();
+  for (const RolloutSample& s : r.samples)
+    samples.push_back({{"t", s.t}, {"object", pose_json(s.object)}, {"base1", pose_json(s.base1)},
+                       {"base2", pose_json(s.base2)}, {"action", s.action}, {"reward", s.reward}});
+  const json j = {{"scenario", sc.name}, {"method", "scripted"}, {"seed", seed}, {"duration_s", sc.duration_s},
+                  {"success", r.success}, {"collision_free", r.collision_free}, {"end", end_reason_name(r.reason)},
+                  {"time_s", r.time_s}, {"wall_s", wall},
+                  {"path_length", {{"agent1", r.length_agent1}, {"agent2", r.length_agent2}, {"object", r.length_object}}},
+                  {"return", r.episode_return}, {"term_sums", terms}, {"samples", samples}};
+  const fs::path jp = fs::path(out_dir) / "trajectory.json";
+  write_text(jp, j.dump(1) + "\n");
+
+  std::printf("rollout of '%s' with the scripted controller (seed %llu)\n", sc.name.c_str(),
+              static_cast<unsigned long long>(seed));
+  std::printf("  end %-14s success %-5s collision-free %-5s time %.2f s (simulated in %.3f s wall)\n",
+              end_reason_name(r.reason), r.success ? "yes" : "no", r.collision_free ? "yes" : "no", r.time_s, wall);
+  std::printf("  path length: agent1 %.2f m, agent2 %.2f m, object %.2f m; return %.3f\n", r.length_agent1,
+              r.length_agent2, r.length_object, r.episode_return);
+  std::printf("  %-26s %10s\n", "reward term", "episode sum");
+  for (std::size_t k = 0; k < r.term_names.size(); ++k)
+    std::printf("  %-26s %10.4f\n", r.term_names[k].c_str(), r.term_sums[k]);
+  std::printf("wrote %s, %s, %s, %s\n", csv.c_str(), jp.c_str(), png.c_str(), svg.c_str());
+  return 0;
+}
+
+// ---- tandem bench env ---------------------------------------------------------------------------------
+int run_bench_env(const std::string& config_path, const std::string& scenario_path, bool curriculum,
+                  const EnvBenchOptions& opt, const std::string& json_out) {
+  const Config cfg = load_config(config_path);
+  std::shared_ptr<const EpisodeSource> source;
+  std::string world;
+  if (curriculum) {
+    source = std::make_shared<const CurriculumSource>(cfg, cfg.seed);
+    world = "curriculum";
+  } else {
+    const Scenario sc = load_scenario(scenario_path);
+    source = std::make_shared<const ScenarioSource>(cfg, sc);
+    world = sc.name;
+  }
+  std::fprintf(stderr, "bench env: %s, %d envs x %d steps, bare mj_step, then 1 and 2 worker threads, then %d envs "
+               "for memory...\n", world.c_str(), opt.envs, opt.steps, opt.memory_envs);
+  const EnvBenchResult r = bench_env(cfg, source, world, opt);
+  std::printf("reduced-order env on '%s' (%d envs, %d high-level steps, %d physics steps each)\n", r.world.c_str(),
+              r.envs, r.steps, r.decimation);
+  std::printf("  %-44s %12.0f /s\n", "bare mj_step, same worlds, 1 thread", r.bare_mj_steps_per_s);
+  std::printf("  %-44s %12.0f /s\n", "env high-level steps, 1 thread", r.env_steps_per_s_1);
+  std::printf("  %-44s %12.0f /s  (%.0f per core)\n", "env high-level steps, 2 threads", r.env_steps_per_s_2,
+              r.env_steps_per_s_2 / 2.0);
+  std::printf("  %-44s %12.2f x   (target <= 1.5)\n", "high-level step cost / its bare mj_steps", r.cost_ratio);
+  std::printf("  %-44s %12.2f x\n", "scaling 1 -> 2 threads", r.scaling_2_threads);
+  if (r.memory_envs > 0)
+    std::printf("  %-44s %12.0f MiB (%.0f KiB per env)\n", fmt::format("peak memory with {} envs", r.memory_envs).c_str(),
+                r.peak_rss_mib, r.rss_per_env_kib);
+  if (!json_out.empty()) {
+    const json j = {{"world", r.world}, {"envs", r.envs}, {"steps", r.steps}, {"decimation", r.decimation},
+                    {"bare_mj_steps_per_s", r.bare_mj_steps_per_s}, {"env_steps_per_s_1_thread", r.env_steps_per_s_1},
+                    {"env_steps_per_s_2_threads", r.env_steps_per_s_2},
+                    {"env_steps_per_s_per_core", r.env_steps_per_s_2 / 2.0}, {"cost_ratio", r.cost_ratio},
+                    {"scaling_2_threads", r.scaling_2_threads}, {"memory_envs", r.memory_envs},
+                    {"peak_rss_mib", r.peak_rss_mib}, {"rss_per_env_kib", r.rss_per_env_kib}};
+    if (json_out == "-") {
+      std::printf("%s\n", j.dump(2).c_str());
+    } else {
+      write_text(json_out, j.dump(2) + "\n");
+      std::printf("wrote %s\n", json_out.c_str());
+    }
+  }
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"tandem: coupled quadrupeds carrying a bar through clutter"};
+  CLI::App app{"tandem: two quadrupeds carrying a bar through clutter (see README.md)"};
   app.require_subcommand(1);
-  std::string config_path = "configs/paper.yaml";
-  auto* check = app.add_subcommand("check", "validate a config file");
-  check->add_option("--config", config_path, "config file")->check(CLI::ExistingFile);
+  std::string config = "configs/paper.yaml";
+  app.add_option("--config", config, "config file (the paper's parameters)")->check(CLI::ExistingFile);
+
+  auto* check = app.add_subcommand("check", "validate a config and scenario files");
+  std::vector<std::string> check_scenarios;
+  check->add_option("scenarios", check_scenarios, "scenario files to validate too");
+
+  auto* world = app.add_subcommand("world", "write the MuJoCo world as MJCF");
+  std::string world_scenario, world_export;
+  world->add_option("--scenario", world_scenario, "place this scenario's boxes and start pose");
+  world->add_option("--export", world_export, "output .xml file")->required();
+
+  auto* terrain = app.add_subcommand("terrain", "generate the curriculum terrain and path library, draw them");
+  std::string terrain_out = "out/terrain";
+  int max_paths = 300;
+  bool terrain_json = false;
+  terrain->add_option("--out", terrain_out, "output directory");
+  terrain->add_option("--max-paths", max_paths, "paths drawn")->check(CLI::NonNegativeNumber);
+  terrain->add_flag("--json", terrain_json, "also write terrain.json");
+
+  auto* rollout = app.add_subcommand("rollout", "run the scripted controller on a scenario, record and draw it");
+  std::string rollout_scenario, rollout_out = "out/rollout";
+  std::uint64_t rollout_seed = 0;
+  double rollout_duration = 0.0, snapshot_s = 5.0;
+  rollout->add_option("--scenario", rollout_scenario, "scenario file")->required();
+  rollout->add_option("--out", rollout_out, "output directory");
+  rollout->add_option("--seed", rollout_seed, "trial seed (start jitter, noise)");
+  rollout->add_option("--duration", rollout_duration, "override the scenario's duration [s]")->check(CLI::PositiveNumber);
+  rollout->add_option("--snapshot-every", snapshot_s, "footprint drawn every this many seconds")
+      ->check(CLI::PositiveNumber);
+
+  auto* bench = app.add_subcommand("bench", "benchmarks");
+  bench->require_subcommand(1);
+  auto* bench_env_cmd = bench->add_subcommand("env", "high-level env throughput next to bare mj_step");
+  std::string bench_scenario = "configs/scenarios/boxes.yaml", bench_json;
+  bool bench_curriculum = false;
+  EnvBenchOptions bopt;
+  bench_env_cmd->add_option("--scenario", bench_scenario, "world to step");
+  bench_env_cmd->add_flag("--curriculum", bench_curriculum, "step the training curriculum instead");
+  bench_env_cmd->add_option("--envs", bopt.envs, "envs per measurement")->check(CLI::Range(1, 100000));
+  bench_env_cmd->add_option("--steps", bopt.steps, "high-level steps per measurement")->check(CLI::Range(1, 10000000));
+  bench_env_cmd->add_option("--memory-envs", bopt.memory_envs, "envs for the memory measurement (0 skips)")
+      ->check(CLI::Range(0, 100000));
+  bench_env_cmd->add_option("--json", bench_json, "write results as JSON to this file ('-' for stdout)")
+      ->expected(0, 1)
+      ->default_str("-");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
   }
   try {
-    if (*check) {
-      tandem::load_config(config_path);
-      std::printf("%s: ok\n", config_path.c_str());
+    if (*check) return run_check(config, check_scenarios);
+    if (*world) return run_world(config, world_scenario, world_export);
+    if (*terrain) return run_terrain(config, terrain_out, max_paths, terrain_json);
+    if (*rollout) return run_rollout_verb(config, rollout_scenario, rollout_out, rollout_seed, rollout_duration, snapshot_s);
+    if (*bench_env_cmd) {
+      const std::string js = bench_env_cmd->count("--json") ? (bench_json.empty() ? "-" : bench_json) : "";
+      return run_bench_env(config, bench_scenario, bench_curriculum, bopt, js);
     }
-  } catch (const tandem::UserError& e) {
+  } catch (const UserError& e) {
     std::fprintf(stderr, "tandem: error: %s\n", e.what());
     return 2;
   }

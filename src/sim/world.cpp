@@ -18,8 +18,13 @@ constexpr int kObstacleContype = 2, kObstacleConaffinity = 1;
 // Parking place of an unused obstacle slot: far below and away from anything.
 constexpr double kParkDistance = 1.0e4;
 constexpr double kParkDepth = -10.0;
-constexpr int kMaxContacts = 64;
-constexpr int kMaxConstraintRows = 400;
+// Preallocated sizes of mjData. MuJoCo 2.2's automatic stack (~830k mjtNum, 6.7 MB) would make 1,024 envs
+// cost several GiB; the Newton solver of this 7-dof world needs a few nefc x nv blocks, far below this.
+// njmax also sizes the njmax x njmax efc_AR block. 40 pyramidal contacts (4 rows each) exceed what three
+// bodies touching a few boxes make; overflow is counted by World::capacity_warnings(), not fatal.
+constexpr int kMaxContacts = 40;
+constexpr int kMaxConstraintRows = 160;
+constexpr int kStackSize = 60000;
 
 struct MjVfsDeleter {
   void operator()(mjVFS* v) const {
@@ -41,7 +46,7 @@ WorldSpec WorldSpec::from_config(const Config& cfg, double bar_length) {
   return s;
 }
 
-std::string build_world_mjcf(const WorldSpec& spec) {
+std::string build_world_mjcf(const WorldSpec& spec, const std::vector<Box>& boxes) {
   const SystemConfig& sys = spec.system;
   const LocomotionConfig& lo = spec.locomotion;
   const double L = sys.L;
@@ -52,7 +57,8 @@ std::string build_world_mjcf(const WorldSpec& spec) {
   x += "  <compiler angle=\"radian\"/>\n";
   x += fmt::format("  <option timestep=\"{}\" integrator=\"Euler\" cone=\"pyramidal\" gravity=\"0 0 -9.81\"/>\n",
                    spec.dt);
-  x += fmt::format("  <size njmax=\"{}\" nconmax=\"{}\"/>\n", kMaxConstraintRows, kMaxContacts);
+  x += fmt::format("  <size njmax=\"{}\" nconmax=\"{}\" nstack=\"{}\"/>\n", kMaxConstraintRows, kMaxContacts,
+                   kStackSize);
   x += "  <visual><global offwidth=\"1280\" offheight=\"720\"/></visual>\n";
   x += "  <asset>\n"
        "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\".85 .85 .85\" rgb2=\".75 .75 .75\" width=\"64\" height=\"64\"/>\n"
@@ -86,11 +92,13 @@ std::string build_world_mjcf(const WorldSpec& spec) {
     x += "    </body>\n";
   }
   for (int k = 0; k < spec.box_slots; ++k) {
-    x += fmt::format("    <body name=\"box{}\" mocap=\"true\" pos=\"{} {} {}\">\n", k, -kParkDistance - 10.0 * k,
-                     -kParkDistance, kParkDepth);
+    const bool used = k < static_cast<int>(boxes.size());
+    const Box b = used ? boxes[k] : Box{-kParkDistance - 10.0 * k, -kParkDistance, 1.0, 1.0, 1.0, 0.0};
+    x += fmt::format("    <body name=\"box{}\" mocap=\"true\" pos=\"{} {} {}\" euler=\"0 0 {}\">\n", k, b.x, b.y,
+                     used ? 0.5 * b.height : kParkDepth, b.yaw);
     x += fmt::format(
-        "      <geom name=\"box{}\" type=\"box\" size=\"0.5 0.5 0.5\" friction=\"{} 0.005 0.0001\" contype=\"{}\" conaffinity=\"{}\" rgba=\".55 .45 .35 1\"/>\n",
-        k, mu, kObstacleContype, kObstacleConaffinity);
+        "      <geom name=\"box{}\" type=\"box\" size=\"{} {} {}\" friction=\"{} 0.005 0.0001\" contype=\"{}\" conaffinity=\"{}\" rgba=\".55 .45 .35 1\"/>\n",
+        k, 0.5 * b.size_x, 0.5 * b.size_y, 0.5 * b.height, mu, kObstacleContype, kObstacleConaffinity);
     x += "    </body>\n";
   }
   x += "  </worldbody>\n";
@@ -109,8 +117,8 @@ std::string build_world_mjcf(const WorldSpec& spec) {
   return x;
 }
 
-std::shared_ptr<const mjModel> compile_world_model(const WorldSpec& spec) {
-  const std::string xml = build_world_mjcf(spec);
+namespace {
+mjModel* compile_mjcf(const std::string& xml) {
   std::unique_ptr<mjVFS, MjVfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
   const char* name = "tandem_world.xml";
@@ -121,7 +129,25 @@ std::shared_ptr<const mjModel> compile_world_model(const WorldSpec& spec) {
   char error[1024] = {0};
   mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof(error));
   if (!m) panic(fmt::format("generated MJCF does not compile: {}\n{}", error, xml));
-  return std::shared_ptr<const mjModel>(m, [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
+  return m;
+}
+}  // namespace
+
+std::shared_ptr<const mjModel> compile_world_model(const WorldSpec& spec) {
+  return std::shared_ptr<const mjModel>(compile_mjcf(build_world_mjcf(spec)),
+                                        [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
+}
+
+std::string export_world_mjcf(WorldSpec spec, const std::vector<Box>& boxes, const SE2& start) {
+  spec.box_slots = std::max(spec.box_slots, static_cast<int>(boxes.size()));
+  World world(compile_world_model(spec), spec);
+  world.reset(start, 0.0, 0.0);
+  std::string qpos;
+  for (int i = 0; i < world.model()->nq; ++i) qpos += fmt::format("{}{}", i ? " " : "", world.data()->qpos[i]);
+  std::string xml = build_world_mjcf(spec, boxes);
+  const std::string key = fmt::format("  <keyframe><key name=\"start\" qpos=\"{}\"/></keyframe>\n", qpos);
+  xml.insert(xml.rfind("</mujoco>"), key);
+  return xml;
 }
 
 World::World(std::shared_ptr<const mjModel> prototype, const WorldSpec& spec)

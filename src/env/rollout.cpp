@@ -1,0 +1,53 @@
+#include "env/rollout.h"
+
+#include <algorithm>
+
+namespace tandem {
+
+RolloutResult run_rollout(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const Policy& policy,
+                          std::uint64_t seed) {
+  const auto prototype = compile_world_model(WorldSpec::from_config(cfg, source->bar_length()));
+  CarryEnv env(cfg, source, prototype, 0, seed);
+  env.set_auto_reset(false);
+  std::vector<float> obs(env.obs_dim());
+  env.reset(obs.data());
+  RolloutResult out;
+  for (const RewardTerm& t : env.reward_terms()) out.term_names.push_back(t.name);
+  auto record = [&](const std::array<float, 6>& action, double reward) {
+    RolloutSample s;
+    s.t = env.episode_time();
+    s.object = env.world().object_pose();
+    s.base1 = env.world().base_pose(0);
+    s.base2 = env.world().base_pose(1);
+    s.action = action;
+    s.reward = reward;
+    s.d_min = env.d_min();
+    s.contact_force = env.contact_forces();
+    s.bar_force = env.bar_constraint_force();
+    s.next_waypoint = env.next_waypoint();
+    out.samples.push_back(s);
+  };
+  record({}, 0.0);
+  for (;;) {
+    const std::array<float, 6> a = policy(obs.data());
+    const StepResult r = env.step(a.data(), obs.data());
+    record(a, r.reward);
+    if (r.done()) break;
+  }
+  const EpisodeLog log = *env.take_finished_episode();
+  out.reason = log.reason;
+  out.success = log.success;
+  out.collision_free = log.success && log.contact_steps == 0;
+  out.time_s = env.episode_time();
+  out.episode_return = log.episode_return;
+  out.term_sums = log.term_sums;
+  for (std::size_t k = 1; k < out.samples.size(); ++k) {
+    const RolloutSample &a = out.samples[k - 1], &b = out.samples[k];
+    out.length_agent1 += (b.base1.position() - a.base1.position()).norm();
+    out.length_agent2 += (b.base2.position() - a.base2.position()).norm();
+    out.length_object += (b.object.position() - a.object.position()).norm();
+  }
+  return out;
+}
+
+}  // namespace tandem

@@ -1,0 +1,49 @@
+#pragma once
+// One recorded episode of any controller on any episode source: the trajectory of the object and both
+// bases, and the paper's metrics (success, path lengths of agent 1, agent 2 and the object, contacts).
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+#include "env/carry_env.h"
+#include "env/episode_source.h"
+
+namespace tandem {
+
+/// A controller: observation in, six object-frame base velocities out.
+using Policy = std::function<std::array<float, 6>(const float* obs)>;
+
+/// One recorded high-level step.
+struct RolloutSample {
+  double t = 0.0;
+  SE2 object, base1, base2;
+  std::array<float, 6> action{};
+  double reward = 0.0;
+  std::array<double, 3> d_min{};          ///< base1, base2, object [m]
+  std::array<double, 3> contact_force{};  ///< base1, base2, bar [N]
+  double bar_force = 0.0;                 ///< bar closing-joint force [N]
+  int next_waypoint = 1;
+};
+
+/// A finished rollout and its metrics.
+struct RolloutResult {
+  std::vector<RolloutSample> samples;  ///< the first is the start state
+  EndReason reason = EndReason::kNone;
+  bool success = false;         ///< the goal was reached within R_wp before the time limit
+  bool collision_free = false;  ///< success with no system-obstacle contact above threshold
+  double time_s = 0.0;
+  double length_agent1 = 0.0, length_agent2 = 0.0, length_object = 0.0;  ///< travelled path lengths [m]
+  double episode_return = 0.0;
+  std::vector<std::string> term_names;
+  std::vector<double> term_sums;
+};
+
+/// Runs one episode of `policy` on `source` with env seed `seed` (the env's rng is seeded seed + 0).
+RolloutResult run_rollout(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const Policy& policy,
+                          std::uint64_t seed);
+
+}  // namespace tandem
