@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "core/error.h"
@@ -68,9 +69,12 @@ bool YamlMap::has(const std::string& key) const {
 }
 
 int YamlMap::line(const std::string& key) const {
+  // The key's own line: an empty value's node is marked at the next token (the next key, or past the end),
+  // and a block value starts on the line after its key.
   const YAML::Node& cnode = node_;
-  const YAML::Node n = cnode[key];
-  if (n && n.Mark().line >= 0) return n.Mark().line + 1;
+  for (auto it = cnode.begin(); it != cnode.end(); ++it)
+    if (it->first.IsScalar() && it->first.Scalar() == key && it->first.Mark().line >= 0)
+      return it->first.Mark().line + 1;
   return node_.Mark().line >= 0 ? node_.Mark().line + 1 : 1;
 }
 
@@ -78,15 +82,22 @@ void YamlMap::fail(const std::string& key, const std::string& what) const {
   throw UserError(fmt::format("{}:{}: {} {}", file_, line(key), full(key), what));
 }
 
-double YamlMap::to_number(const YAML::Node& n, const std::string& key, Bound bound) const {
-  if (!n.IsScalar()) fail(key, fmt::format("must be a number, got {}", scalar_text(n)));
+double YamlMap::to_number(const YAML::Node& n, const std::string& key, Bound bound,
+                          const std::string& element) const {
+  // A list element is located at its own line and named with its index, e.g. "waypoints[1][0]".
+  const auto bad = [&](const std::string& what) {
+    if (element.empty()) fail(key, what);
+    const int at = n.Mark().line >= 0 ? n.Mark().line + 1 : line(key);
+    throw UserError(fmt::format("{}:{}: {}{} {}", file_, at, full(key), element, what));
+  };
+  if (!n.IsScalar()) bad(fmt::format("must be a number, got {}", scalar_text(n)));
   double v = 0.0;
   try {
     v = n.as<double>();
   } catch (const YAML::Exception&) {
-    fail(key, fmt::format("must be a number, got {}", scalar_text(n)));
+    bad(fmt::format("must be a number, got {}", scalar_text(n)));
   }
-  if (!bound.admits(v)) fail(key, fmt::format("{}, got {}", bound.describe(), n.Scalar()));
+  if (!bound.admits(v)) bad(fmt::format("{}, got {}", bound.describe(), n.Scalar()));
   return v;
 }
 
@@ -110,8 +121,10 @@ int YamlMap::integer(const std::string& key, Bound bound) const {
   } catch (const YAML::Exception&) {
     fail(key, fmt::format("must be an integer, got {}", scalar_text(n)));
   }
-  if (v > 2147483647LL || v < -2147483647LL || !bound.admits(static_cast<double>(v)))
-    fail(key, fmt::format("{}, got {}", bound.describe(), n.Scalar()));
+  if (v > std::numeric_limits<int>::max() || v < std::numeric_limits<int>::min())
+    fail(key, fmt::format("must be an integer in [{}, {}], got {}", std::numeric_limits<int>::min(),
+                          std::numeric_limits<int>::max(), n.Scalar()));
+  if (!bound.admits(static_cast<double>(v))) fail(key, fmt::format("{}, got {}", bound.describe(), n.Scalar()));
   return static_cast<int>(v);
 }
 
@@ -157,7 +170,7 @@ std::vector<double> YamlMap::numbers(const std::string& key, std::size_t size, B
   if (!n.IsSequence()) fail(key, fmt::format("must be a list of numbers, got {}", scalar_text(n)));
   if (size != 0 && n.size() != size) fail(key, fmt::format("must have {} numbers, got {}", size, n.size()));
   std::vector<double> out;
-  for (std::size_t i = 0; i < n.size(); ++i) out.push_back(to_number(n[i], key, bound));
+  for (std::size_t i = 0; i < n.size(); ++i) out.push_back(to_number(n[i], key, bound, fmt::format("[{}]", i)));
   return out;
 }
 
@@ -172,7 +185,8 @@ std::vector<std::vector<double>> YamlMap::number_rows(const std::string& key, st
       throw UserError(fmt::format("{}:{}: {}[{}] must be a list of {} numbers, got {}", file_,
                                   r.Mark().line + 1, full(key), i, row_size, scalar_text(r)));
     std::vector<double> row;
-    for (std::size_t j = 0; j < row_size; ++j) row.push_back(to_number(r[j], key, Bound::any()));
+    for (std::size_t j = 0; j < row_size; ++j)
+      row.push_back(to_number(r[j], key, Bound::any(), fmt::format("[{}][{}]", i, j)));
     rows.push_back(std::move(row));
   }
   return rows;

@@ -61,13 +61,14 @@ class YamlMap {
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
 
   const std::string& file() const { return file_; }
-  /// The line (1-based) of `key`'s value, or of the map itself when the key is absent.
+  /// The line (1-based) of `key` itself, or of the map (its first key) when the key is absent.
   int line(const std::string& key) const;
 
  private:
   YAML::Node get(const std::string& key) const;
   std::string full(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
-  double to_number(const YAML::Node& n, const std::string& key, Bound bound) const;
+  /// `element` (e.g. "[2]") names a list element of `key`; errors are then located at the element.
+  double to_number(const YAML::Node& n, const std::string& key, Bound bound, const std::string& element = "") const;
 
   YAML::Node node_;
   std::string file_, prefix_;

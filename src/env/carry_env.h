@@ -73,6 +73,8 @@ class CarryEnv {
   int next_waypoint() const { return next_wp_; }
   double episode_time() const { return steps_ * dt_hl_; }
   const World& world() const { return *world_; }
+  /// Mutable access for tools and tests that perturb the physics (pushes, injected faults).
+  World& mutable_world() { return *world_; }
   const std::vector<double>& last_terms() const { return last_terms_; }
   /// The finished episode of the last step, if any (taken once).
   std::optional<EpisodeLog> take_finished_episode();

@@ -1,0 +1,210 @@
+#include "env/carry_env.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "scenarios/scenario.h"
+#include "support/test_config.h"
+
+namespace tandem {
+namespace {
+
+std::shared_ptr<const EpisodeSource> scenario_source(const Config& cfg, const std::string& yaml) {
+  return std::make_shared<const ScenarioSource>(cfg, load_scenario_from_string(yaml, "test.yaml"));
+}
+
+const char* kStraight = R"(
+name: straight
+duration_s: 20
+start: {x: 0.0, y: 0.0, yaw_deg: 0.0}
+waypoints: [[3.0, 0.0], [6.0, 0.0]]
+)";
+
+struct EnvFixture {
+  explicit EnvFixture(const Config& c, const std::string& yaml = kStraight, std::uint64_t seed = 1)
+      : cfg(c), source(scenario_source(cfg, yaml)),
+        env(cfg, source, compile_world_model(WorldSpec::from_config(cfg, source->bar_length())), 0, seed),
+        obs(env.obs_dim()) {
+    env.reset(obs.data());
+  }
+  StepResult step(const std::array<float, 6>& a) { return env.step(a.data(), obs.data()); }
+  Config cfg;
+  std::shared_ptr<const EpisodeSource> source;
+  CarryEnv env;
+  std::vector<float> obs;
+};
+
+TEST(CarryEnv, FirstObservationHoldsTheCommandAndRelativeYaws) {
+  EnvFixture f(testing::small_config());
+  ASSERT_EQ(f.env.obs_dim(), 19 + 14 * 21);
+  EXPECT_NEAR(f.obs[ObsLayout::kCommand], 1.0, 1e-6);  // waypoint (3, 0) straight ahead along object x
+  EXPECT_NEAR(f.obs[ObsLayout::kCommand + 1], 0.0, 1e-6);
+  EXPECT_NEAR(f.obs[ObsLayout::kPsi1], 0.0, 1e-6);
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(f.obs[ObsLayout::kLastAction + k], 0.0f);
+}
+
+TEST(CarryEnv, CommandIsExpressedInTheObjectFrame) {
+  const char* yawed = R"(
+name: yawed
+duration_s: 20
+start: {x: 0.0, y: 0.0, yaw_deg: 90.0}
+waypoints: [[3.0, 0.0]]
+)";
+  EnvFixture f(testing::small_config(), yawed);
+  // Object x points along world +y, so world +x is object -y.
+  EXPECT_NEAR(f.obs[ObsLayout::kCommand], 0.0, 1e-6);
+  EXPECT_NEAR(f.obs[ObsLayout::kCommand + 1], -1.0, 1e-6);
+}
+
+TEST(CarryEnv, ActionsAreObjectFrameBaseVelocities) {
+  const char* yawed = R"(
+name: yawed
+duration_s: 20
+start: {x: 0.0, y: 0.0, yaw_deg: 90.0}
+waypoints: [[0.0, 30.0]]
+)";
+  EnvFixture f(testing::small_config(), yawed);
+  for (int k = 0; k < 60; ++k) f.step({0.5f, 0.0f, 0.0f, 0.5f, 0.0f, 0.0f});
+  // 0.5 m/s along object x = world +y for 3 s, behind a 0.3 s lag.
+  const SE2 o = f.env.world().object_pose();
+  EXPECT_NEAR(o.x, 0.0, 0.05);
+  EXPECT_GT(o.y, 1.2);
+  EXPECT_LT(o.y, 1.5);
+  EXPECT_NEAR(f.obs[ObsLayout::kObjTwist], 0.5, 0.02);  // noise off: exact object-frame v_x
+  EXPECT_NEAR(f.obs[ObsLayout::kLastAction], 0.5, 1e-6);
+}
+
+TEST(CarryEnv, SameSeedSameObservationsOtherSeedOther) {
+  const Config cfg = testing::small_config(/*noise=*/true);
+  EnvFixture a(cfg, kStraight, 11), b(cfg, kStraight, 11), c(cfg, kStraight, 12);
+  for (int k = 0; k < 30; ++k) {
+    const std::array<float, 6> act = {0.3f, 0.1f * (k % 3), 0.0f, 0.3f, -0.1f, 0.05f};
+    a.step(act);
+    b.step(act);
+    c.step(act);
+  }
+  EXPECT_EQ(a.obs, b.obs);
+  EXPECT_NE(a.obs, c.obs);
+}
+
+TEST(CarryEnv, NanActionIsCountedAndTheEnvReset) {
+  EnvFixture f(testing::small_config());
+  for (int k = 0; k < 5; ++k) f.step({0.3f, 0, 0, 0.3f, 0, 0});
+  const StepResult r = f.step({std::nanf(""), 0, 0, 0, 0, 0});
+  EXPECT_TRUE(r.terminated);
+  EXPECT_FALSE(r.time_out);
+  EXPECT_EQ(f.env.invalid_action_resets(), 1);
+  EXPECT_EQ(f.env.episode_time(), 0.0) << "auto-reset started a new episode";
+  const auto log = f.env.take_finished_episode();
+  ASSERT_TRUE(log.has_value());
+  EXPECT_EQ(log->reason, EndReason::kInvalidAction);
+  for (float x : f.obs) ASSERT_TRUE(std::isfinite(x));
+}
+
+TEST(CarryEnv, ABlownUpWorldIsCountedAndReset) {
+  EnvFixture f(testing::small_config());
+  f.env.mutable_world().data()->qvel[0] = std::numeric_limits<double>::infinity();
+  const StepResult r = f.step({0.3f, 0, 0, 0.3f, 0, 0});
+  EXPECT_TRUE(r.terminated);
+  EXPECT_EQ(f.env.diverged_resets(), 1);
+  EXPECT_EQ(f.env.take_finished_episode()->reason, EndReason::kDiverged);
+  EXPECT_FALSE(f.env.world().diverged());
+  for (float x : f.obs) ASSERT_TRUE(std::isfinite(x));
+}
+
+TEST(CarryEnv, OutOfRangeActionsAreClamped) {
+  EnvFixture f(testing::small_config());
+  f.step({5.0f, -5.0f, 0.0f, 0.0f, 0.0f, 0.0f});
+  EXPECT_FLOAT_EQ(f.obs[ObsLayout::kLastAction], 0.8f);
+  EXPECT_FLOAT_EQ(f.obs[ObsLayout::kLastAction + 1], -0.8f);
+}
+
+TEST(CarryEnv, ReachingTheWaypointsEndsWithSuccess) {
+  EnvFixture f(testing::small_config());
+  f.env.set_auto_reset(false);
+  StepResult r;
+  int steps = 0;
+  do {
+    r = f.step({0.6f, 0, 0, 0.6f, 0, 0});
+    ++steps;
+  } while (!r.done() && steps < 1000);
+  EXPECT_TRUE(r.terminated);
+  const auto log = f.env.take_finished_episode();
+  EXPECT_EQ(log->reason, EndReason::kGoal);
+  EXPECT_TRUE(log->success);
+  EXPECT_DOUBLE_EQ(log->progress, 1.0);
+  // 5.5 m (to within R_wp of (6, 0)) at 0.6 m/s after a 0.3 s lag: about 9.5 s, 190 steps.
+  EXPECT_NEAR(steps, 190, 15);
+  // Per-term sums add up to the return.
+  double sum = 0.0;
+  for (double t : log->term_sums) sum += t;
+  EXPECT_NEAR(sum, log->episode_return, 1e-9);
+  EXPECT_GT(log->term_sums[0], 0.0) << "tracking paid";
+}
+
+TEST(CarryEnv, RunningOutOfTimeIsATimeOut) {
+  const char* short_one = R"(
+name: short
+duration_s: 1.0
+start: {x: 0.0, y: 0.0, yaw_deg: 0.0}
+waypoints: [[30.0, 0.0]]
+)";
+  EnvFixture f(testing::small_config(), short_one);
+  StepResult r;
+  for (int k = 0; k < 20; ++k) {
+    r = f.step({0.0f, 0, 0, 0.0f, 0, 0});
+    if (k < 19) ASSERT_FALSE(r.done()) << k;
+  }
+  EXPECT_TRUE(r.time_out);
+  EXPECT_FALSE(r.terminated);
+  const auto log = f.env.take_finished_episode();
+  EXPECT_EQ(log->reason, EndReason::kTimeOut);
+  EXPECT_LT(log->term_sums[5], 0.0) << "standing still is charged";
+}
+
+TEST(CarryEnv, DrivingIntoABoxIsChargedForContactAndDistance) {
+  const char* wall = R"(
+name: wall
+duration_s: 10
+start: {x: 0.0, y: 0.0, yaw_deg: 0.0}
+waypoints: [[6.0, 0.0]]
+obstacles:
+  - {x: 2.0, y: 0.0, size_x: 1.0, size_y: 4.0, height: 1.0}
+)";
+  EnvFixture f(testing::small_config(), wall);
+  f.env.set_auto_reset(false);
+  for (int k = 0; k < 80; ++k) f.step({0.5f, 0, 0, 0.5f, 0, 0});
+  EXPECT_GT(f.env.contact_forces()[0] + f.env.contact_forces()[1] + f.env.contact_forces()[2], 1.0);
+  EXPECT_LT(f.env.d_min()[0], 0.6);
+  EXPECT_LT(f.env.last_terms()[2], 0.0) << "distance penalty";
+  EXPECT_LT(f.env.last_terms()[4], 0.0) << "contact penalty";
+  // The height map sees the wall's centre line (world x = 2.0) ahead and free ground behind.
+  const ObsLayout& l = f.env.layout();
+  const double ahead = 2.0 - f.env.world().object_pose().x;
+  const int i = static_cast<int>(std::lround(ahead / l.h_res + 0.5 * (l.nx - 1)));
+  EXPECT_GT(f.obs[ObsLayout::kHeightMap + i * l.ny + l.ny / 2], 0.9f);
+  EXPECT_LT(f.obs[ObsLayout::kHeightMap + 0 * l.ny + l.ny / 2], 0.1f);
+}
+
+TEST(CarryEnv, MovingObstaclesFollowTheirKeyframes) {
+  const char* moving = R"(
+name: moving
+duration_s: 10
+start: {x: 0.0, y: 0.0, yaw_deg: 0.0}
+waypoints: [[20.0, 0.0]]
+moving_obstacles:
+  - {size_x: 1.0, size_y: 1.0, height: 1.0, keyframes: [{t: 0, x: 1.5, y: -3}, {t: 4, x: 1.5, y: 3}]}
+)";
+  EnvFixture f(testing::small_config(), moving);
+  const ObsLayout& l = f.env.layout();
+  const int ahead = ObsLayout::kHeightMap + 11 * l.ny + l.ny / 2;  // object-frame point (1.35, 0)
+  EXPECT_FLOAT_EQ(f.obs[ahead], 0.0f);
+  for (int k = 0; k < 40; ++k) f.step({0, 0, 0, 0, 0, 0});  // t = 2 s: the box crosses y = 0
+  EXPECT_FLOAT_EQ(f.obs[ahead], 1.0f);
+  EXPECT_NEAR(f.env.d_min()[2], 1.0, 0.05);  // object (0, 0) to the box face at x = 1.0
+}
+
+}  // namespace
+}  // namespace tandem

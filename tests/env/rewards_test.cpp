@@ -1,0 +1,126 @@
+#include "env/rewards.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "support/test_config.h"
+
+namespace tandem {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+class RewardsTest : public ::testing::Test {
+ protected:
+  RewardConfig cfg = testing::paper_config().rewards;
+  RewardState s;
+};
+
+TEST_F(RewardsTest, TrackingCommandIsTheCosineToTheCommand) {
+  s.c_obj = {1.0, 0.0};
+  s.v_obj_in_obj = {0.3, 0.3, 0.0};  // 45 degrees off: cos = 0.7071
+  EXPECT_NEAR(tracking_command(s, cfg), std::sqrt(0.5), 1e-12);
+  s.v_obj_in_obj = {-0.5, 0.0, 0.0};
+  EXPECT_NEAR(tracking_command(s, cfg), -1.0, 1e-12);
+  // Below tracking_min_speed (0.05) the velocity is divided by 0.05, not by its own norm.
+  s.v_obj_in_obj = {0.01, 0.0, 0.0};
+  EXPECT_NEAR(tracking_command(s, cfg), 0.2, 1e-12);
+}
+
+TEST_F(RewardsTest, AlignObjectToCommandIsZeroAlongTheBar) {
+  s.c_obj = {0.0, 1.0};
+  EXPECT_NEAR(align_object_to_command(s, cfg), 0.0, 1e-12);
+  s.c_obj = {0.0, -1.0};
+  EXPECT_NEAR(align_object_to_command(s, cfg), 0.0, 1e-12);
+  s.c_obj = {1.0, 0.0};  // (0 - pi/2)^2
+  EXPECT_NEAR(align_object_to_command(s, cfg), kPi * kPi / 4.0, 1e-12);
+  s.c_obj = {-1.0, 0.0};  // (pi - pi/2)^2: symmetric
+  EXPECT_NEAR(align_object_to_command(s, cfg), kPi * kPi / 4.0, 1e-12);
+  s.c_obj = {std::sqrt(0.5), std::sqrt(0.5)};  // (pi/4 - pi/2)^2
+  EXPECT_NEAR(align_object_to_command(s, cfg), kPi * kPi / 16.0, 1e-12);
+}
+
+TEST_F(RewardsTest, DistanceFromObstaclesUsesEachFramesSafetyRadius) {
+  // base1 at 0.6 (= d_s_base): exp(0) = 1; base2 at 1.0: exp(-10 * 0.4); object at 2.5 > delta: 0.
+  s.d_min = {0.6, 1.0, 2.5};
+  EXPECT_NEAR(distance_from_obstacles(s, cfg), 1.0 + std::exp(-4.0), 1e-12);
+  // object at 0.2 (= d_s_obj): exp(0) = 1.
+  s.d_min = {3.0, 3.0, 0.2};
+  EXPECT_NEAR(distance_from_obstacles(s, cfg), 1.0, 1e-12);
+  s.d_min = {2.0, 2.0, 2.0};  // at delta exactly: outside the strict inequality
+  EXPECT_NEAR(distance_from_obstacles(s, cfg), 0.0, 1e-12);
+}
+
+TEST_F(RewardsTest, InternalForcesReadsTheTwoLateralVelocities) {
+  s.action = {0.1, 0.5, 0.0, 0.2, -0.3, 0.7};  // a_2 = 0.5, a_5 = -0.3
+  EXPECT_NEAR(internal_forces(s, cfg), std::exp(0.8 - 1.0), 1e-12);
+  s.action = {0.8, 0.2, 0.8, -0.8, 0.2, -0.8};
+  EXPECT_NEAR(internal_forces(s, cfg), std::exp(-1.0), 1e-12);
+}
+
+TEST_F(RewardsTest, UndesiredContactsCountsOrSumsAboveThreshold) {
+  s.contact_force = {0.5, 12.0, 3.0};  // threshold 1 N: two bodies
+  EXPECT_NEAR(undesired_contacts(s, cfg), 2.0, 1e-12);
+  cfg.contact_mode = "force";
+  EXPECT_NEAR(undesired_contacts(s, cfg), 15.0, 1e-12);
+}
+
+TEST_F(RewardsTest, StandInPlaceFiresOnlyWhenBothAxesAreBelowTau) {
+  s.stand_history_full = true;
+  s.stand_dx = 0.03;
+  s.stand_dy = 0.04;  // sqrt = 0.05: exp(-15 * 0.05)
+  EXPECT_NEAR(stand_in_place(s, cfg), std::exp(-0.75), 1e-12);
+  s.stand_dx = 0.2;
+  EXPECT_NEAR(stand_in_place(s, cfg), 0.0, 1e-12);
+  s.stand_dx = 0.0;
+  s.stand_dy = 0.0;
+  EXPECT_NEAR(stand_in_place(s, cfg), 1.0, 1e-12);
+  s.stand_history_full = false;
+  EXPECT_NEAR(stand_in_place(s, cfg), 0.0, 1e-12);
+}
+
+TEST_F(RewardsTest, RegularizationTerms) {
+  s.dt_hl = 0.05;
+  s.v_obj_in_obj = {0.2, 0.1, 0.05};
+  s.v_obj_in_obj_prev = {0.1, 0.1, 0.0};  // accelerations (2, 0, 1): 5
+  EXPECT_NEAR(object_acceleration(s, cfg), 5.0, 1e-9);
+  s.action = {0.3, 0.0, 0.0, 0.0, 0.4, 0.0};
+  s.last_action = {};  // |(0.3, 0.4)| = 0.5
+  EXPECT_NEAR(action_rate(s, cfg), 0.5, 1e-12);
+  s.w_base1_z = 0.3;
+  s.w_base2_z = -0.4;
+  EXPECT_NEAR(base_angular_velocity(s, cfg), 0.25, 1e-12);
+}
+
+TEST_F(RewardsTest, TableHasThePapersNineTermsAndWeights) {
+  const auto terms = make_reward_terms(cfg);
+  ASSERT_EQ(terms.size(), 9u);
+  const double w[9] = {0.5, -0.5, -7.5, -0.2, -2.5, -0.1, -0.001, -0.0005, -0.1};
+  for (int k = 0; k < 9; ++k) {
+    EXPECT_EQ(terms[k].symbol, "w_" + std::to_string(k + 1));
+    EXPECT_DOUBLE_EQ(terms[k].weight, w[k]) << terms[k].name;
+  }
+}
+
+TEST_F(RewardsTest, EvaluateScalesByTheStepAndSumsTheTerms) {
+  const auto terms = make_reward_terms(cfg);
+  s.c_obj = {0.0, 1.0};
+  s.v_obj_in_obj = {0.0, 0.4, 0.0};
+  s.v_obj_in_obj_prev = s.v_obj_in_obj;
+  s.d_min = {5.0, 5.0, 5.0};
+  s.action = {0.0, 0.4, 0.0, 0.0, 0.4, 0.0};
+  s.last_action = s.action;
+  std::vector<double> out(terms.size());
+  const double total = evaluate_rewards(terms, s, cfg, out.data());
+  // tracking 0.5 * 1, internal forces -0.2 * exp(-1), everything else 0; times dt 0.05.
+  EXPECT_NEAR(out[0], 0.5 * 0.05, 1e-12);
+  EXPECT_NEAR(out[3], -0.2 * std::exp(-1.0) * 0.05, 1e-12);
+  EXPECT_NEAR(total, (0.5 - 0.2 * std::exp(-1.0)) * 0.05, 1e-12);
+  cfg.scale_by_dt = false;
+  EXPECT_NEAR(evaluate_rewards(terms, s, cfg, out.data()), 0.5 - 0.2 * std::exp(-1.0), 1e-12);
+}
+
+}  // namespace
+}  // namespace tandem

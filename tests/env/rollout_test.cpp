@@ -1,0 +1,41 @@
+#include "env/rollout.h"
+
+#include <gtest/gtest.h>
+
+#include "env/scripted.h"
+#include "support/test_config.h"
+
+namespace tandem {
+namespace {
+
+RolloutResult scripted_rollout(const std::string& scenario, std::uint64_t seed) {
+  const Config cfg = testing::paper_config();
+  auto src = std::make_shared<const ScenarioSource>(cfg, load_scenario(testing::repo_path(scenario)));
+  const ScriptedController ctl(cfg.scripted, ObsLayout::from_config(cfg.observation), cfg.action, cfg.system.L);
+  return run_rollout(cfg, src, [&](const float* o) { return ctl.act(o); }, seed);
+}
+
+TEST(Rollout, ScriptedControllerCrossesTheEmptyScenario) {
+  const RolloutResult r = scripted_rollout("configs/scenarios/empty.yaml", 3);
+  EXPECT_TRUE(r.success);
+  EXPECT_TRUE(r.collision_free);
+  EXPECT_EQ(r.reason, EndReason::kGoal);
+  // The waypoints are 3 m and then 5.5 m away; each is reached within R_wp = 0.5.
+  EXPECT_GT(r.length_object, 8.5 - 2 * 0.5 - 0.2);
+  EXPECT_LT(r.length_object, 10.0);
+  EXPECT_GT(r.length_agent1, 0.0);
+  EXPECT_EQ(r.samples.front().t, 0.0);
+  EXPECT_NEAR(r.samples.back().t, r.time_s, 1e-9);
+  EXPECT_EQ(r.term_names.size(), r.term_sums.size());
+}
+
+TEST(Rollout, SameSeedSameTrajectory) {
+  const RolloutResult a = scripted_rollout("configs/scenarios/boxes.yaml", 5);
+  const RolloutResult b = scripted_rollout("configs/scenarios/boxes.yaml", 5);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  EXPECT_DOUBLE_EQ(a.samples.back().object.x, b.samples.back().object.x);
+  EXPECT_DOUBLE_EQ(a.length_agent2, b.length_agent2);
+}
+
+}  // namespace
+}  // namespace tandem

@@ -1,0 +1,133 @@
+#include "sim/world.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "support/test_config.h"
+
+namespace tandem {
+namespace {
+
+WorldSpec paper_spec() { return WorldSpec::from_config(testing::paper_config()); }
+
+TEST(WorldMjcf, CompilesWithThePaperDimensions) {
+  const WorldSpec spec = paper_spec();
+  const auto m = compile_world_model(spec);
+  EXPECT_EQ(m->nq, 7);  // base 1 (x, y, yaw) + bar yaw + base 2 (x, y, yaw)
+  EXPECT_EQ(m->nv, 7);
+  EXPECT_EQ(m->nu, 6);
+  EXPECT_EQ(m->neq, 1);
+  EXPECT_EQ(m->nmocap, spec.box_slots);
+  EXPECT_DOUBLE_EQ(m->opt.timestep, 0.01);
+  const std::string xml = build_world_mjcf(spec);
+  EXPECT_NE(xml.find("fromto=\"0 0 0 0 2 0\""), std::string::npos) << "bar of length L";
+}
+
+TEST(WorldMjcf, ExportPlacesBoxesAndAStartKeyframe) {
+  const std::vector<Box> boxes = {{3.0, 2.0, 1.5, 1.5, 1.0, 0.0}};
+  const std::string xml = export_world_mjcf(paper_spec(), boxes, SE2{1.0, 2.0, 0.3});
+  EXPECT_NE(xml.find("<key name=\"start\""), std::string::npos);
+  EXPECT_NE(xml.find("pos=\"3 2 0.5\""), std::string::npos);
+  EXPECT_NE(xml.find("size=\"0.75 0.75 0.5\""), std::string::npos);
+}
+
+TEST(World, ResetPlacesTheObjectFrameExactly) {
+  const WorldSpec spec = paper_spec();
+  World w(compile_world_model(spec), spec);
+  const SE2 obj{1.5, -2.0, 0.7};
+  w.reset(obj, 0.2, -0.3);
+  const SE2 o = w.object_pose();
+  EXPECT_NEAR(o.x, 1.5, 1e-12);
+  EXPECT_NEAR(o.y, -2.0, 1e-12);
+  EXPECT_NEAR(o.yaw, 0.7, 1e-12);
+  // Base 1 at object (0, -L/2), base 2 at (0, +L/2), yawed by psi from the object.
+  const Vec2 b1 = obj.inverse_transform(w.base_pose(0).position());
+  const Vec2 b2 = obj.inverse_transform(w.base_pose(1).position());
+  EXPECT_NEAR(b1.x(), 0.0, 1e-12);
+  EXPECT_NEAR(b1.y(), -1.0, 1e-12);
+  EXPECT_NEAR(b2.y(), 1.0, 1e-12);
+  EXPECT_NEAR(wrap_angle(w.base_pose(0).yaw - obj.yaw), 0.2, 1e-12);
+  EXPECT_NEAR(wrap_angle(w.base_pose(1).yaw - obj.yaw), -0.3, 1e-12);
+  EXPECT_NEAR(w.base_height(0), spec.system.base_height, 1e-9);
+  EXPECT_NEAR(w.base_tilt(0), 0.0, 1e-9);
+}
+
+TEST(World, ObjectTwistFollowsPaperEquations10And11) {
+  const WorldSpec spec = paper_spec();
+  World w(compile_world_model(spec), spec);
+  w.reset(SE2{}, 0.0, 0.0);
+  // Mounts at (0, -1) and (0, 1). Base velocities (0.5, 0) and (-0.3, 0): v_obj = (0.1, 0),
+  // w_z = (v2 - v1) . (-r_y, r_x) / |r|^2 with r = (0, 2): (-0.8, 0) . (-2, 0) / 4 = 0.4.
+  mjData* d = w.data();
+  d->qvel[0] = 0.5;  // base1_x
+  d->qvel[4] = -0.3; // base2_x
+  const Twist2 v = w.object_twist_in_world();
+  EXPECT_NEAR(v.vx, 0.1, 1e-12);
+  EXPECT_NEAR(v.vy, 0.0, 1e-12);
+  EXPECT_NEAR(v.wz, 0.4, 1e-12);
+}
+
+TEST(World, VelocityActuatorsTrackATargetAndTheBarKeepsItsLength) {
+  const WorldSpec spec = paper_spec();
+  World w(compile_world_model(spec), spec);
+  w.reset(SE2{}, 0.0, 0.0);
+  for (int k = 0; k < 300; ++k) {
+    w.set_base_velocity_target(0, {0.4, 0.0}, 0.0);
+    w.set_base_velocity_target(1, {0.4, 0.0}, 0.0);
+    w.step();
+  }
+  EXPECT_NEAR(w.base_twist_in_world(0).vx, 0.4, 0.01);
+  EXPECT_NEAR(w.object_pose().x, 0.4 * 3.0, 0.1);
+  EXPECT_NEAR((w.base_pose(1).position() - w.base_pose(0).position()).norm(), spec.system.L, 0.01);
+  EXPECT_FALSE(w.diverged());
+}
+
+TEST(World, PullingApartLoadsTheBarJointButNotItsLength) {
+  const WorldSpec spec = paper_spec();
+  World w(compile_world_model(spec), spec);
+  w.reset(SE2{}, 0.0, 0.0);
+  for (int k = 0; k < 200; ++k) {
+    w.set_base_velocity_target(0, {0.0, -0.8}, 0.0);
+    w.set_base_velocity_target(1, {0.0, 0.8}, 0.0);
+    w.step();
+  }
+  EXPECT_GT(w.bar_constraint_force(), 100.0);  // the force limits (300 N) push against each other
+  EXPECT_NEAR((w.base_pose(1).position() - w.base_pose(0).position()).norm(), spec.system.L, 0.02);
+}
+
+TEST(World, ABoxStopsTheSystemAndReportsContact) {
+  const WorldSpec spec = paper_spec();
+  World w(compile_world_model(spec), spec);
+  w.reset(SE2{}, 0.0, 0.0);
+  // A wall 1.5 m ahead of both bases: the bases' front faces (x = 0.45) hit its face at x = 1.5.
+  w.set_box(0, Box{2.0, 0.0, 1.0, 4.0, 1.0, 0.0});
+  double max_force = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    w.set_base_velocity_target(0, {0.5, 0.0}, 0.0);
+    w.set_base_velocity_target(1, {0.5, 0.0}, 0.0);
+    w.step();
+    max_force = std::max(max_force, w.contact_forces()[kBase1]);
+  }
+  EXPECT_GT(max_force, 1.0);
+  EXPECT_LT(w.base_pose(0).x, 1.5 - 0.45 + 0.02) << "no deep penetration";
+  EXPECT_GT(w.base_pose(0).x, 1.5 - 0.45 - 0.05) << "it reached the wall";
+  w.clear_box(0);
+  for (int k = 0; k < 5; ++k) w.step();
+  EXPECT_DOUBLE_EQ(w.contact_forces()[kBase1], 0.0);
+}
+
+TEST(World, DivergenceIsDetected) {
+  const WorldSpec spec = paper_spec();
+  World w(compile_world_model(spec), spec);
+  w.reset(SE2{}, 0.0, 0.0);
+  EXPECT_FALSE(w.diverged());
+  w.data()->qvel[0] = std::nan("");
+  EXPECT_TRUE(w.diverged());
+  w.reset(SE2{}, 0.0, 0.0);
+  EXPECT_FALSE(w.diverged());
+}
+
+}  // namespace
+}  // namespace tandem
