@@ -208,8 +208,8 @@ int run_bench_env(const std::string& config_path, const std::string& scenario_pa
   std::fprintf(stderr, "bench env: %s, %d envs x %d steps, bare mj_step, then 1 and 2 worker threads, then %d envs "
                "for memory...\n", world.c_str(), opt.envs, opt.steps, opt.memory_envs);
   const EnvBenchResult r = bench_env(cfg, source, world, opt);
-  std::printf("reduced-order env on '%s' (%d envs, %d high-level steps, %d physics steps each)\n", r.world.c_str(),
-              r.envs, r.steps, r.decimation);
+  std::printf("reduced-order env on '%s' (%d envs, %d high-level steps, %d physics steps each; medians of %d)\n",
+              r.world.c_str(), r.envs, r.steps, r.decimation, r.repeats);
   std::printf("  %-44s %12.0f /s\n", "bare mj_step, same worlds, 1 thread", r.bare_mj_steps_per_s);
   std::printf("  %-44s %12.0f /s\n", "env high-level steps, 1 thread", r.env_steps_per_s_1);
   std::printf("  %-44s %12.0f /s  (%.0f per core)\n", "env high-level steps, 2 threads", r.env_steps_per_s_2,
@@ -220,7 +220,7 @@ int run_bench_env(const std::string& config_path, const std::string& scenario_pa
     std::printf("  %-44s %12.0f MiB (%.0f KiB per env)\n", fmt::format("peak memory with {} envs", r.memory_envs).c_str(),
                 r.peak_rss_mib, r.rss_per_env_kib);
   if (!json_out.empty()) {
-    const json j = {{"world", r.world}, {"envs", r.envs}, {"steps", r.steps}, {"decimation", r.decimation},
+    const json j = {{"world", r.world}, {"envs", r.envs}, {"steps", r.steps}, {"decimation", r.decimation}, {"repeats", r.repeats},
                     {"bare_mj_steps_per_s", r.bare_mj_steps_per_s}, {"env_steps_per_s_1_thread", r.env_steps_per_s_1},
                     {"env_steps_per_s_2_threads", r.env_steps_per_s_2},
                     {"env_steps_per_s_per_core", r.env_steps_per_s_2 / 2.0}, {"cost_ratio", r.cost_ratio},
@@ -282,6 +282,8 @@ int main(int argc, char** argv) {
   bench_env_cmd->add_flag("--curriculum", bench_curriculum, "step the training curriculum instead");
   bench_env_cmd->add_option("--envs", bopt.envs, "envs per measurement")->check(CLI::Range(1, 100000));
   bench_env_cmd->add_option("--steps", bopt.steps, "high-level steps per measurement")->check(CLI::Range(1, 10000000));
+  bench_env_cmd->add_option("--repeats", bopt.repeats, "interleaved repetitions; figures are medians")
+      ->check(CLI::Range(1, 100));
   bench_env_cmd->add_option("--memory-envs", bopt.memory_envs, "envs for the memory measurement (0 skips)")
       ->check(CLI::Range(0, 100000));
   bench_env_cmd->add_option("--json", bench_json, "write results as JSON to this file ('-' for stdout)")

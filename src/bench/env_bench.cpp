@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <random>
@@ -47,6 +48,31 @@ double env_rate(const Config& cfg, std::shared_ptr<const EpisodeSource> source, 
   return static_cast<double>(opt.envs) * opt.steps / seconds_since(t0);
 }
 
+// Reference: the same worlds (model copies with the episode's boxes in their slots, data at the start
+// state), stepped bare with the actuator targets held constant, for as many mj_step calls as the env makes.
+double bare_rate(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const EnvBenchOptions& opt,
+                 int decimation, const std::vector<float>& actions) {
+  VecEnv venv(cfg, source, opt.envs, 1);
+  venv.reset();
+  std::vector<mjData*> data;
+  for (int i = 0; i < opt.envs; ++i) {
+    data.push_back(mj_copyData(nullptr, venv.env(i).world().model(), venv.env(i).world().data()));
+    for (int k = 0; k < venv.env(i).world().model()->nu; ++k) data.back()->ctrl[k] = actions[6 * i + k % 6];
+  }
+  const int n = opt.steps * decimation;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int s = 0; s < n; ++s)
+    for (int i = 0; i < opt.envs; ++i) mj_step(venv.env(i).world().model(), data[i]);
+  const double rate = static_cast<double>(n) * opt.envs / seconds_since(t0);
+  for (mjData* d : data) mj_deleteData(d);
+  return rate;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
 }  // namespace
 
 double peak_rss_mib() { return read_status_kib("VmHWM:") / 1024.0; }
@@ -61,25 +87,16 @@ EnvBenchResult bench_env(const Config& cfg, std::shared_ptr<const EpisodeSource>
   r.decimation = cfg.sim.decimation();
   const std::vector<float> actions = random_actions(cfg, opt.envs, opt.steps, opt.seed);
 
-  // Reference: the same worlds (model copies with the episode's boxes in their slots, data at the start
-  // state), stepped bare with the same actuator targets an env would hold, for the same number of steps.
-  {
-    VecEnv venv(cfg, source, opt.envs, 1);
-    venv.reset();
-    std::vector<mjData*> data;
-    for (int i = 0; i < opt.envs; ++i) {
-      data.push_back(mj_copyData(nullptr, venv.env(i).world().model(), venv.env(i).world().data()));
-      for (int k = 0; k < venv.env(i).world().model()->nu; ++k) data.back()->ctrl[k] = actions[6 * i + k % 6];
-    }
-    const int n = opt.steps * r.decimation;
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int s = 0; s < n; ++s)
-      for (int i = 0; i < opt.envs; ++i) mj_step(venv.env(i).world().model(), data[i]);
-    r.bare_mj_steps_per_s = static_cast<double>(n) * opt.envs / seconds_since(t0);
-    for (mjData* d : data) mj_deleteData(d);
+  std::vector<double> bare, one, two;
+  for (int rep = 0; rep < opt.repeats; ++rep) {
+    bare.push_back(bare_rate(cfg, source, opt, r.decimation, actions));
+    one.push_back(env_rate(cfg, source, opt, 1, actions));
+    two.push_back(env_rate(cfg, source, opt, 2, actions));
   }
-  r.env_steps_per_s_1 = env_rate(cfg, source, opt, 1, actions);
-  r.env_steps_per_s_2 = env_rate(cfg, source, opt, 2, actions);
+  r.repeats = opt.repeats;
+  r.bare_mj_steps_per_s = median(bare);
+  r.env_steps_per_s_1 = median(one);
+  r.env_steps_per_s_2 = median(two);
   r.cost_ratio = (1.0 / r.env_steps_per_s_1) / (r.decimation / r.bare_mj_steps_per_s);
   r.scaling_2_threads = r.env_steps_per_s_2 / r.env_steps_per_s_1;
   if (opt.memory_envs > 0) {

@@ -14,13 +14,14 @@ struct EnvBenchOptions {
   int envs = 64;         ///< envs per VecEnv
   int steps = 400;       ///< high-level steps per measurement
   int memory_envs = 1024;  ///< envs built for the peak-memory measurement (0 skips it)
+  int repeats = 3;       ///< each figure is the median of this many interleaved measurements
   unsigned seed = 7;
 };
 
 /// The measured figures.
 struct EnvBenchResult {
   std::string world;                ///< what the envs ran on (scenario name or "curriculum")
-  int envs = 0, steps = 0, decimation = 0;
+  int envs = 0, steps = 0, decimation = 0, repeats = 0;
   double env_steps_per_s_1 = 0.0;   ///< high-level steps per second, one worker thread
   double env_steps_per_s_2 = 0.0;   ///< two worker threads
   double bare_mj_steps_per_s = 0.0; ///< bare mj_step per second on the same worlds, one thread

@@ -46,12 +46,16 @@ void sample_height_map(const ObsLayout& layout, const SE2& object, const Terrain
 
 void augment_height_map(const ObsLayout& layout, const ObservationConfig& cfg, double H_obs, double L,
                         std::mt19937& rng, float* z) {
-  std::normal_distribution<float> noise(0.0f, static_cast<float>(cfg.noise_height));
   std::uniform_real_distribution<float> u01(0.0f, 1.0f);
   const int n = layout.height_points();
-  for (int k = 0; k < n; ++k) {
-    z[k] += noise(rng);
-    if (u01(rng) < cfg.height_outlier_prob) z[k] = u01(rng) * static_cast<float>(H_obs);
+  if (cfg.noise_height > 0.0) {
+    std::normal_distribution<float> noise(0.0f, static_cast<float>(cfg.noise_height));
+    for (int k = 0; k < n; ++k) z[k] += noise(rng);
+  }
+  if (cfg.height_outlier_prob > 0.0) {
+    // Outlier cells: the gaps between them are geometric, so one draw per outlier instead of per cell.
+    std::geometric_distribution<int> gap(cfg.height_outlier_prob);
+    for (int k = gap(rng); k < n; k += 1 + gap(rng)) z[k] = u01(rng) * static_cast<float>(H_obs);
   }
   if (u01(rng) < cfg.bar_artifact_prob) {
     // The bar enters the cameras' view: the cells on the object's y-axis between the mounts read high.

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <mutex>
 #include <cstring>
 
 #include "core/error.h"
@@ -25,6 +27,21 @@ constexpr double kParkDepth = -10.0;
 constexpr int kMaxContacts = 40;
 constexpr int kMaxConstraintRows = 160;
 constexpr int kStackSize = 60000;
+
+std::atomic<long> g_mujoco_warnings{0};
+
+// MuJoCo's default handlers append warnings to MUJOCO_LOG.TXT in the working directory and exit() on
+// errors. Warnings are counted instead (the env detects and resets the blow-ups they announce); errors are
+// our bugs (e.g. a too-small stack) and abort with the message.
+void count_warning(const char*) { g_mujoco_warnings.fetch_add(1, std::memory_order_relaxed); }
+void abort_on_error(const char* msg) { panic(std::string("MuJoCo error: ") + msg); }
+void install_mujoco_handlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_warning = count_warning;
+    mju_user_error = abort_on_error;
+  });
+}
 
 struct MjVfsDeleter {
   void operator()(mjVFS* v) const {
@@ -119,6 +136,7 @@ std::string build_world_mjcf(const WorldSpec& spec, const std::vector<Box>& boxe
 
 namespace {
 mjModel* compile_mjcf(const std::string& xml) {
+  install_mujoco_handlers();
   std::unique_ptr<mjVFS, MjVfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
   const char* name = "tandem_world.xml";
@@ -290,6 +308,8 @@ double World::bar_constraint_force() const {
     if (d_->efc_type[r] == mjCNSTR_EQUALITY && d_->efc_id[r] == eq_close_) s += d_->efc_force[r] * d_->efc_force[r];
   return std::sqrt(s);
 }
+
+long mujoco_warning_count() { return g_mujoco_warnings.load(std::memory_order_relaxed); }
 
 double World::base_tilt(int i) const {
   return std::acos(std::clamp(d_->xmat[9 * body_base_[i] + 8], -1.0, 1.0));

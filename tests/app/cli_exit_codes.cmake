@@ -1,0 +1,125 @@
+# Exit codes and error messages of the tandem command line. Run by ctest as
+#   cmake -DTANDEM=<tandem binary> -DSRC=<repo root> -P tests/app/cli_exit_codes.cmake
+# in the build tree. 0: success; 2: bad user input (a config, scenario or flag), with a message on stderr.
+cmake_minimum_required(VERSION 3.25)
+
+if(NOT DEFINED TANDEM OR NOT DEFINED SRC)
+  message(FATAL_ERROR "run with -DTANDEM=<path to tandem> -DSRC=<repo root>")
+endif()
+if(NOT EXISTS "${TANDEM}")
+  message(FATAL_ERROR "tandem binary not found: ${TANDEM}")
+endif()
+
+set(TMP "${CMAKE_CURRENT_BINARY_DIR}/cli_exit_codes_tmp")
+file(REMOVE_RECURSE "${TMP}")
+file(MAKE_DIRECTORY "${TMP}")
+
+set(failures 0)
+
+# run_tandem(<name> <expected exit code> ARGS <args...> [STDERR <substring>...] [STDOUT <substring>...])
+function(run_tandem name expected)
+  cmake_parse_arguments(PARSE_ARGV 2 RT "" "" "ARGS;STDERR;STDOUT")
+  execute_process(COMMAND "${TANDEM}" ${RT_ARGS}
+                  WORKING_DIRECTORY "${SRC}"
+                  RESULT_VARIABLE rc
+                  OUTPUT_VARIABLE out
+                  ERROR_VARIABLE err
+                  TIMEOUT 240)
+  set(ok TRUE)
+  if(NOT "${rc}" STREQUAL "${expected}")
+    message(SEND_ERROR "[${name}] tandem ${RT_ARGS}: exit code '${rc}', expected ${expected}")
+    set(ok FALSE)
+  endif()
+  foreach(part IN LISTS RT_STDERR)
+    string(FIND "${err}" "${part}" pos)
+    if(pos EQUAL -1)
+      message(SEND_ERROR "[${name}] tandem ${RT_ARGS}: stderr lacks '${part}'")
+      set(ok FALSE)
+    endif()
+  endforeach()
+  foreach(part IN LISTS RT_STDOUT)
+    string(FIND "${out}" "${part}" pos)
+    if(pos EQUAL -1)
+      message(SEND_ERROR "[${name}] tandem ${RT_ARGS}: stdout lacks '${part}'")
+      set(ok FALSE)
+    endif()
+  endforeach()
+  if(ok)
+    message(STATUS "[${name}] ok (exit ${rc})")
+  else()
+    message(STATUS "[${name}] stdout:\n${out}\n[${name}] stderr:\n${err}")
+    math(EXPR n "${failures} + 1")
+    set(failures ${n} PARENT_SCOPE)
+  endif()
+endfunction()
+
+# ---- a valid config and scenario -------------------------------------------------------------------------
+run_tandem(check_paper 0 ARGS check STDOUT "configs/paper.yaml: ok")
+run_tandem(check_paper_explicit 0 ARGS --config configs/paper.yaml check)
+run_tandem(check_boxes 0 ARGS check configs/scenarios/boxes.yaml STDOUT "configs/scenarios/boxes.yaml: ok")
+
+# ---- a bad config: paper.yaml with R_wp: -1 --------------------------------------------------------------
+file(READ "${SRC}/configs/paper.yaml" paper)
+string(REGEX REPLACE "\n  R_wp: [^\n]*" "\n  R_wp: -1" bad_paper "${paper}")
+if(bad_paper STREQUAL paper)
+  message(FATAL_ERROR "could not find the R_wp line in configs/paper.yaml")
+endif()
+file(WRITE "${TMP}/bad_rwp.yaml" "${bad_paper}")
+run_tandem(bad_config 2 ARGS --config "${TMP}/bad_rwp.yaml" check
+           STDERR "R_wp" "bad_rwp.yaml:" "paths.R_wp must be > 0, got -1")
+run_tandem(bad_config_world 2 ARGS --config "${TMP}/bad_rwp.yaml" world --export "${TMP}/never.xml" STDERR "R_wp")
+if(EXISTS "${TMP}/never.xml")
+  message(SEND_ERROR "[bad_config_world] wrote ${TMP}/never.xml despite the bad config")
+  math(EXPR failures "${failures} + 1")
+endif()
+run_tandem(missing_config 2 ARGS --config "${TMP}/no_such_config.yaml" check)
+
+# ---- bad flags ---------------------------------------------------------------------------------------------
+run_tandem(unknown_flag 2 ARGS check --no-such-flag)
+run_tandem(unknown_top_flag 2 ARGS --no-such-flag check)
+run_tandem(no_subcommand 2 ARGS)
+run_tandem(unknown_subcommand 2 ARGS frobnicate)
+run_tandem(rollout_without_scenario 2 ARGS rollout)
+run_tandem(bad_flag_value 2 ARGS bench env --envs 0 --steps 2 --memory-envs 0)
+run_tandem(help 0 ARGS --help)
+
+# ---- bad scenarios -----------------------------------------------------------------------------------------
+run_tandem(missing_scenario 2 ARGS rollout --scenario nope.yaml --out "${TMP}/rollout_missing"
+           STDERR "nope.yaml")
+file(WRITE "${TMP}/bad_duration.yaml"
+     "name: bad\nduration_s: abc\nstart: {x: 0.0, y: 0.0, yaw_deg: 0.0}\nwaypoints: [[3.0, 0.0]]\n")
+run_tandem(malformed_scenario 2 ARGS rollout --scenario "${TMP}/bad_duration.yaml" --out "${TMP}/rollout_bad"
+           STDERR "duration_s" "bad_duration.yaml:2:")
+if(EXISTS "${TMP}/rollout_bad")
+  message(SEND_ERROR "[malformed_scenario] created ${TMP}/rollout_bad despite the bad scenario")
+  math(EXPR failures "${failures} + 1")
+endif()
+run_tandem(check_malformed_scenario 2 ARGS check "${TMP}/bad_duration.yaml" STDERR "duration_s")
+
+# ---- world export ------------------------------------------------------------------------------------------
+run_tandem(world_export 0 ARGS world --export "${TMP}/w.xml")
+if(EXISTS "${TMP}/w.xml")
+  file(READ "${TMP}/w.xml" world_xml)
+  string(FIND "${world_xml}" "<mujoco" pos)
+  if(pos EQUAL -1)
+    message(SEND_ERROR "[world_export] ${TMP}/w.xml has no <mujoco element")
+    math(EXPR failures "${failures} + 1")
+  endif()
+else()
+  message(SEND_ERROR "[world_export] ${TMP}/w.xml was not written")
+  math(EXPR failures "${failures} + 1")
+endif()
+run_tandem(world_export_scenario 0 ARGS world --scenario configs/scenarios/boxes.yaml --export "${TMP}/wb.xml")
+if(NOT EXISTS "${TMP}/wb.xml")
+  message(SEND_ERROR "[world_export_scenario] ${TMP}/wb.xml was not written")
+  math(EXPR failures "${failures} + 1")
+endif()
+
+# ---- a tiny benchmark --------------------------------------------------------------------------------------
+run_tandem(bench_env 0 ARGS bench env --envs 2 --steps 2 --memory-envs 0)
+
+if(failures GREATER 0)
+  message(FATAL_ERROR "${failures} tandem command-line check(s) failed")
+endif()
+file(REMOVE_RECURSE "${TMP}")
+message(STATUS "all tandem command-line checks passed")
