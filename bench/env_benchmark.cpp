@@ -25,7 +25,7 @@ std::shared_ptr<const EpisodeSource> boxes_source() {
 
 void BM_BareMjStep(benchmark::State& state) {
   const auto src = boxes_source();
-  CarryEnv env(config(), src, compile_world_model(WorldSpec::from_config(config())), 0, 1);
+  CarryEnv env(config(), src, compile_world_model(src->world_spec(config())), 0, 1);
   std::vector<float> obs(env.obs_dim());
   env.reset(obs.data());
   World& w = env.mutable_world();
@@ -36,7 +36,7 @@ BENCHMARK(BM_BareMjStep);
 
 void BM_EnvStep(benchmark::State& state) {
   const auto src = boxes_source();
-  CarryEnv env(config(), src, compile_world_model(WorldSpec::from_config(config())), 0, 1);
+  CarryEnv env(config(), src, compile_world_model(src->world_spec(config())), 0, 1);
   std::vector<float> obs(env.obs_dim());
   env.reset(obs.data());
   std::mt19937 rng(1);

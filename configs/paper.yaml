@@ -82,8 +82,8 @@ terminations:
 sim:
   dt: 0.01               # physics step (ours)
   hl_rate_hz: 20.0       # high-level policy rate (paper: 20 Hz): 5 physics steps per decision
-  box_slots: 12          # box geoms per MuJoCo world, streamed with the obstacles nearest the system (ours)
-  near_field_radius: 4.0 # obstacles within this distance of the object are given a slot (ours)
+  box_slots: 8           # box geoms per world, streamed with the obstacles nearest the system; each costs physics time (ours)
+  near_field_radius: 3.0 # obstacles within this of the object get a slot: >= 1.4 m ahead of any part of the system (ours)
   contact_friction: 0.5  # sliding friction between the system and the boxes (ours)
 
 locomotion:

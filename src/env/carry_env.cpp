@@ -37,16 +37,16 @@ CarryEnv::CarryEnv(const Config& cfg, std::shared_ptr<const EpisodeSource> sourc
       env_id_(env_id),
       rng_(static_cast<std::mt19937::result_type>(seed + static_cast<std::uint64_t>(env_id))) {
   TANDEM_CHECK(source_ != nullptr, "an env needs an episode source");
-  const WorldSpec spec = WorldSpec::from_config(cfg, source_->bar_length());
+  const WorldSpec spec = source_->world_spec(cfg);
   L_ = spec.system.L;
   world_ = std::make_unique<World>(std::move(prototype), spec);
-  TANDEM_CHECK(world_->num_box_slots() == cfg.sim.box_slots, "prototype built for another slot count");
+  TANDEM_CHECK(world_->num_box_slots() == spec.box_slots, "prototype built for another slot count");
   loco_ = make_locomotion_model(cfg.locomotion);
   decimation_ = cfg.sim.decimation();
   dt_hl_ = decimation_ * cfg.sim.dt;
   moving_slots_ = static_cast<int>(source_->moving_obstacles().size());
-  TANDEM_CHECK(moving_slots_ <= cfg.sim.box_slots, "more moving boxes than slots passed validation");
-  slot_box_.assign(cfg.sim.box_slots, -1);
+  TANDEM_CHECK(moving_slots_ <= spec.box_slots, "more moving boxes than slots passed validation");
+  slot_box_.assign(spec.box_slots, -1);
   obj_history_.assign(cfg.rewards.T_stand + 1, Vec2::Zero());
   term_sums_.assign(terms_.size(), 0.0);
   last_terms_.assign(terms_.size(), 0.0);

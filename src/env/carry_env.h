@@ -51,7 +51,8 @@ double squash_action(double raw, const ActionConfig& cfg);
 /// One environment: a World, its low level, an episode source and the episode's state.
 class CarryEnv {
  public:
-  /// `prototype` is the compiled world shared by all envs; the env's rng is std::mt19937(seed + env_id).
+  /// `prototype` is the compiled world of source->world_spec(cfg), shared by all envs; the env's rng is
+  /// std::mt19937(seed + env_id).
   CarryEnv(const Config& cfg, std::shared_ptr<const EpisodeSource> source, std::shared_ptr<const mjModel> prototype,
            int env_id, std::uint64_t seed);
 

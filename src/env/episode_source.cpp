@@ -56,6 +56,13 @@ void BoxIndex::query(const Vec2& p, double radius, std::vector<std::pair<double,
   std::sort(out.begin(), out.end());
 }
 
+WorldSpec EpisodeSource::world_spec(const Config& cfg) const {
+  WorldSpec spec = WorldSpec::from_config(cfg, bar_length());
+  const int boxes = static_cast<int>(terrain().boxes.size() + moving_obstacles().size());
+  spec.box_slots = std::min(cfg.sim.box_slots, boxes);
+  return spec;
+}
+
 double system_clearance(const Terrain& terrain, const SE2& object, const SystemConfig& sys) {
   const double half = 0.5 * sys.L;
   const double r_base = 0.5 * std::hypot(sys.base_length, sys.base_width);

@@ -9,6 +9,7 @@
 #include "core/config.h"
 #include "paths/paths.h"
 #include "scenarios/scenario.h"
+#include "sim/world.h"
 #include "terrain/terrain.h"
 
 namespace tandem {
@@ -55,6 +56,9 @@ class EpisodeSource {
   virtual bool uses_curriculum() const { return false; }
   /// Bar length this source asks for, or 0 for the config's L.
   virtual double bar_length() const { return 0.0; }
+  /// The world every env of this source runs: the config's, with this source's bar length and no more
+  /// box slots than it has boxes (each slot costs physics time even when parked).
+  WorldSpec world_spec(const Config& cfg) const;
   /// Draws an episode of `level` (its start pose included).
   virtual EpisodeSpec sample(int level, std::mt19937& rng) const = 0;
 

@@ -6,7 +6,7 @@ namespace tandem {
 
 RolloutResult run_rollout(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const Policy& policy,
                           std::uint64_t seed) {
-  const auto prototype = compile_world_model(WorldSpec::from_config(cfg, source->bar_length()));
+  const auto prototype = compile_world_model(source->world_spec(cfg));
   CarryEnv env(cfg, source, prototype, 0, seed);
   env.set_auto_reset(false);
   std::vector<float> obs(env.obs_dim());

@@ -71,7 +71,7 @@ void WorkerPool::run(int n, const std::function<void(int, int)>& fn) {
 VecEnv::VecEnv(const Config& cfg, std::shared_ptr<const EpisodeSource> source, int num_envs, int num_threads)
     : source_(std::move(source)), pool_(num_threads) {
   TANDEM_CHECK(num_envs >= 1, "a VecEnv needs at least one env");
-  const auto prototype = compile_world_model(WorldSpec::from_config(cfg, source_->bar_length()));
+  const auto prototype = compile_world_model(source_->world_spec(cfg));
   for (int i = 0; i < num_envs; ++i) envs_.push_back(std::make_unique<CarryEnv>(cfg, source_, prototype, i, cfg.seed));
   obs_dim_ = envs_[0]->obs_dim();
   obs_.assign(static_cast<std::size_t>(num_envs) * obs_dim_, 0.0f);

@@ -25,7 +25,7 @@ waypoints: [[3.0, 0.0], [6.0, 0.0]]
 struct EnvFixture {
   explicit EnvFixture(const Config& c, const std::string& yaml = kStraight, std::uint64_t seed = 1)
       : cfg(c), source(scenario_source(cfg, yaml)),
-        env(cfg, source, compile_world_model(WorldSpec::from_config(cfg, source->bar_length())), 0, seed),
+        env(cfg, source, compile_world_model(source->world_spec(cfg)), 0, seed),
         obs(env.obs_dim()) {
     env.reset(obs.data());
   }
@@ -204,6 +204,45 @@ moving_obstacles:
   for (int k = 0; k < 40; ++k) f.step({0, 0, 0, 0, 0, 0});  // t = 2 s: the box crosses y = 0
   EXPECT_FLOAT_EQ(f.obs[ahead], 1.0f);
   EXPECT_NEAR(f.env.d_min()[2], 1.0, 0.05);  // object (0, 0) to the box face at x = 1.0
+}
+
+}  // namespace
+}  // namespace tandem
+
+namespace tandem {
+namespace {
+
+TEST(CarryEnv, EveryBoxNearTheSystemHoldsASlot) {
+  const char* scattered = R"(
+name: scattered
+duration_s: 30
+start: {x: 0.0, y: 0.0, yaw_deg: 0.0}
+waypoints: [[24.0, 0.0]]
+random_obstacles: {density: 0.15, seed: 5, region: [2.0, -6.0, 22.0, 6.0], size: [1.0, 1.5], height: 1.0}
+)";
+  Config cfg = testing::small_config();
+  cfg.sim.box_slots = 8;
+  cfg.sim.near_field_radius = 3.0;
+  EnvFixture f(cfg, scattered);
+  ASSERT_GT(f.source->terrain().boxes.size(), 16u);
+  ASSERT_EQ(f.env.world().num_box_slots(), 8);
+  f.env.set_auto_reset(false);
+  int checked = 0;
+  for (int k = 0; k < 300; ++k) {
+    if (f.step({0.4f, 0.05f, 0.0f, 0.4f, 0.05f, 0.0f}).done()) break;
+    // Slots are refreshed at the start of a step; check the boxes in range of the pose they were chosen at.
+    const mjData* d = f.env.world().data();
+    for (const Box& b : f.source->terrain().boxes) {
+      if (b.distance(f.env.world().object_pose().position()) > cfg.sim.near_field_radius - 0.1) continue;
+      bool found = false;
+      for (int s = 0; s < 8; ++s)
+        found |= std::abs(d->mocap_pos[3 * s] - b.x) < 1e-9 && std::abs(d->mocap_pos[3 * s + 1] - b.y) < 1e-9;
+      ASSERT_TRUE(found) << "box at (" << b.x << ", " << b.y << ") within range has no slot, step " << k;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 50);
+  EXPECT_EQ(f.env.slot_overflows(), 0);
 }
 
 }  // namespace
