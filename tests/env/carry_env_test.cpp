@@ -155,7 +155,9 @@ waypoints: [[30.0, 0.0]]
   StepResult r;
   for (int k = 0; k < 20; ++k) {
     r = f.step({0.0f, 0, 0, 0.0f, 0, 0});
-    if (k < 19) ASSERT_FALSE(r.done()) << k;
+    if (k < 19) {
+      ASSERT_FALSE(r.done()) << k;
+    }
   }
   EXPECT_TRUE(r.time_out);
   EXPECT_FALSE(r.terminated);
