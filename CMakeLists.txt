@@ -51,9 +51,17 @@ tandem_module(sim tandem_terrain mujoco::mujoco)
 tandem_module(env tandem_sim tandem_paths tandem_scenarios Threads::Threads)
 tandem_module(viz tandem_paths tandem_scenarios PkgConfig::CAIRO)
 tandem_module(bench tandem_env)
+# The learner; libtorch stays private to it (Debian: /usr/lib/x86_64-linux-gnu/cmake/Torch). Torch's usage
+# requirements (include dirs, -D_GLIBCXX_USE_CXX11_ABI=1) reach only tandem_rl and rl_tests.
+find_package(Torch REQUIRED)
+tandem_module(rl tandem_core)
+target_link_libraries(tandem_rl PRIVATE ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
+tandem_module(eval tandem_env nlohmann_json::nlohmann_json)
+tandem_module(train tandem_env tandem_rl)
+tandem_module(report tandem_eval tandem_viz nlohmann_json::nlohmann_json)
 
 add_executable(tandem app/main.cpp)
-target_link_libraries(tandem PRIVATE tandem_viz tandem_bench tandem_env nlohmann_json::nlohmann_json)
+target_link_libraries(tandem PRIVATE tandem_viz tandem_bench tandem_train tandem_eval tandem_report tandem_env nlohmann_json::nlohmann_json)
 target_link_libraries(tandem PRIVATE spdlog::spdlog)
 target_compile_definitions(tandem PRIVATE TANDEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
@@ -66,16 +74,19 @@ endif()
 enable_testing()
 include(GoogleTest)
 # One test binary per module; tests/<module>/<file>_test.cpp mirrors src/<module>/<file>.cpp.
-foreach(module core terrain paths scenarios sim env viz bench)
+foreach(module core terrain paths scenarios sim env viz bench rl eval train report)
   file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${module}/*_test.cpp)
   if(test_srcs)
     add_executable(${module}_tests ${test_srcs})
     target_link_libraries(${module}_tests PRIVATE tandem_${module} GTest::gtest_main)
     target_include_directories(${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
     target_compile_definitions(${module}_tests PRIVATE TANDEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-    gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+    gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
   endif()
 endforeach()
+if(TARGET rl_tests)
+  target_link_libraries(rl_tests PRIVATE ${TORCH_LIBRARIES})  # tests may use torch as an oracle
+endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/cli_exit_codes.cmake)
 add_test(NAME cli_exit_codes
          COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}

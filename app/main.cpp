@@ -11,7 +11,18 @@
 #include <memory>
 #include <random>
 
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdlib>
+
 #include "bench/env_bench.h"
+#include "eval/evaluate.h"
+#include "report/report.h"
+#include "rl/ppo.h"
+#include "viz/curves.h"
+#include "train/trainer.h"
 #include "core/config.h"
 #include "core/error.h"
 #include "env/episode_source.h"
@@ -236,11 +247,201 @@ int run_bench_env(const std::string& config_path, const std::string& scenario_pa
   return 0;
 }
 
+// ---- tandem train ------------------------------------------------------------------------------------
+std::atomic<bool> g_stop{false};
+void on_sigint(int) { g_stop.store(true); }
+
+std::string git_commit() {
+  std::string out;
+  if (FILE* p = popen("git rev-parse --short HEAD 2>/dev/null", "r")) {
+    char buf[64] = {0};
+    if (fgets(buf, sizeof(buf), p)) out = buf;
+    pclose(p);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  return out.empty() ? "unknown" : out;
+}
+
+int run_train(const std::string& config_path, const std::string& out_dir, bool resume, int iterations,
+              const std::string& command) {
+  const Config cfg = load_config(config_path);
+  std::signal(SIGINT, on_sigint);
+  TrainOptions opt;
+  opt.out_dir = out_dir;
+  opt.resume = resume;
+  opt.max_iterations = iterations;
+  opt.stop = &g_stop;
+  make_dir(out_dir);
+  const json meta = {{"command", command}, {"commit", git_commit()}, {"config", config_path}, {"resume", resume}};
+  write_text(fs::path(out_dir) / (resume ? "meta_resume.json" : "meta.json"), meta.dump(2) + "\n");
+  const auto rows = train_policy(cfg, opt);
+  if (!rows.empty())
+    std::printf("done: %d iterations, success %.2f, level %.2f, %.1f min\n", rows.back().iteration,
+                rows.back().success_rate, rows.back().mean_level, rows.back().elapsed_s / 60.0);
+  return 0;
+}
+
+// ---- policies for eval --------------------------------------------------------------------------------
+struct LoadedPolicy {
+  std::unique_ptr<Ppo> ppo;
+  std::unique_ptr<ScriptedController> scripted;
+  BatchPolicy fn;
+};
+
+LoadedPolicy load_policy(const Config& cfg, const std::string& method, const std::string& path) {
+  LoadedPolicy p;
+  if (method == "scripted") {
+    p.scripted = std::make_unique<ScriptedController>(cfg.scripted, ObsLayout::from_config(cfg.observation), cfg.action,
+                                                      cfg.system.L);
+    const int dim = ObsLayout::from_config(cfg.observation).dim();
+    p.fn = [c = p.scripted.get(), dim](const float* obs, float* act, int n) {
+      for (int i = 0; i < n; ++i) {
+        const auto a = c->act(obs + static_cast<std::size_t>(i) * dim);
+        std::copy(a.begin(), a.end(), act + 6 * i);
+      }
+    };
+    return p;
+  }
+  if (path.empty()) throw UserError("--policy FILE is required for --method " + method);
+  PolicySpec spec;
+  spec.obs_dim = ObsLayout::from_config(cfg.observation).dim();
+  spec.action_dim = ObsLayout::kActionDim;
+  spec.action_low.assign(6, static_cast<float>(cfg.action.v_min));
+  spec.action_high.assign(6, static_cast<float>(cfg.action.v_max));
+  spec.layout_id = carry_layout_id(cfg);
+  PpoConfig pc = cfg.ppo;
+  pc.num_threads = 1;
+  p.ppo = std::make_unique<Ppo>(pc, spec, 1, 0);
+  p.ppo->load(path);
+  p.fn = [q = p.ppo.get()](const float* obs, float* act, int n) { q->act_deterministic(obs, act, n); };
+  return p;
+}
+
+// ---- tandem eval --------------------------------------------------------------------------------------
+int run_eval(const std::string& config_path, const std::string& method, const std::string& policy_path,
+             const std::string& scenario_path, int trials, double duration, std::uint64_t seed,
+             const std::string& json_out, double bar_length) {
+  const Config cfg = load_config(config_path);
+  Scenario sc = load_scenario(scenario_path);
+  if (duration > 0.0) sc.duration_s = duration;
+  if (bar_length > 0.0) sc.bar_length = bar_length;
+  const LoadedPolicy policy = load_policy(cfg, method, policy_path);
+  std::fprintf(stderr, "eval %s on '%s': %d trials of %.0f s...\n", method.c_str(), sc.name.c_str(), trials, sc.duration_s);
+  EvalResult r = evaluate(cfg, sc, policy.fn, method, trials, seed, cfg.num_threads);
+  r.decisions_per_s = measure_decision_rate(cfg, sc, policy.fn, 2000);
+  std::printf("%s on '%s' (%d trials, %.0f s, L = %.2f m): success %.1f%%, collision-free %.1f%%\n", method.c_str(),
+              sc.name.c_str(), r.trials, r.duration_s, r.bar_length, 100.0 * r.success_rate,
+              100.0 * r.collision_free_rate);
+  std::printf("  path length over %d successes: agent1 %.2f +- %.2f, agent2 %.2f +- %.2f, object %.2f +- %.2f m\n",
+              r.length_object.n, r.length_agent1.mean, r.length_agent1.std, r.length_agent2.mean, r.length_agent2.std,
+              r.length_object.mean, r.length_object.std);
+  std::printf("  time to goal %.2f +- %.2f s; control %.0f Hz; %.0f decisions/s on one core; %.1f s wall\n",
+              r.time_to_goal.mean, r.time_to_goal.std, r.control_rate_hz, r.decisions_per_s, r.wall_s);
+  if (!json_out.empty()) {
+    write_text(json_out, eval_json(r) + "\n");
+    std::printf("wrote %s\n", json_out.c_str());
+  }
+  return 0;
+}
+
+// ---- tandem bench policy ------------------------------------------------------------------------------
+int run_bench_policy(const std::string& config_path, const std::string& policy_path, const std::string& json_out) {
+  const Config cfg = load_config(config_path);
+  const ObsLayout layout = ObsLayout::from_config(cfg.observation);
+  PpoConfig pc = cfg.ppo;
+  pc.num_threads = 1;
+  const PolicyTiming t = time_policy(layout.dim(), ObsLayout::kActionDim, pc, 2000);
+  const Scenario sc = load_scenario("configs/scenarios/boxes.yaml");
+  const LoadedPolicy policy = policy_path.empty() ? LoadedPolicy{} : load_policy(cfg, "ppo", policy_path);
+  double decisions = 0.0;
+  if (policy.fn) decisions = measure_decision_rate(cfg, sc, policy.fn, 5000);
+  std::printf("policy MLP %d -> [128,128,128] -> 6, one thread\n", layout.dim());
+  std::printf("  %-52s %8.1f us\n", "raw libtorch forward, batch 1", t.raw_forward_us_b1);
+  std::printf("  %-52s %8.1f us\n", "Ppo::act_deterministic (normaliser + squash), batch 1", t.act_deterministic_us_b1);
+  std::printf("  %-52s %8.1f us\n", "raw libtorch forward, batch 512", t.raw_forward_us_b512);
+  std::printf("  %-52s %8.1f us\n", "Ppo::act (sampling, buffer), batch 512", t.act_us_b512);
+  if (decisions > 0.0)
+    std::printf("  %-52s %8.1f us (target <= 100)\n", "one decision: observation + policy, batch 1", 1e6 / decisions);
+  if (!json_out.empty()) {
+    const json j = {{"raw_forward_us_b1", t.raw_forward_us_b1}, {"act_deterministic_us_b1", t.act_deterministic_us_b1},
+                    {"raw_forward_us_b512", t.raw_forward_us_b512}, {"act_us_b512", t.act_us_b512},
+                    {"decision_us_b1", decisions > 0.0 ? 1e6 / decisions : 0.0}};
+    if (json_out == "-") std::printf("%s\n", j.dump(2).c_str());
+    else write_text(json_out, j.dump(2) + "\n");
+  }
+  return 0;
+}
+
+// ---- tandem plot --------------------------------------------------------------------------------------
+int run_plot(const std::string& run_dir) {
+  const fs::path log = fs::path(run_dir) / "log.csv";
+  for (const char* ext : {"png", "svg"}) {
+    const fs::path out = fs::path(run_dir) / (std::string("learning_curves.") + ext);
+    draw_learning_curves(log.string(), out.string());
+    std::printf("wrote %s\n", out.c_str());
+  }
+  return 0;
+}
+
+// ---- tandem report ------------------------------------------------------------------------------------
+int run_report(const std::string& config_path, const std::string& method, const std::string& policy_path, int trials,
+               std::uint64_t seed, const std::string& out_dir, bool generalization, const std::string& command) {
+  const Config cfg = load_config(config_path);
+  const LoadedPolicy policy = load_policy(cfg, method, policy_path);
+  const PaperResults paper = load_paper_results("configs/paper_results.yaml");
+  ReportInput in;
+  in.policy_path = policy_path;
+  in.command = command;
+  in.base_length = cfg.system.base_length;
+  in.base_width = cfg.system.base_width;
+  struct Job {
+    std::string file;
+    double bar_length;
+    bool main;
+  };
+  std::vector<Job> jobs = {{"empty", 0.0, true}, {"corridor", 0.0, true}, {"boxes", 0.0, true}};
+  if (generalization)
+    for (const Job& j : std::vector<Job>{{"corridor_3p0", 0.0, false}, {"corridor_2p5", 0.0, false},
+                                          {"corridor_2p0", 0.0, false}, {"dynamic", 0.0, false},
+                                          {"boxes", 1.5, false}, {"boxes", 2.5, false}})
+      jobs.push_back(j);
+  Scenario boxes;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    Scenario sc = load_scenario("configs/scenarios/" + jobs[k].file + ".yaml");
+    if (jobs[k].bar_length > 0.0) {
+      sc.bar_length = jobs[k].bar_length;
+      sc.name += fmt::format("_L{:.1f}", jobs[k].bar_length);
+    }
+    if (jobs[k].file == "boxes" && jobs[k].main) boxes = sc;
+    EvalResult r = evaluate(cfg, sc, policy.fn, method, trials, seed, cfg.num_threads);
+    r.decisions_per_s = measure_decision_rate(cfg, sc, policy.fn, 1000);
+    const double done_s = since(t0);
+    std::printf("[%zu/%zu] %-16s L %.1f m: success %5.1f%%, collision-free %5.1f%%, L_obj %.2f +- %.2f m | ETA %.0f s\n",
+                k + 1, jobs.size(), sc.name.c_str(), r.bar_length, 100.0 * r.success_rate,
+                100.0 * r.collision_free_rate, r.length_object.mean, r.length_object.std,
+                done_s / (k + 1) * (jobs.size() - k - 1));
+    std::fflush(stdout);
+    (jobs[k].main ? in.main : in.generalization).push_back(std::move(r));
+  }
+  write_report(in, paper, boxes, out_dir);
+  std::printf("wrote %s/report.md, report.csv, report.json, boxes_trajectories.png/.svg\n", out_dir.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // libgomp (behind libtorch) reads OMP_WAIT_POLICY once, when it loads. Its default spin-waiting threads
+  // starve the env worker threads between policy calls: measured 3,000 env steps/s and 7 s updates,
+  // against 17,000 and 0.7 s with PASSIVE. So the process restarts itself once with PASSIVE set.
+  if (std::getenv("OMP_WAIT_POLICY") == nullptr) {
+    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+    execv("/proc/self/exe", argv);
+  }
   CLI::App app{"tandem: two quadrupeds carrying a bar through clutter (see README.md)"};
   app.require_subcommand(1);
+  app.fallthrough();  // --config may come before or after the verb
   std::string config = "configs/paper.yaml";
   app.add_option("--config", config, "config file (the paper's parameters)")->check(CLI::ExistingFile);
 
@@ -290,6 +491,49 @@ int main(int argc, char** argv) {
       ->expected(0, 1)
       ->default_str("-");
 
+  auto* train = app.add_subcommand("train", "train the high-level policy with PPO on the curriculum");
+  std::string train_out;
+  bool train_resume = false;
+  int train_iterations = 0;
+  train->add_option("--out", train_out, "run directory, e.g. runs/NAME")->required();
+  train->add_flag("--resume", train_resume, "continue from the run's latest checkpoint");
+  train->add_option("--iterations", train_iterations, "override train.max_iterations")->check(CLI::PositiveNumber);
+
+  auto* eval = app.add_subcommand("eval", "evaluate a policy on a scenario over seeded trials");
+  std::string eval_method = "ppo", eval_policy, eval_scenario, eval_json_out;
+  int eval_trials = 100;
+  double eval_duration = 0.0, eval_bar = 0.0;
+  std::uint64_t eval_seed = 0;
+  eval->add_option("--method", eval_method, "ppo or scripted")->check(CLI::IsMember({"ppo", "scripted"}));
+  eval->add_option("--policy", eval_policy, "checkpoint (.pt) for --method ppo");
+  eval->add_option("--scenario", eval_scenario, "scenario file")->required();
+  eval->add_option("--trials", eval_trials, "trials")->check(CLI::Range(1, 100000));
+  eval->add_option("--duration", eval_duration, "override the scenario's duration [s]")->check(CLI::PositiveNumber);
+  eval->add_option("--bar-length", eval_bar, "override the bar length [m]")->check(CLI::PositiveNumber);
+  eval->add_option("--seed", eval_seed, "seed of trial 0 (trial k uses seed + k)");
+  eval->add_option("--json", eval_json_out, "write the results as JSON");
+
+  auto* bench_policy_cmd = bench->add_subcommand("policy", "one high-level decision next to a raw libtorch forward");
+  std::string bench_policy_path, bench_policy_json;
+  bench_policy_cmd->add_option("--policy", bench_policy_path, "checkpoint to time observation + policy with");
+  bench_policy_cmd->add_option("--json", bench_policy_json, "write results as JSON ('-' for stdout)");
+
+  auto* plot = app.add_subcommand("plot", "draw a training run's learning curves");
+  std::string plot_run;
+  plot->add_option("run", plot_run, "run directory holding log.csv")->required();
+
+  auto* report = app.add_subcommand("report", "evaluate a policy on the paper's scenarios and write the table");
+  std::string report_method = "ppo", report_policy, report_out = "out/report";
+  int report_trials = 100;
+  std::uint64_t report_seed = 0;
+  bool report_no_gen = false;
+  report->add_option("--method", report_method, "ppo or scripted")->check(CLI::IsMember({"ppo", "scripted"}));
+  report->add_option("--policy", report_policy, "checkpoint (.pt) for --method ppo");
+  report->add_option("--trials", report_trials, "trials per scenario")->check(CLI::Range(1, 100000));
+  report->add_option("--seed", report_seed, "seed of trial 0");
+  report->add_option("--out", report_out, "output directory");
+  report->add_flag("--no-generalization", report_no_gen, "only the paper's three scenarios");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -301,6 +545,22 @@ int main(int argc, char** argv) {
     if (*world) return run_world(config, world_scenario, world_export);
     if (*terrain) return run_terrain(config, terrain_out, max_paths, terrain_json);
     if (*rollout) return run_rollout_verb(config, rollout_scenario, rollout_out, rollout_seed, rollout_duration, snapshot_s);
+    if (*train) {
+      std::string command;
+      for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
+      return run_train(config, train_out, train_resume, train_iterations, command);
+    }
+    if (*eval)
+      return run_eval(config, eval_method, eval_policy, eval_scenario, eval_trials, eval_duration, eval_seed,
+                      eval_json_out, eval_bar);
+    if (*bench_policy_cmd) return run_bench_policy(config, bench_policy_path, bench_policy_json);
+    if (*plot) return run_plot(plot_run);
+    if (*report) {
+      std::string command;
+      for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
+      return run_report(config, report_method, report_policy, report_trials, report_seed, report_out, !report_no_gen,
+                        command);
+    }
     if (*bench_env_cmd) {
       const std::string js = bench_env_cmd->count("--json") ? (bench_json.empty() ? "-" : bench_json) : "";
       return run_bench_env(config, bench_scenario, bench_curriculum, bopt, js);

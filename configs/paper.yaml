@@ -119,6 +119,35 @@ scripted:                # the demo controller of `tandem rollout` (not the pape
   influence_radius: 1.5  # height-map cells closer than this repel, m
   obstacle_height: 0.3   # a cell above this height is an obstacle, m
 
+ppo:                     # PPO (rsl_rl names; values from rsl_rl / Isaac Lab defaults unless said)
+  num_steps_per_env: 24  # transitions per env per iteration
+  num_learning_epochs: 5
+  num_mini_batches: 4
+  clip_param: 0.2
+  gamma: 0.99
+  lam: 0.95
+  value_loss_coef: 1.0
+  use_clipped_value_loss: true
+  entropy_coef: 0.005    # Isaac Lab rough-terrain value
+  learning_rate: 1.0e-3
+  schedule: adaptive     # KL-driven: /1.5 above 2 desired_kl, x1.5 below desired_kl / 2
+  desired_kl: 0.01
+  lr_min: 1.0e-5
+  lr_max: 1.0e-2
+  max_grad_norm: 1.0
+  init_noise_std: 1.0    # std of the Gaussian before the tanh squash
+  min_log_std: -5.0      # clamp of the learned log-std (never NaN, never negative std)
+  max_log_std: 1.0
+  actor_hidden_dims: [128, 128, 128]   # paper
+  critic_hidden_dims: [128, 128, 128]  # paper
+  activation: elu        # paper
+  normalize_observations: true  # running mean/std, stored in checkpoints
+  num_threads: 2         # torch intra-op threads
+
+train:
+  max_iterations: 2000   # PPO iterations of num_envs x num_steps_per_env transitions (~50 min here)
+  save_interval: 50      # checkpoint every this many iterations and at the end
+
 seed: 1                  # base seed; env i uses seed + i
 num_envs: 512            # vectorized envs for training and benchmarks
 num_threads: 2           # worker threads stepping the envs (one per core)

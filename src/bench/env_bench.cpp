@@ -4,26 +4,17 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "core/process.h"
 #include "env/vec_env.h"
 #include "sim/world.h"
 
 namespace tandem {
 
 namespace {
-
-double read_status_kib(const char* key) {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  const std::string k(key);
-  while (std::getline(in, line))
-    if (line.rfind(k, 0) == 0) return std::stod(line.substr(k.size() + 1));
-  return 0.0;
-}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -74,9 +65,6 @@ double median(std::vector<double> v) {
 }
 
 }  // namespace
-
-double peak_rss_mib() { return read_status_kib("VmHWM:") / 1024.0; }
-double current_rss_mib() { return read_status_kib("VmRSS:") / 1024.0; }
 
 EnvBenchResult bench_env(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const std::string& world,
                          const EnvBenchOptions& opt) {

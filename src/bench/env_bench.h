@@ -36,8 +36,4 @@ struct EnvBenchResult {
 EnvBenchResult bench_env(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const std::string& world,
                          const EnvBenchOptions& opt);
 
-/// Peak resident set size of this process [MiB] (VmHWM), and the current one (VmRSS).
-double peak_rss_mib();
-double current_rss_mib();
-
 }  // namespace tandem

@@ -199,6 +199,55 @@ ScriptedConfig read_scripted(const YamlMap& m) {
   return c;
 }
 
+std::vector<int> read_dims(const YamlMap& m, const std::string& key) {
+  std::vector<int> dims;
+  for (double d : m.numbers(key, 0, Bound::closed(1, 4096))) {
+    if (d != static_cast<int>(d)) m.fail(key, fmt::format("must be whole layer sizes, got {}", d));
+    dims.push_back(static_cast<int>(d));
+  }
+  if (dims.empty()) m.fail(key, "must list at least one hidden layer");
+  return dims;
+}
+
+PpoConfig read_ppo(const YamlMap& m) {
+  PpoConfig c;
+  c.num_steps_per_env = m.integer("num_steps_per_env", Bound::at_least(1));
+  c.num_learning_epochs = m.integer("num_learning_epochs", Bound::at_least(1));
+  c.num_mini_batches = m.integer("num_mini_batches", Bound::at_least(1));
+  c.clip_param = m.number("clip_param", kPos);
+  c.gamma = m.number("gamma", Bound{0.0, 1.0, false, false});
+  c.lam = m.number("lam", Bound::closed(0.0, 1.0));
+  c.value_loss_coef = m.number("value_loss_coef", kNonNeg);
+  c.use_clipped_value_loss = m.boolean("use_clipped_value_loss");
+  c.entropy_coef = m.number("entropy_coef", kNonNeg);
+  c.learning_rate = m.number("learning_rate", kPos);
+  c.schedule = m.text("schedule", {"adaptive", "fixed"});
+  c.desired_kl = m.number("desired_kl", kPos);
+  c.lr_min = m.number("lr_min", kPos);
+  c.lr_max = m.number("lr_max", kPos);
+  require_order(m, "lr_min", c.lr_min, "lr_max", c.lr_max);
+  c.max_grad_norm = m.number("max_grad_norm", kPos);
+  c.init_noise_std = m.number("init_noise_std", kPos);
+  c.min_log_std = m.number("min_log_std");
+  c.max_log_std = m.number("max_log_std");
+  require_order(m, "min_log_std", c.min_log_std, "max_log_std", c.max_log_std);
+  c.actor_hidden_dims = read_dims(m, "actor_hidden_dims");
+  c.critic_hidden_dims = read_dims(m, "critic_hidden_dims");
+  c.activation = m.text("activation", {"elu", "relu", "tanh"});
+  c.normalize_observations = m.boolean("normalize_observations");
+  c.num_threads = m.integer("num_threads", Bound::closed(1, 256));
+  m.finish();
+  return c;
+}
+
+TrainConfig read_train(const YamlMap& m) {
+  TrainConfig c;
+  c.max_iterations = m.integer("max_iterations", Bound::at_least(1));
+  c.save_interval = m.integer("save_interval", Bound::at_least(1));
+  m.finish();
+  return c;
+}
+
 Config read_config(const YamlMap& root) {
   Config c;
   c.source = root.file();
@@ -214,6 +263,8 @@ Config read_config(const YamlMap& root) {
   c.curriculum = read_curriculum(root.map("curriculum"), c.terrain.N_C);
   c.spawn = read_spawn(root.map("spawn"));
   c.scripted = read_scripted(root.map("scripted"));
+  c.ppo = read_ppo(root.map("ppo"));
+  c.train = read_train(root.map("train"));
   c.seed = static_cast<std::uint64_t>(root.integer("seed", Bound::at_least(0)));
   c.num_envs = root.integer("num_envs", Bound::at_least(1));
   c.num_threads = root.integer("num_threads", Bound::closed(1, 256));

@@ -3,6 +3,7 @@
 // Loaded strictly from YAML (configs/paper.yaml); see that file for the meaning and unit of every value.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace tandem {
 
@@ -129,6 +130,37 @@ struct ScriptedConfig {
   double obstacle_height = 0.3;   ///< a height-map cell above this is an obstacle [m]
 };
 
+/// PPO and network hyper-parameters (rsl_rl names and defaults; the values in use live in the YAML config).
+struct PpoConfig {
+  int num_steps_per_env = 24;      ///< rollout length per env and iteration
+  int num_learning_epochs = 5;
+  int num_mini_batches = 4;
+  double clip_param = 0.2;
+  double gamma = 0.99;
+  double lam = 0.95;
+  double value_loss_coef = 1.0;
+  bool use_clipped_value_loss = true;
+  double entropy_coef = 0.005;
+  double learning_rate = 1e-3;
+  std::string schedule = "adaptive";  ///< "adaptive" (KL-driven) or "fixed"
+  double desired_kl = 0.01;
+  double lr_min = 1e-5, lr_max = 1e-2;
+  double max_grad_norm = 1.0;
+  double init_noise_std = 1.0;     ///< initial std of the Gaussian before the tanh squash
+  double min_log_std = -5.0, max_log_std = 1.0;  ///< clamp of the learned log-std
+  std::vector<int> actor_hidden_dims = {128, 128, 128};
+  std::vector<int> critic_hidden_dims = {128, 128, 128};
+  std::string activation = "elu";  ///< "elu", "relu" or "tanh"
+  bool normalize_observations = true;  ///< running mean/std normaliser, stored in checkpoints
+  int num_threads = 2;             ///< torch intra-op threads (set explicitly)
+};
+
+/// The training loop around PPO.
+struct TrainConfig {
+  int max_iterations = 1500;  ///< PPO iterations of num_envs x num_steps_per_env transitions
+  int save_interval = 50;     ///< checkpoint every this many iterations (and at the end)
+};
+
 /// Everything, as loaded from one file.
 struct Config {
   SystemConfig system;
@@ -143,6 +175,8 @@ struct Config {
   CurriculumConfig curriculum;
   SpawnConfig spawn;
   ScriptedConfig scripted;
+  PpoConfig ppo;
+  TrainConfig train;
   std::uint64_t seed = 1;
   int num_envs = 512;
   int num_threads = 2;

@@ -66,6 +66,8 @@ class CarryEnv {
   /// env logs it, updates its level and (unless auto-reset is off) resets, so `obs` is the next episode's.
   StepResult step(const float* action, float* obs);
 
+  /// Writes the observation of the current state again (fresh noise), e.g. to time observation building.
+  void observe(float* obs) { write_observation(obs); }
   /// Off: a finished episode stays finished (its last observation is written) until reset() is called.
   void set_auto_reset(bool on) { auto_reset_ = on; }
   int level() const { return level_; }

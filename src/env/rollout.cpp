@@ -4,37 +4,28 @@
 
 namespace tandem {
 
-RolloutResult run_rollout(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const Policy& policy,
-                          std::uint64_t seed) {
-  const auto prototype = compile_world_model(source->world_spec(cfg));
-  CarryEnv env(cfg, source, prototype, 0, seed);
-  env.set_auto_reset(false);
-  std::vector<float> obs(env.obs_dim());
-  env.reset(obs.data());
-  RolloutResult out;
-  for (const RewardTerm& t : env.reward_terms()) out.term_names.push_back(t.name);
-  auto record = [&](const std::array<float, 6>& action, double reward) {
-    RolloutSample s;
-    s.t = env.episode_time();
-    s.object = env.world().object_pose();
-    s.base1 = env.world().base_pose(0);
-    s.base2 = env.world().base_pose(1);
-    s.action = action;
-    s.reward = reward;
-    s.d_min = env.d_min();
-    s.contact_force = env.contact_forces();
-    s.bar_force = env.bar_constraint_force();
-    s.next_waypoint = env.next_waypoint();
-    out.samples.push_back(s);
-  };
-  record({}, 0.0);
-  for (;;) {
-    const std::array<float, 6> a = policy(obs.data());
-    const StepResult r = env.step(a.data(), obs.data());
-    record(a, r.reward);
-    if (r.done()) break;
-  }
-  const EpisodeLog log = *env.take_finished_episode();
+RolloutRecorder::RolloutRecorder(const CarryEnv& env) {
+  for (const RewardTerm& t : env.reward_terms()) out_.term_names.push_back(t.name);
+  record(env, {}, 0.0);
+}
+
+void RolloutRecorder::record(const CarryEnv& env, const std::array<float, 6>& action, double reward) {
+  RolloutSample s;
+  s.t = env.episode_time();
+  s.object = env.world().object_pose();
+  s.base1 = env.world().base_pose(0);
+  s.base2 = env.world().base_pose(1);
+  s.action = action;
+  s.reward = reward;
+  s.d_min = env.d_min();
+  s.contact_force = env.contact_forces();
+  s.bar_force = env.bar_constraint_force();
+  s.next_waypoint = env.next_waypoint();
+  out_.samples.push_back(s);
+}
+
+RolloutResult RolloutRecorder::finish(const CarryEnv& env, const EpisodeLog& log) {
+  RolloutResult out = std::move(out_);
   out.reason = log.reason;
   out.success = log.success;
   out.collision_free = log.success && log.contact_steps == 0;
@@ -48,6 +39,23 @@ RolloutResult run_rollout(const Config& cfg, std::shared_ptr<const EpisodeSource
     out.length_object += (b.object.position() - a.object.position()).norm();
   }
   return out;
+}
+
+RolloutResult run_rollout(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const Policy& policy,
+                          std::uint64_t seed) {
+  const auto prototype = compile_world_model(source->world_spec(cfg));
+  CarryEnv env(cfg, source, prototype, 0, seed);
+  env.set_auto_reset(false);
+  std::vector<float> obs(env.obs_dim());
+  env.reset(obs.data());
+  RolloutRecorder rec(env);
+  for (;;) {
+    const std::array<float, 6> a = policy(obs.data());
+    const StepResult r = env.step(a.data(), obs.data());
+    rec.record(env, a, r.reward);
+    if (r.done()) break;
+  }
+  return rec.finish(env, *env.take_finished_episode());
 }
 
 }  // namespace tandem

@@ -42,6 +42,20 @@ struct RolloutResult {
   std::vector<double> term_sums;
 };
 
+/// Records an env's episode step by step and turns it into a RolloutResult.
+class RolloutRecorder {
+ public:
+  /// Records the env's current (start) state.
+  explicit RolloutRecorder(const CarryEnv& env);
+  /// Records the state after a step taken with `action` that earned `reward`.
+  void record(const CarryEnv& env, const std::array<float, 6>& action, double reward);
+  /// The result, from the finished episode's log.
+  RolloutResult finish(const CarryEnv& env, const EpisodeLog& log);
+
+ private:
+  RolloutResult out_;
+};
+
 /// Runs one episode of `policy` on `source` with env seed `seed` (the env's rng is seeded seed + 0).
 RolloutResult run_rollout(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const Policy& policy,
                           std::uint64_t seed);

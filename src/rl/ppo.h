@@ -9,32 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "core/config.h"
+
 namespace tandem {
 
-/// PPO and network hyper-parameters (rsl_rl names and defaults; the values in use live in the YAML config).
-struct PpoConfig {
-  int num_steps_per_env = 24;      ///< rollout length per env and iteration
-  int num_learning_epochs = 5;
-  int num_mini_batches = 4;
-  double clip_param = 0.2;
-  double gamma = 0.99;
-  double lam = 0.95;
-  double value_loss_coef = 1.0;
-  bool use_clipped_value_loss = true;
-  double entropy_coef = 0.005;
-  double learning_rate = 1e-3;
-  std::string schedule = "adaptive";  ///< "adaptive" (KL-driven) or "fixed"
-  double desired_kl = 0.01;
-  double lr_min = 1e-5, lr_max = 1e-2;
-  double max_grad_norm = 1.0;
-  double init_noise_std = 1.0;     ///< initial std of the Gaussian before the tanh squash
-  double min_log_std = -5.0, max_log_std = 1.0;  ///< clamp of the learned log-std
-  std::vector<int> actor_hidden_dims = {128, 128, 128};
-  std::vector<int> critic_hidden_dims = {128, 128, 128};
-  std::string activation = "elu";  ///< "elu", "relu" or "tanh"
-  bool normalize_observations = true;  ///< running mean/std normaliser, stored in checkpoints
-  int num_threads = 2;             ///< torch intra-op threads (set explicitly)
-};
+// PpoConfig (the hyper-parameters, rsl_rl names and defaults) lives in core/config.h with the rest of the
+// YAML-loaded configuration.
 
 /// What the policy is for: sizes, the action range of the scaled tanh, and an id of the observation layout
 /// (a checkpoint for another layout is refused).
@@ -56,8 +36,20 @@ struct PpoUpdateStats {
   double clip_fraction = 0.0;
 };
 
+/// Per-transition scalars of the rollout buffer, steps x envs, row-major by step. `rewards` include the
+/// timeout bootstrap; `returns` and `advantages` (normalised) are filled by compute_returns.
+struct RolloutScalars {
+  int steps = 0;  ///< transitions stored per env so far
+  int envs = 0;
+  std::vector<float> rewards, values, returns, advantages;
+  std::vector<std::uint8_t> dones;
+};
+
 /// The policy and its learner. The actor is an MLP with a tanh-squashed Gaussian head: u ~ N(mu(o), sigma),
 /// a = low + (tanh(u) + 1)/2 (high - low); sigma is a learned, state-independent, clamped log-std.
+/// Construction sets process-wide knobs: torch's thread count (cfg.num_threads), a single-threaded OpenBLAS
+/// (so that its pool and torch's do not oversubscribe the cores) and fixed glibc malloc thresholds (so that
+/// tensor memory is not page-faulted anew on every call).
 class Ppo {
  public:
   Ppo(const PpoConfig& cfg, const PolicySpec& spec, int num_envs, std::uint64_t seed);
@@ -67,10 +59,12 @@ class Ppo {
 
   /// Samples an action per env for `obs` (num_envs x obs_dim) into `actions` (num_envs x action_dim),
   /// updates the observation normaliser, and stores the transition's observation, pre-squash action,
-  /// log-prob and value in the rollout buffer.
+  /// log-prob and value in the rollout buffer (the observation as normalised at this step, as rsl_rl does).
+  /// More than num_steps_per_env calls before update(), or two without process_env_step(), is a bug.
   void act(const float* obs, float* actions);
   /// Stores the step's rewards and done flags. Timeouts are bootstrapped: r += gamma * V(s) for envs whose
   /// episode ran out of time (rsl_rl's convention), so the value does not learn a false terminal.
+  /// `time_outs` may be null (no timeouts); an env that timed out should also be flagged done.
   void process_env_step(const float* rewards, const std::uint8_t* dones, const std::uint8_t* time_outs);
   /// GAE over the full buffer with V(last_obs) as the bootstrap:
   ///   delta_t = r_t + gamma * V(s_{t+1}) * (1 - done_t) - V(s_t)
@@ -83,20 +77,23 @@ class Ppo {
 
   /// Deterministic actions (the squashed mean) for `n` observations, with the normaliser frozen.
   void act_deterministic(const float* obs, float* actions, int n) const;
-  /// Value estimates for `n` observations.
+  /// Value estimates for `n` observations, with the normaliser frozen.
   void values(const float* obs, float* out, int n) const;
 
   /// Writes the networks, log-std, normaliser, optimiser state, spec, config and `iteration` atomically
   /// (a temporary file, then rename).
   void save(const std::string& path, int iteration) const;
   /// Loads a checkpoint; a missing, corrupt or incompatible file (other layout_id or sizes) is a UserError.
-  /// Returns the iteration stored in it.
+  /// Restores the adaptive learning rate and the sampler state too, so training resumes where it stopped.
+  /// Returns the iteration stored in it. A rollout in progress is discarded.
   int load(const std::string& path);
 
   const PpoConfig& config() const;
   const PolicySpec& spec() const;
   double learning_rate() const;
   int num_envs() const;
+  /// A copy of the rollout's per-transition scalars as stored so far, for tests and logs.
+  RolloutScalars rollout_scalars() const;
 
  private:
   struct Impl;
@@ -106,8 +103,38 @@ class Ppo {
 /// Squashes pre-tanh actions into [low, high] (the same map the actor uses), for tests and tools.
 void squash_actions(const float* u, float* a, int n, const PolicySpec& spec);
 
+/// Added inside the log of the squash Jacobian, so that log pi stays finite where tanh saturates.
+inline constexpr double kSquashJacobianEps = 1e-6;
+
 /// log pi(a) of the squashed Gaussian at pre-squash sample u (one action vector of size spec.action_dim):
-/// sum_k [log N(u_k; mu_k, sigma_k) - log((high_k - low_k)/2 (1 - tanh(u_k)^2))].
+/// sum_k [log N(u_k; mu_k, sigma_k) - log((high_k - low_k)/2 (1 - tanh(u_k)^2) + kSquashJacobianEps)].
+/// log_std is used as given (no clamp).
 double squashed_gaussian_log_prob(const float* u, const float* mu, const float* log_std, const PolicySpec& spec);
+
+/// Monte Carlo entropy of the squashed Gaussian, -E[log pi(a)], over `samples` draws u ~ N(mu, exp(log_std))
+/// from a generator seeded with `seed`. For tests of the entropy figure.
+double squashed_gaussian_entropy_estimate(const float* mu, const float* log_std, const PolicySpec& spec, int samples,
+                                          std::uint64_t seed);
+
+/// Generalised advantage estimation over steps x envs arrays (row-major by step, dones 0/1), with
+/// V(s_T) = last_values (one per env):
+///   delta_t = r_t + gamma * V(s_{t+1}) * (1 - done_t) - V(s_t)
+///   A_t     = delta_t + gamma * lambda * (1 - done_t) * A_{t+1},   A_T = 0,   R_t = A_t + V(s_t).
+/// Writes the raw (not normalised) advantages and the returns. Ppo::compute_returns uses it.
+void compute_gae(const float* rewards, const float* values, const std::uint8_t* dones, const float* last_values,
+                 int steps, int envs, double gamma, double lam, float* advantages, float* returns);
+
+/// Median wall-clock cost of policy evaluation [microseconds], for `tandem bench policy`: a raw libtorch forward
+/// of an actor MLP (cfg.actor_hidden_dims) at batch 1 and 512, Ppo::act_deterministic at batch 1 and Ppo::act
+/// (sampling, critic, normaliser update, buffer write) at batch 512.
+struct PolicyTiming {
+  double raw_forward_us_b1 = 0.0;
+  double act_deterministic_us_b1 = 0.0;
+  double raw_forward_us_b512 = 0.0;
+  double act_us_b512 = 0.0;
+};
+
+/// Measures PolicyTiming with `repeats` timed calls per figure (after a warm-up), on cfg.num_threads threads.
+PolicyTiming time_policy(int obs_dim, int action_dim, const PpoConfig& cfg, int repeats);
 
 }  // namespace tandem

@@ -62,6 +62,12 @@ class Canvas {
   Canvas(const Canvas&) = delete;
   Canvas& operator=(const Canvas&) = delete;
 
+  /// Moves the world-to-pixel transform and the plot area to `layout` (a panel of a multi-panel figure); the
+  /// image keeps the size it was opened with.
+  void set_layout(const FigureLayout& layout) {
+    clip_to_plot(false);
+    layout_ = layout;
+  }
   /// Pixel coordinates of a world point.
   Vec2 px(const Vec2& world) const { return layout_.to_pixel(world); }
   const FigureLayout& layout() const { return layout_; }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "core/error.h"
 #include "viz/canvas.h"
 
 namespace tandem {
@@ -45,6 +46,8 @@ constexpr double kRolloutBoundsMargin = 1.0;  ///< [m] around everything drawn
 constexpr double kRolloutTitleV = 14.0;
 constexpr double kXLabelOffsetRolloutPx = 8.0;
 constexpr double kLegendGapPx = 20.0;
+constexpr double kComparisonPlotTotalPx = 2200.0;  ///< plot width shared by the panels of a comparison
+constexpr double kComparisonMinPanelPx = 420.0;    ///< narrowest plot width of one comparison panel
 constexpr Rgb kStaticBoxFill = rgb_hex(0x9e9e9e);
 constexpr Rgb kStaticBoxEdge = rgb_hex(0x5a5a5a);
 constexpr Rgb kMovingBox = rgb_hex(0x555555);
@@ -234,7 +237,10 @@ void draw_terrain_figure(const std::string& path, const CurriculumTerrain& terra
   c.finish();
 }
 
-FigureLayout rollout_figure_layout(const Scenario& scenario, const Trajectory& trajectory) {
+namespace {
+
+/// Everything a rollout figure shows, grown by kRolloutBoundsMargin.
+Rect rollout_bounds(const Scenario& scenario, const Trajectory& trajectory) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   Rect r{inf, inf, -inf, -inf};
   include(r, scenario.start.position());
@@ -251,21 +257,32 @@ FigureLayout rollout_figure_layout(const Scenario& scenario, const Trajectory& t
   }
   r.min_x -= kRolloutBoundsMargin, r.min_y -= kRolloutBoundsMargin;
   r.max_x += kRolloutBoundsMargin, r.max_y += kRolloutBoundsMargin;
-  const Vec2 legend = legend_size(rollout_legend(scenario, trajectory));
-  Margins margins = kRolloutMargins;
-  margins.right += kLegendGapPx + legend.x();
-  FigureLayout l = fit_layout(r, kRolloutPlotMaxWidthPx, kRolloutPlotMaxHeightPx, margins);
-  l.width = std::max(l.width, kRolloutMinWidthPx);
-  l.height = std::max(l.height, static_cast<int>(std::ceil(margins.top + legend.y() + kLegendGapPx)));
+  return r;
+}
+
+/// The legend of a figure of `panels` over `scenario`: the rollout legend of any panel with samples.
+std::vector<LegendEntry> comparison_legend(const Scenario& scenario, const std::vector<TitledTrajectory>& panels) {
+  for (const TitledTrajectory& p : panels)
+    if (!p.second.samples.empty()) return rollout_legend(scenario, p.second);
+  return rollout_legend(scenario, Trajectory{});
+}
+
+/// Panel 0 of a figure of `n` panels side by side over `world`, one legend on the right; the layout's width and
+/// height are the whole figure's. Panel k is this layout shifted right by k times `pitch` pixels.
+FigureLayout comparison_layout(const Rect& world, int n, const Vec2& legend, double& pitch) {
+  const double max_width = n == 1 ? kRolloutPlotMaxWidthPx
+                                  : std::max(kComparisonMinPanelPx, kComparisonPlotTotalPx / n);
+  FigureLayout l = fit_layout(world, max_width, kRolloutPlotMaxHeightPx, kRolloutMargins);
+  pitch = kRolloutMargins.left + l.world.width() * l.scale + kRolloutMargins.right;
+  l.width = std::max(static_cast<int>(std::ceil(n * pitch + kLegendGapPx + legend.x())), kRolloutMinWidthPx);
+  l.height = std::max(l.height, static_cast<int>(std::ceil(kRolloutMargins.top + legend.y() + kLegendGapPx)));
   return l;
 }
 
-void draw_rollout_figure(const std::string& path, const Scenario& scenario, const Trajectory& trajectory,
-                         double snapshot_every_s) {
-  const FigureLayout layout = rollout_figure_layout(scenario, trajectory);
-  Canvas c(path, layout);
+/// Static and moving boxes, footprints every `snapshot_every_s`, the paths, start and waypoints, clipped to the
+/// canvas's current plot area.
+void draw_scene(Canvas& c, const Scenario& scenario, const Trajectory& trajectory, double snapshot_every_s) {
   c.clip_to_plot(true);
-
   for (const Box& b : scenario.obstacles) c.polygon(box_corners(b), kStaticBoxFill, 1.0, kStaticBoxEdge, 1.0);
   for (const MovingBox& m : scenario.moving_obstacles) {
     if (m.keyframes.empty()) continue;
@@ -323,17 +340,57 @@ void draw_rollout_figure(const std::string& path, const Scenario& scenario, cons
     c.star(scenario.waypoints[i], goal ? kGoalStarPx : kWaypointStarPx, kWaypointFill, kWaypointEdge);
   }
   c.clip_to_plot(false);
-  c.axes(kXLabelOffsetRolloutPx);
+}
 
-  c.legend(c.plot_right() + kLegendGapPx, c.plot_top(), rollout_legend(scenario, trajectory));
-
+/// "boxes: 21.4 s trajectory, footprint every 5 s".
+std::string rollout_title(const Scenario& scenario, const Trajectory& trajectory, double snapshot_every_s) {
+  const auto& samples = trajectory.samples;
   const double duration = samples.empty() ? 0.0 : samples.back().t - samples.front().t;
   const std::string name = scenario.name.empty() ? std::string("rollout") : scenario.name;
   std::string title = name + ": " + format("%.1f", duration) + " s trajectory";
   if (!samples.empty())
     title += snapshot_every_s > 0.0 ? ", footprint every " + format("%g", snapshot_every_s) + " s"
                                     : ", footprint at start and end";
-  c.title(title, kRolloutTitleV);
+  return title;
+}
+
+}  // namespace
+
+FigureLayout rollout_figure_layout(const Scenario& scenario, const Trajectory& trajectory) {
+  double pitch = 0.0;
+  return comparison_layout(rollout_bounds(scenario, trajectory), 1,
+                           legend_size(rollout_legend(scenario, trajectory)), pitch);
+}
+
+void draw_rollout_figure(const std::string& path, const Scenario& scenario, const Trajectory& trajectory,
+                         double snapshot_every_s) {
+  draw_trajectory_comparison(path, scenario, {{rollout_title(scenario, trajectory, snapshot_every_s), trajectory}},
+                             snapshot_every_s);
+}
+
+void draw_trajectory_comparison(const std::string& path, const Scenario& scenario,
+                                const std::vector<TitledTrajectory>& panels, double snapshot_every_s) {
+  if (panels.empty()) throw UserError("cannot draw figure " + path + ": no trajectories to compare");
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  Rect world{inf, inf, -inf, -inf};
+  for (const TitledTrajectory& p : panels) {
+    const Rect r = rollout_bounds(scenario, p.second);
+    include(world, {r.min_x, r.min_y});
+    include(world, {r.max_x, r.max_y});
+  }
+  const std::vector<LegendEntry> legend = comparison_legend(scenario, panels);
+  double pitch = 0.0;
+  const FigureLayout first = comparison_layout(world, static_cast<int>(panels.size()), legend_size(legend), pitch);
+  Canvas c(path, first);
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    FigureLayout panel = first;
+    panel.origin_u += static_cast<double>(k) * pitch;
+    c.set_layout(panel);
+    draw_scene(c, scenario, panels[k].second, snapshot_every_s);
+    c.axes(kXLabelOffsetRolloutPx);
+    c.title(panels[k].first, kRolloutTitleV);
+  }
+  c.legend(c.plot_right() + kLegendGapPx, c.plot_top(), legend);
   c.finish();
 }
 

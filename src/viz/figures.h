@@ -1,8 +1,9 @@
 #pragma once
 // Figures a person can open: top-down pictures of the curriculum terrain with its paths and of a rollout
-// (boxes, waypoints as red stars, object path in black, agents in colour, system footprints), as PNG or SVG
-// chosen by the file extension. Drawn with cairo.
+// (boxes, waypoints as red stars, object path in black, agents in colour, system footprints), alone or several
+// side by side, as PNG or SVG chosen by the file extension. Drawn with cairo. Learning curves: viz/curves.h.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/geometry.h"
@@ -51,5 +52,14 @@ void draw_terrain_figure(const std::string& path, const CurriculumTerrain& terra
 /// footprint (both bases and the bar) every `snapshot_every_s` seconds.
 void draw_rollout_figure(const std::string& path, const Scenario& scenario, const Trajectory& trajectory,
                          double snapshot_every_s);
+
+/// A panel of a trajectory comparison: its title and the trajectory it draws.
+using TitledTrajectory = std::pair<std::string, Trajectory>;
+
+/// Draws trajectories over one scenario side by side (left to right, one panel each, same scale, titled), with
+/// one legend: each panel as draw_rollout_figure draws it (the paper's trajectory comparison figure). An empty
+/// list, a bad extension or an unwritable file is a UserError.
+void draw_trajectory_comparison(const std::string& path, const Scenario& scenario,
+                                const std::vector<TitledTrajectory>& panels, double snapshot_every_s = 5.0);
 
 }  // namespace tandem

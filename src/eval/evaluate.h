@@ -1,0 +1,53 @@
+#pragma once
+// `tandem eval`: a policy over N seeded trials of a scenario, run in lockstep so the policy sees a batch;
+// success, collisions, path lengths (over successful trials, as in the paper), time to goal, and the
+// measured decision rate of observation building plus policy on one core.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+#include "env/rollout.h"
+#include "scenarios/scenario.h"
+
+namespace tandem {
+
+/// A batched controller: `n` observations in, `n` x 6 actions out.
+using BatchPolicy = std::function<void(const float* obs, float* actions, int n)>;
+
+/// Mean and (population) standard deviation.
+struct MeanStd {
+  double mean = 0.0, std = 0.0;
+  int n = 0;
+};
+MeanStd mean_std(const std::vector<double>& v);
+
+/// What `evaluate` measures.
+struct EvalResult {
+  std::string scenario, method;
+  int trials = 0;
+  double duration_s = 0.0;
+  double bar_length = 0.0;
+  double success_rate = 0.0;
+  double collision_free_rate = 0.0;  ///< successes with no system-obstacle contact, over all trials
+  double control_rate_hz = 20.0;
+  double decisions_per_s = 0.0;      ///< observation + policy, batch 1, one core
+  MeanStd length_agent1, length_agent2, length_object, time_to_goal;  ///< over successful trials
+  std::vector<std::string> end_reasons;  ///< per trial
+  std::vector<RolloutResult> rollouts;   ///< per trial (kept for figures)
+  double wall_s = 0.0;
+};
+
+/// Runs `trials` episodes of `scenario` (trial k seeds its env with seed + k: start jitter, sensor and
+/// low-level noise), `threads` workers stepping the envs.
+EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPolicy& policy, const std::string& method,
+                    int trials, std::uint64_t seed, int threads);
+
+/// Decisions per second of observation building plus `policy` at batch 1 on one core, on `scenario`.
+double measure_decision_rate(const Config& cfg, const Scenario& scenario, const BatchPolicy& policy, int repeats);
+
+/// The JSON document of an evaluation (the schema in the README), without per-step samples.
+std::string eval_json(const EvalResult& r);
+
+}  // namespace tandem

@@ -1,0 +1,67 @@
+#include "rl/normalizer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace tandem {
+
+RunningNormalizer::RunningNormalizer(int dim) : mean_(dim, 0.0), var_(dim, 1.0) {
+  TANDEM_CHECK(dim > 0, "normaliser dimension must be positive");
+  refresh();
+}
+
+void RunningNormalizer::update(const float* x, int n) {
+  if (n <= 0) return;
+  const int d = dim();
+  std::vector<double> mean_x(d, 0.0), var_x(d, 0.0);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < d; ++k) mean_x[k] += x[static_cast<std::size_t>(i) * d + k];
+  for (double& m : mean_x) m /= n;
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < d; ++k) {
+      const double e = x[static_cast<std::size_t>(i) * d + k] - mean_x[k];
+      var_x[k] += e * e;
+    }
+  count_ += n;
+  const double rate = n / count_;
+  for (int k = 0; k < d; ++k) {
+    const double delta = mean_x[k] - mean_[k];
+    mean_[k] += rate * delta;
+    var_[k] += rate * (var_x[k] / n - var_[k] + delta * (mean_x[k] - mean_[k]));
+    var_[k] = std::max(var_[k], 0.0);
+  }
+  refresh();
+}
+
+void RunningNormalizer::normalize(const float* x, float* y, int n) const {
+  const int d = dim();
+  const auto clip = static_cast<float>(kClip);
+  for (int i = 0; i < n; ++i) {
+    const float* xi = x + static_cast<std::size_t>(i) * d;
+    float* yi = y + static_cast<std::size_t>(i) * d;
+    for (int k = 0; k < d; ++k) yi[k] = std::clamp((xi[k] - mean_f_[k]) / denom_f_[k], -clip, clip);
+  }
+}
+
+void RunningNormalizer::set_state(std::vector<double> mean, std::vector<double> var, double count) {
+  TANDEM_CHECK(static_cast<int>(mean.size()) == dim() && static_cast<int>(var.size()) == dim(),
+               "normaliser state of the wrong size");
+  mean_ = std::move(mean);
+  var_ = std::move(var);
+  count_ = count;
+  refresh();
+}
+
+void RunningNormalizer::refresh() {
+  const int d = dim();
+  mean_f_.resize(d);
+  denom_f_.resize(d);
+  for (int k = 0; k < d; ++k) {
+    mean_f_[k] = static_cast<float>(mean_[k]);
+    denom_f_[k] = static_cast<float>(std::sqrt(var_[k]) + kEps);
+  }
+}
+
+}  // namespace tandem

@@ -1,0 +1,80 @@
+// The torch-free parts of rl/ppo.h: the squash map, the squashed-Gaussian log-density and entropy, and GAE.
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "core/error.h"
+#include "rl/ppo.h"
+
+namespace tandem {
+namespace {
+
+const double kHalfLog2Pi = 0.5 * std::log(2.0 * std::numbers::pi);
+
+void check_spec_range(const PolicySpec& spec) {
+  TANDEM_CHECK(spec.action_dim > 0, "policy spec without actions");
+  TANDEM_CHECK(static_cast<int>(spec.action_low.size()) == spec.action_dim &&
+                   static_cast<int>(spec.action_high.size()) == spec.action_dim,
+               "action_low/action_high must have action_dim entries");
+}
+
+}  // namespace
+
+void squash_actions(const float* u, float* a, int n, const PolicySpec& spec) {
+  check_spec_range(spec);
+  const int d = spec.action_dim;
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < d; ++k) {
+      const std::size_t j = static_cast<std::size_t>(i) * d + k;
+      const float lo = spec.action_low[k], hi = spec.action_high[k];
+      a[j] = lo + (std::tanh(u[j]) + 1.0f) * 0.5f * (hi - lo);
+    }
+}
+
+double squashed_gaussian_log_prob(const float* u, const float* mu, const float* log_std, const PolicySpec& spec) {
+  check_spec_range(spec);
+  double logp = 0.0;
+  for (int k = 0; k < spec.action_dim; ++k) {
+    const double sigma = std::exp(static_cast<double>(log_std[k]));
+    const double z = (static_cast<double>(u[k]) - mu[k]) / sigma;
+    const double t = std::tanh(static_cast<double>(u[k]));
+    const double half_range = 0.5 * (static_cast<double>(spec.action_high[k]) - spec.action_low[k]);
+    logp += -0.5 * z * z - log_std[k] - kHalfLog2Pi;
+    logp -= std::log(half_range * (1.0 - t * t) + kSquashJacobianEps);
+  }
+  return logp;
+}
+
+double squashed_gaussian_entropy_estimate(const float* mu, const float* log_std, const PolicySpec& spec, int samples,
+                                          std::uint64_t seed) {
+  check_spec_range(spec);
+  TANDEM_CHECK(samples > 0, "entropy estimate needs samples");
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<float> u(spec.action_dim);
+  double sum = 0.0;
+  for (int s = 0; s < samples; ++s) {
+    for (int k = 0; k < spec.action_dim; ++k)
+      u[k] = static_cast<float>(mu[k] + std::exp(static_cast<double>(log_std[k])) * normal(rng));
+    sum += squashed_gaussian_log_prob(u.data(), mu, log_std, spec);
+  }
+  return -sum / samples;
+}
+
+void compute_gae(const float* rewards, const float* values, const std::uint8_t* dones, const float* last_values,
+                 int steps, int envs, double gamma, double lam, float* advantages, float* returns) {
+  for (int e = 0; e < envs; ++e) {
+    double advantage = 0.0;  // A_{t+1}; A_T = 0
+    for (int t = steps - 1; t >= 0; --t) {
+      const std::size_t j = static_cast<std::size_t>(t) * envs + e;
+      const double next_value = t == steps - 1 ? last_values[e] : values[j + envs];
+      const double not_done = dones[j] ? 0.0 : 1.0;
+      const double delta = rewards[j] + gamma * next_value * not_done - values[j];
+      advantage = delta + gamma * lam * not_done * advantage;
+      advantages[j] = static_cast<float>(advantage);
+      returns[j] = static_cast<float>(advantage + values[j]);
+    }
+  }
+}
+
+}  // namespace tandem

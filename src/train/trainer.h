@@ -1,0 +1,49 @@
+#pragma once
+// `tandem train`: PPO on the curriculum, one progress line per iteration, a CSV log of the same figures,
+// atomic checkpoints every save_interval iterations and at the end, resume from the latest checkpoint
+// (iteration count and curriculum levels continue), and a clean stop with a checkpoint on request.
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+
+namespace tandem {
+
+/// One row of the training log (also the progress line).
+struct TrainLogRow {
+  int iteration = 0;
+  double mean_return = 0.0;         ///< over episodes finished this iteration
+  double mean_episode_length_s = 0.0;
+  double success_rate = 0.0;        ///< goal reached, over episodes finished this iteration
+  double mean_level = 0.0;          ///< curriculum level, mean over envs
+  int episodes = 0;
+  std::vector<double> term_means;   ///< per reward term, mean episode sum
+  double value_loss = 0.0, surrogate_loss = 0.0, entropy = 0.0, kl = 0.0, learning_rate = 0.0, mean_std = 0.0;
+  double env_steps_per_s = 0.0;     ///< high-level env steps per second during collection
+  double update_s = 0.0, collect_s = 0.0;
+  double elapsed_s = 0.0, eta_s = 0.0;
+  double peak_rss_mib = 0.0;
+  int invalid_action_resets = 0, diverged_resets = 0;
+};
+
+/// What a training run needs beside the config.
+struct TrainOptions {
+  std::string out_dir;        ///< runs/NAME: config copy, log.csv, checkpoints
+  bool resume = false;        ///< continue from out_dir/latest.pt
+  int max_iterations = 0;     ///< 0: the config's train.max_iterations
+  const std::atomic<bool>* stop = nullptr;  ///< set by a signal handler: stop after this iteration
+  bool quiet = false;         ///< no progress lines (tests)
+};
+
+/// The observation-layout id stored in checkpoints; a policy trained for another layout is refused.
+std::string carry_layout_id(const Config& cfg);
+
+/// Runs training; returns the rows it logged. Bad options (no checkpoint to resume) are UserErrors.
+std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt);
+
+/// Column names of log.csv, in order.
+std::vector<std::string> train_log_columns(const std::vector<std::string>& term_names);
+
+}  // namespace tandem

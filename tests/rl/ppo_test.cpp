@@ -1,0 +1,447 @@
+#include "rl/ppo.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <random>
+
+#include "core/error.h"
+#include "rl/normalizer.h"
+
+namespace tandem {
+namespace {
+
+/// Small nets on one thread, so the suite stays fast and deterministic.
+PpoConfig small_config() {
+  PpoConfig c;
+  c.actor_hidden_dims = {32, 32};
+  c.critic_hidden_dims = {32, 32};
+  c.num_steps_per_env = 4;
+  c.num_learning_epochs = 2;
+  c.num_mini_batches = 2;
+  c.num_threads = 1;
+  return c;
+}
+
+PolicySpec make_spec(int obs_dim, int action_dim, const std::string& layout = "test-v1") {
+  PolicySpec s;
+  s.obs_dim = obs_dim;
+  s.action_dim = action_dim;
+  s.action_low.assign(action_dim, -1.0f);
+  s.action_high.assign(action_dim, 1.0f);
+  s.layout_id = layout;
+  return s;
+}
+
+std::vector<float> random_vector(std::size_t n, std::mt19937& rng, float scale = 1.0f) {
+  std::uniform_real_distribution<float> u(-scale, scale);
+  std::vector<float> v(n);
+  for (float& x : v) x = u(rng);
+  return v;
+}
+
+/// One act / process_env_step x num_steps_per_env, compute_returns, update, with rewards from `reward_of`.
+template <typename RewardFn>
+PpoUpdateStats run_iteration(Ppo& ppo, std::mt19937& rng, RewardFn&& reward_of, double* mean_reward = nullptr) {
+  const int n = ppo.num_envs(), d = ppo.spec().obs_dim, a = ppo.spec().action_dim;
+  std::vector<float> actions(static_cast<std::size_t>(n) * a), rewards(n);
+  std::vector<std::uint8_t> dones(n, 1);
+  double reward_sum = 0.0;
+  for (int s = 0; s < ppo.config().num_steps_per_env; ++s) {
+    const std::vector<float> obs = random_vector(static_cast<std::size_t>(n) * d, rng);
+    ppo.act(obs.data(), actions.data());
+    for (int i = 0; i < n; ++i) reward_sum += rewards[i] = reward_of(&actions[static_cast<std::size_t>(i) * a]);
+    ppo.process_env_step(rewards.data(), dones.data(), nullptr);
+  }
+  if (mean_reward) *mean_reward = reward_sum / (static_cast<double>(n) * ppo.config().num_steps_per_env);
+  const std::vector<float> last = random_vector(static_cast<std::size_t>(n) * d, rng);
+  ppo.compute_returns(last.data());
+  return ppo.update();
+}
+
+float zero_reward(const float*) { return 0.0f; }
+
+std::string temp_file(const std::string& name) { return ::testing::TempDir() + "tandem_rl_" + name; }
+
+template <typename Fn>
+void expect_user_error(Fn&& fn, const std::string& substring) {
+  try {
+    fn();
+    ADD_FAILURE() << "no UserError; expected one mentioning '" << substring << "'";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find(substring), std::string::npos) << e.what();
+  }
+}
+
+TEST(ComputeGae, MatchesHandComputedValuesWithDoneAndBootstrap) {
+  // steps 3 x envs 2, row-major by step; gamma 0.9, lambda 0.8 (gamma * lambda = 0.72).
+  const float rewards[] = {1.0f, -1.0f, 0.0f, 0.5f, 2.0f, 0.0f};
+  const float values[] = {0.5f, 0.0f, 1.0f, 0.2f, 1.5f, -0.4f};
+  const std::uint8_t dones[] = {0, 0, 1, 0, 0, 1};
+  const float last_values[] = {2.0f, 10.0f};
+  float adv[6], ret[6];
+  compute_gae(rewards, values, dones, last_values, 3, 2, 0.9, 0.8, adv, ret);
+  // env 0 (done at t = 1, bootstrapped from V = 2 at the end):
+  //   t2: delta = 2 + 0.9 * 2 - 1.5 = 2.3, A = 2.3;  t1: delta = 0 - 1 = -1 (done), A = -1;
+  //   t0: delta = 1 + 0.9 * 1 - 0.5 = 1.4, A = 1.4 + 0.72 * (-1) = 0.68.
+  // env 1 (done at the last step, so V = 10 is ignored):
+  //   t2: delta = 0 + 0.4 = 0.4, A = 0.4;  t1: delta = 0.5 + 0.9 * (-0.4) - 0.2 = -0.06, A = -0.06 + 0.72 * 0.4 = 0.228;
+  //   t0: delta = -1 + 0.9 * 0.2 = -0.82, A = -0.82 + 0.72 * 0.228 = -0.65584.
+  const float want_adv[] = {0.68f, -0.65584f, -1.0f, 0.228f, 2.3f, 0.4f};
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_NEAR(adv[j], want_adv[j], 1e-6) << j;
+    EXPECT_NEAR(ret[j], want_adv[j] + values[j], 1e-6) << j;
+  }
+}
+
+TEST(ComputeGae, LambdaOneGivesDiscountedReturnsWithBootstrap) {
+  const float rewards[] = {1.0f, 2.0f, 3.0f};
+  const float values[] = {0.3f, -0.7f, 1.1f};
+  const std::uint8_t dones[] = {0, 0, 0};
+  const float last_value = 4.0f;
+  float adv[3], ret[3];
+  compute_gae(rewards, values, dones, &last_value, 3, 1, 0.5, 1.0, adv, ret);
+  EXPECT_NEAR(ret[2], 3.0 + 0.5 * 4.0, 1e-6);
+  EXPECT_NEAR(ret[1], 2.0 + 0.5 * 5.0, 1e-6);
+  EXPECT_NEAR(ret[0], 1.0 + 0.5 * 4.5, 1e-6);
+}
+
+TEST(SquashedGaussian, SquashMapsOntoTheActionRange) {
+  PolicySpec s = make_spec(1, 2);
+  s.action_low = {-1.0f, 0.0f};
+  s.action_high = {1.0f, 4.0f};
+  const float u[] = {0.0f, 0.0f, 20.0f, -20.0f, 0.5f, 0.5f};
+  float a[6];
+  squash_actions(u, a, 3, s);
+  EXPECT_FLOAT_EQ(a[0], 0.0f);
+  EXPECT_FLOAT_EQ(a[1], 2.0f);
+  EXPECT_FLOAT_EQ(a[2], 1.0f);
+  EXPECT_FLOAT_EQ(a[3], 0.0f);
+  EXPECT_NEAR(a[4], std::tanh(0.5), 1e-6);
+  EXPECT_NEAR(a[5], 2.0 * (std::tanh(0.5) + 1.0), 1e-6);
+}
+
+TEST(SquashedGaussian, LogProbMatchesHandFormula) {
+  PolicySpec s = make_spec(1, 2);
+  s.action_low = {-1.0f, 0.0f};
+  s.action_high = {1.0f, 4.0f};
+  const float u[] = {0.5f, -1.0f}, mu[] = {0.2f, 0.0f};
+  const float log_std[] = {static_cast<float>(std::log(0.5)), 0.0f};
+  // k0: z = 0.6:  -0.18 + log 2 - log(2 pi)/2 - log(1 (1 - tanh(0.5)^2) + 1e-6) = -0.16556361
+  // k1: z = -1:   -0.5 - log(2 pi)/2 - log(2 (1 - tanh(1)^2) + 1e-6)             = -1.24452524
+  EXPECT_NEAR(squashed_gaussian_log_prob(u, mu, log_std, s), -1.4100888536, 1e-6);
+  const float zero = 0.0f;
+  EXPECT_NEAR(squashed_gaussian_log_prob(&zero, &zero, &zero, make_spec(1, 1)), -0.9189395332, 1e-7);
+}
+
+TEST(SquashedGaussian, EntropyEstimateMatchesNumericalIntegration) {
+  PolicySpec s = make_spec(1, 1);
+  s.action_low = {-0.5f};
+  s.action_high = {1.5f};
+  const float mu = 0.4f, log_std = static_cast<float>(std::log(0.6));
+  const double sigma = std::exp(static_cast<double>(log_std));
+  const double low = s.action_low[0], range = s.action_high[0] - s.action_low[0];
+  // -int p(a) log p(a) da over (low, high) by the midpoint rule, with the change of variables
+  // p(a) = N(u(a); mu, sigma) / |da/du|,  u(a) = atanh(y),  y = 2 (a - low) / range - 1,  da/du = range/2 (1 - y^2).
+  const int cells = 200000;
+  const double h = range / cells;
+  double entropy = 0.0;
+  for (int i = 0; i < cells; ++i) {
+    const double y = 2.0 * ((low + (i + 0.5) * h) - low) / range - 1.0;
+    const double u = std::atanh(y);
+    const double z = (u - mu) / sigma;
+    const double p = std::exp(-0.5 * z * z) / (sigma * std::sqrt(2.0 * std::numbers::pi)) / (0.5 * range * (1.0 - y * y));
+    if (p > 0.0) entropy -= p * std::log(p) * h;
+  }
+  const double estimate = squashed_gaussian_entropy_estimate(&mu, &log_std, s, 200000, 11);
+  EXPECT_NEAR(estimate, entropy, 2e-2);
+  EXPECT_LT(entropy, 0.5 * std::log(2.0 * std::numbers::pi * std::numbers::e * sigma * sigma));  // the squash shrinks it
+}
+
+TEST(RunningNormalizer, MatchesTwoPassStatisticsAndClips) {
+  const int dim = 3;
+  RunningNormalizer norm(dim);
+  std::mt19937 rng(2);
+  std::normal_distribution<float> g(0.0f, 1.0f);
+  std::vector<float> all;
+  for (int n : {1, 5, 17, 64, 3}) {
+    std::vector<float> batch(static_cast<std::size_t>(n) * dim);
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < dim; ++k) batch[static_cast<std::size_t>(i) * dim + k] = 2.0f + (k + 1) * g(rng);
+    norm.update(batch.data(), n);
+    all.insert(all.end(), batch.begin(), batch.end());
+  }
+  const int total = static_cast<int>(all.size()) / dim;
+  EXPECT_EQ(norm.count(), total);
+  for (int k = 0; k < dim; ++k) {
+    double mean = 0.0, var = 0.0;
+    for (int i = 0; i < total; ++i) mean += all[static_cast<std::size_t>(i) * dim + k];
+    mean /= total;
+    for (int i = 0; i < total; ++i) var += std::pow(all[static_cast<std::size_t>(i) * dim + k] - mean, 2);
+    var /= total;
+    EXPECT_NEAR(norm.mean()[k], mean, 1e-9);
+    EXPECT_NEAR(norm.var()[k], var, 1e-9);
+  }
+  const float far[] = {1e6f, -1e6f, static_cast<float>(norm.mean()[2])};
+  float y[3];
+  norm.normalize(far, y, 1);
+  EXPECT_FLOAT_EQ(y[0], 5.0f);
+  EXPECT_FLOAT_EQ(y[1], -5.0f);
+  EXPECT_NEAR(y[2], 0.0f, 1e-5);
+}
+
+TEST(Ppo, TimeOutBootstrapAddsDiscountedValue) {
+  PpoConfig c = small_config();
+  c.gamma = 0.9;
+  Ppo ppo(c, make_spec(3, 2), 2, 1);
+  std::mt19937 rng(1);
+  const std::vector<float> obs = random_vector(6, rng);
+  float actions[4];
+  ppo.act(obs.data(), actions);
+  const float rewards[] = {1.0f, 1.0f};
+  const std::uint8_t dones[] = {1, 1}, time_outs[] = {1, 0};
+  ppo.process_env_step(rewards, dones, time_outs);
+  const RolloutScalars r = ppo.rollout_scalars();
+  ASSERT_EQ(r.steps, 1);
+  EXPECT_NE(r.values[0], 0.0f);
+  EXPECT_FLOAT_EQ(r.rewards[0], 1.0f + 0.9f * r.values[0]);
+  EXPECT_FLOAT_EQ(r.rewards[1], 1.0f);
+  EXPECT_EQ(r.dones[0], 1);
+}
+
+TEST(Ppo, ComputeReturnsIsGaeOnTheBufferWithNormalisedAdvantages) {
+  PpoConfig c = small_config();
+  const int envs = 3;
+  Ppo ppo(c, make_spec(2, 1), envs, 4);
+  std::mt19937 rng(4);
+  float actions[envs];
+  for (int s = 0; s < c.num_steps_per_env; ++s) {
+    const std::vector<float> obs = random_vector(2 * envs, rng);
+    ppo.act(obs.data(), actions);
+    const std::vector<float> rewards = random_vector(envs, rng);
+    const std::uint8_t dones[envs] = {0, static_cast<std::uint8_t>(s == 1), 0};
+    ppo.process_env_step(rewards.data(), dones, nullptr);
+  }
+  const std::vector<float> last = random_vector(2 * envs, rng);
+  float last_values[envs];
+  ppo.values(last.data(), last_values, envs);
+  ppo.compute_returns(last.data());
+  const RolloutScalars r = ppo.rollout_scalars();
+  const int n = c.num_steps_per_env * envs;
+  std::vector<float> adv(n), ret(n);
+  compute_gae(r.rewards.data(), r.values.data(), r.dones.data(), last_values, c.num_steps_per_env, envs, c.gamma,
+              c.lam, adv.data(), ret.data());
+  double mean = 0.0, var = 0.0;
+  for (float x : adv) mean += x;
+  mean /= n;
+  for (float x : adv) var += (x - mean) * (x - mean);
+  const double sd = std::sqrt(var / (n - 1));
+  for (int j = 0; j < n; ++j) {
+    EXPECT_NEAR(r.returns[j], ret[j], 1e-6) << j;
+    EXPECT_NEAR(r.advantages[j], (adv[j] - mean) / sd, 1e-5) << j;
+  }
+}
+
+TEST(Ppo, BanditLearnsTheBestAction) {
+  // One-step bandit: reward -(a - 0.3)^2 whatever the observation; the squashed mean must move to 0.3.
+  PpoConfig c = small_config();
+  c.num_steps_per_env = 1;
+  c.num_learning_epochs = 5;
+  c.num_mini_batches = 4;
+  const int envs = 64, iterations = 40;
+  Ppo ppo(c, make_spec(1, 1), envs, 3);
+  std::mt19937 rng(3);
+  const auto reward = [](const float* a) { return -(a[0] - 0.3f) * (a[0] - 0.3f); };
+  double first = 0.0, last = 0.0, mean_reward = 0.0, first_value_loss = 0.0;
+  PpoUpdateStats stats;
+  for (int it = 0; it < iterations; ++it) {
+    stats = run_iteration(ppo, rng, reward, &mean_reward);
+    if (it == 0) first_value_loss = stats.value_loss;
+    if (it < 5) first += mean_reward / 5;
+    if (it >= iterations - 5) last += mean_reward / 5;
+  }
+  const float probes[] = {-0.8f, 0.0f, 0.9f};
+  float a[3];
+  ppo.act_deterministic(probes, a, 3);
+  for (float x : a) EXPECT_NEAR(x, 0.3f, 0.1f);
+  EXPECT_GT(last, first + 0.1) << "mean reward " << first << " -> " << last;
+  EXPECT_LT(stats.value_loss, first_value_loss);
+  EXPECT_LT(stats.mean_std, c.init_noise_std);
+  EXPECT_TRUE(std::isfinite(stats.entropy) && std::isfinite(stats.kl));
+}
+
+TEST(Ppo, CheckpointRoundTripRestoresPolicyAndTraining) {
+  const PpoConfig c = small_config();
+  const PolicySpec s = make_spec(5, 2);
+  const int envs = 4;
+  Ppo a(c, s, envs, 1);
+  std::mt19937 rng(9);
+  run_iteration(a, rng, zero_reward);
+  run_iteration(a, rng, [](const float* x) { return x[0]; });
+  const std::string path = temp_file("roundtrip.pt");
+  a.save(path, 7);
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+
+  Ppo b(c, s, envs, 12345);
+  EXPECT_EQ(b.load(path), 7);
+  EXPECT_EQ(b.learning_rate(), a.learning_rate());
+  const std::vector<float> obs = random_vector(envs * 5, rng, 3.0f);
+  std::vector<float> act_a(envs * 2), act_b(envs * 2), v_a(envs), v_b(envs);
+  a.act_deterministic(obs.data(), act_a.data(), envs);
+  b.act_deterministic(obs.data(), act_b.data(), envs);
+  a.values(obs.data(), v_a.data(), envs);
+  b.values(obs.data(), v_b.data(), envs);
+  EXPECT_EQ(act_a, act_b);
+  EXPECT_EQ(v_a, v_b);
+
+  // Adam state, normaliser and sampler state came along: training goes on identically.
+  std::mt19937 rng_a(5), rng_b(5);
+  const auto reward = [](const float* x) { return -x[1]; };
+  const PpoUpdateStats sa = run_iteration(a, rng_a, reward), sb = run_iteration(b, rng_b, reward);
+  EXPECT_EQ(sa.value_loss, sb.value_loss);
+  a.act_deterministic(obs.data(), act_a.data(), envs);
+  b.act_deterministic(obs.data(), act_b.data(), envs);
+  EXPECT_EQ(act_a, act_b);
+  std::filesystem::remove(path);
+}
+
+TEST(Ppo, LoadRefusesMissingCorruptAndIncompatibleCheckpoints) {
+  const PpoConfig c = small_config();
+  const PolicySpec s = make_spec(5, 2);
+  Ppo a(c, s, 2, 1);
+  const std::string path = temp_file("compat.pt");
+  a.save(path, 3);
+
+  Ppo b(c, s, 2, 2);
+  std::vector<float> before(4), after(4);
+  const std::vector<float> obs(10, 0.5f);
+  b.act_deterministic(obs.data(), before.data(), 2);
+
+  expect_user_error([&] { b.load(temp_file("does_not_exist.pt")); }, "does_not_exist.pt");
+
+  const std::string junk = temp_file("junk.pt");
+  {
+    std::ofstream out(junk, std::ios::binary);
+    std::mt19937 rng(1);
+    for (int i = 0; i < 4096; ++i) out.put(static_cast<char>(rng() & 0xff));
+  }
+  expect_user_error([&] { b.load(junk); }, "junk.pt");
+
+  const std::string truncated = temp_file("truncated.pt");
+  {
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(truncated, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  }
+  expect_user_error([&] { b.load(truncated); }, "truncated.pt");
+
+  Ppo other_layout(c, make_spec(5, 2, "other-v2"), 2, 1);
+  expect_user_error([&] { other_layout.load(path); }, "layout_id");
+  Ppo other_obs(c, make_spec(6, 2), 2, 1);
+  expect_user_error([&] { other_obs.load(path); }, "obs_dim");
+  PpoConfig wider = c;
+  wider.actor_hidden_dims = {64, 32};
+  Ppo other_net(wider, s, 2, 1);
+  expect_user_error([&] { other_net.load(path); }, "actor_hidden_dims");
+
+  b.act_deterministic(obs.data(), after.data(), 2);
+  EXPECT_EQ(before, after) << "a failed load must leave the policy as it was";
+  EXPECT_EQ(b.load(path), 3);
+  for (const auto& f : {path, junk, truncated}) std::filesystem::remove(f);
+}
+
+TEST(Ppo, LogStdStaysFiniteAndClampedUnderHugeEntropyCoefficients) {
+  for (const double coef : {100.0, -100.0}) {
+    PpoConfig c = small_config();
+    c.entropy_coef = coef;
+    c.schedule = "fixed";
+    c.learning_rate = 1e-2;
+    c.min_log_std = -0.3;
+    c.max_log_std = 0.1;
+    Ppo ppo(c, make_spec(3, 2), 4, 6);
+    std::mt19937 rng(6);
+    PpoUpdateStats stats;
+    for (int it = 0; it < 15; ++it) {
+      stats = run_iteration(ppo, rng, zero_reward);
+      ASSERT_TRUE(std::isfinite(stats.mean_std) && std::isfinite(stats.entropy)) << coef;
+      ASSERT_LE(stats.mean_std, std::exp(c.max_log_std) + 1e-6);
+      ASSERT_GE(stats.mean_std, std::exp(c.min_log_std) - 1e-6);
+    }
+    EXPECT_NEAR(stats.mean_std, std::exp(coef > 0 ? c.max_log_std : c.min_log_std), 1e-5) << coef;
+  }
+}
+
+TEST(Ppo, SameSeedSameNumbers) {
+  const PpoConfig c = small_config();
+  const PolicySpec s = make_spec(4, 3);
+  Ppo a(c, s, 3, 21), b(c, s, 3, 21), other(c, s, 3, 22);
+  std::mt19937 rng(0);
+  const std::vector<float> obs = random_vector(12, rng);
+  std::vector<float> act_a(9), act_b(9), act_o(9);
+  a.act(obs.data(), act_a.data());
+  b.act(obs.data(), act_b.data());
+  other.act(obs.data(), act_o.data());
+  EXPECT_EQ(act_a, act_b);
+  EXPECT_NE(act_a, act_o);
+  for (float x : act_a) EXPECT_TRUE(x > -1.0f && x < 1.0f);
+
+  Ppo p(c, s, 3, 8), q(c, s, 3, 8);
+  std::mt19937 rng_p(1), rng_q(1);
+  const auto reward = [](const float* x) { return x[0] - x[2]; };
+  for (int it = 0; it < 2; ++it) {
+    const PpoUpdateStats sp = run_iteration(p, rng_p, reward), sq = run_iteration(q, rng_q, reward);
+    EXPECT_EQ(sp.surrogate_loss, sq.surrogate_loss);
+    EXPECT_EQ(sp.learning_rate, sq.learning_rate);
+  }
+  p.act(obs.data(), act_a.data());
+  q.act(obs.data(), act_b.data());
+  EXPECT_EQ(act_a, act_b);
+}
+
+TEST(Ppo, BadConfigIsAUserError) {
+  PpoConfig c = small_config();
+  c.activation = "sigmoid";
+  expect_user_error([&] { Ppo(c, make_spec(2, 1), 2, 0); }, "activation");
+  c = small_config();
+  c.num_mini_batches = 9;  // 4 steps x 2 envs = 8 transitions
+  expect_user_error([&] { Ppo(c, make_spec(2, 1), 2, 0); }, "num_mini_batches");
+}
+
+void act_past_the_rollout_length() {
+  const PpoConfig c = small_config();
+  Ppo ppo(c, make_spec(2, 1), 1, 0);
+  const float obs[2] = {0.1f, 0.2f}, reward = 0.0f;
+  const std::uint8_t done = 0;
+  float a;
+  for (int s = 0; s <= c.num_steps_per_env; ++s) {
+    ppo.act(obs, &a);
+    ppo.process_env_step(&reward, &done, nullptr);
+  }
+}
+
+TEST(PpoDeathTest, ActingPastTheRolloutLengthIsABug) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_DEATH(act_past_the_rollout_length(), "rollout buffer full");
+}
+
+TEST(PolicyTiming, PrintsMicroseconds) {
+  // The paper's [128, 128, 128] nets on one thread: with libgomp's default active wait, two torch threads on a
+  // core shared with another process run a batch-512 forward ~30x slower, which would make this test slow.
+  PpoConfig c;
+  c.num_threads = 1;
+  const PolicyTiming t = time_policy(313, 6, c, 100);
+  std::printf("[ timing ] obs 313, act 6, MLP [128,128,128], %d threads: raw forward b1 %.1f us, "
+              "act_deterministic b1 %.1f us, raw forward b512 %.1f us, act b512 %.1f us\n",
+              c.num_threads, t.raw_forward_us_b1, t.act_deterministic_us_b1, t.raw_forward_us_b512, t.act_us_b512);
+  EXPECT_GT(t.raw_forward_us_b1, 0.0);
+  EXPECT_GT(t.act_deterministic_us_b1, 0.0);
+  EXPECT_GT(t.raw_forward_us_b512, 0.0);
+  EXPECT_GT(t.act_us_b512, 0.0);
+}
+
+}  // namespace
+}  // namespace tandem

@@ -1,0 +1,116 @@
+#include "train/trainer.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.h"
+#include "support/test_config.h"
+
+namespace fs = std::filesystem;
+
+namespace tandem {
+namespace {
+
+// A tiny flat curriculum: 2 obstacle-free levels, short paths, few envs; an easy task for a short run.
+Config tiny_config() {
+  Config c = testing::small_config();
+  c.terrain.N_C = 2;
+  c.terrain.D_max = 0.0;
+  c.terrain.rows = 1;
+  c.paths.n_p = 150;
+  c.paths.N_P = 60;
+  c.paths.l_min = 2.0;
+  c.paths.l_max = 4.0;
+  c.curriculum.init_max_level = 0;
+  c.terminations.episode_length_s = 12.0;
+  c.num_envs = 32;
+  c.num_threads = 2;
+  c.ppo.num_steps_per_env = 24;
+  c.train.save_interval = 5;
+  c.source = "";
+  return c;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("tandem_trainer_test_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+TEST(Trainer, LayoutIdNamesTheObservation) {
+  EXPECT_EQ(carry_layout_id(testing::paper_config()), "carry-v1:obs313:hmap14x21@0.3:act6");
+}
+
+TEST(Trainer, LogsCheckpointsAndResumesTheSameCurve) {
+  const Config cfg = tiny_config();
+  const fs::path dir = fresh_dir("resume");
+  TrainOptions opt;
+  opt.out_dir = dir.string();
+  opt.max_iterations = 6;
+  opt.quiet = true;
+  const auto rows = train_policy(cfg, opt);
+  ASSERT_EQ(rows.size(), 6u);
+  EXPECT_EQ(rows.back().iteration, 6);
+  EXPECT_TRUE(fs::exists(dir / "latest.pt"));
+  EXPECT_TRUE(fs::exists(dir / "model_5.pt"));
+  EXPECT_TRUE(fs::exists(dir / "model_6.pt"));
+  EXPECT_TRUE(fs::exists(dir / "curriculum_levels.txt"));
+  opt.resume = true;
+  opt.max_iterations = 8;
+  const auto more = train_policy(cfg, opt);
+  ASSERT_EQ(more.size(), 2u);
+  EXPECT_EQ(more.front().iteration, 7) << "the iteration count continues";
+  std::ifstream log(dir / "log.csv");
+  std::string line;
+  int lines = 0;
+  while (std::getline(log, line)) ++lines;
+  EXPECT_EQ(lines, 1 + 8) << "header plus one row per iteration, none repeated";
+}
+
+TEST(Trainer, ResumeWithoutACheckpointIsAUserError) {
+  TrainOptions opt;
+  opt.out_dir = fresh_dir("nothing").string();
+  opt.resume = true;
+  opt.quiet = true;
+  EXPECT_THROW(train_policy(tiny_config(), opt), UserError);
+}
+
+TEST(Trainer, StopFlagEndsTheRunWithACheckpoint) {
+  std::atomic<bool> stop{true};
+  TrainOptions opt;
+  opt.out_dir = fresh_dir("stop").string();
+  opt.max_iterations = 50;
+  opt.stop = &stop;
+  opt.quiet = true;
+  const auto rows = train_policy(tiny_config(), opt);
+  EXPECT_EQ(rows.size(), 1u);
+  EXPECT_TRUE(fs::exists(fs::path(opt.out_dir) / "latest.pt"));
+}
+
+TEST(Trainer, ATinyBudgetLearnsToReachShortGoals) {
+  const Config cfg = tiny_config();
+  TrainOptions opt;
+  opt.out_dir = fresh_dir("learn").string();
+  opt.max_iterations = 40;
+  opt.quiet = true;
+  const auto rows = train_policy(cfg, opt);
+  // Episode-weighted means over a window of iterations.
+  auto window = [&](int from, int to, double TrainLogRow::*field) {
+    double s = 0.0;
+    int n = 0;
+    for (const TrainLogRow& r : rows)
+      if (r.iteration >= from && r.iteration <= to) {
+        s += r.*field * r.episodes;
+        n += r.episodes;
+      }
+    return n ? s / n : 0.0;
+  };
+  const double early = window(1, 10, &TrainLogRow::success_rate), late = window(31, 40, &TrainLogRow::success_rate);
+  EXPECT_GT(late, early + 0.3) << "success early " << early << ", late " << late;
+  EXPECT_GT(window(31, 40, &TrainLogRow::mean_return), window(1, 10, &TrainLogRow::mean_return));
+}
+
+}  // namespace
+}  // namespace tandem
