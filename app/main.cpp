@@ -138,70 +138,6 @@ int run_terrain(const std::string& config_path, const std::string& out_dir, int 
   return 0;
 }
 
-// ---- tandem rollout -----------------------------------------------------------------------------------
-int run_rollout_verb(const std::string& config_path, const std::string& scenario_path, const std::string& out_dir,
-                     std::uint64_t seed, double duration, double snapshot_s) {
-  const Config cfg = load_config(config_path);
-  Scenario sc = load_scenario(scenario_path);
-  if (duration > 0.0) sc.duration_s = duration;
-  auto source = std::make_shared<const ScenarioSource>(cfg, sc);
-  const ObsLayout layout = ObsLayout::from_config(cfg.observation);
-  const double L = source->bar_length() > 0.0 ? source->bar_length() : cfg.system.L;
-  const ScriptedController controller(cfg.scripted, layout, cfg.action, L);
-  const auto t0 = std::chrono::steady_clock::now();
-  const RolloutResult r = run_rollout(cfg, source, [&](const float* o) { return controller.act(o); }, seed);
-  const double wall = since(t0);
-
-  make_dir(out_dir);
-  const fs::path csv = fs::path(out_dir) / "trajectory.csv";
-  std::string text = "t,obj_x,obj_y,obj_yaw,base1_x,base1_y,base1_yaw,base2_x,base2_y,base2_yaw,"
-                     "a1_vx,a1_vy,a1_wz,a2_vx,a2_vy,a2_wz,reward,d_min_base1,d_min_base2,d_min_obj,"
-                     "f_base1,f_base2,f_bar,f_bar_joint,next_waypoint\n";
-  for (const RolloutSample& s : r.samples) {
-    text += fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}", s.t, s.object.x,
-                        s.object.y, s.object.yaw, s.base1.x, s.base1.y, s.base1.yaw, s.base2.x, s.base2.y, s.base2.yaw);
-    for (float a : s.action) text += fmt::format(",{:.4f}", a);
-    text += fmt::format(",{:.5f},{:.4f},{:.4f},{:.4f},{:.2f},{:.2f},{:.2f},{:.2f},{}\n", s.reward, s.d_min[0], s.d_min[1],
-                        s.d_min[2], s.contact_force[0], s.contact_force[1], s.contact_force[2], s.bar_force,
-                        s.next_waypoint);
-  }
-  write_text(csv, text);
-  Trajectory traj;
-  traj.bar_length = L;
-  traj.base_length = cfg.system.base_length;
-  traj.base_width = cfg.system.base_width;
-  for (const RolloutSample& s : r.samples) traj.samples.push_back({s.t, s.object, s.base1, s.base2});
-  const fs::path png = fs::path(out_dir) / "rollout.png", svg = fs::path(out_dir) / "rollout.svg";
-  draw_rollout_figure(png.string(), sc, traj, snapshot_s);
-  draw_rollout_figure(svg.string(), sc, traj, snapshot_s);
-
-  json terms = json::object();
-  for (std::size_t k = 0; k < r.term_names.size(); ++k) terms[r.term_names[k]] = r.term_sums[k];
-  json samples = json::array();
-  for (const RolloutSample& s : r.samples)
-    samples.push_back({{"t", s.t}, {"object", pose_json(s.object)}, {"base1", pose_json(s.base1)},
-                       {"base2", pose_json(s.base2)}, {"action", s.action}, {"reward", s.reward}});
-  const json j = {{"scenario", sc.name}, {"method", "scripted"}, {"seed", seed}, {"duration_s", sc.duration_s},
-                  {"success", r.success}, {"collision_free", r.collision_free}, {"end", end_reason_name(r.reason)},
-                  {"time_s", r.time_s}, {"wall_s", wall},
-                  {"path_length", {{"agent1", r.length_agent1}, {"agent2", r.length_agent2}, {"object", r.length_object}}},
-                  {"return", r.episode_return}, {"term_sums", terms}, {"samples", samples}};
-  const fs::path jp = fs::path(out_dir) / "trajectory.json";
-  write_text(jp, j.dump(1) + "\n");
-
-  std::printf("rollout of '%s' with the scripted controller (seed %llu)\n", sc.name.c_str(),
-              static_cast<unsigned long long>(seed));
-  std::printf("  end %-14s success %-5s collision-free %-5s time %.2f s (simulated in %.3f s wall)\n",
-              end_reason_name(r.reason), r.success ? "yes" : "no", r.collision_free ? "yes" : "no", r.time_s, wall);
-  std::printf("  path length: agent1 %.2f m, agent2 %.2f m, object %.2f m; return %.3f\n", r.length_agent1,
-              r.length_agent2, r.length_object, r.episode_return);
-  std::printf("  %-26s %10s\n", "reward term", "episode sum");
-  for (std::size_t k = 0; k < r.term_names.size(); ++k)
-    std::printf("  %-26s %10.4f\n", r.term_names[k].c_str(), r.term_sums[k]);
-  std::printf("wrote %s, %s, %s, %s\n", csv.c_str(), jp.c_str(), png.c_str(), svg.c_str());
-  return 0;
-}
-
 // ---- tandem bench env ---------------------------------------------------------------------------------
 int run_bench_env(const std::string& config_path, const std::string& scenario_path, bool curriculum,
                   const EnvBenchOptions& opt, const std::string& json_out) {
@@ -288,11 +224,11 @@ struct LoadedPolicy {
   BatchPolicy fn;
 };
 
-LoadedPolicy load_policy(const Config& cfg, const std::string& method, const std::string& path) {
+LoadedPolicy load_policy(const Config& cfg, const std::string& method, const std::string& path, double L) {
   LoadedPolicy p;
   if (method == "scripted") {
     p.scripted = std::make_unique<ScriptedController>(cfg.scripted, ObsLayout::from_config(cfg.observation), cfg.action,
-                                                      cfg.system.L);
+                                                      L > 0.0 ? L : cfg.system.L);
     const int dim = ObsLayout::from_config(cfg.observation).dim();
     p.fn = [c = p.scripted.get(), dim](const float* obs, float* act, int n) {
       for (int i = 0; i < n; ++i) {
@@ -317,6 +253,74 @@ LoadedPolicy load_policy(const Config& cfg, const std::string& method, const std
   return p;
 }
 
+// ---- tandem rollout -----------------------------------------------------------------------------------
+int run_rollout_verb(const std::string& config_path, const std::string& scenario_path, const std::string& out_dir,
+                     std::uint64_t seed, double duration, double snapshot_s, const std::string& method,
+                     const std::string& policy_path) {
+  const Config cfg = load_config(config_path);
+  Scenario sc = load_scenario(scenario_path);
+  if (duration > 0.0) sc.duration_s = duration;
+  auto source = std::make_shared<const ScenarioSource>(cfg, sc);
+  const double L = source->bar_length() > 0.0 ? source->bar_length() : cfg.system.L;
+  const LoadedPolicy policy = load_policy(cfg, method, policy_path, L);
+  const auto t0 = std::chrono::steady_clock::now();
+  const RolloutResult r = run_rollout(cfg, source, [&](const float* o) {
+    std::array<float, 6> a{};
+    policy.fn(o, a.data(), 1);
+    return a;
+  }, seed);
+  const double wall = since(t0);
+
+  make_dir(out_dir);
+  const fs::path csv = fs::path(out_dir) / "trajectory.csv";
+  std::string text = "t,obj_x,obj_y,obj_yaw,base1_x,base1_y,base1_yaw,base2_x,base2_y,base2_yaw,"
+                     "a1_vx,a1_vy,a1_wz,a2_vx,a2_vy,a2_wz,reward,d_min_base1,d_min_base2,d_min_obj,"
+                     "f_base1,f_base2,f_bar,f_bar_joint,next_waypoint\n";
+  for (const RolloutSample& s : r.samples) {
+    text += fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}", s.t, s.object.x,
+                        s.object.y, s.object.yaw, s.base1.x, s.base1.y, s.base1.yaw, s.base2.x, s.base2.y, s.base2.yaw);
+    for (float a : s.action) text += fmt::format(",{:.4f}", a);
+    text += fmt::format(",{:.5f},{:.4f},{:.4f},{:.4f},{:.2f},{:.2f},{:.2f},{:.2f},{}\n", s.reward, s.d_min[0], s.d_min[1],
+                        s.d_min[2], s.contact_force[0], s.contact_force[1], s.contact_force[2], s.bar_force,
+                        s.next_waypoint);
+  }
+  write_text(csv, text);
+  Trajectory traj;
+  traj.bar_length = L;
+  traj.base_length = cfg.system.base_length;
+  traj.base_width = cfg.system.base_width;
+  for (const RolloutSample& s : r.samples) traj.samples.push_back({s.t, s.object, s.base1, s.base2});
+  const fs::path png = fs::path(out_dir) / "rollout.png", svg = fs::path(out_dir) / "rollout.svg";
+  draw_rollout_figure(png.string(), sc, traj, snapshot_s);
+  draw_rollout_figure(svg.string(), sc, traj, snapshot_s);
+
+  json terms = json::object();
+  for (std::size_t k = 0; k < r.term_names.size(); ++k) terms[r.term_names[k]] = r.term_sums[k];
+  json samples = json::array();
+  for (const RolloutSample& s : r.samples)
+    samples.push_back({{"t", s.t}, {"object", pose_json(s.object)}, {"base1", pose_json(s.base1)},
+                       {"base2", pose_json(s.base2)}, {"action", s.action}, {"reward", s.reward}});
+  const json j = {{"scenario", sc.name}, {"method", method}, {"seed", seed}, {"duration_s", sc.duration_s},
+                  {"success", r.success}, {"collision_free", r.collision_free}, {"end", end_reason_name(r.reason)},
+                  {"time_s", r.time_s}, {"wall_s", wall},
+                  {"path_length", {{"agent1", r.length_agent1}, {"agent2", r.length_agent2}, {"object", r.length_object}}},
+                  {"return", r.episode_return}, {"term_sums", terms}, {"samples", samples}};
+  const fs::path jp = fs::path(out_dir) / "trajectory.json";
+  write_text(jp, j.dump(1) + "\n");
+
+  std::printf("rollout of '%s' with %s (seed %llu)\n", sc.name.c_str(), method.c_str(),
+              static_cast<unsigned long long>(seed));
+  std::printf("  end %-14s success %-5s collision-free %-5s time %.2f s (simulated in %.3f s wall)\n",
+              end_reason_name(r.reason), r.success ? "yes" : "no", r.collision_free ? "yes" : "no", r.time_s, wall);
+  std::printf("  path length: agent1 %.2f m, agent2 %.2f m, object %.2f m; return %.3f\n", r.length_agent1,
+              r.length_agent2, r.length_object, r.episode_return);
+  std::printf("  %-26s %10s\n", "reward term", "episode sum");
+  for (std::size_t k = 0; k < r.term_names.size(); ++k)
+    std::printf("  %-26s %10.4f\n", r.term_names[k].c_str(), r.term_sums[k]);
+  std::printf("wrote %s, %s, %s, %s\n", csv.c_str(), jp.c_str(), png.c_str(), svg.c_str());
+  return 0;
+}
+
 // ---- tandem eval --------------------------------------------------------------------------------------
 int run_eval(const std::string& config_path, const std::string& method, const std::string& policy_path,
              const std::string& scenario_path, int trials, double duration, std::uint64_t seed,
@@ -325,7 +329,7 @@ int run_eval(const std::string& config_path, const std::string& method, const st
   Scenario sc = load_scenario(scenario_path);
   if (duration > 0.0) sc.duration_s = duration;
   if (bar_length > 0.0) sc.bar_length = bar_length;
-  const LoadedPolicy policy = load_policy(cfg, method, policy_path);
+  const LoadedPolicy policy = load_policy(cfg, method, policy_path, sc.bar_length.value_or(cfg.system.L));
   std::fprintf(stderr, "eval %s on '%s': %d trials of %.0f s...\n", method.c_str(), sc.name.c_str(), trials, sc.duration_s);
   EvalResult r = evaluate(cfg, sc, policy.fn, method, trials, seed, cfg.num_threads);
   r.decisions_per_s = measure_decision_rate(cfg, sc, policy.fn, 2000);
@@ -352,7 +356,7 @@ int run_bench_policy(const std::string& config_path, const std::string& policy_p
   pc.num_threads = 1;
   const PolicyTiming t = time_policy(layout.dim(), ObsLayout::kActionDim, pc, 2000);
   const Scenario sc = load_scenario("configs/scenarios/boxes.yaml");
-  const LoadedPolicy policy = policy_path.empty() ? LoadedPolicy{} : load_policy(cfg, "ppo", policy_path);
+  const LoadedPolicy policy = policy_path.empty() ? LoadedPolicy{} : load_policy(cfg, "ppo", policy_path, 0.0);
   double decisions = 0.0;
   if (policy.fn) decisions = measure_decision_rate(cfg, sc, policy.fn, 5000);
   std::printf("policy MLP %d -> [128,128,128] -> 6, one thread\n", layout.dim());
@@ -387,7 +391,7 @@ int run_plot(const std::string& run_dir) {
 int run_report(const std::string& config_path, const std::string& method, const std::string& policy_path, int trials,
                std::uint64_t seed, const std::string& out_dir, bool generalization, const std::string& command) {
   const Config cfg = load_config(config_path);
-  const LoadedPolicy policy = load_policy(cfg, method, policy_path);
+  const LoadedPolicy policy = load_policy(cfg, method, policy_path, 0.0);
   const PaperResults paper = load_paper_results("configs/paper_results.yaml");
   ReportInput in;
   in.policy_path = policy_path;
@@ -466,7 +470,10 @@ int main(int argc, char** argv) {
   std::string rollout_scenario, rollout_out = "out/rollout";
   std::uint64_t rollout_seed = 0;
   double rollout_duration = 0.0, snapshot_s = 5.0;
+  std::string rollout_method = "scripted", rollout_policy;
   rollout->add_option("--scenario", rollout_scenario, "scenario file")->required();
+  rollout->add_option("--method", rollout_method, "scripted or ppo")->check(CLI::IsMember({"ppo", "scripted"}));
+  rollout->add_option("--policy", rollout_policy, "checkpoint (.pt) for --method ppo");
   rollout->add_option("--out", rollout_out, "output directory");
   rollout->add_option("--seed", rollout_seed, "trial seed (start jitter, noise)");
   rollout->add_option("--duration", rollout_duration, "override the scenario's duration [s]")->check(CLI::PositiveNumber);
@@ -544,7 +551,8 @@ int main(int argc, char** argv) {
     if (*check) return run_check(config, check_scenarios);
     if (*world) return run_world(config, world_scenario, world_export);
     if (*terrain) return run_terrain(config, terrain_out, max_paths, terrain_json);
-    if (*rollout) return run_rollout_verb(config, rollout_scenario, rollout_out, rollout_seed, rollout_duration, snapshot_s);
+    if (*rollout) return run_rollout_verb(config, rollout_scenario, rollout_out, rollout_seed, rollout_duration, snapshot_s,
+                                           rollout_method, rollout_policy);
     if (*train) {
       std::string command;
       for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
