@@ -118,10 +118,10 @@ double measure_decision_rate(const Config& cfg, const Scenario& scenario, const 
   return repeats / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-std::string eval_json(const EvalResult& r) {
-  using nlohmann::json;
+nlohmann::ordered_json eval_result_json(const EvalResult& r) {
+  using json = nlohmann::ordered_json;
   auto ms = [](const MeanStd& m) { return json{{"mean", m.mean}, {"std", m.std}, {"n", m.n}}; };
-  const json j = {{"scenario", r.scenario},
+  return json{{"scenario", r.scenario},
                   {"method", r.method},
                   {"trials", r.trials},
                   {"duration_s", r.duration_s},
@@ -135,7 +135,8 @@ std::string eval_json(const EvalResult& r) {
                   {"time_to_goal_s", ms(r.time_to_goal)},
                   {"end_reasons", r.end_reasons},
                   {"wall_s", r.wall_s}};
-  return j.dump(2);
 }
+
+std::string eval_json(const EvalResult& r) { return eval_result_json(r).dump(2); }
 
 }  // namespace tandem

@@ -4,6 +4,7 @@
 // measured decision rate of observation building plus policy on one core.
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -47,7 +48,9 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
 /// Decisions per second of observation building plus `policy` at batch 1 on one core, on `scenario`.
 double measure_decision_rate(const Config& cfg, const Scenario& scenario, const BatchPolicy& policy, int repeats);
 
-/// The JSON document of an evaluation (the schema in the README), without per-step samples.
+/// The JSON object of an evaluation (the schema in the README), without per-step samples.
+nlohmann::ordered_json eval_result_json(const EvalResult& r);
+/// The same, as indented text.
 std::string eval_json(const EvalResult& r);
 
 }  // namespace tandem

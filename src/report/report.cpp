@@ -246,25 +246,13 @@ std::string csv_row(const std::string& table, const EvalResult& r, const PaperCe
   return s + "\n";
 }
 
-ojson mean_std_json(const MeanStd& m) { return ojson{{"mean", m.mean}, {"std", m.std}, {"n", m.n}}; }
 
 ojson result_json(const EvalResult& r, const PaperCell* p) {
-  ojson j{{"scenario", r.scenario},
-          {"method", r.method},
-          {"paper_method", p ? ojson(paper_method_for(r.method)) : ojson(nullptr)},
-          {"trials", r.trials},
-          {"duration_s", r.duration_s},
-          {"bar_length", r.bar_length},
-          {"success_rate", r.success_rate},
-          {"collision_free_rate", r.collision_free_rate},
-          {"control_rate_hz", r.control_rate_hz},
-          {"frequency", frequency_text(r.control_rate_hz)},
-          {"decisions_per_s", r.decisions_per_s},
-          {"path_length",
-           {{"agent1", mean_std_json(r.length_agent1)},
-            {"agent2", mean_std_json(r.length_agent2)},
-            {"object", mean_std_json(r.length_object)}}},
-          {"time_to_goal_s", mean_std_json(r.time_to_goal)}};
+  ojson j = eval_result_json(r);
+  j.erase("end_reasons");
+  j.erase("wall_s");
+  j["paper_method"] = p ? ojson(paper_method_for(r.method)) : ojson(nullptr);
+  j["frequency"] = frequency_text(r.control_rate_hz);
   if (p) {
     const auto ms = [](double mean, double sd) { return ojson{{"mean", mean}, {"std", sd}}; };
     j["paper"] = {{"success_rate", p->success_rate},
