@@ -251,6 +251,18 @@ struct Ppo::Impl {
     lr = new_lr;
     for (auto& group : optimizer->param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
   }
+  /// `net` on `n` observations normalised with the frozen normaliser, under InferenceMode; `use` reads the
+  /// contiguous output. torch's forward() is non-const, but the call changes no state.
+  template <class Net, class Use>
+  void frozen_forward(Net& net, const float* obs, int n, Use use) const {
+    TANDEM_CHECK(n >= 0, "negative batch size");
+    if (n == 0) return;
+    std::vector<float> x(static_cast<std::size_t>(n) * spec.obs_dim);
+    normalize(obs, x.data(), n);
+    torch::InferenceMode inference;
+    const torch::Tensor y = net->forward(torch::from_blob(x.data(), {n, spec.obs_dim}, torch::kFloat)).contiguous();
+    use(y.data_ptr<float>());
+  }
   void clear_rollout() {
     step = 0;
     awaiting_env_step = returns_ready = false;
@@ -495,27 +507,13 @@ PpoUpdateStats Ppo::update() {
 }
 
 void Ppo::act_deterministic(const float* obs, float* actions, int n) const {
-  Impl& m = *impl_;  // torch's forward() is non-const; the call changes no state
-  TANDEM_CHECK(n >= 0, "negative batch size");
-  if (n == 0) return;
-  std::vector<float> x(static_cast<std::size_t>(n) * m.spec.obs_dim);
-  m.normalize(obs, x.data(), n);
-  torch::InferenceMode inference;
-  const torch::Tensor mean =
-      m.actor->forward(torch::from_blob(x.data(), {n, m.spec.obs_dim}, torch::kFloat)).contiguous();
-  squash_actions(mean.data_ptr<float>(), actions, n, m.spec);
+  Impl& m = *impl_;
+  m.frozen_forward(m.actor, obs, n, [&](const float* mean) { squash_actions(mean, actions, n, m.spec); });
 }
 
 void Ppo::values(const float* obs, float* out, int n) const {
-  Impl& m = *impl_;  // torch's forward() is non-const; the call changes no state
-  TANDEM_CHECK(n >= 0, "negative batch size");
-  if (n == 0) return;
-  std::vector<float> x(static_cast<std::size_t>(n) * m.spec.obs_dim);
-  m.normalize(obs, x.data(), n);
-  torch::InferenceMode inference;
-  const torch::Tensor v =
-      m.critic->forward(torch::from_blob(x.data(), {n, m.spec.obs_dim}, torch::kFloat)).contiguous();
-  std::memcpy(out, v.data_ptr<float>(), sizeof(float) * n);
+  Impl& m = *impl_;
+  m.frozen_forward(m.critic, obs, n, [&](const float* v) { std::memcpy(out, v, sizeof(float) * n); });
 }
 
 void Ppo::save(const std::string& path, int iteration) const {
