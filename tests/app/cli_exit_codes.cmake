@@ -115,6 +115,21 @@ if(NOT EXISTS "${TMP}/wb.xml")
   math(EXPR failures "${failures} + 1")
 endif()
 
+# ---- policies: a missing, a corrupt and a good checkpoint -----------------------------------------------------
+run_tandem(eval_missing_policy 2 ARGS eval --policy "${TMP}/nope.pt" --scenario configs/scenarios/empty.yaml
+           --trials 1 STDERR "nope.pt")
+file(WRITE "${TMP}/corrupt.pt" "this is not a libtorch archive")
+run_tandem(eval_corrupt_policy 2 ARGS eval --policy "${TMP}/corrupt.pt" --scenario configs/scenarios/empty.yaml
+           --trials 1 STDERR "corrupt.pt")
+run_tandem(eval_no_policy 2 ARGS eval --scenario configs/scenarios/empty.yaml --trials 1 STDERR "--policy")
+run_tandem(eval_shipped_policy 0 ARGS eval --policy models/ppo_centralized.pt --scenario configs/scenarios/empty.yaml
+           --trials 2 --duration 5 --json "${TMP}/e.json")
+if(NOT EXISTS "${TMP}/e.json")
+  message(SEND_ERROR "[eval_shipped_policy] ${TMP}/e.json was not written")
+  math(EXPR failures "${failures} + 1")
+endif()
+run_tandem(plot_missing_run 2 ARGS plot "${TMP}/no_such_run" STDERR "log.csv")
+
 # ---- a tiny benchmark --------------------------------------------------------------------------------------
 run_tandem(bench_env 0 ARGS bench env --envs 2 --steps 2 --memory-envs 0)
 
