@@ -187,6 +187,13 @@ int run_bench_env(const std::string& config_path, const std::string& scenario_pa
 std::atomic<bool> g_stop{false};
 void on_sigint(int) { g_stop.store(true); }
 
+/// The command line as typed, for run records.
+std::string command_line(int argc, char** argv) {
+  std::string command;
+  for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
+  return command;
+}
+
 std::string git_commit() {
   std::string out;
   if (FILE* p = popen("git rev-parse --short HEAD 2>/dev/null", "r")) {
@@ -554,9 +561,7 @@ int main(int argc, char** argv) {
     if (*rollout) return run_rollout_verb(config, rollout_scenario, rollout_out, rollout_seed, rollout_duration, snapshot_s,
                                            rollout_method, rollout_policy);
     if (*train) {
-      std::string command;
-      for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
-      return run_train(config, train_out, train_resume, train_iterations, command);
+      return run_train(config, train_out, train_resume, train_iterations, command_line(argc, argv));
     }
     if (*eval)
       return run_eval(config, eval_method, eval_policy, eval_scenario, eval_trials, eval_duration, eval_seed,
@@ -564,10 +569,8 @@ int main(int argc, char** argv) {
     if (*bench_policy_cmd) return run_bench_policy(config, bench_policy_path, bench_policy_json);
     if (*plot) return run_plot(plot_run);
     if (*report) {
-      std::string command;
-      for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
       return run_report(config, report_method, report_policy, report_trials, report_seed, report_out, !report_no_gen,
-                        command);
+                        command_line(argc, argv));
     }
     if (*bench_env_cmd) {
       const std::string js = bench_env_cmd->count("--json") ? (bench_json.empty() ? "-" : bench_json) : "";

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "support/files.h"
 
 namespace tandem {
 namespace {
@@ -24,36 +25,13 @@ namespace fs = std::filesystem;
 const std::string kPaperFile = std::string(TANDEM_SOURCE_DIR) + "/configs/paper_results.yaml";
 const std::string kBoxesFile = std::string(TANDEM_SOURCE_DIR) + "/configs/scenarios/boxes.yaml";
 
-class ReportTest : public ::testing::Test {
+class ReportTest : public testing::TempDirTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("tandem_report_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string file(const std::string& name) const { return (dir_ / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(file(name)) << text;
-    return file(name);
-  }
-  fs::path dir_;
+  ReportTest() : TempDirTest("tandem_report") {}
 };
 
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-template <class F>
-std::string user_error(F&& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::read_all;
+using testing::user_error;
 
 /// A rollout through the Boxes scenario's two waypoints: to (3, 0) along x, then at 45 deg to (6.89, 3.89).
 RolloutResult boxes_rollout(bool success) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "support/files.h"
 
 namespace tandem {
 namespace {
@@ -51,42 +52,18 @@ std::string synthetic_row(int it, int n) {
   return s;
 }
 
-class CurvesTest : public ::testing::Test {
+class CurvesTest : public testing::TempDirTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("tandem_curves_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string file(const std::string& name) const { return (dir_ / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(file(name), std::ios::binary) << text;
-    return file(name);
-  }
+  CurvesTest() : TempDirTest("tandem_curves") {}
   std::string synthetic_log(int n) const {
     std::string text = real_header() + "\n";
     for (int it = 1; it <= n; ++it) text += synthetic_row(it, n) + "\n";
     return write("log.csv", text);
   }
-  fs::path dir_;
 };
 
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-/// The UserError message `f` throws ("" when it throws nothing).
-template <class F>
-std::string user_error(F&& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::read_all;
+using testing::user_error;
 
 TEST_F(CurvesTest, ReadsTheRealHeader) {
   const TrainingLog log = read_training_log(synthetic_log(40));

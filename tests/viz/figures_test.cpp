@@ -12,30 +12,19 @@
 #include <string>
 
 #include "core/error.h"
+#include "support/files.h"
 
 namespace tandem {
 namespace {
 
 namespace fs = std::filesystem;
 
-/// A fresh directory under the system temp dir, removed at the end of the test.
-class FiguresTest : public ::testing::Test {
+class FiguresTest : public testing::TempDirTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("tandem_viz_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string file(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
+  FiguresTest() : TempDirTest("tandem_viz") {}
 };
 
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using testing::read_all;
 
 /// Three levels of 10 m, one row, 2 m border: bounds 34 m x 14 m, a box in level 1 and two in level 2.
 CurriculumTerrain tiny_terrain() {
