@@ -227,6 +227,7 @@ PpoConfig read_ppo(const YamlMap& m) {
   c.lr_max = m.number("lr_max", kPos);
   require_order(m, "lr_min", c.lr_min, "lr_max", c.lr_max);
   c.max_grad_norm = m.number("max_grad_norm", kPos);
+  c.action_distribution = m.text("action_distribution", {"clipped", "squashed"});
   c.init_noise_std = m.number("init_noise_std", kPos);
   c.min_log_std = m.number("min_log_std");
   c.max_log_std = m.number("max_log_std");

@@ -146,7 +146,10 @@ struct PpoConfig {
   double desired_kl = 0.01;
   double lr_min = 1e-5, lr_max = 1e-2;
   double max_grad_norm = 1.0;
-  double init_noise_std = 1.0;     ///< initial std of the Gaussian before the tanh squash
+  /// "clipped": a ~ N(low + (tanh(mu(o)) + 1)/2 (high - low), sigma) in action units, clipped to the range
+  /// for the env (legged_gym's head); "squashed": u ~ N(mu(o), sigma), a = the same map of u (SAC's head).
+  std::string action_distribution = "clipped";
+  double init_noise_std = 0.5;     ///< initial std of the Gaussian (action units if clipped, pre-squash if squashed)
   double min_log_std = -5.0, max_log_std = 1.0;  ///< clamp of the learned log-std
   std::vector<int> actor_hidden_dims = {128, 128, 128};
   std::vector<int> critic_hidden_dims = {128, 128, 128};

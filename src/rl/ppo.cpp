@@ -149,6 +149,8 @@ void validate_config(const PpoConfig& c) {
   if (c.schedule == "adaptive" && !(c.desired_kl > 0.0)) fail("desired_kl must be > 0");
   if (!(c.lr_min > 0.0 && c.lr_min <= c.lr_max)) fail("need 0 < lr_min <= lr_max");
   if (!(c.max_grad_norm > 0.0)) fail("max_grad_norm must be > 0");
+  if (c.action_distribution != "clipped" && c.action_distribution != "squashed")
+    fail("action_distribution '" + c.action_distribution + "' is not clipped or squashed");
   if (!(c.init_noise_std > 0.0 && std::isfinite(c.init_noise_std))) fail("init_noise_std must be > 0");
   if (!(c.min_log_std < c.max_log_std)) fail("need min_log_std < max_log_std");
   for (int w : c.actor_hidden_dims)
@@ -225,7 +227,8 @@ struct Ppo::Impl {
   bool awaiting_env_step = false;  // act() done, process_env_step() pending
   bool returns_ready = false;
   std::vector<float> obs;        // normalised with the normaliser of the act() call
-  std::vector<float> u, mu;      // pre-squash action and Gaussian mean
+  bool clipped;                  // cfg.action_distribution == "clipped"
+  std::vector<float> u, mu;      // Gaussian sample (unclipped or pre-squash) and the Gaussian's mean
   std::vector<float> log_prob, value, reward, advantage, ret;
   std::vector<std::uint8_t> done;
   std::vector<float> rollout_log_std;  // the clamped log-std the rollout was sampled with
@@ -276,6 +279,7 @@ Ppo::Impl::Impl(const PpoConfig& c, const PolicySpec& s, int envs, std::uint64_t
       num_envs(envs),
       gen(at::detail::createCPUGenerator(seed)),
       lr(c.learning_rate),
+      clipped(c.action_distribution == "clipped"),
       normalizer(std::max(s.obs_dim, 1)) {
   validate_config(cfg);
   TANDEM_CHECK(spec.obs_dim > 0 && spec.action_dim > 0, "policy spec needs obs_dim and action_dim");
@@ -339,18 +343,26 @@ void Ppo::act(const float* obs, float* actions) {
   const float* v_p = v.data_ptr<float>();
   float* u_p = m.u.data() + row * a;
   float* mu_p = m.mu.data() + row * a;
+  // The Gaussian's mean: s(y) in action units (clipped) or y itself (squashed).
+  if (m.clipped)
+    squash_actions(mean_p, mu_p, n, m.spec);
+  else
+    std::memcpy(mu_p, mean_p, sizeof(float) * static_cast<std::size_t>(n) * a);
   for (int i = 0; i < n; ++i) {
     for (int k = 0; k < a; ++k) {
       const std::size_t j = static_cast<std::size_t>(i) * a + k;
-      mu_p[j] = mean_p[j];
-      u_p[j] = mean_p[j] + std::exp(m.rollout_log_std[k]) * noise_p[j];
+      u_p[j] = mu_p[j] + std::exp(m.rollout_log_std[k]) * noise_p[j];
     }
     const std::size_t j = static_cast<std::size_t>(i) * a;
-    m.log_prob[row + i] =
-        static_cast<float>(squashed_gaussian_log_prob(u_p + j, mu_p + j, m.rollout_log_std.data(), m.spec));
+    m.log_prob[row + i] = static_cast<float>(
+        m.clipped ? gaussian_log_prob(u_p + j, mu_p + j, m.rollout_log_std.data(), a)
+                  : squashed_gaussian_log_prob(u_p + j, mu_p + j, m.rollout_log_std.data(), m.spec));
     m.value[row + i] = v_p[i];
   }
-  squash_actions(u_p, actions, n, m.spec);
+  if (m.clipped)
+    clip_actions(u_p, actions, n, m.spec);
+  else
+    squash_actions(u_p, actions, n, m.spec);
   m.awaiting_env_step = true;
 }
 
@@ -412,14 +424,16 @@ PpoUpdateStats Ppo::update() {
   const torch::Tensor sigma_old = vector_tensor(m.rollout_log_std, torch::kFloat).exp();
   const torch::Tensor half_range = vector_tensor(m.half_range, torch::kFloat);
 
-  // log |da/du| per transition; it does not depend on the parameters.
+  const torch::Tensor centre = vector_tensor(m.spec.action_low, torch::kFloat) + half_range;
+
+  // Squashed: log |da/du| per stored sample, for log pi(a) = log N(u) - log |da/du|; it does not depend on the
+  // parameters. Clipped: none (the log-prob is the Gaussian's at the unclipped sample).
   torch::Tensor log_jacobian;
-  {
+  if (!m.clipped) {
     torch::NoGradGuard no_grad;
     const torch::Tensor t = torch::tanh(u_t);
     log_jacobian = torch::log(half_range * (1.0 - t * t) + kSquashJacobianEps).sum(-1);
   }
-  const double mean_log_jacobian = log_jacobian.mean().item<double>();
   const std::vector<torch::Tensor> params = m.parameters();
 
   PpoUpdateStats stats;
@@ -434,11 +448,13 @@ PpoUpdateStats Ppo::update() {
       const torch::Tensor mu_old_b = mu_old_t.index_select(0, idx), adv_b = adv_t.index_select(0, idx);
       const torch::Tensor v_old_b = v_old_t.index_select(0, idx), ret_b = ret_t.index_select(0, idx);
 
-      const torch::Tensor mean = m.actor->forward(obs_b);
+      const torch::Tensor y = m.actor->forward(obs_b);
+      const torch::Tensor mean = m.clipped ? centre + half_range * torch::tanh(y) : y;  // the Gaussian's mean
       const torch::Tensor log_std = m.log_std.clamp(m.cfg.min_log_std, m.cfg.max_log_std);
       const torch::Tensor sigma = log_std.exp();
 
-      // rsl_rl's adaptive schedule, on the KL(old || new) of the pre-squash Gaussians before this step.
+      // rsl_rl's adaptive schedule, on the KL(old || new) of the Gaussians (action units if clipped,
+      // pre-squash if squashed) before this step.
       double kl = 0.0;
       {
         torch::NoGradGuard no_grad;
@@ -458,9 +474,16 @@ PpoUpdateStats Ppo::update() {
       }
 
       const torch::Tensor z = (u_b - mean) / sigma;
-      const torch::Tensor log_prob =
-          (-0.5 * z.square() - log_std - kHalfLog2Pi).sum(-1) - log_jacobian.index_select(0, idx);
-      const torch::Tensor entropy = (0.5 + kHalfLog2Pi + log_std).sum();  // Gaussian entropy of u
+      torch::Tensor log_prob = (-0.5 * z.square() - log_std - kHalfLog2Pi).sum(-1);
+      torch::Tensor entropy = (0.5 + kHalfLog2Pi + log_std).sum();  // H of the Gaussian: exact if clipped
+      if (!m.clipped) {
+        log_prob = log_prob - log_jacobian.index_select(0, idx);
+        // H(a) = H(u) + E[log |da/du|], estimated on the rollout's noise eps = (u - mu_old) / sigma_old
+        // reparameterised through the current policy, u' = mu + sigma eps (as SAC does). Its gradient pulls the
+        // mean out of tanh saturation and stops sigma growing where a wider u no longer widens a.
+        const torch::Tensor t = torch::tanh(mean + sigma * ((u_b - mu_old_b) / sigma_old));
+        entropy = entropy + torch::log(half_range * (1.0 - t * t) + kSquashJacobianEps).sum(-1).mean();
+      }
       const torch::Tensor value = m.critic->forward(obs_b).squeeze(-1);
 
       const torch::Tensor ratio = torch::exp(log_prob - logp_old_t.index_select(0, idx));
@@ -495,7 +518,7 @@ PpoUpdateStats Ppo::update() {
   }
   stats.value_loss = value_sum / updates;
   stats.surrogate_loss = surrogate_sum / updates;
-  stats.entropy = entropy_sum / updates + mean_log_jacobian;
+  stats.entropy = entropy_sum / updates;
   stats.kl = kl_last_epoch / m.cfg.num_mini_batches;
   stats.learning_rate = m.lr;
   stats.clip_fraction = clip_sum / updates;
@@ -532,6 +555,7 @@ void Ppo::save(const std::string& path, int iteration) const {
   ar.write("config.critic_hidden_dims", vector_tensor(to_int64(m.cfg.critic_hidden_dims), torch::kLong));
   ar.write("config.activation", IValue(m.cfg.activation));
   ar.write("config.normalize_observations", IValue(m.cfg.normalize_observations));
+  ar.write("config.action_distribution", IValue(m.cfg.action_distribution));
   for (const auto& p : m.actor->named_parameters()) ar.write("actor." + p.key(), p.value().detach());
   for (const auto& p : m.critic->named_parameters()) ar.write("critic." + p.key(), p.value().detach());
   ar.write("log_std", m.log_std.detach());
@@ -621,6 +645,14 @@ int Ppo::load(const std::string& path) {
     const double lr = read_value("learning_rate").toDouble();
     if (!(lr > 0.0 && std::isfinite(lr))) throw UserError(where + " is corrupt: bad learning rate");
     const int64_t iteration = read_value("iteration").toInt();
+    // The checkpoint's action distribution is adopted: its log-std means nothing under the other one.
+    // Checkpoints written before the key existed hold a squashed policy.
+    c10::IValue distribution_value;
+    const std::string distribution = ar.try_read("config.action_distribution", distribution_value)
+                                         ? distribution_value.toStringRef()
+                                         : std::string("squashed");
+    if (distribution != "clipped" && distribution != "squashed")
+      throw UserError(where + " is corrupt: action_distribution '" + distribution + "'");
     auto optimizer = std::make_unique<torch::optim::Adam>(m.parameters(), torch::optim::AdamOptions(lr));
     torch::serialize::InputArchive optimizer_ar;
     ar.read("optimizer", optimizer_ar);
@@ -633,6 +665,8 @@ int Ppo::load(const std::string& path) {
       for (auto& [dst, src] : copies) dst.copy_(src);
     }
     m.normalizer.set_state(std::move(mean), std::move(var), count);
+    m.cfg.action_distribution = distribution;
+    m.clipped = distribution == "clipped";
     m.optimizer = std::move(optimizer);
     m.set_lr(lr);
     m.gen = gen;

@@ -29,10 +29,10 @@ struct PolicySpec {
 struct PpoUpdateStats {
   double value_loss = 0.0;
   double surrogate_loss = 0.0;
-  double entropy = 0.0;       ///< mean entropy estimate of the squashed policy [nats]
+  double entropy = 0.0;       ///< mean entropy of the action distribution [nats] (estimated if squashed)
   double kl = 0.0;            ///< mean KL(old || new) over the last epoch's mini-batches
   double learning_rate = 0.0; ///< after the adaptive schedule
-  double mean_std = 0.0;      ///< mean Gaussian std (pre-squash)
+  double mean_std = 0.0;      ///< mean Gaussian std (action units if clipped, pre-squash if squashed)
   double clip_fraction = 0.0;
 };
 
@@ -45,8 +45,11 @@ struct RolloutScalars {
   std::vector<std::uint8_t> dones;
 };
 
-/// The policy and its learner. The actor is an MLP with a tanh-squashed Gaussian head: u ~ N(mu(o), sigma),
-/// a = low + (tanh(u) + 1)/2 (high - low); sigma is a learned, state-independent, clamped log-std.
+/// The policy and its learner. The actor is an MLP whose output y(o) becomes, through the scaled tanh
+/// s(y) = low + (tanh(y) + 1)/2 (high - low), either (cfg.action_distribution) the mean of a Gaussian in
+/// action units, a ~ N(s(y), sigma), clipped to [low, high] for the env ("clipped"), or a squashed Gaussian,
+/// u ~ N(y, sigma), a = s(u) ("squashed"). sigma is a learned, state-independent, clamped log-std; the
+/// deterministic action is s(y) in both.
 /// Construction sets process-wide knobs: torch's thread count (cfg.num_threads), a single-threaded OpenBLAS
 /// (so that its pool and torch's do not oversubscribe the cores) and fixed glibc malloc thresholds (so that
 /// tensor memory is not page-faulted anew on every call).
@@ -57,9 +60,9 @@ class Ppo {
   Ppo(const Ppo&) = delete;
   Ppo& operator=(const Ppo&) = delete;
 
-  /// Samples an action per env for `obs` (num_envs x obs_dim) into `actions` (num_envs x action_dim),
-  /// updates the observation normaliser, and stores the transition's observation, pre-squash action,
-  /// log-prob and value in the rollout buffer (the observation as normalised at this step, as rsl_rl does).
+  /// Samples an action per env for `obs` (num_envs x obs_dim) into `actions` (num_envs x action_dim, inside
+  /// the range), updates the observation normaliser, and stores the transition's observation, Gaussian sample
+  /// (unclipped, or pre-squash), log-prob and value in the rollout buffer (the observation as normalised at this step, as rsl_rl does).
   /// More than num_steps_per_env calls before update(), or two without process_env_step(), is a bug.
   void act(const float* obs, float* actions);
   /// Stores the step's rewards and done flags. Timeouts are bootstrapped: r += gamma * V(s) for envs whose
@@ -75,7 +78,7 @@ class Ppo {
   /// and the entropy bonus, with gradient-norm clipping and the adaptive learning rate; clears the buffer.
   PpoUpdateStats update();
 
-  /// Deterministic actions (the squashed mean) for `n` observations, with the normaliser frozen.
+  /// Deterministic actions s(y(o)) for `n` observations, with the normaliser frozen.
   void act_deterministic(const float* obs, float* actions, int n) const;
   /// Value estimates for `n` observations, with the normaliser frozen.
   void values(const float* obs, float* out, int n) const;
@@ -85,7 +88,8 @@ class Ppo {
   void save(const std::string& path, int iteration) const;
   /// Loads a checkpoint; a missing, corrupt or incompatible file (other layout_id or sizes) is a UserError.
   /// Restores the adaptive learning rate and the sampler state too, so training resumes where it stopped.
-  /// Returns the iteration stored in it. A rollout in progress is discarded.
+  /// The checkpoint's action_distribution replaces the config's (older checkpoints: squashed). Returns the
+  /// iteration stored in it. A rollout in progress is discarded.
   int load(const std::string& path);
 
   const PpoConfig& config() const;
@@ -105,6 +109,13 @@ void squash_actions(const float* u, float* a, int n, const PolicySpec& spec);
 
 /// Added inside the log of the squash Jacobian, so that log pi stays finite where tanh saturates.
 inline constexpr double kSquashJacobianEps = 1e-6;
+
+/// log N(x; mean, exp(log_std)) of one `dim`-vector with a diagonal covariance: the log-prob of the clipped
+/// distribution at its unclipped sample (clipping happens in the env, as in rsl_rl). log_std used as given.
+double gaussian_log_prob(const float* x, const float* mean, const float* log_std, int dim);
+
+/// Clips sampled actions into [low, high] per action, what the env receives under the clipped distribution.
+void clip_actions(const float* x, float* a, int n, const PolicySpec& spec);
 
 /// log pi(a) of the squashed Gaussian at pre-squash sample u (one action vector of size spec.action_dim):
 /// sum_k [log N(u_k; mu_k, sigma_k) - log((high_k - low_k)/2 (1 - tanh(u_k)^2) + kSquashJacobianEps)].

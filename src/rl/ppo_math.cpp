@@ -1,4 +1,6 @@
-// The torch-free parts of rl/ppo.h: the squash map, the squashed-Gaussian log-density and entropy, and GAE.
+// The torch-free parts of rl/ppo.h: the squash and clip maps, the Gaussian and squashed-Gaussian log-densities,
+// the squashed entropy estimate, and GAE.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -31,15 +33,31 @@ void squash_actions(const float* u, float* a, int n, const PolicySpec& spec) {
     }
 }
 
+double gaussian_log_prob(const float* x, const float* mean, const float* log_std, int dim) {
+  double logp = 0.0;
+  for (int k = 0; k < dim; ++k) {
+    const double z = (static_cast<double>(x[k]) - mean[k]) / std::exp(static_cast<double>(log_std[k]));
+    logp += -0.5 * z * z - log_std[k] - kHalfLog2Pi;
+  }
+  return logp;
+}
+
+void clip_actions(const float* x, float* a, int n, const PolicySpec& spec) {
+  check_spec_range(spec);
+  const int d = spec.action_dim;
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < d; ++k) {
+      const std::size_t j = static_cast<std::size_t>(i) * d + k;
+      a[j] = std::clamp(x[j], spec.action_low[k], spec.action_high[k]);
+    }
+}
+
 double squashed_gaussian_log_prob(const float* u, const float* mu, const float* log_std, const PolicySpec& spec) {
   check_spec_range(spec);
-  double logp = 0.0;
+  double logp = gaussian_log_prob(u, mu, log_std, spec.action_dim);
   for (int k = 0; k < spec.action_dim; ++k) {
-    const double sigma = std::exp(static_cast<double>(log_std[k]));
-    const double z = (static_cast<double>(u[k]) - mu[k]) / sigma;
     const double t = std::tanh(static_cast<double>(u[k]));
     const double half_range = 0.5 * (static_cast<double>(spec.action_high[k]) - spec.action_low[k]);
-    logp += -0.5 * z * z - log_std[k] - kHalfLog2Pi;
     logp -= std::log(half_range * (1.0 - t * t) + kSquashJacobianEps);
   }
   return logp;

@@ -162,6 +162,28 @@ TEST(SquashedGaussian, EntropyEstimateMatchesNumericalIntegration) {
   EXPECT_LT(entropy, 0.5 * std::log(2.0 * std::numbers::pi * std::numbers::e * sigma * sigma));  // the squash shrinks it
 }
 
+TEST(ClippedGaussian, LogProbIsTheDiagonalGaussiansAtTheUnclippedSample) {
+  const float x[] = {0.5f, -1.0f}, mean[] = {0.2f, 0.0f};
+  const float log_std[] = {static_cast<float>(std::log(0.5)), 0.0f};
+  // k0: z = 0.6: -0.18 + log 2 - log(2 pi)/2 = -0.40579135;  k1: z = -1: -0.5 - log(2 pi)/2 = -1.41893853
+  EXPECT_NEAR(gaussian_log_prob(x, mean, log_std, 2), -1.8247298858, 1e-5);  // float inputs
+  const float far = 3.0f, zero = 0.0f;  // outside the action range: still the Gaussian's density
+  EXPECT_NEAR(gaussian_log_prob(&far, &zero, &zero, 1), -4.5 - 0.9189385332, 1e-6);
+}
+
+TEST(ClippedGaussian, ClipKeepsEachActionInItsRange) {
+  PolicySpec s = make_spec(1, 2);
+  s.action_low = {-1.0f, 0.0f};
+  s.action_high = {1.0f, 4.0f};
+  const float x[] = {-3.0f, 5.0f, 0.25f, 2.0f};
+  float a[4];
+  clip_actions(x, a, 2, s);
+  EXPECT_EQ(a[0], -1.0f);
+  EXPECT_EQ(a[1], 4.0f);
+  EXPECT_EQ(a[2], 0.25f);
+  EXPECT_EQ(a[3], 2.0f);
+}
+
 TEST(RunningNormalizer, MatchesTwoPassStatisticsAndClips) {
   const int dim = 3;
   RunningNormalizer norm(dim);
@@ -246,9 +268,12 @@ TEST(Ppo, ComputeReturnsIsGaeOnTheBufferWithNormalisedAdvantages) {
   }
 }
 
-TEST(Ppo, BanditLearnsTheBestAction) {
-  // One-step bandit: reward -(a - 0.3)^2 whatever the observation; the squashed mean must move to 0.3.
+class PpoDistribution : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PpoDistribution, BanditLearnsTheBestAction) {
+  // One-step bandit: reward -(a - 0.3)^2 whatever the observation; the deterministic action must move to 0.3.
   PpoConfig c = small_config();
+  c.action_distribution = GetParam();
   c.num_steps_per_env = 1;
   c.num_learning_epochs = 5;
   c.num_mini_batches = 4;
@@ -272,6 +297,57 @@ TEST(Ppo, BanditLearnsTheBestAction) {
   EXPECT_LT(stats.value_loss, first_value_loss);
   EXPECT_LT(stats.mean_std, c.init_noise_std);
   EXPECT_TRUE(std::isfinite(stats.entropy) && std::isfinite(stats.kl));
+}
+
+TEST_P(PpoDistribution, SampledActionsStayInTheRangeAndCheckpointsKeepTheDistribution) {
+  PpoConfig c = small_config();
+  c.action_distribution = GetParam();
+  c.init_noise_std = 3.0;  // wide: many samples fall outside the range before the clip or the squash
+  c.max_log_std = 2.0;
+  const PolicySpec s = make_spec(2, 3);
+  const int envs = 64;
+  Ppo ppo(c, s, envs, 4);
+  std::mt19937 rng(4);
+  const std::vector<float> obs = random_vector(envs * 2, rng);
+  std::vector<float> actions(envs * 3);
+  ppo.act(obs.data(), actions.data());
+  int at_bound = 0;
+  for (float x : actions) {
+    EXPECT_TRUE(x >= -1.0f && x <= 1.0f) << x;
+    at_bound += std::abs(x) == 1.0f;
+  }
+  if (std::string(GetParam()) == "clipped") {
+    EXPECT_GT(at_bound, envs);  // P(|N(0, 3)| > 1) = 0.74 per action
+  }
+
+  const std::string path = temp_file(std::string("distribution_") + GetParam() + ".pt");
+  ppo.save(path, 1);
+  PpoConfig other = c;
+  other.action_distribution = std::string(GetParam()) == "clipped" ? "squashed" : "clipped";
+  Ppo loaded(other, s, envs, 5);
+  loaded.load(path);
+  EXPECT_EQ(loaded.config().action_distribution, GetParam());
+  std::filesystem::remove(path);
+}
+
+INSTANTIATE_TEST_SUITE_P(Ppo, PpoDistribution, ::testing::Values("clipped", "squashed"));
+
+TEST(Ppo, SquashedEntropyBonusFindsAFiniteStdInsteadOfTheClamp) {
+  // H(a) of a squashed Gaussian peaks at a finite sigma (a wider u only piles mass on the bounds); the
+  // pre-squash entropy H(u) would drive sigma to exp(max_log_std) = 7.4.
+  PpoConfig c = small_config();
+  c.action_distribution = "squashed";
+  c.entropy_coef = 1.0;
+  c.schedule = "fixed";
+  c.learning_rate = 2e-2;
+  c.init_noise_std = 0.5;
+  c.max_log_std = 2.0;
+  Ppo ppo(c, make_spec(3, 2), 32, 6);
+  std::mt19937 rng(6);
+  PpoUpdateStats stats;
+  for (int it = 0; it < 60; ++it) stats = run_iteration(ppo, rng, zero_reward);
+  EXPECT_GT(stats.mean_std, 0.6);
+  EXPECT_LT(stats.mean_std, 2.0);
 }
 
 TEST(Ppo, CheckpointRoundTripRestoresPolicyAndTraining) {
@@ -387,7 +463,7 @@ TEST(Ppo, SameSeedSameNumbers) {
   other.act(obs.data(), act_o.data());
   EXPECT_EQ(act_a, act_b);
   EXPECT_NE(act_a, act_o);
-  for (float x : act_a) EXPECT_TRUE(x > -1.0f && x < 1.0f);
+  for (float x : act_a) EXPECT_TRUE(x >= -1.0f && x <= 1.0f);
 
   Ppo p(c, s, 3, 8), q(c, s, 3, 8);
   std::mt19937 rng_p(1), rng_q(1);
