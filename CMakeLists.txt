@@ -56,12 +56,20 @@ tandem_module(bench tandem_env)
 find_package(Torch REQUIRED)
 tandem_module(rl tandem_core)
 target_link_libraries(tandem_rl PRIVATE ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
-tandem_module(eval tandem_env nlohmann_json::nlohmann_json)
+# The sampling-based baseline on OMPL (Debian: /usr/share/ompl/cmake); OMPL stays private to it.
+find_package(ompl REQUIRED)
+tandem_module(planner tandem_env)
+target_include_directories(tandem_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIR})
+# Only libompl itself: the config's list names Boost -dev libraries (libboost_serialization.so) that libompl's
+# own runtime dependencies already cover.
+list(GET OMPL_LIBRARIES 0 TANDEM_OMPL_LIBRARY)
+target_link_libraries(tandem_planner PRIVATE ${TANDEM_OMPL_LIBRARY})
+tandem_module(eval tandem_env tandem_planner nlohmann_json::nlohmann_json)
 tandem_module(train tandem_env tandem_rl)
 tandem_module(report tandem_eval tandem_viz nlohmann_json::nlohmann_json)
 
-add_executable(tandem app/main.cpp)
-target_link_libraries(tandem PRIVATE tandem_viz tandem_bench tandem_train tandem_eval tandem_report tandem_env nlohmann_json::nlohmann_json)
+add_executable(tandem app/main.cpp app/cli_util.cpp app/planner_verbs.cpp)
+target_link_libraries(tandem PRIVATE tandem_viz tandem_bench tandem_train tandem_eval tandem_report tandem_planner tandem_env nlohmann_json::nlohmann_json)
 target_link_libraries(tandem PRIVATE spdlog::spdlog)
 target_compile_definitions(tandem PRIVATE TANDEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
@@ -74,7 +82,7 @@ endif()
 enable_testing()
 include(GoogleTest)
 # One test binary per module; tests/<module>/<file>_test.cpp mirrors src/<module>/<file>.cpp.
-foreach(module core terrain paths scenarios sim env viz bench rl eval train report)
+foreach(module core terrain paths scenarios sim env viz bench rl planner eval train report)
   file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${module}/*_test.cpp)
   if(test_srcs)
     add_executable(${module}_tests ${test_srcs})

@@ -22,6 +22,38 @@ MeanStd mean_std(const std::vector<double>& v) {
   return m;
 }
 
+namespace {
+
+/// Success, collision-free rate and the paper's lengths (over successes) of finished trials.
+EvalResult summarize(const Scenario& scenario, const std::string& method, std::vector<RolloutResult> results) {
+  EvalResult r;
+  r.scenario = scenario.name;
+  r.method = method;
+  r.trials = static_cast<int>(results.size());
+  std::vector<double> l1, l2, lo, tg;
+  int successes = 0, clean = 0;
+  for (const RolloutResult& x : results) {
+    r.end_reasons.push_back(end_reason_name(x.reason));
+    if (!x.success) continue;
+    ++successes;
+    clean += x.collision_free;
+    l1.push_back(x.length_agent1);
+    l2.push_back(x.length_agent2);
+    lo.push_back(x.length_object);
+    tg.push_back(x.time_s);
+  }
+  r.success_rate = static_cast<double>(successes) / r.trials;
+  r.collision_free_rate = static_cast<double>(clean) / r.trials;
+  r.length_agent1 = mean_std(l1);
+  r.length_agent2 = mean_std(l2);
+  r.length_object = mean_std(lo);
+  r.time_to_goal = mean_std(tg);
+  r.rollouts = std::move(results);
+  return r;
+}
+
+}  // namespace
+
 EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPolicy& policy, const std::string& method,
                     int trials, std::uint64_t seed, int threads) {
   TANDEM_CHECK(trials >= 1, "evaluate needs at least one trial");
@@ -70,32 +102,39 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
     active.swap(still);
   }
 
-  EvalResult r;
-  r.scenario = scenario.name;
-  r.method = method;
-  r.trials = trials;
+  EvalResult r = summarize(scenario, method, std::move(results));
   r.duration_s = scenario.duration_s;
   r.bar_length = source->world_spec(cfg).system.L;
   r.control_rate_hz = cfg.sim.hl_rate_hz;
-  std::vector<double> l1, l2, lo, tg;
-  int successes = 0, clean = 0;
-  for (const RolloutResult& x : results) {
-    r.end_reasons.push_back(end_reason_name(x.reason));
-    if (!x.success) continue;
-    ++successes;
-    clean += x.collision_free;
-    l1.push_back(x.length_agent1);
-    l2.push_back(x.length_agent2);
-    lo.push_back(x.length_object);
-    tg.push_back(x.time_s);
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+std::string planner_method_name(const Config& cfg, const PlannerTrialOptions& opt) {
+  const int n = opt.n_samples > 0 ? opt.n_samples : cfg.planner.n_samples;
+  return std::string("planner_") + map_mode_name(opt.map) + "_" + std::to_string(n) +
+         (opt.execution == PlanExecution::kLowLevel ? "_ll" : "");
+}
+
+EvalResult evaluate_planner(const Config& cfg, const Scenario& scenario, const PlannerTrialOptions& opt, int trials,
+                            std::uint64_t seed) {
+  TANDEM_CHECK(trials >= 1, "evaluate_planner needs at least one trial");
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<RolloutResult> results;
+  int plans = 0;
+  double plan_s = 0.0;
+  for (int k = 0; k < trials; ++k) {
+    PlannerTrial t = run_planner_trial(cfg, scenario, opt, seed, k);
+    plans += t.plans;
+    plan_s += t.plan_wall_s;
+    results.push_back(std::move(t.rollout));
   }
-  r.success_rate = static_cast<double>(successes) / trials;
-  r.collision_free_rate = static_cast<double>(clean) / trials;
-  r.length_agent1 = mean_std(l1);
-  r.length_agent2 = mean_std(l2);
-  r.length_object = mean_std(lo);
-  r.time_to_goal = mean_std(tg);
-  r.rollouts = std::move(results);
+  EvalResult r = summarize(scenario, planner_method_name(cfg, opt), std::move(results));
+  r.duration_s = opt.execution == PlanExecution::kLowLevel ? cfg.planner.max_duration_s : 0.0;
+  r.bar_length = scenario.bar_length.value_or(cfg.system.L);
+  r.control_rate_hz = opt.execution == PlanExecution::kLowLevel ? cfg.sim.hl_rate_hz : 0.0;
+  r.plans = plans;
+  r.frequency_hz = plan_s > 0.0 ? plans / plan_s : 0.0;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
@@ -121,20 +160,24 @@ double measure_decision_rate(const Config& cfg, const Scenario& scenario, const 
 nlohmann::ordered_json eval_result_json(const EvalResult& r) {
   using json = nlohmann::ordered_json;
   auto ms = [](const MeanStd& m) { return json{{"mean", m.mean}, {"std", m.std}, {"n", m.n}}; };
-  return json{{"scenario", r.scenario},
-                  {"method", r.method},
-                  {"trials", r.trials},
-                  {"duration_s", r.duration_s},
-                  {"bar_length", r.bar_length},
-                  {"success_rate", r.success_rate},
-                  {"collision_free_rate", r.collision_free_rate},
-                  {"control_rate_hz", r.control_rate_hz},
-                  {"decisions_per_s", r.decisions_per_s},
-                  {"path_length", {{"agent1", ms(r.length_agent1)}, {"agent2", ms(r.length_agent2)},
-                                   {"object", ms(r.length_object)}}},
-                  {"time_to_goal_s", ms(r.time_to_goal)},
-                  {"end_reasons", r.end_reasons},
-                  {"wall_s", r.wall_s}};
+  json j{{"scenario", r.scenario},
+         {"method", r.method},
+         {"trials", r.trials},
+         {"duration_s", r.duration_s},
+         {"bar_length", r.bar_length},
+         {"success_rate", r.success_rate},
+         {"collision_free_rate", r.collision_free_rate},
+         {"control_rate_hz", r.control_rate_hz},
+         {"decisions_per_s", r.decisions_per_s}};
+  if (r.plans > 0) {
+    j["frequency_hz"] = r.frequency_hz;
+    j["plans"] = r.plans;
+  }
+  j["path_length"] = {{"agent1", ms(r.length_agent1)}, {"agent2", ms(r.length_agent2)}, {"object", ms(r.length_object)}};
+  j["time_to_goal_s"] = ms(r.time_to_goal);
+  j["end_reasons"] = r.end_reasons;
+  j["wall_s"] = r.wall_s;
+  return j;
 }
 
 std::string eval_json(const EvalResult& r) { return eval_result_json(r).dump(2); }

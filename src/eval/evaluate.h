@@ -10,6 +10,7 @@
 
 #include "core/config.h"
 #include "env/rollout.h"
+#include "planner/trial.h"
 #include "scenarios/scenario.h"
 
 namespace tandem {
@@ -33,7 +34,9 @@ struct EvalResult {
   double success_rate = 0.0;
   double collision_free_rate = 0.0;  ///< successes with no system-obstacle contact, over all trials
   double control_rate_hz = 20.0;
-  double decisions_per_s = 0.0;      ///< observation + policy, batch 1, one core
+  double decisions_per_s = 0.0;      ///< observation + policy, batch 1, one core (RL methods)
+  double frequency_hz = 0.0;         ///< planner: plans per second of wall-clock, one core (0 for RL methods)
+  int plans = 0;                     ///< planner: plans over all trials
   MeanStd length_agent1, length_agent2, length_object, time_to_goal;  ///< over successful trials
   std::vector<std::string> end_reasons;  ///< per trial
   std::vector<RolloutResult> rollouts;   ///< per trial (kept for figures)
@@ -44,6 +47,13 @@ struct EvalResult {
 /// low-level noise), `threads` workers stepping the envs.
 EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPolicy& policy, const std::string& method,
                     int trials, std::uint64_t seed, int threads);
+
+/// Runs `trials` planner trials of `scenario` (trial k: run_planner_trial(..., seed, k)) on one thread; method
+/// is "planner_<map>_<n_samples>" with "_ll" appended for low-level execution.
+EvalResult evaluate_planner(const Config& cfg, const Scenario& scenario, const PlannerTrialOptions& opt, int trials,
+                            std::uint64_t seed);
+/// The method name evaluate_planner gives these options.
+std::string planner_method_name(const Config& cfg, const PlannerTrialOptions& opt);
 
 /// Decisions per second of observation building plus `policy` at batch 1 on one core, on `scenario`.
 double measure_decision_rate(const Config& cfg, const Scenario& scenario, const BatchPolicy& policy, int repeats);

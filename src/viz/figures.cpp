@@ -44,6 +44,12 @@ constexpr Margins kRolloutMargins{75.0, 15.0, 50.0, 60.0};  ///< the legend's wi
 constexpr int kRolloutMinWidthPx = 700;
 constexpr double kRolloutBoundsMargin = 1.0;  ///< [m] around everything drawn
 constexpr double kRolloutTitleV = 14.0;
+constexpr Rgb kRoadmap{0.55, 0.7, 0.55};       ///< planner roadmap vertices and edges
+constexpr double kRoadmapEdgePx = 0.6;
+constexpr double kRoadmapAlpha = 0.5;
+constexpr double kRoadmapDotPx = 1.6;
+constexpr Rgb kPlannedPath = rgb_hex(0x2ca02c);  ///< the planner's first chosen path
+constexpr double kPlannedPathPx = 2.5;
 constexpr double kXLabelOffsetRolloutPx = 8.0;
 constexpr double kLegendGapPx = 20.0;
 constexpr double kComparisonPlotTotalPx = 2200.0;  ///< plot width shared by the panels of a comparison
@@ -149,6 +155,10 @@ std::vector<LegendEntry> rollout_legend(const Scenario& scenario, const Trajecto
     legend.push_back({LegendEntry::Glyph::dashed_outline, kMovingBox, "moving obstacle (first/last)"});
   if (!trajectory.samples.empty())
     legend.push_back({LegendEntry::Glyph::line, kBar, "bar and bases (snapshots)"});
+  if (!trajectory.roadmap_vertices.empty())
+    legend.push_back({LegendEntry::Glyph::dot, kRoadmap, "roadmap (object position)"});
+  if (!trajectory.planned_path.empty())
+    legend.push_back({LegendEntry::Glyph::line, kPlannedPath, "first plan (object)"});
   return legend;
 }
 
@@ -310,6 +320,10 @@ void draw_scene(Canvas& c, const Scenario& scenario, const Trajectory& trajector
     c.polyline(shaft, kMovingBox, kMovingBoxPx);
     c.arrow(route[route.size() - 2], route.back(), kMovingBox, kMovingBoxPx);
   }
+
+  for (const auto& [a, b] : trajectory.roadmap_edges) c.polyline({a, b}, kRoadmap, kRoadmapEdgePx, kRoadmapAlpha);
+  for (const Vec2& v : trajectory.roadmap_vertices) c.dot(v, kRoadmapDotPx, kRoadmap, kRoadmap, 0.0);
+  if (trajectory.planned_path.size() > 1) c.polyline(trajectory.planned_path, kPlannedPath, kPlannedPathPx);
 
   const auto& samples = trajectory.samples;
   if (!samples.empty()) {

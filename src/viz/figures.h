@@ -24,6 +24,11 @@ struct Trajectory {
   std::vector<TrajectorySample> samples;
   double bar_length = 2.0;
   double base_length = 0.9, base_width = 0.5;
+  /// Optional overlay of a configuration planner, drawn under the paths: its roadmap projected on the
+  /// object position (edges and vertices) and the object path of the plan it chose.
+  std::vector<std::pair<Vec2, Vec2>> roadmap_edges;
+  std::vector<Vec2> roadmap_vertices;
+  std::vector<Vec2> planned_path;
 };
 
 /// Where a figure puts the world, in image pixels: u = origin_u + scale x, v = origin_v - scale y (y up).

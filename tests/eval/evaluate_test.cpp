@@ -62,5 +62,26 @@ TEST(Evaluate, DecisionRateIsMeasured) {
   EXPECT_GT(measure_decision_rate(cfg, sc, scripted(cfg), 200), 1000.0);
 }
 
+TEST(EvaluatePlanner, TrialsAggregateLikeTheRlMethodsAndTheJsonAddsTheFrequency) {
+  const Config cfg = testing::paper_config();
+  const Scenario sc = load_scenario(testing::repo_path("configs/scenarios/empty.yaml"));
+  PlannerTrialOptions opt;
+  opt.n_samples = 100;
+  const EvalResult r = evaluate_planner(cfg, sc, opt, 3, 0);
+  EXPECT_EQ(r.method, "planner_local_100");
+  EXPECT_EQ(r.trials, 3);
+  EXPECT_DOUBLE_EQ(r.success_rate, 1.0);
+  EXPECT_EQ(r.length_object.n, 3);
+  EXPECT_GT(r.length_object.mean, 7.5);  // 3 m to the waypoint, 5.5 m on to the goal, less R_wp
+  EXPECT_GE(r.plans, 3 * 8);
+  EXPECT_GT(r.frequency_hz, 1.0);
+  const auto j = nlohmann::json::parse(eval_json(r));
+  EXPECT_EQ(j["plans"], r.plans);
+  EXPECT_DOUBLE_EQ(j["frequency_hz"].get<double>(), r.frequency_hz);
+  opt.map = MapMode::kFull;
+  opt.execution = PlanExecution::kLowLevel;
+  EXPECT_EQ(planner_method_name(cfg, opt), "planner_full_100_ll");
+}
+
 }  // namespace
 }  // namespace tandem

@@ -1,0 +1,18 @@
+#pragma once
+// Small file helpers shared by the command line's translation units.
+#include <chrono>
+#include <filesystem>
+#include <string>
+
+namespace tandem::cli {
+
+/// Writes `text` to `path`, creating its directory; a failure is a UserError naming the path.
+void write_text(const std::filesystem::path& path, const std::string& text);
+/// Creates `dir` and its parents; a failure is a UserError naming it.
+void make_dir(const std::filesystem::path& dir);
+/// Seconds since `t0`.
+inline double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace tandem::cli

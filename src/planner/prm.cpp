@@ -1,0 +1,373 @@
+// The configuration planner of prm.h on OMPL 1.5: a compound state space (R^2 object position, SO(2) object
+// yaw, R^2 relative yaws), our collision checks as OMPL's state validity and motion validation, a seeded
+// valid-state sampler, and og::PRM opened up (a subclass) to grow a fixed-size roadmap and query it once.
+#include "planner/prm.h"
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/ValidStateSampler.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/util/Console.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "core/error.h"
+
+namespace tandem {
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+/// State layout: subspace 0 = object (x, y), 1 = object yaw, 2 = (psi_obj_base1, psi_obj_base2).
+std::shared_ptr<ob::CompoundStateSpace> make_space(const PlannerConfig& cfg, const OrientedRect& region) {
+  auto xy = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::RealVectorBounds b(2);
+  double lo_x = std::numeric_limits<double>::infinity(), hi_x = -lo_x, lo_y = lo_x, hi_y = -lo_x;
+  for (const Vec2& c : region.corners()) {
+    lo_x = std::min(lo_x, c.x());
+    hi_x = std::max(hi_x, c.x());
+    lo_y = std::min(lo_y, c.y());
+    hi_y = std::max(hi_y, c.y());
+  }
+  b.setLow(0, lo_x);
+  b.setHigh(0, hi_x);
+  b.setLow(1, lo_y);
+  b.setHigh(1, hi_y);
+  xy->setBounds(b);
+  auto psi = std::make_shared<ob::RealVectorStateSpace>(2);
+  psi->setBounds(-cfg.psi_max_deg * kDegToRad, cfg.psi_max_deg * kDegToRad);
+  auto space = std::make_shared<ob::CompoundStateSpace>();
+  space->addSubspace(xy, 1.0);
+  space->addSubspace(std::make_shared<ob::SO2StateSpace>(), cfg.yaw_weight);
+  space->addSubspace(psi, cfg.psi_weight);
+  space->lock();
+  return space;
+}
+
+SystemConfiguration to_configuration(const ob::State* s) {
+  const auto* c = s->as<ob::CompoundState>();
+  const double* xy = c->as<ob::RealVectorStateSpace::StateType>(0)->values;
+  const double yaw = c->as<ob::SO2StateSpace::StateType>(1)->value;
+  const double* psi = c->as<ob::RealVectorStateSpace::StateType>(2)->values;
+  return {SE2{xy[0], xy[1], yaw}, psi[0], psi[1]};
+}
+
+void from_configuration(const SystemConfiguration& q, ob::State* s) {
+  auto* c = s->as<ob::CompoundState>();
+  double* xy = c->as<ob::RealVectorStateSpace::StateType>(0)->values;
+  xy[0] = q.object.x;
+  xy[1] = q.object.y;
+  c->as<ob::SO2StateSpace::StateType>(1)->value = wrap_angle(q.object.yaw);
+  double* psi = c->as<ob::RealVectorStateSpace::StateType>(2)->values;
+  psi[0] = q.psi_obj_base1;
+  psi[1] = q.psi_obj_base2;
+}
+
+bool inside(const OrientedRect& r, const Vec2& p) {
+  const Vec2 local = rotate(p - r.centre, -r.yaw);
+  return std::abs(local.x()) <= r.half_x && std::abs(local.y()) <= r.half_y;
+}
+
+/// Uniform configurations over the region (a rotated rectangle), yaw and relative yaws, from our own rng.
+class RegionSampler : public ob::ValidStateSampler {
+ public:
+  RegionSampler(const ob::SpaceInformation* si, const OrientedRect& region, double psi_max, std::mt19937_64* rng)
+      : ob::ValidStateSampler(si), region_(region), psi_max_(psi_max), rng_(rng) {
+    name_ = "tandem_region";
+  }
+  bool sample(ob::State* state) override {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const Vec2 p = region_.centre + rotate({u(*rng_) * region_.half_x, u(*rng_) * region_.half_y}, region_.yaw);
+    from_configuration({SE2{p.x(), p.y(), u(*rng_) * std::numbers::pi}, u(*rng_) * psi_max_, u(*rng_) * psi_max_},
+                       state);
+    return si_->isValid(state);
+  }
+  bool sampleNear(ob::State* state, const ob::State* near, double distance) override {
+    // PRM's growth step never asks for it; its expansion step (not used here) would.
+    si_->copyState(state, near);
+    return si_->isValid(state);
+  }
+
+ private:
+  OrientedRect region_;
+  double psi_max_;
+  std::mt19937_64* rng_;
+};
+
+/// An edge is valid when it is no longer than max_edge and `steps` evenly spaced inner states and its end
+/// state are valid (the paper's interpolation steps).
+class StepMotionValidator : public ob::MotionValidator {
+ public:
+  StepMotionValidator(ob::SpaceInformation* si, double max_edge, int steps)
+      : ob::MotionValidator(si), max_edge_(max_edge), steps_(steps) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    std::pair<ob::State*, double> unused{nullptr, 0.0};
+    return checkMotion(s1, s2, unused);
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
+    if (si_->distance(s1, s2) > max_edge_ || !si_->isValid(s2)) {
+      ++invalid_;
+      return false;
+    }
+    ob::State* work = si_->allocState();
+    bool ok = true;
+    for (int k = 1; k <= steps_ && ok; ++k) {
+      const double t = static_cast<double>(k) / (steps_ + 1);
+      si_->getStateSpace()->interpolate(s1, s2, t, work);
+      if (!si_->isValid(work)) {
+        ok = false;
+        if (last_valid.first) {
+          si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(k - 1) / (steps_ + 1), last_valid.first);
+        }
+        last_valid.second = static_cast<double>(k - 1) / (steps_ + 1);
+      }
+    }
+    si_->freeState(work);
+    ok ? ++valid_ : ++invalid_;
+    return ok;
+  }
+
+ private:
+  double max_edge_;
+  int steps_;
+};
+
+/// og::PRM with its roadmap internals reachable: grow to a milestone count, add start and goal milestones,
+/// test connectivity and extract a shortest roadmap path.
+class OpenPrm : public og::PRM {
+ public:
+  explicit OpenPrm(const ob::SpaceInformationPtr& si) : og::PRM(si) {}
+  void grow_to(unsigned long count, double timeout_s) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    growRoadmap(ob::PlannerTerminationCondition(
+        [&] { return milestoneCount() >= count || std::chrono::steady_clock::now() > deadline; }));
+  }
+  Vertex add(const ob::State* s) { return addMilestone(si_->cloneState(s)); }
+  bool connected(Vertex a, Vertex b) { return sameComponent(a, b); }
+  ob::PathPtr path(Vertex a, Vertex b) { return constructSolution(a, b); }
+  const ob::State* state(Vertex v) const { return stateProperty_[v]; }
+};
+
+void silence_ompl() {
+  static const bool done = [] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    return true;
+  }();
+  (void)done;
+}
+
+}  // namespace
+
+const char* plan_status_name(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::kReachedGoal: return "reached_goal";
+    case PlanStatus::kProgress: return "progress";
+    case PlanStatus::kNoPath: return "no_path";
+  }
+  panic("unknown plan status");
+}
+
+struct ConfigurationPlanner::Impl {
+  PlannerConfig cfg;
+  SystemGeometry geometry;
+  int n_samples;
+  std::mt19937_64 rng;
+  Roadmap roadmap;
+  std::shared_ptr<ob::CompoundStateSpace> metric_space;  // unbounded copy for distance()
+};
+
+ConfigurationPlanner::ConfigurationPlanner(const PlannerConfig& cfg, const SystemGeometry& geometry, int n_samples,
+                                           std::uint64_t seed)
+    : impl_(std::make_unique<Impl>()) {
+  silence_ompl();
+  impl_->cfg = cfg;
+  impl_->geometry = geometry;
+  impl_->n_samples = n_samples > 0 ? n_samples : cfg.n_samples;
+  impl_->rng.seed(seed);
+  TANDEM_CHECK(impl_->n_samples >= 1, "planner needs at least one sample");
+  impl_->metric_space = make_space(cfg, OrientedRect{{0.0, 0.0}, 1.0, 1.0, 0.0});
+}
+
+ConfigurationPlanner::~ConfigurationPlanner() = default;
+
+int ConfigurationPlanner::n_samples() const { return impl_->n_samples; }
+const Roadmap& ConfigurationPlanner::last_roadmap() const { return impl_->roadmap; }
+
+double ConfigurationPlanner::distance(const SystemConfiguration& a, const SystemConfiguration& b) const {
+  const auto& space = impl_->metric_space;
+  ob::State* sa = space->allocState();
+  ob::State* sb = space->allocState();
+  from_configuration(a, sa);
+  from_configuration(b, sb);
+  const double d = space->distance(sa, sb);
+  space->freeState(sa);
+  space->freeState(sb);
+  return d;
+}
+
+Plan ConfigurationPlanner::plan(const PlanRequest& req) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Impl& m = *impl_;
+  const PlannerConfig& cfg = m.cfg;
+  TANDEM_CHECK(req.region.half_x > 0.0 && req.region.half_y > 0.0, "plan region must have positive area");
+
+  auto space = make_space(cfg, req.region);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  const SystemGeometry geometry = m.geometry;
+  const OrientedRect region = req.region;
+  const std::vector<Box> obstacles = req.obstacles;
+  si->setStateValidityChecker([geometry, region, obstacles](const ob::State* s) {
+    const SystemConfiguration q = to_configuration(s);
+    return inside(region, q.object.position()) && !system_collides(q, geometry, obstacles);
+  });
+  si->setMotionValidator(std::make_shared<StepMotionValidator>(si.get(), cfg.max_edge, cfg.interpolation_steps));
+  const double psi_max = cfg.psi_max_deg * kDegToRad;
+  std::mt19937_64* rng = &m.rng;
+  si->setValidStateSamplerAllocator([region, psi_max, rng](const ob::SpaceInformation* s) -> ob::ValidStateSamplerPtr {
+    return std::make_shared<RegionSampler>(s, region, psi_max, rng);
+  });
+  si->setup();
+
+  ob::ScopedState<> start(space);
+  from_configuration(req.start, start.get());
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->addStartState(start);
+  OpenPrm prm(si);
+  prm.setMaxNearestNeighbors(static_cast<unsigned>(cfg.k_neighbors));
+  prm.setProblemDefinition(pdef);
+  prm.setup();
+
+  Plan out;
+  out.start_valid = si->isValid(start.get());
+  prm.grow_to(static_cast<unsigned long>(m.n_samples), cfg.plan_timeout_s);
+  const auto start_v = prm.add(start.get());
+
+  // Goal milestones: configurations at the target (any yaw and relative yaws), when it lies in the region.
+  std::vector<og::PRM::Vertex> goals;
+  if (inside(region, req.target)) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    ob::ScopedState<> g(space);
+    for (int k = 0; k < cfg.goal_samples; ++k) {
+      from_configuration({SE2{req.target.x(), req.target.y(), u(m.rng) * std::numbers::pi}, u(m.rng) * psi_max,
+                          u(m.rng) * psi_max},
+                         g.get());
+      if (si->isValid(g.get())) goals.push_back(prm.add(g.get()));
+    }
+  }
+
+  const auto position = [&](og::PRM::Vertex v) { return to_configuration(prm.state(v)).object.position(); };
+  const double start_distance = (req.start.object.position() - req.target).norm();
+  og::PRM::Vertex target_v = start_v;
+  bool reached = false;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto g : goals) {
+    if (!prm.connected(start_v, g)) continue;
+    const double d = si->distance(start.get(), prm.state(g));
+    if (d < best) {
+      best = d;
+      target_v = g;
+      reached = true;
+    }
+  }
+  if (!reached && req.best_effort) {
+    best = start_distance;
+    for (const auto v : boost::make_iterator_range(boost::vertices(prm.getRoadmap()))) {
+      if (v == start_v || !prm.connected(start_v, v)) continue;
+      const double d = (position(v) - req.target).norm();
+      if (d < best) {
+        best = d;
+        target_v = v;
+      }
+    }
+  }
+
+  out.distance_to_target = start_distance;
+  if (target_v != start_v) {
+    const ob::PathPtr path = prm.path(start_v, target_v);
+    const auto* geometric = path ? path->as<og::PathGeometric>() : nullptr;
+    if (geometric && geometric->getStateCount() >= 1) {
+      std::vector<const ob::State*> via;
+      for (std::size_t k = 0; k < geometric->getStateCount(); ++k) via.push_back(geometric->getState(k));
+      ob::State* work = si->allocState();
+      // Every configuration within max_step along the straight line a-b is valid.
+      const auto segment_valid = [&](const ob::State* a, const ob::State* b) {
+        const int n = std::max(1, static_cast<int>(std::ceil(si->distance(a, b) / cfg.max_step)));
+        for (int j = 1; j < n; ++j) {
+          space->interpolate(a, b, static_cast<double>(j) / n, work);
+          if (!si->isValid(work)) return false;
+        }
+        return true;
+      };
+      // Shortcutting, the usual PRM post-processing: a random pair of via configurations two or more apart is
+      // joined straight when every configuration between them at max_step is valid.
+      for (int it = 0; it < cfg.shortcut_iterations && via.size() > 2; ++it) {
+        std::uniform_int_distribution<std::size_t> pick(0, via.size() - 1);
+        std::size_t i = pick(m.rng), j = pick(m.rng);
+        if (i > j) std::swap(i, j);
+        if (j - i < 2 || !segment_valid(via[i], via[j])) continue;
+        via.erase(via.begin() + static_cast<std::ptrdiff_t>(i) + 1, via.begin() + static_cast<std::ptrdiff_t>(j));
+      }
+      // Densify: successive configurations within max_step in the planner's metric.
+      out.path.push_back(req.start);
+      for (std::size_t k = 1; k < via.size(); ++k) {
+        const int n = std::max(1, static_cast<int>(std::ceil(si->distance(via[k - 1], via[k]) / cfg.max_step)));
+        for (int j = 1; j <= n; ++j) {
+          space->interpolate(via[k - 1], via[k], static_cast<double>(j) / n, work);
+          out.path.push_back(to_configuration(work));
+        }
+      }
+      si->freeState(work);
+      out.distance_to_target = (out.path.back().object.position() - req.target).norm();
+    }
+  }
+  if (reached && !out.path.empty())
+    out.status = PlanStatus::kReachedGoal;
+  else if (req.best_effort && !out.path.empty() && out.distance_to_target <= start_distance - cfg.min_progress)
+    out.status = out.distance_to_target <= req.goal_radius ? PlanStatus::kReachedGoal : PlanStatus::kProgress;
+  else
+    out.status = PlanStatus::kNoPath;
+
+  // Keep the roadmap for drawing.
+  m.roadmap = Roadmap{};
+  const auto& graph = prm.getRoadmap();
+  for (const auto v : boost::make_iterator_range(boost::vertices(graph))) m.roadmap.vertices.push_back(to_configuration(prm.state(v)));
+  for (const auto e : boost::make_iterator_range(boost::edges(graph)))
+    m.roadmap.edges.emplace_back(static_cast<int>(boost::source(e, graph)), static_cast<int>(boost::target(e, graph)));
+  out.milestones = static_cast<int>(prm.milestoneCount());
+  out.edges = static_cast<int>(prm.edgeCount());
+  out.plan_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+double time_bare_prm(const PlannerConfig& cfg, const OrientedRect& region, int n_samples) {
+  silence_ompl();
+  const auto t0 = std::chrono::steady_clock::now();
+  auto space = make_space(cfg, region);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([](const ob::State*) { return true; });
+  si->setup();
+  ob::ScopedState<> a(space), b(space);
+  a.random();
+  b.random();
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->addStartState(a);
+  OpenPrm prm(si);
+  prm.setMaxNearestNeighbors(static_cast<unsigned>(cfg.k_neighbors));
+  prm.setProblemDefinition(pdef);
+  prm.setup();
+  prm.grow_to(static_cast<unsigned long>(n_samples), cfg.plan_timeout_s);
+  const auto va = prm.add(a.get()), vb = prm.add(b.get());
+  if (prm.connected(va, vb)) prm.path(va, vb);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace tandem
