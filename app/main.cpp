@@ -18,6 +18,8 @@
 #include <cstdlib>
 
 #include "bench/env_bench.h"
+#include "cli_util.h"
+#include "planner_verbs.h"
 #include "eval/evaluate.h"
 #include "report/report.h"
 #include "rl/ppo.h"
@@ -38,26 +40,9 @@ using namespace tandem;
 
 namespace {
 
-void write_text(const fs::path& path, const std::string& text) {
-  if (path.has_parent_path()) {
-    std::error_code ec;
-    fs::create_directories(path.parent_path(), ec);
-    if (ec) throw UserError(fmt::format("cannot create directory {}: {}", path.parent_path().string(), ec.message()));
-  }
-  std::ofstream out(path);
-  if (!out) throw UserError(fmt::format("cannot write {}", path.string()));
-  out << text;
-}
-
-void make_dir(const fs::path& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw UserError(fmt::format("cannot create directory {}: {}", dir.string(), ec.message()));
-}
-
-double since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+using cli::make_dir;
+using cli::since;
+using cli::write_text;
 
 json pose_json(const SE2& p) { return {p.x, p.y, p.yaw}; }
 
@@ -206,16 +191,18 @@ std::string git_commit() {
 }
 
 int run_train(const std::string& config_path, const std::string& out_dir, bool resume, int iterations,
-              const std::string& command) {
+              const std::string& method, const std::string& command) {
   const Config cfg = load_config(config_path);
   std::signal(SIGINT, on_sigint);
   TrainOptions opt;
   opt.out_dir = out_dir;
   opt.resume = resume;
   opt.max_iterations = iterations;
+  opt.method = method;
   opt.stop = &g_stop;
   make_dir(out_dir);
-  const json meta = {{"command", command}, {"commit", git_commit()}, {"config", config_path}, {"resume", resume}};
+  const json meta = {{"command", command}, {"commit", git_commit()}, {"config", config_path}, {"resume", resume},
+                     {"method", method}};
   write_text(fs::path(out_dir) / (resume ? "meta_resume.json" : "meta.json"), meta.dump(2) + "\n");
   const auto rows = train_policy(cfg, opt);
   if (!rows.empty())
@@ -246,13 +233,8 @@ LoadedPolicy load_policy(const Config& cfg, const std::string& method, const std
     return p;
   }
   if (path.empty()) throw UserError("--policy FILE is required for --method " + method);
-  PolicySpec spec;
-  spec.obs_dim = ObsLayout::from_config(cfg.observation).dim();
-  spec.action_dim = ObsLayout::kActionDim;
-  spec.action_low.assign(6, static_cast<float>(cfg.action.v_min));
-  spec.action_high.assign(6, static_cast<float>(cfg.action.v_max));
-  spec.layout_id = carry_layout_id(cfg);
-  PpoConfig pc = cfg.ppo;
+  const PolicySpec spec = carry_policy_spec(cfg, method);  // ppo or mappo
+  PpoConfig pc = carry_ppo_config(cfg, method);
   pc.num_threads = 1;
   p.ppo = std::make_unique<Ppo>(pc, spec, 1, 0);
   p.ppo->load(path);
@@ -479,8 +461,9 @@ int main(int argc, char** argv) {
   double rollout_duration = 0.0, snapshot_s = 5.0;
   std::string rollout_method = "scripted", rollout_policy;
   rollout->add_option("--scenario", rollout_scenario, "scenario file")->required();
-  rollout->add_option("--method", rollout_method, "scripted or ppo")->check(CLI::IsMember({"ppo", "scripted"}));
-  rollout->add_option("--policy", rollout_policy, "checkpoint (.pt) for --method ppo");
+  rollout->add_option("--method", rollout_method, "scripted, ppo or mappo")
+      ->check(CLI::IsMember({"ppo", "mappo", "scripted"}));
+  rollout->add_option("--policy", rollout_policy, "checkpoint (.pt) for --method ppo or mappo");
   rollout->add_option("--out", rollout_out, "output directory");
   rollout->add_option("--seed", rollout_seed, "trial seed (start jitter, noise)");
   rollout->add_option("--duration", rollout_duration, "override the scenario's duration [s]")->check(CLI::PositiveNumber);
@@ -505,21 +488,32 @@ int main(int argc, char** argv) {
       ->expected(0, 1)
       ->default_str("-");
 
-  auto* train = app.add_subcommand("train", "train the high-level policy with PPO on the curriculum");
+  auto* train = app.add_subcommand("train", "train the high-level policy with PPO (or MAPPO) on the curriculum");
   std::string train_out;
   bool train_resume = false;
   int train_iterations = 0;
   train->add_option("--out", train_out, "run directory, e.g. runs/NAME")->required();
   train->add_flag("--resume", train_resume, "continue from the run's latest checkpoint");
   train->add_option("--iterations", train_iterations, "override train.max_iterations")->check(CLI::PositiveNumber);
+  std::string train_method = "ppo";
+  train->add_option("--method", train_method, "ppo (centralized policy) or mappo (decentralized baseline)")
+      ->check(CLI::IsMember({"ppo", "mappo"}));
 
   auto* eval = app.add_subcommand("eval", "evaluate a policy on a scenario over seeded trials");
   std::string eval_method = "ppo", eval_policy, eval_scenario, eval_json_out;
   int eval_trials = 100;
   double eval_duration = 0.0, eval_bar = 0.0;
   std::uint64_t eval_seed = 0;
-  eval->add_option("--method", eval_method, "ppo or scripted")->check(CLI::IsMember({"ppo", "scripted"}));
-  eval->add_option("--policy", eval_policy, "checkpoint (.pt) for --method ppo");
+  eval->add_option("--method", eval_method, "ppo, mappo, scripted or planner")
+      ->check(CLI::IsMember({"ppo", "mappo", "scripted", "planner"}));
+  cli::PlannerFlags eval_planner;
+  eval->add_option("--samples", eval_planner.samples, "planner: roadmap configurations (default planner.n_samples)")
+      ->check(CLI::PositiveNumber);
+  eval->add_option("--map", eval_planner.map, "planner: local (height-map area) or full map knowledge")
+      ->check(CLI::IsMember({"local", "full"}));
+  eval->add_option("--execution", eval_planner.execution, "planner: kinematic (the paper's) or low_level")
+      ->check(CLI::IsMember({"kinematic", "low_level"}));
+  eval->add_option("--policy", eval_policy, "checkpoint (.pt) for --method ppo or mappo");
   eval->add_option("--scenario", eval_scenario, "scenario file")->required();
   eval->add_option("--trials", eval_trials, "trials")->check(CLI::Range(1, 100000));
   eval->add_option("--duration", eval_duration, "override the scenario's duration [s]")->check(CLI::PositiveNumber);
@@ -532,6 +526,27 @@ int main(int argc, char** argv) {
   bench_policy_cmd->add_option("--policy", bench_policy_path, "checkpoint to time observation + policy with");
   bench_policy_cmd->add_option("--json", bench_policy_json, "write results as JSON ('-' for stdout)");
 
+  auto* plan = app.add_subcommand("plan", "one trial of the configuration planner; draws its roadmap and path");
+  std::string plan_scenario, plan_out = "out/plan";
+  std::uint64_t plan_seed = 0;
+  cli::PlannerFlags plan_flags;
+  plan->add_option("--scenario", plan_scenario, "scenario file")->required();
+  plan->add_option("--samples", plan_flags.samples, "roadmap configurations (default planner.n_samples)")
+      ->check(CLI::PositiveNumber);
+  plan->add_option("--map", plan_flags.map, "local (height-map area, receding horizon) or full")
+      ->check(CLI::IsMember({"local", "full"}));
+  plan->add_option("--execution", plan_flags.execution, "kinematic (the paper's) or low_level (through the env)")
+      ->check(CLI::IsMember({"kinematic", "low_level"}));
+  plan->add_option("--seed", plan_seed, "trial seed (start jitter, sampling)");
+  plan->add_option("--out", plan_out, "output directory");
+
+  auto* bench_planner_cmd = bench->add_subcommand("planner", "one re-plan next to a bare OMPL PRM of the same size");
+  int bench_planner_samples = 1500, bench_planner_repeats = 11;
+  std::string bench_planner_json;
+  bench_planner_cmd->add_option("--samples", bench_planner_samples, "roadmap configurations")->check(CLI::PositiveNumber);
+  bench_planner_cmd->add_option("--repeats", bench_planner_repeats, "timed plans")->check(CLI::PositiveNumber);
+  bench_planner_cmd->add_option("--json", bench_planner_json, "write results as JSON ('-' for stdout)");
+
   auto* plot = app.add_subcommand("plot", "draw a training run's learning curves");
   std::string plot_run;
   plot->add_option("run", plot_run, "run directory holding log.csv")->required();
@@ -541,8 +556,9 @@ int main(int argc, char** argv) {
   int report_trials = 100;
   std::uint64_t report_seed = 0;
   bool report_no_gen = false;
-  report->add_option("--method", report_method, "ppo or scripted")->check(CLI::IsMember({"ppo", "scripted"}));
-  report->add_option("--policy", report_policy, "checkpoint (.pt) for --method ppo");
+  report->add_option("--method", report_method, "ppo, mappo or scripted")
+      ->check(CLI::IsMember({"ppo", "mappo", "scripted"}));
+  report->add_option("--policy", report_policy, "checkpoint (.pt) for --method ppo or mappo");
   report->add_option("--trials", report_trials, "trials per scenario")->check(CLI::Range(1, 100000));
   report->add_option("--seed", report_seed, "seed of trial 0");
   report->add_option("--out", report_out, "output directory");
@@ -561,13 +577,20 @@ int main(int argc, char** argv) {
     if (*rollout) return run_rollout_verb(config, rollout_scenario, rollout_out, rollout_seed, rollout_duration, snapshot_s,
                                            rollout_method, rollout_policy);
     if (*train) {
-      return run_train(config, train_out, train_resume, train_iterations, command_line(argc, argv));
+      return run_train(config, train_out, train_resume, train_iterations, train_method, command_line(argc, argv));
     }
+    if (*eval && eval_method == "planner")
+      return cli::run_eval_planner(config, eval_scenario, eval_planner, eval_trials, eval_seed, eval_json_out);
     if (*eval)
       return run_eval(config, eval_method, eval_policy, eval_scenario, eval_trials, eval_duration, eval_seed,
                       eval_json_out, eval_bar);
     if (*bench_policy_cmd) return run_bench_policy(config, bench_policy_path, bench_policy_json);
     if (*plot) return run_plot(plot_run);
+    if (*plan) return cli::run_plan(config, plan_scenario, plan_flags, plan_seed, plan_out);
+    if (*bench_planner_cmd) {
+      const std::string js = bench_planner_cmd->count("--json") ? (bench_planner_json.empty() ? "-" : bench_planner_json) : "";
+      return cli::run_bench_planner(config, bench_planner_samples, bench_planner_repeats, js);
+    }
     if (*report) {
       return run_report(config, report_method, report_policy, report_trials, report_seed, report_out, !report_no_gen,
                         command_line(argc, argv));

@@ -144,7 +144,32 @@ ppo:                     # PPO (rsl_rl names; values from rsl_rl / Isaac Lab def
   critic_hidden_dims: [128, 128, 128]  # paper
   activation: elu        # paper
   normalize_observations: true  # running mean/std, stored in checkpoints
+  value_normalization: false    # MAPPO's ValueNorm of the critic's targets; `train --method mappo` turns it on
+  value_normalization_beta: 0.99999  # ValueNorm's EMA weight per update (MAPPO's default)
   num_threads: 2         # torch intra-op threads
+
+planner:                 # the sampling-based baseline (paper: "Optimization-based baseline"), a PRM on OMPL
+  n_samples: 1500        # roadmap configurations (paper: n_samples, 100 and 1500; `--samples` overrides)
+  k_neighbors: 5         # neighbours tried per configuration (paper: 5)
+  interpolation_steps: 5 # collision checks inside each roadmap edge (paper: 5)
+  max_edge: 1.5          # longest roadmap edge in the configuration metric (ours)
+  max_step: 0.1          # bound on the distance between successive executed configurations (paper; value ours)
+  shortcut_iterations: 100  # random shortcuts tried on each roadmap path, checked at max_step (ours; 0: raw path)
+  yaw_weight: 0.5        # m per rad of object yaw in the metric (ours)
+  psi_weight: 0.25       # m per rad of the relative yaws in the metric (ours)
+  psi_max_deg: 60.0      # |relative yaw of a base to the bar| of sampled configurations (ours)
+  margin: 0.05           # footprint inflation for collision checks, m (ours)
+  goal_samples: 16       # configurations tried at a visible waypoint as goal milestones (ours)
+  plan_timeout_s: 10.0   # a roadmap stops growing after this many seconds, short of n_samples if need be (ours)
+  execute_distance: 1.0  # local map: object travel along a plan before re-planning, m (ours)
+  min_progress: 0.05     # a local plan must bring the object this much closer to the waypoint, m (ours)
+  max_stuck_plans: 10    # consecutive plans without progress before a trial fails (ours)
+  max_plans: 300         # plans per trial before it fails; the paper runs without a time limit (ours)
+  track_lookahead: 0.4   # low-level execution: target configuration this far ahead on the path, m (ours)
+  track_k_pos: 1.5       # low-level execution: position gain, 1/s (ours)
+  track_k_yaw: 1.5       # low-level execution: object yaw gain, 1/s (ours)
+  track_k_psi: 1.5       # low-level execution: relative-yaw gain, 1/s (ours)
+  max_duration_s: 300.0  # low-level execution: simulated time limit of a trial, s (ours)
 
 train:
   max_iterations: 2000   # PPO iterations of num_envs x num_steps_per_env transitions (~50 min here)

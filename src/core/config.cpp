@@ -236,7 +236,36 @@ PpoConfig read_ppo(const YamlMap& m) {
   c.critic_hidden_dims = read_dims(m, "critic_hidden_dims");
   c.activation = m.text("activation", {"elu", "relu", "tanh"});
   c.normalize_observations = m.boolean("normalize_observations");
+  c.value_normalization = m.boolean("value_normalization");
+  c.value_normalization_beta = m.number("value_normalization_beta", Bound{0.0, 1.0, true, true});
   c.num_threads = m.integer("num_threads", Bound::closed(1, 256));
+  m.finish();
+  return c;
+}
+
+PlannerConfig read_planner(const YamlMap& m) {
+  PlannerConfig c;
+  c.n_samples = m.integer("n_samples", Bound::at_least(1));
+  c.k_neighbors = m.integer("k_neighbors", Bound::at_least(1));
+  c.interpolation_steps = m.integer("interpolation_steps", Bound::at_least(0));
+  c.max_edge = m.number("max_edge", kPos);
+  c.max_step = m.number("max_step", kPos);
+  c.shortcut_iterations = m.integer("shortcut_iterations", Bound::at_least(0));
+  c.yaw_weight = m.number("yaw_weight", kNonNeg);
+  c.psi_weight = m.number("psi_weight", kNonNeg);
+  c.psi_max_deg = m.number("psi_max_deg", Bound{0.0, 180.0, true, false});
+  c.margin = m.number("margin", kNonNeg);
+  c.goal_samples = m.integer("goal_samples", Bound::at_least(1));
+  c.plan_timeout_s = m.number("plan_timeout_s", kPos);
+  c.execute_distance = m.number("execute_distance", kPos);
+  c.min_progress = m.number("min_progress", kNonNeg);
+  c.max_stuck_plans = m.integer("max_stuck_plans", Bound::at_least(1));
+  c.max_plans = m.integer("max_plans", Bound::at_least(1));
+  c.track_lookahead = m.number("track_lookahead", kPos);
+  c.track_k_pos = m.number("track_k_pos", kPos);
+  c.track_k_yaw = m.number("track_k_yaw", kNonNeg);
+  c.track_k_psi = m.number("track_k_psi", kNonNeg);
+  c.max_duration_s = m.number("max_duration_s", kPos);
   m.finish();
   return c;
 }
@@ -265,6 +294,7 @@ Config read_config(const YamlMap& root) {
   c.spawn = read_spawn(root.map("spawn"));
   c.scripted = read_scripted(root.map("scripted"));
   c.ppo = read_ppo(root.map("ppo"));
+  c.planner = read_planner(root.map("planner"));
   c.train = read_train(root.map("train"));
   c.seed = static_cast<std::uint64_t>(root.integer("seed", Bound::at_least(0)));
   c.num_envs = root.integer("num_envs", Bound::at_least(1));

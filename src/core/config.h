@@ -155,7 +155,37 @@ struct PpoConfig {
   std::vector<int> critic_hidden_dims = {128, 128, 128};
   std::string activation = "elu";  ///< "elu", "relu" or "tanh"
   bool normalize_observations = true;  ///< running mean/std normaliser, stored in checkpoints
+  /// MAPPO's ValueNorm: the critic predicts values normalised by a running mean/std of the returns (stored in
+  /// checkpoints). `tandem train --method mappo` turns it on whatever this says.
+  bool value_normalization = false;
+  double value_normalization_beta = 0.99999;  ///< ValueNorm's EMA weight of the past per update, in (0, 1)
   int num_threads = 2;             ///< torch intra-op threads (set explicitly)
+};
+
+/// The sampling-based configuration planner (the paper's "Optimization-based baseline"): a PRM over
+/// (object x, y, yaw, psi_obj_base1, psi_obj_base2) on OMPL.
+struct PlannerConfig {
+  int n_samples = 1500;           ///< roadmap configurations (paper: 100 and 1,500)
+  int k_neighbors = 5;            ///< roadmap edges tried per new configuration (paper: 5)
+  int interpolation_steps = 5;    ///< collision checks inside each roadmap edge (paper: 5)
+  double max_edge = 1.5;          ///< longest roadmap edge, configuration metric
+  double max_step = 0.1;          ///< bound on the distance between successive executed configurations
+  int shortcut_iterations = 100;  ///< random shortcut attempts on each roadmap path (0: the raw roadmap path)
+  double yaw_weight = 0.5;        ///< metres per radian of the object yaw in the configuration metric
+  double psi_weight = 0.25;       ///< metres per radian of the relative yaws in the metric
+  double psi_max_deg = 60.0;      ///< |psi_obj_base_i| bound of the sampled configurations
+  double margin = 0.05;           ///< footprints are inflated by this for collision checks [m]
+  int goal_samples = 16;          ///< configurations tried at a visible waypoint as goal milestones
+  double plan_timeout_s = 10.0;   ///< a roadmap stops growing after this, short of n_samples if need be
+  double execute_distance = 1.0;  ///< local map: object travel along a plan before the next re-plan [m]
+  double min_progress = 0.05;     ///< a local plan must bring the object this much closer to the waypoint [m]
+  int max_stuck_plans = 10;       ///< consecutive local plans without progress before a trial fails
+  int max_plans = 300;            ///< plans per trial before it fails (the paper runs without a time limit)
+  double track_lookahead = 0.4;   ///< low-level execution: target configuration ahead on the path [m]
+  double track_k_pos = 1.5;       ///< low-level execution: object position gain [1/s]
+  double track_k_yaw = 1.5;       ///< low-level execution: object yaw gain [1/s]
+  double track_k_psi = 1.5;       ///< low-level execution: relative-yaw gain [1/s]
+  double max_duration_s = 300.0;  ///< low-level execution: simulated time limit of a planner trial [s]
 };
 
 /// The training loop around PPO.
@@ -179,6 +209,7 @@ struct Config {
   SpawnConfig spawn;
   ScriptedConfig scripted;
   PpoConfig ppo;
+  PlannerConfig planner;
   TrainConfig train;
   std::uint64_t seed = 1;
   int num_envs = 512;

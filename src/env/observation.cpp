@@ -28,6 +28,24 @@ std::vector<std::string> ObsLayout::names() const {
   return n;
 }
 
+std::vector<AgentSlice> mappo_agent_slices(const ObsLayout& layout) {
+  const int columns = (layout.ny + 1) / 2;  // ceil(ny / 2): the centre column of an odd ny is in both halves
+  std::vector<AgentSlice> agents(2);
+  for (int agent = 0; agent < 2; ++agent) {
+    std::vector<int>& o = agents[agent].obs_indices;
+    for (int k = 0; k < 3; ++k) o.push_back(ObsLayout::kObjTwist + k);
+    for (int k = 0; k < 2; ++k) o.push_back(ObsLayout::kCommand + k);
+    const int twist = agent == 0 ? ObsLayout::kBase1Twist : ObsLayout::kBase2Twist;
+    for (int k = 0; k < 3; ++k) o.push_back(twist + k);
+    o.push_back(agent == 0 ? ObsLayout::kPsi1 : ObsLayout::kPsi2);
+    const int j0 = agent == 0 ? 0 : layout.ny - columns;
+    for (int i = 0; i < layout.nx; ++i)
+      for (int j = j0; j < j0 + columns; ++j) o.push_back(ObsLayout::kHeightMap + i * layout.ny + j);
+    for (int k = 0; k < 3; ++k) agents[agent].action_indices.push_back(3 * agent + k);
+  }
+  return agents;
+}
+
 void sample_height_map(const ObsLayout& layout, const SE2& object, const Terrain& terrain,
                        const std::vector<Box>& moving, float* z) {
   const double c = std::cos(object.yaw), s = std::sin(object.yaw);

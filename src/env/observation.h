@@ -1,10 +1,12 @@
 #pragma once
 // The centralized observation of paper III-D: its exact index layout (written once, here, and in the
-// README), the height-map sampler and the noise augmentation.
+// README), the two agents' local observations of the decentralized baseline, the height-map sampler and the
+// noise augmentation.
 #include <random>
 #include <string>
 #include <vector>
 
+#include "core/agent_slice.h"
 #include "core/config.h"
 #include "core/geometry.h"
 #include "terrain/terrain.h"
@@ -46,6 +48,17 @@ struct ObsLayout {
   /// A name per index, e.g. "v_obj_in_obj.vx", "z[3,7]" (for logs and the README).
   std::vector<std::string> names() const;
 };
+
+/// The decentralized MAPPO baseline (paper IV): each agent's local observation as indices of the global one,
+/// and its entries of the joint action. Agent 1 is base 1 (at -y of the object frame), agent 2 base 2 (+y):
+///   local [0, 3)   <- [0, 3)    object twist          local [5, 8)  <- own base twist: [11, 14) or [14, 17)
+///   local [3, 5)   <- [3, 5)    command               local [8]     <- own relative yaw: [17] or [18]
+///   local [9, 9 + nx*c)         own half of the height map, row by row (i = 0..nx-1), columns j ascending:
+///                               agent 1 j = 0..c-1 (y <= 0), agent 2 j = ny-c..ny-1 (y >= 0), c = ceil(ny/2).
+/// With an odd ny the centre column j = (ny-1)/2 (y = 0) is seen by both agents; for the paper's 14 x 21 map
+/// c = 11 and the local observation has 9 + 154 = 163 entries. The last action is not observed. Agent 1
+/// outputs joint actions 0..2 (base 1's v_x, v_y, w_z), agent 2 outputs 3..5, both in the object frame.
+std::vector<AgentSlice> mappo_agent_slices(const ObsLayout& layout);
 
 /// Writes the noiseless height map seen from `object`: the static terrain plus the moving boxes.
 void sample_height_map(const ObsLayout& layout, const SE2& object, const Terrain& terrain,

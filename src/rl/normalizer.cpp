@@ -64,4 +64,48 @@ void RunningNormalizer::refresh() {
   }
 }
 
+ValueNormalizer::ValueNormalizer(double beta) : beta_(beta) {
+  TANDEM_CHECK(beta > 0.0 && beta < 1.0, "value normaliser beta must lie in (0, 1)");
+}
+
+void ValueNormalizer::update(const float* x, std::size_t n) {
+  if (n == 0) return;
+  double sum = 0.0, sum_sq = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sum += x[i];
+    sum_sq += static_cast<double>(x[i]) * x[i];
+  }
+  const double w = beta_;
+  m_ = w * m_ + (1.0 - w) * (sum / static_cast<double>(n));
+  q_ = w * q_ + (1.0 - w) * (sum_sq / static_cast<double>(n));
+  b_ = w * b_ + (1.0 - w);
+}
+
+double ValueNormalizer::mean() const { return m_ / std::max(b_, kDebiasEps); }
+
+double ValueNormalizer::var() const {
+  const double mu = mean();
+  return std::max(q_ / std::max(b_, kDebiasEps) - mu * mu, kMinVar);
+}
+
+void ValueNormalizer::normalize(const float* x, float* y, std::size_t n) const {
+  const double mu = mean(), sd = std::sqrt(var());
+  for (std::size_t i = 0; i < n; ++i) y[i] = static_cast<float>((x[i] - mu) / sd);
+}
+
+void ValueNormalizer::denormalize(const float* y, float* x, std::size_t n) const {
+  const double mu = mean(), sd = std::sqrt(var());
+  for (std::size_t i = 0; i < n; ++i) x[i] = static_cast<float>(y[i] * sd + mu);
+}
+
+void ValueNormalizer::set_state(double beta, double running_mean, double running_mean_sq, double debiasing_term) {
+  TANDEM_CHECK(beta > 0.0 && beta < 1.0 && std::isfinite(running_mean) && std::isfinite(running_mean_sq) &&
+                   debiasing_term >= 0.0 && debiasing_term <= 1.0,
+               "bad value normaliser state");
+  beta_ = beta;
+  m_ = running_mean;
+  q_ = running_mean_sq;
+  b_ = debiasing_term;
+}
+
 }  // namespace tandem

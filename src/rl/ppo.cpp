@@ -1,6 +1,7 @@
-// The PPO learner of rl/ppo.h on libtorch: actor and critic MLPs, the rollout buffer, GAE, the clipped-surrogate
-// update with rsl_rl's adaptive learning rate, checkpoints, and the policy timing helper. This is the one
-// translation unit of the tree that includes torch.
+// The PPO learner of rl/ppo.h on libtorch: actor and critic MLPs (the actor centralized or shared by agents, as
+// MAPPO's), the rollout buffer, GAE, the clipped-surrogate update with rsl_rl's adaptive learning rate, value
+// normalization, checkpoints, and the policy timing helper. This is the one translation unit of the tree that
+// includes torch.
 #include "rl/ppo.h"
 
 #include <ATen/CPUGeneratorImpl.h>
@@ -153,6 +154,8 @@ void validate_config(const PpoConfig& c) {
     fail("action_distribution '" + c.action_distribution + "' is not clipped or squashed");
   if (!(c.init_noise_std > 0.0 && std::isfinite(c.init_noise_std))) fail("init_noise_std must be > 0");
   if (!(c.min_log_std < c.max_log_std)) fail("need min_log_std < max_log_std");
+  if (!(c.value_normalization_beta > 0.0 && c.value_normalization_beta < 1.0))
+    fail("value_normalization_beta must lie in (0, 1), got " + std::to_string(c.value_normalization_beta));
   for (int w : c.actor_hidden_dims)
     if (w < 1) fail("actor_hidden_dims must be positive");
   for (int w : c.critic_hidden_dims)
@@ -171,6 +174,39 @@ std::string dims_text(const std::vector<int64_t>& d) {
 
 std::vector<int64_t> to_int64(const std::vector<int>& v) { return {v.begin(), v.end()}; }
 
+/// "centralized", or the agent count and the per-agent sizes of a decentralized actor, for load errors.
+std::string agents_text(const std::vector<AgentSlice>& agents) {
+  if (agents.empty()) return "centralized";
+  return "decentralized: " + std::to_string(agents.size()) + " agents of " +
+         std::to_string(agents[0].obs_indices.size()) + " observations and " +
+         std::to_string(agents[0].action_indices.size()) + " actions";
+}
+
+/// Checks that `agents` describe a shared actor for `spec`: equal per-agent sizes, observation indices in
+/// range, action indices covering 0..action_dim-1 once each. Broken specs are bugs of the caller.
+void check_agents(const PolicySpec& spec) {
+  if (spec.agents.empty()) return;
+  const std::size_t d = spec.agents[0].obs_indices.size(), a = spec.agents[0].action_indices.size();
+  TANDEM_CHECK(d > 0 && a > 0, "an agent needs observation and action indices");
+  std::vector<int> covered(spec.action_dim, 0);
+  for (std::size_t k = 0; k < spec.agents.size(); ++k) {
+    const AgentSlice& s = spec.agents[k];
+    TANDEM_CHECK(s.obs_indices.size() == d && s.action_indices.size() == a,
+                 "agent " + std::to_string(k) + " has " + std::to_string(s.obs_indices.size()) + " observations and " +
+                     std::to_string(s.action_indices.size()) + " actions, agent 0 " + std::to_string(d) + " and " +
+                     std::to_string(a) + ": a shared actor needs equal sizes");
+    for (int i : s.obs_indices)
+      TANDEM_CHECK(i >= 0 && i < spec.obs_dim, "agent observation index " + std::to_string(i) + " out of range");
+    for (int j : s.action_indices) {
+      TANDEM_CHECK(j >= 0 && j < spec.action_dim, "agent action index " + std::to_string(j) + " out of range");
+      ++covered[j];
+    }
+  }
+  for (int j = 0; j < spec.action_dim; ++j)
+    TANDEM_CHECK(covered[j] == 1, "joint action " + std::to_string(j) + " is output by " + std::to_string(covered[j]) +
+                                      " agents, not exactly one");
+}
+
 /// A 1-D tensor that owns a copy of `v`.
 template <typename T>
 torch::Tensor vector_tensor(const std::vector<T>& v, torch::Dtype dtype) {
@@ -181,6 +217,32 @@ template <typename T>
 std::vector<T> tensor_vector(const torch::Tensor& t) {
   const torch::Tensor c = t.contiguous();
   return {c.data_ptr<T>(), c.data_ptr<T>() + c.numel()};
+}
+
+/// The agents' index lists as a [agents, per-agent size] long tensor (obs_indices or action_indices).
+torch::Tensor agents_tensor(const std::vector<AgentSlice>& agents, std::vector<int> AgentSlice::*field) {
+  std::vector<int64_t> flat;
+  for (const AgentSlice& s : agents) flat.insert(flat.end(), (s.*field).begin(), (s.*field).end());
+  const auto k = static_cast<int64_t>(agents.size());
+  return vector_tensor(flat, torch::kLong).view({k, k ? static_cast<int64_t>(flat.size()) / k : 0});
+}
+
+/// log pi of one agent's actions: the sum over its joint-action entries `dims` of the per-entry Gaussian
+/// log-density at the sample (minus the squash's log-Jacobian unless clipped), as gaussian_log_prob and
+/// squashed_gaussian_log_prob compute it over all entries.
+double agent_log_prob(const float* u, const float* mu, const float* log_std, const PolicySpec& spec,
+                      const std::vector<int>& dims, bool clipped) {
+  double logp = 0.0;
+  for (int k : dims) {
+    const double z = (static_cast<double>(u[k]) - mu[k]) / std::exp(static_cast<double>(log_std[k]));
+    logp += -0.5 * z * z - log_std[k] - kHalfLog2Pi;
+    if (!clipped) {
+      const double t = std::tanh(static_cast<double>(u[k]));
+      const double half_range = 0.5 * (static_cast<double>(spec.action_high[k]) - spec.action_low[k]);
+      logp -= std::log(half_range * (1.0 - t * t) + kSquashJacobianEps);
+    }
+  }
+  return logp;
 }
 
 double median(std::vector<double> v) {
@@ -216,11 +278,24 @@ struct Ppo::Impl {
   int num_envs;
   at::Generator gen;
   Mlp actor{nullptr}, critic{nullptr};
-  torch::Tensor log_std;  // [action_dim], learned; clamped to [min_log_std, max_log_std] after every step
+  // [action_dim] centralized, [per-agent actions] shared by the agents; learned, clamped to [min_log_std,
+  // max_log_std] after every step.
+  torch::Tensor log_std;
   std::unique_ptr<torch::optim::Adam> optimizer;
   double lr;
   RunningNormalizer normalizer;
+  ValueNormalizer value_norm{0.5};  // the returns' statistics; used under cfg.value_normalization
   std::vector<float> half_range;  // (high - low) / 2 per action
+
+  // The decentralized actor (spec.agents); num_agents = 0 for the centralized one.
+  int num_agents = 0;
+  int64_t local_obs_dim = 0, local_action_dim = 0;  // per agent, without the one-hot
+  torch::Tensor agent_obs_index;     // [agents * local_obs_dim] long: the agents' obs_indices, in agent order
+  torch::Tensor agent_one_hot;       // [agents, agents] float identity: row k is agent k's index input
+  torch::Tensor agent_action_index;  // [agents * local_action_dim] long: the agents' action_indices, in agent order
+  torch::Tensor joint_from_agents;   // [action_dim] long: where joint action j sits in agent_action_index
+  torch::Tensor log_std_of_joint;    // [action_dim] long: the shared log-std entry of joint action j
+  std::vector<int> log_std_of_joint_v;
 
   // Rollout buffer, num_steps_per_env x num_envs transitions, row-major by step.
   int step = 0;                  // transitions completed per env
@@ -229,7 +304,10 @@ struct Ppo::Impl {
   std::vector<float> obs;        // normalised with the normaliser of the act() call
   bool clipped;                  // cfg.action_distribution == "clipped"
   std::vector<float> u, mu;      // Gaussian sample (unclipped or pre-squash) and the Gaussian's mean
-  std::vector<float> log_prob, value, reward, advantage, ret;
+  std::vector<float> log_prob;   // per transition, or per transition and agent (agent fastest)
+  std::vector<float> value;      // V(s), de-normalised
+  std::vector<float> value_pred; // the critic's output (normalised under value normalization)
+  std::vector<float> reward, advantage, ret;
   std::vector<std::uint8_t> done;
   std::vector<float> rollout_log_std;  // the clamped log-std the rollout was sampled with
 
@@ -239,10 +317,37 @@ struct Ppo::Impl {
     p.push_back(log_std);
     return p;
   }
+  /// The clamped log-std per joint action.
   std::vector<float> clamped_log_std() const {
     std::vector<float> out = tensor_vector<float>(log_std.detach());
     for (float& x : out) x = std::clamp(x, static_cast<float>(cfg.min_log_std), static_cast<float>(cfg.max_log_std));
-    return out;
+    if (num_agents == 0) return out;
+    std::vector<float> joint(spec.action_dim);
+    for (int j = 0; j < spec.action_dim; ++j) joint[j] = out[log_std_of_joint_v[j]];
+    return joint;
+  }
+  /// Log-prob entries per transition: 1 centralized, one per agent otherwise.
+  int log_prob_groups() const { return std::max(num_agents, 1); }
+  /// The actor's output y(o) for normalised observations x [n, obs_dim], as a joint action [n, action_dim].
+  /// Decentralized: the shared MLP on [x[obs_indices of agent k], onehot(k)] for every agent k at once,
+  /// its outputs scattered to each agent's action_indices.
+  torch::Tensor actor_forward(const torch::Tensor& x) {
+    if (num_agents == 0) return actor->forward(x);
+    const int64_t n = x.size(0);
+    const torch::Tensor local = x.index_select(1, agent_obs_index).view({n, num_agents, local_obs_dim});
+    const torch::Tensor input =
+        torch::cat({local, agent_one_hot.unsqueeze(0).expand({n, num_agents, num_agents})}, /*dim=*/-1);
+    return actor->forward(input).reshape({n, num_agents * local_action_dim}).index_select(1, joint_from_agents);
+  }
+  /// The (clamped) log-std as one entry per joint action.
+  torch::Tensor joint_log_std(const torch::Tensor& log_std_own) const {
+    return num_agents == 0 ? log_std_own : log_std_own.index_select(0, log_std_of_joint);
+  }
+  /// Sums per-action terms [n, action_dim] into log-prob terms: [n] centralized, [n, agents] over each agent's
+  /// own actions.
+  torch::Tensor per_agent_sum(const torch::Tensor& t) const {
+    if (num_agents == 0) return t.sum(-1);
+    return t.index_select(1, agent_action_index).view({t.size(0), num_agents, local_action_dim}).sum(-1);
   }
   void normalize(const float* x, float* y, int n) const {
     if (cfg.normalize_observations)
@@ -254,16 +359,16 @@ struct Ppo::Impl {
     lr = new_lr;
     for (auto& group : optimizer->param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
   }
-  /// `net` on `n` observations normalised with the frozen normaliser, under InferenceMode; `use` reads the
+  /// `forward` on `n` observations normalised with the frozen normaliser, under InferenceMode; `use` reads the
   /// contiguous output. torch's forward() is non-const, but the call changes no state.
-  template <class Net, class Use>
-  void frozen_forward(Net& net, const float* obs, int n, Use use) const {
+  template <class Forward, class Use>
+  void frozen_forward(Forward forward, const float* obs, int n, Use use) const {
     TANDEM_CHECK(n >= 0, "negative batch size");
     if (n == 0) return;
     std::vector<float> x(static_cast<std::size_t>(n) * spec.obs_dim);
     normalize(obs, x.data(), n);
     torch::InferenceMode inference;
-    const torch::Tensor y = net->forward(torch::from_blob(x.data(), {n, spec.obs_dim}, torch::kFloat)).contiguous();
+    const torch::Tensor y = forward(torch::from_blob(x.data(), {n, spec.obs_dim}, torch::kFloat)).contiguous();
     use(y.data_ptr<float>());
   }
   void clear_rollout() {
@@ -279,8 +384,8 @@ Ppo::Impl::Impl(const PpoConfig& c, const PolicySpec& s, int envs, std::uint64_t
       num_envs(envs),
       gen(at::detail::createCPUGenerator(seed)),
       lr(c.learning_rate),
-      clipped(c.action_distribution == "clipped"),
-      normalizer(std::max(s.obs_dim, 1)) {
+      normalizer(std::max(s.obs_dim, 1)),
+      clipped(c.action_distribution == "clipped") {
   validate_config(cfg);
   TANDEM_CHECK(spec.obs_dim > 0 && spec.action_dim > 0, "policy spec needs obs_dim and action_dim");
   TANDEM_CHECK(static_cast<int>(spec.action_low.size()) == spec.action_dim &&
@@ -298,20 +403,45 @@ Ppo::Impl::Impl(const PpoConfig& c, const PolicySpec& s, int envs, std::uint64_t
   make_blas_single_threaded();
   keep_tensor_memory_on_heap();
 
+  value_norm = ValueNormalizer(cfg.value_normalization_beta);
+  check_agents(spec);
+  num_agents = static_cast<int>(spec.agents.size());
+  int actor_in = spec.obs_dim, actor_out = spec.action_dim;
+  if (num_agents > 0) {
+    local_obs_dim = static_cast<int64_t>(spec.agents[0].obs_indices.size());
+    local_action_dim = static_cast<int64_t>(spec.agents[0].action_indices.size());
+    actor_in = static_cast<int>(local_obs_dim) + num_agents;
+    actor_out = static_cast<int>(local_action_dim);
+    agent_obs_index = agents_tensor(spec.agents, &AgentSlice::obs_indices).flatten();
+    agent_action_index = agents_tensor(spec.agents, &AgentSlice::action_indices).flatten();
+    agent_one_hot = torch::eye(num_agents, torch::kFloat);
+    std::vector<int64_t> joint_from(spec.action_dim);
+    log_std_of_joint_v.resize(spec.action_dim);
+    for (int k = 0; k < num_agents; ++k)
+      for (int64_t i = 0; i < local_action_dim; ++i) {
+        const int j = spec.agents[k].action_indices[i];
+        joint_from[j] = k * local_action_dim + i;
+        log_std_of_joint_v[j] = static_cast<int>(i);
+      }
+    joint_from_agents = vector_tensor(joint_from, torch::kLong);
+    log_std_of_joint = vector_tensor(to_int64(log_std_of_joint_v), torch::kLong);
+  }
+
   const Activation activation = parse_activation(cfg.activation);
-  actor = Mlp(spec.obs_dim, cfg.actor_hidden_dims, spec.action_dim, activation);
+  actor = Mlp(actor_in, cfg.actor_hidden_dims, actor_out, activation);
   critic = Mlp(spec.obs_dim, cfg.critic_hidden_dims, 1, activation);
   init_mlp(actor, kActorHeadGain, /*orthogonal_head=*/true, gen);
   init_mlp(critic, 0.0, /*orthogonal_head=*/false, gen);
   const double log_std0 = std::clamp(std::log(cfg.init_noise_std), cfg.min_log_std, cfg.max_log_std);
-  log_std = torch::full({spec.action_dim}, log_std0, torch::kFloat).requires_grad_(true);
+  log_std = torch::full({actor_out}, log_std0, torch::kFloat).requires_grad_(true);
   optimizer = std::make_unique<torch::optim::Adam>(parameters(), torch::optim::AdamOptions(lr));
 
   const std::size_t n = transitions();
   obs.resize(n * spec.obs_dim);
   u.resize(n * spec.action_dim);
   mu.resize(n * spec.action_dim);
-  for (auto* v : {&log_prob, &value, &reward, &advantage, &ret}) v->resize(n);
+  log_prob.resize(n * log_prob_groups());
+  for (auto* v : {&value, &value_pred, &reward, &advantage, &ret}) v->resize(n);
   done.resize(n);
 }
 
@@ -335,7 +465,7 @@ void Ppo::act(const float* obs, float* actions) {
 
   torch::InferenceMode inference;
   const torch::Tensor x = torch::from_blob(obs_n, {n, d}, torch::kFloat);
-  const torch::Tensor mean = m.actor->forward(x).contiguous();
+  const torch::Tensor mean = m.actor_forward(x).contiguous();
   const torch::Tensor v = m.critic->forward(x).contiguous();
   const torch::Tensor noise = torch::randn({n, a}, m.gen, torch::kFloat);
   const float* mean_p = mean.data_ptr<float>();
@@ -354,11 +484,21 @@ void Ppo::act(const float* obs, float* actions) {
       u_p[j] = mu_p[j] + std::exp(m.rollout_log_std[k]) * noise_p[j];
     }
     const std::size_t j = static_cast<std::size_t>(i) * a;
-    m.log_prob[row + i] = static_cast<float>(
-        m.clipped ? gaussian_log_prob(u_p + j, mu_p + j, m.rollout_log_std.data(), a)
-                  : squashed_gaussian_log_prob(u_p + j, mu_p + j, m.rollout_log_std.data(), m.spec));
-    m.value[row + i] = v_p[i];
+    if (m.num_agents == 0) {
+      m.log_prob[row + i] = static_cast<float>(
+          m.clipped ? gaussian_log_prob(u_p + j, mu_p + j, m.rollout_log_std.data(), a)
+                    : squashed_gaussian_log_prob(u_p + j, mu_p + j, m.rollout_log_std.data(), m.spec));
+    } else {
+      for (int k = 0; k < m.num_agents; ++k)
+        m.log_prob[(row + i) * m.num_agents + k] = static_cast<float>(agent_log_prob(
+            u_p + j, mu_p + j, m.rollout_log_std.data(), m.spec, m.spec.agents[k].action_indices, m.clipped));
+    }
+    m.value_pred[row + i] = v_p[i];
   }
+  if (m.cfg.value_normalization)
+    m.value_norm.denormalize(m.value_pred.data() + row, m.value.data() + row, n);
+  else
+    std::memcpy(m.value.data() + row, m.value_pred.data() + row, sizeof(float) * n);
   if (m.clipped)
     clip_actions(u_p, actions, n, m.spec);
   else
@@ -417,10 +557,23 @@ PpoUpdateStats Ppo::update() {
   const torch::Tensor obs_t = torch::from_blob(m.obs.data(), {batch, d}, torch::kFloat);
   const torch::Tensor u_t = torch::from_blob(m.u.data(), {batch, a}, torch::kFloat);
   const torch::Tensor mu_old_t = torch::from_blob(m.mu.data(), {batch, a}, torch::kFloat);
-  const torch::Tensor logp_old_t = torch::from_blob(m.log_prob.data(), {batch}, torch::kFloat);
-  const torch::Tensor v_old_t = torch::from_blob(m.value.data(), {batch}, torch::kFloat);
+  // Old log-probs [batch] centralized, [batch, agents] decentralized (one ratio per agent and transition).
+  const torch::Tensor logp_old_t =
+      m.num_agents == 0
+          ? torch::from_blob(m.log_prob.data(), {batch}, torch::kFloat)
+          : torch::from_blob(m.log_prob.data(), {batch, static_cast<int64_t>(m.num_agents)}, torch::kFloat);
+  // The critic's old outputs and its targets, both normalised under value normalization (the statistics take
+  // this rollout's returns first).
+  const torch::Tensor v_old_t = torch::from_blob(m.value_pred.data(), {batch}, torch::kFloat);
   const torch::Tensor adv_t = torch::from_blob(m.advantage.data(), {batch}, torch::kFloat);
-  const torch::Tensor ret_t = torch::from_blob(m.ret.data(), {batch}, torch::kFloat);
+  std::vector<float> ret_normalised;
+  if (m.cfg.value_normalization) {
+    m.value_norm.update(m.ret.data(), m.ret.size());
+    ret_normalised.resize(m.ret.size());
+    m.value_norm.normalize(m.ret.data(), ret_normalised.data(), m.ret.size());
+  }
+  const torch::Tensor ret_t = torch::from_blob(m.cfg.value_normalization ? ret_normalised.data() : m.ret.data(),
+                                               {batch}, torch::kFloat);
   const torch::Tensor sigma_old = vector_tensor(m.rollout_log_std, torch::kFloat).exp();
   const torch::Tensor half_range = vector_tensor(m.half_range, torch::kFloat);
 
@@ -432,7 +585,7 @@ PpoUpdateStats Ppo::update() {
   if (!m.clipped) {
     torch::NoGradGuard no_grad;
     const torch::Tensor t = torch::tanh(u_t);
-    log_jacobian = torch::log(half_range * (1.0 - t * t) + kSquashJacobianEps).sum(-1);
+    log_jacobian = m.per_agent_sum(torch::log(half_range * (1.0 - t * t) + kSquashJacobianEps));
   }
   const std::vector<torch::Tensor> params = m.parameters();
 
@@ -445,12 +598,14 @@ PpoUpdateStats Ppo::update() {
     for (int b = 0; b < m.cfg.num_mini_batches; ++b) {
       const torch::Tensor idx = perm.slice(0, b * mini_batch, (b + 1) * mini_batch);
       const torch::Tensor obs_b = obs_t.index_select(0, idx), u_b = u_t.index_select(0, idx);
-      const torch::Tensor mu_old_b = mu_old_t.index_select(0, idx), adv_b = adv_t.index_select(0, idx);
+      const torch::Tensor mu_old_b = mu_old_t.index_select(0, idx);
+      const torch::Tensor adv_b = m.num_agents == 0 ? adv_t.index_select(0, idx)
+                                                    : adv_t.index_select(0, idx).unsqueeze(-1);  // shared by agents
       const torch::Tensor v_old_b = v_old_t.index_select(0, idx), ret_b = ret_t.index_select(0, idx);
 
-      const torch::Tensor y = m.actor->forward(obs_b);
+      const torch::Tensor y = m.actor_forward(obs_b);
       const torch::Tensor mean = m.clipped ? centre + half_range * torch::tanh(y) : y;  // the Gaussian's mean
-      const torch::Tensor log_std = m.log_std.clamp(m.cfg.min_log_std, m.cfg.max_log_std);
+      const torch::Tensor log_std = m.joint_log_std(m.log_std.clamp(m.cfg.min_log_std, m.cfg.max_log_std));
       const torch::Tensor sigma = log_std.exp();
 
       // rsl_rl's adaptive schedule, on the KL(old || new) of the Gaussians (action units if clipped,
@@ -474,7 +629,7 @@ PpoUpdateStats Ppo::update() {
       }
 
       const torch::Tensor z = (u_b - mean) / sigma;
-      torch::Tensor log_prob = (-0.5 * z.square() - log_std - kHalfLog2Pi).sum(-1);
+      torch::Tensor log_prob = m.per_agent_sum(-0.5 * z.square() - log_std - kHalfLog2Pi);  // [mb] or [mb, agents]
       torch::Tensor entropy = (0.5 + kHalfLog2Pi + log_std).sum();  // H of the Gaussian: exact if clipped
       if (!m.clipped) {
         log_prob = log_prob - log_jacobian.index_select(0, idx);
@@ -531,12 +686,18 @@ PpoUpdateStats Ppo::update() {
 
 void Ppo::act_deterministic(const float* obs, float* actions, int n) const {
   Impl& m = *impl_;
-  m.frozen_forward(m.actor, obs, n, [&](const float* mean) { squash_actions(mean, actions, n, m.spec); });
+  m.frozen_forward([&](const torch::Tensor& x) { return m.actor_forward(x); }, obs, n,
+                   [&](const float* mean) { squash_actions(mean, actions, n, m.spec); });
 }
 
 void Ppo::values(const float* obs, float* out, int n) const {
   Impl& m = *impl_;
-  m.frozen_forward(m.critic, obs, n, [&](const float* v) { std::memcpy(out, v, sizeof(float) * n); });
+  m.frozen_forward([&](const torch::Tensor& x) { return m.critic->forward(x); }, obs, n, [&](const float* v) {
+    if (m.cfg.value_normalization)
+      m.value_norm.denormalize(v, out, static_cast<std::size_t>(n));
+    else
+      std::memcpy(out, v, sizeof(float) * n);
+  });
 }
 
 void Ppo::save(const std::string& path, int iteration) const {
@@ -551,11 +712,21 @@ void Ppo::save(const std::string& path, int iteration) const {
   ar.write("spec.layout_id", IValue(m.spec.layout_id));
   ar.write("spec.action_low", vector_tensor(m.spec.action_low, torch::kFloat));
   ar.write("spec.action_high", vector_tensor(m.spec.action_high, torch::kFloat));
+  ar.write("spec.num_agents", IValue(static_cast<int64_t>(m.num_agents)));
+  if (m.num_agents > 0) {
+    ar.write("spec.agents.obs_indices", agents_tensor(m.spec.agents, &AgentSlice::obs_indices));
+    ar.write("spec.agents.action_indices", agents_tensor(m.spec.agents, &AgentSlice::action_indices));
+  }
   ar.write("config.actor_hidden_dims", vector_tensor(to_int64(m.cfg.actor_hidden_dims), torch::kLong));
   ar.write("config.critic_hidden_dims", vector_tensor(to_int64(m.cfg.critic_hidden_dims), torch::kLong));
   ar.write("config.activation", IValue(m.cfg.activation));
   ar.write("config.normalize_observations", IValue(m.cfg.normalize_observations));
   ar.write("config.action_distribution", IValue(m.cfg.action_distribution));
+  ar.write("config.value_normalization", IValue(m.cfg.value_normalization));
+  ar.write("value_norm.beta", IValue(m.value_norm.beta()));
+  ar.write("value_norm.running_mean", IValue(m.value_norm.running_mean()));
+  ar.write("value_norm.running_mean_sq", IValue(m.value_norm.running_mean_sq()));
+  ar.write("value_norm.debiasing_term", IValue(m.value_norm.debiasing_term()));
   for (const auto& p : m.actor->named_parameters()) ar.write("actor." + p.key(), p.value().detach());
   for (const auto& p : m.critic->named_parameters()) ar.write("critic." + p.key(), p.value().detach());
   ar.write("log_std", m.log_std.detach());
@@ -612,6 +783,30 @@ int Ppo::load(const std::string& path) {
     compare("activation", read_value("config.activation").toStringRef(), m.cfg.activation);
     compare("normalize_observations", read_value("config.normalize_observations").toBool() ? "true" : "false",
             m.cfg.normalize_observations ? "true" : "false");
+    // The actor's structure; checkpoints written before the key existed hold a centralized actor.
+    std::vector<AgentSlice> stored_agents;
+    c10::IValue agents_value;
+    if (ar.try_read("spec.num_agents", agents_value) && agents_value.toInt() > 0) {
+      const int64_t k = agents_value.toInt();
+      const torch::Tensor obs_idx = read_tensor("spec.agents.obs_indices").to(torch::kLong);
+      const torch::Tensor act_idx = read_tensor("spec.agents.action_indices").to(torch::kLong);
+      if (obs_idx.dim() != 2 || act_idx.dim() != 2 || obs_idx.size(0) != k || act_idx.size(0) != k)
+        throw UserError(where + " is corrupt: agent index lists of the wrong shape");
+      for (int64_t i = 0; i < k; ++i) {
+        AgentSlice s;
+        for (int64_t x : tensor_vector<int64_t>(obs_idx[i])) s.obs_indices.push_back(static_cast<int>(x));
+        for (int64_t x : tensor_vector<int64_t>(act_idx[i])) s.action_indices.push_back(static_cast<int>(x));
+        stored_agents.push_back(std::move(s));
+      }
+    }
+    compare("actor", agents_text(stored_agents), agents_text(m.spec.agents));
+    if (agents_text(stored_agents) == agents_text(m.spec.agents))
+      for (std::size_t k = 0; k < stored_agents.size(); ++k) {
+        if (stored_agents[k].obs_indices != m.spec.agents[k].obs_indices)
+          differs.push_back("agent " + std::to_string(k + 1) + " obs_indices (other observation entries)");
+        if (stored_agents[k].action_indices != m.spec.agents[k].action_indices)
+          differs.push_back("agent " + std::to_string(k + 1) + " action_indices (other joint-action entries)");
+      }
     if (differs.empty()) {
       if (tensor_vector<float>(read_tensor("spec.action_low")) != m.spec.action_low ||
           tensor_vector<float>(read_tensor("spec.action_high")) != m.spec.action_high)
@@ -653,6 +848,22 @@ int Ppo::load(const std::string& path) {
                                          : std::string("squashed");
     if (distribution != "clipped" && distribution != "squashed")
       throw UserError(where + " is corrupt: action_distribution '" + distribution + "'");
+    // Value normalization is adopted too, with its statistics (the critic's outputs mean nothing without
+    // them). Checkpoints written before the key existed have none.
+    c10::IValue value_norm_value;
+    const bool value_normalization =
+        ar.try_read("config.value_normalization", value_norm_value) && value_norm_value.toBool();
+    ValueNormalizer value_norm(m.cfg.value_normalization_beta);
+    if (value_normalization) {
+      const double beta = read_value("value_norm.beta").toDouble();
+      const double running_mean = read_value("value_norm.running_mean").toDouble();
+      const double running_mean_sq = read_value("value_norm.running_mean_sq").toDouble();
+      const double debiasing_term = read_value("value_norm.debiasing_term").toDouble();
+      if (!(beta > 0.0 && beta < 1.0 && std::isfinite(running_mean) && std::isfinite(running_mean_sq) &&
+            debiasing_term >= 0.0 && debiasing_term <= 1.0))
+        throw UserError(where + " is corrupt: bad value normalization statistics");
+      value_norm.set_state(beta, running_mean, running_mean_sq, debiasing_term);
+    }
     auto optimizer = std::make_unique<torch::optim::Adam>(m.parameters(), torch::optim::AdamOptions(lr));
     torch::serialize::InputArchive optimizer_ar;
     ar.read("optimizer", optimizer_ar);
@@ -667,6 +878,9 @@ int Ppo::load(const std::string& path) {
     m.normalizer.set_state(std::move(mean), std::move(var), count);
     m.cfg.action_distribution = distribution;
     m.clipped = distribution == "clipped";
+    m.cfg.value_normalization = value_normalization;
+    m.cfg.value_normalization_beta = value_norm.beta();
+    m.value_norm = value_norm;
     m.optimizer = std::move(optimizer);
     m.set_lr(lr);
     m.gen = gen;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/agent_slice.h"
 #include "core/config.h"
 
 namespace tandem {
@@ -16,13 +17,20 @@ namespace tandem {
 // PpoConfig (the hyper-parameters, rsl_rl names and defaults) lives in core/config.h with the rest of the
 // YAML-loaded configuration.
 
-/// What the policy is for: sizes, the action range of the scaled tanh, and an id of the observation layout
-/// (a checkpoint for another layout is refused).
+/// What the policy is for: sizes, the action range of the scaled tanh, an id of the observation layout (a
+/// checkpoint for another layout is refused) and the actor's structure.
 struct PolicySpec {
   int obs_dim = 0;
   int action_dim = 0;
   std::vector<float> action_low, action_high;  ///< per action; a = low + (tanh(u) + 1) / 2 (high - low)
   std::string layout_id;                       ///< e.g. "carry-v1:obs313:act6"
+  /// Empty: one centralized actor on the whole observation. Otherwise a decentralized actor (MAPPO's shared
+  /// policy): one MLP, its parameters and log-std shared by all agents, applied to each agent's local
+  /// observation (its obs_indices of the normalised observation) followed by a one-hot of the agent's index; its
+  /// outputs fill the agent's action_indices of the joint action. All agents need the same numbers of
+  /// observation and action indices, and the action indices must cover 0..action_dim-1 once each. The critic
+  /// always sees the whole observation.
+  std::vector<AgentSlice> agents;
 };
 
 /// Figures of one update, for the progress line and the CSV log.
@@ -45,11 +53,18 @@ struct RolloutScalars {
   std::vector<std::uint8_t> dones;
 };
 
-/// The policy and its learner. The actor is an MLP whose output y(o) becomes, through the scaled tanh
+/// The policy and its learner. The actor (centralized, or one shared MLP per agent: PolicySpec::agents) has an
+/// output y(o) that becomes, through the scaled tanh
 /// s(y) = low + (tanh(y) + 1)/2 (high - low), either (cfg.action_distribution) the mean of a Gaussian in
 /// action units, a ~ N(s(y), sigma), clipped to [low, high] for the env ("clipped"), or a squashed Gaussian,
 /// u ~ N(y, sigma), a = s(u) ("squashed"). sigma is a learned, state-independent, clamped log-std; the
 /// deterministic action is s(y) in both.
+/// With agents, each agent's log-prob is the sum over its own action entries and the surrogate takes one ratio
+/// and one clip per agent and transition (MAPPO's per-agent samples), all with the transition's advantage; the
+/// KL and the entropy are summed over all action entries, as for the centralized actor.
+/// With cfg.value_normalization the critic predicts values normalised by a ValueNormalizer of the returns
+/// (updated once per update() with the rollout's returns, before its epochs); the value loss is on normalised
+/// returns, and the buffer, GAE, the timeout bootstrap and values() use de-normalised values.
 /// Construction sets process-wide knobs: torch's thread count (cfg.num_threads), a single-threaded OpenBLAS
 /// (so that its pool and torch's do not oversubscribe the cores) and fixed glibc malloc thresholds (so that
 /// tensor memory is not page-faulted anew on every call).
@@ -80,15 +95,16 @@ class Ppo {
 
   /// Deterministic actions s(y(o)) for `n` observations, with the normaliser frozen.
   void act_deterministic(const float* obs, float* actions, int n) const;
-  /// Value estimates for `n` observations, with the normaliser frozen.
+  /// Value estimates for `n` observations, with the normaliser frozen (de-normalised under value normalization).
   void values(const float* obs, float* out, int n) const;
 
-  /// Writes the networks, log-std, normaliser, optimiser state, spec, config and `iteration` atomically
+  /// Writes the networks, log-std, normalisers, optimiser state, spec (agents too), config and `iteration` atomically
   /// (a temporary file, then rename).
   void save(const std::string& path, int iteration) const;
-  /// Loads a checkpoint; a missing, corrupt or incompatible file (other layout_id or sizes) is a UserError.
-  /// Restores the adaptive learning rate and the sampler state too, so training resumes where it stopped.
-  /// The checkpoint's action_distribution replaces the config's (older checkpoints: squashed). Returns the
+  /// Loads a checkpoint; a missing, corrupt or incompatible file (other layout_id, sizes or agent structure) is
+  /// a UserError naming the difference. Restores the adaptive learning rate and the sampler state too, so
+  /// training resumes where it stopped. The checkpoint's action_distribution (older checkpoints: squashed) and
+  /// value normalization with its statistics (older checkpoints: off) replace the config's. Returns the
   /// iteration stored in it. A rollout in progress is discarded.
   int load(const std::string& path);
 

@@ -67,11 +67,37 @@ std::string kept_log(const fs::path& path, int checkpoint_iteration) {
   return out;
 }
 
+void check_method(const std::string& method) {
+  if (method != "ppo" && method != "mappo")
+    throw UserError(fmt::format("training method '{}' is not ppo or mappo", method));
+}
+
 }  // namespace
 
-std::string carry_layout_id(const Config& cfg) {
+std::string carry_layout_id(const Config& cfg, const std::string& method) {
+  check_method(method);
   const ObsLayout l = ObsLayout::from_config(cfg.observation);
-  return fmt::format("carry-v1:obs{}:hmap{}x{}@{}:act{}", l.dim(), l.nx, l.ny, l.h_res, ObsLayout::kActionDim);
+  return fmt::format("carry-v1:obs{}:hmap{}x{}@{}:act{}{}", l.dim(), l.nx, l.ny, l.h_res, ObsLayout::kActionDim,
+                     method == "mappo" ? ":mappo" : "");
+}
+
+PolicySpec carry_policy_spec(const Config& cfg, const std::string& method) {
+  const ObsLayout layout = ObsLayout::from_config(cfg.observation);
+  PolicySpec spec;
+  spec.obs_dim = layout.dim();
+  spec.action_dim = ObsLayout::kActionDim;
+  spec.action_low.assign(spec.action_dim, static_cast<float>(cfg.action.v_min));
+  spec.action_high.assign(spec.action_dim, static_cast<float>(cfg.action.v_max));
+  spec.layout_id = carry_layout_id(cfg, method);
+  if (method == "mappo") spec.agents = mappo_agent_slices(layout);
+  return spec;
+}
+
+PpoConfig carry_ppo_config(const Config& cfg, const std::string& method) {
+  check_method(method);
+  PpoConfig c = cfg.ppo;
+  if (method == "mappo") c.value_normalization = true;
+  return c;
 }
 
 std::vector<std::string> train_log_columns(const std::vector<std::string>& term_names) {
@@ -86,6 +112,7 @@ std::vector<std::string> train_log_columns(const std::vector<std::string>& term_
 }
 
 std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt) {
+  check_method(opt.method);
   const int max_it = opt.max_iterations > 0 ? opt.max_iterations : cfg.train.max_iterations;
   const fs::path out(opt.out_dir);
   std::error_code ec;
@@ -97,13 +124,10 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
   const auto t_start = std::chrono::steady_clock::now();
   auto source = std::make_shared<const CurriculumSource>(cfg, cfg.seed);
   VecEnv venv(cfg, source, cfg.num_envs, cfg.num_threads);
-  PolicySpec spec;
-  spec.obs_dim = venv.obs_dim();
-  spec.action_dim = VecEnv::action_dim();
-  spec.action_low.assign(spec.action_dim, static_cast<float>(cfg.action.v_min));
-  spec.action_high.assign(spec.action_dim, static_cast<float>(cfg.action.v_max));
-  spec.layout_id = carry_layout_id(cfg);
-  Ppo ppo(cfg.ppo, spec, cfg.num_envs, cfg.seed);
+  const PolicySpec spec = carry_policy_spec(cfg, opt.method);
+  TANDEM_CHECK(spec.obs_dim == venv.obs_dim() && spec.action_dim == VecEnv::action_dim(),
+               "the policy spec does not match the env");
+  Ppo ppo(carry_ppo_config(cfg, opt.method), spec, cfg.num_envs, cfg.seed);
   std::vector<std::string> term_names;
   for (const RewardTerm& t : venv.env(0).reward_terms()) term_names.push_back(t.name);
 
@@ -137,8 +161,8 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
   const int steps = cfg.ppo.num_steps_per_env;
   double iter_time_sum = 0.0;
   if (!opt.quiet)
-    std::printf("training %s: %d envs x %d steps per iteration, iterations %d..%d, %d env threads\n",
-                out.string().c_str(), venv.num_envs(), steps, it0 + 1, max_it, venv.num_threads());
+    std::printf("training %s with %s: %d envs x %d steps per iteration, iterations %d..%d, %d env threads\n",
+                out.string().c_str(), opt.method.c_str(), venv.num_envs(), steps, it0 + 1, max_it, venv.num_threads());
   int it = it0;
   while (it < max_it) {
     const auto t_iter = std::chrono::steady_clock::now();

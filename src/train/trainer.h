@@ -1,5 +1,6 @@
 #pragma once
-// `tandem train`: PPO on the curriculum, one progress line per iteration, a CSV log of the same figures,
+// `tandem train`: PPO (the centralized policy) or MAPPO (the decentralized baseline) on the curriculum, one
+// progress line per iteration, a CSV log of the same figures,
 // atomic checkpoints every save_interval iterations and at the end, resume from the latest checkpoint
 // (iteration count and curriculum levels continue), and a clean stop with a checkpoint on request.
 #include <atomic>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "core/config.h"
+#include "rl/ppo.h"
 
 namespace tandem {
 
@@ -35,10 +37,20 @@ struct TrainOptions {
   int max_iterations = 0;     ///< 0: the config's train.max_iterations
   const std::atomic<bool>* stop = nullptr;  ///< set by a signal handler: stop after this iteration
   bool quiet = false;         ///< no progress lines (tests)
+  std::string method = "ppo"; ///< "ppo": the centralized policy; "mappo": the decentralized baseline
 };
 
-/// The observation-layout id stored in checkpoints; a policy trained for another layout is refused.
-std::string carry_layout_id(const Config& cfg);
+/// The observation-layout id stored in checkpoints; a policy trained for another layout is refused. `method`
+/// "mappo" appends ":mappo" (its actor reads other inputs).
+std::string carry_layout_id(const Config& cfg, const std::string& method = "ppo");
+
+/// The policy of the carrying task for `method` ("ppo": centralized actor; "mappo": the agents of
+/// mappo_agent_slices); another method is a UserError.
+PolicySpec carry_policy_spec(const Config& cfg, const std::string& method);
+
+/// The learner's hyper-parameters for `method`: cfg.ppo, with value normalization on for "mappo" (MAPPO's
+/// default); another method is a UserError.
+PpoConfig carry_ppo_config(const Config& cfg, const std::string& method);
 
 /// Runs training; returns the rows it logged. Bad options (no checkpoint to resume) are UserErrors.
 std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt);

@@ -128,6 +128,9 @@ if(NOT EXISTS "${TMP}/e.json")
   message(SEND_ERROR "[eval_shipped_policy] ${TMP}/e.json was not written")
   math(EXPR failures "${failures} + 1")
 endif()
+run_tandem(eval_centralized_policy_as_mappo 2 ARGS eval --method mappo --policy models/ppo_centralized.pt
+           --scenario configs/scenarios/empty.yaml --trials 1 STDERR "ppo_centralized.pt" "actor centralized")
+run_tandem(train_unknown_method 2 ARGS train --method ippo --out "${TMP}/never_trained" STDERR "--method")
 run_tandem(plot_missing_run 2 ARGS plot "${TMP}/no_such_run" STDERR "log.csv")
 
 # ---- a tiny benchmark --------------------------------------------------------------------------------------

@@ -2,8 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <numbers>
 
+#include "env/carry_env.h"
+#include "scenarios/scenario.h"
 #include "support/test_config.h"
 
 namespace tandem {
@@ -61,6 +65,85 @@ TEST(HeightMap, AugmentationIsOffWhenItsKnobsAreZeroAndShowsTheBarWhenCertain) {
   int raised = 0;
   for (float h : z) raised += h > 0.0f;
   EXPECT_EQ(raised, 7);  // the cells with |y| <= L/2 = 1.0 m at 0.3 m spacing: y = -0.9 ... 0.9
+}
+
+TEST(MappoAgentSlices, AreTheAgentsNamedHalvesOfTheObservation) {
+  const ObsLayout l = ObsLayout::from_config(testing::paper_config().observation);
+  const std::vector<std::string> names = l.names();
+  const std::vector<AgentSlice> agents = mappo_agent_slices(l);
+  ASSERT_EQ(agents.size(), 2u);
+  for (int a = 0; a < 2; ++a) {
+    const int b = a + 1;
+    std::vector<std::string> want = {"v_obj_in_obj.vx", "v_obj_in_obj.vy", "v_obj_in_obj.wz", "c_obj.x", "c_obj.y"};
+    for (const char* k : {"vx", "vy", "wz"}) want.push_back(fmt::format("v_base{}_in_obj.{}", b, k));
+    want.push_back(fmt::format("psi_obj_base{}", b));
+    for (int i = 0; i < 14; ++i)
+      for (int j = a == 0 ? 0 : 10; j <= (a == 0 ? 10 : 20); ++j) want.push_back(fmt::format("z[{},{}]", i, j));
+    ASSERT_EQ(want.size(), 163u);
+    ASSERT_EQ(agents[a].obs_indices.size(), want.size()) << "agent " << b;
+    for (std::size_t p = 0; p < want.size(); ++p) EXPECT_EQ(names[agents[a].obs_indices[p]], want[p]) << "agent " << b;
+    EXPECT_EQ(agents[a].action_indices, (std::vector<int>{3 * a, 3 * a + 1, 3 * a + 2}));
+  }
+  // An even number of columns splits without a shared one.
+  ObsLayout even = l;
+  even.ny = 20;
+  const std::vector<AgentSlice> halves = mappo_agent_slices(even);
+  EXPECT_EQ(halves[0].obs_indices.size(), 9u + 14 * 10);
+  EXPECT_EQ(halves[1].obs_indices[9], ObsLayout::kHeightMap + 10);
+}
+
+TEST(MappoAgentSlices, PickEachAgentsOwnQuantitiesFromARealObservation) {
+  // A yawed start with a tall box on the object's -y side (agent 1's) and a low one on its +y side (agent 2's).
+  const char* two_boxes = R"(
+name: two_boxes
+duration_s: 20
+start: {x: 0.0, y: 0.0, yaw_deg: 30.0}
+waypoints: [[4.0, 3.0], [8.0, 5.0]]
+obstacles:
+  - {x: 1.5, y: -2.0, size_x: 0.6, size_y: 0.6, height: 0.8}
+  - {x: -2.0, y: 1.0, size_x: 0.6, size_y: 0.6, height: 0.4}
+)";
+  const Config cfg = testing::small_config();  // noise off: the observation is the state itself
+  const auto source =
+      std::make_shared<const ScenarioSource>(cfg, load_scenario_from_string(two_boxes, "two_boxes.yaml"));
+  CarryEnv env(cfg, source, compile_world_model(source->world_spec(cfg)), 0, 1);
+  env.set_auto_reset(false);
+  std::vector<float> obs(env.obs_dim());
+  env.reset(obs.data());
+  const float action[] = {0.3f, 0.1f, 0.2f, 0.2f, -0.1f, -0.3f};  // different base twists
+  for (int k = 0; k < 15; ++k) env.step(action, obs.data());
+
+  const ObsLayout& l = env.layout();
+  const World& w = env.world();
+  const SE2 object = w.object_pose();
+  const Twist2 v_obj = w.object_twist_in_world().expressed_in_rotated(object.yaw);
+  ASSERT_EQ(env.next_waypoint(), 1);
+  const Vec2 command = rotate(env.episode().path[1] - object.position(), -object.yaw).normalized();
+  std::vector<float> z(l.height_points());
+  sample_height_map(l, object, source->terrain(), {}, z.data());
+  const std::vector<AgentSlice> agents = mappo_agent_slices(l);
+  const int columns = (l.ny + 1) / 2;
+  for (int a = 0; a < 2; ++a) {
+    std::vector<float> local;
+    for (int idx : agents[a].obs_indices) local.push_back(obs[idx]);
+    const Twist2 v_base = w.base_twist_in_world(a).expressed_in_rotated(object.yaw);
+    const double expected[] = {v_obj.vx,  v_obj.vy,  v_obj.wz,  command.x(), command.y(),
+                               v_base.vx, v_base.vy, v_base.wz, wrap_angle(w.base_pose(a).yaw - object.yaw)};
+    for (int p = 0; p < 9; ++p) EXPECT_NEAR(local[p], expected[p], 1e-5) << "agent " << a + 1 << ", entry " << p;
+    EXPECT_GT(std::abs(v_base.vx) + std::abs(v_base.vy) + std::abs(v_base.wz), 0.05) << "the bases move";
+    double highest = 0.0;
+    for (int i = 0; i < l.nx; ++i)
+      for (int c = 0; c < columns; ++c) {
+        const int j = a == 0 ? c : l.ny - columns + c;
+        const double y = l.point_in_obj(i, j).y();
+        EXPECT_TRUE(a == 0 ? y <= 1e-9 : y >= -1e-9) << "agent " << a + 1 << " sees its own half, y = " << y;
+        EXPECT_EQ(local[9 + i * columns + c], z[i * l.ny + j]) << "agent " << a + 1 << " z[" << i << "," << j << "]";
+        highest = std::max(highest, static_cast<double>(local[9 + i * columns + c]));
+      }
+    EXPECT_NEAR(highest, a == 0 ? 0.8 : 0.4, 1e-6) << "agent " << a + 1 << " sees the box on its side only";
+  }
+  // The two agents differ exactly in what is theirs.
+  EXPECT_NE(obs[agents[0].obs_indices[5]], obs[agents[1].obs_indices[5]]);
 }
 
 }  // namespace

@@ -9,6 +9,8 @@
 #include <numbers>
 #include <random>
 
+#include <torch/torch.h>
+
 #include "core/error.h"
 #include "rl/normalizer.h"
 
@@ -502,6 +504,239 @@ void act_past_the_rollout_length() {
 TEST(PpoDeathTest, ActingPastTheRolloutLengthIsABug) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   EXPECT_DEATH(act_past_the_rollout_length(), "rollout buffer full");
+}
+
+TEST(ValueNormalizer, IsMappoDebiasedExponentialMovingAverage) {
+  ValueNormalizer vn(0.9);
+  // Before any update: m = q = b = 0, so mu = 0 and the variance sits at its clamp.
+  EXPECT_EQ(vn.mean(), 0.0);
+  EXPECT_EQ(vn.var(), ValueNormalizer::kMinVar);
+  // By hand, beta = 0.9:
+  //   {1, 2, 3}: mean 2, mean square 14/3  -> m = 0.2,   q = 0.46667, b = 0.1  -> mu = 2,        var = 2/3
+  //   {10}:      mean 10, mean square 100 -> m = 1.18,  q = 10.42,   b = 0.19 -> mu = 6.2105263, var = 16.271468
+  //   {-4, 4}:   mean 0, mean square 16   -> m = 1.062, q = 10.978,  b = 0.271 -> mu = 3.9188192, var = 25.152081
+  const float b1[] = {1.0f, 2.0f, 3.0f}, b2[] = {10.0f}, b3[] = {-4.0f, 4.0f};
+  vn.update(b1, 3);
+  EXPECT_NEAR(vn.mean(), 2.0, 1e-12);
+  EXPECT_NEAR(vn.var(), 2.0 / 3.0, 1e-12);
+  vn.update(b2, 1);
+  EXPECT_NEAR(vn.running_mean(), 1.18, 1e-12);
+  EXPECT_NEAR(vn.debiasing_term(), 0.19, 1e-12);
+  EXPECT_NEAR(vn.mean(), 1.18 / 0.19, 1e-12);
+  EXPECT_NEAR(vn.var(), 10.42 / 0.19 - std::pow(1.18 / 0.19, 2), 1e-9);
+  vn.update(b3, 2);
+  EXPECT_NEAR(vn.running_mean_sq(), 10.978, 1e-12);
+  EXPECT_NEAR(vn.mean(), 3.9188192, 1e-6);
+  EXPECT_NEAR(vn.var(), 25.152081, 1e-5);
+  vn.update(b3, 0);  // an empty batch changes nothing
+  EXPECT_NEAR(vn.debiasing_term(), 0.271, 1e-12);
+
+  const float x[] = {-3.0f, 3.9188192f, 20.0f};
+  float y[3], back[3];
+  vn.normalize(x, y, 3);
+  EXPECT_NEAR(y[0], (-3.0 - 3.9188192) / std::sqrt(25.152081), 1e-5);
+  EXPECT_NEAR(y[1], 0.0, 1e-6);
+  vn.denormalize(y, back, 3);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(back[i], x[i], 1e-5);
+
+  ValueNormalizer constant(0.99999);
+  const float same[] = {5.0f, 5.0f};
+  constant.update(same, 2);
+  EXPECT_NEAR(constant.mean(), 5.0, 1e-9);
+  EXPECT_EQ(constant.var(), ValueNormalizer::kMinVar) << "a constant target's variance is clamped";
+}
+
+/// Two agents of a 7-entry observation: agent 1 sees {0, 1, 2, 3}, agent 2 sees {0, 1, 4, 5} (entry 6 is nobody's,
+/// entries 0 and 1 everybody's); agent 1 outputs joint actions {0, 1}, agent 2 outputs {3, 2} (in that order).
+PolicySpec two_agent_spec(const std::string& layout = "test-v1:agents") {
+  PolicySpec s = make_spec(7, 4, layout);
+  s.agents = {AgentSlice{{0, 1, 2, 3}, {0, 1}}, AgentSlice{{0, 1, 4, 5}, {3, 2}}};
+  return s;
+}
+
+/// The actor of a checkpoint, run by hand: elu MLP with the stored weights, scaled tanh onto [-1, 1].
+torch::Tensor oracle_actor(const std::string& checkpoint, const torch::Tensor& input, int layers) {
+  torch::serialize::InputArchive ar;
+  ar.load_from(checkpoint);
+  torch::Tensor h = input;
+  for (int i = 0; i < layers; ++i) {
+    torch::Tensor w, b;
+    ar.read("actor.linear" + std::to_string(i) + ".weight", w);
+    ar.read("actor.linear" + std::to_string(i) + ".bias", b);
+    h = torch::matmul(h, w.t()) + b;
+    if (i + 1 < layers) h = torch::elu(h);
+  }
+  return torch::tanh(h);  // low + (tanh + 1)/2 (high - low) with low = -1, high = 1
+}
+
+TEST(PpoAgents, OneSharedActorOnEachLocalObservationAndOneHot) {
+  PpoConfig c = small_config();
+  c.normalize_observations = false;
+  const PolicySpec s = two_agent_spec();
+  Ppo ppo(c, s, 2, 7);
+  std::mt19937 rng(7);
+  for (int it = 0; it < 3; ++it) run_iteration(ppo, rng, [](const float* a) { return a[0] - a[3]; });
+  const std::string path = temp_file("agents_oracle.pt");
+  ppo.save(path, 3);
+
+  // The checkpoint holds one actor, of (4 local entries + 2 one-hot) inputs and 2 outputs, and one log-std of 2.
+  {
+    torch::serialize::InputArchive ar;
+    ar.load_from(path);
+    torch::Tensor w0, w_last, log_std, unused;
+    ar.read("actor.linear0.weight", w0);
+    ar.read("actor.linear2.weight", w_last);
+    ar.read("log_std", log_std);
+    EXPECT_EQ(w0.sizes(), (std::vector<int64_t>{32, 6}));
+    EXPECT_EQ(w_last.sizes(), (std::vector<int64_t>{2, 32}));
+    EXPECT_EQ(log_std.sizes(), (std::vector<int64_t>{2}));
+    EXPECT_FALSE(ar.try_read("actor.linear3.weight", unused));
+  }
+  // Both agents' actions are that one actor on [local observation, one-hot], scattered to their entries.
+  const float obs[] = {0.3f, -0.7f, 1.2f, 0.4f, -1.1f, 0.9f, 2.0f};
+  float joint[4];
+  ppo.act_deterministic(obs, joint, 1);
+  const torch::Tensor input =
+      torch::tensor({{0.3f, -0.7f, 1.2f, 0.4f, 1.0f, 0.0f}, {0.3f, -0.7f, -1.1f, 0.9f, 0.0f, 1.0f}});
+  const torch::Tensor want = oracle_actor(path, input, 3);
+  EXPECT_NEAR(joint[0], want[0][0].item<float>(), 1e-6);
+  EXPECT_NEAR(joint[1], want[0][1].item<float>(), 1e-6);
+  EXPECT_NEAR(joint[3], want[1][0].item<float>(), 1e-6);
+  EXPECT_NEAR(joint[2], want[1][1].item<float>(), 1e-6);
+
+  // Local: an entry only agent 2 sees moves only agent 2's actions; entry 6 moves none.
+  float other[4];
+  const float obs2[] = {0.3f, -0.7f, 1.2f, 0.4f, 0.5f, 0.9f, -3.0f};
+  ppo.act_deterministic(obs2, other, 1);
+  EXPECT_EQ(other[0], joint[0]);
+  EXPECT_EQ(other[1], joint[1]);
+  EXPECT_NE(other[3], joint[3]);
+  // The one-hot matters: both agents with the same local observation still act differently.
+  const float same[] = {0.3f, -0.7f, 1.2f, 0.4f, 1.2f, 0.4f, 0.0f};
+  ppo.act_deterministic(same, other, 1);
+  EXPECT_NE(other[0], other[3]);
+  EXPECT_NE(other[1], other[2]);
+  std::filesystem::remove(path);
+}
+
+class PpoAgentsDistribution : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PpoAgentsDistribution, SharedActorLearnsADifferentBestActionPerAgent) {
+  // Bandit: two agents that see the same (random) observation entry; the reward pays agent 1 for a = 0.3 and
+  // agent 2 for a = -0.4, so only the one-hot tells the shared actor which optimum is its own.
+  PpoConfig c = small_config();
+  c.action_distribution = GetParam();
+  c.value_normalization = true;
+  c.num_steps_per_env = 1;
+  c.num_learning_epochs = 5;
+  c.num_mini_batches = 4;
+  PolicySpec s = make_spec(1, 2, "test-v1:bandit2");
+  s.agents = {AgentSlice{{0}, {0}}, AgentSlice{{0}, {1}}};
+  const int envs = 64, iterations = 80;
+  Ppo ppo(c, s, envs, 3);
+  std::mt19937 rng(3);
+  const auto reward = [](const float* a) { return -(a[0] - 0.3f) * (a[0] - 0.3f) - (a[1] + 0.4f) * (a[1] + 0.4f); };
+  double first = 0.0, last = 0.0, mean_reward = 0.0;
+  for (int it = 0; it < iterations; ++it) {
+    run_iteration(ppo, rng, reward, &mean_reward);
+    if (it < 5) first += mean_reward / 5;
+    if (it >= iterations - 5) last += mean_reward / 5;
+  }
+  const float probes[] = {-0.8f, 0.0f, 0.9f};
+  float a[6];
+  ppo.act_deterministic(probes, a, 3);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(a[2 * i], 0.3f, 0.1f) << "agent 1, probe " << i;
+    EXPECT_NEAR(a[2 * i + 1], -0.4f, 0.1f) << "agent 2, probe " << i;
+  }
+  EXPECT_GT(last, first + 0.1) << "mean reward " << first << " -> " << last;
+}
+
+INSTANTIATE_TEST_SUITE_P(Ppo, PpoAgentsDistribution, ::testing::Values("clipped", "squashed"));
+
+TEST(PpoValueNormalization, ValueLossIsOnNormalisedTargetsAndValuesAreDenormalised) {
+  // Rewards near 1000: without value normalization the first value loss is ~1e6, with it ~1.
+  PpoConfig c = small_config();
+  c.num_steps_per_env = 1;
+  const auto reward = [](const float* a) { return 1000.0f + 10.0f * a[0]; };
+  PpoConfig plain = c;
+  Ppo raw(plain, make_spec(2, 1), 32, 5);
+  c.value_normalization = true;
+  Ppo normalised(c, make_spec(2, 1), 32, 5);
+  std::mt19937 rng_a(5), rng_b(5);
+  EXPECT_GT(run_iteration(raw, rng_a, reward).value_loss, 1e5);
+  PpoUpdateStats st;
+  for (int it = 0; it < 30; ++it) {
+    st = run_iteration(normalised, rng_b, reward);
+    ASSERT_LT(st.value_loss, 10.0) << it;
+  }
+  // Every step ends its episode, so V(s) is the mean reward, inside [990, 1010]; values() and the buffer say so
+  // in reward units, and agree with each other.
+  std::mt19937 rng(6);
+  const std::vector<float> obs = random_vector(64, rng);
+  std::vector<float> v(32), actions(32);
+  normalised.values(obs.data(), v.data(), 32);
+  for (float x : v) EXPECT_TRUE(x > 990.0f && x < 1010.0f) << x;
+  normalised.act(obs.data(), actions.data());  // the observation normaliser takes obs first
+  normalised.values(obs.data(), v.data(), 32);
+  const std::vector<float> rewards(32, 0.0f);
+  const std::vector<std::uint8_t> dones(32, 1);
+  normalised.process_env_step(rewards.data(), dones.data(), nullptr);
+  const RolloutScalars r = normalised.rollout_scalars();
+  ASSERT_EQ(r.values.size(), 32u);
+  for (int i = 0; i < 32; ++i) EXPECT_FLOAT_EQ(r.values[i], v[i]) << i;
+}
+
+TEST(PpoAgents, CheckpointRoundTripAndStructureChecks) {
+  PpoConfig c = small_config();
+  c.value_normalization = true;
+  const PolicySpec s = two_agent_spec();
+  const int envs = 4;
+  Ppo a(c, s, envs, 1);
+  std::mt19937 rng(9);
+  const auto reward = [](const float* x) { return 50.0f + x[0] - x[2]; };
+  run_iteration(a, rng, reward);
+  run_iteration(a, rng, reward);
+  const std::string path = temp_file("agents_roundtrip.pt");
+  a.save(path, 2);
+
+  PpoConfig off = c;
+  off.value_normalization = false;  // adopted from the checkpoint, with its statistics
+  Ppo b(off, s, envs, 99);
+  EXPECT_EQ(b.load(path), 2);
+  EXPECT_TRUE(b.config().value_normalization);
+  const std::vector<float> obs = random_vector(envs * 7, rng, 2.0f);
+  std::vector<float> act_a(envs * 4), act_b(envs * 4), v_a(envs), v_b(envs);
+  a.act_deterministic(obs.data(), act_a.data(), envs);
+  b.act_deterministic(obs.data(), act_b.data(), envs);
+  a.values(obs.data(), v_a.data(), envs);
+  b.values(obs.data(), v_b.data(), envs);
+  EXPECT_EQ(act_a, act_b);
+  EXPECT_EQ(v_a, v_b);
+  std::mt19937 rng_a(5), rng_b(5);
+  EXPECT_EQ(run_iteration(a, rng_a, reward).surrogate_loss, run_iteration(b, rng_b, reward).surrogate_loss);
+
+  // A centralized policy refuses the decentralized checkpoint, and the other way round, naming the actor.
+  Ppo centralized(c, make_spec(7, 4, "test-v1:agents"), envs, 1);
+  expect_user_error([&] { centralized.load(path); }, "actor decentralized: 2 agents of 4 observations and 2 actions");
+  const std::string central_path = temp_file("agents_central.pt");
+  centralized.save(central_path, 1);
+  Ppo d(c, s, envs, 3);
+  std::vector<float> before(envs * 4), after(envs * 4);
+  d.act_deterministic(obs.data(), before.data(), envs);
+  expect_user_error([&] { d.load(central_path); }, "actor centralized (this policy: decentralized");
+  // Same sizes, other entries: named per agent.
+  PolicySpec moved = s;
+  moved.agents[1].obs_indices = {0, 1, 4, 6};
+  Ppo e(c, moved, envs, 1);
+  expect_user_error([&] { e.load(path); }, "agent 2 obs_indices");
+  PolicySpec swapped = s;
+  swapped.agents[1].action_indices = {2, 3};
+  Ppo f(c, swapped, envs, 1);
+  expect_user_error([&] { f.load(path); }, "agent 2 action_indices");
+  d.act_deterministic(obs.data(), after.data(), envs);
+  EXPECT_EQ(before, after) << "a failed load must leave the policy as it was";
+  for (const auto& p : {path, central_path}) std::filesystem::remove(p);
 }
 
 TEST(PolicyTiming, PrintsMicroseconds) {

@@ -41,6 +41,27 @@ fs::path fresh_dir(const std::string& name) {
 
 TEST(Trainer, LayoutIdNamesTheObservation) {
   EXPECT_EQ(carry_layout_id(testing::paper_config()), "carry-v1:obs313:hmap14x21@0.3:act6");
+  EXPECT_EQ(carry_layout_id(testing::paper_config(), "mappo"), "carry-v1:obs313:hmap14x21@0.3:act6:mappo");
+}
+
+TEST(Trainer, MethodsPickTheActorAndValueNormalization) {
+  const Config cfg = testing::paper_config();
+  ASSERT_FALSE(cfg.ppo.value_normalization);
+  const PolicySpec ppo = carry_policy_spec(cfg, "ppo");
+  EXPECT_TRUE(ppo.agents.empty());
+  EXPECT_EQ(ppo.obs_dim, 313);
+  EXPECT_FALSE(carry_ppo_config(cfg, "ppo").value_normalization);
+  const PolicySpec mappo = carry_policy_spec(cfg, "mappo");
+  ASSERT_EQ(mappo.agents.size(), 2u);
+  EXPECT_EQ(mappo.agents[0].obs_indices.size(), 163u);
+  EXPECT_EQ(mappo.layout_id, carry_layout_id(cfg, "mappo"));
+  EXPECT_TRUE(carry_ppo_config(cfg, "mappo").value_normalization);
+  EXPECT_THROW(carry_policy_spec(cfg, "ippo"), UserError);
+  TrainOptions opt;
+  opt.out_dir = fresh_dir("bad_method").string();
+  opt.method = "ippo";
+  opt.quiet = true;
+  EXPECT_THROW(train_policy(tiny_config(), opt), UserError);
 }
 
 TEST(Trainer, LogsCheckpointsAndResumesTheSameCurve) {
@@ -89,6 +110,18 @@ TEST(Trainer, StopFlagEndsTheRunWithACheckpoint) {
   EXPECT_TRUE(fs::exists(fs::path(opt.out_dir) / "latest.pt"));
 }
 
+/// Episode-weighted mean of `field` over the rows of iterations from..to.
+double window(const std::vector<TrainLogRow>& rows, int from, int to, double TrainLogRow::*field) {
+  double s = 0.0;
+  int n = 0;
+  for (const TrainLogRow& r : rows)
+    if (r.iteration >= from && r.iteration <= to) {
+      s += r.*field * r.episodes;
+      n += r.episodes;
+    }
+  return n ? s / n : 0.0;
+}
+
 TEST(Trainer, ATinyBudgetLearnsToReachShortGoals) {
   const Config cfg = tiny_config();
   TrainOptions opt;
@@ -96,20 +129,30 @@ TEST(Trainer, ATinyBudgetLearnsToReachShortGoals) {
   opt.max_iterations = 40;
   opt.quiet = true;
   const auto rows = train_policy(cfg, opt);
-  // Episode-weighted means over a window of iterations.
-  auto window = [&](int from, int to, double TrainLogRow::*field) {
-    double s = 0.0;
-    int n = 0;
-    for (const TrainLogRow& r : rows)
-      if (r.iteration >= from && r.iteration <= to) {
-        s += r.*field * r.episodes;
-        n += r.episodes;
-      }
-    return n ? s / n : 0.0;
-  };
-  const double early = window(1, 10, &TrainLogRow::success_rate), late = window(31, 40, &TrainLogRow::success_rate);
+  const double early = window(rows, 1, 10, &TrainLogRow::success_rate);
+  const double late = window(rows, 31, 40, &TrainLogRow::success_rate);
   EXPECT_GT(late, early + 0.3) << "success early " << early << ", late " << late;
-  EXPECT_GT(window(31, 40, &TrainLogRow::mean_return), window(1, 10, &TrainLogRow::mean_return));
+  EXPECT_GT(window(rows, 31, 40, &TrainLogRow::mean_return), window(rows, 1, 10, &TrainLogRow::mean_return));
+}
+
+TEST(Trainer, ATinyMappoBudgetLearnsToReachShortGoalsAndResumes) {
+  const Config cfg = tiny_config();
+  TrainOptions opt;
+  opt.out_dir = fresh_dir("learn_mappo").string();
+  opt.method = "mappo";
+  opt.max_iterations = 40;
+  opt.quiet = true;
+  const auto rows = train_policy(cfg, opt);
+  const double early = window(rows, 1, 10, &TrainLogRow::success_rate);
+  const double late = window(rows, 31, 40, &TrainLogRow::success_rate);
+  EXPECT_GT(late, early + 0.3) << "success early " << early << ", late " << late;
+  EXPECT_GT(window(rows, 31, 40, &TrainLogRow::mean_return), window(rows, 1, 10, &TrainLogRow::mean_return));
+  // Its checkpoint is a MAPPO one: it resumes as mappo and is refused as ppo.
+  opt.resume = true;
+  opt.max_iterations = 41;
+  EXPECT_EQ(train_policy(cfg, opt).size(), 1u);
+  opt.method = "ppo";
+  EXPECT_THROW(train_policy(cfg, opt), UserError);
 }
 
 }  // namespace
