@@ -377,45 +377,82 @@ int run_plot(const std::string& run_dir) {
 }
 
 // ---- tandem report ------------------------------------------------------------------------------------
+/// Which methods a report compares beside the policy under test.
+struct ReportMethods {
+  std::string mappo_policy;          ///< a MAPPO checkpoint for the MAPPO column ("" leaves it out)
+  bool planners = true;              ///< the planner columns: local 100, local 1500, full 1500
+  int planner_trials = 10;           ///< the paper's 10 planner trials
+  std::string planner_execution = "kinematic";
+};
+
 int run_report(const std::string& config_path, const std::string& method, const std::string& policy_path, int trials,
-               std::uint64_t seed, const std::string& out_dir, bool generalization, const std::string& command) {
+               std::uint64_t seed, const std::string& out_dir, bool generalization, const std::string& command,
+               const ReportMethods& with) {
   const Config cfg = load_config(config_path);
   const LoadedPolicy policy = load_policy(cfg, method, policy_path, 0.0);
+  const LoadedPolicy mappo = with.mappo_policy.empty() ? LoadedPolicy{} : load_policy(cfg, "mappo", with.mappo_policy, 0.0);
   const PaperResults paper = load_paper_results("configs/paper_results.yaml");
   ReportInput in;
-  in.policy_path = policy_path;
+  in.policy_path = policy_path + (with.mappo_policy.empty() ? "" : ", MAPPO: " + with.mappo_policy);
   in.command = command;
   in.base_length = cfg.system.base_length;
   in.base_width = cfg.system.base_width;
+
+  // One job per (scenario, method), in the paper's column order: MAPPO, planner local 100, local 1500, ours,
+  // planner full 1500; then the generalization runs of the policy under test.
   struct Job {
     std::string file;
     double bar_length;
     bool main;
+    std::string method;            ///< "policy", "mappo" or "planner"
+    cli::PlannerFlags planner{};
   };
-  std::vector<Job> jobs = {{"empty", 0.0, true}, {"corridor", 0.0, true}, {"boxes", 0.0, true}};
+  const auto planner_job = [&](const std::string& file, const char* map, int samples) {
+    return Job{file, 0.0, true, "planner", cli::PlannerFlags{samples, map, with.planner_execution}};
+  };
+  std::vector<Job> jobs;
+  for (const char* file : {"empty", "corridor", "boxes"}) {
+    if (mappo.fn) jobs.push_back({file, 0.0, true, "mappo"});
+    if (with.planners) {
+      jobs.push_back(planner_job(file, "local", 100));
+      jobs.push_back(planner_job(file, "local", 1500));
+    }
+    jobs.push_back({file, 0.0, true, "policy"});
+    if (with.planners) jobs.push_back(planner_job(file, "full", 1500));
+  }
   if (generalization)
-    for (const Job& j : std::vector<Job>{{"corridor_3p0", 0.0, false}, {"corridor_2p5", 0.0, false},
-                                          {"corridor_2p0", 0.0, false}, {"dynamic", 0.0, false},
-                                          {"boxes", 1.5, false}, {"boxes", 2.5, false}})
-      jobs.push_back(j);
+    for (const auto& [file, bar] : std::vector<std::pair<std::string, double>>{
+             {"corridor_3p0", 0.0}, {"corridor_2p5", 0.0}, {"corridor_2p0", 0.0}, {"dynamic", 0.0}, {"boxes", 1.5},
+             {"boxes", 2.5}})
+      jobs.push_back({file, bar, false, "policy"});
+  in.figure_methods = {"mappo", planner_method_name(cfg, planner_job("boxes", "local", 1500).planner.options()), method,
+                       planner_method_name(cfg, planner_job("boxes", "full", 1500).planner.options())};
+
   Scenario boxes;
   const auto t0 = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < jobs.size(); ++k) {
-    Scenario sc = load_scenario("configs/scenarios/" + jobs[k].file + ".yaml");
-    if (jobs[k].bar_length > 0.0) {
-      sc.bar_length = jobs[k].bar_length;
-      sc.name += fmt::format("_L{:.1f}", jobs[k].bar_length);
+    const Job& job = jobs[k];
+    Scenario sc = load_scenario("configs/scenarios/" + job.file + ".yaml");
+    if (job.bar_length > 0.0) {
+      sc.bar_length = job.bar_length;
+      sc.name += fmt::format("_L{:.1f}", job.bar_length);
     }
-    if (jobs[k].file == "boxes" && jobs[k].main) boxes = sc;
-    EvalResult r = evaluate(cfg, sc, policy.fn, method, trials, seed, cfg.num_threads);
-    r.decisions_per_s = measure_decision_rate(cfg, sc, policy.fn, 1000);
+    if (job.file == "boxes" && job.main) boxes = sc;
+    EvalResult r;
+    if (job.method == "planner") {
+      r = evaluate_planner(cfg, sc, job.planner.options(), with.planner_trials, seed);
+    } else {
+      const LoadedPolicy& p = job.method == "mappo" ? mappo : policy;
+      r = evaluate(cfg, sc, p.fn, job.method == "mappo" ? "mappo" : method, trials, seed, cfg.num_threads);
+      r.decisions_per_s = measure_decision_rate(cfg, sc, p.fn, 1000);
+    }
     const double done_s = since(t0);
-    std::printf("[%zu/%zu] %-16s L %.1f m: success %5.1f%%, collision-free %5.1f%%, L_obj %.2f +- %.2f m | ETA %.0f s\n",
-                k + 1, jobs.size(), sc.name.c_str(), r.bar_length, 100.0 * r.success_rate,
+    std::printf("[%zu/%zu] %-14s %-20s L %.1f m: success %5.1f%%, collision-free %5.1f%%, L_obj %.2f +- %.2f m | ETA %.0f s\n",
+                k + 1, jobs.size(), sc.name.c_str(), r.method.c_str(), r.bar_length, 100.0 * r.success_rate,
                 100.0 * r.collision_free_rate, r.length_object.mean, r.length_object.std,
                 done_s / (k + 1) * (jobs.size() - k - 1));
     std::fflush(stdout);
-    (jobs[k].main ? in.main : in.generalization).push_back(std::move(r));
+    (job.main ? in.main : in.generalization).push_back(std::move(r));
   }
   write_report(in, paper, boxes, out_dir);
   std::printf("wrote %s/report.md, report.csv, report.json, boxes_trajectories.png/.svg\n", out_dir.c_str());
@@ -563,6 +600,14 @@ int main(int argc, char** argv) {
   report->add_option("--seed", report_seed, "seed of trial 0");
   report->add_option("--out", report_out, "output directory");
   report->add_flag("--no-generalization", report_no_gen, "only the paper's three scenarios");
+  ReportMethods report_with;
+  bool report_no_planners = false;
+  report->add_option("--mappo", report_with.mappo_policy, "MAPPO checkpoint for the MAPPO column");
+  report->add_flag("--no-planners", report_no_planners, "leave out the planner columns");
+  report->add_option("--planner-trials", report_with.planner_trials, "trials per planner cell (the paper: 10)")
+      ->check(CLI::Range(1, 100000));
+  report->add_option("--planner-execution", report_with.planner_execution, "kinematic (the paper's) or low_level")
+      ->check(CLI::IsMember({"kinematic", "low_level"}));
 
   try {
     app.parse(argc, argv);
@@ -592,8 +637,9 @@ int main(int argc, char** argv) {
       return cli::run_bench_planner(config, bench_planner_samples, bench_planner_repeats, js);
     }
     if (*report) {
+      report_with.planners = !report_no_planners;
       return run_report(config, report_method, report_policy, report_trials, report_seed, report_out, !report_no_gen,
-                        command_line(argc, argv));
+                        command_line(argc, argv), report_with);
     }
     if (*bench_env_cmd) {
       const std::string js = bench_env_cmd->count("--json") ? (bench_json.empty() ? "-" : bench_json) : "";

@@ -20,6 +20,8 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
+constexpr double kBenchStandOff = 1.5;  ///< [m] the benchmark plan starts this far short of Boxes' waypoint 1
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0.0 : v[v.size() / 2];
@@ -115,13 +117,15 @@ int run_bench_planner(const std::string& config_path, int samples, int repeats, 
   const Scenario sc = load_scenario("configs/scenarios/boxes.yaml");
   const double H = cfg.observation.H, W = cfg.observation.W;
   const SystemGeometry g = SystemGeometry::from_config(cfg.system, cfg.system.L, cfg.planner.margin);
-  // The first local plan of a Boxes trial: from the start toward waypoint 1, on the visible boxes.
+  // A local plan of a Boxes trial in front of the first corridor (object 1.5 m short of waypoint 1, both
+  // corridor boxes in view), toward waypoint 1.
+  const SE2 from{sc.waypoints.front().x() - kBenchStandOff, sc.waypoints.front().y(), 0.0};
   PlanRequest req;
-  req.start = {sc.start, 0.0, 0.0};
+  req.start = {from, 0.0, 0.0};
   req.target = sc.waypoints.front();
   req.goal_radius = cfg.paths.R_wp;
-  req.region = OrientedRect{sc.start.position(), 0.5 * H, 0.5 * W, sc.start.yaw};
-  req.obstacles = crop_to_height_map(sc.obstacles, sc.start, H, W);
+  req.region = OrientedRect{from.position(), 0.5 * H, 0.5 * W, from.yaw};
+  req.obstacles = crop_to_height_map(sc.obstacles, from, H, W);
   req.best_effort = true;
   std::vector<double> ours, bare;
   int reached = 0;
@@ -133,7 +137,7 @@ int run_bench_planner(const std::string& config_path, int samples, int repeats, 
     bare.push_back(time_bare_prm(cfg.planner, req.region, samples));
   }
   const double ours_s = median(ours), bare_s = median(bare);
-  std::printf("planner, %d configurations, k = %d, %d interpolation steps, Boxes first local map (%zu boxes), "
+  std::printf("planner, %d configurations, k = %d, %d interpolation steps, Boxes local map before the corridor (%zu boxes), "
               "median of %d, one thread\n",
               samples, cfg.planner.k_neighbors, cfg.planner.interpolation_steps, req.obstacles.size(), repeats);
   std::printf("  %-50s %9.2f ms  (%.1f plans/s, target >= 1)\n", "one plan (roadmap + query + densify)", 1e3 * ours_s,

@@ -135,9 +135,11 @@ ppo:                     # PPO (rsl_rl names; values from rsl_rl / Isaac Lab def
   lr_min: 1.0e-5
   lr_max: 1.0e-2
   max_grad_norm: 1.0
-  init_noise_std: 1.0    # std of the Gaussian before the tanh squash
+  action_distribution: clipped  # clipped: Gaussian in action units around the scaled-tanh mean, clipped for the
+                         # env (legged_gym); squashed: tanh of a Gaussian (SAC). See README "PPO".
+  init_noise_std: 0.5    # initial std of the Gaussian, m/s and rad/s (pre-squash units if squashed)
   min_log_std: -5.0      # clamp of the learned log-std (never NaN, never negative std)
-  max_log_std: 1.0
+  max_log_std: 0.0       # std <= 1 m/s: wider only saturates the range
   actor_hidden_dims: [128, 128, 128]   # paper
   critic_hidden_dims: [128, 128, 128]  # paper
   activation: elu        # paper

@@ -64,6 +64,9 @@ std::string frequency_text(double hz) {
   return fmt::format("{:.1f}e{} Hz", m, e);
 }
 
+/// The table's f: the re-planning rate of a planner, the control rate of an RL policy.
+double table_frequency(const EvalResult& r) { return r.plans > 0 ? r.frequency_hz : r.control_rate_hz; }
+
 std::string capitalised(std::string s) {
   if (!s.empty()) s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
   return s;
@@ -127,7 +130,7 @@ const std::vector<Metric>& table_metrics() {
   static const std::vector<Metric> metrics{
       {"SR", [](const EvalResult& r) { return percent(r.success_rate); },
        [](const PaperCell& c) { return percent(c.success_rate); }},
-      {"f", [](const EvalResult& r) { return frequency_text(r.control_rate_hz); },
+      {"f", [](const EvalResult& r) { return frequency_text(table_frequency(r)); },
        [](const PaperCell& c) { return c.frequency; }},
       {"L_agent1 [m]", [](const EvalResult& r) { return length_text(r.length_agent1); },
        [](const PaperCell& c) { return mean_std_text(c.l1_mean, c.l1_std); }},
@@ -184,13 +187,25 @@ std::string trials_note(const std::vector<EvalResult>& results) {
   for (const std::string& m : unique_in_order(results, [](const EvalResult& r) { return r.method; })) {
     std::string runs;
     double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+    bool planner = false;
+    int plans = 0;
     for (const EvalResult& r : results) {
       if (r.method != m) continue;
-      runs += fmt::format("{}{} {} x {:g} s", runs.empty() ? "" : ", ", r.scenario, r.trials, r.duration_s);
-      lo = std::min(lo, r.decisions_per_s), hi = std::max(hi, r.decisions_per_s);
+      planner = r.plans > 0;
+      plans += r.plans;
+      const std::string length = r.duration_s > 0.0 ? fmt::format("{:g} s", r.duration_s) : "no time limit";
+      runs += fmt::format("{}{} {} x {}", runs.empty() ? "" : ", ", r.scenario, r.trials, length);
+      const double rate = planner ? r.frequency_hz : r.decisions_per_s;
+      lo = std::min(lo, rate), hi = std::max(hi, rate);
     }
-    const std::string rate = hi - lo < 0.5 ? fmt::format("{:.0f}", hi) : fmt::format("{:.0f}-{:.0f}", lo, hi);
-    s += fmt::format("- {}: trials {}; {} decisions/s (observation + policy, batch 1, one core)\n", m, runs, rate);
+    const std::string rate = planner ? (hi - lo < 0.05 ? fmt::format("{:.1f}", hi) : fmt::format("{:.1f}-{:.1f}", lo, hi))
+                             : (hi - lo < 0.5 ? fmt::format("{:.0f}", hi) : fmt::format("{:.0f}-{:.0f}", lo, hi));
+    if (planner)
+      s += fmt::format("- {}: trials {}; {} plans at {} plans/s of wall-clock (one core), f in the table is this "
+                       "re-planning rate\n",
+                       m, runs, plans, rate);
+    else
+      s += fmt::format("- {}: trials {}; {} decisions/s (observation + policy, batch 1, one core)\n", m, runs, rate);
   }
   return s;
 }
@@ -228,7 +243,7 @@ std::string csv_row(const std::string& table, const EvalResult& r, const PaperCe
                              num(r.bar_length),
                              num(r.success_rate),
                              num(r.collision_free_rate),
-                             num(r.control_rate_hz),
+                             num(table_frequency(r)),
                              num(r.decisions_per_s)};
   for (const MeanStd* m : {&r.length_agent1, &r.length_agent2, &r.length_object, &r.time_to_goal}) {
     f.push_back(m->n > 0 ? num(m->mean) : "");
@@ -252,7 +267,7 @@ ojson result_json(const EvalResult& r, const PaperCell* p) {
   j.erase("end_reasons");
   j.erase("wall_s");
   j["paper_method"] = p ? ojson(paper_method_for(r.method)) : ojson(nullptr);
-  j["frequency"] = frequency_text(r.control_rate_hz);
+  j["frequency"] = frequency_text(table_frequency(r));
   if (p) {
     const auto ms = [](double mean, double sd) { return ojson{{"mean", mean}, {"std", sd}}; };
     j["paper"] = {{"success_rate", p->success_rate},
@@ -275,6 +290,9 @@ std::vector<TitledTrajectory> boxes_panels(const ReportInput& in, const Scenario
   for (const std::string& m : unique_in_order(in.main, [](const EvalResult& r) { return r.method; })) {
     const EvalResult* r = find_result(in.main, boxes.name, m);
     if (!r) continue;
+    if (!in.figure_methods.empty() &&
+        std::find(in.figure_methods.begin(), in.figure_methods.end(), m) == in.figure_methods.end())
+      continue;
     const double bar = r->bar_length > 0.0 ? r->bar_length : boxes.bar_length.value_or(kDefaultBarLength);
     if (r->rollouts.empty()) {
       panels.push_back({m + ": no trials kept", to_trajectory(RolloutResult{}, bar, in.base_length, in.base_width)});

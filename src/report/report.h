@@ -45,13 +45,15 @@ struct ReportInput {
   std::string policy_path;
   std::string command;                     ///< the command line that produced the evaluations
   double base_length = 0.9, base_width = 0.5;  ///< base footprint for the figure [m]
+  std::vector<std::string> figure_methods;     ///< methods drawn in the Boxes figure (empty: all)
 };
 
 /// A rollout as the viz figures draw it: its samples' poses and the system's dimensions.
 Trajectory to_trajectory(const RolloutResult& rollout, double bar_length, double base_length, double base_width);
 
 /// Writes out_dir/report.md, report.csv, report.json and, when `in.main` holds a result for `boxes` (matched by
-/// its name), boxes_trajectories.png and .svg: one panel per method (in.main's order) with its first successful
+/// its name), boxes_trajectories.png and .svg: one panel per method (in.main's order, those of in.figure_methods
+/// when it is not empty) with its first successful
 /// trial, or its first trial when none succeeded. Creates out_dir; I/O problems and duplicated (scenario,
 /// method) results are UserErrors.
 void write_report(const ReportInput& in, const PaperResults& paper, const Scenario& boxes, const std::string& out_dir);

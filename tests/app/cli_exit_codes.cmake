@@ -132,9 +132,25 @@ run_tandem(eval_centralized_policy_as_mappo 2 ARGS eval --method mappo --policy 
            --scenario configs/scenarios/empty.yaml --trials 1 STDERR "ppo_centralized.pt" "actor centralized")
 run_tandem(train_unknown_method 2 ARGS train --method ippo --out "${TMP}/never_trained" STDERR "--method")
 run_tandem(plot_missing_run 2 ARGS plot "${TMP}/no_such_run" STDERR "log.csv")
+run_tandem(plan_bad_map 2 ARGS plan --scenario configs/scenarios/empty.yaml --map global STDERR "--map")
+run_tandem(plan_missing_scenario 2 ARGS plan --scenario "${TMP}/none.yaml" STDERR "none.yaml")
+run_tandem(plan_empty 0 ARGS plan --scenario configs/scenarios/empty.yaml --samples 100 --out "${TMP}/plan")
+if(NOT EXISTS "${TMP}/plan/plan.png" OR NOT EXISTS "${TMP}/plan/plan.json")
+  message(SEND_ERROR "[plan_empty] plan.png / plan.json were not written")
+  math(EXPR failures "${failures} + 1")
+endif()
+run_tandem(eval_planner 0 ARGS eval --method planner --samples 100 --map full --scenario configs/scenarios/corridor.yaml
+           --trials 2 --json "${TMP}/p.json")
+file(READ "${TMP}/p.json" planner_json)
+if(NOT planner_json MATCHES "\"frequency_hz\"")
+  message(SEND_ERROR "[eval_planner] no frequency_hz in ${TMP}/p.json")
+  math(EXPR failures "${failures} + 1")
+endif()
+run_tandem(bench_planner_bad_samples 2 ARGS bench planner --samples 0 STDERR "--samples")
 
 # ---- a tiny benchmark --------------------------------------------------------------------------------------
 run_tandem(bench_env 0 ARGS bench env --envs 2 --steps 2 --memory-envs 0)
+run_tandem(bench_planner 0 ARGS bench planner --samples 100 --repeats 2)
 
 if(failures GREATER 0)
   message(FATAL_ERROR "${failures} tandem command-line check(s) failed")
