@@ -56,6 +56,7 @@ std::string mean_std_text(double mean, double sd) { return fmt::format("{:.2f} Â
 /// A rate as the paper prints it: "20 Hz", "1e-2 Hz", "2.5e-3 Hz"; "--" when not positive.
 std::string frequency_text(double hz) {
   if (!std::isfinite(hz) || hz <= 0.0) return kNone;
+  if (hz >= 100.0) return fmt::format("{:.0f} Hz", hz);
   if (hz >= 1.0) return fmt::format("{:.3g} Hz", hz);
   int e = static_cast<int>(std::floor(std::log10(hz)));
   double m = hz / std::pow(10.0, e);
@@ -391,7 +392,7 @@ void write_report(const ReportInput& in, const PaperResults& paper, const Scenar
 
   std::string md = "# tandem evaluation report\n\n## Paper benchmarks\n\n";
   md += "Our results beside the paper's Table I (in parentheses, from configs/paper_results.yaml). SR: success rate "
-        "over all trials; f: decision rate; L: path lengths of agent 1, agent 2 and the object over successful "
+        "over all trials; f: control rate of an RL policy, re-planning rate (plans per second of wall-clock, one core) of a planner; L: path lengths of agent 1, agent 2 and the object over successful "
         "trials, mean Â± std. The paper evaluates RL methods over 100 trials of 70 s and the planners over 10.\n\n";
   md += in.main.empty() ? std::string("No evaluations.\n") : main_table(in, paper);
   if (!in.main.empty()) md += "\n" + trials_note(in.main);

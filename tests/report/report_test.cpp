@@ -248,6 +248,34 @@ TEST_F(ReportTest, PlannerColumnsAndSlowRates) {
   EXPECT_NE(md.find("| f | 1e-2 Hz (paper 1e-2 Hz) | 2.5e-3 Hz (paper --) |"), std::string::npos) << md;
 }
 
+TEST_F(ReportTest, PlannerResultsShowTheirReplanningRateAndTheFigureKeepsTheChosenMethods) {
+  ReportInput in = sample_input();  // ppo and scripted on the three scenarios
+  EvalResult planner = result("boxes", "planner_local_1500", 1.0, {9.3, 1.5, 10}, {9.2, 0.8, 10}, {8.4, 0.4, 10});
+  planner.control_rate_hz = 0.0;  // kinematic execution has no control loop
+  planner.trials = 10;
+  planner.duration_s = 0.0;       // no time limit
+  planner.plans = 90;
+  planner.frequency_hz = 14.7;
+  planner.rollouts = in.main[2].rollouts;
+  in.main.push_back(planner);
+  in.figure_methods = {"planner_local_1500", "ppo"};
+  write_report(in, load_paper_results(kPaperFile), load_scenario(kBoxesFile), file("replan"));
+  const std::string md = read_all(file("replan/report.md"));
+  EXPECT_NE(md.find("14.7 Hz (paper 1e-3 Hz)"), std::string::npos) << md;
+  EXPECT_NE(md.find("- planner_local_1500: trials boxes 10 x no time limit; 90 plans at 14.7 plans/s"), std::string::npos)
+      << md;
+  // Two panels (figure_methods) against three (all Boxes methods: ppo, scripted, planner).
+  in.figure_methods.clear();
+  write_report(in, load_paper_results(kPaperFile), load_scenario(kBoxesFile), file("replan_all"));
+  const auto png_width = [](const std::string& path) {
+    cairo_surface_t* img = cairo_image_surface_create_from_png(path.c_str());
+    const int w = cairo_image_surface_get_width(img);
+    cairo_surface_destroy(img);
+    return w;
+  };
+  EXPECT_LT(png_width(file("replan/boxes_trajectories.png")), png_width(file("replan_all/boxes_trajectories.png")));
+}
+
 TEST_F(ReportTest, WithoutBoxesThereIsNoFigure) {
   ReportInput in = sample_input();
   in.main.resize(2);
