@@ -157,6 +157,17 @@ class OpenPrm : public og::PRM {
   const ob::State* state(Vertex v) const { return stateProperty_[v]; }
 };
 
+/// A set-up PRM on `si` with k nearest neighbours, its problem holding `start` (PRM's setup needs one).
+std::unique_ptr<OpenPrm> make_prm(const ob::SpaceInformationPtr& si, const ob::ScopedState<>& start, int k) {
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->addStartState(start);
+  auto prm = std::make_unique<OpenPrm>(si);
+  prm->setMaxNearestNeighbors(static_cast<unsigned>(k));
+  prm->setProblemDefinition(pdef);
+  prm->setup();
+  return prm;
+}
+
 void silence_ompl() {
   static const bool done = [] {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
@@ -239,12 +250,8 @@ Plan ConfigurationPlanner::plan(const PlanRequest& req) {
 
   ob::ScopedState<> start(space);
   from_configuration(req.start, start.get());
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->addStartState(start);
-  OpenPrm prm(si);
-  prm.setMaxNearestNeighbors(static_cast<unsigned>(cfg.k_neighbors));
-  prm.setProblemDefinition(pdef);
-  prm.setup();
+  const std::unique_ptr<OpenPrm> prm_owner = make_prm(si, start, cfg.k_neighbors);
+  OpenPrm& prm = *prm_owner;
 
   Plan out;
   out.start_valid = si->isValid(start.get());
@@ -358,15 +365,10 @@ double time_bare_prm(const PlannerConfig& cfg, const OrientedRect& region, int n
   ob::ScopedState<> a(space), b(space);
   a.random();
   b.random();
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->addStartState(a);
-  OpenPrm prm(si);
-  prm.setMaxNearestNeighbors(static_cast<unsigned>(cfg.k_neighbors));
-  prm.setProblemDefinition(pdef);
-  prm.setup();
-  prm.grow_to(static_cast<unsigned long>(n_samples), cfg.plan_timeout_s);
-  const auto va = prm.add(a.get()), vb = prm.add(b.get());
-  if (prm.connected(va, vb)) prm.path(va, vb);
+  const std::unique_ptr<OpenPrm> prm = make_prm(si, a, cfg.k_neighbors);
+  prm->grow_to(static_cast<unsigned long>(n_samples), cfg.plan_timeout_s);
+  const auto va = prm->add(a.get()), vb = prm->add(b.get());
+  if (prm->connected(va, vb)) prm->path(va, vb);
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 

@@ -40,6 +40,21 @@ Knowledge knowledge(const Config& cfg, MapMode map, const Scenario& sc, const Or
           crop_to_height_map(sc.obstacles, object, H, W)};
 }
 
+/// One plan from `q` toward `target` on what `map` lets the planner know, counted in `out` (plans, planning
+/// time, and the first plan's roadmap and path).
+Plan plan_once(ConfigurationPlanner& planner, const Config& cfg, MapMode map, const Scenario& sc,
+               const OrientedRect& full, const SystemConfiguration& q, const Vec2& target, PlannerTrial& out) {
+  const Knowledge k = knowledge(cfg, map, sc, full, q.object);
+  const Plan plan = planner.plan({q, target, cfg.paths.R_wp, k.obstacles, k.region, map == MapMode::kLocal});
+  ++out.plans;
+  out.plan_wall_s += plan.plan_s;
+  if (out.plans == 1) {
+    out.first_roadmap = planner.last_roadmap();
+    out.first_path = plan.path;
+  }
+  return plan;
+}
+
 /// Time [s] the system needs between two configurations when no base point moves faster than v_max and no
 /// base turns faster than v_max rad/s (the action bound).
 double step_time(const SystemConfiguration& a, const SystemConfiguration& b, double L, double v_max) {
@@ -103,15 +118,7 @@ PlannerTrial run_kinematic(const Config& cfg, const Scenario& sc, const PlannerT
       out.end = "max_plans";
       break;
     }
-    const Knowledge k = knowledge(cfg, opt.map, sc, full, q.object);
-    PlanRequest req{q, ep.path[next], cfg.paths.R_wp, k.obstacles, k.region, opt.map == MapMode::kLocal};
-    const Plan plan = planner.plan(req);
-    ++out.plans;
-    out.plan_wall_s += plan.plan_s;
-    if (out.plans == 1) {
-      out.first_roadmap = planner.last_roadmap();
-      out.first_path = plan.path;
-    }
+    const Plan plan = plan_once(planner, cfg, opt.map, sc, full, q, ep.path[next], out);
     if (plan.status == PlanStatus::kNoPath) {
       if (++stuck >= cfg.planner.max_stuck_plans) {
         out.end = "stuck";
@@ -192,14 +199,7 @@ PlannerTrial run_low_level(const Config& cfg, Scenario sc, const PlannerTrialOpt
         out.end = "max_plans";
         break;
       }
-      const Knowledge k = knowledge(cfg, opt.map, sc, full, q.object);
-      const Plan plan = planner.plan({q, ep.path[next], cfg.paths.R_wp, k.obstacles, k.region, local});
-      ++out.plans;
-      out.plan_wall_s += plan.plan_s;
-      if (out.plans == 1) {
-        out.first_roadmap = planner.last_roadmap();
-        out.first_path = plan.path;
-      }
+      const Plan plan = plan_once(planner, cfg, opt.map, sc, full, q, ep.path[next], out);
       if (plan.status == PlanStatus::kNoPath) {
         if (++stuck >= pc.max_stuck_plans) {
           out.end = "stuck";
