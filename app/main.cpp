@@ -423,7 +423,7 @@ int run_report(const std::string& config_path, const std::string& method, const 
   if (generalization)
     for (const auto& [file, bar] : std::vector<std::pair<std::string, double>>{
              {"corridor_3p0", 0.0}, {"corridor_2p5", 0.0}, {"corridor_2p0", 0.0}, {"dynamic", 0.0}, {"boxes", 1.5},
-             {"boxes", 2.5}})
+             {"boxes", 2.5}, {"boxes_mirror", 0.0}})
       jobs.push_back({file, bar, false, "policy"});
   in.figure_methods = {"mappo", planner_method_name(cfg, planner_job("boxes", "local", 1500).planner.options()), method,
                        planner_method_name(cfg, planner_job("boxes", "full", 1500).planner.options())};

@@ -2,17 +2,19 @@
 # Checkpoint selection on the validation scenarios (configs/validation/), never on the paper's benchmark:
 # every checkpoint model_N.pt of a run with N >= FROM is evaluated on each validation scenario (TRIALS trials,
 # seeds from SEED, disjoint from the benchmark's 0..99), and the one with the highest mean success wins (ties:
-# the later iteration). Writes RUN/selection.csv and copies the winner to RUN/selected.pt.
-#   scripts/select_checkpoint.sh RUN [FROM=1000] [TRIALS=30] [SEED=2000] [METHOD=ppo]
+# the later iteration). Only every STEP-th iteration is tried. Writes RUN/selection.csv and copies the winner
+# to RUN/selected.pt.
+#   scripts/select_checkpoint.sh RUN [FROM=1000] [TRIALS=30] [SEED=2000] [METHOD=ppo] [STEP=50]
 set -euo pipefail
-run=${1:?usage: scripts/select_checkpoint.sh RUN [FROM] [TRIALS] [SEED] [METHOD]}
+run=${1:?usage: scripts/select_checkpoint.sh RUN [FROM] [TRIALS] [SEED] [METHOD] [STEP]}
 from=${2:-1000}
 trials=${3:-30}
 seed=${4:-2000}
 method=${5:-ppo}
+step=${6:-50}
 tandem=${TANDEM:-build/tandem}
 scenarios=(configs/validation/*.yaml)
-checkpoints=$(ls "$run"/model_*.pt | sed -E 's/.*model_([0-9]+)\.pt/\1/' | sort -n | awk -v f="$from" '$1 >= f')
+checkpoints=$(ls "$run"/model_*.pt | sed -E 's/.*model_([0-9]+)\.pt/\1/' | sort -n | awk -v f="$from" -v s="$step" '$1 >= f && $1 % s == 0')
 n=$(echo "$checkpoints" | wc -w)
 tmp=$(mktemp -d)
 header="iteration,mean_success"
