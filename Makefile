@@ -17,7 +17,7 @@ test: build
 # The shipped policy on the paper's three scenarios (100 trials of 70 s each), the table beside the paper's,
 # the Boxes trajectory figure, one recorded rollout and the curriculum terrain.
 demo: build
-	$(BUILD)/tandem report --policy models/ppo_centralized.pt --trials 100 --no-generalization --out out/demo
+	$(BUILD)/tandem report --policy models/ppo_centralized.pt --mappo models/mappo.pt --trials 100 --no-generalization --out out/demo
 	$(BUILD)/tandem rollout --method ppo --policy models/ppo_centralized.pt --scenario configs/scenarios/boxes.yaml --out out/demo/rollout
 	$(BUILD)/tandem terrain --out out/demo/terrain
 	cat out/demo/report.md
