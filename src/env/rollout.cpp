@@ -32,13 +32,18 @@ RolloutResult RolloutRecorder::finish(const CarryEnv& env, const EpisodeLog& log
   out.time_s = env.episode_time();
   out.episode_return = log.episode_return;
   out.term_sums = log.term_sums;
-  for (std::size_t k = 1; k < out.samples.size(); ++k) {
-    const RolloutSample &a = out.samples[k - 1], &b = out.samples[k];
-    out.length_agent1 += (b.base1.position() - a.base1.position()).norm();
-    out.length_agent2 += (b.base2.position() - a.base2.position()).norm();
-    out.length_object += (b.object.position() - a.object.position()).norm();
-  }
+  measure_path_lengths(out);
   return out;
+}
+
+void measure_path_lengths(RolloutResult& r) {
+  r.length_agent1 = r.length_agent2 = r.length_object = 0.0;
+  for (std::size_t k = 1; k < r.samples.size(); ++k) {
+    const RolloutSample &a = r.samples[k - 1], &b = r.samples[k];
+    r.length_agent1 += (b.base1.position() - a.base1.position()).norm();
+    r.length_agent2 += (b.base2.position() - a.base2.position()).norm();
+    r.length_object += (b.object.position() - a.object.position()).norm();
+  }
 }
 
 RolloutResult run_rollout(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const Policy& policy,

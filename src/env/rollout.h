@@ -42,6 +42,9 @@ struct RolloutResult {
   std::vector<double> term_sums;
 };
 
+/// Sets the rollout's travelled path lengths of agent 1, agent 2 and the object from its samples.
+void measure_path_lengths(RolloutResult& r);
+
 /// Records an env's episode step by step and turns it into a RolloutResult.
 class RolloutRecorder {
  public:

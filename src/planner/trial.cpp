@@ -36,8 +36,7 @@ OrientedRect full_region(const Scenario& sc, const EpisodeSpec& ep, double borde
 Knowledge knowledge(const Config& cfg, MapMode map, const Scenario& sc, const OrientedRect& full, const SE2& object) {
   if (map == MapMode::kFull) return {full, sc.obstacles};
   const double H = cfg.observation.H, W = cfg.observation.W;
-  return {OrientedRect{object.position(), 0.5 * H, 0.5 * W, object.yaw},
-          crop_to_height_map(sc.obstacles, object, H, W)};
+  return {height_map_area(object, H, W), crop_to_height_map(sc.obstacles, object, H, W)};
 }
 
 /// One plan from `q` toward `target` on what `map` lets the planner know, counted in `out` (plans, planning
@@ -81,16 +80,6 @@ RolloutSample sample_of(const SystemConfiguration& q, double L, double t, int ne
 SystemConfiguration measured_configuration(const World& w) {
   const SE2 object = w.object_pose();
   return {object, wrap_angle(w.base_pose(0).yaw - object.yaw), wrap_angle(w.base_pose(1).yaw - object.yaw)};
-}
-
-void add_lengths(RolloutResult& r) {
-  r.length_agent1 = r.length_agent2 = r.length_object = 0.0;
-  for (std::size_t k = 1; k < r.samples.size(); ++k) {
-    const RolloutSample &a = r.samples[k - 1], &b = r.samples[k];
-    r.length_agent1 += (b.base1.position() - a.base1.position()).norm();
-    r.length_agent2 += (b.base2.position() - a.base2.position()).norm();
-    r.length_object += (b.object.position() - a.object.position()).norm();
-  }
 }
 
 PlannerTrial run_kinematic(const Config& cfg, const Scenario& sc, const PlannerTrialOptions& opt,
@@ -147,7 +136,7 @@ PlannerTrial run_kinematic(const Config& cfg, const Scenario& sc, const PlannerT
   r.reason = r.success ? EndReason::kGoal : EndReason::kTimeOut;
   r.collision_free = r.success && !collided;
   r.time_s = t;
-  add_lengths(r);
+  measure_path_lengths(r);
   return out;
 }
 
