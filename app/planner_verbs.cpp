@@ -11,6 +11,7 @@
 
 #include "cli_util.h"
 #include "core/error.h"
+#include "core/stats.h"
 #include "eval/evaluate.h"
 #include "report/report.h"
 #include "viz/figures.h"
@@ -21,11 +22,6 @@ namespace {
 using json = nlohmann::ordered_json;
 
 constexpr double kBenchStandOff = 1.5;  ///< [m] the benchmark plan starts this far short of Boxes' waypoint 1
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
 
 void print_eval(const EvalResult& r) {
   std::printf("%s on '%s' (%d trials): success %.1f%%, collision-free %.1f%%\n", r.method.c_str(), r.scenario.c_str(),
@@ -124,7 +120,7 @@ int run_bench_planner(const std::string& config_path, int samples, int repeats, 
   req.start = {from, 0.0, 0.0};
   req.target = sc.waypoints.front();
   req.goal_radius = cfg.paths.R_wp;
-  req.region = OrientedRect{from.position(), 0.5 * H, 0.5 * W, from.yaw};
+  req.region = height_map_area(from, H, W);
   req.obstacles = crop_to_height_map(sc.obstacles, from, H, W);
   req.best_effort = true;
   std::vector<double> ours, bare;

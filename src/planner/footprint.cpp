@@ -59,6 +59,11 @@ std::array<Vec2, 4> OrientedRect::corners() const {
   return {centre + ax + ay, centre - ax + ay, centre - ax - ay, centre + ax - ay};
 }
 
+bool OrientedRect::contains(const Vec2& p) const {
+  const Vec2 local = rotate(p - centre, -yaw);
+  return std::abs(local.x()) <= half_x && std::abs(local.y()) <= half_y;
+}
+
 bool rects_overlap(const OrientedRect& a, const OrientedRect& b) {
   const std::array<Vec2, 4> ca = a.corners(), cb = b.corners();
   for (const double yaw : {a.yaw, a.yaw + 0.5 * std::numbers::pi, b.yaw, b.yaw + 0.5 * std::numbers::pi}) {
@@ -72,9 +77,8 @@ bool rects_overlap(const OrientedRect& a, const OrientedRect& b) {
 
 double segment_rect_distance(const Vec2& p, const Vec2& q, const OrientedRect& r) {
   // In the rectangle's frame the rectangle is [-hx, hx] x [-hy, hy].
+  if (r.contains(p) || r.contains(q)) return 0.0;
   const Vec2 pl = rotate(p - r.centre, -r.yaw), ql = rotate(q - r.centre, -r.yaw);
-  const auto inside = [&](const Vec2& x) { return std::abs(x.x()) <= r.half_x && std::abs(x.y()) <= r.half_y; };
-  if (inside(pl) || inside(ql)) return 0.0;
   const OrientedRect local{{0.0, 0.0}, r.half_x, r.half_y, 0.0};
   const std::array<Vec2, 4> c = local.corners();
   double d = std::numeric_limits<double>::infinity();
@@ -116,7 +120,7 @@ Contact system_collision(const SystemConfiguration& q, const SystemGeometry& g, 
 
 std::vector<Box> crop_to_height_map(const std::vector<Box>& boxes, const SE2& object, double H, double W) {
   TANDEM_CHECK(H > 0.0 && W > 0.0, "height-map extent must be positive");
-  const OrientedRect area{object.position(), 0.5 * H, 0.5 * W, object.yaw};
+  const OrientedRect area = height_map_area(object, H, W);
   std::vector<Box> out;
   for (const Box& b : boxes)
     if (rects_overlap(area, OrientedRect::of_box(b))) out.push_back(b);

@@ -39,7 +39,14 @@ struct OrientedRect {
   /// The footprint of a box.
   static OrientedRect of_box(const Box& b);
   std::array<Vec2, 4> corners() const;
+  /// True when the point lies inside or on the rectangle.
+  bool contains(const Vec2& p) const;
 };
+
+/// The height map's area seen from `object`: H along object x, W along object y, centred on the object frame.
+inline OrientedRect height_map_area(const SE2& object, double H, double W) {
+  return {object.position(), 0.5 * H, 0.5 * W, object.yaw};
+}
 
 /// True when two oriented rectangles overlap (separating-axis test; touching counts as overlap).
 bool rects_overlap(const OrientedRect& a, const OrientedRect& b);
@@ -60,8 +67,7 @@ inline bool system_collides(const SystemConfiguration& q, const SystemGeometry& 
   return system_collision(q, g, boxes) != Contact::kNone;
 }
 
-/// The boxes whose footprint overlaps the height map's area seen from `object` (H along object x, W along
-/// object y, centred on the object frame): the local map knowledge the policy has.
+/// The boxes whose footprint overlaps height_map_area(object, H, W): the local map knowledge the policy has.
 std::vector<Box> crop_to_height_map(const std::vector<Box>& boxes, const SE2& object, double H, double W);
 
 }  // namespace tandem

@@ -72,11 +72,6 @@ void from_configuration(const SystemConfiguration& q, ob::State* s) {
   psi[1] = q.psi_obj_base2;
 }
 
-bool inside(const OrientedRect& r, const Vec2& p) {
-  const Vec2 local = rotate(p - r.centre, -r.yaw);
-  return std::abs(local.x()) <= r.half_x && std::abs(local.y()) <= r.half_y;
-}
-
 /// Uniform configurations over the region (a rotated rectangle), yaw and relative yaws, from our own rng.
 class RegionSampler : public ob::ValidStateSampler {
  public:
@@ -238,7 +233,7 @@ Plan ConfigurationPlanner::plan(const PlanRequest& req) {
   const std::vector<Box> obstacles = req.obstacles;
   si->setStateValidityChecker([geometry, region, obstacles](const ob::State* s) {
     const SystemConfiguration q = to_configuration(s);
-    return inside(region, q.object.position()) && !system_collides(q, geometry, obstacles);
+    return region.contains(q.object.position()) && !system_collides(q, geometry, obstacles);
   });
   si->setMotionValidator(std::make_shared<StepMotionValidator>(si.get(), cfg.max_edge, cfg.interpolation_steps));
   const double psi_max = cfg.psi_max_deg * kDegToRad;
@@ -260,7 +255,7 @@ Plan ConfigurationPlanner::plan(const PlanRequest& req) {
 
   // Goal milestones: configurations at the target (any yaw and relative yaws), when it lies in the region.
   std::vector<og::PRM::Vertex> goals;
-  if (inside(region, req.target)) {
+  if (region.contains(req.target)) {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     ob::ScopedState<> g(space);
     for (int k = 0; k < cfg.goal_samples; ++k) {
