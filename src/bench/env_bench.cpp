@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/process.h"
+#include "core/stats.h"
 #include "env/vec_env.h"
 #include "sim/world.h"
 
@@ -57,11 +58,6 @@ double bare_rate(const Config& cfg, std::shared_ptr<const EpisodeSource> source,
   const double rate = static_cast<double>(n) * opt.envs / seconds_since(t0);
   for (mjData* d : data) mj_deleteData(d);
   return rate;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/stats.h"
 #include "rl/normalizer.h"
 
 namespace tandem {
@@ -234,20 +235,10 @@ double agent_log_prob(const float* u, const float* mu, const float* log_std, con
                       const std::vector<int>& dims, bool clipped) {
   double logp = 0.0;
   for (int k : dims) {
-    const double z = (static_cast<double>(u[k]) - mu[k]) / std::exp(static_cast<double>(log_std[k]));
-    logp += -0.5 * z * z - log_std[k] - kHalfLog2Pi;
-    if (!clipped) {
-      const double t = std::tanh(static_cast<double>(u[k]));
-      const double half_range = 0.5 * (static_cast<double>(spec.action_high[k]) - spec.action_low[k]);
-      logp -= std::log(half_range * (1.0 - t * t) + kSquashJacobianEps);
-    }
+    const double half_range = 0.5 * (static_cast<double>(spec.action_high[k]) - spec.action_low[k]);
+    logp += action_entry_log_prob(u[k], mu[k], log_std[k], half_range, !clipped);
   }
   return logp;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
 /// Median microseconds of `repeats` calls of fn after a warm-up.

@@ -126,6 +126,11 @@ void squash_actions(const float* u, float* a, int n, const PolicySpec& spec);
 /// Added inside the log of the squash Jacobian, so that log pi stays finite where tanh saturates.
 inline constexpr double kSquashJacobianEps = 1e-6;
 
+/// One action entry's log pi: log N(u; mu, exp(log_std)), minus log(half_range (1 - tanh(u)^2) +
+/// kSquashJacobianEps) when `squashed`. The sums below, and each agent's log-prob of a decentralized actor, add
+/// these up.
+double action_entry_log_prob(double u, double mu, double log_std, double half_range, bool squashed);
+
 /// log N(x; mean, exp(log_std)) of one `dim`-vector with a diagonal covariance: the log-prob of the clipped
 /// distribution at its unclipped sample (clipping happens in the env, as in rsl_rl). log_std used as given.
 double gaussian_log_prob(const float* x, const float* mean, const float* log_std, int dim);

@@ -33,12 +33,19 @@ void squash_actions(const float* u, float* a, int n, const PolicySpec& spec) {
     }
 }
 
+double action_entry_log_prob(double u, double mu, double log_std, double half_range, bool squashed) {
+  const double z = (u - mu) / std::exp(log_std);
+  double logp = -0.5 * z * z - log_std - kHalfLog2Pi;
+  if (squashed) {
+    const double t = std::tanh(u);
+    logp -= std::log(half_range * (1.0 - t * t) + kSquashJacobianEps);
+  }
+  return logp;
+}
+
 double gaussian_log_prob(const float* x, const float* mean, const float* log_std, int dim) {
   double logp = 0.0;
-  for (int k = 0; k < dim; ++k) {
-    const double z = (static_cast<double>(x[k]) - mean[k]) / std::exp(static_cast<double>(log_std[k]));
-    logp += -0.5 * z * z - log_std[k] - kHalfLog2Pi;
-  }
+  for (int k = 0; k < dim; ++k) logp += action_entry_log_prob(x[k], mean[k], log_std[k], 1.0, false);
   return logp;
 }
 
@@ -54,11 +61,10 @@ void clip_actions(const float* x, float* a, int n, const PolicySpec& spec) {
 
 double squashed_gaussian_log_prob(const float* u, const float* mu, const float* log_std, const PolicySpec& spec) {
   check_spec_range(spec);
-  double logp = gaussian_log_prob(u, mu, log_std, spec.action_dim);
+  double logp = 0.0;
   for (int k = 0; k < spec.action_dim; ++k) {
-    const double t = std::tanh(static_cast<double>(u[k]));
     const double half_range = 0.5 * (static_cast<double>(spec.action_high[k]) - spec.action_low[k]);
-    logp -= std::log(half_range * (1.0 - t * t) + kSquashJacobianEps);
+    logp += action_entry_log_prob(u[k], mu[k], log_std[k], half_range, true);
   }
   return logp;
 }

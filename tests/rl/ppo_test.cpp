@@ -67,6 +67,18 @@ PpoUpdateStats run_iteration(Ppo& ppo, std::mt19937& rng, RewardFn&& reward_of, 
 
 float zero_reward(const float*) { return 0.0f; }
 
+/// `a` and `b` give the same deterministic actions and values on `n` observations `obs`.
+void expect_same_policy(const Ppo& a, const Ppo& b, const std::vector<float>& obs, int n) {
+  const std::size_t act = static_cast<std::size_t>(n) * a.spec().action_dim;
+  std::vector<float> act_a(act), act_b(act), v_a(n), v_b(n);
+  a.act_deterministic(obs.data(), act_a.data(), n);
+  b.act_deterministic(obs.data(), act_b.data(), n);
+  a.values(obs.data(), v_a.data(), n);
+  b.values(obs.data(), v_b.data(), n);
+  EXPECT_EQ(act_a, act_b);
+  EXPECT_EQ(v_a, v_b);
+}
+
 std::string temp_file(const std::string& name) { return ::testing::TempDir() + "tandem_rl_" + name; }
 
 template <typename Fn>
@@ -368,22 +380,14 @@ TEST(Ppo, CheckpointRoundTripRestoresPolicyAndTraining) {
   EXPECT_EQ(b.load(path), 7);
   EXPECT_EQ(b.learning_rate(), a.learning_rate());
   const std::vector<float> obs = random_vector(envs * 5, rng, 3.0f);
-  std::vector<float> act_a(envs * 2), act_b(envs * 2), v_a(envs), v_b(envs);
-  a.act_deterministic(obs.data(), act_a.data(), envs);
-  b.act_deterministic(obs.data(), act_b.data(), envs);
-  a.values(obs.data(), v_a.data(), envs);
-  b.values(obs.data(), v_b.data(), envs);
-  EXPECT_EQ(act_a, act_b);
-  EXPECT_EQ(v_a, v_b);
+  expect_same_policy(a, b, obs, envs);
 
   // Adam state, normaliser and sampler state came along: training goes on identically.
   std::mt19937 rng_a(5), rng_b(5);
   const auto reward = [](const float* x) { return -x[1]; };
   const PpoUpdateStats sa = run_iteration(a, rng_a, reward), sb = run_iteration(b, rng_b, reward);
   EXPECT_EQ(sa.value_loss, sb.value_loss);
-  a.act_deterministic(obs.data(), act_a.data(), envs);
-  b.act_deterministic(obs.data(), act_b.data(), envs);
-  EXPECT_EQ(act_a, act_b);
+  expect_same_policy(a, b, obs, envs);
   std::filesystem::remove(path);
 }
 
@@ -706,13 +710,7 @@ TEST(PpoAgents, CheckpointRoundTripAndStructureChecks) {
   EXPECT_EQ(b.load(path), 2);
   EXPECT_TRUE(b.config().value_normalization);
   const std::vector<float> obs = random_vector(envs * 7, rng, 2.0f);
-  std::vector<float> act_a(envs * 4), act_b(envs * 4), v_a(envs), v_b(envs);
-  a.act_deterministic(obs.data(), act_a.data(), envs);
-  b.act_deterministic(obs.data(), act_b.data(), envs);
-  a.values(obs.data(), v_a.data(), envs);
-  b.values(obs.data(), v_b.data(), envs);
-  EXPECT_EQ(act_a, act_b);
-  EXPECT_EQ(v_a, v_b);
+  expect_same_policy(a, b, obs, envs);
   std::mt19937 rng_a(5), rng_b(5);
   EXPECT_EQ(run_iteration(a, rng_a, reward).surrogate_loss, run_iteration(b, rng_b, reward).surrogate_loss);
 
