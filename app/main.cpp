@@ -19,6 +19,7 @@
 
 #include "bench/env_bench.h"
 #include "cli_util.h"
+#include "locomotion_verbs.h"
 #include "planner_verbs.h"
 #include "eval/evaluate.h"
 #include "report/report.h"
@@ -191,7 +192,7 @@ std::string git_commit() {
 }
 
 int run_train(const std::string& config_path, const std::string& out_dir, bool resume, int iterations,
-              const std::string& method, const std::string& command) {
+              const std::string& method, const std::string& task, const std::string& command) {
   const Config cfg = load_config(config_path);
   std::signal(SIGINT, on_sigint);
   TrainOptions opt;
@@ -199,10 +200,11 @@ int run_train(const std::string& config_path, const std::string& out_dir, bool r
   opt.resume = resume;
   opt.max_iterations = iterations;
   opt.method = method;
+  opt.task = task;
   opt.stop = &g_stop;
   make_dir(out_dir);
   const json meta = {{"command", command}, {"commit", git_commit()}, {"config", config_path}, {"resume", resume},
-                     {"method", method}};
+                     {"method", method}, {"task", task}};
   write_text(fs::path(out_dir) / (resume ? "meta_resume.json" : "meta.json"), meta.dump(2) + "\n");
   const auto rows = train_policy(cfg, opt);
   if (!rows.empty())
@@ -535,6 +537,9 @@ int main(int argc, char** argv) {
   std::string train_method = "ppo";
   train->add_option("--method", train_method, "ppo (centralized policy) or mappo (decentralized baseline)")
       ->check(CLI::IsMember({"ppo", "mappo"}));
+  std::string train_task = "carry";
+  train->add_option("--task", train_task, "carry (the high-level policy) or locomotion (the full-body robot's low level)")
+      ->check(CLI::IsMember({"carry", "locomotion"}));
 
   auto* eval = app.add_subcommand("eval", "evaluate a policy on a scenario over seeded trials");
   std::string eval_method = "ppo", eval_policy, eval_scenario, eval_json_out;
@@ -583,6 +588,20 @@ int main(int argc, char** argv) {
   bench_planner_cmd->add_option("--samples", bench_planner_samples, "roadmap configurations")->check(CLI::PositiveNumber);
   bench_planner_cmd->add_option("--repeats", bench_planner_repeats, "timed plans")->check(CLI::PositiveNumber);
   bench_planner_cmd->add_option("--json", bench_planner_json, "write results as JSON ('-' for stdout)");
+  auto* bench_loco_cmd =
+      bench->add_subcommand("locomotion", "the full-body robot's velocity tracking, falls and step responses");
+  std::string bench_loco_policy, bench_loco_json, bench_loco_figure;
+  double bench_loco_fall_s = 1000.0;
+  bench_loco_cmd->add_option("--policy", bench_loco_policy, "frozen locomotion policy (.mlp; default locomotion.policy)");
+  bench_loco_cmd->add_option("--fall-seconds", bench_loco_fall_s, "simulated seconds of random commands for the fall count")
+      ->check(CLI::NonNegativeNumber);
+  bench_loco_cmd->add_option("--figure", bench_loco_figure, "step-response figure (.svg or .png)");
+  bench_loco_cmd->add_option("--json", bench_loco_json, "write results as JSON ('-' for stdout)");
+
+  auto* sysid = app.add_subcommand("sysid", "fit the reduced-order model's lag, limits and noise to the full-body robot");
+  std::string sysid_policy, sysid_json;
+  sysid->add_option("--policy", sysid_policy, "frozen locomotion policy (.mlp; default locomotion.policy)");
+  sysid->add_option("--json", sysid_json, "write results as JSON ('-' for stdout)");
 
   auto* plot = app.add_subcommand("plot", "draw a training run's learning curves");
   std::string plot_run;
@@ -622,7 +641,7 @@ int main(int argc, char** argv) {
     if (*rollout) return run_rollout_verb(config, rollout_scenario, rollout_out, rollout_seed, rollout_duration, snapshot_s,
                                            rollout_method, rollout_policy);
     if (*train) {
-      return run_train(config, train_out, train_resume, train_iterations, train_method, command_line(argc, argv));
+      return run_train(config, train_out, train_resume, train_iterations, train_method, train_task, command_line(argc, argv));
     }
     if (*eval && eval_method == "planner")
       return cli::run_eval_planner(config, eval_scenario, eval_planner, eval_trials, eval_seed, eval_json_out);
@@ -631,7 +650,10 @@ int main(int argc, char** argv) {
                       eval_json_out, eval_bar);
     if (*bench_policy_cmd) return run_bench_policy(config, bench_policy_path, bench_policy_json);
     if (*plot) return run_plot(plot_run);
+    if (*sysid) return cli::run_sysid(config, sysid_policy, sysid_json);
     if (*plan) return cli::run_plan(config, plan_scenario, plan_flags, plan_seed, plan_out);
+    if (*bench_loco_cmd)
+      return cli::run_bench_locomotion(config, bench_loco_policy, bench_loco_fall_s, bench_loco_figure, bench_loco_json);
     if (*bench_planner_cmd) {
       const std::string js = bench_planner_cmd->count("--json") ? (bench_planner_json.empty() ? "-" : bench_planner_json) : "";
       return cli::run_bench_planner(config, bench_planner_samples, bench_planner_repeats, js);

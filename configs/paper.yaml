@@ -87,7 +87,8 @@ sim:
   contact_friction: 0.5  # sliding friction between the system and the boxes (ours)
 
 locomotion:
-  model: reduced_order   # planar base with velocity tracking (DESIGN.md section 3)
+  model: reduced_order   # reduced_order: planar bases with velocity tracking; full_body: two legged robots (DESIGN.md section 3)
+  policy: models/locomotion.mlp  # full_body: the frozen locomotion actor (`tandem train --task locomotion` writes it)
   lag_tau_lin: 0.3       # first-order lag of the tracked linear command (measured trot: ~0.3 s)
   lag_tau_ang: 0.3       # first-order lag of the tracked yaw-rate command
   acc_limit_lin: 2.0     # limit on the tracked command's rate of change, m/s^2
@@ -98,6 +99,107 @@ locomotion:
   torque_limit: 120.0    # largest yaw torque, N m
   cmd_noise_lin: 0.03    # std of tracking noise, redrawn every high-level step, m/s
   cmd_noise_ang: 0.03    # rad/s
+
+
+quadruped:               # the full-body robot (ours, ANYmal-class; README "Full-body robots"); 47 kg in all
+  stand_height: 0.56     # nominal height of the base origin (the HAA joints), m (knees at ~-0.9 rad)
+  torso_mass: 30.0       # kg
+  torso_size: [0.75, 0.30, 0.20]  # torso box along base x, y, z, m
+  hip_x: 0.30            # HAA joints at (+-hip_x, +-hip_y, 0) in the base frame, m
+  hip_y: 0.12
+  hip_offset: 0.08       # HFE outboard of the HAA, m
+  thigh_length: 0.29     # m (issue: ~0.29)
+  shank_length: 0.33     # m (issue: ~0.33), to the foot centre
+  hip_mass: 2.0          # kg per leg
+  thigh_mass: 1.6
+  shank_mass: 0.5        # foot included
+  link_radius: 0.04      # thigh and shank capsules, m
+  foot_radius: 0.03      # m
+  foot_friction: 1.0     # foot-ground sliding friction (training randomises it, locomotion_task.friction_range)
+  haa_range: 0.7         # |HAA| limit, rad
+  hfe_range: [-1.2, 2.0] # HFE limits, rad (+: thigh swings back)
+  kfe_range: [-2.6, -0.3]  # KFE limits, rad (knees bend backward)
+  armature: 0.05         # reflected rotor inertia, kg m^2
+  joint_damping: 0.5     # passive joint damping, N m s/rad
+  kp: 250.0              # joint PD gains: stiff enough to stand without the policy (sag ~2 cm; 80 collapses)
+  kd: 5.0
+  torque_limit: 80.0     # |tau| per joint, N m
+  mount_mass: 1.0        # the post from the torso to the bar's spherical joint, kg
+  mount_roll_pitch_limit: 0.5  # |roll|, |pitch| of the spherical joint relative to the base, rad (yaw is free)
+  mount_damping: 0.5     # damping of the spherical joint's roll and pitch, N m s/rad
+
+gait:                    # the foot-trajectory generator under the locomotion policy
+  frequency: 2.5         # nominal stride frequency f_0, Hz (open-loop TG: stable trot at 2.5, falls within ~6 s at 1.8)
+  swing_height: 0.08     # apex of the cubic swing-height curve, m
+  phase_offsets: [0.0, 3.14159265358979, 3.14159265358979, 0.0]  # LF, RF, LH, RH: a trot
+  step_gain: 1.0         # step length = gain x commanded foot velocity x stance time (feed-forward, ours)
+  feedback_gain: 0.1     # Raibert foot placement: a swing foot lands gain x (v - v_cmd) further, s
+  feedback_limit: 0.1    # bound of that offset per axis, m
+  residual_scale: 0.3    # joint-position residual per unit action, rad
+  frequency_scale: 1.0   # per-leg frequency offset per unit action, Hz
+  policy_dt: 0.02        # locomotion policy period, s (50 Hz)
+
+locomotion_task:         # `tandem train --task locomotion`: one robot, flat ground, random commands
+  physics_dt: 0.005      # s (200 Hz physics, 4 steps per policy step)
+  episode_length_s: 20.0
+  command_resample_s: 5.0
+  command_max: [1.0, 1.0, 1.0]  # |v_x|, |v_y| m/s, |w_z| rad/s of uniform commands (issue: covers +-0.8)
+  zero_command_prob: 0.1 # chance a command is zero (standing)
+  push_interval_s: 8.0   # a random base velocity kick this often
+  push_velocity: 0.5     # largest horizontal kick, m/s
+  pull_force_max: 40.0   # largest constant horizontal pull at the mount (stands for the bar), N
+  payload: 2.5           # mass at the mount: half the bar and the joint, kg
+  friction_range: [0.6, 1.2]  # foot friction drawn per episode
+  noise:                 # additive uniform observation noise half-widths (legged_gym's)
+    lin_vel: 0.1
+    ang_vel: 0.2
+    gravity: 0.05
+    dof_pos: 0.01
+    dof_vel: 1.5
+  rewards:               # legged_gym names; every term x policy_dt
+    tracking_lin_vel: 1.0
+    tracking_ang_vel: 0.5
+    tracking_sigma: 0.25 # exp(-error^2 / sigma)
+    lin_vel_z: -0.5       # (legged_gym: -2; at that scale the penalties out-weighed tracking and the clip at 0 hid it)
+    ang_vel_xy: -0.01
+    orientation: -2.0    # |projected gravity_xy|^2
+    base_height: -10.0   # (h - system.base_height)^2
+    torques: -2.0e-6     # our stiff PD (kp 250) makes larger torques than legged_gym's ANYmal
+    dof_acc: -5.0e-8
+    action_rate: -0.005
+    collision: -1.0      # torso, thigh or shank touching the ground
+    termination: -5.0    # tilt (terminations.gamma) or height (terminations.T_h) or torso contact
+    only_positive_rewards: true  # the other terms' step sum is clipped at 0 (legged_gym): dying early never pays
+  ppo:
+    num_steps_per_env: 24
+    num_learning_epochs: 5
+    num_mini_batches: 4
+    clip_param: 0.2
+    gamma: 0.99
+    lam: 0.95
+    value_loss_coef: 1.0
+    use_clipped_value_loss: true
+    entropy_coef: 0.005
+    learning_rate: 3.0e-4  # fixed: the adaptive schedule sat at lr_min (KL ~0.02 even at 1e-5) and learning stalled
+    schedule: fixed
+    desired_kl: 0.01
+    lr_min: 1.0e-5
+    lr_max: 1.0e-2
+    max_grad_norm: 1.0
+    action_distribution: clipped
+    init_noise_std: 0.3  # actions are in [-1, 1]: 0.09 rad of residual, 0.3 Hz of frequency
+    min_log_std: -5.0
+    max_log_std: 0.0
+    actor_hidden_dims: [256, 128, 64]
+    critic_hidden_dims: [256, 128, 64]
+    activation: elu
+    normalize_observations: true
+    value_normalization: false
+    value_normalization_beta: 0.99999
+    num_threads: 2
+  num_envs: 512
+  max_iterations: 1000
+  save_interval: 100
 
 curriculum:
   init_max_level: 4      # envs start uniformly on levels 0..4 ("low-difficulty paths")

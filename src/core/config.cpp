@@ -151,7 +151,8 @@ SimConfig read_sim(const YamlMap& m) {
 
 LocomotionConfig read_locomotion(const YamlMap& m) {
   LocomotionConfig c;
-  c.model = m.text("model", {"reduced_order"});
+  c.model = m.text("model", {"reduced_order", "full_body"});
+  c.policy = m.text("policy");
   c.lag_tau_lin = m.number("lag_tau_lin", kNonNeg);
   c.lag_tau_ang = m.number("lag_tau_ang", kNonNeg);
   c.acc_limit_lin = m.number("acc_limit_lin", kPos);
@@ -162,6 +163,117 @@ LocomotionConfig read_locomotion(const YamlMap& m) {
   c.torque_limit = m.number("torque_limit", kPos);
   c.cmd_noise_lin = m.number("cmd_noise_lin", kNonNeg);
   c.cmd_noise_ang = m.number("cmd_noise_ang", kNonNeg);
+  m.finish();
+  return c;
+}
+
+template <std::size_t N>
+void read_array(const YamlMap& m, const std::string& key, double (&out)[N], Bound bound = Bound::any()) {
+  const auto v = m.numbers(key, N, bound);
+  for (std::size_t k = 0; k < N; ++k) out[k] = v[k];
+}
+
+QuadrupedConfig read_quadruped(const YamlMap& m) {
+  QuadrupedConfig c;
+  c.stand_height = m.number("stand_height", kPos);
+  c.torso_mass = m.number("torso_mass", kPos);
+  read_array(m, "torso_size", c.torso_size, kPos);
+  c.hip_x = m.number("hip_x", kPos);
+  c.hip_y = m.number("hip_y", kPos);
+  c.hip_offset = m.number("hip_offset", kNonNeg);
+  c.thigh_length = m.number("thigh_length", kPos);
+  c.shank_length = m.number("shank_length", kPos);
+  c.hip_mass = m.number("hip_mass", kPos);
+  c.thigh_mass = m.number("thigh_mass", kPos);
+  c.shank_mass = m.number("shank_mass", kPos);
+  c.link_radius = m.number("link_radius", kPos);
+  c.foot_radius = m.number("foot_radius", kPos);
+  c.foot_friction = m.number("foot_friction", kPos);
+  c.haa_range = m.number("haa_range", kPos);
+  read_array(m, "hfe_range", c.hfe_range);
+  require_order(m, "hfe_range[0]", c.hfe_range[0], "hfe_range", c.hfe_range[1]);
+  read_array(m, "kfe_range", c.kfe_range);
+  require_order(m, "kfe_range[0]", c.kfe_range[0], "kfe_range", c.kfe_range[1]);
+  if (c.kfe_range[1] >= 0.0) m.fail("kfe_range", fmt::format("must stay negative (knees bend backward), got upper {}", c.kfe_range[1]));
+  c.armature = m.number("armature", kNonNeg);
+  c.joint_damping = m.number("joint_damping", kNonNeg);
+  c.kp = m.number("kp", kPos);
+  c.kd = m.number("kd", kNonNeg);
+  c.torque_limit = m.number("torque_limit", kPos);
+  c.mount_mass = m.number("mount_mass", kPos);
+  c.mount_roll_pitch_limit = m.number("mount_roll_pitch_limit", Bound{0.0, 1.5, true, false});
+  c.mount_damping = m.number("mount_damping", kNonNeg);
+  const double reach = c.thigh_length + c.shank_length - 0.02;
+  if (c.stand_height - c.foot_radius > reach)
+    m.fail("stand_height", fmt::format("must leave the knees bent (foot centre within {} m of the hip), got {}", reach, c.stand_height));
+  m.finish();
+  return c;
+}
+
+GaitConfig read_gait(const YamlMap& m) {
+  GaitConfig c;
+  c.frequency = m.number("frequency", kPos);
+  c.swing_height = m.number("swing_height", kNonNeg);
+  read_array(m, "phase_offsets", c.phase_offsets);
+  c.step_gain = m.number("step_gain", kNonNeg);
+  c.feedback_gain = m.number("feedback_gain", kNonNeg);
+  c.feedback_limit = m.number("feedback_limit", kNonNeg);
+  c.residual_scale = m.number("residual_scale", kNonNeg);
+  c.frequency_scale = m.number("frequency_scale", kNonNeg);
+  c.policy_dt = m.number("policy_dt", kPos);
+  m.finish();
+  return c;
+}
+
+LocomotionRewardConfig read_locomotion_rewards(const YamlMap& m) {
+  LocomotionRewardConfig c;
+  c.tracking_lin_vel = m.number("tracking_lin_vel");
+  c.tracking_ang_vel = m.number("tracking_ang_vel");
+  c.tracking_sigma = m.number("tracking_sigma", kPos);
+  c.lin_vel_z = m.number("lin_vel_z");
+  c.ang_vel_xy = m.number("ang_vel_xy");
+  c.orientation = m.number("orientation");
+  c.base_height = m.number("base_height");
+  c.torques = m.number("torques");
+  c.dof_acc = m.number("dof_acc");
+  c.action_rate = m.number("action_rate");
+  c.collision = m.number("collision");
+  c.termination = m.number("termination");
+  c.only_positive_rewards = m.boolean("only_positive_rewards");
+  m.finish();
+  return c;
+}
+
+PpoConfig read_ppo(const YamlMap& m);
+
+LocomotionTaskConfig read_locomotion_task(const YamlMap& m, double gait_policy_dt) {
+  LocomotionTaskConfig c;
+  c.physics_dt = m.number("physics_dt", Bound{0.0, 0.02, true, false});
+  const double ratio = gait_policy_dt / c.physics_dt;
+  if (std::abs(ratio - std::round(ratio)) > 1e-6 || ratio < 1.0 - 1e-9)
+    m.fail("physics_dt", fmt::format("must divide gait.policy_dt ({} s) into a whole number of steps, got {}", gait_policy_dt, c.physics_dt));
+  c.episode_length_s = m.number("episode_length_s", kPos);
+  c.command_resample_s = m.number("command_resample_s", kPos);
+  read_array(m, "command_max", c.command_max, kNonNeg);
+  c.zero_command_prob = m.number("zero_command_prob", kProb);
+  c.push_interval_s = m.number("push_interval_s", kPos);
+  c.push_velocity = m.number("push_velocity", kNonNeg);
+  c.pull_force_max = m.number("pull_force_max", kNonNeg);
+  c.payload = m.number("payload", kNonNeg);
+  read_array(m, "friction_range", c.friction_range, kPos);
+  require_order(m, "friction_range[0]", c.friction_range[0], "friction_range", c.friction_range[1]);
+  const YamlMap n = m.map("noise");
+  c.noise_lin_vel = n.number("lin_vel", kNonNeg);
+  c.noise_ang_vel = n.number("ang_vel", kNonNeg);
+  c.noise_gravity = n.number("gravity", kNonNeg);
+  c.noise_dof_pos = n.number("dof_pos", kNonNeg);
+  c.noise_dof_vel = n.number("dof_vel", kNonNeg);
+  n.finish();
+  c.rewards = read_locomotion_rewards(m.map("rewards"));
+  c.ppo = read_ppo(m.map("ppo"));
+  c.num_envs = m.integer("num_envs", Bound::at_least(1));
+  c.max_iterations = m.integer("max_iterations", Bound::at_least(1));
+  c.save_interval = m.integer("save_interval", Bound::at_least(1));
   m.finish();
   return c;
 }
@@ -290,6 +402,17 @@ Config read_config(const YamlMap& root) {
   c.terminations = read_terminations(root.map("terminations"));
   c.sim = read_sim(root.map("sim"));
   c.locomotion = read_locomotion(root.map("locomotion"));
+  c.quadruped = read_quadruped(root.map("quadruped"));
+  c.gait = read_gait(root.map("gait"));
+  if (c.system.bar_height < c.quadruped.stand_height + 0.5 * c.quadruped.torso_size[2] + 0.02)
+    root.map("quadruped").fail("stand_height", fmt::format("leaves no room for the mount under system.bar_height ({} m), got {}", c.system.bar_height, c.quadruped.stand_height));
+  c.locomotion_task = read_locomotion_task(root.map("locomotion_task"), c.gait.policy_dt);
+  if (c.locomotion.model == "full_body") {
+    const YamlMap sim = root.map("sim");
+    const double ratio = c.gait.policy_dt / c.sim.dt;
+    if (std::abs(ratio - std::round(ratio)) > 1e-6 || ratio < 1.0 - 1e-9)
+      sim.fail("dt", fmt::format("must divide gait.policy_dt ({} s) into whole steps under locomotion.model full_body, got {}", c.gait.policy_dt, c.sim.dt));
+  }
   c.curriculum = read_curriculum(root.map("curriculum"), c.terrain.N_C);
   c.spawn = read_spawn(root.map("spawn"));
   c.scripted = read_scripted(root.map("scripted"));

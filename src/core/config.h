@@ -94,9 +94,61 @@ struct SimConfig {
   int decimation() const;      ///< physics steps per high-level step
 };
 
-/// The low level (DESIGN.md section 3). Only "reduced_order" exists so far.
+/// The full-body robot (ours, ANYmal-class): a box torso, three-joint legs (HAA about base x, HFE and KFE
+/// about the leg's y) with foot spheres, a post on the torso ending in the bar's spherical joint, and the
+/// joint-space PD controller with torque limits that tracks joint position targets.
+struct QuadrupedConfig {
+  double stand_height = 0.56;              ///< nominal height of the base origin (HAA joints) above ground [m]
+  double torso_mass = 30.0;                ///< [kg]
+  double torso_size[3] = {0.75, 0.30, 0.20};  ///< torso box, full sizes along base x, y, z [m]
+  double hip_x = 0.30, hip_y = 0.12;       ///< HAA joint position in the base frame (+-) [m]
+  double hip_offset = 0.08;                ///< lateral offset of the HFE from the HAA, outward [m]
+  double thigh_length = 0.29, shank_length = 0.33;  ///< [m]
+  double hip_mass = 2.0, thigh_mass = 1.6, shank_mass = 0.5;  ///< per leg [kg] (the foot is in the shank)
+  double link_radius = 0.04;               ///< thigh and shank capsule radius [m]
+  double foot_radius = 0.03;               ///< [m]
+  double foot_friction = 1.0;              ///< foot-ground sliding friction
+  double haa_range = 0.7;                  ///< |HAA| limit [rad]
+  double hfe_range[2] = {-1.2, 2.0};       ///< HFE limits [rad] (+: thigh back)
+  double kfe_range[2] = {-2.6, -0.3};      ///< KFE limits [rad] (knees bend backward, always negative)
+  double armature = 0.05;                  ///< reflected rotor inertia per joint [kg m^2]
+  double joint_damping = 0.5;              ///< passive joint damping [N m s/rad]
+  double kp = 80.0, kd = 2.0;              ///< PD gains [N m/rad, N m s/rad]
+  double torque_limit = 80.0;              ///< |tau| per joint [N m]
+  double mount_mass = 1.0;                 ///< the post on the torso [kg]
+  double mount_roll_pitch_limit = 0.5;     ///< |roll|, |pitch| of the bar's spherical joint relative to the base [rad]
+  double mount_damping = 0.5;              ///< damping of the spherical joint's roll and pitch [N m s/rad]
+};
+
+/// The foot-trajectory generator of the locomotion policy: a phase per leg advancing at the stride frequency
+/// plus the policy's per-leg offset, trotting offsets, a cubic swing-height curve and a command-driven step.
+struct GaitConfig {
+  double frequency = 2.5;         ///< nominal stride frequency f_0 [Hz]
+  double swing_height = 0.08;     ///< apex of the swing-height curve [m]
+  double phase_offsets[4] = {0.0, 3.14159265358979, 3.14159265358979, 0.0};  ///< LF, RF, LH, RH [rad] (trot)
+  double step_gain = 1.0;         ///< step length = step_gain * commanded foot velocity * stance time
+  double feedback_gain = 0.1;     ///< Raibert placement: a swing foot lands this x (v - v_cmd) further [s]
+  double feedback_limit = 0.1;    ///< bound of that offset per axis [m]
+  double residual_scale = 0.3;    ///< joint-position residual per unit action [rad]
+  double frequency_scale = 1.0;   ///< per-leg frequency offset per unit action [Hz]
+  double policy_dt = 0.02;        ///< locomotion policy period [s] (50 Hz); a whole number of physics steps
+};
+
+/// Reward weights of the locomotion task (legged_gym names; each term is multiplied by the policy period).
+struct LocomotionRewardConfig {
+  double tracking_lin_vel = 1.0, tracking_ang_vel = 0.5, tracking_sigma = 0.25;
+  double lin_vel_z = -2.0, ang_vel_xy = -0.05, orientation = -2.0, base_height = -10.0;
+  double torques = -1.0e-5, dof_acc = -2.5e-7, action_rate = -0.01, collision = -1.0, termination = -5.0;
+  /// legged_gym's only_positive_rewards: the step's sum of the other terms is clipped at 0 before the termination
+  /// term is added, so that ending an episode early never pays.
+  bool only_positive_rewards = true;
+};
+
+/// The low level (DESIGN.md section 3): "reduced_order" (planar bases) or "full_body" (two legged robots
+/// driven by the frozen locomotion policy `policy`).
 struct LocomotionConfig {
   std::string model = "reduced_order";
+  std::string policy = "models/locomotion.mlp";    ///< frozen locomotion actor of the full-body model
   double lag_tau_lin = 0.3, lag_tau_ang = 0.3;     ///< first-order command lag [s]
   double acc_limit_lin = 2.0, acc_limit_ang = 3.0; ///< limit on the tracked command's rate [m/s^2, rad/s^2]
   double kv_lin = 1500.0, kv_ang = 150.0;          ///< velocity-tracking gains [N/(m/s), N m/(rad/s)]
@@ -162,6 +214,28 @@ struct PpoConfig {
   int num_threads = 2;             ///< torch intra-op threads (set explicitly)
 };
 
+/// Training the locomotion policy (`tandem train --task locomotion`): one robot on flat ground with random
+/// commands, pushes, a random constant pull at the mount (the bar), observation noise and its own PPO.
+struct LocomotionTaskConfig {
+  double physics_dt = 0.005;              ///< [s] (200 Hz)
+  double episode_length_s = 20.0;
+  double command_resample_s = 5.0;
+  double command_max[3] = {1.0, 1.0, 1.0};  ///< |v_x|, |v_y| [m/s], |w_z| [rad/s] of sampled commands
+  double zero_command_prob = 0.1;         ///< chance a resampled command is zero (standing)
+  double push_interval_s = 8.0;
+  double push_velocity = 0.5;             ///< largest horizontal base velocity kick [m/s]
+  double pull_force_max = 40.0;           ///< largest horizontal pull at the mount [N]
+  double payload = 2.5;                   ///< mass carried at the mount: the bar's share [kg]
+  double friction_range[2] = {0.6, 1.2};
+  double noise_lin_vel = 0.1, noise_ang_vel = 0.2, noise_gravity = 0.05, noise_dof_pos = 0.01,
+         noise_dof_vel = 1.5;
+  LocomotionRewardConfig rewards;
+  PpoConfig ppo;                          ///< the task's own learner (actor/critic sizes, noise, rollout)
+  int num_envs = 256;
+  int max_iterations = 1500;
+  int save_interval = 100;
+};
+
 /// The sampling-based configuration planner (the paper's "Optimization-based baseline"): a PRM over
 /// (object x, y, yaw, psi_obj_base1, psi_obj_base2) on OMPL.
 struct PlannerConfig {
@@ -205,6 +279,9 @@ struct Config {
   TerminationConfig terminations;
   SimConfig sim;
   LocomotionConfig locomotion;
+  QuadrupedConfig quadruped;
+  GaitConfig gait;
+  LocomotionTaskConfig locomotion_task;
   CurriculumConfig curriculum;
   SpawnConfig spawn;
   ScriptedConfig scripted;

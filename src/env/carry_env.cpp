@@ -41,7 +41,7 @@ CarryEnv::CarryEnv(const Config& cfg, std::shared_ptr<const EpisodeSource> sourc
   L_ = spec.system.L;
   world_ = std::make_unique<World>(std::move(prototype), spec);
   TANDEM_CHECK(world_->num_box_slots() == spec.box_slots, "prototype built for another slot count");
-  loco_ = make_locomotion_model(cfg.locomotion);
+  loco_ = make_locomotion_model(cfg);
   decimation_ = cfg.sim.decimation();
   dt_hl_ = decimation_ * cfg.sim.dt;
   moving_slots_ = static_cast<int>(source_->moving_obstacles().size());
@@ -199,7 +199,7 @@ StepResult CarryEnv::step(const float* action, float* obs) {
     world_->step();
     const auto f = world_->contact_forces();
     for (int b = 0; b < 3; ++b) contact_force_[b] = std::max(contact_force_[b], f[b]);
-    bar_force_ = std::max(bar_force_, world_->bar_constraint_force());
+    if (!world_->full_body() || k + 1 == decimation_) bar_force_ = std::max(bar_force_, world_->bar_constraint_force());
   }
   if (world_->diverged()) {
     ++diverged_resets_;

@@ -681,6 +681,37 @@ void Ppo::act_deterministic(const float* obs, float* actions, int n) const {
                    [&](const float* mean) { squash_actions(mean, actions, n, m.spec); });
 }
 
+MlpPolicy Ppo::export_actor() const {
+  const Impl& m = *impl_;
+  if (m.num_agents != 0) throw UserError("export_actor: a decentralized (MAPPO) actor does not export");
+  MlpPolicy p;
+  const Activation a = parse_activation(m.cfg.activation);
+  p.activation = a == Activation::kElu ? MlpPolicy::Activation::kElu
+                 : a == Activation::kRelu ? MlpPolicy::Activation::kRelu
+                                          : MlpPolicy::Activation::kTanh;
+  for (const auto& layer : m.actor->layers) {
+    const torch::Tensor w = layer->weight.detach().to(torch::kFloat).contiguous();
+    const torch::Tensor b = layer->bias.detach().to(torch::kFloat).contiguous();
+    p.weights.emplace_back(Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+        w.data_ptr<float>(), w.size(0), w.size(1)));
+    p.biases.emplace_back(Eigen::Map<const Eigen::VectorXf>(b.data_ptr<float>(), b.size(0)));
+  }
+  const int d = m.spec.obs_dim;
+  p.obs_mean = Eigen::VectorXf::Zero(d);
+  p.obs_denom = Eigen::VectorXf::Ones(d);
+  p.obs_clip = m.cfg.normalize_observations ? static_cast<float>(RunningNormalizer::kClip) : 1e30f;
+  if (m.cfg.normalize_observations)
+    for (int k = 0; k < d; ++k) {
+      p.obs_mean[k] = static_cast<float>(m.normalizer.mean()[k]);
+      p.obs_denom[k] = static_cast<float>(std::sqrt(m.normalizer.var()[k]) + RunningNormalizer::kEps);
+    }
+  p.action_low = Eigen::Map<const Eigen::VectorXf>(m.spec.action_low.data(), m.spec.action_dim);
+  p.action_high = Eigen::Map<const Eigen::VectorXf>(m.spec.action_high.data(), m.spec.action_dim);
+  p.layout_id = m.spec.layout_id;
+  p.validate("export_actor");
+  return p;
+}
+
 void Ppo::values(const float* obs, float* out, int n) const {
   Impl& m = *impl_;
   m.frozen_forward([&](const torch::Tensor& x) { return m.critic->forward(x); }, obs, n, [&](const float* v) {

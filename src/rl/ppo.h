@@ -11,6 +11,7 @@
 
 #include "core/agent_slice.h"
 #include "core/config.h"
+#include "core/mlp.h"
 
 namespace tandem {
 
@@ -95,6 +96,9 @@ class Ppo {
 
   /// Deterministic actions s(y(o)) for `n` observations, with the normaliser frozen.
   void act_deterministic(const float* obs, float* actions, int n) const;
+  /// The deterministic actor as plain weights (normaliser, layers, scaled tanh) for deployment without torch;
+  /// MlpPolicy::act equals act_deterministic up to float rounding. Only a centralized actor exports.
+  MlpPolicy export_actor() const;
   /// Value estimates for `n` observations, with the normaliser frozen (de-normalised under value normalization).
   void values(const float* obs, float* out, int n) const;
 

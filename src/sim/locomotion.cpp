@@ -1,6 +1,11 @@
 #include "sim/locomotion.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
 
 #include "core/error.h"
 
@@ -39,9 +44,65 @@ void ReducedOrderModel::pre_physics_step(World& world, double dt) {
   }
 }
 
-std::unique_ptr<LocomotionModel> make_locomotion_model(const LocomotionConfig& cfg) {
-  if (cfg.model == "reduced_order") return std::make_unique<ReducedOrderModel>(cfg);
-  panic("unknown locomotion model '" + cfg.model + "' passed config validation");
+FullBodyModel::FullBodyModel(const Config& cfg, std::shared_ptr<const MlpPolicy> policy)
+    : policy_(std::move(policy)),
+      gait_{GaitController(cfg.quadruped, cfg.gait), GaitController(cfg.quadruped, cfg.gait)},
+      decimation_(static_cast<int>(std::lround(cfg.gait.policy_dt / cfg.sim.dt))) {
+  TANDEM_CHECK(policy_ != nullptr, "a full-body model needs a locomotion policy");
+  TANDEM_CHECK(decimation_ >= 1, "gait.policy_dt below sim.dt passed validation");
+}
+
+void FullBodyModel::reset(World& world) {
+  TANDEM_CHECK(world.full_body(), "FullBodyModel drives the full-body world only");
+  for (GaitController& g : gait_) g.reset();
+  step_ = 0;
+}
+
+void FullBodyModel::set_command(const std::array<Twist2, 2>& cmd_in_base, std::mt19937& /*rng*/) {
+  for (int i = 0; i < 2; ++i) gait_[i].set_command(cmd_in_base[i]);
+}
+
+void FullBodyModel::pre_physics_step(World& world, double dt) {
+  const mjModel* m = world.model();
+  mjData* d = world.data();
+  std::array<float, LocomotionLayout::kObsDim> obs{};
+  std::array<float, LocomotionLayout::kActionDim> action{};
+  std::array<double, kNumJoints> tau{};
+  for (int i = 0; i < 2; ++i) {
+    const RobotIndex& r = world.robot(i);
+    const RobotState s = read_robot_state(m, d, r);
+    if (step_ % decimation_ == 0) {
+      gait_[i].observe(s, obs.data());
+      policy_->act(obs.data(), action.data());
+      gait_[i].apply_action(action.data());
+    }
+    gait_[i].advance(dt, s);
+    gait_[i].torques(s, tau);
+    for (int j = 0; j < kNumJoints; ++j) d->ctrl[r.actuator[j]] = tau[j];
+  }
+  ++step_;
+}
+
+std::shared_ptr<const MlpPolicy> load_locomotion_policy(const std::string& path) {
+  static std::mutex mu;
+  static std::map<std::string, std::shared_ptr<const MlpPolicy>> cache;
+  std::lock_guard<std::mutex> lock(mu);
+  auto it = cache.find(path);
+  if (it != cache.end()) return it->second;
+  auto p = std::make_shared<const MlpPolicy>(MlpPolicy::load(path));
+  if (p->layout_id != LocomotionLayout::id() || p->obs_dim() != LocomotionLayout::kObsDim ||
+      p->action_dim() != LocomotionLayout::kActionDim)
+    throw UserError(fmt::format("{}: a policy for '{}' ({} -> {}), not the locomotion layout '{}'", path, p->layout_id,
+                                p->obs_dim(), p->action_dim(), LocomotionLayout::id()));
+  cache.emplace(path, p);
+  return p;
+}
+
+std::unique_ptr<LocomotionModel> make_locomotion_model(const Config& cfg) {
+  if (cfg.locomotion.model == "reduced_order") return std::make_unique<ReducedOrderModel>(cfg.locomotion);
+  if (cfg.locomotion.model == "full_body")
+    return std::make_unique<FullBodyModel>(cfg, load_locomotion_policy(cfg.locomotion.policy));
+  panic("unknown locomotion model '" + cfg.locomotion.model + "' passed config validation");
 }
 
 }  // namespace tandem

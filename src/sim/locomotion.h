@@ -8,6 +8,8 @@
 
 #include "core/config.h"
 #include "core/geometry.h"
+#include "core/mlp.h"
+#include "sim/quadruped.h"
 #include "sim/world.h"
 
 namespace tandem {
@@ -44,8 +46,32 @@ class ReducedOrderModel final : public LocomotionModel {
   std::array<Twist2, 2> target_{}, tracked_{};
 };
 
-/// The model named by `cfg.model`.
-std::unique_ptr<LocomotionModel> make_locomotion_model(const LocomotionConfig& cfg);
+/// Full-body model: each robot's frozen locomotion policy (an MlpPolicy of LocomotionLayout) runs every
+/// gait.policy_dt on the robot's state and its command, setting the GaitController's residuals and frequency
+/// offsets; the TG and the PD controller run at every physics step and write the 24 joint torques.
+class FullBodyModel final : public LocomotionModel {
+ public:
+  FullBodyModel(const Config& cfg, std::shared_ptr<const MlpPolicy> policy);
+  void reset(World& world) override;
+  void set_command(const std::array<Twist2, 2>& cmd_in_base, std::mt19937& rng) override;
+  void pre_physics_step(World& world, double dt) override;
+  Twist2 tracked_command(int i) const override { return gait_[i].command(); }
+  std::string name() const override { return "full_body"; }
+  const GaitController& gait(int i) const { return gait_[i]; }
+
+ private:
+  std::shared_ptr<const MlpPolicy> policy_;
+  std::array<GaitController, 2> gait_;
+  int decimation_ = 4;   // physics steps per policy step
+  int step_ = 0;         // physics steps since reset
+};
+
+/// The frozen locomotion policy at `path`, loaded once per process and shared; a missing or bad file, or one
+/// for another observation layout, is a UserError.
+std::shared_ptr<const MlpPolicy> load_locomotion_policy(const std::string& path);
+
+/// The model named by `cfg.locomotion.model` (full_body loads cfg.locomotion.policy).
+std::unique_ptr<LocomotionModel> make_locomotion_model(const Config& cfg);
 
 /// One step of a first-order lag with a rate limit: x moves toward `target` by dt/tau of the gap, by at
 /// most rate_limit * dt. tau == 0 means no lag (only the rate limit).

@@ -50,6 +50,73 @@ struct MjVfsDeleter {
   }
 };
 
+
+// Full body: sizes of mjData for two robots (48 dofs) touching a few boxes.
+constexpr int kFullBodyMaxContacts = 60;
+constexpr int kFullBodyMaxConstraintRows = 320;
+constexpr int kFullBodyStackSize = 200000;
+// The links of the spherical joints: small bodies between their hinges.
+constexpr double kGimbalMass = 0.05, kGimbalInertia = 1e-4, kGimbalArmature = 0.01;
+
+std::string gimbal_hinge(const std::string& name, const char* axis, double limit, double damping) {
+  // Stiff limits (the time constant is MuJoCo's floor of two steps at 200 Hz): the mount's stops are metal.
+  const std::string range = limit > 0.0 ? fmt::format(" limited=\"true\" range=\"{} {}\" solreflimit=\"0.01 1\" solimplimit=\"0.99 0.999 0.001\"", -limit, limit) : std::string();
+  return fmt::format("<joint name=\"{}\" type=\"hinge\" axis=\"{}\" armature=\"{}\" damping=\"{}\"{}/>\n", name,
+                     axis, kGimbalArmature, damping, range);
+}
+std::string gimbal_inertial() {
+  return fmt::format("<inertial pos=\"0 0 0\" mass=\"{}\" diaginertia=\"{} {} {}\"/>\n", kGimbalMass, kGimbalInertia,
+                     kGimbalInertia, kGimbalInertia);
+}
+
+std::string build_full_body_mjcf(const WorldSpec& spec, const std::vector<Box>& boxes) {
+  const SystemConfig& sys = spec.system;
+  const QuadrupedConfig& q = spec.quadruped;
+  const double L = sys.L, lim = q.mount_roll_pitch_limit, dmp = q.mount_damping;
+  const double mount_dz = sys.bar_height - q.stand_height;
+  std::string x;
+  x += "<mujoco model=\"tandem_full_body\">\n<compiler angle=\"radian\"/>\n";
+  x += fmt::format("<option timestep=\"{}\" integrator=\"Euler\" cone=\"pyramidal\" gravity=\"0 0 -9.81\"/>\n", spec.dt);
+  x += fmt::format("<size njmax=\"{}\" nconmax=\"{}\" nstack=\"{}\"/>\n", kFullBodyMaxConstraintRows, kFullBodyMaxContacts,
+                   kFullBodyStackSize);
+  x += "<visual><global offwidth=\"1280\" offheight=\"720\"/></visual>\n";
+  x += "<asset>\n<texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\".85 .85 .85\" rgb2=\".75 .75 .75\" width=\"64\" height=\"64\"/>\n"
+       "<material name=\"grid\" texture=\"grid\" texrepeat=\"1 1\" texuniform=\"true\"/>\n</asset>\n";
+  x += "<worldbody>\n<light pos=\"0 0 20\" dir=\"0 0 -1\" directional=\"true\"/>\n";
+  x += fmt::format("<geom name=\"floor\" type=\"plane\" size=\"0 0 1\" material=\"grid\" contype=\"{}\" conaffinity=\"{}\"/>\n",
+                   kEnvironmentContype, kEnvironmentConaffinity);
+  // Robot 2 hangs from the bar's far end through yaw, pitch, roll: its roll and pitch are relative to its base.
+  std::string chain2;
+  chain2 += fmt::format("<body name=\"mount2\" pos=\"0 {} 0\">\n", L) + gimbal_inertial() + gimbal_hinge("mount2_yaw", "0 0 1", 0.0, 0.0);
+  chain2 += "<body name=\"mount2_pitch\">\n" + gimbal_inertial() + gimbal_hinge("mount2_pitch", "0 1 0", lim, dmp);
+  chain2 += "<body name=\"mount2_roll\">\n" + gimbal_inertial() + gimbal_hinge("mount2_roll", "1 0 0", lim, dmp);
+  chain2 += quadruped_body_mjcf(q, sys, "r2_", "base2", fmt::format("0 0 {}", -mount_dz), "", "", kRobotContype, kRobotConaffinity);
+  chain2 += "</body>\n</body>\n</body>\n";
+  // The bar hangs from robot 1's mount through roll, pitch (relative to base 1) and the free yaw.
+  std::string chain1;
+  chain1 += fmt::format("<body name=\"mount1_roll\" pos=\"0 0 {}\">\n", mount_dz) + gimbal_inertial() + gimbal_hinge("mount1_roll", "1 0 0", lim, dmp);
+  chain1 += "<body name=\"mount1_pitch\">\n" + gimbal_inertial() + gimbal_hinge("mount1_pitch", "0 1 0", lim, dmp);
+  chain1 += "<body name=\"bar\">\n" + gimbal_hinge("bar_yaw", "0 0 1", 0.0, 0.0);
+  chain1 += fmt::format("<geom name=\"bar\" type=\"capsule\" fromto=\"0 0 0 0 {} 0\" size=\"{}\" mass=\"{}\" friction=\"{} 0.005 0.0001\" contype=\"{}\" conaffinity=\"{}\" rgba=\".2 .2 .2 1\"/>\n",
+                        L, sys.bar_radius, sys.bar_mass, spec.contact_friction, kRobotContype, kRobotConaffinity);
+  chain1 += chain2 + "</body>\n</body>\n</body>\n";
+  x += quadruped_body_mjcf(q, sys, "r1_", "base1", fmt::format("0 {} {}", -0.5 * L, q.stand_height),
+                           "<freejoint name=\"base1_free\"/>", chain1, kRobotContype, kRobotConaffinity);
+  for (int k = 0; k < spec.box_slots; ++k) {
+    const bool used = k < static_cast<int>(boxes.size());
+    const Box b = used ? boxes[k] : Box{-kParkDistance - 10.0 * k, -kParkDistance, 1.0, 1.0, 1.0, 0.0};
+    x += fmt::format("<body name=\"box{}\" mocap=\"true\" pos=\"{} {} {}\" euler=\"0 0 {}\">\n", k, b.x, b.y,
+                     used ? 0.5 * b.height : kParkDepth, b.yaw);
+    x += fmt::format("<geom name=\"box{}\" type=\"box\" size=\"{} {} {}\" friction=\"{} 0.005 0.0001\" contype=\"{}\" conaffinity=\"{}\" rgba=\".55 .45 .35 1\"/>\n",
+                     k, 0.5 * b.size_x, 0.5 * b.size_y, 0.5 * b.height, spec.contact_friction, kEnvironmentContype,
+                     kEnvironmentConaffinity);
+    x += "</body>\n";
+  }
+  x += "</worldbody>\n<actuator>\n" + quadruped_actuators_mjcf(q, "r1_") + quadruped_actuators_mjcf(q, "r2_") +
+       "</actuator>\n</mujoco>\n";
+  return x;
+}
+
 }  // namespace
 
 WorldSpec WorldSpec::from_config(const Config& cfg, double bar_length) {
@@ -57,6 +124,7 @@ WorldSpec WorldSpec::from_config(const Config& cfg, double bar_length) {
   s.system = cfg.system;
   if (bar_length > 0.0) s.system.L = bar_length;
   s.locomotion = cfg.locomotion;
+  s.quadruped = cfg.quadruped;
   s.dt = cfg.sim.dt;
   s.contact_friction = cfg.sim.contact_friction;
   s.box_slots = cfg.sim.box_slots;
@@ -64,6 +132,7 @@ WorldSpec WorldSpec::from_config(const Config& cfg, double bar_length) {
 }
 
 std::string build_world_mjcf(const WorldSpec& spec, const std::vector<Box>& boxes) {
+  if (spec.locomotion.model == "full_body") return build_full_body_mjcf(spec, boxes);
   const SystemConfig& sys = spec.system;
   const LocomotionConfig& lo = spec.locomotion;
   const double L = sys.L;
@@ -151,9 +220,13 @@ mjModel* compile_mjcf(const std::string& xml) {
 }
 }  // namespace
 
-std::shared_ptr<const mjModel> compile_world_model(const WorldSpec& spec) {
-  return std::shared_ptr<const mjModel>(compile_mjcf(build_world_mjcf(spec)),
+std::shared_ptr<const mjModel> compile_mjcf_model(const std::string& xml) {
+  return std::shared_ptr<const mjModel>(compile_mjcf(xml),
                                         [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
+}
+
+std::shared_ptr<const mjModel> compile_world_model(const WorldSpec& spec) {
+  return compile_mjcf_model(build_world_mjcf(spec));
 }
 
 std::string export_world_mjcf(WorldSpec spec, const std::vector<Box>& boxes, const SE2& start) {
@@ -169,7 +242,7 @@ std::string export_world_mjcf(WorldSpec spec, const std::vector<Box>& boxes, con
 }
 
 World::World(std::shared_ptr<const mjModel> prototype, const WorldSpec& spec)
-    : prototype_(std::move(prototype)), spec_(spec) {
+    : prototype_(std::move(prototype)), spec_(spec), full_body_(spec.locomotion.model == "full_body") {
   m_ = mj_copyModel(nullptr, prototype_.get());
   d_ = mj_makeData(m_);
   TANDEM_CHECK(m_ && d_, "out of memory building a world");
@@ -177,6 +250,7 @@ World::World(std::shared_ptr<const mjModel> prototype, const WorldSpec& spec)
     const std::string b = fmt::format("base{}", i + 1);
     body_base_[i] = mj_name2id(m_, mjOBJ_BODY, b.c_str());
     TANDEM_CHECK(body_base_[i] >= 0, "missing body " + b);
+    if (full_body_) continue;
     base_home_[i] = {m_->body_pos[3 * body_base_[i]], m_->body_pos[3 * body_base_[i] + 1]};
     const char* axes[3] = {"_x", "_y", "_yaw"};
     const char* acts[3] = {"_vx", "_vy", "_wz"};
@@ -191,13 +265,38 @@ World::World(std::shared_ptr<const mjModel> prototype, const WorldSpec& spec)
   }
   body_bar_ = mj_name2id(m_, mjOBJ_BODY, "bar");
   qpos_bar_ = m_->jnt_qposadr[mj_name2id(m_, mjOBJ_JOINT, "bar_yaw")];
-  eq_close_ = mj_name2id(m_, mjOBJ_EQUALITY, "bar_to_base2");
   geom_system_body_.assign(m_->ngeom, -1);
-  for (int g = 0; g < m_->ngeom; ++g) {
-    const int b = m_->geom_bodyid[g];
-    if (b == body_base_[0]) geom_system_body_[g] = kBase1;
-    if (b == body_base_[1]) geom_system_body_[g] = kBase2;
-    if (b == body_bar_) geom_system_body_[g] = kBar;
+  geom_foot_.assign(m_->ngeom, 0);
+  geom_floor_ = mj_name2id(m_, mjOBJ_GEOM, "floor");
+  if (full_body_) {
+    for (int i = 0; i < 2; ++i) {
+      const std::string prefix = fmt::format("r{}_", i + 1);
+      robots_[i] = RobotIndex::find(m_, prefix, fmt::format("base{}", i + 1));
+      mount_site_[i] = mj_name2id(m_, mjOBJ_SITE, (prefix + "mount").c_str());
+      TANDEM_CHECK(mount_site_[i] >= 0, "missing mount site of " + prefix);
+      for (int g : robots_[i].foot_geom) geom_foot_[g] = 1;
+    }
+    TANDEM_CHECK(robots_[0].free_qpos >= 0 && robots_[1].free_qpos < 0, "robot 1 floats, robot 2 hangs from the bar");
+    qpos_mount2_yaw_ = m_->jnt_qposadr[mj_name2id(m_, mjOBJ_JOINT, "mount2_yaw")];
+    body_mount2_ = mj_name2id(m_, mjOBJ_BODY, "mount2");
+    q_nominal_ = nominal_joint_angles(spec_.quadruped);
+    // A geom belongs to the first of base 2, the bar or base 1 met walking up from its body.
+    for (int g = 0; g < m_->ngeom; ++g) {
+      for (int b = m_->geom_bodyid[g]; b > 0; b = m_->body_parentid[b]) {
+        if (b == body_base_[1]) geom_system_body_[g] = kBase2;
+        else if (b == body_bar_) geom_system_body_[g] = kBar;
+        else if (b == body_base_[0]) geom_system_body_[g] = kBase1;
+        if (geom_system_body_[g] >= 0) break;
+      }
+    }
+  } else {
+    eq_close_ = mj_name2id(m_, mjOBJ_EQUALITY, "bar_to_base2");
+    for (int g = 0; g < m_->ngeom; ++g) {
+      const int b = m_->geom_bodyid[g];
+      if (b == body_base_[0]) geom_system_body_[g] = kBase1;
+      if (b == body_base_[1]) geom_system_body_[g] = kBase2;
+      if (b == body_bar_) geom_system_body_[g] = kBar;
+    }
   }
   for (int k = 0; k < spec_.box_slots; ++k) {
     const std::string n = fmt::format("box{}", k);
@@ -208,6 +307,11 @@ World::World(std::shared_ptr<const mjModel> prototype, const WorldSpec& spec)
     slot_mocap_.push_back(m_->body_mocapid[b]);
   }
   reset(SE2{}, 0.0, 0.0);
+}
+
+const RobotIndex& World::robot(int i) const {
+  TANDEM_CHECK(full_body_ && (i == 0 || i == 1), "World::robot: only the full-body world has robots");
+  return robots_[i];
 }
 
 World::~World() {
@@ -221,6 +325,16 @@ void World::reset(const SE2& object, double psi_obj_base1, double psi_obj_base2)
   const double half = 0.5 * spec_.system.L;
   const std::array<Vec2, 2> r = {object.transform({0.0, -half}), object.transform({0.0, half})};
   const std::array<double, 2> yaw = {object.yaw + psi_obj_base1, object.yaw + psi_obj_base2};
+  if (full_body_) {
+    // Robot 1 on its free joint; the bar's world yaw (base 1 yaw + bar_yaw) is the object yaw; base 2's yaw is
+    // the bar's plus mount2_yaw. Roll and pitch start at zero: the bar level, both robots at stand height.
+    place_robot(m_, d_, robots_[0], r[0].x(), r[0].y(), spec_.quadruped.stand_height, yaw[0], q_nominal_);
+    place_robot(m_, d_, robots_[1], 0.0, 0.0, 0.0, 0.0, q_nominal_);
+    d_->qpos[qpos_bar_] = -psi_obj_base1;
+    d_->qpos[qpos_mount2_yaw_] = psi_obj_base2;
+    mj_forward(m_, d_);
+    return;
+  }
   for (int i = 0; i < 2; ++i) {
     d_->qpos[qpos_base_[i][0]] = r[i].x() - base_home_[i].x();
     d_->qpos[qpos_base_[i][1]] = r[i].y() - base_home_[i].y();
@@ -232,6 +346,7 @@ void World::reset(const SE2& object, double psi_obj_base1, double psi_obj_base2)
 }
 
 void World::set_base_velocity_target(int i, const Vec2& v_in_world, double wz) {
+  TANDEM_CHECK(!full_body_, "set_base_velocity_target: the full-body world is driven through its joints");
   d_->ctrl[actuator_[i][0]] = v_in_world.x();
   d_->ctrl[actuator_[i][1]] = v_in_world.y();
   d_->ctrl[actuator_[i][2]] = wz;
@@ -240,15 +355,29 @@ void World::set_base_velocity_target(int i, const Vec2& v_in_world, double wz) {
 void World::step() { mj_step(m_, d_); }
 
 SE2 World::base_pose(int i) const {
+  if (full_body_) {
+    const mjtNum* R = d_->xmat + 9 * body_base_[i];
+    return {d_->xpos[3 * body_base_[i]], d_->xpos[3 * body_base_[i] + 1], std::atan2(R[3], R[0])};
+  }
   return {base_home_[i].x() + d_->qpos[qpos_base_[i][0]], base_home_[i].y() + d_->qpos[qpos_base_[i][1]],
           wrap_angle(d_->qpos[qpos_base_[i][2]])};
 }
 
 Twist2 World::base_twist_in_world(int i) const {
+  if (full_body_) {
+    mjtNum v[6];
+    mj_objectVelocity(m_, d_, mjOBJ_BODY, body_base_[i], v, /*flg_local=*/0);
+    return {v[3], v[4], v[2]};
+  }
   return {d_->qvel[dof_base_[i][0]], d_->qvel[dof_base_[i][1]], d_->qvel[dof_base_[i][2]]};
 }
 
 SE2 World::object_pose() const {
+  if (full_body_) {
+    const mjtNum* a = d_->site_xpos + 3 * mount_site_[0];
+    const mjtNum* b = d_->site_xpos + 3 * mount_site_[1];
+    return object_frame_from_mounts({a[0], a[1]}, {b[0], b[1]});
+  }
   return object_frame_from_mounts(base_pose(0).position(), base_pose(1).position());
 }
 
@@ -293,6 +422,8 @@ std::array<double, kNumSystemBodies> World::contact_forces() const {
     const mjContact& con = d_->contact[c];
     const int b1 = geom_system_body_[con.geom1], b2 = geom_system_body_[con.geom2];
     if ((b1 >= 0) == (b2 >= 0)) continue;  // only system-versus-environment contacts
+    if ((con.geom1 == geom_floor_ && geom_foot_[con.geom2]) || (con.geom2 == geom_floor_ && geom_foot_[con.geom1]))
+      continue;  // a foot on the ground is walking, not a contact
     mjtNum f6[6];
     mj_contactForce(m_, d_, c, f6);
     const double n = std::sqrt(f6[0] * f6[0] + f6[1] * f6[1] + f6[2] * f6[2]);
@@ -303,6 +434,11 @@ std::array<double, kNumSystemBodies> World::contact_forces() const {
 }
 
 double World::bar_constraint_force() const {
+  if (full_body_) {
+    mj_rnePostConstraint(m_, d_);
+    const mjtNum* f = d_->cfrc_int + 6 * body_mount2_;  // (torque, force) the bar applies to the base 2 chain
+    return std::sqrt(f[3] * f[3] + f[4] * f[4] + f[5] * f[5]);
+  }
   double s = 0.0;
   for (int r = 0; r < d_->nefc; ++r)
     if (d_->efc_type[r] == mjCNSTR_EQUALITY && d_->efc_id[r] == eq_close_) s += d_->efc_force[r] * d_->efc_force[r];

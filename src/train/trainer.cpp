@@ -6,11 +6,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/process.h"
 #include "env/observation.h"
+#include "env/locomotion_env.h"
 #include "env/vec_env.h"
 #include "rl/ppo.h"
 
@@ -111,9 +113,136 @@ std::vector<std::string> train_log_columns(const std::vector<std::string>& term_
   return c;
 }
 
+namespace {
+
+/// One finished episode as the training log sees it, whatever the task.
+struct TaskEpisode {
+  double episode_return = 0.0, length_s = 0.0;
+  bool success = false;
+  std::vector<double> term_sums;
+};
+
+/// What the training loop needs of a task: a vectorized env, its policy spec and learner, and what a
+/// checkpoint keeps beside the policy.
+class TrainTask {
+ public:
+  virtual ~TrainTask() = default;
+  virtual int num_envs() const = 0;
+  virtual int num_threads() const = 0;
+  virtual void reset() = 0;
+  virtual void step(const float* actions) = 0;
+  virtual const float* observations() const = 0;
+  virtual const float* rewards() const = 0;
+  virtual const std::uint8_t* dones() const = 0;
+  virtual const std::uint8_t* time_outs() const = 0;
+  virtual std::vector<TaskEpisode> drain() = 0;
+  virtual double mean_level() const = 0;
+  virtual int invalid_action_resets() const = 0;
+  virtual int diverged_resets() const = 0;
+  virtual std::vector<std::string> term_names() const = 0;
+  /// Writes what a checkpoint keeps beside the policy (curriculum levels, the frozen actor).
+  virtual void save_extra(const fs::path& out, const Ppo& ppo, int iteration) const = 0;
+  virtual void load_extra(const fs::path& out) = 0;
+};
+
+/// The carrying task on the curriculum (PPO or MAPPO).
+class CarryTask final : public TrainTask {
+ public:
+  CarryTask(const Config& cfg)
+      : source_(std::make_shared<const CurriculumSource>(cfg, cfg.seed)), venv_(cfg, source_, cfg.num_envs, cfg.num_threads) {}
+  int num_envs() const override { return venv_.num_envs(); }
+  int num_threads() const override { return venv_.num_threads(); }
+  void reset() override { venv_.reset(); }
+  void step(const float* a) override { venv_.step(a); }
+  const float* observations() const override { return venv_.observations(); }
+  const float* rewards() const override { return venv_.rewards(); }
+  const std::uint8_t* dones() const override { return venv_.dones(); }
+  const std::uint8_t* time_outs() const override { return venv_.time_outs(); }
+  std::vector<TaskEpisode> drain() override {
+    std::vector<TaskEpisode> out;
+    for (const EpisodeLog& e : venv_.drain_episode_logs())
+      out.push_back({e.episode_return, e.steps * hl_dt_, e.success, e.term_sums});
+    return out;
+  }
+  double mean_level() const override { return venv_.mean_level(); }
+  int invalid_action_resets() const override { return venv_.invalid_action_resets(); }
+  int diverged_resets() const override { return venv_.diverged_resets(); }
+  std::vector<std::string> term_names() const override {
+    std::vector<std::string> n;
+    for (const RewardTerm& t : const_cast<VecEnv&>(venv_).env(0).reward_terms()) n.push_back(t.name);
+    return n;
+  }
+  void save_extra(const fs::path& out, const Ppo&, int) const override {
+    std::string levels;
+    for (int i = 0; i < venv_.num_envs(); ++i) levels += fmt::format("{}\n", venv_.env(i).level());
+    write_atomically(out / kLevels, levels);
+  }
+  void load_extra(const fs::path& out) override {
+    std::ifstream lv(out / kLevels);
+    for (int i = 0, l; i < venv_.num_envs() && (lv >> l); ++i)
+      if (l >= 0 && l < source_->num_levels()) venv_.env(i).set_level(l);
+  }
+  void set_hl_dt(double dt) { hl_dt_ = dt; }
+
+ private:
+  std::shared_ptr<const CurriculumSource> source_;
+  VecEnv venv_;
+  double hl_dt_ = 0.05;
+};
+
+/// The locomotion task; "success" is an episode that ends without a fall.
+class LocomotionTask final : public TrainTask {
+ public:
+  LocomotionTask(const Config& cfg) : venv_(cfg, cfg.locomotion_task.num_envs, cfg.num_threads) {}
+  int num_envs() const override { return venv_.num_envs(); }
+  int num_threads() const override { return venv_.num_threads(); }
+  void reset() override { venv_.reset(); }
+  void step(const float* a) override { venv_.step(a); }
+  const float* observations() const override { return venv_.observations(); }
+  const float* rewards() const override { return venv_.rewards(); }
+  const std::uint8_t* dones() const override { return venv_.dones(); }
+  const std::uint8_t* time_outs() const override { return venv_.time_outs(); }
+  std::vector<TaskEpisode> drain() override {
+    std::vector<TaskEpisode> out;
+    for (const LocomotionEpisode& e : venv_.drain_episode_logs()) out.push_back({e.episode_return, e.length_s, !e.fell, e.term_sums});
+    return out;
+  }
+  double mean_level() const override { return 0.0; }
+  int invalid_action_resets() const override { return 0; }
+  int diverged_resets() const override { return venv_.diverged_resets(); }
+  std::vector<std::string> term_names() const override { return locomotion_term_names(); }
+  void save_extra(const fs::path& out, const Ppo& ppo, int iteration) const override {
+    const MlpPolicy frozen = ppo.export_actor();
+    frozen.save((out / fmt::format("model_{}.mlp", iteration)).string());
+    frozen.save((out / "latest.mlp").string());
+  }
+  void load_extra(const fs::path&) override {}
+
+ private:
+  mutable LocomotionVecEnv venv_;
+};
+
+}  // namespace
+
+PolicySpec locomotion_policy_spec() {
+  PolicySpec spec;
+  spec.obs_dim = LocomotionLayout::kObsDim;
+  spec.action_dim = LocomotionLayout::kActionDim;
+  spec.action_low.assign(spec.action_dim, -1.0f);
+  spec.action_high.assign(spec.action_dim, 1.0f);
+  spec.layout_id = LocomotionLayout::id();
+  return spec;
+}
+
 std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt) {
+  const bool locomotion = opt.task == "locomotion";
+  if (!locomotion && opt.task != "carry") throw UserError(fmt::format("training task '{}' is not carry or locomotion", opt.task));
+  if (locomotion && opt.method != "ppo") throw UserError("--task locomotion trains with --method ppo only");
   check_method(opt.method);
-  const int max_it = opt.max_iterations > 0 ? opt.max_iterations : cfg.train.max_iterations;
+  const int max_it = opt.max_iterations > 0 ? opt.max_iterations
+                     : locomotion         ? cfg.locomotion_task.max_iterations
+                                          : cfg.train.max_iterations;
+  const int save_interval = locomotion ? cfg.locomotion_task.save_interval : cfg.train.save_interval;
   const fs::path out(opt.out_dir);
   std::error_code ec;
   fs::create_directories(out, ec);
@@ -122,21 +251,27 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
     throw UserError(fmt::format("--resume: no checkpoint {} to resume from", (out / kLatest).string()));
 
   const auto t_start = std::chrono::steady_clock::now();
-  auto source = std::make_shared<const CurriculumSource>(cfg, cfg.seed);
-  VecEnv venv(cfg, source, cfg.num_envs, cfg.num_threads);
-  const PolicySpec spec = carry_policy_spec(cfg, opt.method);
-  TANDEM_CHECK(spec.obs_dim == venv.obs_dim() && spec.action_dim == VecEnv::action_dim(),
-               "the policy spec does not match the env");
-  Ppo ppo(carry_ppo_config(cfg, opt.method), spec, cfg.num_envs, cfg.seed);
-  std::vector<std::string> term_names;
-  for (const RewardTerm& t : venv.env(0).reward_terms()) term_names.push_back(t.name);
+  std::unique_ptr<TrainTask> task;
+  PolicySpec spec;
+  PpoConfig pc;
+  if (locomotion) {
+    task = std::make_unique<LocomotionTask>(cfg);
+    spec = locomotion_policy_spec();
+    pc = cfg.locomotion_task.ppo;
+  } else {
+    auto carry = std::make_unique<CarryTask>(cfg);
+    carry->set_hl_dt(1.0 / cfg.sim.hl_rate_hz);
+    task = std::move(carry);
+    spec = carry_policy_spec(cfg, opt.method);
+    pc = carry_ppo_config(cfg, opt.method);
+  }
+  Ppo ppo(pc, spec, task->num_envs(), cfg.seed);
+  const std::vector<std::string> term_names = task->term_names();
 
   int it0 = 0;
   if (opt.resume) {
     it0 = ppo.load((out / kLatest).string());
-    std::ifstream lv(out / kLevels);
-    for (int i = 0, l; i < venv.num_envs() && (lv >> l); ++i)
-      if (l >= 0 && l < source->num_levels()) venv.env(i).set_level(l);
+    task->load_extra(out);
   }
   {
     std::string header;
@@ -150,30 +285,29 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
   auto save = [&](int iteration) {
     ppo.save((out / fmt::format("model_{}.pt", iteration)).string(), iteration);
     ppo.save((out / kLatest).string(), iteration);
-    std::string levels;
-    for (int i = 0; i < venv.num_envs(); ++i) levels += fmt::format("{}\n", venv.env(i).level());
-    write_atomically(out / kLevels, levels);
+    task->save_extra(out, ppo, iteration);
   };
 
-  venv.reset();
-  std::vector<float> actions(static_cast<std::size_t>(venv.num_envs()) * VecEnv::action_dim());
+  task->reset();
+  std::vector<float> actions(static_cast<std::size_t>(task->num_envs()) * spec.action_dim);
   std::vector<TrainLogRow> rows;
-  const int steps = cfg.ppo.num_steps_per_env;
+  const int steps = pc.num_steps_per_env;
   double iter_time_sum = 0.0;
   if (!opt.quiet)
-    std::printf("training %s with %s: %d envs x %d steps per iteration, iterations %d..%d, %d env threads\n",
-                out.string().c_str(), opt.method.c_str(), venv.num_envs(), steps, it0 + 1, max_it, venv.num_threads());
+    std::printf("training %s (%s task) with %s: %d envs x %d steps per iteration, iterations %d..%d, %d env threads\n",
+                out.string().c_str(), opt.task.c_str(), opt.method.c_str(), task->num_envs(), steps, it0 + 1, max_it,
+                task->num_threads());
   int it = it0;
   while (it < max_it) {
     const auto t_iter = std::chrono::steady_clock::now();
-    std::vector<EpisodeLog> episodes;
+    std::vector<TaskEpisode> episodes;
     for (int s = 0; s < steps; ++s) {
-      ppo.act(venv.observations(), actions.data());
-      venv.step(actions.data());
-      ppo.process_env_step(venv.rewards(), venv.dones(), venv.time_outs());
-      for (EpisodeLog& e : venv.drain_episode_logs()) episodes.push_back(std::move(e));
+      ppo.act(task->observations(), actions.data());
+      task->step(actions.data());
+      ppo.process_env_step(task->rewards(), task->dones(), task->time_outs());
+      for (TaskEpisode& e : task->drain()) episodes.push_back(std::move(e));
     }
-    ppo.compute_returns(venv.observations());
+    ppo.compute_returns(task->observations());
     const double collect_s = since(t_iter);
     const auto t_update = std::chrono::steady_clock::now();
     const PpoUpdateStats st = ppo.update();
@@ -183,12 +317,12 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
     r.iteration = it;
     r.collect_s = collect_s;
     r.update_s = since(t_update);
-    r.env_steps_per_s = static_cast<double>(venv.num_envs()) * steps / collect_s;
+    r.env_steps_per_s = static_cast<double>(task->num_envs()) * steps / collect_s;
     r.episodes = static_cast<int>(episodes.size());
     r.term_means.assign(term_names.size(), 0.0);
-    for (const EpisodeLog& e : episodes) {
+    for (const TaskEpisode& e : episodes) {
       r.mean_return += e.episode_return;
-      r.mean_episode_length_s += e.steps / cfg.sim.hl_rate_hz;
+      r.mean_episode_length_s += e.length_s;
       r.success_rate += e.success;
       for (std::size_t k = 0; k < term_names.size(); ++k) r.term_means[k] += e.term_sums[k];
     }
@@ -199,15 +333,15 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
       r.success_rate /= n;
       for (double& t : r.term_means) t /= n;
     }
-    r.mean_level = venv.mean_level();
+    r.mean_level = task->mean_level();
     r.value_loss = st.value_loss;
     r.surrogate_loss = st.surrogate_loss;
     r.entropy = st.entropy;
     r.kl = st.kl;
     r.learning_rate = st.learning_rate;
     r.mean_std = st.mean_std;
-    r.invalid_action_resets = venv.invalid_action_resets();
-    r.diverged_resets = venv.diverged_resets();
+    r.invalid_action_resets = task->invalid_action_resets();
+    r.diverged_resets = task->diverged_resets();
     iter_time_sum += since(t_iter);
     r.elapsed_s = since(t_start);
     r.eta_s = iter_time_sum / (it - it0) * (max_it - it);
@@ -222,11 +356,11 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
                   "%.2f | %6.0f env-steps/s, update %.2fs (%.0f samples/s) | ETA %s\n",
                   it, max_it, r.mean_return, r.success_rate, r.mean_level, r.mean_episode_length_s, terms.c_str(), r.kl,
                   r.learning_rate, r.mean_std, r.env_steps_per_s, r.update_s,
-                  venv.num_envs() * steps / std::max(r.update_s, 1e-9), eta_text(r.eta_s).c_str());
+                  task->num_envs() * steps / std::max(r.update_s, 1e-9), eta_text(r.eta_s).c_str());
       std::fflush(stdout);
     }
     const bool stopping = opt.stop && opt.stop->load();
-    if (it % cfg.train.save_interval == 0 || it == max_it || stopping) save(it);
+    if (it % save_interval == 0 || it == max_it || stopping) save(it);
     if (stopping) {
       if (!opt.quiet) std::printf("stopped at iteration %d; checkpoint %s\n", it, (out / kLatest).string().c_str());
       break;

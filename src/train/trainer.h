@@ -38,7 +38,13 @@ struct TrainOptions {
   const std::atomic<bool>* stop = nullptr;  ///< set by a signal handler: stop after this iteration
   bool quiet = false;         ///< no progress lines (tests)
   std::string method = "ppo"; ///< "ppo": the centralized policy; "mappo": the decentralized baseline
+  /// "carry": the high-level task on the curriculum; "locomotion": the full-body robot's locomotion policy
+  /// (locomotion_task section; checkpoints also write the frozen actor, model_N.mlp and latest.mlp).
+  std::string task = "carry";
 };
+
+/// The locomotion policy: LocomotionLayout's observation and action, actions in [-1, 1].
+PolicySpec locomotion_policy_spec();
 
 /// The observation-layout id stored in checkpoints; a policy trained for another layout is refused. `method`
 /// "mappo" appends ":mappo" (its actor reads other inputs).
@@ -52,7 +58,7 @@ PolicySpec carry_policy_spec(const Config& cfg, const std::string& method);
 /// default); another method is a UserError.
 PpoConfig carry_ppo_config(const Config& cfg, const std::string& method);
 
-/// Runs training; returns the rows it logged. Bad options (no checkpoint to resume) are UserErrors.
+/// Runs training of `opt.task`; returns the rows it logged. Bad options (no checkpoint to resume) are UserErrors.
 std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt);
 
 /// Column names of log.csv, in order.

@@ -161,6 +161,7 @@ struct PanelSpec {
   bool log_y = false;
   std::vector<double> include_y{};  ///< values the y range always covers (e.g. 0 and 1 for a rate)
   bool legend = false;
+  std::string x_label = "iteration";
 };
 
 /// A world point of the figure's identity layout at pixel (u, v): Canvas::px maps (x, y) to (x, -y).
@@ -234,7 +235,7 @@ void y_range(const PanelSpec& spec, const std::vector<std::vector<double>>& ys, 
   lo -= pad, hi += pad;
 }
 
-void draw_axes(Canvas& c, const Panel& p) {
+void draw_axes(Canvas& c, const Panel& p, const std::string& x_label) {
   double step = 0.0;
   if (p.log_y()) {
     const int e0 = static_cast<int>(std::lround(std::log10(p.y0())));
@@ -269,7 +270,7 @@ void draw_axes(Canvas& c, const Panel& p) {
     c.text(u, p.bottom() + kTickLengthPx + kTickLabelGapPx, linear_label(t, step, max_abs), kTickLabelSize,
            HAlign::centre, VAlign::top, kInk);
   }
-  c.text(0.5 * (p.left() + p.right()), p.bottom() + kAxisNameOffsetPx, "iteration", kAxisNameSize, HAlign::centre,
+  c.text(0.5 * (p.left() + p.right()), p.bottom() + kAxisNameOffsetPx, x_label, kAxisNameSize, HAlign::centre,
          VAlign::top, kInk);
 }
 
@@ -305,7 +306,7 @@ void draw_panel(Canvas& c, const PanelSpec& spec, const TrainingLog& log, const 
   const Panel p(cell_u + kPanelMargins.left, cell_v + kPanelMargins.top, plot_w, kPlotHeightPx, x0, x1, y0, y1,
                 spec.log_y);
 
-  draw_axes(c, p);
+  draw_axes(c, p, spec.x_label);
   for (std::size_t k = 0; k < spec.series.size(); ++k) {
     const Series& s = spec.series[k];
     const bool smooth = s.smooth && window > 1;
@@ -444,6 +445,35 @@ void draw_learning_curves(const std::string& csv_path, const std::string& out_pa
   title += ": iterations " + format("%.0f", x.front()) + "-" + format("%.0f", x.back()) + ", " +
            format("%.1f", elapsed_min) + " min elapsed";
   if (window > 1) title += "; thin: per iteration, thick: mean over " + std::to_string(window) + " iterations";
+  c.text(0.5 * layout.width, kFigureTitleV, title, kFigureTitleSize, HAlign::centre, VAlign::top, kInk, true);
+  c.finish();
+}
+
+void draw_series_figure(const TrainingLog& data, const std::string& x_column, const std::string& x_label,
+                        const std::vector<SeriesPanel>& panels, const std::string& title, const std::string& out_path) {
+  TANDEM_CHECK(!panels.empty() && !data.rows.empty(), "a series figure needs panels and data");
+  const std::vector<double> x = data.values(x_column);
+  std::vector<PanelSpec> specs;
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    PanelSpec spec{.title = panels[k].title, .row = static_cast<int>(k) / kGridColumns, .col = static_cast<int>(k) % kGridColumns};
+    for (std::size_t j = 0; j < panels[k].columns.size(); ++j)
+      spec.series.push_back({.column = panels[k].columns[j],
+                             .label = j < panels[k].labels.size() ? panels[k].labels[j] : panels[k].columns[j],
+                             .colour = kTermPalette[j % kTermPalette.size()], .smooth = false});
+    spec.legend = panels[k].columns.size() > 1 && k + 1 == panels.size();
+    spec.include_y = {0.0};
+    spec.x_label = x_label;
+    specs.push_back(spec);
+  }
+  const int rows = (static_cast<int>(panels.size()) + kGridColumns - 1) / kGridColumns;
+  FigureLayout layout;
+  layout.width = static_cast<int>(std::ceil(
+      2.0 * kFigurePadPx + kGridColumns * (kPanelMargins.left + kPlotWidthPx + kPanelMargins.right)));
+  layout.height = static_cast<int>(std::ceil(
+      kFigureTitleHeightPx + rows * (kPanelMargins.top + kPlotHeightPx + kPanelMargins.bottom) + kFigurePadPx));
+  layout.world = Rect{0.0, -static_cast<double>(layout.height), static_cast<double>(layout.width), 0.0};
+  Canvas c(out_path, layout);
+  for (const PanelSpec& spec : specs) draw_panel(c, spec, data, x, 1);
   c.text(0.5 * layout.width, kFigureTitleV, title, kFigureTitleSize, HAlign::centre, VAlign::top, kInk, true);
   c.finish();
 }

@@ -30,4 +30,15 @@ TrainingLog read_training_log(const std::string& csv_path);
 /// read_training_log, and a bad extension or unwritable file as the other figures.
 void draw_learning_curves(const std::string& csv_path, const std::string& out_path);
 
+/// One panel of a series figure: `columns` of the data over its x column, with legend `labels`.
+struct SeriesPanel {
+  std::string title;
+  std::vector<std::string> columns, labels;
+};
+
+/// Draws `panels` in the learning curves' grid over `x_column` of `data` (any columns; e.g. the step responses
+/// of `tandem bench locomotion` over time), as PNG or SVG by the extension of `out_path`.
+void draw_series_figure(const TrainingLog& data, const std::string& x_column, const std::string& x_label,
+                        const std::vector<SeriesPanel>& panels, const std::string& title, const std::string& out_path);
+
 }  // namespace tandem

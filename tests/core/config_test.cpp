@@ -1,4 +1,5 @@
 #include "core/config.h"
+#include "support/test_config.h"
 
 #include <gtest/gtest.h>
 
@@ -38,7 +39,7 @@ std::string join(const std::vector<std::string>& lines) {
 }
 
 /// Index (0-based) of the first line that, after its indentation, starts with `key:` and comes after the
-/// line starting with `section:` (or anywhere when `section` is empty); -1 when there is none.
+/// line starting with `section:` (or at the top level when `section` is empty); -1 when there is none.
 int find_key(const std::vector<std::string>& lines, const std::string& section, const std::string& key) {
   bool in_section = section.empty();
   for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -50,6 +51,7 @@ int find_key(const std::vector<std::string>& lines, const std::string& section, 
     const std::size_t start = l.find_first_not_of(' ');
     if (start == std::string::npos) continue;
     if (!section.empty() && start == 0) return -1;  // left the section
+    if (section.empty() && start != 0) continue;     // top-level keys only
     if (l.compare(start, key.size() + 1, key + ":") == 0) return static_cast<int>(i);
   }
   return -1;
@@ -295,6 +297,38 @@ TEST(ConfigErrors, SyntaxErrorAndTopLevel) {
   const Edited e = with_line("paths", "R_wp", "R_wp: 0.5\n     oops: 3");
   expect_parts(error_of(e.text), {at(e.line + 1), "YAML syntax error"});
   expect_parts(error_of("- 1\n- 2\n"), {"bad.yaml:1:", "the top level must be a mapping"});
+}
+
+}  // namespace
+}  // namespace tandem
+
+namespace tandem {
+namespace {
+
+TEST(Config, FullBodyFileIsThePaperFileWithTwoChanges) {
+  const std::vector<std::string> a = lines_of(paper_text());
+  const std::vector<std::string> b = lines_of(testing::repo_text("configs/full_body.yaml"));
+  std::vector<std::string> changed;
+  ASSERT_GE(b.size(), a.size());
+  std::size_t i = 0, j = b.size() - a.size();  // after its header comment
+  for (; i < a.size() && j < b.size(); ++i, ++j)
+    if (a[i] != b[j]) changed.push_back(b[j]);
+  EXPECT_EQ(i, a.size());
+  EXPECT_EQ(j, b.size());
+  ASSERT_EQ(changed.size(), 2u) << "full_body.yaml drifted from paper.yaml";
+  const Config c = load_config(testing::repo_path("configs/full_body.yaml"));
+  EXPECT_EQ(c.locomotion.model, "full_body");
+  EXPECT_DOUBLE_EQ(c.sim.dt, 0.005);
+  EXPECT_EQ(c.sim.decimation(), 10);
+}
+
+TEST(Config, QuadrupedAndGaitValuesAreValidated) {
+  expect_parts(error_of(with_line("quadruped", "stand_height", "stand_height: 0.9").text),
+               {"quadruped.stand_height", "knees bent", "0.9"});
+  expect_parts(error_of(with_line("quadruped", "kfe_range", "kfe_range: [-2.6, 0.2]").text),
+               {"quadruped.kfe_range", "negative"});
+  expect_parts(error_of(with_line("locomotion_task", "physics_dt", "physics_dt: 0.003").text),
+               {"locomotion_task.physics_dt", "gait.policy_dt"});
 }
 
 }  // namespace

@@ -249,3 +249,63 @@ random_obstacles: {density: 0.15, seed: 5, region: [2.0, -6.0, 22.0, 6.0], size:
 
 }  // namespace
 }  // namespace tandem
+
+#include "support/files.h"
+
+namespace tandem {
+namespace {
+
+/// The full-body world behind a CarryEnv, driven by the bare TG (a zero locomotion policy).
+class FullBodyEnvTest : public testing::TempDirTest {
+ protected:
+  FullBodyEnvTest() : TempDirTest("tandem_fullbody_env") {}
+  Config config() {
+    testing::zero_locomotion_policy().save(file("zero.mlp"));
+    return testing::full_body_config(file("zero.mlp"));
+  }
+  /// Rolls robot 1 (the floating base) by `roll` and lowers it to `height`, then takes one step.
+  EndReason tip_and_step(Config cfg, double roll, double height) {
+    EnvFixture f(cfg);
+    f.env.set_auto_reset(false);
+    World& w = f.env.mutable_world();
+    mjData* d = w.data();
+    const int q = w.robot(0).free_qpos;
+    const double yaw = w.base_pose(0).yaw;
+    // q = q_yaw * q_roll: roll about the base's own x axis.
+    d->qpos[q + 2] = height;
+    d->qpos[q + 3] = std::cos(0.5 * yaw) * std::cos(0.5 * roll);
+    d->qpos[q + 4] = std::cos(0.5 * yaw) * std::sin(0.5 * roll);
+    d->qpos[q + 5] = std::sin(0.5 * yaw) * std::sin(0.5 * roll);
+    d->qpos[q + 6] = std::sin(0.5 * yaw) * std::cos(0.5 * roll);
+    mj_forward(w.model(), d);
+    f.step({0, 0, 0, 0, 0, 0});
+    const auto log = f.env.take_finished_episode();
+    return log ? log->reason : EndReason::kNone;
+  }
+};
+
+TEST_F(FullBodyEnvTest, StandingSystemRunsWithoutTerminating) {
+  EnvFixture f(config());
+  for (int k = 0; k < 20; ++k) {
+    const StepResult r = f.step({0, 0, 0, 0, 0, 0});
+    ASSERT_FALSE(r.done()) << "step " << k;
+  }
+  EXPECT_LT(f.env.world().base_tilt(0), f.cfg.terminations.gamma);
+  EXPECT_GT(f.env.world().base_height(1), f.cfg.terminations.T_h);
+}
+
+TEST_F(FullBodyEnvTest, TiltTerminationFiresOnATippedRobot) {
+  const Config cfg = config();
+  EXPECT_EQ(tip_and_step(cfg, cfg.terminations.gamma + 0.4, cfg.quadruped.stand_height), EndReason::kTilt);
+}
+
+TEST_F(FullBodyEnvTest, HeightTerminationFiresOnARobotOnTheGround) {
+  Config cfg = config();
+  cfg.terminations.gamma = 3.0;  // tilt off, so the height is what ends it
+  cfg.terminations.T_h = 0.3;    // a robot on its side has its base origin ~0.15-0.2 m over the ground
+  EXPECT_EQ(tip_and_step(cfg, 1.5, 0.2), EndReason::kHeight);
+  EXPECT_EQ(tip_and_step(cfg, 0.0, cfg.quadruped.stand_height), EndReason::kNone) << "standing is not low";
+}
+
+}  // namespace
+}  // namespace tandem

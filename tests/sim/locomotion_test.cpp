@@ -65,3 +65,53 @@ TEST(ReducedOrderModel, NoiseIsSeededAndBounded) {
 
 }  // namespace
 }  // namespace tandem
+
+#include "support/files.h"
+
+namespace tandem {
+namespace {
+
+class FullBodyModelTest : public testing::TempDirTest {
+ protected:
+  FullBodyModelTest() : TempDirTest("tandem_fullbody_model") {}
+};
+
+TEST_F(FullBodyModelTest, RunsThePolicyAtItsRateAndWritesTorques) {
+  const Config cfg = testing::full_body_config("unused");
+  // A policy that always asks for +1 frequency offset on every leg.
+  MlpPolicy p = testing::zero_locomotion_policy();
+  for (int k = 0; k < 4; ++k) p.biases[0][LocomotionLayout::kFrequency + k] = 10.0f;
+  const WorldSpec spec = WorldSpec::from_config(cfg);
+  World w(compile_world_model(spec), spec);
+  FullBodyModel lo(cfg, std::make_shared<const MlpPolicy>(p));
+  lo.reset(w);
+  std::mt19937 rng(1);
+  lo.set_command({Twist2{0.3, 0.0, 0.1}, Twist2{0.2, 0.0, 0.0}}, rng);
+  EXPECT_DOUBLE_EQ(lo.tracked_command(0).vx, 0.3);
+  EXPECT_DOUBLE_EQ(lo.tracked_command(1).vx, 0.2);
+  lo.pre_physics_step(w, cfg.sim.dt);
+  // tanh(10) ~ 1: f = f_0 + frequency_scale after the first (policy) step.
+  EXPECT_NEAR(lo.gait(0).frequencies()[kLF], cfg.gait.frequency + cfg.gait.frequency_scale, 1e-3);
+  double torque = 0.0;
+  for (int j = 0; j < w.model()->nu; ++j) torque += std::abs(w.data()->ctrl[j]);
+  EXPECT_GE(torque, 0.0);
+  for (int k = 0; k < 100; ++k) {
+    lo.pre_physics_step(w, cfg.sim.dt);
+    w.step();
+  }
+  for (int j = 0; j < w.model()->nu; ++j) EXPECT_LE(std::abs(w.data()->ctrl[j]), cfg.quadruped.torque_limit + 1e-9);
+  EXPECT_FALSE(w.diverged());
+}
+
+TEST_F(FullBodyModelTest, PoliciesForAnotherLayoutAreRefused) {
+  MlpPolicy p = testing::zero_locomotion_policy();
+  p.layout_id = "carry-v1:obs313:act6";
+  p.save(file("other.mlp"));
+  EXPECT_THROW(load_locomotion_policy(file("other.mlp")), UserError);
+  EXPECT_THROW(load_locomotion_policy(file("missing.mlp")), UserError);
+  Config cfg = testing::full_body_config(file("missing.mlp"));
+  EXPECT_THROW(make_locomotion_model(cfg), UserError);
+}
+
+}  // namespace
+}  // namespace tandem

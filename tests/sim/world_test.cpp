@@ -131,3 +131,100 @@ TEST(World, DivergenceIsDetected) {
 
 }  // namespace
 }  // namespace tandem
+
+namespace tandem {
+namespace {
+
+WorldSpec full_body_spec() {
+  return WorldSpec::from_config(load_config(testing::repo_path("configs/full_body.yaml")));
+}
+
+/// Holds both robots' joints at the nominal stance with the PD controller for `seconds`.
+void hold_stance(World& w, double seconds) {
+  const QuadrupedConfig& q = w.spec().quadruped;
+  const auto nominal = nominal_joint_angles(q);
+  const int n = static_cast<int>(std::lround(seconds / w.model()->opt.timestep));
+  for (int k = 0; k < n; ++k) {
+    for (int i = 0; i < 2; ++i) {
+      const RobotState s = read_robot_state(w.model(), w.data(), w.robot(i));
+      for (int j = 0; j < kNumJoints; ++j)
+        w.data()->ctrl[w.robot(i).actuator[j]] =
+            std::clamp(q.kp * (nominal[j] - s.q[j]) - q.kd * s.qd[j], -q.torque_limit, q.torque_limit);
+    }
+    w.step();
+  }
+}
+
+double joint_qpos(const World& w, const char* name) {
+  return w.data()->qpos[w.model()->jnt_qposadr[mj_name2id(w.model(), mjOBJ_JOINT, name)]];
+}
+
+TEST(FullBodyWorld, CompilesTwoRobotsOnATreeWithoutEqualities) {
+  const WorldSpec spec = full_body_spec();
+  const auto m = compile_world_model(spec);
+  // Robot 1's free joint (7) + 2 x 12 leg joints + mount 1 roll, pitch, bar yaw + mount 2 yaw, pitch, roll.
+  EXPECT_EQ(m->nq, 7 + 24 + 6);
+  EXPECT_EQ(m->nv, 6 + 24 + 6);
+  EXPECT_EQ(m->nu, 24);
+  EXPECT_EQ(m->neq, 0);
+  EXPECT_DOUBLE_EQ(m->opt.timestep, 0.005);
+}
+
+TEST(FullBodyWorld, ResetPlacesTheObjectFrameAndRelativeYaws) {
+  const WorldSpec spec = full_body_spec();
+  World w(compile_world_model(spec), spec);
+  w.reset(SE2{1.0, 2.0, 0.4}, 0.3, -0.2);
+  const SE2 o = w.object_pose();
+  EXPECT_NEAR(o.x, 1.0, 1e-9);
+  EXPECT_NEAR(o.y, 2.0, 1e-9);
+  EXPECT_NEAR(o.yaw, 0.4, 1e-9);
+  EXPECT_NEAR(w.base_pose(0).yaw, 0.7, 1e-9);
+  EXPECT_NEAR(w.base_pose(1).yaw, 0.2, 1e-9);
+  EXPECT_NEAR((w.base_pose(1).position() - w.base_pose(0).position()).norm(), spec.system.L, 1e-9);
+  EXPECT_NEAR(w.base_height(0), spec.quadruped.stand_height, 1e-9);
+  EXPECT_NEAR(w.base_height(1), spec.quadruped.stand_height, 1e-9);
+  EXPECT_NEAR(w.base_tilt(1), 0.0, 1e-9);
+}
+
+TEST(FullBodyWorld, BothRobotsStandStillUnderPdAtTheNominalPose) {
+  const WorldSpec spec = full_body_spec();
+  World w(compile_world_model(spec), spec);
+  w.reset(SE2{0.0, 0.0, 0.0}, 0.0, 0.0);
+  hold_stance(w, 3.0);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(w.base_height(i), spec.quadruped.stand_height, 0.05) << "robot " << i + 1;
+    EXPECT_LT(w.base_tilt(i), 0.05);
+    EXPECT_LT(w.base_twist_in_world(i).linear().norm(), 0.05) << "at rest up to the soft contacts' creep";
+  }
+  EXPECT_LT(w.object_pose().position().norm(), 0.15);
+  const auto f = w.contact_forces();
+  EXPECT_EQ(f[kBase1] + f[kBase2] + f[kBar], 0.0) << "feet on the floor are not undesired contacts";
+  // Robot 2 stands on its own legs: the bar carries a fraction of its 47 kg.
+  EXPECT_LT(w.bar_constraint_force(), 100.0);
+}
+
+TEST(FullBodyWorld, TheSphericalJointsLimitRollAndPitch) {
+  const WorldSpec spec = full_body_spec();
+  World w(compile_world_model(spec), spec);
+  w.reset(SE2{}, 0.0, 0.0);
+  // Twist robot 2 hard about its roll and pitch axes while robot 1 stands: the mounts stop at their limits.
+  const int base2 = mj_name2id(w.model(), mjOBJ_BODY, "base2");
+  const double lim = spec.quadruped.mount_roll_pitch_limit;
+  double worst = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    mjtNum* t = w.data()->xfrc_applied + 6 * base2;
+    t[3] = 150.0;
+    t[4] = 150.0;
+    hold_stance(w, w.model()->opt.timestep);
+    for (const char* j : {"mount1_roll", "mount1_pitch", "mount2_roll", "mount2_pitch"})
+      worst = std::max(worst, std::abs(joint_qpos(w, j)));
+  }
+  EXPECT_GT(worst, 0.8 * lim) << "the torque drives the joints to their limits";
+  EXPECT_LT(worst, lim + 0.06) << "limited to " << lim << " rad (a stiff soft constraint: a few hundredths over)";
+  // The yaw of the spherical joint stays free: it is not limited.
+  EXPECT_FALSE(w.model()->jnt_limited[mj_name2id(w.model(), mjOBJ_JOINT, "bar_yaw")]);
+  EXPECT_FALSE(w.model()->jnt_limited[mj_name2id(w.model(), mjOBJ_JOINT, "mount2_yaw")]);
+}
+
+}  // namespace
+}  // namespace tandem

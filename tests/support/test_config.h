@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/config.h"
+#include "core/mlp.h"
 
 namespace tandem::testing {
 
@@ -38,6 +39,26 @@ inline Config small_config(bool noise = false) {
     c.spawn.pos_jitter = c.spawn.yaw_jitter_deg = 0.0;
   }
   return c;
+}
+
+/// configs/full_body.yaml with the frozen locomotion policy at `policy_path`.
+inline Config full_body_config(const std::string& policy_path) {
+  Config c = load_config(repo_path("configs/full_body.yaml"));
+  c.locomotion.policy = policy_path;
+  return c;
+}
+
+/// A locomotion policy whose actions are all zero (no residuals, no frequency offsets): the bare TG + PD.
+inline MlpPolicy zero_locomotion_policy() {
+  MlpPolicy p;
+  p.weights.push_back(Eigen::MatrixXf::Zero(16, 60));
+  p.biases.push_back(Eigen::VectorXf::Zero(16));
+  p.obs_mean = Eigen::VectorXf::Zero(60);
+  p.obs_denom = Eigen::VectorXf::Ones(60);
+  p.action_low = -Eigen::VectorXf::Ones(16);
+  p.action_high = Eigen::VectorXf::Ones(16);
+  p.layout_id = "locomotion-v1:obs60:act16";
+  return p;
 }
 
 }  // namespace tandem::testing

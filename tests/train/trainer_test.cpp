@@ -157,3 +157,49 @@ TEST(Trainer, ATinyMappoBudgetLearnsToReachShortGoalsAndResumes) {
 
 }  // namespace
 }  // namespace tandem
+
+#include "env/locomotion_env.h"
+#include "sim/locomotion.h"
+
+namespace tandem {
+namespace {
+
+TEST(Trainer, LocomotionTaskWritesAFrozenPolicyTheFullBodyModelLoads) {
+  Config c = testing::paper_config();
+  c.locomotion_task.num_envs = 8;
+  c.locomotion_task.ppo.num_steps_per_env = 8;
+  c.locomotion_task.save_interval = 2;
+  c.num_threads = 1;
+  c.source = "";
+  const fs::path dir = fresh_dir("locomotion");
+  TrainOptions opt;
+  opt.out_dir = dir.string();
+  opt.task = "locomotion";
+  opt.max_iterations = 2;
+  opt.quiet = true;
+  const auto rows = train_policy(c, opt);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows.back().term_means.size(), locomotion_term_names().size());
+  EXPECT_TRUE(fs::exists(dir / "model_2.pt"));
+  const auto frozen = load_locomotion_policy((dir / "latest.mlp").string());
+  EXPECT_EQ(frozen->obs_dim(), LocomotionLayout::kObsDim);
+  EXPECT_EQ(frozen->action_dim(), LocomotionLayout::kActionDim);
+  // The frozen actor acts as the checkpoint's deterministic actor.
+  Ppo ppo(c.locomotion_task.ppo, locomotion_policy_spec(), 1, 1);
+  ppo.load((dir / "latest.pt").string());
+  std::vector<float> obs(LocomotionLayout::kObsDim);
+  for (int k = 0; k < LocomotionLayout::kObsDim; ++k) obs[k] = 0.1f * static_cast<float>(k % 7) - 0.3f;
+  std::vector<float> a(LocomotionLayout::kActionDim), b(LocomotionLayout::kActionDim);
+  ppo.act_deterministic(obs.data(), a.data(), 1);
+  frozen->act(obs.data(), b.data());
+  for (int k = 0; k < LocomotionLayout::kActionDim; ++k) EXPECT_NEAR(a[k], b[k], 1e-5) << k;
+  opt.method = "mappo";
+  EXPECT_THROW(train_policy(c, opt), UserError);
+  opt.method = "ppo";
+  opt.task = "dance";
+  EXPECT_THROW(train_policy(c, opt), UserError);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace tandem

@@ -1,0 +1,142 @@
+#include "locomotion_verbs.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "bench/locomotion_bench.h"
+#include "cli_util.h"
+#include "core/config.h"
+#include "sim/locomotion.h"
+#include "viz/curves.h"
+
+namespace tandem::cli {
+
+namespace {
+
+using json = nlohmann::json;
+
+void emit_json(const json& j, const std::string& json_out) {
+  if (json_out.empty()) return;
+  if (json_out == "-") {
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    write_text(json_out, j.dump(2) + "\n");
+    std::printf("wrote %s\n", json_out.c_str());
+  }
+}
+
+json step_json(const StepResponse& s) {
+  return {{"axis", s.axis}, {"magnitude", s.magnitude}, {"t", s.t}, {"command", s.command}, {"measured", s.measured}};
+}
+
+/// The step responses as a table over time (one column pair per response) for draw_series_figure.
+TrainingLog step_table(const std::vector<StepResponse>& steps) {
+  TrainingLog t;
+  t.source = "step responses";
+  t.columns = {"t"};
+  std::size_t n = 0;
+  for (const StepResponse& s : steps) n = std::max(n, s.t.size());
+  const StepResponse* longest = nullptr;
+  for (const StepResponse& s : steps)
+    if (s.t.size() == n) longest = &s;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    t.columns.push_back(fmt::format("cmd{}", k));
+    t.columns.push_back(fmt::format("meas{}", k));
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<double> row{longest->t[i]};
+    for (const StepResponse& s : steps) {
+      const std::size_t j = std::min(i, s.t.size() - 1);  // a response cut short by a fall holds its last value
+      row.push_back(s.command[j]);
+      row.push_back(s.measured[j]);
+    }
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+}  // namespace
+
+int run_bench_locomotion(const std::string& config_path, const std::string& policy_path, double fall_s,
+                         const std::string& figure_out, const std::string& json_out) {
+  const Config cfg = load_config(config_path);
+  const auto policy = load_locomotion_policy(policy_path.empty() ? cfg.locomotion.policy : policy_path);
+  LocomotionBenchOptions opt;
+  opt.fall_test_s = fall_s;
+  std::fprintf(stderr, "bench locomotion: %zu held commands, 6 step responses, %.0f s of random commands...\n",
+               static_cast<std::size_t>(17), fall_s);
+  const auto t0 = std::chrono::steady_clock::now();
+  const LocomotionBenchResult r = bench_locomotion(cfg, policy, opt);
+  std::printf("%-22s %-22s %9s %9s %s\n", "command (vx vy wz)", "measured mean", "rms v", "rms w", "");
+  json tracking = json::array();
+  for (const CommandTracking& c : r.tracking) {
+    std::printf("%+5.2f %+5.2f %+5.2f      %+5.2f %+5.2f %+5.2f      %6.3f    %6.3f  %s\n", c.command.vx, c.command.vy,
+                c.command.wz, c.mean.vx, c.mean.vy, c.mean.wz, c.rms_lin, c.rms_ang, c.fell ? "FELL" : "");
+    tracking.push_back({{"command", {c.command.vx, c.command.vy, c.command.wz}},
+                        {"mean", {c.mean.vx, c.mean.vy, c.mean.wz}}, {"rms_lin", c.rms_lin}, {"rms_ang", c.rms_ang},
+                        {"fell", c.fell}});
+  }
+  std::printf("steady-state RMS over all commands: %.3f m/s (worst %.3f), %.3f rad/s (worst %.3f); target <= 0.1\n",
+              r.rms_lin, r.worst_rms_lin, r.rms_ang, r.worst_rms_ang);
+  std::printf("falls: %d in %.0f s of random commands (|cmd| <= %.1f, redrawn every %.0f s); target 0\n", r.falls,
+              r.fall_test_s, opt.command_range, opt.command_resample_s);
+  std::printf("cost: policy %.1f us; %.0f policy steps/s (%d physics steps each) vs bare mj_step %.0f/s = %.0f "
+              "policy-step equivalents/s (%.2fx)  [%.0f s]\n",
+              r.policy_us, r.policy_steps_per_s, r.decimation, r.bare_mj_steps_per_s,
+              r.bare_mj_steps_per_s / r.decimation, r.bare_mj_steps_per_s / r.decimation / r.policy_steps_per_s,
+              since(t0));
+  if (!figure_out.empty()) {
+    const TrainingLog table = step_table(r.steps);
+    std::vector<SeriesPanel> panels;
+    for (std::size_t k = 0; k < r.steps.size(); ++k)
+      panels.push_back({fmt::format("step {} = {:.1f}", r.steps[k].axis, r.steps[k].magnitude),
+                        {fmt::format("cmd{}", k), fmt::format("meas{}", k)},
+                        {"command", "measured (base frame)"}});
+    draw_series_figure(table, "t", "time since the step [s]", panels,
+                       fmt::format("{}: step responses of the full-body robot (m/s, rad/s)", policy_path.empty() ? cfg.locomotion.policy : policy_path),
+                       figure_out);
+    std::printf("wrote %s\n", figure_out.c_str());
+  }
+  json steps = json::array();
+  for (const StepResponse& s : r.steps) steps.push_back(step_json(s));
+  emit_json({{"rms_lin", r.rms_lin}, {"rms_ang", r.rms_ang}, {"worst_rms_lin", r.worst_rms_lin},
+             {"worst_rms_ang", r.worst_rms_ang}, {"falls", r.falls}, {"fall_test_s", r.fall_test_s},
+             {"policy_us", r.policy_us}, {"policy_steps_per_s", r.policy_steps_per_s},
+             {"bare_mj_steps_per_s", r.bare_mj_steps_per_s}, {"decimation", r.decimation}, {"tracking", tracking},
+             {"steps", steps}},
+            json_out);
+  return 0;
+}
+
+int run_sysid(const std::string& config_path, const std::string& policy_path, const std::string& json_out) {
+  const Config cfg = load_config(config_path);
+  const auto policy = load_locomotion_policy(policy_path.empty() ? cfg.locomotion.policy : policy_path);
+  LocomotionBenchOptions opt;
+  opt.fall_test_s = 0.0;
+  const LocomotionBenchResult r = bench_locomotion(cfg, policy, opt);
+  const SysIdResult s = fit_reduced_order(r.steps, cfg.gait.policy_dt);
+  const LocomotionConfig& now = cfg.locomotion;
+  std::printf("%-16s %10s %10s\n", "parameter", "fitted", "config");
+  std::printf("%-16s %10.3f %10.3f\n", "lag_tau_lin", s.lag_tau_lin, now.lag_tau_lin);
+  std::printf("%-16s %10.3f %10.3f\n", "lag_tau_ang", s.lag_tau_ang, now.lag_tau_ang);
+  std::printf("%-16s %10.3f %10.3f\n", "acc_limit_lin", s.acc_limit_lin, now.acc_limit_lin);
+  std::printf("%-16s %10.3f %10.3f\n", "acc_limit_ang", s.acc_limit_ang, now.acc_limit_ang);
+  std::printf("%-16s %10.3f %10.3f\n", "cmd_noise_lin", s.cmd_noise_lin, now.cmd_noise_lin);
+  std::printf("%-16s %10.3f %10.3f\n", "cmd_noise_ang", s.cmd_noise_ang, now.cmd_noise_ang);
+  std::printf("steady-state gain (measured / commanded): linear %.2f, angular %.2f; fit RMS %.3f m/s, %.3f rad/s\n",
+              s.gain_lin, s.gain_ang, s.fit_rms_lin, s.fit_rms_ang);
+  std::printf("as YAML for locomotion: (configs/paper.yaml)\n  lag_tau_lin: %.2f\n  lag_tau_ang: %.2f\n  acc_limit_lin: "
+              "%.1f\n  acc_limit_ang: %.1f\n  cmd_noise_lin: %.3f\n  cmd_noise_ang: %.3f\n",
+              s.lag_tau_lin, s.lag_tau_ang, s.acc_limit_lin, s.acc_limit_ang, s.cmd_noise_lin, s.cmd_noise_ang);
+  emit_json({{"lag_tau_lin", s.lag_tau_lin}, {"lag_tau_ang", s.lag_tau_ang}, {"acc_limit_lin", s.acc_limit_lin},
+             {"acc_limit_ang", s.acc_limit_ang}, {"cmd_noise_lin", s.cmd_noise_lin}, {"cmd_noise_ang", s.cmd_noise_ang},
+             {"gain_lin", s.gain_lin}, {"gain_ang", s.gain_ang}, {"fit_rms_lin", s.fit_rms_lin},
+             {"fit_rms_ang", s.fit_rms_ang}},
+            json_out);
+  return 0;
+}
+
+}  // namespace tandem::cli

@@ -1,0 +1,241 @@
+#include "bench/locomotion_bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "core/error.h"
+#include "core/stats.h"
+#include "env/locomotion_env.h"
+#include "sim/locomotion.h"
+#include "sim/world.h"
+
+namespace tandem {
+
+namespace {
+
+constexpr double kStandBeforeStepS = 1.0;  // standing before each recorded step [s]
+constexpr int kTimingRepeats = 2000;
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// One robot driven by the frozen policy.
+struct Driver {
+  Driver(const Config& cfg, std::shared_ptr<const mjModel> proto, std::shared_ptr<const MlpPolicy> p, unsigned seed)
+      : policy(std::move(p)), env(cfg, std::move(proto), 0, seed) {
+    env.set_disturbances(false);
+    env.set_auto_reset(false);
+    env.reset(obs.data());
+  }
+  /// One policy step; true when the robot fell.
+  bool step() {
+    policy->act(obs.data(), action.data());
+    const StepResult r = env.step(action.data(), obs.data());
+    return r.terminated;
+  }
+  void restart(const Twist2& cmd) {
+    env.reset(obs.data());
+    env.set_fixed_command(cmd);
+    env.take_finished_episode();
+  }
+  std::shared_ptr<const MlpPolicy> policy;
+  LocomotionEnv env;
+  std::array<float, LocomotionLayout::kObsDim> obs{};
+  std::array<float, LocomotionLayout::kActionDim> action{};
+};
+
+std::vector<Twist2> tracking_commands(double r) {
+  std::vector<Twist2> c;
+  for (double s : {1.0, 0.5, -0.5, -1.0}) {
+    c.push_back({s * r, 0.0, 0.0});
+    c.push_back({0.0, s * r, 0.0});
+    c.push_back({0.0, 0.0, s * r});
+  }
+  c.push_back({0.0, 0.0, 0.0});
+  for (double sx : {1.0, -1.0})
+    for (double sw : {1.0, -1.0}) c.push_back({0.6 * sx * r, 0.4 * r, 0.5 * sw * r});
+  return c;
+}
+
+double component(const Twist2& t, const std::string& axis) {
+  return axis == "v_x" ? t.vx : axis == "v_y" ? t.vy : t.wz;
+}
+
+}  // namespace
+
+LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const MlpPolicy> policy,
+                                       const LocomotionBenchOptions& opt) {
+  TANDEM_CHECK(policy != nullptr, "bench_locomotion needs a policy");
+  LocomotionBenchResult r;
+  const LocomotionTaskConfig& t = cfg.locomotion_task;
+  const auto proto = compile_mjcf_model(locomotion_task_mjcf(cfg.quadruped, cfg.system, t.physics_dt, t.payload));
+  Driver drv(cfg, proto, policy, opt.seed);
+  const double dt = cfg.gait.policy_dt;
+  r.decimation = static_cast<int>(std::lround(cfg.gait.policy_dt / t.physics_dt));
+
+  // Steady-state tracking.
+  double sum_lin = 0.0, sum_ang = 0.0;
+  long samples = 0;
+  for (const Twist2& cmd : tracking_commands(opt.command_range)) {
+    drv.restart(cmd);
+    CommandTracking ct;
+    ct.command = cmd;
+    double e_lin = 0.0, e_ang = 0.0;
+    int n = 0;
+    const int steps = static_cast<int>(std::lround(opt.hold_s / dt));
+    const int settle = static_cast<int>(std::lround(opt.settle_s / dt));
+    for (int k = 0; k < steps && !ct.fell; ++k) {
+      ct.fell = drv.step();
+      if (k < settle || ct.fell) continue;
+      const RobotState s = drv.env.robot_state();
+      const double el = std::hypot(s.v_base_in_base.x() - cmd.vx, s.v_base_in_base.y() - cmd.vy);
+      const double ea = s.w_base_in_base.z() - cmd.wz;
+      e_lin += el * el;
+      e_ang += ea * ea;
+      ct.mean.vx += s.v_base_in_base.x();
+      ct.mean.vy += s.v_base_in_base.y();
+      ct.mean.wz += s.w_base_in_base.z();
+      ++n;
+    }
+    if (n > 0) {
+      ct.rms_lin = std::sqrt(e_lin / n);
+      ct.rms_ang = std::sqrt(e_ang / n);
+      ct.mean = {ct.mean.vx / n, ct.mean.vy / n, ct.mean.wz / n};
+      sum_lin += e_lin;
+      sum_ang += e_ang;
+      samples += n;
+    }
+    r.worst_rms_lin = std::max(r.worst_rms_lin, ct.rms_lin);
+    r.worst_rms_ang = std::max(r.worst_rms_ang, ct.rms_ang);
+    r.tracking.push_back(ct);
+  }
+  r.rms_lin = samples > 0 ? std::sqrt(sum_lin / samples) : 0.0;
+  r.rms_ang = samples > 0 ? std::sqrt(sum_ang / samples) : 0.0;
+
+  // Step responses from standing.
+  for (const char* axis : {"v_x", "v_y", "w_z"})
+    for (double mag : {0.4 * opt.command_range / 0.8, opt.command_range}) {
+      StepResponse sr;
+      sr.axis = axis;
+      sr.magnitude = mag;
+      drv.restart({});
+      const Twist2 cmd{std::string(axis) == "v_x" ? mag : 0.0, std::string(axis) == "v_y" ? mag : 0.0,
+                       std::string(axis) == "w_z" ? mag : 0.0};
+      const int before = static_cast<int>(std::lround(kStandBeforeStepS / dt));
+      const int after = static_cast<int>(std::lround(opt.step_s / dt));
+      for (int k = 0; k < before + after; ++k) {
+        if (k == before) drv.env.set_fixed_command(cmd);
+        if (drv.step()) break;
+        const RobotState s = drv.env.robot_state();
+        const Twist2 now{s.v_base_in_base.x(), s.v_base_in_base.y(), s.w_base_in_base.z()};
+        sr.t.push_back((k + 1 - before) * dt);
+        sr.command.push_back(k >= before ? mag : 0.0);
+        sr.measured.push_back(component(now, axis));
+      }
+      r.steps.push_back(sr);
+    }
+
+  // Falls under random commands.
+  {
+    std::mt19937 rng(opt.seed);
+    std::uniform_real_distribution<double> u(-opt.command_range, opt.command_range);
+    drv.restart({u(rng), u(rng), u(rng)});
+    const int steps = static_cast<int>(std::lround(opt.fall_test_s / dt));
+    const int resample = std::max(1, static_cast<int>(std::lround(opt.command_resample_s / dt)));
+    for (int k = 1; k <= steps; ++k) {
+      const bool fell = drv.step();
+      const bool over = drv.env.take_finished_episode().has_value();  // fell or timed out (20 s episodes)
+      if (fell) ++r.falls;
+      if (over) drv.restart({u(rng), u(rng), u(rng)});
+      else if (k % resample == 0) drv.env.set_fixed_command(Twist2{u(rng), u(rng), u(rng)});
+    }
+    r.fall_test_s = steps * dt;
+  }
+
+  // Costs: the policy alone, a whole policy step, and bare mj_step of the same world.
+  {
+    std::vector<double> us;
+    std::array<float, LocomotionLayout::kActionDim> a{};
+    for (int k = 0; k < kTimingRepeats; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      policy->act(drv.obs.data(), a.data());
+      us.push_back(1e6 * seconds_since(t0));
+    }
+    r.policy_us = median(us);
+    drv.restart({0.5, 0.0, 0.0});
+    const int n = 1000;
+    auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < n; ++k) drv.step();
+    r.policy_steps_per_s = n / seconds_since(t0);
+    mjData* d = mj_copyData(nullptr, drv.env.model(), drv.env.data());
+    t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < n * r.decimation; ++k) mj_step(drv.env.model(), d);
+    r.bare_mj_steps_per_s = n * r.decimation / seconds_since(t0);
+    mj_deleteData(d);
+  }
+  return r;
+}
+
+SysIdResult fit_reduced_order(const std::vector<StepResponse>& steps, double dt) {
+  SysIdResult out;
+  for (const bool angular : {false, true}) {
+    double gain_sum = 0.0, noise_sq = 0.0, resid_sq = 0.0;
+    int gain_n = 0, noise_n = 0, resid_n = 0;
+    std::vector<double> acc;
+    std::vector<const StepResponse*> mine;
+    for (const StepResponse& s : steps)
+      if ((s.axis == "w_z") == angular && !s.t.empty()) mine.push_back(&s);
+    if (mine.empty()) continue;
+    // Steady-state gain and noise from each response's second half after the step.
+    for (const StepResponse* s : mine) {
+      std::vector<double> tail;
+      for (std::size_t k = 0; k < s->t.size(); ++k)
+        if (s->t[k] > 0.5 * s->t.back()) tail.push_back(s->measured[k]);
+      if (tail.empty()) continue;
+      double mean = 0.0;
+      for (double v : tail) mean += v;
+      mean /= tail.size();
+      gain_sum += mean / s->magnitude;
+      ++gain_n;
+      for (double v : tail) noise_sq += (v - mean) * (v - mean);
+      noise_n += static_cast<int>(tail.size());
+      for (std::size_t k = 1; k < s->t.size(); ++k)
+        if (s->t[k] > 0.0) acc.push_back(std::abs(s->measured[k] - s->measured[k - 1]) / dt);
+    }
+    const double gain = gain_n > 0 ? gain_sum / gain_n : 1.0;
+    std::sort(acc.begin(), acc.end());
+    const double acc95 = acc.empty() ? 0.0 : acc[static_cast<std::size_t>(0.95 * (acc.size() - 1))];
+    // Time constant: least squares of the lagged, rate-limited step against the measured responses.
+    double best_tau = 0.0, best = 1e300;
+    for (double tau = 0.01; tau <= 1.5; tau += 0.01) {
+      double sq = 0.0;
+      int n = 0;
+      for (const StepResponse* s : mine) {
+        double x = 0.0;
+        for (std::size_t k = 0; k < s->t.size(); ++k) {
+          if (s->t[k] <= 0.0) continue;
+          x = lag_step(x, gain * s->magnitude, tau, acc95 > 0.0 ? acc95 : 1e9, dt);
+          sq += (x - s->measured[k]) * (x - s->measured[k]);
+          ++n;
+        }
+      }
+      if (n > 0 && sq / n < best) {
+        best = sq / n;
+        best_tau = tau;
+      }
+    }
+    resid_sq = best;
+    resid_n = 1;
+    (angular ? out.lag_tau_ang : out.lag_tau_lin) = best_tau;
+    (angular ? out.acc_limit_ang : out.acc_limit_lin) = acc95;
+    (angular ? out.cmd_noise_ang : out.cmd_noise_lin) = noise_n > 0 ? std::sqrt(noise_sq / noise_n) : 0.0;
+    (angular ? out.gain_ang : out.gain_lin) = gain;
+    (angular ? out.fit_rms_ang : out.fit_rms_lin) = resid_n > 0 ? std::sqrt(resid_sq) : 0.0;
+  }
+  return out;
+}
+
+}  // namespace tandem

@@ -1,0 +1,79 @@
+#pragma once
+// `tandem bench locomotion` and `tandem sysid`: the frozen locomotion policy on one full-body robot on flat
+// ground (the locomotion task's world, no pushes or pulls), measured against its commands.
+//  * tracking: each command of a set is held for hold_s; the steady-state error is the RMS over the last
+//    hold_s - settle_s seconds of |v_xy - v_cmd| [m/s] and |w_z - w_cmd| [rad/s], in the base frame;
+//  * falls: fall_test_s simulated seconds of random commands (uniform in +-command_range, redrawn every
+//    command_resample_s) with a count of falls (tilt, height or torso contact);
+//  * step responses: a step of each axis from standing, recorded every policy step;
+//  * system identification: those step responses fitted by the reduced-order model (first-order lag, rate
+//    limit, tracking noise), the values that `locomotion:` of configs/paper.yaml should hold.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+#include "core/geometry.h"
+#include "core/mlp.h"
+
+namespace tandem {
+
+/// Protocol of the benchmark.
+struct LocomotionBenchOptions {
+  double command_range = 0.8;     ///< |v_x|, |v_y| [m/s], |w_z| [rad/s] of tested and random commands
+  double hold_s = 5.0;            ///< each tracking command is held this long
+  double settle_s = 2.0;          ///< and measured after this transient
+  double fall_test_s = 1000.0;    ///< simulated seconds of random commands for the fall count
+  double command_resample_s = 5.0;
+  double step_s = 4.0;            ///< length of each recorded step response
+  unsigned seed = 11;
+};
+
+/// Steady-state tracking of one held command.
+struct CommandTracking {
+  Twist2 command;
+  Twist2 mean;               ///< mean measured base twist in the base frame
+  double rms_lin = 0.0;      ///< RMS of |v_xy - v_cmd| [m/s]
+  double rms_ang = 0.0;      ///< RMS of |w_z - w_cmd| [rad/s]
+  bool fell = false;
+};
+
+/// One recorded step response: time, the command and the measured base twist, per policy step.
+struct StepResponse {
+  std::string axis;          ///< "v_x", "v_y" or "w_z"
+  double magnitude = 0.0;
+  std::vector<double> t, command, measured;
+};
+
+struct LocomotionBenchResult {
+  std::vector<CommandTracking> tracking;
+  double rms_lin = 0.0, rms_ang = 0.0;   ///< over every steady-state sample of every command
+  double worst_rms_lin = 0.0, worst_rms_ang = 0.0;
+  double fall_test_s = 0.0;
+  int falls = 0;
+  std::vector<StepResponse> steps;
+  double policy_us = 0.0;                 ///< one MlpPolicy::act, median
+  double policy_steps_per_s = 0.0;        ///< policy steps (physics included) per second, one thread
+  double bare_mj_steps_per_s = 0.0;       ///< bare mj_step of the same world, one thread
+  int decimation = 0;                     ///< physics steps per policy step
+};
+
+/// Runs the benchmark with `policy` under `cfg` (quadruped, gait, locomotion_task).
+LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const MlpPolicy> policy,
+                                       const LocomotionBenchOptions& opt);
+
+/// The reduced-order model's parameters fitted to step responses.
+struct SysIdResult {
+  double lag_tau_lin = 0.0, lag_tau_ang = 0.0;       ///< first-order time constants [s]
+  double acc_limit_lin = 0.0, acc_limit_ang = 0.0;   ///< 95th percentile of |dv/dt| during the steps
+  double cmd_noise_lin = 0.0, cmd_noise_ang = 0.0;   ///< std of the steady-state deviation from the mean
+  double gain_lin = 0.0, gain_ang = 0.0;             ///< steady-state measured / commanded
+  double fit_rms_lin = 0.0, fit_rms_ang = 0.0;       ///< RMS residual of the fitted responses
+};
+
+/// Fits lag_step's model (lag, rate limit, noise) to step responses of `tandem bench locomotion`: the time
+/// constant by least squares over a grid (with the measured steady-state gain), the rate limit as the 95th
+/// percentile of the measured acceleration, the noise as the std of the second half of each response.
+SysIdResult fit_reduced_order(const std::vector<StepResponse>& steps, double dt);
+
+}  // namespace tandem

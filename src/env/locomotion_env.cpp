@@ -1,0 +1,270 @@
+#include "env/locomotion_env.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "sim/world.h"
+
+namespace tandem {
+
+namespace {
+enum Term { kTrackLin, kTrackAng, kLinVelZ, kAngVelXY, kOrientation, kBaseHeight, kTorques, kDofAcc, kActionRate,
+            kCollision, kTermination, kNumTerms };
+constexpr double kSpawnClearance = 0.02;  // the robot is dropped from this far above its nominal height [m]
+}  // namespace
+
+const std::vector<std::string>& locomotion_term_names() {
+  static const std::vector<std::string> names = {"tracking_lin_vel", "tracking_ang_vel", "lin_vel_z", "ang_vel_xy",
+                                                 "orientation", "base_height", "torques", "dof_acc", "action_rate",
+                                                 "collision", "termination"};
+  return names;
+}
+
+std::vector<double> locomotion_term_weights(const LocomotionRewardConfig& c) {
+  return {c.tracking_lin_vel, c.tracking_ang_vel, c.lin_vel_z, c.ang_vel_xy, c.orientation, c.base_height,
+          c.torques, c.dof_acc, c.action_rate, c.collision, c.termination};
+}
+
+LocomotionEnv::LocomotionEnv(const Config& cfg, std::shared_ptr<const mjModel> prototype, int env_id,
+                             std::uint64_t seed)
+    : cfg_(cfg),
+      prototype_(std::move(prototype)),
+      gait_(cfg.quadruped, cfg.gait),
+      rng_(static_cast<std::mt19937::result_type>(seed + static_cast<std::uint64_t>(env_id))),
+      weights_(locomotion_term_weights(cfg.locomotion_task.rewards)) {
+  m_ = mj_copyModel(nullptr, prototype_.get());
+  d_ = mj_makeData(m_);
+  TANDEM_CHECK(m_ && d_, "out of memory building a locomotion env");
+  TANDEM_CHECK(std::abs(m_->opt.timestep - cfg.locomotion_task.physics_dt) < 1e-12, "prototype built for another dt");
+  robot_ = RobotIndex::find(m_, "r1_", "base1");
+  TANDEM_CHECK(robot_.free_qpos >= 0, "the locomotion task's robot needs a free joint");
+  mount_site_ = mj_name2id(m_, mjOBJ_SITE, "r1_mount");
+  TANDEM_CHECK(mount_site_ >= 0, "missing mount site");
+  decimation_ = static_cast<int>(std::lround(cfg.gait.policy_dt / cfg.locomotion_task.physics_dt));
+  policy_dt_ = decimation_ * cfg.locomotion_task.physics_dt;
+  term_sums_.assign(kNumTerms, 0.0);
+  start_episode();
+}
+
+LocomotionEnv::~LocomotionEnv() {
+  mj_deleteData(d_);
+  mj_deleteModel(m_);
+}
+
+void LocomotionEnv::set_fixed_command(std::optional<Twist2> cmd) {
+  fixed_command_ = cmd;
+  if (cmd) gait_.set_command(*cmd);
+}
+
+std::optional<LocomotionEpisode> LocomotionEnv::take_finished_episode() {
+  std::optional<LocomotionEpisode> out;
+  out.swap(finished_);
+  return out;
+}
+
+void LocomotionEnv::sample_command() {
+  const LocomotionTaskConfig& t = cfg_.locomotion_task;
+  if (fixed_command_) {
+    gait_.set_command(*fixed_command_);
+  } else if (std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < t.zero_command_prob) {
+    gait_.set_command({});
+  } else {
+    auto u = [&](double a) { return std::uniform_real_distribution<double>(-a, a)(rng_); };
+    gait_.set_command({u(t.command_max[0]), u(t.command_max[1]), u(t.command_max[2])});
+  }
+  std::uniform_real_distribution<double> pull(-t.pull_force_max, t.pull_force_max);
+  pull_ = disturbances_ ? Eigen::Vector3d(pull(rng_), pull(rng_), 0.0) : Eigen::Vector3d::Zero();
+  next_command_s_ += t.command_resample_s;
+}
+
+void LocomotionEnv::start_episode() {
+  const LocomotionTaskConfig& t = cfg_.locomotion_task;
+  mj_resetData(m_, d_);
+  const double mu = std::uniform_real_distribution<double>(t.friction_range[0], t.friction_range[1])(rng_);
+  for (int leg = 0; leg < kNumLegs; ++leg) m_->geom_friction[3 * robot_.foot_geom[leg]] = mu;
+  const double yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng_);
+  place_robot(m_, d_, robot_, 0.0, 0.0, cfg_.quadruped.stand_height + kSpawnClearance, yaw, gait_.nominal());
+  mj_forward(m_, d_);
+  gait_.reset();
+  steps_ = 0;
+  next_command_s_ = 0.0;
+  next_push_s_ = t.push_interval_s;
+  sample_command();
+  last_action_ = {};
+  last_qd_ = {};
+  return_ = 0.0;
+  std::fill(term_sums_.begin(), term_sums_.end(), 0.0);
+}
+
+void LocomotionEnv::reset(float* obs) {
+  start_episode();
+  observe(obs);
+}
+
+void LocomotionEnv::observe(float* obs) {
+  using L = LocomotionLayout;
+  const LocomotionTaskConfig& t = cfg_.locomotion_task;
+  gait_.observe(robot_state(), obs);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto noise = [&](int at, int n, double scale) {
+    for (int k = 0; k < n; ++k) obs[at + k] += static_cast<float>(scale * u(rng_));
+  };
+  noise(L::kLinVel, 3, t.noise_lin_vel);
+  noise(L::kAngVel, 3, t.noise_ang_vel);
+  noise(L::kGravity, 3, t.noise_gravity);
+  noise(L::kJointPos, kNumJoints, t.noise_dof_pos);
+  noise(L::kJointVel, kNumJoints, t.noise_dof_vel);
+}
+
+StepResult LocomotionEnv::step(const float* action, float* obs) {
+  const LocomotionTaskConfig& t = cfg_.locomotion_task;
+  StepResult r;
+  std::array<float, LocomotionLayout::kActionDim> a{};
+  for (int k = 0; k < LocomotionLayout::kActionDim; ++k)
+    a[k] = std::isfinite(action[k]) ? std::clamp(action[k], -1.0f, 1.0f) : 0.0f;
+  gait_.apply_action(a.data());
+
+  double torque_sq = 0.0;
+  int collisions = 0;
+  bool torso_contact = false;
+  std::array<double, kNumJoints> tau{};
+  for (int k = 0; k < decimation_; ++k) {
+    const RobotState now = robot_state();
+    gait_.advance(t.physics_dt, now);
+    gait_.torques(now, tau);
+    for (int j = 0; j < kNumJoints; ++j) {
+      d_->ctrl[robot_.actuator[j]] = tau[j];
+      torque_sq += tau[j] * tau[j] / decimation_;
+    }
+    mju_zero(d_->qfrc_applied, m_->nv);
+    if (pull_.squaredNorm() > 0.0) {
+      mjtNum f[3] = {pull_.x(), pull_.y(), pull_.z()}, zero[3] = {0.0, 0.0, 0.0};
+      mj_applyFT(m_, d_, f, zero, d_->site_xpos + 3 * mount_site_, robot_.base_body, d_->qfrc_applied);
+    }
+    mj_step(m_, d_);
+  }
+  for (int c = 0; c < d_->ncon; ++c) {
+    const mjContact& con = d_->contact[c];
+    const int g = m_->geom_bodyid[con.geom1] == 0 ? con.geom2 : con.geom1;  // the robot's geom
+    if (g == robot_.torso_geom) torso_contact = true;
+    if (std::find(robot_.foot_geom.begin(), robot_.foot_geom.end(), g) == robot_.foot_geom.end()) ++collisions;
+  }
+  bool diverged = d_->warning[mjWARN_BADQACC].number > 0;
+  for (int i = 0; i < m_->nq && !diverged; ++i) diverged = !std::isfinite(d_->qpos[i]);
+  if (diverged) {
+    ++diverged_resets_;
+    finish(true, obs, r);
+    r.reward = 0.0;
+    return r;
+  }
+  ++steps_;
+  const double time = episode_time();
+  if (disturbances_ && time >= next_push_s_) {
+    std::uniform_real_distribution<double> kick(-t.push_velocity, t.push_velocity);
+    d_->qvel[robot_.free_dof] += kick(rng_);
+    d_->qvel[robot_.free_dof + 1] += kick(rng_);
+    next_push_s_ += t.push_interval_s;
+  }
+
+  const RobotState s = robot_state();
+  const Twist2& cmd = gait_.command();
+  const LocomotionRewardConfig& w = t.rewards;
+  std::array<double, kNumTerms> raw{};
+  const double e_lin = std::pow(cmd.vx - s.v_base_in_base.x(), 2) + std::pow(cmd.vy - s.v_base_in_base.y(), 2);
+  raw[kTrackLin] = std::exp(-e_lin / w.tracking_sigma);
+  raw[kTrackAng] = std::exp(-std::pow(cmd.wz - s.w_base_in_base.z(), 2) / w.tracking_sigma);
+  raw[kLinVelZ] = s.v_base_in_base.z() * s.v_base_in_base.z();
+  raw[kAngVelXY] = s.w_base_in_base.head<2>().squaredNorm();
+  raw[kOrientation] = s.gravity_in_base.head<2>().squaredNorm();
+  raw[kBaseHeight] = std::pow(s.height - cfg_.quadruped.stand_height, 2);
+  raw[kTorques] = torque_sq;
+  for (int j = 0; j < kNumJoints; ++j) {
+    raw[kDofAcc] += std::pow((s.qd[j] - last_qd_[j]) / policy_dt_, 2);
+    raw[kActionRate] += std::pow(a[j] - last_action_[j], 2);
+  }
+  for (int k = kNumJoints; k < LocomotionLayout::kActionDim; ++k) raw[kActionRate] += std::pow(a[k] - last_action_[k], 2);
+  raw[kCollision] = collisions;
+  const bool fell = torso_contact || std::acos(std::clamp(-s.gravity_in_base.z(), -1.0, 1.0)) > cfg_.terminations.gamma ||
+                    s.height < cfg_.terminations.T_h;
+  raw[kTermination] = fell ? 1.0 : 0.0;
+  for (int k = 0; k < kNumTerms; ++k) {
+    const double term = weights_[k] * raw[k] * policy_dt_;
+    term_sums_[k] += term;
+    if (k != kTermination) r.reward += term;
+  }
+  if (w.only_positive_rewards) r.reward = std::max(r.reward, 0.0);
+  r.reward += weights_[kTermination] * raw[kTermination] * policy_dt_;
+  return_ += r.reward;
+  last_action_ = a;
+  last_qd_ = s.qd;
+  if (time >= next_command_s_ - 1e-9) sample_command();
+
+  if (fell || time >= t.episode_length_s - 1e-9) {
+    finish(fell, obs, r);
+  } else {
+    observe(obs);
+  }
+  return r;
+}
+
+void LocomotionEnv::finish(bool fell, float* obs, StepResult& r) {
+  LocomotionEpisode e;
+  e.episode_return = return_;
+  e.length_s = episode_time();
+  e.fell = fell;
+  e.term_sums = term_sums_;
+  finished_ = e;
+  r.terminated = fell;
+  r.time_out = !fell;
+  if (auto_reset_) start_episode();
+  observe(obs);
+}
+
+LocomotionVecEnv::LocomotionVecEnv(const Config& cfg, int num_envs, int num_threads) : pool_(num_threads) {
+  TANDEM_CHECK(num_envs >= 1, "a LocomotionVecEnv needs at least one env");
+  const auto prototype = compile_mjcf_model(
+      locomotion_task_mjcf(cfg.quadruped, cfg.system, cfg.locomotion_task.physics_dt, cfg.locomotion_task.payload));
+  for (int i = 0; i < num_envs; ++i) envs_.push_back(std::make_unique<LocomotionEnv>(cfg, prototype, i, cfg.seed));
+  obs_.assign(static_cast<std::size_t>(num_envs) * obs_dim(), 0.0f);
+  rewards_.assign(num_envs, 0.0f);
+  dones_.assign(num_envs, 0);
+  time_outs_.assign(num_envs, 0);
+}
+
+void LocomotionVecEnv::reset() {
+  pool_.run(num_envs(), [this](int b, int e) {
+    for (int i = b; i < e; ++i) envs_[i]->reset(obs_.data() + static_cast<std::size_t>(i) * obs_dim());
+  });
+}
+
+void LocomotionVecEnv::step(const float* actions) {
+  pool_.run(num_envs(), [this, actions](int b, int e) {
+    for (int i = b; i < e; ++i) {
+      const StepResult r = envs_[i]->step(actions + static_cast<std::size_t>(i) * action_dim(),
+                                          obs_.data() + static_cast<std::size_t>(i) * obs_dim());
+      rewards_[i] = static_cast<float>(r.reward);
+      dones_[i] = r.done();
+      time_outs_[i] = r.time_out;
+    }
+  });
+  for (int i = 0; i < num_envs(); ++i)
+    if (dones_[i])
+      if (auto log = envs_[i]->take_finished_episode()) logs_.push_back(std::move(*log));
+}
+
+std::vector<LocomotionEpisode> LocomotionVecEnv::drain_episode_logs() {
+  std::vector<LocomotionEpisode> out;
+  out.swap(logs_);
+  return out;
+}
+
+int LocomotionVecEnv::diverged_resets() const {
+  int n = 0;
+  for (const auto& e : envs_) n += e->diverged_resets();
+  return n;
+}
+
+}  // namespace tandem

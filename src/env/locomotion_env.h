@@ -1,0 +1,119 @@
+#pragma once
+// The locomotion task (`tandem train --task locomotion`): one full-body robot on flat ground with random
+// planar commands in its base frame, pushes, a random constant pull at the mount (the bar's), a payload, random
+// foot friction and observation noise. The policy acts at gait.policy_dt through the GaitController (TG + PD);
+// rewards are legged_gym's named terms, each weighted in `locomotion_task.rewards` and multiplied by the policy
+// period, with per-term episode sums in the log.
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+#include "env/vec_env.h"
+#include "sim/quadruped.h"
+
+namespace tandem {
+
+/// Names of the locomotion reward terms, in the order of every per-term array.
+const std::vector<std::string>& locomotion_term_names();
+/// Their weights from the config, in the same order.
+std::vector<double> locomotion_term_weights(const LocomotionRewardConfig& cfg);
+
+/// A finished locomotion episode.
+struct LocomotionEpisode {
+  double episode_return = 0.0;
+  double length_s = 0.0;
+  bool fell = false;              ///< ended by tilt, height or torso contact (not by time)
+  std::vector<double> term_sums;  ///< weighted, per term
+};
+
+/// One robot, its controller and its episode.
+class LocomotionEnv {
+ public:
+  /// `prototype` is compile_mjcf_model(locomotion_task_mjcf(...)) shared by all envs; rng seeded seed + env_id.
+  LocomotionEnv(const Config& cfg, std::shared_ptr<const mjModel> prototype, int env_id, std::uint64_t seed);
+  ~LocomotionEnv();
+  LocomotionEnv(const LocomotionEnv&) = delete;
+  LocomotionEnv& operator=(const LocomotionEnv&) = delete;
+
+  void reset(float* obs);
+  /// One policy step with `action` (kActionDim values); a finished episode is logged and reset.
+  StepResult step(const float* action, float* obs);
+
+  /// Holds this command instead of random ones (benchmarks); std::nullopt goes back to random commands.
+  void set_fixed_command(std::optional<Twist2> cmd);
+  /// Off: no pushes and no pull (benchmarks measure tracking without disturbances).
+  void set_disturbances(bool on) { disturbances_ = on; }
+  /// Off: a finished episode stays finished until reset() (benchmarks count falls themselves).
+  void set_auto_reset(bool on) { auto_reset_ = on; }
+  std::optional<LocomotionEpisode> take_finished_episode();
+  RobotState robot_state() const { return read_robot_state(m_, d_, robot_); }
+  const GaitController& controller() const { return gait_; }
+  double episode_time() const { return steps_ * policy_dt_; }
+  int diverged_resets() const { return diverged_resets_; }
+  const mjModel* model() const { return m_; }
+  const mjData* data() const { return d_; }
+
+ private:
+  void start_episode();
+  void sample_command();
+  void observe(float* obs);
+  void finish(bool fell, float* obs, StepResult& r);
+
+  Config cfg_;
+  std::shared_ptr<const mjModel> prototype_;
+  mjModel* m_ = nullptr;
+  mjData* d_ = nullptr;
+  RobotIndex robot_;
+  int mount_site_ = -1;
+  GaitController gait_;
+  std::mt19937 rng_;
+  int decimation_ = 4;
+  double policy_dt_ = 0.02;
+  std::vector<double> weights_, term_sums_;
+  bool disturbances_ = true, auto_reset_ = true;
+  std::optional<Twist2> fixed_command_;
+
+  int steps_ = 0;
+  double next_command_s_ = 0.0, next_push_s_ = 0.0;
+  Eigen::Vector3d pull_ = Eigen::Vector3d::Zero();
+  std::array<float, LocomotionLayout::kActionDim> last_action_{};
+  std::array<double, kNumJoints> last_qd_{};
+  double return_ = 0.0;
+  std::optional<LocomotionEpisode> finished_;
+  int diverged_resets_ = 0;
+};
+
+/// N locomotion envs stepped by a worker pool, with flat buffers for the learner.
+class LocomotionVecEnv {
+ public:
+  LocomotionVecEnv(const Config& cfg, int num_envs, int num_threads);
+  int num_envs() const { return static_cast<int>(envs_.size()); }
+  static constexpr int obs_dim() { return LocomotionLayout::kObsDim; }
+  static constexpr int action_dim() { return LocomotionLayout::kActionDim; }
+  int num_threads() const { return pool_.size(); }
+  void reset();
+  void step(const float* actions);
+  const float* observations() const { return obs_.data(); }
+  const float* rewards() const { return rewards_.data(); }
+  const std::uint8_t* dones() const { return dones_.data(); }
+  const std::uint8_t* time_outs() const { return time_outs_.data(); }
+  std::vector<LocomotionEpisode> drain_episode_logs();
+  int diverged_resets() const;
+  LocomotionEnv& env(int i) { return *envs_[i]; }
+
+ private:
+  std::vector<std::unique_ptr<LocomotionEnv>> envs_;
+  WorkerPool pool_;
+  std::vector<float> obs_, rewards_;
+  std::vector<std::uint8_t> dones_, time_outs_;
+  std::vector<LocomotionEpisode> logs_;
+};
+
+}  // namespace tandem

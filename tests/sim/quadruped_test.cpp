@@ -1,0 +1,159 @@
+#include "sim/quadruped.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/quadruped.h"
+#include "sim/world.h"
+#include "support/test_config.h"
+
+namespace tandem {
+namespace {
+
+constexpr double kPi = 3.141592653589793;
+
+TEST(LegKinematics, ForwardKinematicsAgainstHandValues) {
+  const QuadrupedConfig q = testing::paper_config().quadruped;
+  // Straight leg: the foot hangs thigh + shank below the HFE, hip_offset outboard.
+  Eigen::Vector3d p = leg_forward_kinematics(q, kLF, {0.0, 0.0, 0.0});
+  EXPECT_NEAR(p.x(), 0.0, 1e-12);
+  EXPECT_NEAR(p.y(), q.hip_offset, 1e-12);
+  EXPECT_NEAR(p.z(), -(q.thigh_length + q.shank_length), 1e-12);
+  // Thigh back by 90 deg, knee straight: the leg points to -x; right legs sit at -hip_offset.
+  p = leg_forward_kinematics(q, kRH, {0.0, kPi / 2, 0.0});
+  EXPECT_NEAR(p.x(), -(q.thigh_length + q.shank_length), 1e-12);
+  EXPECT_NEAR(p.y(), -q.hip_offset, 1e-12);
+  EXPECT_NEAR(p.z(), 0.0, 1e-12);
+  // HAA by 90 deg turns the hanging leg to +y (about base x): (0, y, z) -> (0, -z, y).
+  p = leg_forward_kinematics(q, kLF, {kPi / 2, 0.0, 0.0});
+  EXPECT_NEAR(p.y(), q.thigh_length + q.shank_length, 1e-12);
+  EXPECT_NEAR(p.z(), q.hip_offset, 1e-12);
+}
+
+TEST(LegKinematics, InverseKinematicsInvertsForwardKinematics) {
+  const QuadrupedConfig q = testing::paper_config().quadruped;
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    for (const Eigen::Vector3d target : {Eigen::Vector3d(0.1, 0.05, -0.45), Eigen::Vector3d(-0.15, 0.0, -0.4),
+                                         Eigen::Vector3d(0.0, -0.1, -0.5)}) {
+      std::array<double, 3> ang{};
+      ASSERT_TRUE(leg_inverse_kinematics(q, leg, target, ang));
+      EXPECT_LT(ang[2], 0.0) << "the knee bends backward";
+      EXPECT_LT((leg_forward_kinematics(q, leg, ang) - target).norm(), 1e-9) << leg_name(leg);
+    }
+  std::array<double, 3> ang{};
+  EXPECT_FALSE(leg_inverse_kinematics(q, kLF, {0.0, 0.0, -2.0}, ang)) << "out of reach is reported";
+}
+
+TEST(SwingHeight, CubicCurveAgainstHandValues) {
+  const double h = 0.08;
+  EXPECT_DOUBLE_EQ(swing_height(0.0, h), 0.0);
+  EXPECT_DOUBLE_EQ(swing_height(0.5 * kPi, h), 0.0);  // stance
+  // t = 2 (phi - pi) / pi: t = 0.5 -> h (-2/8 + 3/4) = 0.5 h; t = 1 -> h; t = 1.5 -> h (6.75 - 20.25 + 18 - 4) = 0.5 h.
+  EXPECT_NEAR(swing_height(1.25 * kPi, h), 0.5 * h, 1e-12);
+  EXPECT_NEAR(swing_height(1.5 * kPi, h), h, 1e-12);
+  EXPECT_NEAR(swing_height(1.75 * kPi, h), 0.5 * h, 1e-12);
+  EXPECT_NEAR(swing_height(2.0 * kPi - 1e-9, h), 0.0, 1e-6);
+  // t = 0.25: h (-2/64 + 3/16) = 0.15625 h.
+  EXPECT_NEAR(swing_height(1.125 * kPi, h), 0.15625 * h, 1e-12);
+}
+
+TEST(GaitController, TrotPhasesAdvanceAtTheStrideFrequency) {
+  const Config cfg = testing::paper_config();
+  GaitController g(cfg.quadruped, cfg.gait);
+  // Trot: diagonal pairs LF/RH and RF/LH share a phase, half a cycle apart.
+  EXPECT_DOUBLE_EQ(g.phases()[kLF], 0.0);
+  EXPECT_DOUBLE_EQ(g.phases()[kRH], 0.0);
+  EXPECT_NEAR(g.phases()[kRF], kPi, 1e-12);
+  EXPECT_NEAR(g.phases()[kLH], kPi, 1e-12);
+  // 0.1 s at f_0: 0.1 f_0 of a cycle (0.25 at 2.5 Hz).
+  for (int k = 0; k < 20; ++k) g.advance(0.005, RobotState{});
+  const double cycle = 0.1 * cfg.gait.frequency;
+  EXPECT_NEAR(g.phases()[kLF], 2 * kPi * cycle, 1e-9);
+  EXPECT_NEAR(g.phases()[kRF], kPi + 2 * kPi * cycle, 1e-9);
+  // Policy frequency offsets: +1 -> f0 + frequency_scale, -1 -> f0 - scale (not below zero).
+  float a[LocomotionLayout::kActionDim] = {};
+  a[LocomotionLayout::kFrequency + kLF] = 1.0f;
+  a[LocomotionLayout::kFrequency + kRF] = -1.0f;
+  a[LocomotionLayout::kFrequency + kLH] = -5.0f;  // clamped to -1
+  g.apply_action(a);
+  EXPECT_NEAR(g.frequencies()[kLF], cfg.gait.frequency + cfg.gait.frequency_scale, 1e-6);
+  EXPECT_NEAR(g.frequencies()[kRF], std::max(0.0, cfg.gait.frequency - cfg.gait.frequency_scale), 1e-6);
+  EXPECT_NEAR(g.frequencies()[kLH], g.frequencies()[kRF], 1e-9);
+}
+
+TEST(GaitController, StanceFootSweepsBackAtTheCommandedVelocity) {
+  const Config cfg = testing::paper_config();
+  GaitController g(cfg.quadruped, cfg.gait);
+  g.set_command({0.6, 0.0, 0.0});
+  const double t_stance = 0.5 / cfg.gait.frequency;
+  const double step = cfg.gait.step_gain * 0.6 * t_stance;
+  // Touch-down half a step ahead, lift-off half a step behind, on the ground throughout.
+  const Eigen::Vector3d nominal = nominal_foot(cfg.quadruped, kLF);
+  EXPECT_NEAR(g.foot_target(kLF, 0.0).x() - nominal.x(), 0.5 * step, 1e-12);
+  EXPECT_NEAR(g.foot_target(kLF, 0.5 * kPi).x() - nominal.x(), 0.0, 1e-12);
+  EXPECT_NEAR(g.foot_target(kLF, kPi - 1e-12).x() - nominal.x(), -0.5 * step, 1e-9);
+  EXPECT_NEAR(g.foot_target(kLF, 0.5 * kPi).z(), nominal.z(), 1e-12);
+  // Mid-swing: back over the nominal point at the apex.
+  EXPECT_NEAR(g.foot_target(kLF, 1.5 * kPi).x() - nominal.x(), 0.0, 1e-12);
+  EXPECT_NEAR(g.foot_target(kLF, 1.5 * kPi).z() - nominal.z(), cfg.gait.swing_height, 1e-12);
+  // A yaw command moves the left front foot (ahead and left of the centre) toward -x... and +y: w x r.
+  g.set_command({0.0, 0.0, 1.0});
+  const double ny = cfg.quadruped.hip_y + cfg.quadruped.hip_offset;
+  EXPECT_NEAR(g.foot_target(kLF, 0.0).x() - nominal.x(), 0.5 * t_stance * (-ny), 1e-12);
+  EXPECT_NEAR(g.foot_target(kLF, 0.0).y() - nominal.y(), 0.5 * t_stance * cfg.quadruped.hip_x, 1e-12);
+}
+
+/// A locomotion-task world with its robot at the nominal stance.
+struct Standing {
+  Config cfg = testing::paper_config();
+  std::shared_ptr<const mjModel> model =
+      compile_mjcf_model(locomotion_task_mjcf(cfg.quadruped, cfg.system, cfg.locomotion_task.physics_dt, 0.0));
+  mjData* d = mj_makeData(model.get());
+  RobotIndex robot = RobotIndex::find(model.get(), "r1_", "base1");
+  GaitController gait{cfg.quadruped, cfg.gait};
+  Standing() {
+    place_robot(model.get(), d, robot, 0.0, 0.0, cfg.quadruped.stand_height, 0.3, gait.nominal());
+    mj_forward(model.get(), d);
+  }
+  ~Standing() { mj_deleteData(d); }
+  /// `seconds` of PD on the nominal joint angles (no gait).
+  void hold(double seconds) {
+    std::array<double, kNumJoints> tau{};
+    const int n = static_cast<int>(std::lround(seconds / model->opt.timestep));
+    for (int k = 0; k < n; ++k) {
+      RobotState s = read_robot_state(model.get(), d, robot);
+      for (int j = 0; j < kNumJoints; ++j)
+        tau[j] = std::clamp(cfg.quadruped.kp * (gait.nominal()[j] - s.q[j]) - cfg.quadruped.kd * s.qd[j],
+                            -cfg.quadruped.torque_limit, cfg.quadruped.torque_limit);
+      for (int j = 0; j < kNumJoints; ++j) d->ctrl[robot.actuator[j]] = tau[j];
+      mj_step(model.get(), d);
+    }
+  }
+};
+
+TEST(Quadruped, ModelCompilesWithTheStatedMass) {
+  Standing s;
+  double mass = 0.0;
+  for (int b = 0; b < s.model->nbody; ++b) mass += s.model->body_mass[b];
+  // 30 torso + 1 mount + 4 x (2.0 + 1.6 + 0.5): 47.4 kg, ANYmal-class.
+  EXPECT_NEAR(mass, 47.4, 1e-6);
+  EXPECT_EQ(s.model->nu, kNumJoints);
+  EXPECT_EQ(s.model->nv, 6 + kNumJoints);
+}
+
+TEST(Quadruped, StandsStillUnderPdAtTheNominalPose) {
+  Standing s;
+  s.hold(3.0);
+  const RobotState st = read_robot_state(s.model.get(), s.d, s.robot);
+  // Settles a few cm below the nominal height under its weight (PD sag), level, at rest where it stood (up to
+  // the creep of MuJoCo's soft contacts under the legs' shear: ~1 cm/s).
+  EXPECT_NEAR(st.height, s.cfg.quadruped.stand_height, 0.05);
+  EXPECT_GT(-st.gravity_in_base.z(), std::cos(0.02));
+  EXPECT_LT(st.v_base_in_base.norm(), 0.03);
+  EXPECT_LT(std::hypot(s.d->qpos[s.robot.free_qpos], s.d->qpos[s.robot.free_qpos + 1]), 0.1);
+  EXPECT_NEAR(st.yaw, 0.3, 0.01);
+}
+
+}  // namespace
+}  // namespace tandem
