@@ -192,7 +192,8 @@ std::string git_commit() {
 }
 
 int run_train(const std::string& config_path, const std::string& out_dir, bool resume, int iterations,
-              const std::string& method, const std::string& task, const std::string& command) {
+              const std::string& method, const std::string& task, const std::string& init_from,
+              const std::string& command) {
   const Config cfg = load_config(config_path);
   std::signal(SIGINT, on_sigint);
   TrainOptions opt;
@@ -201,10 +202,11 @@ int run_train(const std::string& config_path, const std::string& out_dir, bool r
   opt.max_iterations = iterations;
   opt.method = method;
   opt.task = task;
+  opt.init_from = init_from;
   opt.stop = &g_stop;
   make_dir(out_dir);
   const json meta = {{"command", command}, {"commit", git_commit()}, {"config", config_path}, {"resume", resume},
-                     {"method", method}, {"task", task}};
+                     {"method", method}, {"task", task}, {"init", init_from}};
   write_text(fs::path(out_dir) / (resume ? "meta_resume.json" : "meta.json"), meta.dump(2) + "\n");
   const auto rows = train_policy(cfg, opt);
   if (!rows.empty())
@@ -540,6 +542,8 @@ int main(int argc, char** argv) {
   std::string train_task = "carry";
   train->add_option("--task", train_task, "carry (the high-level policy) or locomotion (the full-body robot's low level)")
       ->check(CLI::IsMember({"carry", "locomotion"}));
+  std::string train_init;
+  train->add_option("--init", train_init, "start from this checkpoint (fine-tuning; iterations count from 0)");
 
   auto* eval = app.add_subcommand("eval", "evaluate a policy on a scenario over seeded trials");
   std::string eval_method = "ppo", eval_policy, eval_scenario, eval_json_out;
@@ -641,7 +645,7 @@ int main(int argc, char** argv) {
     if (*rollout) return run_rollout_verb(config, rollout_scenario, rollout_out, rollout_seed, rollout_duration, snapshot_s,
                                            rollout_method, rollout_policy);
     if (*train) {
-      return run_train(config, train_out, train_resume, train_iterations, train_method, train_task, command_line(argc, argv));
+      return run_train(config, train_out, train_resume, train_iterations, train_method, train_task, train_init, command_line(argc, argv));
     }
     if (*eval && eval_method == "planner")
       return cli::run_eval_planner(config, eval_scenario, eval_planner, eval_trials, eval_seed, eval_json_out);

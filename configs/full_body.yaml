@@ -145,12 +145,12 @@ gait:                    # the foot-trajectory generator under the locomotion po
 locomotion_task:         # `tandem train --task locomotion`: one robot, flat ground, random commands
   physics_dt: 0.005      # s (200 Hz physics, 4 steps per policy step)
   episode_length_s: 20.0
-  command_resample_s: 5.0
+  command_resample_s: 1.0  # the high level changes commands at 20 Hz: a 5 s schedule (stage 1, iterations 1-260) left falls under it
   command_max: [1.0, 1.0, 1.0]  # |v_x|, |v_y| m/s, |w_z| rad/s of uniform commands (issue: covers +-0.8)
   zero_command_prob: 0.1 # chance a command is zero (standing)
   push_interval_s: 8.0   # a random base velocity kick this often
   push_velocity: 0.5     # largest horizontal kick, m/s
-  pull_force_max: 40.0   # largest constant horizontal pull at the mount (stands for the bar), N
+  pull_force_max: 80.0   # largest horizontal pull at the mount (stands for the bar), redrawn with each command, N (stage 1: 40)
   payload: 2.5           # mass at the mount: half the bar and the joint, kg
   friction_range: [0.6, 1.2]  # foot friction drawn per episode
   noise:                 # additive uniform observation noise half-widths (legged_gym's)

@@ -17,6 +17,8 @@ namespace tandem {
 
 namespace {
 
+constexpr int kFullBodyWarmupSteps = 5;  // decisions before the full-body reference is taken
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -42,19 +44,38 @@ double env_rate(const Config& cfg, std::shared_ptr<const EpisodeSource> source, 
 
 // Reference: the same worlds (model copies with the episode's boxes in their slots, data at the start
 // state), stepped bare with the actuator targets held constant, for as many mj_step calls as the env makes.
+// Full body: the worlds are taken after a few decisions of the env (robots walking, their last PD torques
+// held) and their positions and velocities are put back every decision, so that the robots neither fall nor
+// pile up contacts the env would not have; the copy of nq + nv numbers is inside the timing.
 double bare_rate(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const EnvBenchOptions& opt,
                  int decimation, const std::vector<float>& actions) {
   VecEnv venv(cfg, source, opt.envs, 1);
   venv.reset();
+  const bool full_body = venv.env(0).world().full_body();
+  if (full_body)
+    for (int s = 0; s < std::min(kFullBodyWarmupSteps, opt.steps); ++s) venv.step(actions.data() + static_cast<std::size_t>(opt.envs) * 6 * s);
   std::vector<mjData*> data;
+  std::vector<std::vector<mjtNum>> saved;
   for (int i = 0; i < opt.envs; ++i) {
-    data.push_back(mj_copyData(nullptr, venv.env(i).world().model(), venv.env(i).world().data()));
-    for (int k = 0; k < venv.env(i).world().model()->nu; ++k) data.back()->ctrl[k] = actions[6 * i + k % 6];
+    const mjModel* m = venv.env(i).world().model();
+    data.push_back(mj_copyData(nullptr, m, venv.env(i).world().data()));
+    if (!full_body)
+      for (int k = 0; k < m->nu; ++k) data.back()->ctrl[k] = actions[6 * i + k % 6];
+    std::vector<mjtNum> state(data.back()->qpos, data.back()->qpos + m->nq);
+    state.insert(state.end(), data.back()->qvel, data.back()->qvel + m->nv);
+    saved.push_back(std::move(state));
   }
   const int n = opt.steps * decimation;
   const auto t0 = std::chrono::steady_clock::now();
   for (int s = 0; s < n; ++s)
-    for (int i = 0; i < opt.envs; ++i) mj_step(venv.env(i).world().model(), data[i]);
+    for (int i = 0; i < opt.envs; ++i) {
+      const mjModel* m = venv.env(i).world().model();
+      if (full_body && s % decimation == 0) {
+        mju_copy(data[i]->qpos, saved[i].data(), m->nq);
+        mju_copy(data[i]->qvel, saved[i].data() + m->nq, m->nv);
+      }
+      mj_step(m, data[i]);
+    }
   const double rate = static_cast<double>(n) * opt.envs / seconds_since(t0);
   for (mjData* d : data) mj_deleteData(d);
   return rate;

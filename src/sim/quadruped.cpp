@@ -208,7 +208,8 @@ void place_robot(const mjModel* /*m*/, mjData* d, const RobotIndex& robot, doubl
 RobotState read_robot_state(const mjModel* m, const mjData* d, const RobotIndex& idx) {
   RobotState s;
   mjtNum vel[6];
-  mj_objectVelocity(m, d, mjOBJ_BODY, idx.base_body, vel, /*flg_local=*/1);
+  // mjOBJ_XBODY: the body frame (origin, axes); mjOBJ_BODY would give the inertial frame (CoM, principal axes).
+  mj_objectVelocity(m, d, mjOBJ_XBODY, idx.base_body, vel, /*flg_local=*/1);
   s.w_base_in_base = {vel[0], vel[1], vel[2]};
   s.v_base_in_base = {vel[3], vel[4], vel[5]};
   const mjtNum* R = d->xmat + 9 * idx.base_body;  // base to world, row-major

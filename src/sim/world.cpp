@@ -366,7 +366,7 @@ SE2 World::base_pose(int i) const {
 Twist2 World::base_twist_in_world(int i) const {
   if (full_body_) {
     mjtNum v[6];
-    mj_objectVelocity(m_, d_, mjOBJ_BODY, body_base_[i], v, /*flg_local=*/0);
+    mj_objectVelocity(m_, d_, mjOBJ_XBODY, body_base_[i], v, /*flg_local=*/0);  // at the body origin
     return {v[3], v[4], v[2]};
   }
   return {d_->qvel[dof_base_[i][0]], d_->qvel[dof_base_[i][1]], d_->qvel[dof_base_[i][2]]};

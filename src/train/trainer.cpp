@@ -247,6 +247,7 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) throw UserError(fmt::format("cannot create {}: {}", out.string(), ec.message()));
+  if (opt.resume && !opt.init_from.empty()) throw UserError("--resume and --init exclude each other");
   if (opt.resume && !fs::exists(out / kLatest))
     throw UserError(fmt::format("--resume: no checkpoint {} to resume from", (out / kLatest).string()));
 
@@ -272,6 +273,8 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
   if (opt.resume) {
     it0 = ppo.load((out / kLatest).string());
     task->load_extra(out);
+  } else if (!opt.init_from.empty()) {
+    ppo.load(opt.init_from);
   }
   {
     std::string header;

@@ -41,6 +41,9 @@ struct TrainOptions {
   /// "carry": the high-level task on the curriculum; "locomotion": the full-body robot's locomotion policy
   /// (locomotion_task section; checkpoints also write the frozen actor, model_N.mlp and latest.mlp).
   std::string task = "carry";
+  /// Non-empty: start from this checkpoint's policy, normalisers and optimiser (fine-tuning, e.g. the
+  /// reduced-order policy on the full-body world); the run counts its iterations from 0. Not with resume.
+  std::string init_from;
 };
 
 /// The locomotion policy: LocomotionLayout's observation and action, actions in [-1, 1].

@@ -148,6 +148,18 @@ if(NOT planner_json MATCHES "\"frequency_hz\"")
 endif()
 run_tandem(bench_planner_bad_samples 2 ARGS bench planner --samples 0 STDERR "--samples")
 
+# ---- full-body robots ---------------------------------------------------------------------------------------
+run_tandem(train_unknown_task 2 ARGS train --task dance --out "${TMP}/never_trained" STDERR "--task")
+run_tandem(train_init_and_resume 2 ARGS train --init models/ppo_centralized.pt --resume --out "${TMP}/never_trained"
+           STDERR "--init")
+run_tandem(bench_locomotion_missing_policy 2 ARGS bench locomotion --policy "${TMP}/none.mlp" STDERR "none.mlp")
+run_tandem(sysid_missing_policy 2 ARGS sysid --policy "${TMP}/none.mlp" STDERR "none.mlp")
+run_tandem(bench_locomotion_carry_checkpoint 2 ARGS bench locomotion --policy models/ppo_centralized.pt
+           STDERR "not a frozen tandem policy")
+run_tandem(bench_locomotion 0 ARGS bench locomotion --fall-seconds 0 --json "${TMP}/loco.json" STDOUT "steady-state RMS")
+run_tandem(eval_full_body 0 ARGS --config configs/full_body.yaml eval --policy models/ppo_centralized.pt
+           --scenario configs/scenarios/empty.yaml --trials 1 --duration 5 STDOUT "success")
+
 # ---- a tiny benchmark --------------------------------------------------------------------------------------
 run_tandem(bench_env 0 ARGS bench env --envs 2 --steps 2 --memory-envs 0)
 run_tandem(bench_planner 0 ARGS bench planner --samples 100 --repeats 2)

@@ -157,3 +157,36 @@ TEST(Quadruped, StandsStillUnderPdAtTheNominalPose) {
 
 }  // namespace
 }  // namespace tandem
+
+namespace tandem {
+namespace {
+
+TEST(RobotState, VelocitiesAreThoseOfTheBaseFrameNotTheInertialFrame) {
+  const Config cfg = testing::paper_config();
+  const auto model = compile_mjcf_model(locomotion_task_mjcf(cfg.quadruped, cfg.system, 0.005, 2.5));
+  mjData* d = mj_makeData(model.get());
+  const RobotIndex robot = RobotIndex::find(model.get(), "r1_", "base1");
+  place_robot(model.get(), d, robot, 0.0, 0.0, 1.0, 0.7, nominal_joint_angles(cfg.quadruped));
+  // Free-joint velocity: linear (world frame, body origin) and angular (body frame).
+  double* v = d->qvel + robot.free_dof;
+  v[0] = 0.3;
+  v[1] = -0.2;
+  v[2] = 0.1;
+  v[3] = 0.0;
+  v[4] = 0.0;
+  v[5] = 0.5;
+  mj_forward(model.get(), d);
+  const RobotState s = read_robot_state(model.get(), d, robot);
+  // Base frame = world yawed by 0.7: v_base = R_z(-0.7) v_world.
+  const double c = std::cos(0.7), sn = std::sin(0.7);
+  EXPECT_NEAR(s.v_base_in_base.x(), c * 0.3 + sn * -0.2, 1e-9);
+  EXPECT_NEAR(s.v_base_in_base.y(), -sn * 0.3 + c * -0.2, 1e-9);
+  EXPECT_NEAR(s.v_base_in_base.z(), 0.1, 1e-9);
+  EXPECT_NEAR(s.w_base_in_base.z(), 0.5, 1e-9);
+  EXPECT_NEAR(s.yaw, 0.7, 1e-9);
+  EXPECT_NEAR(s.gravity_in_base.z(), -1.0, 1e-12);
+  mj_deleteData(d);
+}
+
+}  // namespace
+}  // namespace tandem
