@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <cmath>
 #include <filesystem>
 
 #include "bench/locomotion_bench.h"
@@ -117,7 +118,8 @@ int run_sysid(const std::string& config_path, const std::string& policy_path, co
   LocomotionBenchOptions opt;
   opt.fall_test_s = 0.0;
   const LocomotionBenchResult r = bench_locomotion(cfg, policy, opt);
-  const SysIdResult s = fit_reduced_order(r.steps, cfg.gait.policy_dt);
+  const int window = std::max(1, static_cast<int>(std::lround(1.0 / (cfg.gait.frequency * cfg.gait.policy_dt))));
+  const SysIdResult s = fit_reduced_order(r.steps, cfg.gait.policy_dt, window);
   const LocomotionConfig& now = cfg.locomotion;
   std::printf("%-16s %10s %10s\n", "parameter", "fitted", "config");
   std::printf("%-16s %10.3f %10.3f\n", "lag_tau_lin", s.lag_tau_lin, now.lag_tau_lin);
@@ -126,15 +128,20 @@ int run_sysid(const std::string& config_path, const std::string& policy_path, co
   std::printf("%-16s %10.3f %10.3f\n", "acc_limit_ang", s.acc_limit_ang, now.acc_limit_ang);
   std::printf("%-16s %10.3f %10.3f\n", "cmd_noise_lin", s.cmd_noise_lin, now.cmd_noise_lin);
   std::printf("%-16s %10.3f %10.3f\n", "cmd_noise_ang", s.cmd_noise_ang, now.cmd_noise_ang);
+  std::printf("responses averaged over one stride (%d policy steps = %.2f s) before fitting\n", window,
+              window * cfg.gait.policy_dt);
   std::printf("steady-state gain (measured / commanded): linear %.2f, angular %.2f; fit RMS %.3f m/s, %.3f rad/s\n",
               s.gain_lin, s.gain_ang, s.fit_rms_lin, s.fit_rms_ang);
+  std::printf("within-stride swing of the raw velocities (std): %.3f m/s, %.3f rad/s (not in the reduced-order model)\n",
+              s.stride_std_lin, s.stride_std_ang);
   std::printf("as YAML for locomotion: (configs/paper.yaml)\n  lag_tau_lin: %.2f\n  lag_tau_ang: %.2f\n  acc_limit_lin: "
               "%.1f\n  acc_limit_ang: %.1f\n  cmd_noise_lin: %.3f\n  cmd_noise_ang: %.3f\n",
               s.lag_tau_lin, s.lag_tau_ang, s.acc_limit_lin, s.acc_limit_ang, s.cmd_noise_lin, s.cmd_noise_ang);
   emit_json({{"lag_tau_lin", s.lag_tau_lin}, {"lag_tau_ang", s.lag_tau_ang}, {"acc_limit_lin", s.acc_limit_lin},
              {"acc_limit_ang", s.acc_limit_ang}, {"cmd_noise_lin", s.cmd_noise_lin}, {"cmd_noise_ang", s.cmd_noise_ang},
              {"gain_lin", s.gain_lin}, {"gain_ang", s.gain_ang}, {"fit_rms_lin", s.fit_rms_lin},
-             {"fit_rms_ang", s.fit_rms_ang}},
+             {"fit_rms_ang", s.fit_rms_ang}, {"stride_std_lin", s.stride_std_lin}, {"stride_std_ang", s.stride_std_ang},
+             {"smoothing_window", window}},
             json_out);
   return 0;
 }

@@ -141,19 +141,22 @@ int run_bench_env(const std::string& config_path, const std::string& scenario_pa
   std::fprintf(stderr, "bench env: %s, %d envs x %d steps, bare mj_step, then 1 and 2 worker threads, then %d envs "
                "for memory...\n", world.c_str(), opt.envs, opt.steps, opt.memory_envs);
   const EnvBenchResult r = bench_env(cfg, source, world, opt);
-  std::printf("reduced-order env on '%s' (%d envs, %d high-level steps, %d physics steps each; medians of %d)\n",
-              r.world.c_str(), r.envs, r.steps, r.decimation, r.repeats);
+  const bool full_body = cfg.locomotion.model == "full_body";
+  std::printf("%s env on '%s' (%d envs, %d high-level steps, %d physics steps each; medians of %d)\n",
+              full_body ? "full-body" : "reduced-order", r.world.c_str(), r.envs, r.steps, r.decimation, r.repeats);
   std::printf("  %-44s %12.0f /s\n", "bare mj_step, same worlds, 1 thread", r.bare_mj_steps_per_s);
   std::printf("  %-44s %12.0f /s\n", "env high-level steps, 1 thread", r.env_steps_per_s_1);
   std::printf("  %-44s %12.0f /s  (%.0f per core)\n", "env high-level steps, 2 threads", r.env_steps_per_s_2,
               r.env_steps_per_s_2 / 2.0);
   std::printf("  %-44s %12.2f x   (target <= 1.5)\n", "high-level step cost / its bare mj_steps", r.cost_ratio);
+  if (full_body)
+    std::printf("  %-44s %12.0f /s  (target >= 1,500 per core)\n", "full body: high-level steps per core", r.env_steps_per_s_2 / 2.0);
   std::printf("  %-44s %12.2f x\n", "scaling 1 -> 2 threads", r.scaling_2_threads);
   if (r.memory_envs > 0)
     std::printf("  %-44s %12.0f MiB (%.0f KiB per env)\n", fmt::format("peak memory with {} envs", r.memory_envs).c_str(),
                 r.peak_rss_mib, r.rss_per_env_kib);
   if (!json_out.empty()) {
-    const json j = {{"world", r.world}, {"envs", r.envs}, {"steps", r.steps}, {"decimation", r.decimation}, {"repeats", r.repeats},
+    const json j = {{"world", r.world}, {"locomotion", cfg.locomotion.model}, {"envs", r.envs}, {"steps", r.steps}, {"decimation", r.decimation}, {"repeats", r.repeats},
                     {"bare_mj_steps_per_s", r.bare_mj_steps_per_s}, {"env_steps_per_s_1_thread", r.env_steps_per_s_1},
                     {"env_steps_per_s_2_threads", r.env_steps_per_s_2},
                     {"env_steps_per_s_per_core", r.env_steps_per_s_2 / 2.0}, {"cost_ratio", r.cost_ratio},

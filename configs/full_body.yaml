@@ -92,16 +92,16 @@ sim:
 locomotion:
   model: full_body       # FULL BODY: two legged robots and the bar (paper.yaml: reduced_order)
   policy: models/locomotion.mlp  # full_body: the frozen locomotion actor (`tandem train --task locomotion` writes it)
-  lag_tau_lin: 0.3       # first-order lag of the tracked linear command (measured trot: ~0.3 s)
-  lag_tau_ang: 0.3       # first-order lag of the tracked yaw-rate command
-  acc_limit_lin: 2.0     # limit on the tracked command's rate of change, m/s^2
-  acc_limit_ang: 3.0     # rad/s^2
+  lag_tau_lin: 0.07      # first-order lag of the tracked linear command (`tandem sysid` on the full-body robot; was 0.3)
+  lag_tau_ang: 0.01      # first-order lag of the tracked yaw-rate command (sysid; was 0.3)
+  acc_limit_lin: 1.0     # limit on the tracked command's rate of change, m/s^2 (sysid; was 2.0)
+  acc_limit_ang: 1.0     # rad/s^2 (sysid; was 3.0)
   kv_lin: 1500.0         # velocity-tracking gain, N/(m/s)
   kv_ang: 150.0          # N m/(rad/s)
   force_limit: 300.0     # largest planar force a robot applies, N
   torque_limit: 120.0    # largest yaw torque, N m
-  cmd_noise_lin: 0.03    # std of tracking noise, redrawn every high-level step, m/s
-  cmd_noise_ang: 0.03    # rad/s
+  cmd_noise_lin: 0.021   # std of tracking noise, redrawn every high-level step, m/s (sysid; was 0.03)
+  cmd_noise_ang: 0.023   # rad/s (sysid; was 0.03)
 
 
 quadruped:               # the full-body robot (ours, ANYmal-class; README "Full-body robots"); 47 kg in all

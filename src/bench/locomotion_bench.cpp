@@ -179,16 +179,41 @@ LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const 
   return r;
 }
 
-SysIdResult fit_reduced_order(const std::vector<StepResponse>& steps, double dt) {
+std::vector<double> centred_moving_average(const std::vector<double>& x, int window) {
+  const int n = static_cast<int>(x.size()), h = std::max(window, 1) / 2;
+  std::vector<double> y(x.size());
+  for (int i = 0; i < n; ++i) {
+    const int a = std::max(0, i - h), b = std::min(n - 1, i + h);
+    double s = 0.0;
+    for (int k = a; k <= b; ++k) s += x[k];
+    y[i] = s / (b - a + 1);
+  }
+  return y;
+}
+
+SysIdResult fit_reduced_order(const std::vector<StepResponse>& raw_steps, double dt, int window) {
   SysIdResult out;
+  std::vector<StepResponse> steps = raw_steps;
+  for (StepResponse& s : steps) s.measured = centred_moving_average(s.measured, window);
   for (const bool angular : {false, true}) {
-    double gain_sum = 0.0, noise_sq = 0.0, resid_sq = 0.0;
+    double gain_sum = 0.0, noise_sq = 0.0, resid_sq = 0.0, stride_sq = 0.0;
     int gain_n = 0, noise_n = 0, resid_n = 0;
     std::vector<double> acc;
     std::vector<const StepResponse*> mine;
-    for (const StepResponse& s : steps)
-      if ((s.axis == "w_z") == angular && !s.t.empty()) mine.push_back(&s);
+    for (std::size_t k = 0; k < steps.size(); ++k) {
+      const StepResponse& s = steps[k];
+      if ((s.axis == "w_z") != angular || s.t.empty()) continue;
+      mine.push_back(&s);
+      double mean = 0.0;
+      int n = 0;
+      for (std::size_t i = 0; i < s.t.size(); ++i)
+        if (s.t[i] > 0.5 * s.t.back()) mean += raw_steps[k].measured[i], ++n;
+      mean /= std::max(n, 1);
+      for (std::size_t i = 0; i < s.t.size(); ++i)
+        if (s.t[i] > 0.5 * s.t.back()) stride_sq += std::pow(raw_steps[k].measured[i] - mean, 2) / std::max(n, 1);
+    }
     if (mine.empty()) continue;
+    (angular ? out.stride_std_ang : out.stride_std_lin) = std::sqrt(stride_sq / mine.size());
     // Steady-state gain and noise from each response's second half after the step.
     for (const StepResponse* s : mine) {
       std::vector<double> tail;

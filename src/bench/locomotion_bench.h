@@ -68,12 +68,18 @@ struct SysIdResult {
   double acc_limit_lin = 0.0, acc_limit_ang = 0.0;   ///< 95th percentile of |dv/dt| during the steps
   double cmd_noise_lin = 0.0, cmd_noise_ang = 0.0;   ///< std of the steady-state deviation from the mean
   double gain_lin = 0.0, gain_ang = 0.0;             ///< steady-state measured / commanded
-  double fit_rms_lin = 0.0, fit_rms_ang = 0.0;       ///< RMS residual of the fitted responses
+  double fit_rms_lin = 0.0, fit_rms_ang = 0.0;       ///< RMS residual of the fitted (averaged) responses
+  double stride_std_lin = 0.0, stride_std_ang = 0.0; ///< std of the raw second halves: the within-stride swing
 };
 
-/// Fits lag_step's model (lag, rate limit, noise) to step responses of `tandem bench locomotion`: the time
-/// constant by least squares over a grid (with the measured steady-state gain), the rate limit as the 95th
-/// percentile of the measured acceleration, the noise as the std of the second half of each response.
-SysIdResult fit_reduced_order(const std::vector<StepResponse>& steps, double dt);
+/// Fits lag_step's model (lag, rate limit, noise) to step responses of `tandem bench locomotion`, each first
+/// averaged over a centred window of `window` samples (one gait cycle: the trot makes the base velocity swing
+/// within every stride, which the reduced-order model does not have): the time constant by least squares over a
+/// grid (with the measured steady-state gain), the rate limit as the 95th percentile of the averaged
+/// acceleration, the noise as the std of the averaged second half of each response.
+SysIdResult fit_reduced_order(const std::vector<StepResponse>& steps, double dt, int window);
+
+/// Centred moving average over `window` samples (shorter at the ends).
+std::vector<double> centred_moving_average(const std::vector<double>& x, int window);
 
 }  // namespace tandem

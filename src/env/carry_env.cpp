@@ -199,7 +199,7 @@ StepResult CarryEnv::step(const float* action, float* obs) {
     world_->step();
     const auto f = world_->contact_forces();
     for (int b = 0; b < 3; ++b) contact_force_[b] = std::max(contact_force_[b], f[b]);
-    if (!world_->full_body() || k + 1 == decimation_) bar_force_ = std::max(bar_force_, world_->bar_constraint_force());
+    if (!world_->full_body()) bar_force_ = std::max(bar_force_, world_->bar_constraint_force());
   }
   if (world_->diverged()) {
     ++diverged_resets_;

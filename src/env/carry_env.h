@@ -86,8 +86,9 @@ class CarryEnv {
   int diverged_resets() const { return diverged_resets_; }
   /// Obstacles in range of the system that found no free box slot (raise sim.box_slots if non-zero).
   int slot_overflows() const { return slot_overflows_; }
-  /// Largest force the bar's closing joint transmitted during the last step [N] (diagnostics).
-  double bar_constraint_force() const { return bar_force_; }
+  /// Largest force the bar's closing joint transmitted during the last step [N] (diagnostics); full body: the
+  /// force at the end of the step, computed when asked (one extra RNE pass).
+  double bar_constraint_force() const { return world_->full_body() ? world_->bar_constraint_force() : bar_force_; }
   /// Contact force on base1, base2, bar during the last step (max over physics steps) [N].
   const std::array<double, 3>& contact_forces() const { return contact_force_; }
   /// Distance to the nearest obstacle of base1, base2 and the object at the last step [m].

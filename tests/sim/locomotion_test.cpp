@@ -22,6 +22,8 @@ TEST(LagStep, FirstOrderWithRateLimit) {
 TEST(ReducedOrderModel, StepResponseHasTheConfiguredLag) {
   Config cfg = testing::paper_config();
   cfg.locomotion.cmd_noise_lin = cfg.locomotion.cmd_noise_ang = 0.0;
+  cfg.locomotion.lag_tau_lin = cfg.locomotion.lag_tau_ang = 0.3;  // the model under test, not the defaults
+  cfg.locomotion.acc_limit_lin = 2.0;
   const WorldSpec spec = WorldSpec::from_config(cfg);
   World w(compile_world_model(spec), spec);
   w.reset(SE2{0.0, 0.0, 0.5}, 0.0, 0.0);
