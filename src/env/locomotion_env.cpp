@@ -223,48 +223,18 @@ void LocomotionEnv::finish(bool fell, float* obs, StepResult& r) {
   observe(obs);
 }
 
-LocomotionVecEnv::LocomotionVecEnv(const Config& cfg, int num_envs, int num_threads) : pool_(num_threads) {
+namespace {
+std::vector<std::unique_ptr<LocomotionEnv>> make_locomotion_envs(const Config& cfg, int num_envs) {
   TANDEM_CHECK(num_envs >= 1, "a LocomotionVecEnv needs at least one env");
   const auto prototype = compile_mjcf_model(
       locomotion_task_mjcf(cfg.quadruped, cfg.system, cfg.locomotion_task.physics_dt, cfg.locomotion_task.payload));
-  for (int i = 0; i < num_envs; ++i) envs_.push_back(std::make_unique<LocomotionEnv>(cfg, prototype, i, cfg.seed));
-  obs_.assign(static_cast<std::size_t>(num_envs) * obs_dim(), 0.0f);
-  rewards_.assign(num_envs, 0.0f);
-  dones_.assign(num_envs, 0);
-  time_outs_.assign(num_envs, 0);
+  std::vector<std::unique_ptr<LocomotionEnv>> envs;
+  for (int i = 0; i < num_envs; ++i) envs.push_back(std::make_unique<LocomotionEnv>(cfg, prototype, i, cfg.seed));
+  return envs;
 }
+}  // namespace
 
-void LocomotionVecEnv::reset() {
-  pool_.run(num_envs(), [this](int b, int e) {
-    for (int i = b; i < e; ++i) envs_[i]->reset(obs_.data() + static_cast<std::size_t>(i) * obs_dim());
-  });
-}
-
-void LocomotionVecEnv::step(const float* actions) {
-  pool_.run(num_envs(), [this, actions](int b, int e) {
-    for (int i = b; i < e; ++i) {
-      const StepResult r = envs_[i]->step(actions + static_cast<std::size_t>(i) * action_dim(),
-                                          obs_.data() + static_cast<std::size_t>(i) * obs_dim());
-      rewards_[i] = static_cast<float>(r.reward);
-      dones_[i] = r.done();
-      time_outs_[i] = r.time_out;
-    }
-  });
-  for (int i = 0; i < num_envs(); ++i)
-    if (dones_[i])
-      if (auto log = envs_[i]->take_finished_episode()) logs_.push_back(std::move(*log));
-}
-
-std::vector<LocomotionEpisode> LocomotionVecEnv::drain_episode_logs() {
-  std::vector<LocomotionEpisode> out;
-  out.swap(logs_);
-  return out;
-}
-
-int LocomotionVecEnv::diverged_resets() const {
-  int n = 0;
-  for (const auto& e : envs_) n += e->diverged_resets();
-  return n;
-}
+LocomotionVecEnv::LocomotionVecEnv(const Config& cfg, int num_envs, int num_threads)
+    : BatchedEnv(make_locomotion_envs(cfg, num_envs), LocomotionLayout::kActionDim, num_threads) {}
 
 }  // namespace tandem

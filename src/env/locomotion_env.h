@@ -57,6 +57,7 @@ class LocomotionEnv {
   const GaitController& controller() const { return gait_; }
   double episode_time() const { return steps_ * policy_dt_; }
   int diverged_resets() const { return diverged_resets_; }
+  static constexpr int obs_dim() { return LocomotionLayout::kObsDim; }
   const mjModel* model() const { return m_; }
   const mjData* data() const { return d_; }
 
@@ -91,29 +92,10 @@ class LocomotionEnv {
 };
 
 /// N locomotion envs stepped by a worker pool, with flat buffers for the learner.
-class LocomotionVecEnv {
+class LocomotionVecEnv : public BatchedEnv<LocomotionEnv, LocomotionEpisode> {
  public:
   LocomotionVecEnv(const Config& cfg, int num_envs, int num_threads);
-  int num_envs() const { return static_cast<int>(envs_.size()); }
-  static constexpr int obs_dim() { return LocomotionLayout::kObsDim; }
   static constexpr int action_dim() { return LocomotionLayout::kActionDim; }
-  int num_threads() const { return pool_.size(); }
-  void reset();
-  void step(const float* actions);
-  const float* observations() const { return obs_.data(); }
-  const float* rewards() const { return rewards_.data(); }
-  const std::uint8_t* dones() const { return dones_.data(); }
-  const std::uint8_t* time_outs() const { return time_outs_.data(); }
-  std::vector<LocomotionEpisode> drain_episode_logs();
-  int diverged_resets() const;
-  LocomotionEnv& env(int i) { return *envs_[i]; }
-
- private:
-  std::vector<std::unique_ptr<LocomotionEnv>> envs_;
-  WorkerPool pool_;
-  std::vector<float> obs_, rewards_;
-  std::vector<std::uint8_t> dones_, time_outs_;
-  std::vector<LocomotionEpisode> logs_;
 };
 
 }  // namespace tandem

@@ -68,44 +68,19 @@ void WorkerPool::run(int n, const std::function<void(int, int)>& fn) {
   done_cv_.wait(lock, [&] { return pending_ == 0; });
 }
 
-VecEnv::VecEnv(const Config& cfg, std::shared_ptr<const EpisodeSource> source, int num_envs, int num_threads)
-    : source_(std::move(source)), pool_(num_threads) {
+namespace {
+std::vector<std::unique_ptr<CarryEnv>> make_carry_envs(const Config& cfg, const std::shared_ptr<const EpisodeSource>& source,
+                                                       int num_envs) {
   TANDEM_CHECK(num_envs >= 1, "a VecEnv needs at least one env");
-  const auto prototype = compile_world_model(source_->world_spec(cfg));
-  for (int i = 0; i < num_envs; ++i) envs_.push_back(std::make_unique<CarryEnv>(cfg, source_, prototype, i, cfg.seed));
-  obs_dim_ = envs_[0]->obs_dim();
-  obs_.assign(static_cast<std::size_t>(num_envs) * obs_dim_, 0.0f);
-  rewards_.assign(num_envs, 0.0f);
-  dones_.assign(num_envs, 0);
-  time_outs_.assign(num_envs, 0);
+  const auto prototype = compile_world_model(source->world_spec(cfg));
+  std::vector<std::unique_ptr<CarryEnv>> envs;
+  for (int i = 0; i < num_envs; ++i) envs.push_back(std::make_unique<CarryEnv>(cfg, source, prototype, i, cfg.seed));
+  return envs;
 }
+}  // namespace
 
-void VecEnv::reset() {
-  pool_.run(num_envs(), [this](int b, int e) {
-    for (int i = b; i < e; ++i) envs_[i]->reset(obs_.data() + static_cast<std::size_t>(i) * obs_dim_);
-  });
-}
-
-void VecEnv::step(const float* actions) {
-  pool_.run(num_envs(), [this, actions](int b, int e) {
-    for (int i = b; i < e; ++i) {
-      const StepResult r = envs_[i]->step(actions + static_cast<std::size_t>(i) * action_dim(),
-                                          obs_.data() + static_cast<std::size_t>(i) * obs_dim_);
-      rewards_[i] = static_cast<float>(r.reward);
-      dones_[i] = r.done();
-      time_outs_[i] = r.time_out;
-    }
-  });
-  for (int i = 0; i < num_envs(); ++i)
-    if (dones_[i])
-      if (auto log = envs_[i]->take_finished_episode()) logs_.push_back(std::move(*log));
-}
-
-std::vector<EpisodeLog> VecEnv::drain_episode_logs() {
-  std::vector<EpisodeLog> out;
-  out.swap(logs_);
-  return out;
-}
+VecEnv::VecEnv(const Config& cfg, std::shared_ptr<const EpisodeSource> source, int num_envs, int num_threads)
+    : BatchedEnv(make_carry_envs(cfg, source, num_envs), ObsLayout::kActionDim, num_threads), source_(std::move(source)) {}
 
 double VecEnv::mean_level() const {
   double s = 0.0;
@@ -116,12 +91,6 @@ double VecEnv::mean_level() const {
 int VecEnv::invalid_action_resets() const {
   int s = 0;
   for (const auto& e : envs_) s += e->invalid_action_resets();
-  return s;
-}
-
-int VecEnv::diverged_resets() const {
-  int s = 0;
-  for (const auto& e : envs_) s += e->diverged_resets();
   return s;
 }
 

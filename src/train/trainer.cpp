@@ -145,11 +145,10 @@ class TrainTask {
   virtual void load_extra(const fs::path& out) = 0;
 };
 
-/// The carrying task on the curriculum (PPO or MAPPO).
-class CarryTask final : public TrainTask {
+/// The TrainTask verbs every batched env answers the same way.
+template <class V>
+class BatchedTask : public TrainTask {
  public:
-  CarryTask(const Config& cfg)
-      : source_(std::make_shared<const CurriculumSource>(cfg, cfg.seed)), venv_(cfg, source_, cfg.num_envs, cfg.num_threads) {}
   int num_envs() const override { return venv_.num_envs(); }
   int num_threads() const override { return venv_.num_threads(); }
   void reset() override { venv_.reset(); }
@@ -158,6 +157,20 @@ class CarryTask final : public TrainTask {
   const float* rewards() const override { return venv_.rewards(); }
   const std::uint8_t* dones() const override { return venv_.dones(); }
   const std::uint8_t* time_outs() const override { return venv_.time_outs(); }
+  int diverged_resets() const override { return venv_.diverged_resets(); }
+
+ protected:
+  template <class... Args>
+  explicit BatchedTask(Args&&... args) : venv_(std::forward<Args>(args)...) {}
+  V venv_;
+};
+
+/// The carrying task on the curriculum (PPO or MAPPO).
+class CarryTask final : public BatchedTask<VecEnv> {
+ public:
+  CarryTask(const Config& cfg, std::shared_ptr<const CurriculumSource> source)
+      : BatchedTask(cfg, source, cfg.num_envs, cfg.num_threads), source_(std::move(source)),
+        hl_dt_(1.0 / cfg.sim.hl_rate_hz) {}
   std::vector<TaskEpisode> drain() override {
     std::vector<TaskEpisode> out;
     for (const EpisodeLog& e : venv_.drain_episode_logs())
@@ -166,10 +179,9 @@ class CarryTask final : public TrainTask {
   }
   double mean_level() const override { return venv_.mean_level(); }
   int invalid_action_resets() const override { return venv_.invalid_action_resets(); }
-  int diverged_resets() const override { return venv_.diverged_resets(); }
   std::vector<std::string> term_names() const override {
     std::vector<std::string> n;
-    for (const RewardTerm& t : const_cast<VecEnv&>(venv_).env(0).reward_terms()) n.push_back(t.name);
+    for (const RewardTerm& t : venv_.env(0).reward_terms()) n.push_back(t.name);
     return n;
   }
   void save_extra(const fs::path& out, const Ppo&, int) const override {
@@ -182,26 +194,16 @@ class CarryTask final : public TrainTask {
     for (int i = 0, l; i < venv_.num_envs() && (lv >> l); ++i)
       if (l >= 0 && l < source_->num_levels()) venv_.env(i).set_level(l);
   }
-  void set_hl_dt(double dt) { hl_dt_ = dt; }
 
  private:
   std::shared_ptr<const CurriculumSource> source_;
-  VecEnv venv_;
-  double hl_dt_ = 0.05;
+  double hl_dt_;
 };
 
 /// The locomotion task; "success" is an episode that ends without a fall.
-class LocomotionTask final : public TrainTask {
+class LocomotionTask final : public BatchedTask<LocomotionVecEnv> {
  public:
-  LocomotionTask(const Config& cfg) : venv_(cfg, cfg.locomotion_task.num_envs, cfg.num_threads) {}
-  int num_envs() const override { return venv_.num_envs(); }
-  int num_threads() const override { return venv_.num_threads(); }
-  void reset() override { venv_.reset(); }
-  void step(const float* a) override { venv_.step(a); }
-  const float* observations() const override { return venv_.observations(); }
-  const float* rewards() const override { return venv_.rewards(); }
-  const std::uint8_t* dones() const override { return venv_.dones(); }
-  const std::uint8_t* time_outs() const override { return venv_.time_outs(); }
+  explicit LocomotionTask(const Config& cfg) : BatchedTask(cfg, cfg.locomotion_task.num_envs, cfg.num_threads) {}
   std::vector<TaskEpisode> drain() override {
     std::vector<TaskEpisode> out;
     for (const LocomotionEpisode& e : venv_.drain_episode_logs()) out.push_back({e.episode_return, e.length_s, !e.fell, e.term_sums});
@@ -209,7 +211,6 @@ class LocomotionTask final : public TrainTask {
   }
   double mean_level() const override { return 0.0; }
   int invalid_action_resets() const override { return 0; }
-  int diverged_resets() const override { return venv_.diverged_resets(); }
   std::vector<std::string> term_names() const override { return locomotion_term_names(); }
   void save_extra(const fs::path& out, const Ppo& ppo, int iteration) const override {
     const MlpPolicy frozen = ppo.export_actor();
@@ -217,9 +218,6 @@ class LocomotionTask final : public TrainTask {
     frozen.save((out / "latest.mlp").string());
   }
   void load_extra(const fs::path&) override {}
-
- private:
-  mutable LocomotionVecEnv venv_;
 };
 
 }  // namespace
@@ -260,9 +258,7 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
     spec = locomotion_policy_spec();
     pc = cfg.locomotion_task.ppo;
   } else {
-    auto carry = std::make_unique<CarryTask>(cfg);
-    carry->set_hl_dt(1.0 / cfg.sim.hl_rate_hz);
-    task = std::move(carry);
+    task = std::make_unique<CarryTask>(cfg, std::make_shared<const CurriculumSource>(cfg, cfg.seed));
     spec = carry_policy_spec(cfg, opt.method);
     pc = carry_ppo_config(cfg, opt.method);
   }
