@@ -97,7 +97,7 @@ int run_bench_locomotion(const std::string& config_path, const std::string& poli
                         {fmt::format("cmd{}", k), fmt::format("meas{}", k)},
                         {"command", "measured (base frame)"}});
     draw_series_figure(table, "t", "time since the step [s]", panels,
-                       fmt::format("{}: step responses of the full-body robot (m/s, rad/s)", policy_path.empty() ? cfg.locomotion.policy : policy_path),
+                       "step responses of the full-body robot, base frame (blue: command, orange: measured)",
                        figure_out);
     std::printf("wrote %s\n", figure_out.c_str());
   }

@@ -92,6 +92,9 @@ sim:
 locomotion:
   model: full_body       # FULL BODY: two legged robots and the bar (paper.yaml: reduced_order)
   policy: models/locomotion.mlp  # full_body: the frozen locomotion actor (`tandem train --task locomotion` writes it)
+  command_filter_tau: 0.3        # full_body: first-order lag of the high level's commands before the locomotion policy, s
+  command_filter_acc_lin: 2.0    # full_body: and their rate limits, m/s^2 (the reduced-order model the policy was trained on)
+  command_filter_acc_ang: 3.0    # rad/s^2
   lag_tau_lin: 0.07      # first-order lag of the tracked linear command (`tandem sysid` on the full-body robot; was 0.3)
   lag_tau_ang: 0.01      # first-order lag of the tracked yaw-rate command (sysid; was 0.3)
   acc_limit_lin: 1.0     # limit on the tracked command's rate of change, m/s^2 (sysid; was 2.0)

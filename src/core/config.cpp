@@ -153,6 +153,9 @@ LocomotionConfig read_locomotion(const YamlMap& m) {
   LocomotionConfig c;
   c.model = m.text("model", {"reduced_order", "full_body"});
   c.policy = m.text("policy");
+  c.command_filter_tau = m.number("command_filter_tau", kNonNeg);
+  c.command_filter_acc_lin = m.number("command_filter_acc_lin", kPos);
+  c.command_filter_acc_ang = m.number("command_filter_acc_ang", kPos);
   c.lag_tau_lin = m.number("lag_tau_lin", kNonNeg);
   c.lag_tau_ang = m.number("lag_tau_ang", kNonNeg);
   c.acc_limit_lin = m.number("acc_limit_lin", kPos);

@@ -149,6 +149,10 @@ struct LocomotionRewardConfig {
 struct LocomotionConfig {
   std::string model = "reduced_order";
   std::string policy = "models/locomotion.mlp";    ///< frozen locomotion actor of the full-body model
+  /// Full body: the high level's commands pass this first-order lag [s] and rate limits before the locomotion
+  /// policy (0: none); the high level changes commands at 20 Hz, the locomotion policy was trained on smooth ones.
+  double command_filter_tau = 0.3;
+  double command_filter_acc_lin = 2.0, command_filter_acc_ang = 3.0;  ///< [m/s^2, rad/s^2]
   double lag_tau_lin = 0.3, lag_tau_ang = 0.3;     ///< first-order command lag [s]
   double acc_limit_lin = 2.0, acc_limit_ang = 3.0; ///< limit on the tracked command's rate [m/s^2, rad/s^2]
   double kv_lin = 1500.0, kv_ang = 150.0;          ///< velocity-tracking gains [N/(m/s), N m/(rad/s)]

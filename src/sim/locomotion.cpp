@@ -46,6 +46,7 @@ void ReducedOrderModel::pre_physics_step(World& world, double dt) {
 
 FullBodyModel::FullBodyModel(const Config& cfg, std::shared_ptr<const MlpPolicy> policy)
     : policy_(std::move(policy)),
+      cfg_(cfg.locomotion),
       gait_{GaitController(cfg.quadruped, cfg.gait), GaitController(cfg.quadruped, cfg.gait)},
       decimation_(static_cast<int>(std::lround(cfg.gait.policy_dt / cfg.sim.dt))) {
   TANDEM_CHECK(policy_ != nullptr, "a full-body model needs a locomotion policy");
@@ -55,11 +56,13 @@ FullBodyModel::FullBodyModel(const Config& cfg, std::shared_ptr<const MlpPolicy>
 void FullBodyModel::reset(World& world) {
   TANDEM_CHECK(world.full_body(), "FullBodyModel drives the full-body world only");
   for (GaitController& g : gait_) g.reset();
+  target_ = {};
+  filtered_ = {};
   step_ = 0;
 }
 
 void FullBodyModel::set_command(const std::array<Twist2, 2>& cmd_in_base, std::mt19937& /*rng*/) {
-  for (int i = 0; i < 2; ++i) gait_[i].set_command(cmd_in_base[i]);
+  target_ = cmd_in_base;
 }
 
 void FullBodyModel::pre_physics_step(World& world, double dt) {
@@ -69,9 +72,14 @@ void FullBodyModel::pre_physics_step(World& world, double dt) {
   std::array<float, LocomotionLayout::kActionDim> action{};
   std::array<double, kNumJoints> tau{};
   for (int i = 0; i < 2; ++i) {
+    Twist2& c = filtered_[i];
+    c.vx = lag_step(c.vx, target_[i].vx, cfg_.command_filter_tau, cfg_.command_filter_acc_lin, dt);
+    c.vy = lag_step(c.vy, target_[i].vy, cfg_.command_filter_tau, cfg_.command_filter_acc_lin, dt);
+    c.wz = lag_step(c.wz, target_[i].wz, cfg_.command_filter_tau, cfg_.command_filter_acc_ang, dt);
     const RobotIndex& r = world.robot(i);
     const RobotState s = read_robot_state(m, d, r);
     if (step_ % decimation_ == 0) {
+      gait_[i].set_command(c);
       gait_[i].observe(s, obs.data());
       policy_->act(obs.data(), action.data());
       gait_[i].apply_action(action.data());

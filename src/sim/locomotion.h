@@ -46,22 +46,26 @@ class ReducedOrderModel final : public LocomotionModel {
   std::array<Twist2, 2> target_{}, tracked_{};
 };
 
-/// Full-body model: each robot's frozen locomotion policy (an MlpPolicy of LocomotionLayout) runs every
-/// gait.policy_dt on the robot's state and its command, setting the GaitController's residuals and frequency
-/// offsets; the TG and the PD controller run at every physics step and write the 24 joint torques.
+/// Full-body model: each robot's command passes a first-order lag with rate limits (locomotion.command_filter_*;
+/// the high level's 20 Hz commands are bang-bang, the locomotion policy was trained on smooth ones); each
+/// robot's frozen locomotion policy (an MlpPolicy of LocomotionLayout) runs every gait.policy_dt on the robot's
+/// state and the filtered command, setting the GaitController's residuals and frequency offsets; the TG and the
+/// PD controller run at every physics step and write the 24 joint torques.
 class FullBodyModel final : public LocomotionModel {
  public:
   FullBodyModel(const Config& cfg, std::shared_ptr<const MlpPolicy> policy);
   void reset(World& world) override;
   void set_command(const std::array<Twist2, 2>& cmd_in_base, std::mt19937& rng) override;
   void pre_physics_step(World& world, double dt) override;
-  Twist2 tracked_command(int i) const override { return gait_[i].command(); }
+  Twist2 tracked_command(int i) const override { return filtered_[i]; }
   std::string name() const override { return "full_body"; }
   const GaitController& gait(int i) const { return gait_[i]; }
 
  private:
   std::shared_ptr<const MlpPolicy> policy_;
+  LocomotionConfig cfg_;
   std::array<GaitController, 2> gait_;
+  std::array<Twist2, 2> target_{}, filtered_{};  // the high level's command and its filtered value
   int decimation_ = 4;   // physics steps per policy step
   int step_ = 0;         // physics steps since reset
 };

@@ -20,6 +20,7 @@ constexpr const char* kTermPrefix = "term_";
 
 // Grid of panels: kGridColumns x kGridRows cells, each a plot area with its margins.
 constexpr int kGridColumns = 5;
+constexpr int kSeriesColumns = 3;  // panels per row of a series figure
 constexpr int kGridRows = 2;
 constexpr double kPlotWidthPx = 300.0;
 constexpr double kPlotHeightPx = 190.0;
@@ -453,22 +454,22 @@ void draw_series_figure(const TrainingLog& data, const std::string& x_column, co
                         const std::vector<SeriesPanel>& panels, const std::string& title, const std::string& out_path) {
   TANDEM_CHECK(!panels.empty() && !data.rows.empty(), "a series figure needs panels and data");
   const std::vector<double> x = data.values(x_column);
+  const int columns = std::min<int>(kSeriesColumns, static_cast<int>(panels.size()));
   std::vector<PanelSpec> specs;
   for (std::size_t k = 0; k < panels.size(); ++k) {
-    PanelSpec spec{.title = panels[k].title, .row = static_cast<int>(k) / kGridColumns, .col = static_cast<int>(k) % kGridColumns};
+    PanelSpec spec{.title = panels[k].title, .row = static_cast<int>(k) / columns, .col = static_cast<int>(k) % columns};
     for (std::size_t j = 0; j < panels[k].columns.size(); ++j)
       spec.series.push_back({.column = panels[k].columns[j],
                              .label = j < panels[k].labels.size() ? panels[k].labels[j] : panels[k].columns[j],
                              .colour = kTermPalette[j % kTermPalette.size()], .smooth = false});
-    spec.legend = panels[k].columns.size() > 1 && k + 1 == panels.size();
     spec.include_y = {0.0};
     spec.x_label = x_label;
     specs.push_back(spec);
   }
-  const int rows = (static_cast<int>(panels.size()) + kGridColumns - 1) / kGridColumns;
+  const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
   FigureLayout layout;
   layout.width = static_cast<int>(std::ceil(
-      2.0 * kFigurePadPx + kGridColumns * (kPanelMargins.left + kPlotWidthPx + kPanelMargins.right)));
+      2.0 * kFigurePadPx + columns * (kPanelMargins.left + kPlotWidthPx + kPanelMargins.right)));
   layout.height = static_cast<int>(std::ceil(
       kFigureTitleHeightPx + rows * (kPanelMargins.top + kPlotHeightPx + kPanelMargins.bottom) + kFigurePadPx));
   layout.world = Rect{0.0, -static_cast<double>(layout.height), static_cast<double>(layout.width), 0.0};

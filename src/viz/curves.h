@@ -36,8 +36,9 @@ struct SeriesPanel {
   std::vector<std::string> columns, labels;
 };
 
-/// Draws `panels` in the learning curves' grid over `x_column` of `data` (any columns; e.g. the step responses
-/// of `tandem bench locomotion` over time), as PNG or SVG by the extension of `out_path`.
+/// Draws `panels` (three per row, series in the learning curves' palette order, no legend: say in `title`
+/// which colour is which) over `x_column` of `data` (any columns; e.g. the step responses of
+/// `tandem bench locomotion` over time), as PNG or SVG by the extension of `out_path`.
 void draw_series_figure(const TrainingLog& data, const std::string& x_column, const std::string& x_label,
                         const std::vector<SeriesPanel>& panels, const std::string& title, const std::string& out_path);
 

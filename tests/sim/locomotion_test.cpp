@@ -89,18 +89,22 @@ TEST_F(FullBodyModelTest, RunsThePolicyAtItsRateAndWritesTorques) {
   lo.reset(w);
   std::mt19937 rng(1);
   lo.set_command({Twist2{0.3, 0.0, 0.1}, Twist2{0.2, 0.0, 0.0}}, rng);
-  EXPECT_DOUBLE_EQ(lo.tracked_command(0).vx, 0.3);
-  EXPECT_DOUBLE_EQ(lo.tracked_command(1).vx, 0.2);
   lo.pre_physics_step(w, cfg.sim.dt);
+  // The command filter: one step of the lag toward 0.3 (dt / tau of the gap, under the rate limit).
+  const double step = std::min(cfg.sim.dt / cfg.locomotion.command_filter_tau, 1.0) * 0.3;
+  EXPECT_NEAR(lo.tracked_command(0).vx, std::min(step, cfg.locomotion.command_filter_acc_lin * cfg.sim.dt), 1e-12);
+  EXPECT_NEAR(lo.gait(0).command().vx, lo.tracked_command(0).vx, 1e-12) << "the policy sees the filtered command";
   // tanh(10) ~ 1: f = f_0 + frequency_scale after the first (policy) step.
   EXPECT_NEAR(lo.gait(0).frequencies()[kLF], cfg.gait.frequency + cfg.gait.frequency_scale, 1e-3);
   double torque = 0.0;
   for (int j = 0; j < w.model()->nu; ++j) torque += std::abs(w.data()->ctrl[j]);
   EXPECT_GE(torque, 0.0);
-  for (int k = 0; k < 100; ++k) {
+  for (int k = 0; k < 400; ++k) {
     lo.pre_physics_step(w, cfg.sim.dt);
     w.step();
   }
+  EXPECT_NEAR(lo.tracked_command(0).vx, 0.3, 0.01) << "after 2 s (6.7 time constants) the filter has arrived";
+  EXPECT_NEAR(lo.tracked_command(1).vx, 0.2, 0.01);
   for (int j = 0; j < w.model()->nu; ++j) EXPECT_LE(std::abs(w.data()->ctrl[j]), cfg.quadruped.torque_limit + 1e-9);
   EXPECT_FALSE(w.diverged());
 }
