@@ -78,10 +78,12 @@ int run_bench_locomotion(const std::string& config_path, const std::string& poli
                 c.command.wz, c.mean.vx, c.mean.vy, c.mean.wz, c.rms_lin, c.rms_ang, c.fell ? "FELL" : "");
     tracking.push_back({{"command", {c.command.vx, c.command.vy, c.command.wz}},
                         {"mean", {c.mean.vx, c.mean.vy, c.mean.wz}}, {"rms_lin", c.rms_lin}, {"rms_ang", c.rms_ang},
-                        {"fell", c.fell}});
+                        {"fell", c.fell}, {"stride_rms_lin", c.stride_rms_lin}, {"stride_rms_ang", c.stride_rms_ang}});
   }
   std::printf("steady-state RMS over all commands: %.3f m/s (worst %.3f), %.3f rad/s (worst %.3f); target <= 0.1\n",
               r.rms_lin, r.worst_rms_lin, r.rms_ang, r.worst_rms_ang);
+  std::printf("the same of stride-averaged velocities (one gait cycle): %.3f m/s, %.3f rad/s\n", r.stride_rms_lin,
+              r.stride_rms_ang);
   std::printf("falls: %d in %.0f s of random commands (|cmd| <= %.1f, redrawn every %.0f s); target 0\n", r.falls,
               r.fall_test_s, opt.command_range, opt.command_resample_s);
   std::printf("cost: policy %.1f us; %.0f policy steps/s (%d physics steps each) vs bare mj_step %.0f/s = %.0f "
@@ -103,7 +105,8 @@ int run_bench_locomotion(const std::string& config_path, const std::string& poli
   }
   json steps = json::array();
   for (const StepResponse& s : r.steps) steps.push_back(step_json(s));
-  emit_json({{"rms_lin", r.rms_lin}, {"rms_ang", r.rms_ang}, {"worst_rms_lin", r.worst_rms_lin},
+  emit_json({{"rms_lin", r.rms_lin}, {"rms_ang", r.rms_ang}, {"stride_rms_lin", r.stride_rms_lin},
+             {"stride_rms_ang", r.stride_rms_ang}, {"worst_rms_lin", r.worst_rms_lin},
              {"worst_rms_ang", r.worst_rms_ang}, {"falls", r.falls}, {"fall_test_s", r.fall_test_s},
              {"policy_us", r.policy_us}, {"policy_steps_per_s", r.policy_steps_per_s},
              {"bare_mj_steps_per_s", r.bare_mj_steps_per_s}, {"decimation", r.decimation}, {"tracking", tracking},

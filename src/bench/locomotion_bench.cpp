@@ -77,7 +77,7 @@ LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const 
   r.decimation = static_cast<int>(std::lround(cfg.gait.policy_dt / t.physics_dt));
 
   // Steady-state tracking.
-  double sum_lin = 0.0, sum_ang = 0.0;
+  double sum_lin = 0.0, sum_ang = 0.0, stride_lin = 0.0, stride_ang = 0.0;
   long samples = 0;
   for (const Twist2& cmd : tracking_commands(opt.command_range)) {
     drv.restart(cmd);
@@ -85,6 +85,7 @@ LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const 
     ct.command = cmd;
     double e_lin = 0.0, e_ang = 0.0;
     int n = 0;
+    std::vector<double> vx, vy, wz;
     const int steps = static_cast<int>(std::lround(opt.hold_s / dt));
     const int settle = static_cast<int>(std::lround(opt.settle_s / dt));
     for (int k = 0; k < steps && !ct.fell; ++k) {
@@ -98,7 +99,24 @@ LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const 
       ct.mean.vx += s.v_base_in_base.x();
       ct.mean.vy += s.v_base_in_base.y();
       ct.mean.wz += s.w_base_in_base.z();
+      vx.push_back(s.v_base_in_base.x());
+      vy.push_back(s.v_base_in_base.y());
+      wz.push_back(s.w_base_in_base.z());
       ++n;
+    }
+    if (n > 0) {
+      const int window = std::max(1, static_cast<int>(std::lround(1.0 / (cfg.gait.frequency * dt))));
+      const auto ax = centred_moving_average(vx, window), ay = centred_moving_average(vy, window),
+                 aw = centred_moving_average(wz, window);
+      double sl = 0.0, sa = 0.0;
+      for (int k = 0; k < n; ++k) {
+        sl += std::pow(ax[k] - cmd.vx, 2) + std::pow(ay[k] - cmd.vy, 2);
+        sa += std::pow(aw[k] - cmd.wz, 2);
+      }
+      ct.stride_rms_lin = std::sqrt(sl / n);
+      ct.stride_rms_ang = std::sqrt(sa / n);
+      stride_lin += sl;
+      stride_ang += sa;
     }
     if (n > 0) {
       ct.rms_lin = std::sqrt(e_lin / n);
@@ -114,6 +132,8 @@ LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const 
   }
   r.rms_lin = samples > 0 ? std::sqrt(sum_lin / samples) : 0.0;
   r.rms_ang = samples > 0 ? std::sqrt(sum_ang / samples) : 0.0;
+  r.stride_rms_lin = samples > 0 ? std::sqrt(stride_lin / samples) : 0.0;
+  r.stride_rms_ang = samples > 0 ? std::sqrt(stride_ang / samples) : 0.0;
 
   // Step responses from standing.
   for (const char* axis : {"v_x", "v_y", "w_z"})

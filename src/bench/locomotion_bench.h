@@ -35,6 +35,7 @@ struct CommandTracking {
   Twist2 mean;               ///< mean measured base twist in the base frame
   double rms_lin = 0.0;      ///< RMS of |v_xy - v_cmd| [m/s]
   double rms_ang = 0.0;      ///< RMS of |w_z - w_cmd| [rad/s]
+  double stride_rms_lin = 0.0, stride_rms_ang = 0.0;  ///< the same of velocities averaged over one stride
   bool fell = false;
 };
 
@@ -48,6 +49,7 @@ struct StepResponse {
 struct LocomotionBenchResult {
   std::vector<CommandTracking> tracking;
   double rms_lin = 0.0, rms_ang = 0.0;   ///< over every steady-state sample of every command
+  double stride_rms_lin = 0.0, stride_rms_ang = 0.0;  ///< the same after averaging over one stride (1 / f_0)
   double worst_rms_lin = 0.0, worst_rms_ang = 0.0;
   double fall_test_s = 0.0;
   int falls = 0;
