@@ -113,7 +113,7 @@ struct QuadrupedConfig {
   double kfe_range[2] = {-2.6, -0.3};      ///< KFE limits [rad] (knees bend backward, always negative)
   double armature = 0.05;                  ///< reflected rotor inertia per joint [kg m^2]
   double joint_damping = 0.5;              ///< passive joint damping [N m s/rad]
-  double kp = 80.0, kd = 2.0;              ///< PD gains [N m/rad, N m s/rad]
+  double kp = 250.0, kd = 5.0;             ///< PD gains [N m/rad, N m s/rad]
   double torque_limit = 80.0;              ///< |tau| per joint [N m]
   double mount_mass = 1.0;                 ///< the post on the torso [kg]
   double mount_roll_pitch_limit = 0.5;     ///< |roll|, |pitch| of the bar's spherical joint relative to the base [rad]
@@ -137,8 +137,8 @@ struct GaitConfig {
 /// Reward weights of the locomotion task (legged_gym names; each term is multiplied by the policy period).
 struct LocomotionRewardConfig {
   double tracking_lin_vel = 1.0, tracking_ang_vel = 0.5, tracking_sigma = 0.25;
-  double lin_vel_z = -2.0, ang_vel_xy = -0.05, orientation = -2.0, base_height = -10.0;
-  double torques = -1.0e-5, dof_acc = -2.5e-7, action_rate = -0.01, collision = -1.0, termination = -5.0;
+  double lin_vel_z = -0.5, ang_vel_xy = -0.01, orientation = -2.0, base_height = -10.0;
+  double torques = -2.0e-6, dof_acc = -5.0e-8, action_rate = -0.005, collision = -1.0, termination = -5.0;
   /// legged_gym's only_positive_rewards: the step's sum of the other terms is clipped at 0 before the termination
   /// term is added, so that ending an episode early never pays.
   bool only_positive_rewards = true;
@@ -153,11 +153,11 @@ struct LocomotionConfig {
   /// policy (0: none); the high level changes commands at 20 Hz, the locomotion policy was trained on smooth ones.
   double command_filter_tau = 0.3;
   double command_filter_acc_lin = 2.0, command_filter_acc_ang = 3.0;  ///< [m/s^2, rad/s^2]
-  double lag_tau_lin = 0.3, lag_tau_ang = 0.3;     ///< first-order command lag [s]
-  double acc_limit_lin = 2.0, acc_limit_ang = 3.0; ///< limit on the tracked command's rate [m/s^2, rad/s^2]
+  double lag_tau_lin = 0.07, lag_tau_ang = 0.01;   ///< first-order command lag [s]
+  double acc_limit_lin = 1.0, acc_limit_ang = 1.0; ///< limit on the tracked command's rate [m/s^2, rad/s^2]
   double kv_lin = 1500.0, kv_ang = 150.0;          ///< velocity-tracking gains [N/(m/s), N m/(rad/s)]
   double force_limit = 300.0, torque_limit = 120.0;  ///< [N, N m]
-  double cmd_noise_lin = 0.03, cmd_noise_ang = 0.03; ///< std of tracking noise per high-level step
+  double cmd_noise_lin = 0.021, cmd_noise_ang = 0.023; ///< std of tracking noise per high-level step
 };
 
 /// Curriculum rules (paper III-C).
@@ -223,20 +223,20 @@ struct PpoConfig {
 struct LocomotionTaskConfig {
   double physics_dt = 0.005;              ///< [s] (200 Hz)
   double episode_length_s = 20.0;
-  double command_resample_s = 5.0;
+  double command_resample_s = 1.0;
   double command_max[3] = {1.0, 1.0, 1.0};  ///< |v_x|, |v_y| [m/s], |w_z| [rad/s] of sampled commands
   double zero_command_prob = 0.1;         ///< chance a resampled command is zero (standing)
   double push_interval_s = 8.0;
   double push_velocity = 0.5;             ///< largest horizontal base velocity kick [m/s]
-  double pull_force_max = 40.0;           ///< largest horizontal pull at the mount [N]
+  double pull_force_max = 80.0;           ///< largest horizontal pull at the mount, redrawn with each command [N]
   double payload = 2.5;                   ///< mass carried at the mount: the bar's share [kg]
   double friction_range[2] = {0.6, 1.2};
   double noise_lin_vel = 0.1, noise_ang_vel = 0.2, noise_gravity = 0.05, noise_dof_pos = 0.01,
          noise_dof_vel = 1.5;
   LocomotionRewardConfig rewards;
   PpoConfig ppo;                          ///< the task's own learner (actor/critic sizes, noise, rollout)
-  int num_envs = 256;
-  int max_iterations = 1500;
+  int num_envs = 512;
+  int max_iterations = 1000;
   int save_interval = 100;
 };
 
