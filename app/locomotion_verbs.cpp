@@ -68,7 +68,7 @@ int run_bench_locomotion(const std::string& config_path, const std::string& poli
   LocomotionBenchOptions opt;
   opt.fall_test_s = fall_s;
   std::fprintf(stderr, "bench locomotion: %zu held commands, 6 step responses, %.0f s of random commands...\n",
-               static_cast<std::size_t>(17), fall_s);
+               locomotion_tracking_commands(opt.command_range).size(), fall_s);
   const auto t0 = std::chrono::steady_clock::now();
   const LocomotionBenchResult r = bench_locomotion(cfg, policy, opt);
   std::printf("%-22s %-22s %9s %9s %s\n", "command (vx vy wz)", "measured mean", "rms v", "rms w", "");

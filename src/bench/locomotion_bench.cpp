@@ -47,7 +47,9 @@ struct Driver {
   std::array<float, LocomotionLayout::kActionDim> action{};
 };
 
-std::vector<Twist2> tracking_commands(double r) {
+}  // namespace
+
+std::vector<Twist2> locomotion_tracking_commands(double r) {
   std::vector<Twist2> c;
   for (double s : {1.0, 0.5, -0.5, -1.0}) {
     c.push_back({s * r, 0.0, 0.0});
@@ -59,6 +61,8 @@ std::vector<Twist2> tracking_commands(double r) {
     for (double sw : {1.0, -1.0}) c.push_back({0.6 * sx * r, 0.4 * r, 0.5 * sw * r});
   return c;
 }
+
+namespace {
 
 double component(const Twist2& t, const std::string& axis) {
   return axis == "v_x" ? t.vx : axis == "v_y" ? t.vy : t.wz;
@@ -79,7 +83,7 @@ LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const 
   // Steady-state tracking.
   double sum_lin = 0.0, sum_ang = 0.0, stride_lin = 0.0, stride_ang = 0.0;
   long samples = 0;
-  for (const Twist2& cmd : tracking_commands(opt.command_range)) {
+  for (const Twist2& cmd : locomotion_tracking_commands(opt.command_range)) {
     drv.restart(cmd);
     CommandTracking ct;
     ct.command = cmd;
@@ -216,8 +220,8 @@ SysIdResult fit_reduced_order(const std::vector<StepResponse>& raw_steps, double
   std::vector<StepResponse> steps = raw_steps;
   for (StepResponse& s : steps) s.measured = centred_moving_average(s.measured, window);
   for (const bool angular : {false, true}) {
-    double gain_sum = 0.0, noise_sq = 0.0, resid_sq = 0.0, stride_sq = 0.0;
-    int gain_n = 0, noise_n = 0, resid_n = 0;
+    double gain_sum = 0.0, noise_sq = 0.0, stride_sq = 0.0;
+    int gain_n = 0, noise_n = 0;
     std::vector<double> acc;
     std::vector<const StepResponse*> mine;
     for (std::size_t k = 0; k < steps.size(); ++k) {
@@ -272,13 +276,11 @@ SysIdResult fit_reduced_order(const std::vector<StepResponse>& raw_steps, double
         best_tau = tau;
       }
     }
-    resid_sq = best;
-    resid_n = 1;
     (angular ? out.lag_tau_ang : out.lag_tau_lin) = best_tau;
     (angular ? out.acc_limit_ang : out.acc_limit_lin) = acc95;
     (angular ? out.cmd_noise_ang : out.cmd_noise_lin) = noise_n > 0 ? std::sqrt(noise_sq / noise_n) : 0.0;
     (angular ? out.gain_ang : out.gain_lin) = gain;
-    (angular ? out.fit_rms_ang : out.fit_rms_lin) = resid_n > 0 ? std::sqrt(resid_sq) : 0.0;
+    (angular ? out.fit_rms_ang : out.fit_rms_lin) = std::sqrt(best);
   }
   return out;
 }

@@ -60,6 +60,10 @@ struct LocomotionBenchResult {
   int decimation = 0;                     ///< physics steps per policy step
 };
 
+/// The held commands of the tracking measurement: +-r and +-r/2 on each axis alone, standing, and four
+/// combined commands.
+std::vector<Twist2> locomotion_tracking_commands(double r);
+
 /// Runs the benchmark with `policy` under `cfg` (quadruped, gait, locomotion_task).
 LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const MlpPolicy> policy,
                                        const LocomotionBenchOptions& opt);

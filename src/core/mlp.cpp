@@ -44,15 +44,18 @@ struct Reader {
 };
 }  // namespace
 
-void MlpPolicy::validate(const std::string& what) const {
-  TANDEM_CHECK(!weights.empty() && weights.size() == biases.size(), what + ": no layers or unpaired biases");
-  TANDEM_CHECK(weights.front().cols() == obs_dim() && obs_denom.size() == obs_mean.size(), what + ": input size mismatch");
+std::string MlpPolicy::inconsistency() const {
+  if (weights.empty() || weights.size() != biases.size()) return "no layers, or a bias per layer missing";
+  if (weights.front().cols() != obs_dim() || obs_denom.size() != obs_mean.size())
+    return "the first layer does not match the normaliser";
   for (std::size_t k = 0; k < weights.size(); ++k) {
-    TANDEM_CHECK(biases[k].size() == weights[k].rows(), what + ": bias size mismatch");
-    if (k > 0) TANDEM_CHECK(weights[k].cols() == weights[k - 1].rows(), what + ": layer sizes do not chain");
+    if (biases[k].size() != weights[k].rows()) return fmt::format("layer {}'s bias does not match its weights", k);
+    if (k > 0 && weights[k].cols() != weights[k - 1].rows()) return "layer sizes do not chain";
   }
-  TANDEM_CHECK(weights.back().rows() == action_dim() && action_high.size() == action_low.size(),
-               what + ": output size mismatch");
+  if (weights.back().rows() != action_dim() || action_high.size() != action_low.size())
+    return "the last layer does not match the action range";
+  if ((obs_denom.array() <= 0.0f).any()) return "non-positive normaliser std";
+  return "";
 }
 
 void MlpPolicy::act(const float* obs, float* action) const {
@@ -74,7 +77,8 @@ void MlpPolicy::act(const float* obs, float* action) const {
 }
 
 void MlpPolicy::save(const std::string& path) const {
-  validate("MlpPolicy::save");
+  const std::string bad = inconsistency();
+  TANDEM_CHECK(bad.empty(), "MlpPolicy::save of an inconsistent policy: " + bad);
   std::ofstream f(path, std::ios::binary | std::ios::trunc);
   if (!f) throw UserError("cannot write " + path);
   f.write(kMagic, sizeof kMagic);
@@ -131,12 +135,8 @@ MlpPolicy MlpPolicy::load(const std::string& path) {
     r.floats(b.data(), b.size(), "biases");
     p.biases.push_back(b);
   }
-  const bool ok = !p.weights.empty() && p.weights.front().cols() == p.obs_dim() && p.obs_denom.size() == p.obs_mean.size() &&
-                  p.weights.back().rows() == p.action_dim() && p.action_high.size() == p.action_low.size();
-  if (!ok) throw UserError(path + ": layer sizes do not match the normaliser or the action range");
-  for (std::size_t k = 1; k < p.weights.size(); ++k)
-    if (p.weights[k].cols() != p.weights[k - 1].rows()) throw UserError(path + ": layer sizes do not chain");
-  if ((p.obs_denom.array() <= 0.0f).any()) throw UserError(path + ": non-positive normaliser std");
+  const std::string bad = p.inconsistency();
+  if (!bad.empty()) throw UserError(path + ": " + bad);
   return p;
 }
 

@@ -30,8 +30,9 @@ struct MlpPolicy {
   void save(const std::string& path) const;
   /// Reads a file written by save(); a missing, truncated or inconsistent file is a UserError naming it.
   static MlpPolicy load(const std::string& path);
-  /// Checks that sizes chain (a bug if not: the writer built it).
-  void validate(const std::string& what) const;
+  /// What is inconsistent (layer sizes that do not chain or do not match the normaliser or the action range, a
+  /// non-positive normaliser std), or "" when nothing is.
+  std::string inconsistency() const;
 };
 
 }  // namespace tandem

@@ -86,7 +86,7 @@ void LocomotionEnv::start_episode() {
   const double mu = std::uniform_real_distribution<double>(t.friction_range[0], t.friction_range[1])(rng_);
   for (int leg = 0; leg < kNumLegs; ++leg) m_->geom_friction[3 * robot_.foot_geom[leg]] = mu;
   const double yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng_);
-  place_robot(m_, d_, robot_, 0.0, 0.0, cfg_.quadruped.stand_height + kSpawnClearance, yaw, gait_.nominal());
+  place_robot(d_, robot_, 0.0, 0.0, cfg_.quadruped.stand_height + kSpawnClearance, yaw, gait_.nominal());
   mj_forward(m_, d_);
   gait_.reset();
   steps_ = 0;
@@ -152,9 +152,7 @@ StepResult LocomotionEnv::step(const float* action, float* obs) {
     if (g == robot_.torso_geom) torso_contact = true;
     if (std::find(robot_.foot_geom.begin(), robot_.foot_geom.end(), g) == robot_.foot_geom.end()) ++collisions;
   }
-  bool diverged = d_->warning[mjWARN_BADQACC].number > 0;
-  for (int i = 0; i < m_->nq && !diverged; ++i) diverged = !std::isfinite(d_->qpos[i]);
-  if (diverged) {
+  if (state_diverged(m_, d_)) {
     ++diverged_resets_;
     finish(true, obs, r);
     r.reward = 0.0;

@@ -708,7 +708,7 @@ MlpPolicy Ppo::export_actor() const {
   p.action_low = Eigen::Map<const Eigen::VectorXf>(m.spec.action_low.data(), m.spec.action_dim);
   p.action_high = Eigen::Map<const Eigen::VectorXf>(m.spec.action_high.data(), m.spec.action_dim);
   p.layout_id = m.spec.layout_id;
-  p.validate("export_actor");
+  TANDEM_CHECK(p.inconsistency().empty(), "export_actor built an inconsistent policy: " + p.inconsistency());
   return p;
 }
 

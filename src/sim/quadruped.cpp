@@ -186,7 +186,7 @@ RobotIndex RobotIndex::find(const mjModel* m, const std::string& prefix, const s
   return r;
 }
 
-void place_robot(const mjModel* /*m*/, mjData* d, const RobotIndex& robot, double x, double y, double z, double yaw,
+void place_robot(mjData* d, const RobotIndex& robot, double x, double y, double z, double yaw,
                  const std::array<double, kNumJoints>& q) {
   if (robot.free_qpos >= 0) {
     mjtNum* p = d->qpos + robot.free_qpos;

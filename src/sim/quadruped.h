@@ -75,7 +75,7 @@ struct RobotIndex {
 };
 
 /// Sets a robot at rest: the free joint (if any) at (x, y, z) with heading `yaw`, joints at `q`.
-void place_robot(const mjModel* m, mjData* d, const RobotIndex& robot, double x, double y, double z, double yaw,
+void place_robot(mjData* d, const RobotIndex& robot, double x, double y, double z, double yaw,
                  const std::array<double, kNumJoints>& q);
 
 /// What the locomotion policy and the PD controller read of one robot, in its base frame.

@@ -14,9 +14,9 @@ namespace tandem {
 
 namespace {
 
-// Contact bitmasks: system geoms collide with obstacles and each other; obstacles never with each other.
+// Contact bitmasks of the reduced-order system: its geoms collide with obstacles (kEnvironmentContype,
+// sim/quadruped.h) and each other; obstacles never with each other.
 constexpr int kSystemContype = 1, kSystemConaffinity = 3;
-constexpr int kObstacleContype = 2, kObstacleConaffinity = 1;
 // Parking place of an unused obstacle slot: far below and away from anything.
 constexpr double kParkDistance = 1.0e4;
 constexpr double kParkDepth = -10.0;
@@ -51,6 +51,40 @@ struct MjVfsDeleter {
 };
 
 
+// The MJCF up to the floor: the model's name, Euler steps of `dt`, mjData's sizes, the checker material and the
+// light.
+std::string mjcf_header(const std::string& model, double dt, int njmax, int nconmax, int nstack) {
+  std::string x = fmt::format("<mujoco model=\"{}\">\n", model);
+  x += "  <compiler angle=\"radian\"/>\n";
+  x += fmt::format("  <option timestep=\"{}\" integrator=\"Euler\" cone=\"pyramidal\" gravity=\"0 0 -9.81\"/>\n", dt);
+  x += fmt::format("  <size njmax=\"{}\" nconmax=\"{}\" nstack=\"{}\"/>\n", njmax, nconmax, nstack);
+  x += "  <visual><global offwidth=\"1280\" offheight=\"720\"/></visual>\n";
+  x += "  <asset>\n"
+       "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\".85 .85 .85\" rgb2=\".75 .75 .75\" width=\"64\" height=\"64\"/>\n"
+       "    <material name=\"grid\" texture=\"grid\" texrepeat=\"1 1\" texuniform=\"true\"/>\n"
+       "  </asset>\n";
+  x += "  <worldbody>\n";
+  x += "    <light pos=\"0 0 20\" dir=\"0 0 -1\" directional=\"true\"/>\n";
+  return x;
+}
+
+// The obstacle slots: mocap boxes, slot k holding boxes[k] when given and parked otherwise.
+std::string box_slots_mjcf(const WorldSpec& spec, const std::vector<Box>& boxes) {
+  std::string x;
+  for (int k = 0; k < spec.box_slots; ++k) {
+    const bool used = k < static_cast<int>(boxes.size());
+    const Box b = used ? boxes[k] : Box{-kParkDistance - 10.0 * k, -kParkDistance, 1.0, 1.0, 1.0, 0.0};
+    x += fmt::format("    <body name=\"box{}\" mocap=\"true\" pos=\"{} {} {}\" euler=\"0 0 {}\">\n", k, b.x, b.y,
+                     used ? 0.5 * b.height : kParkDepth, b.yaw);
+    x += fmt::format(
+        "      <geom name=\"box{}\" type=\"box\" size=\"{} {} {}\" friction=\"{} 0.005 0.0001\" contype=\"{}\" conaffinity=\"{}\" rgba=\".55 .45 .35 1\"/>\n",
+        k, 0.5 * b.size_x, 0.5 * b.size_y, 0.5 * b.height, spec.contact_friction, kEnvironmentContype,
+        kEnvironmentConaffinity);
+    x += "    </body>\n";
+  }
+  return x;
+}
+
 // Full body: sizes of mjData for two robots (48 dofs) touching a few boxes.
 constexpr int kFullBodyMaxContacts = 60;
 constexpr int kFullBodyMaxConstraintRows = 320;
@@ -74,15 +108,8 @@ std::string build_full_body_mjcf(const WorldSpec& spec, const std::vector<Box>& 
   const QuadrupedConfig& q = spec.quadruped;
   const double L = sys.L, lim = q.mount_roll_pitch_limit, dmp = q.mount_damping;
   const double mount_dz = sys.bar_height - q.stand_height;
-  std::string x;
-  x += "<mujoco model=\"tandem_full_body\">\n<compiler angle=\"radian\"/>\n";
-  x += fmt::format("<option timestep=\"{}\" integrator=\"Euler\" cone=\"pyramidal\" gravity=\"0 0 -9.81\"/>\n", spec.dt);
-  x += fmt::format("<size njmax=\"{}\" nconmax=\"{}\" nstack=\"{}\"/>\n", kFullBodyMaxConstraintRows, kFullBodyMaxContacts,
-                   kFullBodyStackSize);
-  x += "<visual><global offwidth=\"1280\" offheight=\"720\"/></visual>\n";
-  x += "<asset>\n<texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\".85 .85 .85\" rgb2=\".75 .75 .75\" width=\"64\" height=\"64\"/>\n"
-       "<material name=\"grid\" texture=\"grid\" texrepeat=\"1 1\" texuniform=\"true\"/>\n</asset>\n";
-  x += "<worldbody>\n<light pos=\"0 0 20\" dir=\"0 0 -1\" directional=\"true\"/>\n";
+  std::string x = mjcf_header("tandem_full_body", spec.dt, kFullBodyMaxConstraintRows, kFullBodyMaxContacts,
+                              kFullBodyStackSize);
   x += fmt::format("<geom name=\"floor\" type=\"plane\" size=\"0 0 1\" material=\"grid\" contype=\"{}\" conaffinity=\"{}\"/>\n",
                    kEnvironmentContype, kEnvironmentConaffinity);
   // Robot 2 hangs from the bar's far end through yaw, pitch, roll: its roll and pitch are relative to its base.
@@ -102,16 +129,7 @@ std::string build_full_body_mjcf(const WorldSpec& spec, const std::vector<Box>& 
   chain1 += chain2 + "</body>\n</body>\n</body>\n";
   x += quadruped_body_mjcf(q, sys, "r1_", "base1", fmt::format("0 {} {}", -0.5 * L, q.stand_height),
                            "<freejoint name=\"base1_free\"/>", chain1, kRobotContype, kRobotConaffinity);
-  for (int k = 0; k < spec.box_slots; ++k) {
-    const bool used = k < static_cast<int>(boxes.size());
-    const Box b = used ? boxes[k] : Box{-kParkDistance - 10.0 * k, -kParkDistance, 1.0, 1.0, 1.0, 0.0};
-    x += fmt::format("<body name=\"box{}\" mocap=\"true\" pos=\"{} {} {}\" euler=\"0 0 {}\">\n", k, b.x, b.y,
-                     used ? 0.5 * b.height : kParkDepth, b.yaw);
-    x += fmt::format("<geom name=\"box{}\" type=\"box\" size=\"{} {} {}\" friction=\"{} 0.005 0.0001\" contype=\"{}\" conaffinity=\"{}\" rgba=\".55 .45 .35 1\"/>\n",
-                     k, 0.5 * b.size_x, 0.5 * b.size_y, 0.5 * b.height, spec.contact_friction, kEnvironmentContype,
-                     kEnvironmentConaffinity);
-    x += "</body>\n";
-  }
+  x += box_slots_mjcf(spec, boxes);
   x += "</worldbody>\n<actuator>\n" + quadruped_actuators_mjcf(q, "r1_") + quadruped_actuators_mjcf(q, "r2_") +
        "</actuator>\n</mujoco>\n";
   return x;
@@ -138,20 +156,7 @@ std::string build_world_mjcf(const WorldSpec& spec, const std::vector<Box>& boxe
   const double L = sys.L;
   const double mount_dz = sys.bar_height - sys.base_height;
   const double mu = spec.contact_friction;
-  std::string x;
-  x += "<mujoco model=\"tandem_reduced_order\">\n";
-  x += "  <compiler angle=\"radian\"/>\n";
-  x += fmt::format("  <option timestep=\"{}\" integrator=\"Euler\" cone=\"pyramidal\" gravity=\"0 0 -9.81\"/>\n",
-                   spec.dt);
-  x += fmt::format("  <size njmax=\"{}\" nconmax=\"{}\" nstack=\"{}\"/>\n", kMaxConstraintRows, kMaxContacts,
-                   kStackSize);
-  x += "  <visual><global offwidth=\"1280\" offheight=\"720\"/></visual>\n";
-  x += "  <asset>\n"
-       "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\".85 .85 .85\" rgb2=\".75 .75 .75\" width=\"64\" height=\"64\"/>\n"
-       "    <material name=\"grid\" texture=\"grid\" texrepeat=\"1 1\" texuniform=\"true\"/>\n"
-       "  </asset>\n";
-  x += "  <worldbody>\n";
-  x += "    <light pos=\"0 0 20\" dir=\"0 0 -1\" directional=\"true\"/>\n";
+  std::string x = mjcf_header("tandem_reduced_order", spec.dt, kMaxConstraintRows, kMaxContacts, kStackSize);
   x += "    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\" material=\"grid\" contype=\"0\" conaffinity=\"0\"/>\n";
   const std::string base_geom = fmt::format(
       "type=\"box\" size=\"{} {} {}\" mass=\"{}\" friction=\"{} 0.005 0.0001\" contype=\"{}\" conaffinity=\"{}\"",
@@ -177,16 +182,7 @@ std::string build_world_mjcf(const WorldSpec& spec, const std::vector<Box>& boxe
     }
     x += "    </body>\n";
   }
-  for (int k = 0; k < spec.box_slots; ++k) {
-    const bool used = k < static_cast<int>(boxes.size());
-    const Box b = used ? boxes[k] : Box{-kParkDistance - 10.0 * k, -kParkDistance, 1.0, 1.0, 1.0, 0.0};
-    x += fmt::format("    <body name=\"box{}\" mocap=\"true\" pos=\"{} {} {}\" euler=\"0 0 {}\">\n", k, b.x, b.y,
-                     used ? 0.5 * b.height : kParkDepth, b.yaw);
-    x += fmt::format(
-        "      <geom name=\"box{}\" type=\"box\" size=\"{} {} {}\" friction=\"{} 0.005 0.0001\" contype=\"{}\" conaffinity=\"{}\" rgba=\".55 .45 .35 1\"/>\n",
-        k, 0.5 * b.size_x, 0.5 * b.size_y, 0.5 * b.height, mu, kObstacleContype, kObstacleConaffinity);
-    x += "    </body>\n";
-  }
+  x += box_slots_mjcf(spec, boxes);
   x += "  </worldbody>\n";
   x += "  <contact><exclude body1=\"bar\" body2=\"base2\"/></contact>\n";
   x += fmt::format("  <equality><connect name=\"bar_to_base2\" body1=\"bar\" body2=\"base2\" anchor=\"0 {} 0\"/></equality>\n", L);
@@ -280,22 +276,17 @@ World::World(std::shared_ptr<const mjModel> prototype, const WorldSpec& spec)
     qpos_mount2_yaw_ = m_->jnt_qposadr[mj_name2id(m_, mjOBJ_JOINT, "mount2_yaw")];
     body_mount2_ = mj_name2id(m_, mjOBJ_BODY, "mount2");
     q_nominal_ = nominal_joint_angles(spec_.quadruped);
-    // A geom belongs to the first of base 2, the bar or base 1 met walking up from its body.
-    for (int g = 0; g < m_->ngeom; ++g) {
-      for (int b = m_->geom_bodyid[g]; b > 0; b = m_->body_parentid[b]) {
-        if (b == body_base_[1]) geom_system_body_[g] = kBase2;
-        else if (b == body_bar_) geom_system_body_[g] = kBar;
-        else if (b == body_base_[0]) geom_system_body_[g] = kBase1;
-        if (geom_system_body_[g] >= 0) break;
-      }
-    }
   } else {
     eq_close_ = mj_name2id(m_, mjOBJ_EQUALITY, "bar_to_base2");
-    for (int g = 0; g < m_->ngeom; ++g) {
-      const int b = m_->geom_bodyid[g];
-      if (b == body_base_[0]) geom_system_body_[g] = kBase1;
+  }
+  // A geom belongs to the first of base 2, the bar or base 1 met walking up from its body (reduced order: the
+  // bar hangs from base 1; full body: base 2 hangs from the bar, its legs from base 2).
+  for (int g = 0; g < m_->ngeom; ++g) {
+    for (int b = m_->geom_bodyid[g]; b > 0; b = m_->body_parentid[b]) {
       if (b == body_base_[1]) geom_system_body_[g] = kBase2;
-      if (b == body_bar_) geom_system_body_[g] = kBar;
+      else if (b == body_bar_) geom_system_body_[g] = kBar;
+      else if (b == body_base_[0]) geom_system_body_[g] = kBase1;
+      if (geom_system_body_[g] >= 0) break;
     }
   }
   for (int k = 0; k < spec_.box_slots; ++k) {
@@ -328,8 +319,8 @@ void World::reset(const SE2& object, double psi_obj_base1, double psi_obj_base2)
   if (full_body_) {
     // Robot 1 on its free joint; the bar's world yaw (base 1 yaw + bar_yaw) is the object yaw; base 2's yaw is
     // the bar's plus mount2_yaw. Roll and pitch start at zero: the bar level, both robots at stand height.
-    place_robot(m_, d_, robots_[0], r[0].x(), r[0].y(), spec_.quadruped.stand_height, yaw[0], q_nominal_);
-    place_robot(m_, d_, robots_[1], 0.0, 0.0, 0.0, 0.0, q_nominal_);
+    place_robot(d_, robots_[0], r[0].x(), r[0].y(), spec_.quadruped.stand_height, yaw[0], q_nominal_);
+    place_robot(d_, robots_[1], 0.0, 0.0, 0.0, 0.0, q_nominal_);
     d_->qpos[qpos_bar_] = -psi_obj_base1;
     d_->qpos[qpos_mount2_yaw_] = psi_obj_base2;
     mj_forward(m_, d_);
@@ -453,15 +444,17 @@ double World::base_tilt(int i) const {
 
 double World::base_height(int i) const { return d_->xpos[3 * body_base_[i] + 2]; }
 
-bool World::diverged() const {
-  if (d_->warning[mjWARN_BADQACC].number > 0 || d_->warning[mjWARN_BADQPOS].number > 0 ||
-      d_->warning[mjWARN_BADQVEL].number > 0)
+bool state_diverged(const mjModel* m, const mjData* d) {
+  if (d->warning[mjWARN_BADQACC].number > 0 || d->warning[mjWARN_BADQPOS].number > 0 ||
+      d->warning[mjWARN_BADQVEL].number > 0)
     return true;
-  for (int i = 0; i < m_->nq; ++i)
-    if (!std::isfinite(d_->qpos[i])) return true;
-  for (int i = 0; i < m_->nv; ++i)
-    if (!std::isfinite(d_->qvel[i])) return true;
+  for (int i = 0; i < m->nq; ++i)
+    if (!std::isfinite(d->qpos[i])) return true;
+  for (int i = 0; i < m->nv; ++i)
+    if (!std::isfinite(d->qvel[i])) return true;
   return false;
 }
+
+bool World::diverged() const { return state_diverged(m_, d_); }
 
 }  // namespace tandem

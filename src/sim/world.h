@@ -50,6 +50,10 @@ std::shared_ptr<const mjModel> compile_world_model(const WorldSpec& spec);
 /// Compiles generated MJCF text into a shared immutable model; a compile error aborts (our MJCF, our bug).
 std::shared_ptr<const mjModel> compile_mjcf_model(const std::string& xml);
 
+/// True when `d` holds a non-finite position or velocity, or MuJoCo flagged a bad acceleration, position or
+/// velocity: a numerical blow-up the env resets.
+bool state_diverged(const mjModel* m, const mjData* d);
+
 /// MuJoCo warnings raised in this process (they are counted, not written to MUJOCO_LOG.TXT).
 long mujoco_warning_count();
 

@@ -113,7 +113,7 @@ struct Standing {
   RobotIndex robot = RobotIndex::find(model.get(), "r1_", "base1");
   GaitController gait{cfg.quadruped, cfg.gait};
   Standing() {
-    place_robot(model.get(), d, robot, 0.0, 0.0, cfg.quadruped.stand_height, 0.3, gait.nominal());
+    place_robot(d, robot, 0.0, 0.0, cfg.quadruped.stand_height, 0.3, gait.nominal());
     mj_forward(model.get(), d);
   }
   ~Standing() { mj_deleteData(d); }
@@ -166,7 +166,7 @@ TEST(RobotState, VelocitiesAreThoseOfTheBaseFrameNotTheInertialFrame) {
   const auto model = compile_mjcf_model(locomotion_task_mjcf(cfg.quadruped, cfg.system, 0.005, 2.5));
   mjData* d = mj_makeData(model.get());
   const RobotIndex robot = RobotIndex::find(model.get(), "r1_", "base1");
-  place_robot(model.get(), d, robot, 0.0, 0.0, 1.0, 0.7, nominal_joint_angles(cfg.quadruped));
+  place_robot(d, robot, 0.0, 0.0, 1.0, 0.7, nominal_joint_angles(cfg.quadruped));
   // Free-joint velocity: linear (world frame, body origin) and angular (body frame).
   double* v = d->qvel + robot.free_dof;
   v[0] = 0.3;
