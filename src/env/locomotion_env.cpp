@@ -130,15 +130,9 @@ StepResult LocomotionEnv::step(const float* action, float* obs) {
   double torque_sq = 0.0;
   int collisions = 0;
   bool torso_contact = false;
-  std::array<double, kNumJoints> tau{};
   for (int k = 0; k < decimation_; ++k) {
-    const RobotState now = robot_state();
-    gait_.advance(t.physics_dt, now);
-    gait_.torques(now, tau);
-    for (int j = 0; j < kNumJoints; ++j) {
-      d_->ctrl[robot_.actuator[j]] = tau[j];
-      torque_sq += tau[j] * tau[j] / decimation_;
-    }
+    const std::array<double, kNumJoints> tau = gait_.drive(robot_state(), t.physics_dt, robot_, d_);
+    for (double x : tau) torque_sq += x * x / decimation_;
     mju_zero(d_->qfrc_applied, m_->nv);
     if (pull_.squaredNorm() > 0.0) {
       mjtNum f[3] = {pull_.x(), pull_.y(), pull_.z()}, zero[3] = {0.0, 0.0, 0.0};

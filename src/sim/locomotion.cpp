@@ -70,7 +70,6 @@ void FullBodyModel::pre_physics_step(World& world, double dt) {
   mjData* d = world.data();
   std::array<float, LocomotionLayout::kObsDim> obs{};
   std::array<float, LocomotionLayout::kActionDim> action{};
-  std::array<double, kNumJoints> tau{};
   for (int i = 0; i < 2; ++i) {
     Twist2& c = filtered_[i];
     c.vx = lag_step(c.vx, target_[i].vx, cfg_.command_filter_tau, cfg_.command_filter_acc_lin, dt);
@@ -84,9 +83,7 @@ void FullBodyModel::pre_physics_step(World& world, double dt) {
       policy_->act(obs.data(), action.data());
       gait_[i].apply_action(action.data());
     }
-    gait_[i].advance(dt, s);
-    gait_[i].torques(s, tau);
-    for (int j = 0; j < kNumJoints; ++j) d->ctrl[r.actuator[j]] = tau[j];
+    gait_[i].drive(s, dt, r, d);
   }
   ++step_;
 }

@@ -291,6 +291,15 @@ void GaitController::torques(const RobotState& s, std::array<double, kNumJoints>
     tau[j] = std::clamp(robot_.kp * (q_target_[j] - s.q[j]) - robot_.kd * s.qd[j], -robot_.torque_limit, robot_.torque_limit);
 }
 
+std::array<double, kNumJoints> GaitController::drive(const RobotState& s, double dt, const RobotIndex& robot,
+                                                     mjData* d) {
+  advance(dt, s);
+  std::array<double, kNumJoints> tau{};
+  torques(s, tau);
+  for (int j = 0; j < kNumJoints; ++j) d->ctrl[robot.actuator[j]] = tau[j];
+  return tau;
+}
+
 void GaitController::observe(const RobotState& s, float* obs) const {
   using L = LocomotionLayout;
   obs[L::kCommand] = static_cast<float>(cmd_.vx);

@@ -125,6 +125,9 @@ class GaitController {
   void advance(double dt, const RobotState& s);
   /// PD torques tau = kp (q* - q) - kd qd, clamped to the torque limit.
   void torques(const RobotState& s, std::array<double, kNumJoints>& tau) const;
+  /// One physics step's control of the robot `robot` in state `s`: advance(dt, s), then the PD torques written
+  /// to its motors in `d` (and returned). The locomotion task and the full-body world both drive robots so.
+  std::array<double, kNumJoints> drive(const RobotState& s, double dt, const RobotIndex& robot, mjData* d);
   /// The policy observation (noise-free) of state `s`.
   void observe(const RobotState& s, float* obs) const;
 
