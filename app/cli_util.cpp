@@ -8,6 +8,17 @@
 
 namespace tandem::cli {
 
+namespace {
+std::vector<std::string>& overrides() {
+  static std::vector<std::string> o;
+  return o;
+}
+}  // namespace
+
+void set_config_overrides(std::vector<std::string> o) { overrides() = std::move(o); }
+
+Config load_cli_config(const std::string& path) { return load_config(path, overrides()); }
+
 namespace fs = std::filesystem;
 
 void write_text(const fs::path& path, const std::string& text) {

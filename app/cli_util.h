@@ -3,8 +3,16 @@
 #include <chrono>
 #include <filesystem>
 #include <string>
+#include <vector>
+
+#include "core/config.h"
 
 namespace tandem::cli {
+
+/// The `--set key=value` overrides of this invocation (set once by main), applied by load_cli_config.
+void set_config_overrides(std::vector<std::string> overrides);
+/// load_config(path) with this invocation's --set overrides.
+Config load_cli_config(const std::string& path);
 
 /// Writes `text` to `path`, creating its directory; a failure is a UserError naming the path.
 void write_text(const std::filesystem::path& path, const std::string& text);

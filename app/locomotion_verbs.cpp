@@ -63,7 +63,7 @@ TrainingLog step_table(const std::vector<StepResponse>& steps) {
 
 int run_bench_locomotion(const std::string& config_path, const std::string& policy_path, double fall_s,
                          const std::string& figure_out, const std::string& json_out) {
-  const Config cfg = load_config(config_path);
+  const Config cfg = load_cli_config(config_path);
   const auto policy = load_locomotion_policy(policy_path.empty() ? cfg.locomotion.policy : policy_path);
   LocomotionBenchOptions opt;
   opt.fall_test_s = fall_s;
@@ -116,7 +116,7 @@ int run_bench_locomotion(const std::string& config_path, const std::string& poli
 }
 
 int run_sysid(const std::string& config_path, const std::string& policy_path, const std::string& json_out) {
-  const Config cfg = load_config(config_path);
+  const Config cfg = load_cli_config(config_path);
   const auto policy = load_locomotion_policy(policy_path.empty() ? cfg.locomotion.policy : policy_path);
   LocomotionBenchOptions opt;
   opt.fall_test_s = 0.0;

@@ -41,6 +41,7 @@ using namespace tandem;
 
 namespace {
 
+using cli::load_cli_config;
 using cli::make_dir;
 using cli::since;
 using cli::write_text;
@@ -49,11 +50,15 @@ json pose_json(const SE2& p) { return {p.x, p.y, p.yaw}; }
 
 // ---- tandem check -------------------------------------------------------------------------------------
 int run_check(const std::string& config_path, const std::vector<std::string>& scenarios) {
-  const Config cfg = load_config(config_path);
+  const Config cfg = load_cli_config(config_path);
   std::printf("%s: ok (L = %.2f m, N_C = %d, %d physics steps per %.0f Hz decision)\n", config_path.c_str(),
               cfg.system.L, cfg.terrain.N_C, cfg.sim.decimation(), cfg.sim.hl_rate_hz);
   for (const std::string& s : scenarios) {
     const Scenario sc = load_scenario(s);
+    const auto problems = scenario_geometry_problems(sc, cfg.system.base_length, cfg.system.base_width,
+                                                     sc.bar_length.value_or(cfg.system.L));
+    for (const std::string& p : problems) std::fprintf(stderr, "tandem: error: %s: %s\n", s.c_str(), p.c_str());
+    if (!problems.empty()) return 2;
     std::printf("%s: ok (%s, %zu waypoints, %zu boxes, %zu moving)\n", s.c_str(), sc.name.c_str(), sc.waypoints.size(),
                 sc.obstacles.size(), sc.moving_obstacles.size());
   }
@@ -62,7 +67,7 @@ int run_check(const std::string& config_path, const std::vector<std::string>& sc
 
 // ---- tandem world --export ----------------------------------------------------------------------------
 int run_world(const std::string& config_path, const std::string& scenario_path, const std::string& out) {
-  const Config cfg = load_config(config_path);
+  const Config cfg = load_cli_config(config_path);
   std::vector<Box> boxes;
   SE2 start;
   double bar_length = 0.0;
@@ -81,7 +86,7 @@ int run_world(const std::string& config_path, const std::string& scenario_path, 
 
 // ---- tandem terrain -----------------------------------------------------------------------------------
 int run_terrain(const std::string& config_path, const std::string& out_dir, int max_paths, bool want_json) {
-  const Config cfg = load_config(config_path);
+  const Config cfg = load_cli_config(config_path);
   const auto t0 = std::chrono::steady_clock::now();
   const CurriculumSource source(cfg, cfg.seed);
   const double build_s = since(t0);
@@ -95,20 +100,28 @@ int run_terrain(const std::string& config_path, const std::string& out_dir, int 
 
   std::printf("curriculum terrain: %d levels x %d rows of %.0f m, %zu boxes, built with %zu paths in %.2f s\n", ct.levels,
               ct.rows, ct.sub_size, ct.terrain.boxes.size(), lib.paths.size(), build_s);
-  std::printf("%6s %10s %10s %8s\n", "level", "target", "measured", "paths");
+  std::printf("%6s %10s %10s %8s %10s %12s\n", "level", "target", "measured", "paths", "gap [m]", "narrow gap %");
   json levels = json::array();
   double worst = 0.0;
   for (int l = 0; l < ct.levels; ++l) {
     const int n = static_cast<int>(lib.by_level[l].size());
     worst = std::max(worst, std::abs(ct.measured_occupancy[l] - ct.target_occupancy[l]));
+    double gap = 0.0;  // the level's passage gap (0: none)
+    for (const Passage& p : ct.passages)
+      if (p.level == l) gap = p.gap;
+    const double narrow = st.narrow_gap_fraction[l];
     if (l % std::max(1, ct.levels / 10) == 0 || l == ct.levels - 1)
-      std::printf("%6d %10.4f %10.4f %8d\n", l, ct.target_occupancy[l], ct.measured_occupancy[l], n);
+      std::printf("%6d %10.4f %10.4f %8d %10.2f %12.1f\n", l, ct.target_occupancy[l], ct.measured_occupancy[l], n, gap,
+                  100.0 * narrow);
     levels.push_back({{"level", l}, {"target_occupancy", ct.target_occupancy[l]},
-                      {"measured_occupancy", ct.measured_occupancy[l]}, {"paths", n}});
+                      {"measured_occupancy", ct.measured_occupancy[l]}, {"paths", n}, {"passage_gap", gap},
+                      {"narrow_gap_fraction", narrow}});
   }
   std::printf("worst occupancy error %.4f; %d free points, %d edges; path length %.2f..%.2f m (mean %.2f), "
               "min clearance %.3f m\n", worst, st.free_points, st.edges, st.min_length, st.max_length, st.mean_length,
               st.min_clearance);
+  std::printf("%zu passages, %d passage paths; paths crossing a gap <= %.1f m: %.1f %% over the upper half of the "
+              "levels\n", ct.passages.size(), st.passage_paths, kNarrowGap, 100.0 * st.narrow_gap_fraction_upper);
   std::printf("wrote %s and %s\n", png.c_str(), svg.c_str());
   if (want_json) {
     const json j = {{"config", cfg.source}, {"seed", cfg.seed}, {"levels", ct.levels}, {"rows", ct.rows},
@@ -116,7 +129,10 @@ int run_terrain(const std::string& config_path, const std::string& out_dir, int 
                     {"build_seconds", build_s}, {"occupancy_worst_error", worst}, {"per_level", levels},
                     {"paths", {{"count", st.paths}, {"free_points", st.free_points}, {"edges", st.edges},
                                {"min_length", st.min_length}, {"max_length", st.max_length},
-                               {"mean_length", st.mean_length}, {"min_clearance", st.min_clearance}}}};
+                               {"mean_length", st.mean_length}, {"min_clearance", st.min_clearance},
+                               {"passage_paths", st.passage_paths}, {"narrow_gap_max", kNarrowGap},
+                               {"narrow_gap_fraction_upper", st.narrow_gap_fraction_upper}}},
+                    {"passages", ct.passages.size()}};
     const fs::path jp = fs::path(out_dir) / "terrain.json";
     write_text(jp, j.dump(2) + "\n");
     std::printf("wrote %s\n", jp.c_str());
@@ -127,7 +143,7 @@ int run_terrain(const std::string& config_path, const std::string& out_dir, int 
 // ---- tandem bench env ---------------------------------------------------------------------------------
 int run_bench_env(const std::string& config_path, const std::string& scenario_path, bool curriculum,
                   const EnvBenchOptions& opt, const std::string& json_out) {
-  const Config cfg = load_config(config_path);
+  const Config cfg = load_cli_config(config_path);
   std::shared_ptr<const EpisodeSource> source;
   std::string world;
   if (curriculum) {
@@ -197,7 +213,7 @@ std::string git_commit() {
 int run_train(const std::string& config_path, const std::string& out_dir, bool resume, int iterations,
               const std::string& method, const std::string& task, const std::string& init_from,
               const std::string& command) {
-  const Config cfg = load_config(config_path);
+  const Config cfg = load_cli_config(config_path);
   std::signal(SIGINT, on_sigint);
   TrainOptions opt;
   opt.out_dir = out_dir;
@@ -253,7 +269,7 @@ LoadedPolicy load_policy(const Config& cfg, const std::string& method, const std
 int run_rollout_verb(const std::string& config_path, const std::string& scenario_path, const std::string& out_dir,
                      std::uint64_t seed, double duration, double snapshot_s, const std::string& method,
                      const std::string& policy_path) {
-  const Config cfg = load_config(config_path);
+  const Config cfg = load_cli_config(config_path);
   Scenario sc = load_scenario(scenario_path);
   if (duration > 0.0) sc.duration_s = duration;
   auto source = std::make_shared<const ScenarioSource>(cfg, sc);
@@ -321,7 +337,7 @@ int run_rollout_verb(const std::string& config_path, const std::string& scenario
 int run_eval(const std::string& config_path, const std::string& method, const std::string& policy_path,
              const std::string& scenario_path, int trials, double duration, std::uint64_t seed,
              const std::string& json_out, double bar_length) {
-  const Config cfg = load_config(config_path);
+  const Config cfg = load_cli_config(config_path);
   Scenario sc = load_scenario(scenario_path);
   if (duration > 0.0) sc.duration_s = duration;
   if (bar_length > 0.0) sc.bar_length = bar_length;
@@ -329,9 +345,13 @@ int run_eval(const std::string& config_path, const std::string& method, const st
   std::fprintf(stderr, "eval %s on '%s': %d trials of %.0f s...\n", method.c_str(), sc.name.c_str(), trials, sc.duration_s);
   EvalResult r = evaluate(cfg, sc, policy.fn, method, trials, seed, cfg.num_threads);
   r.decisions_per_s = measure_decision_rate(cfg, sc, policy.fn, 2000);
-  std::printf("%s on '%s' (%d trials, %.0f s, L = %.2f m): success %.1f%%, collision-free %.1f%%\n", method.c_str(),
-              sc.name.c_str(), r.trials, r.duration_s, r.bar_length, 100.0 * r.success_rate,
-              100.0 * r.collision_free_rate);
+  std::printf("%s on '%s' (%d trials, %.0f s, L = %.2f m): success %.1f%% [%.1f, %.1f], collision-free success "
+              "%.1f%% [%.1f, %.1f] (95 %% Wilson)\n",
+              method.c_str(), sc.name.c_str(), r.trials, r.duration_s, r.bar_length, 100.0 * r.success_rate,
+              100.0 * r.success_rate_ci95.lo, 100.0 * r.success_rate_ci95.hi, 100.0 * r.collision_free_success_rate,
+              100.0 * r.collision_free_success_rate_ci95.lo, 100.0 * r.collision_free_success_rate_ci95.hi);
+  std::printf("  commands: mean |a_t - a_t-1| %.4f per step and entry, %.1f%% of entries at the bounds\n",
+              r.mean_action_rate, 100.0 * r.fraction_at_bounds);
   std::printf("  path length over %d successes: agent1 %.2f +- %.2f, agent2 %.2f +- %.2f, object %.2f +- %.2f m\n",
               r.length_object.n, r.length_agent1.mean, r.length_agent1.std, r.length_agent2.mean, r.length_agent2.std,
               r.length_object.mean, r.length_object.std);
@@ -346,7 +366,7 @@ int run_eval(const std::string& config_path, const std::string& method, const st
 
 // ---- tandem bench policy ------------------------------------------------------------------------------
 int run_bench_policy(const std::string& config_path, const std::string& policy_path, const std::string& json_out) {
-  const Config cfg = load_config(config_path);
+  const Config cfg = load_cli_config(config_path);
   const ObsLayout layout = ObsLayout::from_config(cfg.observation);
   PpoConfig pc = cfg.ppo;
   pc.num_threads = 1;
@@ -395,7 +415,7 @@ struct ReportMethods {
 int run_report(const std::string& config_path, const std::string& method, const std::string& policy_path, int trials,
                std::uint64_t seed, const std::string& out_dir, bool generalization, const std::string& command,
                const ReportMethods& with) {
-  const Config cfg = load_config(config_path);
+  const Config cfg = load_cli_config(config_path);
   const LoadedPolicy policy = load_policy(cfg, method, policy_path, 0.0);
   const LoadedPolicy mappo = with.mappo_policy.empty() ? LoadedPolicy{} : load_policy(cfg, "mappo", with.mappo_policy, 0.0);
   const PaperResults paper = load_paper_results("configs/paper_results.yaml");
@@ -456,7 +476,7 @@ int run_report(const std::string& config_path, const std::string& method, const 
     const double done_s = since(t0);
     std::printf("[%zu/%zu] %-14s %-20s L %.1f m: success %5.1f%%, collision-free %5.1f%%, L_obj %.2f +- %.2f m | ETA %.0f s\n",
                 k + 1, jobs.size(), sc.name.c_str(), r.method.c_str(), r.bar_length, 100.0 * r.success_rate,
-                100.0 * r.collision_free_rate, r.length_object.mean, r.length_object.std,
+                100.0 * r.collision_free_success_rate, r.length_object.mean, r.length_object.std,
                 done_s / (k + 1) * (jobs.size() - k - 1));
     std::fflush(stdout);
     (job.main ? in.main : in.generalization).push_back(std::move(r));
@@ -481,6 +501,8 @@ int main(int argc, char** argv) {
   app.fallthrough();  // --config may come before or after the verb
   std::string config = "configs/paper.yaml";
   app.add_option("--config", config, "config file (the paper's parameters)")->check(CLI::ExistingFile);
+  std::vector<std::string> config_overrides;
+  app.add_option("--set", config_overrides, "override one config value, KEY=VALUE (dotted key, YAML value); repeatable");
 
   auto* check = app.add_subcommand("check", "validate a config and scenario files");
   std::vector<std::string> check_scenarios;
@@ -641,6 +663,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  cli::set_config_overrides(config_overrides);
   try {
     if (*check) return run_check(config, check_scenarios);
     if (*world) return run_world(config, world_scenario, world_export);

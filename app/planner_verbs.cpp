@@ -25,7 +25,7 @@ constexpr double kBenchStandOff = 1.5;  ///< [m] the benchmark plan starts this 
 
 void print_eval(const EvalResult& r) {
   std::printf("%s on '%s' (%d trials): success %.1f%%, collision-free %.1f%%\n", r.method.c_str(), r.scenario.c_str(),
-              r.trials, 100.0 * r.success_rate, 100.0 * r.collision_free_rate);
+              r.trials, 100.0 * r.success_rate, 100.0 * r.collision_free_success_rate);
   std::printf("  path length over %d successes: agent1 %.2f +- %.2f, agent2 %.2f +- %.2f, object %.2f +- %.2f m\n",
               r.length_object.n, r.length_agent1.mean, r.length_agent1.std, r.length_agent2.mean, r.length_agent2.std,
               r.length_object.mean, r.length_object.std);
@@ -46,7 +46,7 @@ PlannerTrialOptions PlannerFlags::options() const {
 
 int run_plan(const std::string& config_path, const std::string& scenario_path, const PlannerFlags& flags,
              std::uint64_t seed, const std::string& out_dir) {
-  const Config cfg = load_config(config_path);
+  const Config cfg = load_cli_config(config_path);
   const Scenario sc = load_scenario(scenario_path);
   const PlannerTrialOptions opt = flags.options();
   const PlannerTrial t = run_planner_trial(cfg, sc, opt, seed, 0);
@@ -92,7 +92,7 @@ int run_plan(const std::string& config_path, const std::string& scenario_path, c
 
 int run_eval_planner(const std::string& config_path, const std::string& scenario_path, const PlannerFlags& flags,
                      int trials, std::uint64_t seed, const std::string& json_out) {
-  const Config cfg = load_config(config_path);
+  const Config cfg = load_cli_config(config_path);
   const Scenario sc = load_scenario(scenario_path);
   const PlannerTrialOptions opt = flags.options();
   std::fprintf(stderr, "eval %s (%s execution) on '%s': %d trials...\n", planner_method_name(cfg, opt).c_str(),
@@ -107,7 +107,7 @@ int run_eval_planner(const std::string& config_path, const std::string& scenario
 }
 
 int run_bench_planner(const std::string& config_path, int samples, int repeats, const std::string& json_out) {
-  const Config cfg = load_config(config_path);
+  const Config cfg = load_cli_config(config_path);
   if (samples < 1) throw UserError(fmt::format("--samples must be >= 1, got {}", samples));
   if (repeats < 1) throw UserError(fmt::format("--repeats must be >= 1, got {}", repeats));
   const Scenario sc = load_scenario("configs/scenarios/boxes.yaml");

@@ -13,6 +13,7 @@ system:
   base_mass: 45.0        # per robot, kg (ANYmal C, public)
 
 terrain:
+  layout: random_boxes   # random_boxes: the paper's terrain; passages: plus gates of facing boxes (below; ours)
   N_C: 50                # number of curriculum levels (paper: N_C)
   D_max: 0.1             # occupied area fraction at the hardest level (paper: D_max)
   H_obs: 1.0             # box height (paper: H_obs)
@@ -22,6 +23,21 @@ terrain:
   rows: 4                # independent sub-terrains per level, stacked along world y (ours)
   border: 3.0            # obstacle-free margin around the terrain; leaving it ends the episode (ours)
   grid_resolution: 0.1   # cell size of the height grid and distance field (ours)
+  passages:              # layout passages only (ours): a gate per sub-terrain and paths through it
+    first_level: 5       # levels below are the paper's terrain alone (learn to track in free space first)
+    gap_max: 3.5         # gap between the gate's two facing boxes at first_level, m
+    gap_min: 1.9         # ... at the last level (linear in between): 2.5 m from about level 31 on
+    wall_length: [1.0, 3.0]  # side of each gate box along the gate line, m (across it: [s_min, s_max])
+    approach: [2.0, 4.0] # a lane starts this far before the gap, m
+    exit: [2.0, 4.0]     # and ends this far past it (and the leg after a turn), m
+    approach_angle_deg: 20.0  # lane direction within +-this of the gate normal (gaps at angles)
+    lateral_offset: 0.5  # start offset across the lane, +-m
+    centre_jitter: 1.0   # gate centre within +-this of the sub-terrain centre, m
+    gate_waypoint_prob: 0.5  # chance the gap centre is a waypoint (Boxes has one, Corridor has none)
+    turn_prob: 0.5       # chance a lane turns after the gap
+    turn_deg: [30.0, 90.0]   # turn angle, either side
+    lane_clearance: 1.5  # random boxes keep this far from every lane, m (the system's half length + margin)
+    lanes_per_gate: 8    # paths through each gate (both directions), beside the paper's Dijkstra paths
 
 paths:
   n_p: 2000              # free points sampled over the terrain (paper: n_p)
@@ -62,6 +78,9 @@ rewards:
   w_7: -0.001            # object_acceleration: |dv_obj/dt|^2
   w_8: -0.0005           # action_rate: |a_t-1 - a_t|
   w_9: -0.1              # base_angular_velocity: w_base1_z^2 + w_base2_z^2
+  w_action_rate_sq: 0.0  # action_rate_sq: |a_t-1 - a_t|^2 (ours; configs/ours.yaml)
+  w_action_l2: 0.0       # action_l2: |a_t|^2 (ours; configs/ours.yaml)
+  d_min_obj: centre      # d_min of the object: centre (paper: the object frame) or bar (nearest point of the bar, ours)
   alpha: 10.0            # distance penalty decay (paper: alpha)
   d_s_base: 0.6          # safety radius of each base (paper: d_s_base_i)
   d_s_obj: 0.2           # safety radius of the object frame (paper: d_s_obj)
@@ -102,6 +121,14 @@ locomotion:
   torque_limit: 120.0    # largest yaw torque, N m
   cmd_noise_lin: 0.021   # std of tracking noise, redrawn every high-level step, m/s (sysid; was 0.03)
   cmd_noise_ang: 0.023   # rad/s (sysid; was 0.03)
+  randomization:         # per-episode draws of the reduced-order low level (ours; on in configs/ours.yaml)
+    enabled: false
+    lag_tau_lin: [0.05, 0.35]    # s: covers sysid's 0.07 and the first model's 0.3
+    lag_tau_ang: [0.01, 0.35]    # s
+    acc_limit_lin: [0.8, 3.0]    # m/s^2: covers sysid's 1.0 and the first model's 2.0
+    acc_limit_ang: [0.8, 4.0]    # rad/s^2: covers 1.0 and 3.0
+    cmd_noise_scale: [0.5, 2.0]  # times cmd_noise_lin / cmd_noise_ang
+    latency_s: [0.0, 0.1]        # command latency, s (the hardware's 100 ms, paper: hardware setup)
 
 
 quadruped:               # the full-body robot (ours, ANYmal-class; README "Full-body robots"); 47 kg in all
@@ -199,6 +226,8 @@ locomotion_task:         # `tandem train --task locomotion`: one robot, flat gro
     normalize_observations: true
     value_normalization: false
     value_normalization_beta: 0.99999
+    symmetry_augmentation: false  # the locomotion task has no reflection maps
+    mirror_loss_coef: 0.0
     num_threads: 2
   num_envs: 512
   max_iterations: 1000
@@ -251,6 +280,8 @@ ppo:                     # PPO (rsl_rl names; values from rsl_rl / Isaac Lab def
   normalize_observations: true  # running mean/std, stored in checkpoints
   value_normalization: false    # MAPPO's ValueNorm of the critic's targets; `train --method mappo` turns it on
   value_normalization_beta: 0.99999  # ValueNorm's EMA weight per update (MAPPO's default)
+  symmetry_augmentation: false  # mirror every mini-batch about the object's x-axis (agents swap; rsl_rl's symmetry)
+  mirror_loss_coef: 0.0  # weight of |mu(M_o o) - M_a mu(o)|^2 (0: off)
   num_threads: 2         # torch intra-op threads
 
 planner:                 # the sampling-based baseline (paper: "Optimization-based baseline"), a PRM on OMPL

@@ -38,8 +38,43 @@ SystemConfig read_system(const YamlMap& m) {
   return c;
 }
 
+template <std::size_t N>
+void read_array(const YamlMap& m, const std::string& key, double (&out)[N], Bound bound = Bound::any()) {
+  const auto v = m.numbers(key, N, bound);
+  for (std::size_t k = 0; k < N; ++k) out[k] = v[k];
+}
+
+/// A [lo, hi] range inside `bound`, lo <= hi.
+void read_range(const YamlMap& m, const std::string& key, double (&out)[2], Bound bound = Bound::any()) {
+  read_array(m, key, out, bound);
+  if (out[0] > out[1]) m.fail(key, fmt::format("must be [lo, hi] with lo <= hi, got [{}, {}]", out[0], out[1]));
+}
+
+PassageConfig read_passages(const YamlMap& m, int N_C) {
+  PassageConfig c;
+  c.first_level = m.integer("first_level", Bound::closed(0, N_C - 1));
+  c.gap_max = m.number("gap_max", kPos);
+  c.gap_min = m.number("gap_min", kPos);
+  require_order(m, "gap_min", c.gap_min, "gap_max", c.gap_max);
+  read_range(m, "wall_length", c.wall_length, kPos);
+  read_range(m, "approach", c.approach, kPos);
+  read_range(m, "exit", c.exit, kPos);
+  c.approach_angle_deg = m.number("approach_angle_deg", Bound::closed(0.0, 80.0));
+  c.lateral_offset = m.number("lateral_offset", kNonNeg);
+  c.centre_jitter = m.number("centre_jitter", kNonNeg);
+  c.gate_waypoint_prob = m.number("gate_waypoint_prob", kProb);
+  c.turn_prob = m.number("turn_prob", kProb);
+  read_range(m, "turn_deg", c.turn_deg, Bound::closed(0.0, 180.0));
+  c.lane_clearance = m.number("lane_clearance", kNonNeg);
+  c.lanes_per_gate = m.integer("lanes_per_gate", Bound::closed(0, 1000));
+  m.finish();
+  return c;
+}
+
 TerrainConfig read_terrain(const YamlMap& m) {
   TerrainConfig c;
+  c.layout = m.text("layout", {"random_boxes", "passages"}) == "passages" ? TerrainLayout::kPassages
+                                                                        : TerrainLayout::kRandomBoxes;
   c.N_C = m.integer("N_C", Bound::at_least(1));
   c.D_max = m.number("D_max", Bound::closed(0.0, 0.6));
   c.H_obs = m.number("H_obs", kPos);
@@ -52,6 +87,9 @@ TerrainConfig read_terrain(const YamlMap& m) {
   c.rows = m.integer("rows", Bound::at_least(1));
   c.border = m.number("border", kNonNeg);
   c.grid_resolution = m.number("grid_resolution", Bound::closed(0.01, 1.0));
+  c.passages = read_passages(m.map("passages"), c.N_C);
+  if (c.passages.centre_jitter + 0.5 * c.passages.gap_max + c.passages.wall_length[1] > c.sub_terrain_size)
+    m.map("passages").fail("wall_length", fmt::format("gate does not fit a {} m sub-terrain", c.sub_terrain_size));
   m.finish();
   return c;
 }
@@ -111,6 +149,9 @@ RewardConfig read_rewards(const YamlMap& m) {
   c.w_7 = m.number("w_7");
   c.w_8 = m.number("w_8");
   c.w_9 = m.number("w_9");
+  c.w_action_rate_sq = m.number("w_action_rate_sq");
+  c.w_action_l2 = m.number("w_action_l2");
+  c.d_min_obj = m.text("d_min_obj", {"centre", "bar"}) == "bar" ? ObjectDistance::kBar : ObjectDistance::kCentre;
   c.alpha = m.number("alpha", kNonNeg);
   c.d_s_base = m.number("d_s_base", kNonNeg);
   c.d_s_obj = m.number("d_s_obj", kNonNeg);
@@ -119,7 +160,7 @@ RewardConfig read_rewards(const YamlMap& m) {
   c.T_stand = m.integer("T_stand", Bound::at_least(1));
   c.tau = m.number("tau", kPos);
   c.contact_threshold = m.number("contact_threshold", kNonNeg);
-  c.contact_mode = m.text("contact_mode", {"count", "force"});
+  c.contact_mode = m.text("contact_mode", {"count", "force"}) == "force" ? ContactMode::kForce : ContactMode::kCount;
   c.tracking_min_speed = m.number("tracking_min_speed", kPos);
   c.scale_by_dt = m.boolean("scale_by_dt");
   m.finish();
@@ -166,14 +207,17 @@ LocomotionConfig read_locomotion(const YamlMap& m) {
   c.torque_limit = m.number("torque_limit", kPos);
   c.cmd_noise_lin = m.number("cmd_noise_lin", kNonNeg);
   c.cmd_noise_ang = m.number("cmd_noise_ang", kNonNeg);
+  const YamlMap r = m.map("randomization");
+  c.randomization.enabled = r.boolean("enabled");
+  read_range(r, "lag_tau_lin", c.randomization.lag_tau_lin, kNonNeg);
+  read_range(r, "lag_tau_ang", c.randomization.lag_tau_ang, kNonNeg);
+  read_range(r, "acc_limit_lin", c.randomization.acc_limit_lin, kPos);
+  read_range(r, "acc_limit_ang", c.randomization.acc_limit_ang, kPos);
+  read_range(r, "cmd_noise_scale", c.randomization.cmd_noise_scale, kNonNeg);
+  read_range(r, "latency_s", c.randomization.latency_s, Bound::closed(0.0, 1.0));
+  r.finish();
   m.finish();
   return c;
-}
-
-template <std::size_t N>
-void read_array(const YamlMap& m, const std::string& key, double (&out)[N], Bound bound = Bound::any()) {
-  const auto v = m.numbers(key, N, bound);
-  for (std::size_t k = 0; k < N; ++k) out[k] = v[k];
 }
 
 QuadrupedConfig read_quadruped(const YamlMap& m) {
@@ -353,6 +397,8 @@ PpoConfig read_ppo(const YamlMap& m) {
   c.normalize_observations = m.boolean("normalize_observations");
   c.value_normalization = m.boolean("value_normalization");
   c.value_normalization_beta = m.number("value_normalization_beta", Bound{0.0, 1.0, true, true});
+  c.symmetry_augmentation = m.boolean("symmetry_augmentation");
+  c.mirror_loss_coef = m.number("mirror_loss_coef", kNonNeg);
   c.num_threads = m.integer("num_threads", Bound::closed(1, 256));
   m.finish();
   return c;
@@ -431,7 +477,9 @@ Config read_config(const YamlMap& root) {
 
 }  // namespace
 
-Config load_config(const std::string& path) { return read_config(YamlMap::load_file(path)); }
+Config load_config(const std::string& path, const std::vector<std::string>& overrides) {
+  return read_config(YamlMap::load_file(path, overrides));
+}
 
 Config load_config_from_string(const std::string& text, const std::string& name) {
   return read_config(YamlMap::from_string(text, name));

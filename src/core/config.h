@@ -20,8 +20,33 @@ struct SystemConfig {
   double base_mass = 45.0;     ///< [kg]
 };
 
+/// Passage sub-terrains (ours): from `first_level` on, each sub-terrain holds a gate of two facing boxes on a
+/// line of random orientation, its gap narrowing linearly from gap_max to gap_min over the levels, and
+/// `lanes_per_gate` paths through it (start `approach` before the gap, end `exit` past it, sometimes a turn
+/// after); the paper's random boxes fill the rest to the level's occupancy, kept `lane_clearance` off the lanes.
+struct PassageConfig {
+  int first_level = 5;
+  double gap_max = 3.5, gap_min = 1.9;           ///< gap between the gate's facing boxes [m]
+  double wall_length[2] = {1.0, 3.0};            ///< side of a gate box along the gate line [m]
+  double approach[2] = {2.0, 4.0};               ///< start distance before the gap [m]
+  double exit[2] = {2.0, 4.0};                   ///< end distance past the gap, and the turn's leg [m]
+  double approach_angle_deg = 20.0;              ///< lane direction drawn within +-this of the gate normal
+  double lateral_offset = 0.5;                   ///< start offset across the lane, +-[m]
+  double centre_jitter = 1.0;                    ///< gate centre within +-this of the sub-terrain centre [m]
+  double gate_waypoint_prob = 0.5;               ///< chance the gap centre is a waypoint of the lane
+  double turn_prob = 0.5;                        ///< chance a lane turns after the gap
+  double turn_deg[2] = {30.0, 90.0};             ///< turn angle range (either side) [deg]
+  double lane_clearance = 1.5;                   ///< random boxes stay this far from every lane [m]
+  int lanes_per_gate = 8;
+};
+
+/// Which terrain the curriculum trains on: the paper's random boxes, or those plus passages (PassageConfig).
+enum class TerrainLayout { kRandomBoxes, kPassages };
+
 /// Curriculum terrain (paper III-B): N_C levels of box clutter from 0 to D_max.
 struct TerrainConfig {
+  TerrainLayout layout = TerrainLayout::kRandomBoxes;
+  PassageConfig passages;
   int N_C = 50;
   double D_max = 0.1;
   double H_obs = 1.0;
@@ -61,10 +86,19 @@ struct ActionConfig {
   double v_min = -0.8, v_max = 0.8;
 };
 
+/// How undesired_contacts counts: bodies above the threshold (Isaac Lab), or the sum of their forces [N].
+enum class ContactMode { kCount, kForce };
+/// Where d_min of the object is measured: at the object frame's origin (paper), or the nearest point of the
+/// bar between the two mounts (ours: the bar hits boxes along its length, not at its centre).
+enum class ObjectDistance { kCentre, kBar };
+
 /// Reward terms (paper III-F). Sign convention: positive weights pay, negative weights charge.
 struct RewardConfig {
   double w_1 = 0.5, w_2 = -0.5, w_3 = -7.5, w_4 = -0.2, w_5 = -2.5, w_6 = -0.1, w_7 = -0.001,
          w_8 = -0.0005, w_9 = -0.1;
+  double w_action_rate_sq = 0.0;  ///< ours: |a_t-1 - a_t|^2 (0 in the paper's recipe)
+  double w_action_l2 = 0.0;       ///< ours: |a_t|^2 (0 in the paper's recipe)
+  ObjectDistance d_min_obj = ObjectDistance::kCentre;
   double alpha = 10.0;
   double d_s_base = 0.6, d_s_obj = 0.2;
   double delta = 2.0;
@@ -72,7 +106,7 @@ struct RewardConfig {
   int T_stand = 10;
   double tau = 0.15;
   double contact_threshold = 1.0;   ///< |F| above which a body counts as in contact [N]
-  std::string contact_mode = "count";  ///< "count" (bodies in contact) or "force" (sum of |F|)
+  ContactMode contact_mode = ContactMode::kCount;
   double tracking_min_speed = 0.05; ///< below this speed the velocity is normalised by it [m/s]
   bool scale_by_dt = true;          ///< multiply every term by the high-level step, as Isaac Lab does
 };
@@ -144,6 +178,16 @@ struct LocomotionRewardConfig {
   bool only_positive_rewards = true;
 };
 
+/// Per-episode randomization of the reduced-order low level and a command latency (ours): each episode draws
+/// its lags, rate limits, a scale of the tracking noise and a latency uniformly from these ranges.
+struct LowLevelRandomization {
+  bool enabled = false;
+  double lag_tau_lin[2] = {0.05, 0.35}, lag_tau_ang[2] = {0.01, 0.35};  ///< [s]
+  double acc_limit_lin[2] = {0.8, 3.0}, acc_limit_ang[2] = {0.8, 4.0};  ///< [m/s^2, rad/s^2]
+  double cmd_noise_scale[2] = {0.5, 2.0};  ///< multiplies cmd_noise_lin and cmd_noise_ang
+  double latency_s[2] = {0.0, 0.1};        ///< the command reaches the low level this late [s]
+};
+
 /// The low level (DESIGN.md section 3): "reduced_order" (planar bases) or "full_body" (two legged robots
 /// driven by the frozen locomotion policy `policy`).
 struct LocomotionConfig {
@@ -158,6 +202,7 @@ struct LocomotionConfig {
   double kv_lin = 1500.0, kv_ang = 150.0;          ///< velocity-tracking gains [N/(m/s), N m/(rad/s)]
   double force_limit = 300.0, torque_limit = 120.0;  ///< [N, N m]
   double cmd_noise_lin = 0.021, cmd_noise_ang = 0.023; ///< std of tracking noise per high-level step
+  LowLevelRandomization randomization;
 };
 
 /// Curriculum rules (paper III-C).
@@ -215,6 +260,11 @@ struct PpoConfig {
   /// checkpoints). `tandem train --method mappo` turns it on whatever this says.
   bool value_normalization = false;
   double value_normalization_beta = 0.99999;  ///< ValueNorm's EMA weight of the past per update, in (0, 1)
+  /// Mirror symmetry (Mittal et al. 2024, as rsl_rl): every mini-batch is doubled with its mirror image (the
+  /// task's observation and action reflections, PolicySpec::symmetry), and/or a mirror loss
+  /// |mu(M_o o) - M_a mu(o)|^2 is added with this coefficient.
+  bool symmetry_augmentation = false;
+  double mirror_loss_coef = 0.0;
   int num_threads = 2;             ///< torch intra-op threads (set explicitly)
 };
 
@@ -298,8 +348,9 @@ struct Config {
   std::string source = "<defaults>";  ///< file it was loaded from
 };
 
-/// Loads and validates a config file; any problem is a UserError naming file, line and key.
-Config load_config(const std::string& path);
+/// Loads and validates a config file (an overlay `base: FILE` is resolved, see YamlMap::load_file) with
+/// `overrides` (`dotted.key=value`, the CLI's --set) applied; any problem is a UserError naming file, line and key.
+Config load_config(const std::string& path, const std::vector<std::string>& overrides = {});
 /// The same from YAML text (for tests); `name` stands for the file in messages.
 Config load_config_from_string(const std::string& text, const std::string& name);
 

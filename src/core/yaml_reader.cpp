@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -35,15 +36,12 @@ std::string Bound::describe() const {
   return "must be a finite number";
 }
 
-YamlMap YamlMap::load_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UserError(fmt::format("{}: cannot open file", path));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return from_string(ss.str(), path);
-}
+namespace {
 
-YamlMap YamlMap::from_string(const std::string& text, const std::string& name) {
+/// Overlays deeper than this are taken for a cycle of `base:` references.
+constexpr int kMaxOverlayDepth = 8;
+
+YAML::Node parse_root(const std::string& text, const std::string& name) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -51,11 +49,117 @@ YamlMap YamlMap::from_string(const std::string& text, const std::string& name) {
     throw UserError(fmt::format("{}:{}: YAML syntax error: {}", name, e.mark.line + 1, e.msg));
   }
   if (!root.IsMap()) throw UserError(fmt::format("{}:1: the top level must be a mapping of keys", name));
-  return YamlMap(root, name, "");
+  return root;
 }
 
-YamlMap::YamlMap(YAML::Node node, std::string file, std::string prefix)
-    : node_(std::move(node)), file_(std::move(file)), prefix_(std::move(prefix)) {}
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw UserError(fmt::format("{}: cannot open file", path));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string join_key(const std::string& prefix, const std::string& key) { return prefix.empty() ? key : prefix + "." + key; }
+
+/// Writes every key of `over` into `base` (maps recursively), recording where each replaced value came from.
+void merge_into(YAML::Node base, const YAML::Node& over, const std::string& prefix, const std::string& file,
+                YamlMap::Origins& origins) {
+  for (auto it = over.begin(); it != over.end(); ++it) {
+    const std::string k = it->first.Scalar();
+    const std::string path = join_key(prefix, k);
+    if (prefix.empty() && k == "base") continue;
+    YAML::Node target = base[k];
+    if (!target)
+      throw UserError(fmt::format("{}:{}: overlay key '{}' is not in its base (an overlay only changes keys)", file,
+                                  it->first.Mark().line + 1, path));
+    if (target.IsMap() && it->second.IsMap()) {
+      merge_into(target, it->second, path, file, origins);
+    } else {
+      base[k] = it->second;
+      origins[path] = {file, it->first.Mark().line + 1};
+    }
+  }
+}
+
+YAML::Node load_with_bases(const std::string& path, int depth, std::string& root_file, YamlMap::Origins& origins) {
+  if (depth > kMaxOverlayDepth)
+    throw UserError(fmt::format("{}: more than {} nested `base:` overlays (a cycle?)", path, kMaxOverlayDepth));
+  YAML::Node node = parse_root(read_text(path), path);
+  const YAML::Node base_key = node["base"];
+  if (!base_key) {
+    root_file = path;
+    return node;
+  }
+  if (!base_key.IsScalar() || base_key.Scalar().empty())
+    throw UserError(fmt::format("{}:{}: base must name a config file", path, base_key.Mark().line + 1));
+  const std::filesystem::path base_path = std::filesystem::path(path).parent_path() / base_key.Scalar();
+  YAML::Node base = load_with_bases(base_path.string(), depth + 1, root_file, origins);
+  merge_into(base, node, "", path, origins);
+  return base;
+}
+
+/// Applies one `dotted.key=value` override to `root`; the key must exist.
+void apply_override(YAML::Node root, const std::string& assignment, YamlMap::Origins& origins) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw UserError(fmt::format("--set: expected key=value, got '{}'", assignment));
+  const std::string key = assignment.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw UserError(fmt::format("--set {}: value is not YAML: {}", key, e.msg));
+  }
+  std::vector<YAML::Node> chain{root};
+  std::string part;
+  std::stringstream ss(key);
+  std::vector<std::string> parts;
+  while (std::getline(ss, part, '.')) parts.push_back(part);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const YAML::Node& cur = chain.back();
+    if (!cur.IsMap() || !cur[parts[i]])
+      throw UserError(fmt::format("--set: unknown key '{}' (no '{}' there)", key, parts[i]));
+    if (i + 1 == parts.size()) {
+      YAML::Node parent = chain.back();
+      parent[parts[i]] = value;
+    } else {
+      chain.push_back(cur[parts[i]]);
+    }
+  }
+  origins[key] = {"--set " + key, 0};
+}
+
+}  // namespace
+
+YamlMap YamlMap::load_file(const std::string& path, const std::vector<std::string>& overrides) {
+  auto origins = std::make_shared<Origins>();
+  std::string root_file;
+  YAML::Node root = load_with_bases(path, 0, root_file, *origins);
+  for (const std::string& o : overrides) apply_override(root, o, *origins);
+  // Messages name the overlay file for the values it set, the innermost base file (origin "") for the rest.
+  if (root_file != path) (*origins)[""] = {root_file, 0};
+  return YamlMap(root, path, "", origins);
+}
+
+YamlMap YamlMap::from_string(const std::string& text, const std::string& name) {
+  return YamlMap(parse_root(text, name), name, "");
+}
+
+YamlMap::YamlMap(YAML::Node node, std::string file, std::string prefix, std::shared_ptr<const Origins> origins)
+    : node_(std::move(node)), file_(std::move(file)), prefix_(std::move(prefix)), origins_(std::move(origins)) {}
+
+const std::string& YamlMap::file_of(const std::string& key) const {
+  if (!origins_) return file_;
+  std::string path = full(key);
+  while (true) {
+    const auto it = origins_->find(path);
+    if (it != origins_->end()) return it->second.file;
+    if (path.empty()) return file_;
+    const auto dot = path.rfind('.');
+    path.resize(dot == std::string::npos ? 0 : dot);
+  }
+}
 
 YAML::Node YamlMap::get(const std::string& key) const {
   const YAML::Node& cnode = node_;
@@ -71,6 +175,10 @@ bool YamlMap::has(const std::string& key) const {
 int YamlMap::line(const std::string& key) const {
   // The key's own line: an empty value's node is marked at the next token (the next key, or past the end),
   // and a block value starts on the line after its key.
+  if (origins_) {
+    const auto o = origins_->find(full(key));
+    if (o != origins_->end()) return o->second.line;
+  }
   const YAML::Node& cnode = node_;
   for (auto it = cnode.begin(); it != cnode.end(); ++it)
     if (it->first.IsScalar() && it->first.Scalar() == key && it->first.Mark().line >= 0)
@@ -79,7 +187,7 @@ int YamlMap::line(const std::string& key) const {
 }
 
 void YamlMap::fail(const std::string& key, const std::string& what) const {
-  throw UserError(fmt::format("{}:{}: {} {}", file_, line(key), full(key), what));
+  throw UserError(fmt::format("{}:{}: {} {}", file_of(key), line(key), full(key), what));
 }
 
 double YamlMap::to_number(const YAML::Node& n, const std::string& key, Bound bound,
@@ -88,7 +196,7 @@ double YamlMap::to_number(const YAML::Node& n, const std::string& key, Bound bou
   const auto bad = [&](const std::string& what) {
     if (element.empty()) fail(key, what);
     const int at = n.Mark().line >= 0 ? n.Mark().line + 1 : line(key);
-    throw UserError(fmt::format("{}:{}: {}{} {}", file_, at, full(key), element, what));
+    throw UserError(fmt::format("{}:{}: {}{} {}", file_of(key), at, full(key), element, what));
   };
   if (!n.IsScalar()) bad(fmt::format("must be a number, got {}", scalar_text(n)));
   double v = 0.0;
@@ -182,7 +290,7 @@ std::vector<std::vector<double>> YamlMap::number_rows(const std::string& key, st
   for (std::size_t i = 0; i < n.size(); ++i) {
     const YAML::Node r = n[i];
     if (!r.IsSequence() || r.size() != row_size)
-      throw UserError(fmt::format("{}:{}: {}[{}] must be a list of {} numbers, got {}", file_,
+      throw UserError(fmt::format("{}:{}: {}[{}] must be a list of {} numbers, got {}", file_of(key),
                                   r.Mark().line + 1, full(key), i, row_size, scalar_text(r)));
     std::vector<double> row;
     for (std::size_t j = 0; j < row_size; ++j)
@@ -196,7 +304,7 @@ YamlMap YamlMap::map(const std::string& key) const {
   const YAML::Node n = get(key);
   if (!n) fail(key, "is required but missing");
   if (!n.IsMap()) fail(key, fmt::format("must be a mapping of keys, got {}", scalar_text(n)));
-  return YamlMap(n, file_, full(key));
+  return YamlMap(n, file_, full(key), origins_);
 }
 
 std::optional<YamlMap> YamlMap::map_opt(const std::string& key) const {
@@ -215,9 +323,9 @@ std::vector<YamlMap> YamlMap::maps(const std::string& key) const {
   std::vector<YamlMap> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (!n[i].IsMap())
-      throw UserError(fmt::format("{}:{}: {}[{}] must be a mapping, got {}", file_, n[i].Mark().line + 1,
+      throw UserError(fmt::format("{}:{}: {}[{}] must be a mapping, got {}", file_of(key), n[i].Mark().line + 1,
                                   full(key), i, scalar_text(n[i])));
-    out.emplace_back(n[i], file_, fmt::format("{}[{}]", full(key), i));
+    out.emplace_back(n[i], file_, fmt::format("{}[{}]", full(key), i), origins_);
   }
   return out;
 }
@@ -227,9 +335,9 @@ void YamlMap::finish() const {
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string k = it->first.Scalar();
     if (!seen.insert(k).second)
-      throw UserError(fmt::format("{}:{}: duplicate key '{}'", file_, it->first.Mark().line + 1, full(k)));
+      throw UserError(fmt::format("{}:{}: duplicate key '{}'", file_of(k), it->first.Mark().line + 1, full(k)));
     if (!used_.count(k))
-      throw UserError(fmt::format("{}:{}: unknown key '{}'{}", file_, it->first.Mark().line + 1, full(k),
+      throw UserError(fmt::format("{}:{}: unknown key '{}'{}", file_of(k), it->first.Mark().line + 1, full(k),
                                   prefix_.empty() ? "" : " (in " + prefix_ + ")"));
   }
 }

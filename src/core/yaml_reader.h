@@ -3,6 +3,8 @@
 // key path and the bad value, e.g. "configs/paper.yaml:14: paths.R_wp must be > 0, got -1".
 #include <yaml-cpp/yaml.h>
 
+#include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -27,12 +29,24 @@ struct Bound {
 /// One YAML mapping read strictly; keys read are remembered so that `finish()` can reject the others.
 class YamlMap {
  public:
-  /// Parses `path`; unreadable files, syntax errors and a non-mapping top level are UserErrors.
-  static YamlMap load_file(const std::string& path);
+  /// Parses `path`; unreadable files, syntax errors and a non-mapping top level are UserErrors. A file whose
+  /// top level has `base: OTHER.yaml` (resolved beside it) is an overlay: OTHER is loaded (itself possibly an
+  /// overlay) and every key of the overlay replaces the base's value; a key the base lacks is an error, so an
+  /// overlay states only what it changes. `overrides` are `dotted.key=value` (YAML) applied last, as
+  /// `--set` on the command line; messages name the file (or `--set`) each value came from.
+  static YamlMap load_file(const std::string& path, const std::vector<std::string>& overrides = {});
   /// Parses `text` as if it were the file `name` (for tests and embedded defaults).
   static YamlMap from_string(const std::string& text, const std::string& name);
 
-  YamlMap(YAML::Node node, std::string file, std::string prefix);
+  /// Where a value came from: its file (or "--set KEY") and the line of its key there (0: none).
+  struct Origin {
+    std::string file;
+    int line = 0;
+  };
+  /// Full key path -> the origin of its value, where that is not the root file ("" : the innermost base).
+  using Origins = std::map<std::string, Origin>;
+
+  YamlMap(YAML::Node node, std::string file, std::string prefix, std::shared_ptr<const Origins> origins = nullptr);
 
   bool has(const std::string& key) const;
   double number(const std::string& key, Bound bound = Bound::any()) const;
@@ -61,6 +75,8 @@ class YamlMap {
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
 
   const std::string& file() const { return file_; }
+  /// The file (or "--set") the value of `key` came from.
+  const std::string& file_of(const std::string& key) const;
   /// The line (1-based) of `key` itself, or of the map (its first key) when the key is absent.
   int line(const std::string& key) const;
 
@@ -72,6 +88,7 @@ class YamlMap {
 
   YAML::Node node_;
   std::string file_, prefix_;
+  std::shared_ptr<const Origins> origins_;
   mutable std::set<std::string> used_;
 };
 

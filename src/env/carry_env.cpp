@@ -85,6 +85,14 @@ void CarryEnv::reset(float* obs) {
 void CarryEnv::start_episode() {
   episode_ = source_->sample(level_, rng_);
   world_->reset(episode_.start, 0.0, 0.0);
+  const LowLevelRandomization& rnd = cfg_.locomotion.randomization;
+  latency_steps_ = 0;
+  if (rnd.enabled) {
+    loco_->set_parameters(draw_low_level(rnd, rng_));
+    const double latency = std::uniform_real_distribution<double>(rnd.latency_s[0], std::nextafter(rnd.latency_s[1], 2.0))(rng_);
+    latency_steps_ = static_cast<int>(std::lround(latency / cfg_.sim.dt));
+  }
+  pending_.clear();
   loco_->reset(*world_);
   steps_ = 0;
   next_wp_ = 1;
@@ -137,7 +145,18 @@ void CarryEnv::compute_state() {
   v_obj_in_obj_ = world_->object_twist_in_world().expressed_in_rotated(object_.yaw);
   d_min_[0] = min_distance(world_->base_pose(0).position(), moving_now_);
   d_min_[1] = min_distance(world_->base_pose(1).position(), moving_now_);
-  d_min_[2] = min_distance(object_.position(), moving_now_);
+  if (cfg_.rewards.d_min_obj == ObjectDistance::kBar) {
+    // The bar between the two robots' footprints, sampled every grid cell.
+    const double half = std::max(0.0, 0.5 * (L_ - cfg_.system.base_length));
+    const double res = source_->terrain().height.resolution();
+    const int n = std::max(1, static_cast<int>(std::ceil(2.0 * half / res)));
+    const Vec2 y_axis = rotate({0.0, 1.0}, object_.yaw);
+    d_min_[2] = kNoObstacleDistance;
+    for (int k = 0; k <= n; ++k)
+      d_min_[2] = std::min(d_min_[2], min_distance(object_.position() + y_axis * (-half + 2.0 * half * k / n), moving_now_));
+  } else {
+    d_min_[2] = min_distance(object_.position(), moving_now_);
+  }
   const int n = static_cast<int>(episode_.path.size());
   while (next_wp_ < n && (episode_.path[next_wp_] - object_.position()).norm() < cfg_.paths.R_wp) ++next_wp_;
   const Vec2 to_wp = episode_.path[std::min(next_wp_, n - 1)] - object_.position();
@@ -184,13 +203,23 @@ StepResult CarryEnv::step(const float* action, float* obs) {
     const Vec2 v_in_base = rotate({action_[3 * i], action_[3 * i + 1]}, -psi_obj_base);
     cmd_in_base[i] = {v_in_base.x(), v_in_base.y(), action_[3 * i + 2]};
   }
-  loco_->set_command(cmd_in_base, rng_);
+  // The command reaches the low level latency_steps_ physics steps from now (at once without latency).
+  const long now = static_cast<long>(steps_) * decimation_;
+  pending_.emplace_back(now + latency_steps_, cmd_in_base);
+  const auto deliver = [&](long t) {
+    while (!pending_.empty() && pending_.front().first <= t) {
+      loco_->set_command(pending_.front().second, rng_);
+      pending_.pop_front();
+    }
+  };
+  deliver(now);
   stream_obstacles();
 
   contact_force_ = {};
   bar_force_ = 0.0;
   const double t0 = episode_time();
   for (int k = 0; k < decimation_; ++k) {
+    if (k > 0) deliver(now + k);
     if (moving_slots_ > 0) {
       const std::vector<Box> now = moving_boxes_now(t0 + k * cfg_.sim.dt);
       for (int s = 0; s < moving_slots_; ++s) world_->set_box(s, now[s]);

@@ -4,6 +4,7 @@
 // observation, the reward (a table of named terms), the terminations and the curriculum's level changes.
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <random>
@@ -91,8 +92,11 @@ class CarryEnv {
   double bar_constraint_force() const { return world_->full_body() ? world_->bar_constraint_force() : bar_force_; }
   /// Contact force on base1, base2, bar during the last step (max over physics steps) [N].
   const std::array<double, 3>& contact_forces() const { return contact_force_; }
-  /// Distance to the nearest obstacle of base1, base2 and the object at the last step [m].
+  /// Distance to the nearest obstacle of base1, base2 and the object at the last step [m] (the object's at its
+  /// origin or along the bar, rewards.d_min_obj).
   const std::array<double, 3>& d_min() const { return d_min_; }
+  /// The command latency of this episode, in physics steps (locomotion.randomization.latency_s).
+  int latency_steps() const { return latency_steps_; }
 
  private:
   void start_episode();
@@ -128,6 +132,9 @@ class CarryEnv {
   std::vector<Vec2> obj_history_;  ///< ring of the last T_stand + 1 object positions
   int history_count_ = 0;
   double bar_force_ = 0.0;
+  /// Commands on their way to the low level: (physics step at which it arrives, command in each base frame).
+  std::deque<std::pair<long, std::array<Twist2, 2>>> pending_;
+  int latency_steps_ = 0;
 
   std::vector<int> slot_box_;  ///< static box index held by each slot (-1 free); moving boxes first
   int moving_slots_ = 0;

@@ -115,6 +115,11 @@ EpisodeSpec CurriculumSource::sample(int level, std::mt19937& rng) const {
 }
 
 ScenarioSource::ScenarioSource(const Config& cfg, Scenario scenario) : cfg_(cfg), scenario_(std::move(scenario)) {
+  const double L = scenario_.bar_length.value_or(cfg.system.L);
+  const auto problems = scenario_geometry_problems(scenario_, cfg.system.base_length, cfg.system.base_width, L);
+  if (!problems.empty())
+    throw UserError(fmt::format("{}: {}{}", scenario_.source, problems.front(),
+                                problems.size() > 1 ? fmt::format(" (and {} more)", problems.size() - 1) : ""));
   // The margin keeps the height map and distance field defined wherever the system can be at the edges.
   const double margin = 0.5 * std::hypot(cfg.observation.H, cfg.observation.W) + cfg.system.L;
   terrain_ = scenario_terrain(scenario_, cfg.terrain.grid_resolution, margin);

@@ -84,4 +84,36 @@ void augment_height_map(const ObsLayout& layout, const ObservationConfig& cfg, d
   }
 }
 
+SignedPermutation mirror_observation_map(const ObsLayout& layout) {
+  SignedPermutation m;
+  m.index.resize(static_cast<std::size_t>(layout.dim()));
+  m.sign.assign(m.index.size(), 1.0f);
+  const auto set = [&](int to, int from, float sign) {
+    m.index[static_cast<std::size_t>(to)] = from;
+    m.sign[static_cast<std::size_t>(to)] = sign;
+  };
+  const auto twist = [&](int to, int from) {  // (vx, vy, wz) -> (vx, -vy, -wz)
+    set(to, from, 1.0f);
+    set(to + 1, from + 1, -1.0f);
+    set(to + 2, from + 2, -1.0f);
+  };
+  twist(ObsLayout::kObjTwist, ObsLayout::kObjTwist);
+  set(ObsLayout::kCommand, ObsLayout::kCommand, 1.0f);
+  set(ObsLayout::kCommand + 1, ObsLayout::kCommand + 1, -1.0f);
+  twist(ObsLayout::kLastAction, ObsLayout::kLastAction + 3);
+  twist(ObsLayout::kLastAction + 3, ObsLayout::kLastAction);
+  twist(ObsLayout::kBase1Twist, ObsLayout::kBase2Twist);
+  twist(ObsLayout::kBase2Twist, ObsLayout::kBase1Twist);
+  set(ObsLayout::kPsi1, ObsLayout::kPsi2, -1.0f);
+  set(ObsLayout::kPsi2, ObsLayout::kPsi1, -1.0f);
+  for (int i = 0; i < layout.nx; ++i)
+    for (int j = 0; j < layout.ny; ++j)
+      set(ObsLayout::kHeightMap + i * layout.ny + j, ObsLayout::kHeightMap + i * layout.ny + (layout.ny - 1 - j), 1.0f);
+  return m;
+}
+
+SignedPermutation mirror_action_map() {
+  return {{3, 4, 5, 0, 1, 2}, {1.0f, -1.0f, -1.0f, 1.0f, -1.0f, -1.0f}};
+}
+
 }  // namespace tandem

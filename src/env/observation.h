@@ -9,6 +9,7 @@
 #include "core/agent_slice.h"
 #include "core/config.h"
 #include "core/geometry.h"
+#include "core/symmetry.h"
 #include "terrain/terrain.h"
 
 namespace tandem {
@@ -59,6 +60,16 @@ struct ObsLayout {
 /// c = 11 and the local observation has 9 + 154 = 163 entries. The last action is not observed. Agent 1
 /// outputs joint actions 0..2 (base 1's v_x, v_y, w_z), agent 2 outputs 3..5, both in the object frame.
 std::vector<AgentSlice> mappo_agent_slices(const ObsLayout& layout);
+
+/// The task's mirror symmetry: reflecting the world about the object's x-axis and swapping the agents' labels
+/// keeps the object frame (its y-axis still points from agent 1 to agent 2). On the observation:
+///   object twist (vx, vy, wz) -> (vx, -vy, -wz); command (cx, cy) -> (cx, -cy);
+///   last action and base twists: base 1's (vx, vy, wz) <-> base 2's (vx, -vy, -wz);
+///   psi_obj_base1 <-> -psi_obj_base2;  height point (i, j) <-> (i, ny - 1 - j).
+SignedPermutation mirror_observation_map(const ObsLayout& layout);
+/// On the action: a' = (a3, -a4, -a5, a0, -a1, -a2) (0-based: base 1's and base 2's (vx, vy, wz) swap, y and
+/// yaw rate flip).
+SignedPermutation mirror_action_map();
 
 /// Writes the noiseless height map seen from `object`: the static terrain plus the moving boxes.
 void sample_height_map(const ObsLayout& layout, const SE2& object, const Terrain& terrain,

@@ -32,7 +32,7 @@ double internal_forces(const RewardState& s, const RewardConfig&) {
 double undesired_contacts(const RewardState& s, const RewardConfig& cfg) {
   double p = 0.0;
   for (double f : s.contact_force)
-    if (f > cfg.contact_threshold) p += cfg.contact_mode == "count" ? 1.0 : f;
+    if (f > cfg.contact_threshold) p += cfg.contact_mode == ContactMode::kCount ? 1.0 : f;
   return p;
 }
 
@@ -54,6 +54,18 @@ double action_rate(const RewardState& s, const RewardConfig&) {
   return std::sqrt(sq);
 }
 
+double action_rate_sq(const RewardState& s, const RewardConfig&) {
+  double sq = 0.0;
+  for (int k = 0; k < 6; ++k) sq += (s.last_action[k] - s.action[k]) * (s.last_action[k] - s.action[k]);
+  return sq;
+}
+
+double action_l2(const RewardState& s, const RewardConfig&) {
+  double sq = 0.0;
+  for (int k = 0; k < 6; ++k) sq += s.action[k] * s.action[k];
+  return sq;
+}
+
 double base_angular_velocity(const RewardState& s, const RewardConfig&) {
   return s.w_base1_z * s.w_base1_z + s.w_base2_z * s.w_base2_z;
 }
@@ -69,6 +81,8 @@ std::vector<RewardTerm> make_reward_terms(const RewardConfig& c) {
       {"object_acceleration", "w_7", c.w_7, &object_acceleration},
       {"action_rate", "w_8", c.w_8, &action_rate},
       {"base_angular_velocity", "w_9", c.w_9, &base_angular_velocity},
+      {"action_rate_sq", "w_action_rate_sq", c.w_action_rate_sq, &action_rate_sq},
+      {"action_l2", "w_action_l2", c.w_action_l2, &action_l2},
   };
 }
 

@@ -44,6 +44,9 @@ double object_acceleration(const RewardState& s, const RewardConfig& cfg);
 double action_rate(const RewardState& s, const RewardConfig& cfg);
 /// P_ang_vel = w_base1_z^2 + w_base2_z^2  (w_9).
 double base_angular_velocity(const RewardState& s, const RewardConfig& cfg);
+/// Ours: the squared action rate |a_t-1 - a_t|^2 (smooth commands), and |a_t|^2 (commands off the bounds).
+double action_rate_sq(const RewardState& s, const RewardConfig& cfg);
+double action_l2(const RewardState& s, const RewardConfig& cfg);
 
 /// One row of the reward table.
 struct RewardTerm {

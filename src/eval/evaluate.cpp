@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -22,9 +23,52 @@ MeanStd mean_std(const std::vector<double>& v) {
   return m;
 }
 
+WilsonInterval wilson_interval(int successes, int trials, double z) {
+  TANDEM_CHECK(successes >= 0 && successes <= trials, "wilson_interval needs 0 <= successes <= trials");
+  if (trials == 0) return {0.0, 1.0};
+  const double n = trials, p = successes / n, z2 = z * z;
+  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+  const double half = z / (1.0 + z2 / n) * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+  // At p = 0 (p = 1) the lower (upper) end is 0 (1) up to rounding.
+  return {successes == 0 ? 0.0 : std::max(0.0, centre - half), successes == trials ? 1.0 : std::min(1.0, centre + half)};
+}
+
+ActionSmoothness action_smoothness(const std::vector<RolloutResult>& rollouts, double v_min, double v_max) {
+  ActionSmoothness out;
+  double rate_sum = 0.0;
+  long at_bounds = 0;
+  const auto applied = [&](float a) { return std::clamp(static_cast<double>(a), v_min, v_max); };
+  for (const RolloutResult& r : rollouts) {
+    // samples[0] is the start state (its action is the recorder's zero placeholder): actions are samples[1..].
+    for (std::size_t k = 1; k < r.samples.size(); ++k) {
+      for (int j = 0; j < 6; ++j) {
+        const double a = applied(r.samples[k].action[j]);
+        at_bounds += a >= v_max - kAtBoundTolerance || a <= v_min + kAtBoundTolerance;
+        ++out.entries;
+        if (k >= 2) {
+          rate_sum += std::abs(a - applied(r.samples[k - 1].action[j]));
+          ++out.rate_terms;
+        }
+      }
+    }
+  }
+  if (out.rate_terms > 0) out.mean_action_rate = rate_sum / out.rate_terms;
+  if (out.entries > 0) out.fraction_at_bounds = static_cast<double>(at_bounds) / out.entries;
+  return out;
+}
+
 namespace {
 
-/// Success, collision-free rate and the paper's lengths (over successes) of finished trials.
+/// Stores the command smoothness of r.rollouts under the action bounds of `cfg`.
+void measure_actions(const Config& cfg, EvalResult& r) {
+  const ActionSmoothness s = action_smoothness(r.rollouts, cfg.action.v_min, cfg.action.v_max);
+  r.action_metrics = true;
+  r.mean_action_rate = s.mean_action_rate;
+  r.fraction_at_bounds = s.fraction_at_bounds;
+}
+
+/// Success and collision-free success rates with their intervals and the paper's lengths (over successes) of
+/// finished trials.
 EvalResult summarize(const Scenario& scenario, const std::string& method, std::vector<RolloutResult> results) {
   EvalResult r;
   r.scenario = scenario.name;
@@ -43,7 +87,9 @@ EvalResult summarize(const Scenario& scenario, const std::string& method, std::v
     tg.push_back(x.time_s);
   }
   r.success_rate = static_cast<double>(successes) / r.trials;
-  r.collision_free_rate = static_cast<double>(clean) / r.trials;
+  r.collision_free_success_rate = static_cast<double>(clean) / r.trials;
+  r.success_rate_ci95 = wilson_interval(successes, r.trials);
+  r.collision_free_success_rate_ci95 = wilson_interval(clean, r.trials);
   r.length_agent1 = mean_std(l1);
   r.length_agent2 = mean_std(l2);
   r.length_object = mean_std(lo);
@@ -103,6 +149,7 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
   }
 
   EvalResult r = summarize(scenario, method, std::move(results));
+  measure_actions(cfg, r);
   r.duration_s = scenario.duration_s;
   r.bar_length = source->world_spec(cfg).system.L;
   r.control_rate_hz = cfg.sim.hl_rate_hz;
@@ -130,6 +177,7 @@ EvalResult evaluate_planner(const Config& cfg, const Scenario& scenario, const P
     results.push_back(std::move(t.rollout));
   }
   EvalResult r = summarize(scenario, planner_method_name(cfg, opt), std::move(results));
+  if (opt.execution == PlanExecution::kLowLevel) measure_actions(cfg, r);  // kinematic trials issue no commands
   r.duration_s = opt.execution == PlanExecution::kLowLevel ? cfg.planner.max_duration_s : 0.0;
   r.bar_length = scenario.bar_length.value_or(cfg.system.L);
   r.control_rate_hz = opt.execution == PlanExecution::kLowLevel ? cfg.sim.hl_rate_hz : 0.0;
@@ -160,15 +208,22 @@ double measure_decision_rate(const Config& cfg, const Scenario& scenario, const 
 nlohmann::ordered_json eval_result_json(const EvalResult& r) {
   using json = nlohmann::ordered_json;
   auto ms = [](const MeanStd& m) { return json{{"mean", m.mean}, {"std", m.std}, {"n", m.n}}; };
+  auto ci = [](const WilsonInterval& w) { return json::array({w.lo, w.hi}); };
+  // null where the method issues no velocity commands (kinematic planner trials).
+  auto action = [&](double v) { return r.action_metrics ? json(v) : json(nullptr); };
   json j{{"scenario", r.scenario},
          {"method", r.method},
          {"trials", r.trials},
          {"duration_s", r.duration_s},
          {"bar_length", r.bar_length},
          {"success_rate", r.success_rate},
-         {"collision_free_rate", r.collision_free_rate},
+         {"success_rate_ci95", ci(r.success_rate_ci95)},
+         {"collision_free_success_rate", r.collision_free_success_rate},
+         {"collision_free_success_rate_ci95", ci(r.collision_free_success_rate_ci95)},
          {"control_rate_hz", r.control_rate_hz},
-         {"decisions_per_s", r.decisions_per_s}};
+         {"decisions_per_s", r.decisions_per_s},
+         {"mean_action_rate", action(r.mean_action_rate)},
+         {"fraction_at_bounds", action(r.fraction_at_bounds)}};
   if (r.plans > 0) {
     j["frequency_hz"] = r.frequency_hz;
     j["plans"] = r.plans;

@@ -25,14 +25,42 @@ struct MeanStd {
 };
 MeanStd mean_std(const std::vector<double>& v);
 
+/// A two-sided confidence interval of a binomial proportion, as fractions in [0, 1].
+struct WilsonInterval {
+  double lo = 0.0, hi = 1.0;
+};
+/// The Wilson score interval of `successes` out of `trials` at normal quantile `z` (1.959964: 95 %):
+/// (p + z^2/2n -+ z sqrt(p(1-p)/n + z^2/4n^2)) / (1 + z^2/n) with p = successes / trials, clamped to [0, 1];
+/// [0, 1] for no trials.
+WilsonInterval wilson_interval(int successes, int trials, double z = 1.959964);
+
+/// Command smoothness of recorded high-level actions (the env's 6 entries per step, clamped to [v_min, v_max]
+/// as the env applies them; samples[0] is the start state and carries no action, so it is skipped).
+struct ActionSmoothness {
+  double mean_action_rate = 0.0;    ///< mean of |a_t - a_{t-1}| over consecutive steps of a trial and all 6 entries
+  double fraction_at_bounds = 0.0;  ///< fraction of action entries within kAtBoundTolerance of v_min or v_max
+  long rate_terms = 0;              ///< |a_t - a_{t-1}| terms averaged (6 per consecutive pair)
+  long entries = 0;                 ///< action entries counted for fraction_at_bounds (6 per step)
+};
+/// [m/s, rad/s] an action entry this close to a bound counts as at the bound.
+inline constexpr double kAtBoundTolerance = 1e-3;
+/// The smoothness of all `rollouts` pooled: every step of every trial weighs the same; zeros when none has a step.
+ActionSmoothness action_smoothness(const std::vector<RolloutResult>& rollouts, double v_min, double v_max);
+
 /// What `evaluate` measures.
 struct EvalResult {
   std::string scenario, method;
   int trials = 0;
   double duration_s = 0.0;
   double bar_length = 0.0;
-  double success_rate = 0.0;
-  double collision_free_rate = 0.0;  ///< successes with no system-obstacle contact, over all trials
+  double success_rate = 0.0;                 ///< the paper's: goal reached within the time limit, over all trials
+  double collision_free_success_rate = 0.0;  ///< goal reached, no obstacle contact above threshold; over all trials
+  WilsonInterval success_rate_ci95, collision_free_success_rate_ci95;  ///< 95 % Wilson score intervals
+  /// Command smoothness over all trials (not only successes); measured when action_metrics is set (RL methods and
+  /// low-level planner execution, not kinematic planners, which issue no velocity commands).
+  bool action_metrics = false;
+  double mean_action_rate = 0.0;    ///< mean |a_t - a_{t-1}| per step and entry [m/s, rad/s]
+  double fraction_at_bounds = 0.0;  ///< fraction of action entries at v_min or v_max
   double control_rate_hz = 20.0;
   double decisions_per_s = 0.0;      ///< observation + policy, batch 1, one core (RL methods)
   double frequency_hz = 0.0;         ///< planner: plans per second of wall-clock, one core (0 for RL methods)

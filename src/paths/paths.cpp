@@ -194,8 +194,42 @@ PathLibrary build_path_library(const CurriculumTerrain& terrain, const PathConfi
     }
   }
 
+  // Passage lanes: already clear of the random boxes by construction; checked here against every obstacle.
+  int passage_paths = 0;
+  for (const Passage& passage : terrain.passages)
+    for (const auto& lane : passage.lanes) {
+      bool ok = true;
+      for (std::size_t w = 0; w < lane.size() && ok; ++w) {
+        ok = field.query(lane[w].x(), lane[w].y()) >= cfg.d_s_wp;
+        if (ok && w > 0) ok = segment_clearance(field, lane[w - 1], lane[w], step) >= std::min(cfg.d_s_wp, 0.4 * passage.gap);
+      }
+      if (!ok) continue;
+      Path path;
+      path.waypoints = lane;
+      for (std::size_t w = 1; w < lane.size(); ++w) path.length += (lane[w] - lane[w - 1]).norm();
+      path.level = passage.level;
+      lib.by_level[static_cast<std::size_t>(path.level)].push_back(static_cast<int>(lib.paths.size()));
+      lib.paths.push_back(std::move(path));
+      ++passage_paths;
+    }
+
   if (stats) {
     *stats = PathStats{};
+    stats->passage_paths = passage_paths;
+    stats->narrow_gap_fraction.assign(static_cast<std::size_t>(terrain.levels), 0.0);
+    int upper_paths = 0, upper_narrow = 0;
+    for (int l = 0; l < terrain.levels; ++l) {
+      const auto& ids = lib.by_level[static_cast<std::size_t>(l)];
+      int narrow = 0;
+      for (const int id : ids)
+        narrow += narrowest_crossed_gap(lib.paths[static_cast<std::size_t>(id)].waypoints, terrain.passages) <= kNarrowGap;
+      if (!ids.empty()) stats->narrow_gap_fraction[static_cast<std::size_t>(l)] = static_cast<double>(narrow) / ids.size();
+      if (2 * l >= terrain.levels) {
+        upper_paths += static_cast<int>(ids.size());
+        upper_narrow += narrow;
+      }
+    }
+    stats->narrow_gap_fraction_upper = upper_paths > 0 ? static_cast<double>(upper_narrow) / upper_paths : 0.0;
     stats->free_points = n;
     stats->edges = edges;
     stats->paths = static_cast<int>(lib.paths.size());

@@ -25,7 +25,14 @@ struct PathStats {
   int paths = 0;
   double min_length = 0.0, max_length = 0.0, mean_length = 0.0;
   double min_clearance = 0.0;  ///< smallest distance-field value along any kept path
+  int passage_paths = 0;       ///< paths made from the terrain's passage lanes (layout passages)
+  /// Per level: the fraction of its paths that cross a passage opening of gap <= kNarrowGap.
+  std::vector<double> narrow_gap_fraction;
+  double narrow_gap_fraction_upper = 0.0;  ///< the same over the upper half of the levels
 };
+
+/// A passage this narrow or narrower is "a facing gap of at most the bar's length plus a half metre" [m].
+inline constexpr double kNarrowGap = 2.5;
 
 /// All kept paths, indexed by level.
 struct PathLibrary {
@@ -38,7 +45,9 @@ struct PathLibrary {
 /// Clearance of the straight segment a-b: the smallest distance-field value sampled along it.
 double segment_clearance(const DistanceField& field, const Vec2& a, const Vec2& b, double step);
 
-/// Builds the library on the curriculum terrain. Deterministic given `rng`.
+/// Builds the library on the curriculum terrain: the paper's Dijkstra paths, then every passage lane whose
+/// waypoints keep d_s_wp and whose segments keep min(d_s_wp, 0.4 gap) from the obstacles, at its gate's level.
+/// Deterministic given `rng`.
 PathLibrary build_path_library(const CurriculumTerrain& terrain, const PathConfig& cfg, std::mt19937_64& rng,
                                PathStats* stats = nullptr);
 

@@ -19,24 +19,6 @@ std::pair<double, double> project(const std::array<Vec2, 4>& corners, const Vec2
   return {lo, hi};
 }
 
-double point_segment_distance(const Vec2& x, const Vec2& p, const Vec2& q) {
-  const Vec2 d = q - p;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((x - p).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (p + t * d - x).norm();
-}
-
-/// Cross product z of (b - a) x (c - a).
-double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-}
-
-bool segments_intersect(const Vec2& p1, const Vec2& p2, const Vec2& q1, const Vec2& q2) {
-  const double d1 = orient(q1, q2, p1), d2 = orient(q1, q2, p2);
-  const double d3 = orient(p1, p2, q1), d4 = orient(p1, p2, q2);
-  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
-}
-
 }  // namespace
 
 SystemGeometry SystemGeometry::from_config(const SystemConfig& cfg, double L, double margin) {

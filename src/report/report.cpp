@@ -51,6 +51,20 @@ void read_mean_std(const YamlMap& cell, const std::string& key, double& mean, do
 
 std::string percent(double fraction) { return fmt::format("{:.0f}%", 100.0 * fraction); }
 
+/// A rate with its 95 % interval in percent: "99% [94.6, 99.8]".
+std::string rate_text(double fraction, const WilsonInterval& ci) {
+  return fmt::format("{} [{:.1f}, {:.1f}]", percent(fraction), 100.0 * ci.lo, 100.0 * ci.hi);
+}
+
+/// The Markdown shows the command smoothness of RL methods (a planner's, when measured, only in CSV and JSON).
+bool shows_action_metrics(const EvalResult& r) { return r.plans == 0 && r.action_metrics; }
+std::string action_rate_text(const EvalResult& r) {
+  return shows_action_metrics(r) ? fmt::format("{:.3f}", r.mean_action_rate) : kNone;
+}
+std::string at_bounds_text(const EvalResult& r) {
+  return shows_action_metrics(r) ? fmt::format("{:.1f}%", 100.0 * r.fraction_at_bounds) : kNone;
+}
+
 std::string mean_std_text(double mean, double sd) { return fmt::format("{:.2f} ± {:.2f}", mean, sd); }
 
 /// A rate as the paper prints it: "20 Hz", "1e-2 Hz", "2.5e-3 Hz"; "--" when not positive.
@@ -120,7 +134,7 @@ std::string markdown_row(const std::vector<std::string>& cells) {
   return s + "\n";
 }
 
-/// One row of the paper's table: its name, our value and the paper's.
+/// One row of the paper's table: its name, our value and the paper's (nullptr: a row the paper does not have).
 struct Metric {
   const char* name;
   std::string (*ours)(const EvalResult&);
@@ -129,8 +143,11 @@ struct Metric {
 
 const std::vector<Metric>& table_metrics() {
   static const std::vector<Metric> metrics{
-      {"SR", [](const EvalResult& r) { return percent(r.success_rate); },
+      {"SR", [](const EvalResult& r) { return rate_text(r.success_rate, r.success_rate_ci95); },
        [](const PaperCell& c) { return percent(c.success_rate); }},
+      {"CF-SR",
+       [](const EvalResult& r) { return rate_text(r.collision_free_success_rate, r.collision_free_success_rate_ci95); },
+       nullptr},
       {"f", [](const EvalResult& r) { return frequency_text(table_frequency(r)); },
        [](const PaperCell& c) { return c.frequency; }},
       {"L_agent1 [m]", [](const EvalResult& r) { return length_text(r.length_agent1); },
@@ -139,6 +156,8 @@ const std::vector<Metric>& table_metrics() {
        [](const PaperCell& c) { return mean_std_text(c.l2_mean, c.l2_std); }},
       {"L_obj [m]", [](const EvalResult& r) { return length_text(r.length_object); },
        [](const PaperCell& c) { return mean_std_text(c.lo_mean, c.lo_std); }},
+      {"Δa", action_rate_text, nullptr},
+      {"at bounds", at_bounds_text, nullptr},
   };
   return metrics;
 }
@@ -161,7 +180,8 @@ std::string main_table(const ReportInput& in, const PaperResults& paper) {
         const EvalResult* r = find_result(in.main, sc, m);
         const PaperCell* p = paper.find(sc, paper_method_for(m));
         if (!r) cells.push_back(kNone);
-        else cells.push_back(beside(metric.ours(*r), p ? std::optional(metric.paper(*p)) : std::nullopt));
+        else if (p && metric.paper) cells.push_back(beside(metric.ours(*r), metric.paper(*p)));
+        else cells.push_back(metric.ours(*r));
       }
       s += markdown_row(cells);
     }
@@ -170,14 +190,16 @@ std::string main_table(const ReportInput& in, const PaperResults& paper) {
 }
 
 std::string generalization_table(const std::vector<EvalResult>& results) {
-  const std::vector<std::string> head{"scenario",       "method", "bar length [m]", "SR", "collision-free",
-                                      "L_obj [m]",      "time to goal [s]"};
+  const std::vector<std::string> head{"scenario",  "method",           "bar length [m]", "SR", "CF-SR",
+                                      "L_obj [m]", "time to goal [s]", "Δa",             "at bounds"};
   std::string s = markdown_row(head) + markdown_row(std::vector<std::string>(head.size(), "---"));
   for (const EvalResult& r : results) {
     const std::string ttg =
         r.time_to_goal.n > 0 ? fmt::format("{:.1f} ± {:.1f}", r.time_to_goal.mean, r.time_to_goal.std) : kNone;
-    s += markdown_row({r.scenario, r.method, fmt::format("{:.2f}", r.bar_length), percent(r.success_rate),
-                       percent(r.collision_free_rate), length_text(r.length_object), ttg});
+    s += markdown_row({r.scenario, r.method, fmt::format("{:.2f}", r.bar_length),
+                       rate_text(r.success_rate, r.success_rate_ci95),
+                       rate_text(r.collision_free_success_rate, r.collision_free_success_rate_ci95),
+                       length_text(r.length_object), ttg, action_rate_text(r), at_bounds_text(r)});
   }
   return s;
 }
@@ -215,12 +237,13 @@ std::string trials_note(const std::vector<EvalResult>& results) {
 
 const std::vector<std::string>& csv_columns() {
   static const std::vector<std::string> columns{
-      "table",          "scenario",         "method",           "paper_method",     "trials",
-      "duration_s",     "bar_length",       "success_rate",     "collision_free_rate", "frequency_hz",
-      "decisions_per_s", "l1_mean",         "l1_std",           "l2_mean",          "l2_std",
-      "lo_mean",        "lo_std",           "time_to_goal_mean", "time_to_goal_std", "paper_success_rate",
-      "paper_frequency", "paper_l1_mean",   "paper_l1_std",     "paper_l2_mean",    "paper_l2_std",
-      "paper_lo_mean",  "paper_lo_std"};
+      "table", "scenario", "method", "paper_method", "trials", "duration_s", "bar_length",
+      "success_rate", "success_rate_ci95_lo", "success_rate_ci95_hi",
+      "collision_free_success_rate", "collision_free_success_rate_ci95_lo", "collision_free_success_rate_ci95_hi",
+      "frequency_hz", "decisions_per_s", "mean_action_rate", "fraction_at_bounds",
+      "l1_mean", "l1_std", "l2_mean", "l2_std", "lo_mean", "lo_std", "time_to_goal_mean", "time_to_goal_std",
+      "paper_success_rate", "paper_frequency", "paper_l1_mean", "paper_l1_std", "paper_l2_mean", "paper_l2_std",
+      "paper_lo_mean", "paper_lo_std"};
   return columns;
 }
 
@@ -243,9 +266,15 @@ std::string csv_row(const std::string& table, const EvalResult& r, const PaperCe
                              num(r.duration_s),
                              num(r.bar_length),
                              num(r.success_rate),
-                             num(r.collision_free_rate),
+                             num(r.success_rate_ci95.lo),
+                             num(r.success_rate_ci95.hi),
+                             num(r.collision_free_success_rate),
+                             num(r.collision_free_success_rate_ci95.lo),
+                             num(r.collision_free_success_rate_ci95.hi),
                              num(table_frequency(r)),
-                             num(r.decisions_per_s)};
+                             num(r.decisions_per_s),
+                             r.action_metrics ? num(r.mean_action_rate) : "",
+                             r.action_metrics ? num(r.fraction_at_bounds) : ""};
   for (const MeanStd* m : {&r.length_agent1, &r.length_agent2, &r.length_object, &r.time_to_goal}) {
     f.push_back(m->n > 0 ? num(m->mean) : "");
     f.push_back(m->n > 0 ? num(m->std) : "");
@@ -392,8 +421,13 @@ void write_report(const ReportInput& in, const PaperResults& paper, const Scenar
 
   std::string md = "# tandem evaluation report\n\n## Paper benchmarks\n\n";
   md += "Our results beside the paper's Table I (in parentheses, from configs/paper_results.yaml). SR: success rate "
-        "over all trials; f: control rate of an RL policy, re-planning rate (plans per second of wall-clock, one core) of a planner; L: path lengths of agent 1, agent 2 and the object over successful "
-        "trials, mean ± std. The paper evaluates RL methods over 100 trials of 70 s and the planners over 10.\n\n";
+        "over all trials, with its 95 % Wilson score interval; CF-SR: collision-free success rate (goal reached with "
+        "no system-obstacle contact above threshold) over all trials, with its interval; f: control rate of an RL "
+        "policy, re-planning rate (plans per second of wall-clock, one core) of a planner; L: path lengths of agent 1, "
+        "agent 2 and the object over successful trials, mean ± std; Δa: mean |a_t - a_(t-1)| of consecutive commands, "
+        "per step and entry [m/s, rad/s], and at bounds: the fraction of command entries at v_min or v_max, both over "
+        "all trials of an RL method. The paper gives SR, f and L only. The paper evaluates RL methods over 100 trials "
+        "of 70 s and the planners over 10.\n\n";
   md += in.main.empty() ? std::string("No evaluations.\n") : main_table(in, paper);
   if (!in.main.empty()) md += "\n" + trials_note(in.main);
   md += "\n## Boxes trajectories\n\n";

@@ -302,6 +302,18 @@ struct Ppo::Impl {
   std::vector<std::uint8_t> done;
   std::vector<float> rollout_log_std;  // the clamped log-std the rollout was sampled with
 
+  // Mirror symmetry (cfg.symmetry_augmentation, cfg.mirror_loss_coef > 0): the mirrored observations of the
+  // rollout (normalised as obs), and the action map as tensors.
+  bool symmetric = false;
+  std::vector<float> obs_mirror, obs_scratch;
+  torch::Tensor action_mirror_index, action_mirror_sign;
+  torch::Tensor mirror_actions(const torch::Tensor& a) const {
+    return a.index_select(1, action_mirror_index) * action_mirror_sign;
+  }
+  /// Per-transition log-prob groups of the mirrored transitions: the same for a centralized actor, the agents'
+  /// columns swapped for two agents (the mirror swaps them).
+  torch::Tensor mirror_groups(const torch::Tensor& t) const { return num_agents == 2 ? t.flip({1}) : t; }
+
   std::vector<torch::Tensor> parameters() const {
     std::vector<torch::Tensor> p = actor->parameters();
     for (const auto& t : critic->parameters()) p.push_back(t);
@@ -427,8 +439,19 @@ Ppo::Impl::Impl(const PpoConfig& c, const PolicySpec& s, int envs, std::uint64_t
   log_std = torch::full({actor_out}, log_std0, torch::kFloat).requires_grad_(true);
   optimizer = std::make_unique<torch::optim::Adam>(parameters(), torch::optim::AdamOptions(lr));
 
+  symmetric = cfg.symmetry_augmentation || cfg.mirror_loss_coef > 0.0;
+  if (symmetric) {
+    if (spec.obs_mirror.size() != spec.obs_dim || spec.action_mirror.size() != spec.action_dim)
+      throw UserError("ppo config: symmetry_augmentation / mirror_loss_coef need the task's mirror maps, and " +
+                      spec.layout_id + " has none of the right size");
+    TANDEM_CHECK(spec.obs_mirror.is_involution() && spec.action_mirror.is_involution(), "mirror maps must be involutions");
+    TANDEM_CHECK(num_agents == 0 || num_agents == 2, "mirror symmetry supports one or two agents");
+    action_mirror_index = vector_tensor(to_int64(spec.action_mirror.index), torch::kLong);
+    action_mirror_sign = vector_tensor(spec.action_mirror.sign, torch::kFloat);
+  }
   const std::size_t n = transitions();
   obs.resize(n * spec.obs_dim);
+  if (symmetric) obs_mirror.resize(n * spec.obs_dim);
   u.resize(n * spec.action_dim);
   mu.resize(n * spec.action_dim);
   log_prob.resize(n * log_prob_groups());
@@ -448,10 +471,18 @@ void Ppo::act(const float* obs, float* actions) {
   TANDEM_CHECK(!m.returns_ready && m.step < m.cfg.num_steps_per_env,
                "rollout buffer full: act called more than num_steps_per_env times before update");
   TANDEM_CHECK(all_finite(obs, static_cast<std::size_t>(n) * d), "non-finite observation passed to Ppo::act");
-  if (m.cfg.normalize_observations) m.normalizer.update(obs, n);
+  if (m.symmetric) {
+    m.obs_scratch.resize(static_cast<std::size_t>(n) * d);
+    m.spec.obs_mirror.apply(obs, m.obs_scratch.data(), n);
+  }
+  if (m.cfg.normalize_observations) {
+    m.normalizer.update(obs, n);
+    if (m.symmetric) m.normalizer.update(m.obs_scratch.data(), n);  // symmetric statistics
+  }
   const std::size_t row = static_cast<std::size_t>(m.step) * n;
   float* obs_n = m.obs.data() + row * d;
   m.normalize(obs, obs_n, n);
+  if (m.symmetric) m.normalize(m.obs_scratch.data(), m.obs_mirror.data() + row * d, n);
   if (m.step == 0) m.rollout_log_std = m.clamped_log_std();
 
   torch::InferenceMode inference;
@@ -579,20 +610,39 @@ PpoUpdateStats Ppo::update() {
     log_jacobian = m.per_agent_sum(torch::log(half_range * (1.0 - t * t) + kSquashJacobianEps));
   }
   const std::vector<torch::Tensor> params = m.parameters();
+  const bool augment = m.cfg.symmetry_augmentation;
+  const torch::Tensor obs_mirror_t =
+      m.symmetric ? torch::from_blob(m.obs_mirror.data(), {batch, d}, torch::kFloat) : torch::Tensor();
 
   PpoUpdateStats stats;
   double value_sum = 0.0, surrogate_sum = 0.0, entropy_sum = 0.0, clip_sum = 0.0, kl_last_epoch = 0.0;
+  double mirror_sum = 0.0;
   int updates = 0;
   for (int epoch = 0; epoch < m.cfg.num_learning_epochs; ++epoch) {
     const torch::Tensor perm = torch::randperm(batch, m.gen, torch::kLong);
     kl_last_epoch = 0.0;
     for (int b = 0; b < m.cfg.num_mini_batches; ++b) {
       const torch::Tensor idx = perm.slice(0, b * mini_batch, (b + 1) * mini_batch);
-      const torch::Tensor obs_b = obs_t.index_select(0, idx), u_b = u_t.index_select(0, idx);
-      const torch::Tensor mu_old_b = mu_old_t.index_select(0, idx);
-      const torch::Tensor adv_b = m.num_agents == 0 ? adv_t.index_select(0, idx)
-                                                    : adv_t.index_select(0, idx).unsqueeze(-1);  // shared by agents
-      const torch::Tensor v_old_b = v_old_t.index_select(0, idx), ret_b = ret_t.index_select(0, idx);
+      torch::Tensor obs_b = obs_t.index_select(0, idx), u_b = u_t.index_select(0, idx);
+      torch::Tensor mu_old_b = mu_old_t.index_select(0, idx);
+      torch::Tensor adv_b = m.num_agents == 0 ? adv_t.index_select(0, idx)
+                                              : adv_t.index_select(0, idx).unsqueeze(-1);  // shared by agents
+      torch::Tensor v_old_b = v_old_t.index_select(0, idx), ret_b = ret_t.index_select(0, idx);
+      torch::Tensor logp_old_b = logp_old_t.index_select(0, idx);
+      torch::Tensor log_jacobian_b = m.clipped ? torch::Tensor() : log_jacobian.index_select(0, idx);
+      if (augment) {
+        // rsl_rl's symmetry augmentation: the mini-batch and its mirror image, which shares the advantages,
+        // returns and old values; the mirrored sample's old log-prob is taken as the original's (exact for a
+        // symmetric old policy).
+        obs_b = torch::cat({obs_b, obs_mirror_t.index_select(0, idx)});
+        u_b = torch::cat({u_b, m.mirror_actions(u_b)});
+        mu_old_b = torch::cat({mu_old_b, m.mirror_actions(mu_old_b)});
+        adv_b = torch::cat({adv_b, adv_b});
+        v_old_b = torch::cat({v_old_b, v_old_b});
+        ret_b = torch::cat({ret_b, ret_b});
+        logp_old_b = torch::cat({logp_old_b, m.mirror_groups(logp_old_b)});
+        if (!m.clipped) log_jacobian_b = torch::cat({log_jacobian_b, m.mirror_groups(log_jacobian_b)});
+      }
 
       const torch::Tensor y = m.actor_forward(obs_b);
       const torch::Tensor mean = m.clipped ? centre + half_range * torch::tanh(y) : y;  // the Gaussian's mean
@@ -601,11 +651,15 @@ PpoUpdateStats Ppo::update() {
 
       // rsl_rl's adaptive schedule, on the KL(old || new) of the Gaussians (action units if clipped,
       // pre-squash if squashed) before this step.
+      // Under augmentation only the original half: on the mirrored half the "old" mean is the mirrored old
+      // mean, and the KL there would measure the old policy's asymmetry, not the step (rsl_rl does the same).
       double kl = 0.0;
       {
         torch::NoGradGuard no_grad;
+        const torch::Tensor mean_orig = augment ? mean.slice(0, 0, mini_batch) : mean;
+        const torch::Tensor mu_old_orig = augment ? mu_old_b.slice(0, 0, mini_batch) : mu_old_b;
         const torch::Tensor kl_per = (torch::log(sigma / sigma_old + kKlLogEps) +
-                                      (sigma_old.square() + (mu_old_b - mean).square()) / (2.0 * sigma.square()) - 0.5)
+                                      (sigma_old.square() + (mu_old_orig - mean_orig).square()) / (2.0 * sigma.square()) - 0.5)
                                          .sum(-1);
         kl = kl_per.mean().item<double>();
       }
@@ -623,7 +677,7 @@ PpoUpdateStats Ppo::update() {
       torch::Tensor log_prob = m.per_agent_sum(-0.5 * z.square() - log_std - kHalfLog2Pi);  // [mb] or [mb, agents]
       torch::Tensor entropy = (0.5 + kHalfLog2Pi + log_std).sum();  // H of the Gaussian: exact if clipped
       if (!m.clipped) {
-        log_prob = log_prob - log_jacobian.index_select(0, idx);
+        log_prob = log_prob - log_jacobian_b;
         // H(a) = H(u) + E[log |da/du|], estimated on the rollout's noise eps = (u - mu_old) / sigma_old
         // reparameterised through the current policy, u' = mu + sigma eps (as SAC does). Its gradient pulls the
         // mean out of tanh saturation and stops sigma growing where a wider u no longer widens a.
@@ -632,7 +686,7 @@ PpoUpdateStats Ppo::update() {
       }
       const torch::Tensor value = m.critic->forward(obs_b).squeeze(-1);
 
-      const torch::Tensor ratio = torch::exp(log_prob - logp_old_t.index_select(0, idx));
+      const torch::Tensor ratio = torch::exp(log_prob - logp_old_b);
       const torch::Tensor surrogate =
           torch::max(-adv_b * ratio, -adv_b * torch::clamp(ratio, 1.0 - clip, 1.0 + clip)).mean();
       torch::Tensor value_loss;
@@ -642,7 +696,21 @@ PpoUpdateStats Ppo::update() {
       } else {
         value_loss = (ret_b - value).square().mean();
       }
-      const torch::Tensor loss = surrogate + m.cfg.value_loss_coef * value_loss - m.cfg.entropy_coef * entropy;
+      torch::Tensor loss = surrogate + m.cfg.value_loss_coef * value_loss - m.cfg.entropy_coef * entropy;
+      if (m.cfg.mirror_loss_coef > 0.0) {
+        // Mirror loss: the mean at the mirrored observation should be the mirrored mean (target detached).
+        const torch::Tensor mean_orig = augment ? mean.slice(0, 0, mini_batch) : mean;
+        torch::Tensor mean_of_mirror;
+        if (augment) {
+          mean_of_mirror = mean.slice(0, mini_batch, 2 * mini_batch);
+        } else {
+          const torch::Tensor y_m = m.actor_forward(obs_mirror_t.index_select(0, idx));
+          mean_of_mirror = m.clipped ? centre + half_range * torch::tanh(y_m) : y_m;
+        }
+        const torch::Tensor mirror_loss = (mean_of_mirror - m.mirror_actions(mean_orig.detach())).square().sum(-1).mean();
+        loss = loss + m.cfg.mirror_loss_coef * mirror_loss;
+        mirror_sum += mirror_loss.item<double>();
+      }
       const double loss_value = loss.item<double>();
       TANDEM_CHECK(std::isfinite(loss_value), "non-finite PPO loss");
 
@@ -668,6 +736,7 @@ PpoUpdateStats Ppo::update() {
   stats.kl = kl_last_epoch / m.cfg.num_mini_batches;
   stats.learning_rate = m.lr;
   stats.clip_fraction = clip_sum / updates;
+  stats.mirror_loss = mirror_sum / updates;
   double std_sum = 0.0;
   for (float x : m.clamped_log_std()) std_sum += std::exp(x);
   stats.mean_std = std_sum / a;

@@ -12,6 +12,7 @@
 #include "core/agent_slice.h"
 #include "core/config.h"
 #include "core/mlp.h"
+#include "core/symmetry.h"
 
 namespace tandem {
 
@@ -32,6 +33,8 @@ struct PolicySpec {
   /// observation and action indices, and the action indices must cover 0..action_dim-1 once each. The critic
   /// always sees the whole observation.
   std::vector<AgentSlice> agents;
+  /// The task's mirror maps (empty: none); required by ppo.symmetry_augmentation and ppo.mirror_loss_coef.
+  SignedPermutation obs_mirror, action_mirror;
 };
 
 /// Figures of one update, for the progress line and the CSV log.
@@ -43,6 +46,7 @@ struct PpoUpdateStats {
   double learning_rate = 0.0; ///< after the adaptive schedule
   double mean_std = 0.0;      ///< mean Gaussian std (action units if clipped, pre-squash if squashed)
   double clip_fraction = 0.0;
+  double mirror_loss = 0.0;   ///< mean |mu(M_o o) - M_a mu(o)|^2 (0 unless mirror_loss_coef > 0)
 };
 
 /// Per-transition scalars of the rollout buffer, steps x envs, row-major by step. `rewards` include the

@@ -236,4 +236,59 @@ Terrain scenario_terrain(const Scenario& scenario, double resolution, double mar
   return make_terrain(scenario.obstacles, r, resolution);
 }
 
+namespace {
+
+/// True when the footprints of two boxes (any yaw) overlap: a corner of one inside the other, or the centres.
+bool footprints_overlap(const Box& a, const Box& b) {
+  const auto corners = [](const Box& x) {
+    std::vector<Vec2> c;
+    for (const double sx : {-0.5, 0.5})
+      for (const double sy : {-0.5, 0.5}) c.push_back(Vec2(x.x, x.y) + rotate({sx * x.size_x, sy * x.size_y}, x.yaw));
+    // Edge midpoints too, so that a thin box crossing a wide one is seen.
+    for (const double sx : {-0.5, 0.0, 0.5})
+      for (const double sy : {-0.5, 0.0, 0.5}) c.push_back(Vec2(x.x, x.y) + rotate({sx * x.size_x, sy * x.size_y}, x.yaw));
+    return c;
+  };
+  for (const Vec2& p : corners(a))
+    if (b.contains(p)) return true;
+  for (const Vec2& p : corners(b))
+    if (a.contains(p)) return true;
+  return false;
+}
+
+}  // namespace
+
+std::vector<std::string> scenario_geometry_problems(const Scenario& sc, double base_length, double base_width, double L) {
+  std::vector<std::string> problems;
+  const Vec2 y_axis = rotate({0.0, 1.0}, sc.start.yaw);
+  const Vec2 centre{sc.start.x, sc.start.y};
+  std::vector<std::pair<std::string, Box>> boxes;
+  for (std::size_t k = 0; k < sc.obstacles.size(); ++k)
+    boxes.emplace_back(fmt::format("obstacles[{}]", k), sc.obstacles[k]);
+  for (std::size_t k = 0; k < sc.moving_obstacles.size(); ++k)
+    if (!sc.moving_obstacles[k].keyframes.empty())
+      boxes.emplace_back(fmt::format("moving_obstacles[{}] at t = 0", k), sc.moving_obstacles[k].at(0.0));
+  for (const auto& [name, box] : boxes) {
+    for (int i = 0; i < 2; ++i) {
+      const Vec2 p = centre + y_axis * (i == 0 ? -0.5 * L : 0.5 * L);
+      const Box robot{p.x(), p.y(), base_length, base_width, 1.0, sc.start.yaw};
+      if (footprints_overlap(robot, box))
+        problems.push_back(fmt::format("{} (at {:.2f}, {:.2f}) overlaps robot {} at the start pose ({:.2f}, {:.2f})",
+                                       name, box.x, box.y, i + 1, p.x(), p.y()));
+    }
+    constexpr int kBarSamples = 20;
+    for (int k = 0; k <= kBarSamples; ++k)
+      if (box.contains(centre + y_axis * L * (static_cast<double>(k) / kBarSamples - 0.5))) {
+        problems.push_back(fmt::format("{} (at {:.2f}, {:.2f}) overlaps the bar at the start pose", name, box.x, box.y));
+        break;
+      }
+  }
+  for (std::size_t w = 0; w < sc.waypoints.size(); ++w)
+    for (std::size_t k = 0; k < sc.obstacles.size(); ++k)
+      if (sc.obstacles[k].contains(sc.waypoints[w]))
+        problems.push_back(fmt::format("waypoints[{}] ({:.2f}, {:.2f}) lies inside obstacles[{}] (at {:.2f}, {:.2f})", w,
+                                       sc.waypoints[w].x(), sc.waypoints[w].y(), k, sc.obstacles[k].x, sc.obstacles[k].y));
+  return problems;
+}
+
 }  // namespace tandem

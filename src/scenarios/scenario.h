@@ -69,6 +69,12 @@ inline constexpr double kRandomWaypointClearance = 0.75;
 /// Draws tried for one random box before giving up on the target area.
 inline constexpr int kRandomMaxDraws = 1000;
 
+/// What is wrong with a scenario's geometry for a system of footprint `sys` and bar length `L`: a box (static,
+/// or moving at t = 0) overlapping a robot's footprint or the bar at the start pose, or a waypoint inside a
+/// static box. One sentence per problem, naming the box by its index and position; empty when all is well.
+std::vector<std::string> scenario_geometry_problems(const Scenario& scenario, double base_length, double base_width,
+                                                    double L);
+
 /// The static terrain of a scenario: its boxes over the bounding rectangle of start, waypoints and boxes
 /// grown by `margin`.
 Terrain scenario_terrain(const Scenario& scenario, double resolution, double margin);

@@ -17,6 +17,28 @@ double lag_step(double x, double target, double tau, double rate_limit, double d
   return x + std::clamp(gain * (target - x), -max_delta, max_delta);
 }
 
+LowLevelDraw draw_low_level(const LowLevelRandomization& r, std::mt19937& rng) {
+  const auto uniform = [&](const double (&range)[2]) {
+    return std::uniform_real_distribution<double>(range[0], std::nextafter(range[1], range[1] + 1.0))(rng);
+  };
+  LowLevelDraw d;
+  d.lag_tau_lin = uniform(r.lag_tau_lin);
+  d.lag_tau_ang = uniform(r.lag_tau_ang);
+  d.acc_limit_lin = uniform(r.acc_limit_lin);
+  d.acc_limit_ang = uniform(r.acc_limit_ang);
+  d.cmd_noise_scale = uniform(r.cmd_noise_scale);
+  return d;
+}
+
+void ReducedOrderModel::set_parameters(const LowLevelDraw& d) {
+  cfg_.lag_tau_lin = d.lag_tau_lin;
+  cfg_.lag_tau_ang = d.lag_tau_ang;
+  cfg_.acc_limit_lin = d.acc_limit_lin;
+  cfg_.acc_limit_ang = d.acc_limit_ang;
+  cfg_.cmd_noise_lin = d.cmd_noise_scale * nominal_.cmd_noise_lin;
+  cfg_.cmd_noise_ang = d.cmd_noise_scale * nominal_.cmd_noise_ang;
+}
+
 void ReducedOrderModel::reset(World& world) {
   target_ = {};
   tracked_ = {};

@@ -14,10 +14,23 @@
 
 namespace tandem {
 
+/// One episode's draw of the low level's parameters (LowLevelRandomization).
+struct LowLevelDraw {
+  double lag_tau_lin = 0.0, lag_tau_ang = 0.0;
+  double acc_limit_lin = 1.0, acc_limit_ang = 1.0;
+  double cmd_noise_scale = 1.0;
+};
+
+/// Draws an episode's low-level parameters uniformly from the ranges of `r`.
+LowLevelDraw draw_low_level(const LowLevelRandomization& r, std::mt19937& rng);
+
 /// A locomotion controller for both robots of a World.
 class LocomotionModel {
  public:
   virtual ~LocomotionModel() = default;
+  /// Replaces the model's own parameters for the coming episode (domain randomization); models without such
+  /// parameters (the full body, whose physics is the robot's) ignore it.
+  virtual void set_parameters(const LowLevelDraw&) {}
   /// Clears internal state at an episode start (the world is already reset).
   virtual void reset(World& world) = 0;
   /// Sets each base's SE(2) command in its base frame, held until the next call (one high-level period).
@@ -34,7 +47,8 @@ class LocomotionModel {
 /// force/torque limits then push the planar base toward it, so constraint and contact forces act on it.
 class ReducedOrderModel final : public LocomotionModel {
  public:
-  explicit ReducedOrderModel(const LocomotionConfig& cfg) : cfg_(cfg) {}
+  explicit ReducedOrderModel(const LocomotionConfig& cfg) : cfg_(cfg), nominal_(cfg) {}
+  void set_parameters(const LowLevelDraw& d) override;
   void reset(World& world) override;
   void set_command(const std::array<Twist2, 2>& cmd_in_base, std::mt19937& rng) override;
   void pre_physics_step(World& world, double dt) override;
@@ -42,7 +56,8 @@ class ReducedOrderModel final : public LocomotionModel {
   std::string name() const override { return "reduced_order"; }
 
  private:
-  LocomotionConfig cfg_;
+  LocomotionConfig cfg_;      // in force this episode
+  LocomotionConfig nominal_;  // as configured (the noise scale applies to its cmd_noise_*)
   std::array<Twist2, 2> target_{}, tracked_{};
 };
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <optional>
 
 #include "core/error.h"
 
@@ -201,6 +203,31 @@ Terrain make_terrain(std::vector<Box> boxes, const Rect& bounds, double resoluti
   return t;
 }
 
+double point_segment_distance(const Vec2& x, const Vec2& p, const Vec2& q) {
+  const Vec2 d = q - p;
+  const double len2 = d.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((x - p).dot(d) / len2, 0.0, 1.0) : 0.0;
+  return (p + t * d - x).norm();
+}
+
+bool segments_intersect(const Vec2& p1, const Vec2& p2, const Vec2& q1, const Vec2& q2) {
+  // z of (b - a) x (c - a): the side of c relative to the line a-b.
+  const auto orient = [](const Vec2& a, const Vec2& b, const Vec2& c) {
+    return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+  };
+  const double d1 = orient(q1, q2, p1), d2 = orient(q1, q2, p2);
+  const double d3 = orient(p1, p2, q1), d4 = orient(p1, p2, q2);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+}
+
+double narrowest_crossed_gap(const std::vector<Vec2>& polyline, const std::vector<Passage>& passages) {
+  double gap = std::numeric_limits<double>::infinity();
+  for (std::size_t w = 1; w < polyline.size(); ++w)
+    for (const Passage& p : passages)
+      if (p.gap < gap && segments_intersect(polyline[w - 1], polyline[w], p.a, p.b)) gap = p.gap;
+  return gap;
+}
+
 int CurriculumTerrain::level_at(const Vec2& p) const {
   TANDEM_CHECK(levels > 0 && sub_size > 0.0, "curriculum terrain is empty");
   const double l = std::floor((p.x() - border) / sub_size);
@@ -214,6 +241,89 @@ Rect CurriculumTerrain::sub_terrain(int level, int row) const {
   return {x0, y0, x0 + sub_size, y0 + sub_size};
 }
 
+namespace {
+
+/// Draw attempts for a gate orientation that keeps both boxes inside their sub-terrain, and for a lane that
+/// stays inside the terrain; a gate (lane) that finds none is left out.
+constexpr int kGateAttempts = 32;
+constexpr int kLaneAttempts = 16;
+/// Lanes keep this far inside the terrain's bounds [m].
+constexpr double kLaneMargin = 1.0;
+
+bool box_inside(const Box& b, const Rect& r) {
+  for (const double sx : {-0.5, 0.5})
+    for (const double sy : {-0.5, 0.5})
+      if (!r.contains(Vec2(b.x, b.y) + rotate({sx * b.size_x, sy * b.size_y}, b.yaw))) return false;
+  return true;
+}
+
+/// A gate in sub-terrain `sub` of gap `gap` (two boxes appended to `boxes`) and its lanes, or nullopt.
+std::optional<Passage> make_gate(const TerrainConfig& cfg, const Rect& sub, const Rect& bounds, double gap, int level,
+                                 std::mt19937_64& rng, std::vector<Box>& boxes) {
+  const PassageConfig& pc = cfg.passages;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  const Vec2 centre{0.5 * (sub.min_x + sub.max_x), 0.5 * (sub.min_y + sub.max_y)};
+  for (int attempt = 0; attempt < kGateAttempts; ++attempt) {
+    const Vec2 c = centre + Vec2(uniform(-pc.centre_jitter, pc.centre_jitter), uniform(-pc.centre_jitter, pc.centre_jitter));
+    const double theta = uniform(0.0, std::numbers::pi);
+    const Vec2 t{std::cos(theta), std::sin(theta)};
+    const double la = uniform(pc.wall_length[0], pc.wall_length[1]), lb = uniform(pc.wall_length[0], pc.wall_length[1]);
+    const Vec2 pa = c + t * (0.5 * gap + 0.5 * la), pb = c - t * (0.5 * gap + 0.5 * lb);
+    const Box A{pa.x(), pa.y(), la, uniform(cfg.s_min, cfg.s_max), cfg.H_obs, theta};
+    const Box B{pb.x(), pb.y(), lb, uniform(cfg.s_min, cfg.s_max), cfg.H_obs, theta};
+    if (!box_inside(A, sub) || !box_inside(B, sub)) continue;
+    Passage p;
+    p.a = c + 0.5 * gap * t;
+    p.b = c - 0.5 * gap * t;
+    p.gap = gap;
+    p.level = level;
+    const Vec2 n{-t.y(), t.x()};
+    const Rect inner{bounds.min_x + kLaneMargin, bounds.min_y + kLaneMargin, bounds.max_x - kLaneMargin,
+                     bounds.max_y - kLaneMargin};
+    const double max_angle = pc.approach_angle_deg * std::numbers::pi / 180.0;
+    for (int k = 0; k < pc.lanes_per_gate; ++k) {
+      const double side = k % 2 == 0 ? 1.0 : -1.0;  // both directions through the gate
+      for (int la_try = 0; la_try < kLaneAttempts; ++la_try) {
+        const Vec2 dir = rotate(side * n, uniform(-max_angle, max_angle));
+        const Vec2 across{-dir.y(), dir.x()};
+        std::vector<Vec2> lane;
+        lane.push_back(c - dir * uniform(pc.approach[0], pc.approach[1]) +
+                       across * uniform(-pc.lateral_offset, pc.lateral_offset));
+        if (unit(rng) < pc.gate_waypoint_prob) lane.push_back(c);
+        const Vec2 exit = c + dir * uniform(pc.exit[0], pc.exit[1]);
+        lane.push_back(exit);
+        if (unit(rng) < pc.turn_prob) {
+          const double turn = uniform(pc.turn_deg[0], pc.turn_deg[1]) * std::numbers::pi / 180.0 *
+                              (unit(rng) < 0.5 ? -1.0 : 1.0);
+          lane.push_back(exit + rotate(dir, turn) * uniform(pc.exit[0], pc.exit[1]));
+        }
+        if (std::all_of(lane.begin(), lane.end(), [&](const Vec2& q) { return inner.contains(q); })) {
+          p.lanes.push_back(std::move(lane));
+          break;
+        }
+      }
+    }
+    boxes.push_back(A);
+    boxes.push_back(B);
+    return p;
+  }
+  return std::nullopt;
+}
+
+/// True when `b` comes within `clearance` of a lane of a passage near it (box footprint as its circumcircle).
+bool blocks_a_lane(const Box& b, const std::vector<Passage>& passages, double clearance) {
+  const Vec2 c{b.x, b.y};
+  const double r = 0.5 * std::hypot(b.size_x, b.size_y) + clearance;
+  for (const Passage& p : passages)
+    for (const auto& lane : p.lanes)
+      for (std::size_t w = 1; w < lane.size(); ++w)
+        if (point_segment_distance(c, lane[w - 1], lane[w]) < r) return true;
+  return false;
+}
+
+}  // namespace
+
 CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt19937_64& rng) {
   TANDEM_CHECK(cfg.N_C >= 1 && cfg.rows >= 1, "need at least one level and one row");
   TANDEM_CHECK(cfg.s_min > 0.0 && cfg.s_min <= cfg.s_max && cfg.s_max <= cfg.sub_terrain_size,
@@ -224,6 +334,7 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
   ct.sub_size = cfg.sub_terrain_size;
   ct.border = cfg.border;
   const double S = cfg.sub_terrain_size, r = cfg.grid_resolution;
+  const Rect bounds{0.0, 0.0, 2.0 * cfg.border + cfg.N_C * S, 2.0 * cfg.border + cfg.rows * S};
 
   // Local raster of one sub-terrain: n x n cells, a cell counts as covered when its centre is in a box.
   const int n = cell_count(S, r);
@@ -234,6 +345,24 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
   std::uniform_real_distribution<double> side(cfg.s_min, cfg.s_max);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<Box> boxes;
+
+  // Gates first (their lanes must be known before the clutter that keeps off them).
+  const PassageConfig& pc = cfg.passages;
+  std::vector<std::vector<int>> gate_of(static_cast<std::size_t>(cfg.N_C), std::vector<int>(cfg.rows, -1));
+  if (cfg.layout == TerrainLayout::kPassages) {
+    for (int l = pc.first_level; l < cfg.N_C; ++l) {
+      const double f = cfg.N_C - 1 > pc.first_level ? static_cast<double>(l - pc.first_level) / (cfg.N_C - 1 - pc.first_level) : 1.0;
+      const double gap = pc.gap_max - f * (pc.gap_max - pc.gap_min);
+      for (int row = 0; row < cfg.rows; ++row) {
+        auto p = make_gate(cfg, ct.sub_terrain(l, row), bounds, gap, l, rng, boxes);
+        if (!p) continue;
+        gate_of[static_cast<std::size_t>(l)][row] = static_cast<int>(boxes.size()) - 2;
+        ct.passages.push_back(std::move(*p));
+      }
+    }
+  }
+  const std::vector<Box> gate_boxes = boxes;
+
   for (int l = 0; l < cfg.N_C; ++l) {
     const double D_l = cfg.N_C == 1 ? cfg.D_max : cfg.D_max * l / (cfg.N_C - 1);
     ct.target_occupancy.push_back(D_l);
@@ -242,9 +371,22 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
       const Rect sub = ct.sub_terrain(l, row);
       std::fill(covered.begin(), covered.end(), 0);
       long count = 0;
+      // The gate's boxes (any yaw) cover their cells first.
+      if (const int g = gate_of[static_cast<std::size_t>(l)][row]; g >= 0)
+        for (int iy = 0; iy < n; ++iy)
+          for (int ix = 0; ix < n; ++ix) {
+            const Vec2 centre{sub.min_x + (ix + 0.5) * r, sub.min_y + (iy + 0.5) * r};
+            unsigned char& cell = covered[static_cast<std::size_t>(iy) * n + ix];
+            if (!cell && (gate_boxes[g].contains(centre) || gate_boxes[g + 1].contains(centre))) {
+              cell = 1;
+              ++count;
+            }
+          }
       for (long draw = 0; count < target && draw < max_draws; ++draw) {
         const double sx = side(rng), sy = side(rng);
         const double lx = 0.5 * sx + unit(rng) * (S - sx), ly = 0.5 * sy + unit(rng) * (S - sy);
+        const Box box{sub.min_x + lx, sub.min_y + ly, sx, sy, cfg.H_obs, 0.0};
+        if (!ct.passages.empty() && blocks_a_lane(box, ct.passages, pc.lane_clearance)) continue;
         int ix0, ix1, iy0, iy1;
         centre_range(lx - 0.5 * sx, lx + 0.5 * sx, 0.0, r, n, ix0, ix1);
         centre_range(ly - 0.5 * sy, ly + 0.5 * sy, 0.0, r, n, iy0, iy1);
@@ -256,12 +398,11 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
         for (int iy = iy0; iy <= iy1; ++iy)
           for (int ix = ix0; ix <= ix1; ++ix) covered[static_cast<std::size_t>(iy) * n + ix] = 1;
         count = next;
-        boxes.push_back({sub.min_x + lx, sub.min_y + ly, sx, sy, cfg.H_obs, 0.0});
+        boxes.push_back(box);
       }
     }
   }
 
-  const Rect bounds{0.0, 0.0, 2.0 * cfg.border + cfg.N_C * S, 2.0 * cfg.border + cfg.rows * S};
   ct.terrain = make_terrain(std::move(boxes), bounds, r);
   for (int l = 0; l < cfg.N_C; ++l) {
     double sum = 0.0;

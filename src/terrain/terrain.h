@@ -87,8 +87,26 @@ struct Terrain {
 /// Builds the grid and field for `boxes` over `bounds` at `resolution`.
 Terrain make_terrain(std::vector<Box> boxes, const Rect& bounds, double resolution);
 
+/// Distance from x to the segment p-q.
+double point_segment_distance(const Vec2& x, const Vec2& p, const Vec2& q);
+/// True when the segments p1-p2 and q1-q2 cross (each one's ends on opposite sides of the other's line).
+bool segments_intersect(const Vec2& p1, const Vec2& p2, const Vec2& q1, const Vec2& q2);
+
+/// A gate of two facing boxes (layout passages): `a`-`b` is its opening between their inner faces, of width
+/// `gap`; `lanes` are polylines through it (start, maybe the gap centre, exit, maybe a turn's end).
+struct Passage {
+  Vec2 a = Vec2::Zero(), b = Vec2::Zero();
+  double gap = 0.0;
+  int level = 0;
+  std::vector<std::vector<Vec2>> lanes;
+};
+
+/// Gap of the narrowest passage whose opening the polyline crosses, or +infinity when it crosses none.
+double narrowest_crossed_gap(const std::vector<Vec2>& polyline, const std::vector<Passage>& passages);
+
 /// The training terrain: N_C levels along world x, `rows` sub-terrains per level along world y.
 struct CurriculumTerrain {
+  std::vector<Passage> passages;           ///< layout passages: one per sub-terrain from first_level on
   Terrain terrain;
   int levels = 0;
   int rows = 0;
@@ -103,7 +121,9 @@ struct CurriculumTerrain {
 };
 
 /// Generates the curriculum terrain: random boxes of sides in [s_min, s_max] until each sub-terrain's
-/// covered fraction is as close as one box allows to its level's target. Deterministic given `rng`.
+/// covered fraction is as close as one box allows to its level's target. Layout passages first places a gate
+/// and its lanes in every sub-terrain from passages.first_level on (the gate's boxes count toward the target)
+/// and keeps the random boxes off the lanes. Deterministic given `rng`.
 CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt19937_64& rng);
 
 }  // namespace tandem

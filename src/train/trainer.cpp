@@ -92,6 +92,11 @@ PolicySpec carry_policy_spec(const Config& cfg, const std::string& method) {
   spec.action_high.assign(spec.action_dim, static_cast<float>(cfg.action.v_max));
   spec.layout_id = carry_layout_id(cfg, method);
   if (method == "mappo") spec.agents = mappo_agent_slices(layout);
+  // The reflection maps y and yaw rates to their negatives: it is a symmetry only of a symmetric action range.
+  if (cfg.action.v_min == -cfg.action.v_max) {
+    spec.obs_mirror = mirror_observation_map(layout);
+    spec.action_mirror = mirror_action_map();
+  }
   return spec;
 }
 

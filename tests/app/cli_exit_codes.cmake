@@ -95,6 +95,16 @@ if(EXISTS "${TMP}/rollout_bad")
   math(EXPR failures "${failures} + 1")
 endif()
 run_tandem(check_malformed_scenario 2 ARGS check "${TMP}/bad_duration.yaml" STDERR "duration_s")
+file(WRITE "${TMP}/box_on_start.yaml"
+     "name: bad\nduration_s: 10\nstart: {x: 0.0, y: 0.0, yaw_deg: 0.0}\nwaypoints: [[3.0, 0.0]]\nobstacles:\n  - {x: 0.0, y: -1.0, size_x: 1.0, size_y: 1.0, height: 1.0}\n")
+run_tandem(check_box_on_start 2 ARGS check "${TMP}/box_on_start.yaml" STDERR "obstacles[0]" "overlaps robot 1")
+run_tandem(eval_box_on_start 2 ARGS eval --method scripted --scenario "${TMP}/box_on_start.yaml" --trials 1
+           STDERR "overlaps robot 1")
+
+# ---- config overlays and --set -----------------------------------------------------------------------------
+run_tandem(check_overlay 0 ARGS --config configs/ours.yaml check STDOUT "configs/ours.yaml: ok")
+run_tandem(set_unknown_key 2 ARGS --set rewards.w_99=1 check STDERR "unknown key 'rewards.w_99'")
+run_tandem(set_bad_value 2 ARGS --set rewards.alpha=-1 check STDERR "--set rewards.alpha" "rewards.alpha must be >= 0")
 
 # ---- world export ------------------------------------------------------------------------------------------
 run_tandem(world_export 0 ARGS world --export "${TMP}/w.xml")

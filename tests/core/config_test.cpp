@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "support/files.h"
 
 namespace tandem {
 namespace {
@@ -305,21 +306,65 @@ TEST(ConfigErrors, SyntaxErrorAndTopLevel) {
 namespace tandem {
 namespace {
 
-TEST(Config, FullBodyFileIsThePaperFileWithTwoChanges) {
-  const std::vector<std::string> a = lines_of(paper_text());
-  const std::vector<std::string> b = lines_of(testing::repo_text("configs/full_body.yaml"));
-  std::vector<std::string> changed;
-  ASSERT_GE(b.size(), a.size());
-  std::size_t i = 0, j = b.size() - a.size();  // after its header comment
-  for (; i < a.size() && j < b.size(); ++i, ++j)
-    if (a[i] != b[j]) changed.push_back(b[j]);
-  EXPECT_EQ(i, a.size());
-  EXPECT_EQ(j, b.size());
-  ASSERT_EQ(changed.size(), 2u) << "full_body.yaml drifted from paper.yaml";
+TEST(Config, FullBodyFileIsAnOverlayOfThePaperFile) {
+  const Config paper = load_config(testing::repo_path("configs/paper.yaml"));
   const Config c = load_config(testing::repo_path("configs/full_body.yaml"));
   EXPECT_EQ(c.locomotion.model, "full_body");
   EXPECT_DOUBLE_EQ(c.sim.dt, 0.005);
   EXPECT_EQ(c.sim.decimation(), 10);
+  EXPECT_DOUBLE_EQ(c.rewards.w_3, paper.rewards.w_3);  // the rest is the base's
+  EXPECT_EQ(c.ppo.actor_hidden_dims, paper.ppo.actor_hidden_dims);
+}
+
+std::string error_of_file(const std::string& path) {
+  try {
+    load_config(path);
+  } catch (const UserError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no UserError for " << path;
+  return "";
+}
+
+class ConfigOverlay : public testing::TempDirTest {
+ protected:
+  ConfigOverlay() : TempDirTest("tandem_overlay") {}
+};
+
+TEST_F(ConfigOverlay, ErrorsNameTheFileTheValueCameFrom) {
+  const std::string base = write("base.yaml", paper_text());
+  const std::string over = write("over.yaml", "base: base.yaml\nrewards:\n  w_3: -1.0\n  alpha: -2.0\n");
+  expect_parts(error_of_file(over), {over + ":4:", "rewards.alpha", "must be >= 0", "-2.0"});
+  { std::ofstream(over) << "base: base.yaml\nrewards:\n  w_33: 1.0\n"; }
+  expect_parts(error_of_file(over), {over + ":3:", "rewards.w_33", "not in its base"});
+  { std::ofstream(over) << "base: over.yaml\n"; }
+  expect_parts(error_of_file(over), {"nested", "cycle"});
+  { std::ofstream(over) << "base: base.yaml\nrewards:\n  w_3: -1.0\n"; }
+  const Config c = load_config(over);
+  EXPECT_DOUBLE_EQ(c.rewards.w_3, -1.0);
+  EXPECT_DOUBLE_EQ(c.rewards.alpha, 10.0);
+  // Errors in values the overlay did not touch name the base file.
+  { std::ofstream(base) << with_line("paths", "R_wp", "R_wp: -1").text; }
+  expect_parts(error_of_file(over), {base + ":", "paths.R_wp", "must be > 0"});
+}
+
+TEST(Config, SetOverridesAKeyAndRejectsUnknownOnes) {
+  const std::string path = testing::repo_path("configs/paper.yaml");
+  const Config c = load_config(path, {"rewards.w_3=-2.5", "ppo.actor_hidden_dims=[64, 64]"});
+  EXPECT_DOUBLE_EQ(c.rewards.w_3, -2.5);
+  EXPECT_EQ(c.ppo.actor_hidden_dims, (std::vector<int>{64, 64}));
+  try {
+    load_config(path, {"rewards.w_33=1"});
+    FAIL() << "unknown key accepted";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown key 'rewards.w_33'"), std::string::npos) << e.what();
+  }
+  try {
+    load_config(path, {"rewards.alpha=-3"});
+    FAIL() << "bad value accepted";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("--set rewards.alpha"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Config, QuadrupedAndGaitValuesAreValidated) {

@@ -309,3 +309,68 @@ TEST_F(FullBodyEnvTest, HeightTerminationFiresOnARobotOnTheGround) {
 
 }  // namespace
 }  // namespace tandem
+
+namespace tandem {
+namespace {
+
+// The env is equivariant under the mirror maps: stepping the mirrored world (boxes and waypoints reflected
+// about the object's x-axis) with the mirrored actions gives the mirrored observations, up to the solver's
+// asymmetry (the bar hangs from base 1 and closes on base 2).
+TEST(CarryEnv, IsEquivariantUnderTheMirrorMaps) {
+  const char* world = R"(
+name: mirror_a
+duration_s: 20
+start: {x: 0.0, y: 0.0, yaw_deg: 0.0}
+waypoints: [[6.0, 1.0]]
+obstacles:
+  - {x: 3.0, y: 2.2, size_x: 1.2, size_y: 1.0, height: 1.0}
+  - {x: 2.5, y: -2.9, size_x: 1.0, size_y: 1.4, height: 1.0}
+)";
+  const char* mirrored = R"(
+name: mirror_b
+duration_s: 20
+start: {x: 0.0, y: 0.0, yaw_deg: 0.0}
+waypoints: [[6.0, -1.0]]
+obstacles:
+  - {x: 3.0, y: -2.2, size_x: 1.2, size_y: 1.0, height: 1.0}
+  - {x: 2.5, y: 2.9, size_x: 1.0, size_y: 1.4, height: 1.0}
+)";
+  const Config cfg = testing::small_config();
+  EnvFixture a(cfg, world), b(cfg, mirrored);
+  const ObsLayout& layout = a.env.layout();
+  const SignedPermutation M_o = mirror_observation_map(layout), M_a = mirror_action_map();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-0.8f, 0.8f);
+  std::vector<float> expected(a.obs.size());
+  double worst = 0.0;
+  for (int t = 0; t < 40; ++t) {
+    std::array<float, 6> act{}, act_m{};
+    for (float& x : act) x = u(rng);
+    act[1] = act[4] = 0.3f * act[1];  // keep the bar's internal force moderate
+    M_a.apply(act.data(), act_m.data());
+    a.step(act);
+    b.step(act_m);
+    M_o.apply(a.obs.data(), expected.data());
+    for (std::size_t i = 0; i < expected.size(); ++i) worst = std::max(worst, double(std::abs(expected[i] - b.obs[i])));
+  }
+  EXPECT_LT(worst, 0.02) << "mirrored env diverges from the mirrored observation";
+  // And the check has teeth: the unmirrored actions in the mirrored world do not match.
+  EnvFixture c(cfg, mirrored);
+  std::mt19937 rng2(7);
+  double worst_wrong = 0.0;
+  EnvFixture d(cfg, world);
+  for (int t = 0; t < 40; ++t) {
+    std::array<float, 6> act{};
+    for (float& x : act) x = u(rng2);
+    act[1] = act[4] = 0.3f * act[1];
+    d.step(act);
+    c.step(act);
+    M_o.apply(d.obs.data(), expected.data());
+    for (std::size_t i = 0; i < expected.size(); ++i)
+      worst_wrong = std::max(worst_wrong, double(std::abs(expected[i] - c.obs[i])));
+  }
+  EXPECT_GT(worst_wrong, 0.2);
+}
+
+}  // namespace
+}  // namespace tandem

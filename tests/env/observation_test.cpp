@@ -148,3 +148,32 @@ obstacles:
 
 }  // namespace
 }  // namespace tandem
+
+namespace tandem {
+namespace {
+
+TEST(MirrorMaps, AreInvolutionsWithTheDocumentedEntries) {
+  const ObsLayout layout = ObsLayout::from_config(testing::paper_config().observation);
+  const SignedPermutation M_o = mirror_observation_map(layout), M_a = mirror_action_map();
+  ASSERT_EQ(M_o.size(), layout.dim());
+  EXPECT_TRUE(M_o.is_involution());
+  EXPECT_TRUE(M_a.is_involution());
+  std::vector<float> o(layout.dim()), m(layout.dim()), back(layout.dim());
+  for (int i = 0; i < layout.dim(); ++i) o[i] = static_cast<float>(i + 1);
+  M_o.apply(o.data(), m.data());
+  // 0, 3 keep; 1, 2, 4 flip; (5,6,7) <-> (8,-9,-10); (11,12,13) <-> (14,-15,-16); 17 <-> -18.
+  const std::vector<float> head = {1, -2, -3, 4, -5, 9, -10, -11, 6, -7, -8, 15, -16, -17, 12, -13, -14, -19, -18};
+  for (int i = 0; i < 19; ++i) EXPECT_EQ(m[i], head[i]) << "entry " << i;
+  // Height point (i, j) <-> (i, ny - 1 - j): 19 + 21 i + j <-> 19 + 21 i + (20 - j).
+  EXPECT_EQ(m[19 + 21 * 3 + 2], o[19 + 21 * 3 + 18]);
+  EXPECT_EQ(m[19 + 21 * 0 + 10], o[19 + 10]);  // the centre column maps onto itself
+  M_o.apply(m.data(), back.data());
+  EXPECT_EQ(back, o);
+  const std::array<float, 6> a = {1, 2, 3, 4, 5, 6};
+  std::array<float, 6> am{};
+  M_a.apply(a.data(), am.data());
+  EXPECT_EQ(am, (std::array<float, 6>{4, -5, -6, 1, -2, -3}));
+}
+
+}  // namespace
+}  // namespace tandem

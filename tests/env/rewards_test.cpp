@@ -63,7 +63,7 @@ TEST_F(RewardsTest, InternalForcesReadsTheTwoLateralVelocities) {
 TEST_F(RewardsTest, UndesiredContactsCountsOrSumsAboveThreshold) {
   s.contact_force = {0.5, 12.0, 3.0};  // threshold 1 N: two bodies
   EXPECT_NEAR(undesired_contacts(s, cfg), 2.0, 1e-12);
-  cfg.contact_mode = "force";
+  cfg.contact_mode = ContactMode::kForce;
   EXPECT_NEAR(undesired_contacts(s, cfg), 15.0, 1e-12);
 }
 
@@ -94,9 +94,19 @@ TEST_F(RewardsTest, RegularizationTerms) {
   EXPECT_NEAR(base_angular_velocity(s, cfg), 0.25, 1e-12);
 }
 
-TEST_F(RewardsTest, TableHasThePapersNineTermsAndWeights) {
+TEST_F(RewardsTest, SquaredActionRateAndActionMagnitude) {
+  s.action = {0.3, 0.4, 0.0, -0.8, 0.0, 0.1};
+  s.last_action = {0.0, 0.4, 0.0, 0.8, 0.0, 0.1};
+  EXPECT_NEAR(action_rate_sq(s, cfg), 0.09 + 2.56, 1e-12);  // 0.3^2 + 1.6^2
+  EXPECT_NEAR(action_l2(s, cfg), 0.09 + 0.16 + 0.64 + 0.01, 1e-12);
+}
+
+TEST_F(RewardsTest, TableHasThePapersNineTermsAndWeightsThenOurs) {
   const auto terms = make_reward_terms(cfg);
-  ASSERT_EQ(terms.size(), 9u);
+  ASSERT_EQ(terms.size(), 11u);
+  EXPECT_EQ(terms[9].name, "action_rate_sq");
+  EXPECT_EQ(terms[10].name, "action_l2");
+  EXPECT_DOUBLE_EQ(terms[9].weight, 0.0);  // off in the paper's recipe
   const double w[9] = {0.5, -0.5, -7.5, -0.2, -2.5, -0.1, -0.001, -0.0005, -0.1};
   for (int k = 0; k < 9; ++k) {
     EXPECT_EQ(terms[k].symbol, "w_" + std::to_string(k + 1));

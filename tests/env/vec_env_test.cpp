@@ -83,7 +83,7 @@ TEST_F(VecEnvTest, ScriptedControlClimbsTheCurriculumAndEpisodesAreLogged) {
     for (const EpisodeLog& log : v.drain_episode_logs()) {
       ++episodes;
       successes += log.success;
-      ASSERT_EQ(log.term_sums.size(), 9u);
+      ASSERT_EQ(log.term_sums.size(), 11u);
     }
   }
   EXPECT_GT(episodes, 16);

@@ -1,7 +1,11 @@
 #include "eval/evaluate.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <memory>
 
 #include "env/scripted.h"
 #include "support/test_config.h"
@@ -21,6 +25,157 @@ BatchPolicy scripted(const Config& cfg) {
   };
 }
 
+/// The same six actions at every step.
+BatchPolicy constant(const std::array<float, 6>& a) {
+  return [a](const float*, float* act, int n) {
+    for (int i = 0; i < n; ++i) std::copy(a.begin(), a.end(), act + 6 * i);
+  };
+}
+
+/// Entry 0 alternates +0.8, -0.8, +0.8, ... from call to call (the trials step in lockstep, one call per step);
+/// the other entries are zero.
+BatchPolicy alternating() {
+  auto calls = std::make_shared<int>(0);
+  return [calls](const float*, float* act, int n) {
+    const float v = (*calls)++ % 2 == 0 ? 0.8f : -0.8f;
+    for (int i = 0; i < n; ++i) {
+      std::fill_n(act + 6 * i, 6, 0.0f);
+      act[6 * i] = v;
+    }
+  };
+}
+
+/// A rollout whose samples carry `actions` after the start sample (whose action is the recorder's zeros).
+RolloutResult with_actions(const std::vector<std::array<float, 6>>& actions) {
+  RolloutResult r;
+  r.samples.emplace_back();
+  for (const auto& a : actions) {
+    RolloutSample s;
+    s.action = a;
+    r.samples.push_back(s);
+  }
+  return r;
+}
+
+/// Straight ahead at 0.5 m/s toward a goal 2 m ahead (reached within R_wp = 0.5, at object x = 1.5), with a
+/// box in front of one base only (y from 0.6 to 1.4, the base at y = 1 with the bar along y, L = 2) whose
+/// near face at x = 1.9 the base's front (x + 0.45) reaches at object x = 1.45: that base is held there and
+/// the other swings the object on to the goal. `box_y` moves the box sideways (far off: no contact).
+Scenario one_box_scenario(double box_y) {
+  return load_scenario_from_string(fmt::format(R"(
+name: one_box
+duration_s: 20
+start: {{x: 0.0, y: 0.0, yaw_deg: 0.0}}
+waypoints: [[2.0, 0.0]]
+obstacles:
+  - {{x: 2.3, y: {}, size_x: 0.8, size_y: 0.8, height: 1.0}}
+)",
+                                                box_y),
+                                   "one_box");
+}
+
+TEST(WilsonInterval, HandComputedOracles) {
+  // z = 1.959964, z^2 = 3.841459. With p = s/n: centre c = (p + z^2/2n) / (1 + z^2/n),
+  // half width h = z / (1 + z^2/n) * sqrt(p(1-p)/n + z^2/4n^2).
+  // 0/10: p = 0, so c = h = (z^2/20) / 1.384146 = 0.138766: [0, z^2/(n+z^2)] = [0, 3.841459/13.841459] = [0, 0.277533].
+  WilsonInterval w = wilson_interval(0, 10);
+  EXPECT_DOUBLE_EQ(w.lo, 0.0);
+  EXPECT_NEAR(w.hi, 0.277533, 1e-6);
+  // 10/10: the mirror image, [n/(n+z^2), 1] = [10/13.841459, 1] = [0.722467, 1].
+  w = wilson_interval(10, 10);
+  EXPECT_NEAR(w.lo, 0.722467, 1e-6);
+  EXPECT_DOUBLE_EQ(w.hi, 1.0);
+  // 5/10: c = 0.5; h = 1.959964/1.384146 * sqrt(0.025 + 0.009604) = 1.416010 * 0.186020 = 0.263407.
+  w = wilson_interval(5, 10);
+  EXPECT_NEAR(w.lo, 0.236593, 1e-6);
+  EXPECT_NEAR(w.hi, 0.763407, 1e-6);
+  // 95/100: 1 + z^2/n = 1.038415; c = (0.95 + 0.019207) / 1.038415 = 0.933353;
+  // h = 1.887455 * sqrt(0.000475 + 0.000096) = 1.887455 * 0.023896 = 0.045103.
+  w = wilson_interval(95, 100);
+  EXPECT_NEAR(w.lo, 0.888250, 1e-6);
+  EXPECT_NEAR(w.hi, 0.978456, 1e-6);
+  // 99/100: c = (0.99 + 0.019207) / 1.038415 = 0.971873; h = 1.887455 * sqrt(0.000099 + 0.000096) = 0.026359:
+  // [0.945514, 0.998233], the report's "99% [94.6, 99.8]".
+  w = wilson_interval(99, 100);
+  EXPECT_NEAR(w.lo, 0.945514, 1e-6);
+  EXPECT_NEAR(w.hi, 0.998233, 1e-6);
+  // No trials: no information.
+  w = wilson_interval(0, 0);
+  EXPECT_DOUBLE_EQ(w.lo, 0.0);
+  EXPECT_DOUBLE_EQ(w.hi, 1.0);
+  // A wider quantile widens the interval.
+  EXPECT_LT(wilson_interval(5, 10, 2.575829).lo, 0.236593);
+}
+
+TEST(ActionSmoothness, ConstantAndAlternatingCommands) {
+  // Constant commands: no change between steps, none at a bound (0.79 is 0.01 inside v_max = 0.8).
+  const std::array<float, 6> c{0.3f, -0.2f, 0.1f, 0.3f, -0.2f, 0.79f};
+  ActionSmoothness s = action_smoothness({with_actions({c, c, c, c})}, -0.8, 0.8);
+  EXPECT_DOUBLE_EQ(s.mean_action_rate, 0.0) << "the start sample's zero action is not compared";
+  EXPECT_DOUBLE_EQ(s.fraction_at_bounds, 0.0);
+  EXPECT_EQ(s.rate_terms, 3 * 6);
+  EXPECT_EQ(s.entries, 4 * 6);
+  // +0.8 / -0.8 on one entry: |a_t - a_t-1| = 1.6 on that entry, 0 on the five others: 1.6 / 6 per entry;
+  // one entry in six at a bound.
+  const std::array<float, 6> up{0.8f, 0, 0, 0, 0, 0}, down{-0.8f, 0, 0, 0, 0, 0};
+  s = action_smoothness({with_actions({up, down, up, down, up})}, -0.8, 0.8);
+  EXPECT_NEAR(s.mean_action_rate, 1.6 / 6.0, 1e-6);
+  EXPECT_NEAR(s.fraction_at_bounds, 1.0 / 6.0, 1e-12);
+  // Trials pool by step, and consecutive means within a trial: the last action of one trial is not compared with
+  // the first of the next. Commands beyond a bound count as the bound (the env clamps them).
+  const std::array<float, 6> beyond{2.0f, 0, 0, 0, 0, 0}, zero{};
+  s = action_smoothness({with_actions({up, down}), with_actions({beyond, beyond}), with_actions({zero})}, -0.8, 0.8);
+  EXPECT_EQ(s.rate_terms, 2 * 6);
+  EXPECT_NEAR(s.mean_action_rate, 1.6 / 12.0, 1e-6);
+  EXPECT_EQ(s.entries, 5 * 6);
+  EXPECT_NEAR(s.fraction_at_bounds, 4.0 / 30.0, 1e-12);
+  // Asymmetric bounds: at v_min counts as much as at v_max.
+  EXPECT_NEAR(action_smoothness({with_actions({{-0.5f, 0.5f, 0, 0, 0, 0}})}, -0.5, 1.0).fraction_at_bounds, 1.0 / 6.0,
+              1e-12);
+  // Nothing recorded: zeros.
+  s = action_smoothness({RolloutResult{}, with_actions({})}, -0.8, 0.8);
+  EXPECT_EQ(s.entries, 0);
+  EXPECT_DOUBLE_EQ(s.mean_action_rate, 0.0);
+  EXPECT_DOUBLE_EQ(s.fraction_at_bounds, 0.0);
+}
+
+TEST(Evaluate, SmoothnessOfAConstantAndAnAlternatingPolicy) {
+  const Config cfg = testing::small_config();
+  Scenario sc = load_scenario(testing::repo_path("configs/scenarios/empty.yaml"));
+  sc.duration_s = 2.0;
+  const EvalResult c = evaluate(cfg, sc, constant({0.4f, 0.0f, 0.0f, 0.4f, 0.0f, 0.0f}), "constant", 2, 0, 1);
+  EXPECT_TRUE(c.action_metrics);
+  EXPECT_DOUBLE_EQ(c.mean_action_rate, 0.0);
+  EXPECT_DOUBLE_EQ(c.fraction_at_bounds, 0.0);
+  const EvalResult a = evaluate(cfg, sc, alternating(), "alternating", 2, 0, 1);
+  ASSERT_GT(a.rollouts[0].samples.size(), 10u);
+  EXPECT_NEAR(a.mean_action_rate, 1.6 / 6.0, 1e-6);
+  EXPECT_NEAR(a.fraction_at_bounds, 1.0 / 6.0, 1e-12);
+  const auto j = nlohmann::json::parse(eval_json(a));
+  EXPECT_NEAR(j["mean_action_rate"].get<double>(), 1.6 / 6.0, 1e-6);
+  EXPECT_NEAR(j["fraction_at_bounds"].get<double>(), 1.0 / 6.0, 1e-12);
+}
+
+TEST(Evaluate, TouchingABoxOnTheWayIsASuccessButNotACollisionFreeOne) {
+  const Config cfg = testing::small_config();
+  const BatchPolicy straight = constant({0.5f, 0.0f, 0.0f, 0.5f, 0.0f, 0.0f});
+  const EvalResult touched = evaluate(cfg, one_box_scenario(1.0), straight, "straight", 2, 0, 1);
+  EXPECT_DOUBLE_EQ(touched.success_rate, 1.0) << touched.end_reasons[0];
+  EXPECT_DOUBLE_EQ(touched.collision_free_success_rate, 0.0);
+  EXPECT_FALSE(touched.rollouts[0].collision_free);
+  double peak = 0.0;
+  for (const RolloutSample& s : touched.rollouts[0].samples) peak = std::max(peak, s.contact_force[0] + s.contact_force[1]);
+  EXPECT_GT(peak, cfg.rewards.contact_threshold) << "a base pressed against the box";
+  EXPECT_NEAR(touched.success_rate_ci95.lo, 2.0 / (2.0 + 1.959964 * 1.959964), 1e-9);  // s = n: [n/(n+z^2), 1]
+  EXPECT_DOUBLE_EQ(touched.collision_free_success_rate_ci95.lo, 0.0);
+
+  const EvalResult clear = evaluate(cfg, one_box_scenario(6.0), straight, "straight", 2, 0, 1);
+  EXPECT_DOUBLE_EQ(clear.success_rate, 1.0);
+  EXPECT_DOUBLE_EQ(clear.collision_free_success_rate, 1.0);
+  EXPECT_TRUE(clear.rollouts[0].collision_free);
+  EXPECT_DOUBLE_EQ(clear.collision_free_success_rate_ci95.hi, 1.0);
+}
+
 TEST(MeanStd, PopulationStatistics) {
   const MeanStd m = mean_std({1.0, 2.0, 3.0, 4.0});
   EXPECT_DOUBLE_EQ(m.mean, 2.5);
@@ -35,14 +190,26 @@ TEST(Evaluate, ScriptedControllerOnEmptyAndTheJsonSchema) {
   const EvalResult r = evaluate(cfg, sc, scripted(cfg), "scripted", 6, 0, 2);
   EXPECT_EQ(r.trials, 6);
   EXPECT_DOUBLE_EQ(r.success_rate, 1.0);
+  EXPECT_DOUBLE_EQ(r.collision_free_success_rate, 1.0) << "nothing to touch on Empty";
+  EXPECT_TRUE(r.action_metrics);
+  EXPECT_GT(r.mean_action_rate, 0.0);
+  EXPECT_LT(r.mean_action_rate, 0.2) << "the scripted controller changes its commands smoothly";
   EXPECT_EQ(r.length_object.n, 6);
   EXPECT_GT(r.length_object.mean, 7.0);
   EXPECT_GT(r.length_object.std, 0.0) << "trials differ by seed";
   EXPECT_EQ(r.rollouts.size(), 6u);
   const auto j = nlohmann::json::parse(eval_json(r));
-  for (const char* k : {"scenario", "method", "trials", "duration_s", "success_rate", "collision_free_rate",
-                        "control_rate_hz", "decisions_per_s", "path_length", "time_to_goal_s"})
+  for (const char* k : {"scenario", "method", "trials", "duration_s", "success_rate", "success_rate_ci95",
+                        "collision_free_success_rate", "collision_free_success_rate_ci95", "control_rate_hz",
+                        "decisions_per_s", "mean_action_rate", "fraction_at_bounds", "path_length", "time_to_goal_s"})
     EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_FALSE(j.contains("collision_free_rate")) << "renamed collision_free_success_rate";
+  // 6/6: [6/(6+z^2), 1] = [6/9.841459, 1] = [0.609665, 1].
+  ASSERT_EQ(j["success_rate_ci95"].size(), 2u);
+  EXPECT_NEAR(j["success_rate_ci95"][0].get<double>(), 0.609665, 1e-6);
+  EXPECT_DOUBLE_EQ(j["success_rate_ci95"][1].get<double>(), 1.0);
+  EXPECT_EQ(j["collision_free_success_rate_ci95"], j["success_rate_ci95"]);
+  EXPECT_DOUBLE_EQ(j["mean_action_rate"].get<double>(), r.mean_action_rate);
   EXPECT_TRUE(j["path_length"].contains("agent1"));
   EXPECT_TRUE(j["path_length"]["object"].contains("std"));
 }
@@ -78,6 +245,10 @@ TEST(EvaluatePlanner, TrialsAggregateLikeTheRlMethodsAndTheJsonAddsTheFrequency)
   const auto j = nlohmann::json::parse(eval_json(r));
   EXPECT_EQ(j["plans"], r.plans);
   EXPECT_DOUBLE_EQ(j["frequency_hz"].get<double>(), r.frequency_hz);
+  EXPECT_DOUBLE_EQ(r.collision_free_success_rate, 1.0);
+  EXPECT_FALSE(r.action_metrics) << "kinematic execution issues no velocity commands";
+  EXPECT_TRUE(j["mean_action_rate"].is_null());
+  EXPECT_TRUE(j["fraction_at_bounds"].is_null());
   opt.map = MapMode::kFull;
   opt.execution = PlanExecution::kLowLevel;
   EXPECT_EQ(planner_method_name(cfg, opt), "planner_full_100_ll");

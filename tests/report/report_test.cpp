@@ -67,7 +67,13 @@ EvalResult result(const std::string& scenario, const std::string& method, double
   r.duration_s = 70.0;
   r.bar_length = 2.0;
   r.success_rate = sr;
-  r.collision_free_rate = std::max(0.0, sr - 0.01);
+  r.collision_free_success_rate = std::max(0.0, sr - 0.01);
+  r.success_rate_ci95 = wilson_interval(static_cast<int>(std::lround(100 * sr)), 100);
+  r.collision_free_success_rate_ci95 =
+      wilson_interval(static_cast<int>(std::lround(100 * r.collision_free_success_rate)), 100);
+  r.action_metrics = true;
+  r.mean_action_rate = 0.0123;
+  r.fraction_at_bounds = 0.045;
   r.control_rate_hz = 20.0;
   r.decisions_per_s = 5000.0;
   r.length_agent1 = l1, r.length_agent2 = l2, r.length_object = lo;
@@ -86,6 +92,8 @@ ReportInput sample_input() {
   in.main.push_back(boxes);
   EvalResult scripted = result("boxes", "scripted", 0.5, {11.0, 2.0, 5}, {12.0, 2.0, 5}, {10.0, 1.0, 5});
   scripted.rollouts = {boxes_rollout(false)};
+  scripted.mean_action_rate = 0.25;
+  scripted.fraction_at_bounds = 0.5;
   in.main.push_back(scripted);
   EvalResult g1 = result("corridor_2p5", "ppo", 0.9, {}, {}, {7.5, 0.4, 90});
   g1.bar_length = 2.5;
@@ -186,14 +194,35 @@ TEST_F(ReportTest, WritesMarkdownCsvJsonAndFigures) {
 
   const std::string md = read_all(out + "/report.md");
   EXPECT_NE(md.find("| scenario | metric | ppo (paper: Ours) | scripted |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| **Boxes** | SR | 99% (paper 99%) | 50% |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| **Empty** | SR | 100% (paper 100%) | -- |"), std::string::npos) << md;
+  // Rates with their 95 % Wilson intervals (99/100: [94.6, 99.8], 50/100: [40.4, 59.6], 100/100: [96.3, 100]);
+  // collision-free success beside SR (98/100: [93.0, 99.4], 49/100: [39.4, 58.7]), with no paper value.
+  EXPECT_NE(md.find("| **Boxes** | SR | 99% [94.6, 99.8] (paper 99%) | 50% [40.4, 59.6] |\n"
+                    "|  | CF-SR | 98% [93.0, 99.4] | 49% [39.4, 58.7] |\n"
+                    "|  | f | 20 Hz (paper 20 Hz) | 20 Hz |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| **Empty** | SR | 100% [96.3, 100.0] (paper 100%) | -- |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| CF-SR | 99% [94.6, 99.8] | -- |"), std::string::npos) << md;
+  // The smoothness rows follow the paper's rows.
+  EXPECT_NE(md.find("| L_obj [m] | 8.78 ± 1.54 (paper 8.78 ± 1.54) | 10.00 ± 1.00 |\n"
+                    "|  | Δa | 0.012 | 0.250 |\n"
+                    "|  | at bounds | 4.5% | 50.0% |\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| Δa | 0.012 | -- |"), std::string::npos) << md;
+  EXPECT_NE(md.find("95 % Wilson score interval"), std::string::npos);
   EXPECT_NE(md.find("| f | 20 Hz (paper 20 Hz) |"), std::string::npos);
   EXPECT_NE(md.find("| L_obj [m] | 8.78 ± 1.54 (paper 8.78 ± 1.54) | 10.00 ± 1.00 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| L_agent1 [m] | 8.77 ± 0.30 (paper 8.77 ± 0.30) | -- |"), std::string::npos) << md;
   EXPECT_NE(md.find("## Generalization"), std::string::npos);
-  EXPECT_NE(md.find("| corridor_2p5 | ppo | 2.50 | 90% | 89% | 7.50 ± 0.40 | 21.5 ± 1.2 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| corridor_3p0 | ppo | 3.00 | 0% |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| scenario | method | bar length [m] | SR | CF-SR | L_obj [m] | time to goal [s] | Δa | at bounds |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| corridor_2p5 | ppo | 2.50 | 90% [82.6, 94.5] | 89% [81.4, 93.7] | 7.50 ± 0.40 | 21.5 ± 1.2 | "
+                    "0.012 | 4.5% |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| corridor_3p0 | ppo | 3.00 | 0% [0.0, 3.7] | 0% [0.0, 3.7] |"), std::string::npos) << md;
   EXPECT_NE(md.find("![Boxes trajectories](boxes_trajectories.png)"), std::string::npos);
   EXPECT_NE(md.find("ppo: trial 2 of 2, goal in"), std::string::npos) << md;
   EXPECT_NE(md.find("- ppo: trials empty 100 x 70 s, corridor 100 x 70 s, boxes 100 x 70 s; 5000 decisions/s"),
@@ -206,14 +235,15 @@ TEST_F(ReportTest, WritesMarkdownCsvJsonAndFigures) {
   const std::vector<std::string> csv = lines_of(read_all(out + "/report.csv"));
   ASSERT_EQ(csv.size(), 1u + in.main.size() + in.generalization.size());
   EXPECT_EQ(csv[0],
-            "table,scenario,method,paper_method,trials,duration_s,bar_length,success_rate,collision_free_rate,"
-            "frequency_hz,decisions_per_s,l1_mean,l1_std,l2_mean,l2_std,lo_mean,lo_std,time_to_goal_mean,"
-            "time_to_goal_std,paper_success_rate,paper_frequency,paper_l1_mean,paper_l1_std,paper_l2_mean,"
-            "paper_l2_std,paper_lo_mean,paper_lo_std");
+            "table,scenario,method,paper_method,trials,duration_s,bar_length,success_rate,success_rate_ci95_lo,"
+            "success_rate_ci95_hi,collision_free_success_rate,collision_free_success_rate_ci95_lo,"
+            "collision_free_success_rate_ci95_hi,frequency_hz,decisions_per_s,mean_action_rate,fraction_at_bounds,"
+            "l1_mean,l1_std,l2_mean,l2_std,lo_mean,lo_std,time_to_goal_mean,time_to_goal_std,paper_success_rate,"
+            "paper_frequency,paper_l1_mean,paper_l1_std,paper_l2_mean,paper_l2_std,paper_lo_mean,paper_lo_std");
   const std::size_t columns = std::count(csv[0].begin(), csv[0].end(), ',');
   for (const std::string& line : csv) EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns) << line;
-  EXPECT_EQ(csv[3], "main,boxes,ppo,ours,100,70,2,0.99,0.98,20,5000,10.42,1.87,8.82,1.69,8.78,1.54,21.5,1.25,"
-                    "0.99,20 Hz,10.42,1.87,8.82,1.69,8.78,1.54");
+  EXPECT_EQ(csv[3], "main,boxes,ppo,ours,100,70,2,0.99,0.945514,0.998233,0.98,0.929988,0.994498,20,5000,0.0123,0.045,"
+                    "10.42,1.87,8.82,1.69,8.78,1.54,21.5,1.25,0.99,20 Hz,10.42,1.87,8.82,1.69,8.78,1.54");
   EXPECT_EQ(csv[4].substr(0, 22), "main,boxes,scripted,,1");
   EXPECT_EQ(csv[4].substr(csv[4].size() - 8), ",,,,,,,,");
   EXPECT_EQ(csv[6].substr(0, 34), "generalization,corridor_3p0,ppo,,1");
@@ -223,6 +253,13 @@ TEST_F(ReportTest, WritesMarkdownCsvJsonAndFigures) {
   EXPECT_EQ(j["generalization"].size(), in.generalization.size());
   EXPECT_EQ(j["main"][2]["paper"]["path_length"]["object"]["std"], 1.54);
   EXPECT_TRUE(j["main"][3]["paper"].is_null());
+  EXPECT_DOUBLE_EQ(j["main"][2]["collision_free_success_rate"].get<double>(), 0.98);
+  EXPECT_NEAR(j["main"][2]["success_rate_ci95"][0].get<double>(), 0.945514, 1e-6);
+  EXPECT_NEAR(j["main"][2]["collision_free_success_rate_ci95"][1].get<double>(), 0.994498, 1e-6);
+  EXPECT_DOUBLE_EQ(j["main"][3]["mean_action_rate"].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(j["main"][3]["fraction_at_bounds"].get<double>(), 0.5);
+  EXPECT_FALSE(j["main"][2].contains("collision_free_rate"));
+  EXPECT_NEAR(j["generalization"][0]["collision_free_success_rate_ci95"][0].get<double>(), 0.813687, 1e-6);
   EXPECT_EQ(j["policy"], in.policy_path);
 
   // The figure has two panels (ppo and scripted), so it is wider than a single rollout figure.
@@ -240,11 +277,21 @@ TEST_F(ReportTest, PlannerColumnsAndSlowRates) {
   planner.control_rate_hz = 0.01;
   EvalResult slow = result("corridor", "planner_full_1500", 1.0, {9.0, 0.9, 10}, {9.4, 0.9, 10}, {7.6, 0.3, 10});
   slow.control_rate_hz = 0.0025;
+  planner.action_metrics = slow.action_metrics = false;  // kinematic planners issue no commands
   in.main = {planner, slow};
   write_report(in, load_paper_results(kPaperFile), load_scenario(kBoxesFile), file("planners"));
   const std::string md = read_all(file("planners/report.md"));
   EXPECT_NE(md.find("planner_local_100 (paper: Opt.-based local, n_samples 100)"), std::string::npos) << md;
-  EXPECT_NE(md.find("| **Corridor** | SR | 30% (paper 30%) | 100% (paper 100%) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| **Corridor** | SR | 30% [21.9, 39.6] (paper 30%) | 100% [96.3, 100.0] (paper 100%) |\n"
+                    "|  | CF-SR | 29% [21.0, 38.5] | 99% [94.6, 99.8] |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("|  | Δa | -- | -- |\n|  | at bounds | -- | -- |"), std::string::npos) << md;
+  const std::vector<std::string> csv = lines_of(read_all(file("planners/report.csv")));
+  ASSERT_EQ(csv.size(), 3u);
+  EXPECT_NE(csv[1].find(",0.01,5000,,,9,"), std::string::npos) << "no smoothness figures: " << csv[1];
+  const nlohmann::json j = nlohmann::json::parse(read_all(file("planners/report.json")));
+  EXPECT_TRUE(j["main"][0]["mean_action_rate"].is_null());
   EXPECT_NE(md.find("| f | 1e-2 Hz (paper 1e-2 Hz) | 2.5e-3 Hz (paper --) |"), std::string::npos) << md;
 }
 
@@ -256,12 +303,21 @@ TEST_F(ReportTest, PlannerResultsShowTheirReplanningRateAndTheFigureKeepsTheChos
   planner.duration_s = 0.0;       // no time limit
   planner.plans = 90;
   planner.frequency_hz = 14.7;
+  planner.success_rate_ci95 = wilson_interval(10, 10);
+  planner.collision_free_success_rate = 0.9;
+  planner.collision_free_success_rate_ci95 = wilson_interval(9, 10);
+  planner.mean_action_rate = 0.3;  // low-level execution measures its commands; the Markdown shows RL methods' only
   planner.rollouts = in.main[2].rollouts;
   in.main.push_back(planner);
   in.figure_methods = {"planner_local_1500", "ppo"};
   write_report(in, load_paper_results(kPaperFile), load_scenario(kBoxesFile), file("replan"));
   const std::string md = read_all(file("replan/report.md"));
   EXPECT_NE(md.find("14.7 Hz (paper 1e-3 Hz)"), std::string::npos) << md;
+  // 10/10: [10/(10+z^2), 1] = [72.2, 100]; 9/10: [59.6, 98.2].
+  EXPECT_NE(md.find("| 50% [40.4, 59.6] | 100% [72.2, 100.0] (paper 80%) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 49% [39.4, 58.7] | 90% [59.6, 98.2] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Δa | 0.012 | 0.250 | -- |"), std::string::npos) << md;
+  EXPECT_NE(read_all(file("replan/report.csv")).find(",14.7,5000,0.3,0.045,"), std::string::npos);
   EXPECT_NE(md.find("- planner_local_1500: trials boxes 10 x no time limit; 90 plans at 14.7 plans/s"), std::string::npos)
       << md;
   // Two panels (figure_methods) against three (all Boxes methods: ppo, scripted, planner).

@@ -754,3 +754,65 @@ TEST(PolicyTiming, PrintsMicroseconds) {
 
 }  // namespace
 }  // namespace tandem
+
+namespace tandem {
+namespace {
+
+/// A contextual bandit with a mirror symmetry: obs (x, y), best action (0.5 x, 0.5 y); the mirror flips y and
+/// a_1. Training only ever shows y > 0; returns the worst error of the deterministic action on y < 0.
+double mirrored_half_error(bool augment, double mirror_coef) {
+  PpoConfig c = small_config();
+  c.num_steps_per_env = 1;
+  c.num_learning_epochs = 5;
+  c.num_mini_batches = 4;
+  c.symmetry_augmentation = augment;
+  c.mirror_loss_coef = mirror_coef;
+  PolicySpec spec = make_spec(2, 2, "test-v1:mirror");
+  spec.obs_mirror = {{0, 1}, {1.0f, -1.0f}};
+  spec.action_mirror = {{0, 1}, {1.0f, -1.0f}};
+  const int envs = 64;
+  Ppo ppo(c, spec, envs, 5);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> ux(-1.0f, 1.0f), uy(0.2f, 1.0f);
+  std::vector<float> obs(2 * envs), actions(2 * envs), rewards(envs);
+  std::vector<std::uint8_t> dones(envs, 1);
+  for (int it = 0; it < 60; ++it) {
+    for (int i = 0; i < envs; ++i) {
+      obs[2 * i] = ux(rng);
+      obs[2 * i + 1] = uy(rng);
+    }
+    ppo.act(obs.data(), actions.data());
+    for (int i = 0; i < envs; ++i) {
+      const float e0 = actions[2 * i] - 0.5f * obs[2 * i], e1 = actions[2 * i + 1] - 0.5f * obs[2 * i + 1];
+      rewards[i] = -(e0 * e0 + e1 * e1);
+    }
+    ppo.process_env_step(rewards.data(), dones.data(), nullptr);
+    ppo.compute_returns(obs.data());
+    const PpoUpdateStats s = ppo.update();
+    EXPECT_TRUE(std::isfinite(s.mirror_loss));
+  }
+  const float probes[] = {0.5f, -0.8f, -0.5f, -0.5f, 0.0f, -1.0f};
+  float a[6];
+  ppo.act_deterministic(probes, a, 3);
+  double worst = 0.0;
+  for (int k = 0; k < 6; ++k) worst = std::max(worst, double(std::abs(a[k] - 0.5f * probes[k])));
+  return worst;
+}
+
+TEST(PpoSymmetry, AugmentationAndMirrorLossTeachTheUnseenMirrorHalf) {
+  const double plain = mirrored_half_error(false, 0.0);
+  const double augmented = mirrored_half_error(true, 0.0);
+  const double mirror_loss = mirrored_half_error(false, 1.0);
+  EXPECT_LT(augmented, 0.12) << "plain " << plain;
+  EXPECT_LT(mirror_loss, 0.15) << "plain " << plain;
+  EXPECT_GT(plain, augmented + 0.1) << "the unseen half is not learnt without the symmetry";
+}
+
+TEST(PpoSymmetry, NeedsTheTasksMirrorMaps) {
+  PpoConfig c = small_config();
+  c.symmetry_augmentation = true;
+  expect_user_error([&] { Ppo ppo(c, make_spec(2, 2), 4, 1); }, "mirror maps");
+}
+
+}  // namespace
+}  // namespace tandem

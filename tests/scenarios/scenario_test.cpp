@@ -401,3 +401,39 @@ TEST(ScenarioTerrain, RotatedBoxCornersAreInside) {
 
 }  // namespace
 }  // namespace tandem
+
+namespace tandem {
+namespace {
+
+TEST(ScenarioGeometry, NamesABoxOnARobotOrTheBarAndAWaypointInsideABox) {
+  const char* text = R"(
+name: bad
+duration_s: 10
+start: {x: 0.0, y: 0.0, yaw_deg: 0.0}
+waypoints: [[3.0, 0.0], [6.0, 0.0]]
+obstacles:
+  - {x: 0.2, y: 1.1, size_x: 0.6, size_y: 0.6, height: 1.0}
+  - {x: 6.0, y: 0.0, size_x: 1.0, size_y: 1.0, height: 1.0}
+  - {x: 0.0, y: 0.0, size_x: 0.3, size_y: 0.3, height: 1.0}
+)";
+  const Scenario sc = load_scenario_from_string(text, "bad.yaml");
+  const auto problems = scenario_geometry_problems(sc, 0.9, 0.5, 2.0);
+  ASSERT_EQ(problems.size(), 4u);
+  EXPECT_NE(problems[0].find("obstacles[0] (at 0.20, 1.10) overlaps robot 2"), std::string::npos) << problems[0];
+  EXPECT_NE(problems[1].find("obstacles[0] (at 0.20, 1.10) overlaps the bar"), std::string::npos) << problems[1];
+  EXPECT_NE(problems[2].find("obstacles[2] (at 0.00, 0.00) overlaps the bar"), std::string::npos) << problems[2];
+  EXPECT_NE(problems[3].find("waypoints[1] (6.00, 0.00) lies inside obstacles[1]"), std::string::npos) << problems[3];
+  // 5 cm of clearance is no problem.
+  const char* fine = R"(
+name: fine
+duration_s: 10
+start: {x: 0.0, y: 0.0, yaw_deg: 0.0}
+waypoints: [[3.0, 0.0]]
+obstacles:
+  - {x: 0.0, y: 1.8, size_x: 0.5, size_y: 0.5, height: 1.0}
+)";
+  EXPECT_TRUE(scenario_geometry_problems(load_scenario_from_string(fine, "fine.yaml"), 0.9, 0.5, 2.0).empty());
+}
+
+}  // namespace
+}  // namespace tandem
