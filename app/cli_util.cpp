@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cstdio>
 #include <fstream>
 
 #include "core/error.h"
@@ -18,6 +19,23 @@ std::vector<std::string>& overrides() {
 void set_config_overrides(std::vector<std::string> o) { overrides() = std::move(o); }
 
 Config load_cli_config(const std::string& path) { return load_config(path, overrides()); }
+
+void emit_json(const std::string& text, const std::string& out) {
+  if (out.empty()) return;
+  if (out == "-") {
+    std::printf("%s\n", text.c_str());
+  } else {
+    write_text(out, text + "\n");
+    std::printf("wrote %s\n", out.c_str());
+  }
+}
+
+CLI::Option* add_json_option(CLI::App* cmd, std::string& out) {
+  return cmd->add_option("--json", out, "write the results as JSON to FILE (stdout when FILE is omitted or '-')")
+      ->expected(0, 1)
+      ->default_str("-")
+      ->type_name("[FILE]");
+}
 
 namespace fs = std::filesystem;
 

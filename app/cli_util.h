@@ -1,5 +1,7 @@
 #pragma once
 // Small file helpers shared by the command line's translation units.
+#include <CLI/CLI.hpp>
+
 #include <chrono>
 #include <filesystem>
 #include <string>
@@ -18,6 +20,11 @@ Config load_cli_config(const std::string& path);
 void write_text(const std::filesystem::path& path, const std::string& text);
 /// Creates `dir` and its parents; a failure is a UserError naming it.
 void make_dir(const std::filesystem::path& dir);
+/// Writes `text` (JSON) where a `--json [FILE]` option asks: nowhere when `out` is empty, to stdout when it is
+/// "-", else to the file (and says so on stdout).
+void emit_json(const std::string& text, const std::string& out);
+/// Adds the `--json [FILE]` option every verb shares: FILE omitted or '-' means stdout.
+CLI::Option* add_json_option(CLI::App* cmd, std::string& out);
 /// Seconds since `t0`.
 inline double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -178,12 +178,7 @@ int run_bench_env(const std::string& config_path, const std::string& scenario_pa
                     {"env_steps_per_s_per_core", r.env_steps_per_s_2 / 2.0}, {"cost_ratio", r.cost_ratio},
                     {"scaling_2_threads", r.scaling_2_threads}, {"memory_envs", r.memory_envs},
                     {"peak_rss_mib", r.peak_rss_mib}, {"rss_per_env_kib", r.rss_per_env_kib}};
-    if (json_out == "-") {
-      std::printf("%s\n", j.dump(2).c_str());
-    } else {
-      write_text(json_out, j.dump(2) + "\n");
-      std::printf("wrote %s\n", json_out.c_str());
-    }
+    cli::emit_json(j.dump(2), json_out);
   }
   return 0;
 }
@@ -210,7 +205,7 @@ std::string git_commit() {
   return out.empty() ? "unknown" : out;
 }
 
-int run_train(const std::string& config_path, const std::string& out_dir, bool resume, int iterations,
+int run_train(const std::string& config_path, const std::string& out_dir, bool resume, bool force, int iterations,
               const std::string& method, const std::string& task, const std::string& init_from,
               const std::string& command) {
   const Config cfg = load_cli_config(config_path);
@@ -218,6 +213,7 @@ int run_train(const std::string& config_path, const std::string& out_dir, bool r
   TrainOptions opt;
   opt.out_dir = out_dir;
   opt.resume = resume;
+  opt.force = force;
   opt.max_iterations = iterations;
   opt.method = method;
   opt.task = task;
@@ -338,6 +334,7 @@ int run_eval(const std::string& config_path, const std::string& method, const st
              const std::string& scenario_path, int trials, double duration, std::uint64_t seed,
              const std::string& json_out, double bar_length) {
   const Config cfg = load_cli_config(config_path);
+  FILE* human = json_out == "-" ? stderr : stdout;  // JSON on stdout stays parseable
   Scenario sc = load_scenario(scenario_path);
   if (duration > 0.0) sc.duration_s = duration;
   if (bar_length > 0.0) sc.bar_length = bar_length;
@@ -345,28 +342,27 @@ int run_eval(const std::string& config_path, const std::string& method, const st
   std::fprintf(stderr, "eval %s on '%s': %d trials of %.0f s...\n", method.c_str(), sc.name.c_str(), trials, sc.duration_s);
   EvalResult r = evaluate(cfg, sc, policy.fn, method, trials, seed, cfg.num_threads);
   r.decisions_per_s = measure_decision_rate(cfg, sc, policy.fn, 2000);
-  std::printf("%s on '%s' (%d trials, %.0f s, L = %.2f m): success %.1f%% [%.1f, %.1f], collision-free success "
+  std::fprintf(human, "%s on '%s' (%d trials, %.0f s, L = %.2f m): success %.1f%% [%.1f, %.1f], collision-free success "
               "%.1f%% [%.1f, %.1f] (95 %% Wilson)\n",
               method.c_str(), sc.name.c_str(), r.trials, r.duration_s, r.bar_length, 100.0 * r.success_rate,
               100.0 * r.success_rate_ci95.lo, 100.0 * r.success_rate_ci95.hi, 100.0 * r.collision_free_success_rate,
               100.0 * r.collision_free_success_rate_ci95.lo, 100.0 * r.collision_free_success_rate_ci95.hi);
-  std::printf("  commands: mean |a_t - a_t-1| %.4f per step and entry, %.1f%% of entries at the bounds\n",
-              r.mean_action_rate, 100.0 * r.fraction_at_bounds);
-  std::printf("  path length over %d successes: agent1 %.2f +- %.2f, agent2 %.2f +- %.2f, object %.2f +- %.2f m\n",
+  std::fprintf(human, "  commands: mean |a_t - a_t-1| %.4f per step and entry, %.1f%% of entries at the bounds; "
+              "mirror equivariance error %.4f per entry\n",
+              r.mean_action_rate, 100.0 * r.fraction_at_bounds, r.equivariance_error);
+  std::fprintf(human, "  path length over %d successes: agent1 %.2f +- %.2f, agent2 %.2f +- %.2f, object %.2f +- %.2f m\n",
               r.length_object.n, r.length_agent1.mean, r.length_agent1.std, r.length_agent2.mean, r.length_agent2.std,
               r.length_object.mean, r.length_object.std);
-  std::printf("  time to goal %.2f +- %.2f s; control %.0f Hz; %.0f decisions/s on one core; %.1f s wall\n",
+  std::fprintf(human, "  time to goal %.2f +- %.2f s; control %.0f Hz; %.0f decisions/s on one core; %.1f s wall\n",
               r.time_to_goal.mean, r.time_to_goal.std, r.control_rate_hz, r.decisions_per_s, r.wall_s);
-  if (!json_out.empty()) {
-    write_text(json_out, eval_json(r) + "\n");
-    std::printf("wrote %s\n", json_out.c_str());
-  }
+  cli::emit_json(eval_json(r), json_out);
   return 0;
 }
 
 // ---- tandem bench policy ------------------------------------------------------------------------------
 int run_bench_policy(const std::string& config_path, const std::string& policy_path, const std::string& json_out) {
   const Config cfg = load_cli_config(config_path);
+  FILE* human = json_out == "-" ? stderr : stdout;
   const ObsLayout layout = ObsLayout::from_config(cfg.observation);
   PpoConfig pc = cfg.ppo;
   pc.num_threads = 1;
@@ -375,20 +371,17 @@ int run_bench_policy(const std::string& config_path, const std::string& policy_p
   const LoadedPolicy policy = policy_path.empty() ? LoadedPolicy{} : load_policy(cfg, "ppo", policy_path, 0.0);
   double decisions = 0.0;
   if (policy.fn) decisions = measure_decision_rate(cfg, sc, policy.fn, 5000);
-  std::printf("policy MLP %d -> [128,128,128] -> 6, one thread\n", layout.dim());
-  std::printf("  %-52s %8.1f us\n", "raw libtorch forward, batch 1", t.raw_forward_us_b1);
-  std::printf("  %-52s %8.1f us\n", "Ppo::act_deterministic (normaliser + squash), batch 1", t.act_deterministic_us_b1);
-  std::printf("  %-52s %8.1f us\n", "raw libtorch forward, batch 512", t.raw_forward_us_b512);
-  std::printf("  %-52s %8.1f us\n", "Ppo::act (sampling, buffer), batch 512", t.act_us_b512);
+  std::fprintf(human, "policy MLP %d -> [128,128,128] -> 6, one thread\n", layout.dim());
+  std::fprintf(human, "  %-52s %8.1f us\n", "raw libtorch forward, batch 1", t.raw_forward_us_b1);
+  std::fprintf(human, "  %-52s %8.1f us\n", "Ppo::act_deterministic (normaliser + squash), batch 1", t.act_deterministic_us_b1);
+  std::fprintf(human, "  %-52s %8.1f us\n", "raw libtorch forward, batch 512", t.raw_forward_us_b512);
+  std::fprintf(human, "  %-52s %8.1f us\n", "Ppo::act (sampling, buffer), batch 512", t.act_us_b512);
   if (decisions > 0.0)
-    std::printf("  %-52s %8.1f us (target <= 100)\n", "one decision: observation + policy, batch 1", 1e6 / decisions);
-  if (!json_out.empty()) {
-    const json j = {{"raw_forward_us_b1", t.raw_forward_us_b1}, {"act_deterministic_us_b1", t.act_deterministic_us_b1},
-                    {"raw_forward_us_b512", t.raw_forward_us_b512}, {"act_us_b512", t.act_us_b512},
-                    {"decision_us_b1", decisions > 0.0 ? 1e6 / decisions : 0.0}};
-    if (json_out == "-") std::printf("%s\n", j.dump(2).c_str());
-    else write_text(json_out, j.dump(2) + "\n");
-  }
+    std::fprintf(human, "  %-52s %8.1f us (target <= 100)\n", "one decision: observation + policy, batch 1", 1e6 / decisions);
+  json j = {{"raw_forward_us_b1", t.raw_forward_us_b1}, {"act_deterministic_us_b1", t.act_deterministic_us_b1},
+            {"raw_forward_us_b512", t.raw_forward_us_b512}, {"act_us_b512", t.act_us_b512}};
+  j["decision_us_b1"] = decisions > 0.0 ? json(1e6 / decisions) : json(nullptr);  // measured only with --policy
+  cli::emit_json(j.dump(2), json_out);
   return 0;
 }
 
@@ -497,6 +490,7 @@ int main(int argc, char** argv) {
     execv("/proc/self/exe", argv);
   }
   CLI::App app{"tandem: two quadrupeds carrying a bar through clutter (see README.md)"};
+  app.option_defaults()->always_capture_default();  // --help shows every default
   app.require_subcommand(1);
   app.fallthrough();  // --config may come before or after the verb
   std::string config = "configs/paper.yaml";
@@ -550,9 +544,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100));
   bench_env_cmd->add_option("--memory-envs", bopt.memory_envs, "envs for the memory measurement (0 skips)")
       ->check(CLI::Range(0, 100000));
-  bench_env_cmd->add_option("--json", bench_json, "write results as JSON to this file ('-' for stdout)")
-      ->expected(0, 1)
-      ->default_str("-");
+  cli::add_json_option(bench_env_cmd, bench_json);
 
   auto* train = app.add_subcommand("train", "train the high-level policy with PPO (or MAPPO) on the curriculum");
   std::string train_out;
@@ -560,6 +552,8 @@ int main(int argc, char** argv) {
   int train_iterations = 0;
   train->add_option("--out", train_out, "run directory, e.g. runs/NAME")->required();
   train->add_flag("--resume", train_resume, "continue from the run's latest checkpoint");
+  bool train_force = false;
+  train->add_flag("--force", train_force, "replace the run already in --out (its log and checkpoints are removed)");
   train->add_option("--iterations", train_iterations, "override train.max_iterations")->check(CLI::PositiveNumber);
   std::string train_method = "ppo";
   train->add_option("--method", train_method, "ppo (centralized policy) or mappo (decentralized baseline)")
@@ -586,16 +580,17 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"kinematic", "low_level"}));
   eval->add_option("--policy", eval_policy, "checkpoint (.pt) for --method ppo or mappo");
   eval->add_option("--scenario", eval_scenario, "scenario file")->required();
-  eval->add_option("--trials", eval_trials, "trials")->check(CLI::Range(1, 100000));
+  auto* eval_trials_opt = eval->add_option("--trials", eval_trials, "trials (planner: 10 unless given, as in the paper)")
+                              ->check(CLI::Range(1, 100000));
   eval->add_option("--duration", eval_duration, "override the scenario's duration [s]")->check(CLI::PositiveNumber);
   eval->add_option("--bar-length", eval_bar, "override the bar length [m]")->check(CLI::PositiveNumber);
   eval->add_option("--seed", eval_seed, "seed of trial 0 (trial k uses seed + k)");
-  eval->add_option("--json", eval_json_out, "write the results as JSON");
+  cli::add_json_option(eval, eval_json_out);
 
   auto* bench_policy_cmd = bench->add_subcommand("policy", "one high-level decision next to a raw libtorch forward");
   std::string bench_policy_path, bench_policy_json;
   bench_policy_cmd->add_option("--policy", bench_policy_path, "checkpoint to time observation + policy with");
-  bench_policy_cmd->add_option("--json", bench_policy_json, "write results as JSON ('-' for stdout)");
+  cli::add_json_option(bench_policy_cmd, bench_policy_json);
 
   auto* plan = app.add_subcommand("plan", "one trial of the configuration planner; draws its roadmap and path");
   std::string plan_scenario, plan_out = "out/plan";
@@ -616,7 +611,7 @@ int main(int argc, char** argv) {
   std::string bench_planner_json;
   bench_planner_cmd->add_option("--samples", bench_planner_samples, "roadmap configurations")->check(CLI::PositiveNumber);
   bench_planner_cmd->add_option("--repeats", bench_planner_repeats, "timed plans")->check(CLI::PositiveNumber);
-  bench_planner_cmd->add_option("--json", bench_planner_json, "write results as JSON ('-' for stdout)");
+  cli::add_json_option(bench_planner_cmd, bench_planner_json);
   auto* bench_loco_cmd =
       bench->add_subcommand("locomotion", "the full-body robot's velocity tracking, falls and step responses");
   std::string bench_loco_policy, bench_loco_json, bench_loco_figure;
@@ -625,12 +620,12 @@ int main(int argc, char** argv) {
   bench_loco_cmd->add_option("--fall-seconds", bench_loco_fall_s, "simulated seconds of random commands for the fall count")
       ->check(CLI::NonNegativeNumber);
   bench_loco_cmd->add_option("--figure", bench_loco_figure, "step-response figure (.svg or .png)");
-  bench_loco_cmd->add_option("--json", bench_loco_json, "write results as JSON ('-' for stdout)");
+  cli::add_json_option(bench_loco_cmd, bench_loco_json);
 
   auto* sysid = app.add_subcommand("sysid", "fit the reduced-order model's lag, limits and noise to the full-body robot");
   std::string sysid_policy, sysid_json;
   sysid->add_option("--policy", sysid_policy, "frozen locomotion policy (.mlp; default locomotion.policy)");
-  sysid->add_option("--json", sysid_json, "write results as JSON ('-' for stdout)");
+  cli::add_json_option(sysid, sysid_json);
 
   auto* plot = app.add_subcommand("plot", "draw a training run's learning curves");
   std::string plot_run;
@@ -660,8 +655,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::fprintf(stderr, "tandem: error: %s (tandem [VERB] --help lists the flags)\n", e.what());
+    return 2;
   }
   cli::set_config_overrides(config_overrides);
   try {
@@ -671,10 +667,11 @@ int main(int argc, char** argv) {
     if (*rollout) return run_rollout_verb(config, rollout_scenario, rollout_out, rollout_seed, rollout_duration, snapshot_s,
                                            rollout_method, rollout_policy);
     if (*train) {
-      return run_train(config, train_out, train_resume, train_iterations, train_method, train_task, train_init, command_line(argc, argv));
+      return run_train(config, train_out, train_resume, train_force, train_iterations, train_method, train_task, train_init, command_line(argc, argv));
     }
     if (*eval && eval_method == "planner")
-      return cli::run_eval_planner(config, eval_scenario, eval_planner, eval_trials, eval_seed, eval_json_out);
+      return cli::run_eval_planner(config, eval_scenario, eval_planner, eval_trials_opt->count() > 0 ? eval_trials : 10,
+                                   eval_seed, eval_json_out);
     if (*eval)
       return run_eval(config, eval_method, eval_policy, eval_scenario, eval_trials, eval_duration, eval_seed,
                       eval_json_out, eval_bar);

@@ -99,10 +99,7 @@ int run_eval_planner(const std::string& config_path, const std::string& scenario
                plan_execution_name(opt.execution), sc.name.c_str(), trials);
   const EvalResult r = evaluate_planner(cfg, sc, opt, trials, seed);
   print_eval(r);
-  if (!json_out.empty()) {
-    write_text(json_out, eval_json(r) + "\n");
-    std::printf("wrote %s\n", json_out.c_str());
-  }
+  emit_json(eval_json(r), json_out);
   return 0;
 }
 
@@ -141,15 +138,10 @@ int run_bench_planner(const std::string& config_path, int samples, int repeats, 
   std::printf("  %-50s %9.2f ms\n", "bare OMPL PRM, same size, every state valid", 1e3 * bare_s);
   std::printf("  %-50s %9.2f x\n", "ratio", ours_s / bare_s);
   std::printf("  plans that moved toward the waypoint: %d of %d\n", reached, repeats);
-  if (!json_out.empty()) {
-    const json j = {{"samples", samples}, {"repeats", repeats}, {"plan_ms", 1e3 * ours_s},
-                    {"plans_per_s", 1.0 / ours_s}, {"bare_prm_ms", 1e3 * bare_s}, {"ratio", ours_s / bare_s},
-                    {"plans_with_progress", reached}};
-    if (json_out == "-")
-      std::printf("%s\n", j.dump(2).c_str());
-    else
-      write_text(json_out, j.dump(2) + "\n");
-  }
+  const json j = {{"samples", samples}, {"repeats", repeats}, {"plan_ms", 1e3 * ours_s},
+                  {"plans_per_s", 1.0 / ours_s}, {"bare_prm_ms", 1e3 * bare_s}, {"ratio", ours_s / bare_s},
+                  {"plans_with_progress", reached}};
+  emit_json(j.dump(2), json_out);
   return 0;
 }
 

@@ -442,6 +442,7 @@ TrainConfig read_train(const YamlMap& m) {
 Config read_config(const YamlMap& root) {
   Config c;
   c.source = root.file();
+  c.resolved_yaml = root.dump();
   c.system = read_system(root.map("system"));
   c.terrain = read_terrain(root.map("terrain"));
   c.paths = read_paths(root.map("paths"));

@@ -346,6 +346,7 @@ struct Config {
   int num_envs = 512;
   int num_threads = 2;
   std::string source = "<defaults>";  ///< file it was loaded from
+  std::string resolved_yaml;          ///< the YAML it was read from, overlays and --set applied (no comments)
 };
 
 /// Loads and validates a config file (an overlay `base: FILE` is resolved, see YamlMap::load_file) with

@@ -149,6 +149,12 @@ YamlMap YamlMap::from_string(const std::string& text, const std::string& name) {
 YamlMap::YamlMap(YAML::Node node, std::string file, std::string prefix, std::shared_ptr<const Origins> origins)
     : node_(std::move(node)), file_(std::move(file)), prefix_(std::move(prefix)), origins_(std::move(origins)) {}
 
+std::string YamlMap::dump() const {
+  YAML::Emitter out;
+  out << node_;
+  return out.c_str();
+}
+
 const std::string& YamlMap::file_of(const std::string& key) const {
   if (!origins_) return file_;
   std::string path = full(key);

@@ -75,6 +75,8 @@ class YamlMap {
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
 
   const std::string& file() const { return file_; }
+  /// The mapping as YAML text (overlays merged; comments are lost).
+  std::string dump() const;
   /// The file (or "--set") the value of `key` came from.
   const std::string& file_of(const std::string& key) const;
   /// The line (1-based) of `key` itself, or of the map (its first key) when the key is absent.

@@ -10,20 +10,6 @@
 
 namespace tandem {
 
-const char* end_reason_name(EndReason r) {
-  switch (r) {
-    case EndReason::kNone: return "none";
-    case EndReason::kGoal: return "goal";
-    case EndReason::kTimeOut: return "time_out";
-    case EndReason::kTilt: return "tilt";
-    case EndReason::kHeight: return "height";
-    case EndReason::kOutOfBounds: return "out_of_bounds";
-    case EndReason::kInvalidAction: return "invalid_action";
-    case EndReason::kDiverged: return "diverged";
-  }
-  return "unknown";
-}
-
 double squash_action(double raw, const ActionConfig& cfg) {
   return cfg.v_min + 0.5 * (std::tanh(raw) + 1.0) * (cfg.v_max - cfg.v_min);
 }
@@ -267,18 +253,14 @@ StepResult CarryEnv::step(const float* action, float* obs) {
   return_ += r.reward;
   if (*std::max_element(contact_force_.begin(), contact_force_.end()) > cfg_.rewards.contact_threshold) ++contact_steps_;
 
-  EndReason reason = EndReason::kNone;
-  if (next_wp_ >= static_cast<int>(episode_.path.size())) {
-    reason = EndReason::kGoal;
-  } else if (std::max(world_->base_tilt(0), world_->base_tilt(1)) > cfg_.terminations.gamma) {
-    reason = EndReason::kTilt;
-  } else if (std::min(world_->base_height(0), world_->base_height(1)) < cfg_.terminations.T_h) {
-    reason = EndReason::kHeight;
-  } else if (source_->uses_curriculum() && !source_->terrain().bounds.contains(object_.position())) {
-    reason = EndReason::kOutOfBounds;
-  } else if (episode_time() >= episode_.duration_s - 1e-9) {
-    reason = EndReason::kTimeOut;
-  }
+  TerminationState ts;
+  ts.goal_reached = next_wp_ >= static_cast<int>(episode_.path.size());
+  ts.max_tilt = std::max(world_->base_tilt(0), world_->base_tilt(1));
+  ts.min_base_height = std::min(world_->base_height(0), world_->base_height(1));
+  ts.leaves_terrain = source_->uses_curriculum() && !source_->terrain().bounds.contains(object_.position());
+  ts.episode_time = episode_time();
+  ts.duration = episode_.duration_s;
+  const EndReason reason = check_terminations(ts, cfg_.terminations);
   if (reason != EndReason::kNone) {
     finish_episode(reason, obs, r);
   } else {

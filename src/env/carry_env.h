@@ -15,15 +15,11 @@
 #include "env/episode_source.h"
 #include "env/observation.h"
 #include "env/rewards.h"
+#include "env/terminations.h"
 #include "sim/locomotion.h"
 #include "sim/world.h"
 
 namespace tandem {
-
-/// Why an episode ended.
-enum class EndReason { kNone, kGoal, kTimeOut, kTilt, kHeight, kOutOfBounds, kInvalidAction, kDiverged };
-/// Short lowercase name of a reason ("goal", "time_out", ...).
-const char* end_reason_name(EndReason r);
 
 /// A finished episode, for logs: per-term sums, progress and outcome.
 struct EpisodeLog {

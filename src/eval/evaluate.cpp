@@ -98,6 +98,25 @@ EvalResult summarize(const Scenario& scenario, const std::string& method, std::v
   return r;
 }
 
+/// The equivariance check samples every this many decisions of every trial.
+constexpr long kEquivarianceEvery = 10;
+
+/// Mean |pi(o) - M_a pi(M_o o)| per action entry over the observations `obs`.
+double equivariance_error(const Config& cfg, const BatchPolicy& policy, const std::vector<float>& obs) {
+  const ObsLayout layout = ObsLayout::from_config(cfg.observation);
+  const int d = layout.dim(), n = static_cast<int>(obs.size() / static_cast<std::size_t>(d));
+  if (n == 0) return 0.0;
+  const SignedPermutation M_o = mirror_observation_map(layout), M_a = mirror_action_map();
+  std::vector<float> mirrored(obs.size()), a(static_cast<std::size_t>(n) * 6), a_m(a.size()), back(a.size());
+  M_o.apply(obs.data(), mirrored.data(), n);
+  policy(obs.data(), a.data(), n);
+  policy(mirrored.data(), a_m.data(), n);
+  M_a.apply(a_m.data(), back.data(), n);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) sum += std::abs(a[i] - back[i]);
+  return sum / static_cast<double>(a.size());
+}
+
 }  // namespace
 
 EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPolicy& policy, const std::string& method,
@@ -120,7 +139,8 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
   WorkerPool pool(threads);
   std::vector<int> active(trials);
   for (int k = 0; k < trials; ++k) active[k] = k;
-  std::vector<float> batch_obs, batch_act;
+  std::vector<float> batch_obs, batch_act, probe_obs;
+  long decision = 0;
   while (!active.empty()) {
     const int n = static_cast<int>(active.size());
     batch_obs.resize(static_cast<std::size_t>(n) * obs_dim);
@@ -128,6 +148,11 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
     for (int j = 0; j < n; ++j)
       std::copy_n(obs.data() + static_cast<std::size_t>(active[j]) * obs_dim, obs_dim, batch_obs.data() + j * obs_dim);
     policy(batch_obs.data(), batch_act.data(), n);
+    // Observations kept for the equivariance check after the trials (a stateful controller must not see
+    // extra calls while it drives).
+    if (decision % kEquivarianceEvery == 0)
+      probe_obs.insert(probe_obs.end(), batch_obs.begin(), batch_obs.end());
+    ++decision;
     std::vector<std::uint8_t> done(n, 0);
     pool.run(n, [&](int b, int e) {
       for (int j = b; j < e; ++j) {
@@ -150,6 +175,7 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
 
   EvalResult r = summarize(scenario, method, std::move(results));
   measure_actions(cfg, r);
+  r.equivariance_error = equivariance_error(cfg, policy, probe_obs);
   r.duration_s = scenario.duration_s;
   r.bar_length = source->world_spec(cfg).system.L;
   r.control_rate_hz = cfg.sim.hl_rate_hz;
@@ -223,7 +249,8 @@ nlohmann::ordered_json eval_result_json(const EvalResult& r) {
          {"control_rate_hz", r.control_rate_hz},
          {"decisions_per_s", r.decisions_per_s},
          {"mean_action_rate", action(r.mean_action_rate)},
-         {"fraction_at_bounds", action(r.fraction_at_bounds)}};
+         {"fraction_at_bounds", action(r.fraction_at_bounds)},
+         {"equivariance_error", r.plans > 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.equivariance_error)}};
   if (r.plans > 0) {
     j["frequency_hz"] = r.frequency_hz;
     j["plans"] = r.plans;

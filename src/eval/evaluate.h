@@ -61,6 +61,9 @@ struct EvalResult {
   bool action_metrics = false;
   double mean_action_rate = 0.0;    ///< mean |a_t - a_{t-1}| per step and entry [m/s, rad/s]
   double fraction_at_bounds = 0.0;  ///< fraction of action entries at v_min or v_max
+  /// Mean |pi(o) - M_a pi(M_o o)| per action entry over every decision (the mirror maps of env/observation.h);
+  /// 0 for a perfectly mirror-symmetric controller. RL and scripted methods only.
+  double equivariance_error = 0.0;
   double control_rate_hz = 20.0;
   double decisions_per_s = 0.0;      ///< observation + policy, batch 1, one core (RL methods)
   double frequency_hz = 0.0;         ///< planner: plans per second of wall-clock, one core (0 for RL methods)

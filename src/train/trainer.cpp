@@ -248,6 +248,20 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
   const int save_interval = locomotion ? cfg.locomotion_task.save_interval : cfg.train.save_interval;
   const fs::path out(opt.out_dir);
   std::error_code ec;
+  if (!opt.resume && fs::is_directory(out)) {
+    std::vector<fs::path> run_files;
+    for (const auto& e : fs::directory_iterator(out)) {
+      const std::string name = e.path().filename().string();
+      if (name == kLog || name == "config.yaml" || name == "curriculum_levels.txt" ||
+          (name.rfind("model_", 0) == 0 && (e.path().extension() == ".pt" || e.path().extension() == ".mlp")) ||
+          name == kLatest || name == "latest.mlp")
+        run_files.push_back(e.path());
+    }
+    if (!run_files.empty() && !opt.force)
+      throw UserError(fmt::format("{} already holds a run ({} files, e.g. {}): pass --resume to continue it or --force "
+                                  "to replace it", out.string(), run_files.size(), run_files.front().filename().string()));
+    for (const fs::path& f : run_files) fs::remove(f);
+  }
   fs::create_directories(out, ec);
   if (ec) throw UserError(fmt::format("cannot create {}: {}", out.string(), ec.message()));
   if (opt.resume && !opt.init_from.empty()) throw UserError("--resume and --init exclude each other");
@@ -284,7 +298,8 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
     write_atomically(out / kLog, kept.empty() ? header + "\n" : kept);
   }
   std::ofstream log(out / kLog, std::ios::app);
-  if (!cfg.source.empty() && fs::exists(cfg.source) && !opt.resume) fs::copy_file(cfg.source, out / "config.yaml", fs::copy_options::overwrite_existing);
+  // The config as resolved (overlays and --set applied), so that the run directory alone reproduces the run.
+  if (!opt.resume) write_atomically(out / "config.yaml", "# resolved from " + cfg.source + "\n" + cfg.resolved_yaml + "\n");
 
   auto save = [&](int iteration) {
     ppo.save((out / fmt::format("model_{}.pt", iteration)).string(), iteration);

@@ -34,6 +34,9 @@ struct TrainLogRow {
 struct TrainOptions {
   std::string out_dir;        ///< runs/NAME: config copy, log.csv, checkpoints
   bool resume = false;        ///< continue from out_dir/latest.pt
+  /// A run directory that already holds a run (log.csv or checkpoints) is refused unless resume, or force: then
+  /// its run files (log, checkpoints, config copy, curriculum state) are removed first.
+  bool force = false;
   int max_iterations = 0;     ///< 0: the config's train.max_iterations
   const std::atomic<bool>* stop = nullptr;  ///< set by a signal handler: stop after this iteration
   bool quiet = false;         ///< no progress lines (tests)

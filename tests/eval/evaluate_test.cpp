@@ -156,6 +156,18 @@ TEST(Evaluate, SmoothnessOfAConstantAndAnAlternatingPolicy) {
   EXPECT_NEAR(j["fraction_at_bounds"].get<double>(), 1.0 / 6.0, 1e-12);
 }
 
+TEST(Evaluate, EquivarianceErrorOfASymmetricAndALopsidedPolicy) {
+  const Config cfg = testing::small_config();
+  Scenario sc = load_scenario(testing::repo_path("configs/scenarios/empty.yaml"));
+  sc.duration_s = 2.0;
+  // Straight ahead: its mirror image is itself. Drifting +y with both bases: the mirror drifts -y, so entries
+  // 1 and 4 differ by 2 x 0.3 and the mean over six entries is 0.2.
+  EXPECT_NEAR(evaluate(cfg, sc, constant({0.4f, 0.0f, 0.0f, 0.4f, 0.0f, 0.0f}), "s", 2, 0, 1).equivariance_error, 0.0, 1e-7);
+  const EvalResult r = evaluate(cfg, sc, constant({0.4f, 0.3f, 0.0f, 0.4f, 0.3f, 0.0f}), "l", 2, 0, 1);
+  EXPECT_NEAR(r.equivariance_error, 0.2, 1e-6);
+  EXPECT_NEAR(nlohmann::json::parse(eval_json(r))["equivariance_error"].get<double>(), 0.2, 1e-6);
+}
+
 TEST(Evaluate, TouchingABoxOnTheWayIsASuccessButNotACollisionFreeOne) {
   const Config cfg = testing::small_config();
   const BatchPolicy straight = constant({0.5f, 0.0f, 0.0f, 0.5f, 0.0f, 0.0f});
