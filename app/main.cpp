@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -431,7 +432,8 @@ int run_report(const std::string& config_path, const std::string& method, const 
     return Job{file, 0.0, true, "planner", cli::PlannerFlags{samples, map, with.planner_execution}};
   };
   std::vector<Job> jobs;
-  for (const char* file : {"empty", "corridor", "boxes"}) {
+  const auto scenario_file = [](const std::string& name) { return "configs/scenarios/" + name + ".yaml"; };
+  for (const std::string file : {scenario_file("empty"), scenario_file("corridor"), scenario_file("boxes")}) {
     if (mappo.fn) jobs.push_back({file, 0.0, true, "mappo"});
     if (with.planners) {
       jobs.push_back(planner_job(file, "local", 100));
@@ -440,24 +442,32 @@ int run_report(const std::string& config_path, const std::string& method, const 
     jobs.push_back({file, 0.0, true, "policy"});
     if (with.planners) jobs.push_back(planner_job(file, "full", 1500));
   }
-  if (generalization)
-    for (const auto& [file, bar] : std::vector<std::pair<std::string, double>>{
+  if (generalization) {
+    for (const auto& [name, bar] : std::vector<std::pair<std::string, double>>{
              {"corridor_3p0", 0.0}, {"corridor_2p5", 0.0}, {"corridor_2p0", 0.0}, {"dynamic", 0.0}, {"boxes", 1.5},
              {"boxes", 2.5}, {"boxes_mirror", 0.0}})
-      jobs.push_back({file, bar, false, "policy"});
-  in.figure_methods = {"mappo", planner_method_name(cfg, planner_job("boxes", "local", 1500).planner.options()), method,
-                       planner_method_name(cfg, planner_job("boxes", "full", 1500).planner.options())};
+      jobs.push_back({scenario_file(name), bar, false, "policy"});
+    // The probe scenarios (configs/probe/README.md): never trained or selected on.
+    std::vector<std::string> probes;
+    if (fs::is_directory("configs/probe"))
+      for (const auto& e : fs::directory_iterator("configs/probe"))
+        if (e.path().extension() == ".yaml") probes.push_back(e.path().string());
+    std::sort(probes.begin(), probes.end());
+    for (const std::string& f : probes) jobs.push_back({f, 0.0, false, "policy"});
+  }
+  in.figure_methods = {"mappo", planner_method_name(cfg, planner_job(scenario_file("boxes"), "local", 1500).planner.options()),
+                       method, planner_method_name(cfg, planner_job(scenario_file("boxes"), "full", 1500).planner.options())};
 
   Scenario boxes;
   const auto t0 = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     const Job& job = jobs[k];
-    Scenario sc = load_scenario("configs/scenarios/" + job.file + ".yaml");
+    Scenario sc = load_scenario(job.file);
     if (job.bar_length > 0.0) {
       sc.bar_length = job.bar_length;
       sc.name += fmt::format("_L{:.1f}", job.bar_length);
     }
-    if (job.file == "boxes" && job.main) boxes = sc;
+    if (job.file == scenario_file("boxes") && job.main) boxes = sc;
     EvalResult r;
     if (job.method == "planner") {
       r = evaluate_planner(cfg, sc, job.planner.options(), with.planner_trials, seed);
@@ -479,13 +489,29 @@ int run_report(const std::string& config_path, const std::string& method, const 
   return 0;
 }
 
+/// False for invocations that never run torch: --help anywhere, or the verbs check, world, terrain and plot.
+bool needs_passive_omp(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") return false;
+    if (a == "--config" || a == "--set") {
+      ++i;  // its value
+      continue;
+    }
+    if (!a.empty() && a[0] != '-') return !(a == "check" || a == "world" || a == "terrain" || a == "plot");
+  }
+  return false;  // no verb: CLI11 prints the usage
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   // libgomp (behind libtorch) reads OMP_WAIT_POLICY once, when it loads. Its default spin-waiting threads
   // starve the env worker threads between policy calls: measured 3,000 env steps/s and 7 s updates,
   // against 17,000 and 0.7 s with PASSIVE. So the process restarts itself once with PASSIVE set.
-  if (std::getenv("OMP_WAIT_POLICY") == nullptr) {
+  // It cannot be changed after load, hence the re-exec; verbs that run no torch thread pool skip it (startup
+  // of `tandem --help` or `check` is then one library load, not two).
+  if (std::getenv("OMP_WAIT_POLICY") == nullptr && needs_passive_omp(argc, argv)) {
     setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
     execv("/proc/self/exe", argv);
   }

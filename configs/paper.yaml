@@ -106,7 +106,7 @@ sim:
   contact_friction: 0.5  # sliding friction between the system and the boxes (ours)
 
 locomotion:
-  model: reduced_order   # reduced_order: planar bases with velocity tracking; full_body: two legged robots (DESIGN.md section 3)
+  model: reduced_order   # reduced_order: planar bases with velocity tracking; full_body: two legged robots (docs/design.md)
   policy: models/locomotion.mlp  # full_body: the frozen locomotion actor (`tandem train --task locomotion` writes it)
   command_filter_tau: 0.3        # full_body: first-order lag of the high level's commands before the locomotion policy, s
   command_filter_acc_lin: 2.0    # full_body: and their rate limits, m/s^2 (the reduced-order model the policy was trained on)
@@ -131,7 +131,7 @@ locomotion:
     latency_s: [0.0, 0.1]        # command latency, s (the hardware's 100 ms, paper: hardware setup)
 
 
-quadruped:               # the full-body robot (ours, ANYmal-class; README "Full-body robots"); 47 kg in all
+quadruped:               # the full-body robot (ours, ANYmal-class; docs/design.md); 47 kg in all
   stand_height: 0.56     # nominal height of the base origin (the HAA joints), m (knees at ~-0.9 rad)
   torso_mass: 30.0       # kg
   torso_size: [0.75, 0.30, 0.20]  # torso box along base x, y, z, m
@@ -270,7 +270,7 @@ ppo:                     # PPO (rsl_rl names; values from rsl_rl / Isaac Lab def
   lr_max: 1.0e-2
   max_grad_norm: 1.0
   action_distribution: clipped  # clipped: Gaussian in action units around the scaled-tanh mean, clipped for the
-                         # env (legged_gym); squashed: tanh of a Gaussian (SAC). See README "PPO".
+                         # env (legged_gym); squashed: tanh of a Gaussian (SAC). See docs/design.md.
   init_noise_std: 0.5    # initial std of the Gaussian, m/s and rad/s (pre-squash units if squashed)
   min_log_std: -5.0      # clamp of the learned log-std (never NaN, never negative std)
   max_log_std: 0.0       # std <= 1 m/s: wider only saturates the range

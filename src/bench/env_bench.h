@@ -1,6 +1,6 @@
 #pragma once
 // Throughput of the high-level environment measured next to a reference taken in the same run: bare
-// mj_step on the same worlds, so the ratio holds on a noisy machine (DESIGN.md section 7).
+// mj_step on the same worlds, so the ratio holds on a noisy machine (docs/design.md, performance).
 #include <memory>
 #include <string>
 

@@ -188,7 +188,7 @@ struct LowLevelRandomization {
   double latency_s[2] = {0.0, 0.1};        ///< the command reaches the low level this late [s]
 };
 
-/// The low level (DESIGN.md section 3): "reduced_order" (planar bases) or "full_body" (two legged robots
+/// The low level (docs/design.md): "reduced_order" (planar bases) or "full_body" (two legged robots
 /// driven by the frozen locomotion policy `policy`).
 struct LocomotionConfig {
   std::string model = "reduced_order";

@@ -1,6 +1,6 @@
 #pragma once
 // The centralized observation of paper III-D: its exact index layout (written once, here, and in the
-// README), the two agents' local observations of the decentralized baseline, the height-map sampler and the
+// docs/design.md), the two agents' local observations of the decentralized baseline, the height-map sampler and the
 // noise augmentation.
 #include <random>
 #include <string>
@@ -46,7 +46,7 @@ struct ObsLayout {
   Vec2 point_in_obj(int i, int j) const {
     return {(i - 0.5 * (nx - 1)) * h_res, (j - 0.5 * (ny - 1)) * h_res};
   }
-  /// A name per index, e.g. "v_obj_in_obj.vx", "z[3,7]" (for logs and the README).
+  /// A name per index, e.g. "v_obj_in_obj.vx", "z[3,7]" (for logs and docs/design.md).
   std::vector<std::string> names() const;
 };
 

@@ -89,7 +89,7 @@ std::string planner_method_name(const Config& cfg, const PlannerTrialOptions& op
 /// Decisions per second of observation building plus `policy` at batch 1 on one core, on `scenario`.
 double measure_decision_rate(const Config& cfg, const Scenario& scenario, const BatchPolicy& policy, int repeats);
 
-/// The JSON object of an evaluation (the schema in the README), without per-step samples.
+/// The JSON object of an evaluation (the schema in docs/design.md), without per-step samples.
 nlohmann::ordered_json eval_result_json(const EvalResult& r);
 /// The same, as indented text.
 std::string eval_json(const EvalResult& r);

@@ -1,6 +1,6 @@
 #pragma once
 // Scenarios as YAML files (configs/scenarios/*.yaml): start pose, waypoints, static, moving and random
-// obstacles, duration, optional bar length. See the README for the schema. Angles are degrees in the files
+// obstacles, duration, optional bar length. See docs/cli.md and docs/design.md for the schema. Angles are degrees in the files
 // (keys ending in _deg) and radians in these structs.
 #include <optional>
 #include <string>

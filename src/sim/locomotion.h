@@ -1,5 +1,5 @@
 #pragma once
-// The low level behind one interface (DESIGN.md section 3): something that makes each base track a planar
+// The low level behind one interface (docs/design.md, "The two fidelities"): something that makes each base track a planar
 // command (v_x, v_y, w_z) in its own base frame. The high level never knows which fidelity it drives.
 #include <array>
 #include <memory>
