@@ -29,7 +29,7 @@ find_package(benchmark REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
-# One static library per module; the link lines below are the one-way data flow of DESIGN.md section 1.
+# One static library per module; the link lines below are the one-way data flow (docs/design.md, "Architecture").
 function(tandem_module name)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
   if(srcs)
@@ -50,7 +50,9 @@ tandem_module(scenarios tandem_terrain)
 tandem_module(sim tandem_terrain mujoco::mujoco)
 tandem_module(env tandem_sim tandem_paths tandem_scenarios Threads::Threads)
 tandem_module(viz tandem_paths tandem_scenarios PkgConfig::CAIRO)
-tandem_module(bench tandem_env)
+# The reduced-order model's system identification (the fit behind `tandem sysid`); bench measures what it fits.
+tandem_module(sysid tandem_sim)
+tandem_module(bench tandem_env tandem_sysid)
 # The learner; libtorch stays private to it (Debian: /usr/lib/x86_64-linux-gnu/cmake/Torch). Torch's usage
 # requirements (include dirs, -D_GLIBCXX_USE_CXX11_ABI=1) reach only tandem_rl and rl_tests.
 find_package(Torch REQUIRED)
@@ -82,7 +84,7 @@ endif()
 enable_testing()
 include(GoogleTest)
 # One test binary per module; tests/<module>/<file>_test.cpp mirrors src/<module>/<file>.cpp.
-foreach(module core terrain paths scenarios sim env viz bench rl planner eval train report)
+foreach(module core terrain paths scenarios sim sysid env viz bench rl planner eval train report)
   file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${module}/*_test.cpp)
   if(test_srcs)
     add_executable(${module}_tests ${test_srcs})
@@ -99,4 +101,11 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/cli_exit_codes.cmake)
 add_test(NAME cli_exit_codes
          COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/cli_exit_codes.cmake)
+endif()
+# docs/cli.md keeps every verb's flags in step with the CLI's --help (scripts/cli_docs.sh regenerates it).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/cli_docs.cmake)
+add_test(NAME cli_docs
+         COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/cli_docs.cmake)
+set_tests_properties(cli_docs PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)  # spares tandem's restart
 endif()

@@ -7,7 +7,8 @@
 //    command_resample_s) with a count of falls (tilt, height or torso contact);
 //  * step responses: a step of each axis from standing, recorded every policy step;
 //  * system identification: those step responses fitted by the reduced-order model (first-order lag, rate
-//    limit, tracking noise), the values that `locomotion:` of configs/paper.yaml should hold.
+//    limit, tracking noise), the values that `locomotion:` of configs/paper.yaml should hold; the fit, and
+//    StepResponse, are in sysid/sysid.h.
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "core/config.h"
 #include "core/geometry.h"
 #include "core/mlp.h"
+#include "sysid/sysid.h"
 
 namespace tandem {
 
@@ -39,13 +41,6 @@ struct CommandTracking {
   bool fell = false;
 };
 
-/// One recorded step response: time, the command and the measured base twist, per policy step.
-struct StepResponse {
-  std::string axis;          ///< "v_x", "v_y" or "w_z"
-  double magnitude = 0.0;
-  std::vector<double> t, command, measured;
-};
-
 struct LocomotionBenchResult {
   std::vector<CommandTracking> tracking;
   double rms_lin = 0.0, rms_ang = 0.0;   ///< over every steady-state sample of every command
@@ -67,25 +62,5 @@ std::vector<Twist2> locomotion_tracking_commands(double r);
 /// Runs the benchmark with `policy` under `cfg` (quadruped, gait, locomotion_task).
 LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const MlpPolicy> policy,
                                        const LocomotionBenchOptions& opt);
-
-/// The reduced-order model's parameters fitted to step responses.
-struct SysIdResult {
-  double lag_tau_lin = 0.0, lag_tau_ang = 0.0;       ///< first-order time constants [s]
-  double acc_limit_lin = 0.0, acc_limit_ang = 0.0;   ///< 95th percentile of |dv/dt| during the steps
-  double cmd_noise_lin = 0.0, cmd_noise_ang = 0.0;   ///< std of the steady-state deviation from the mean
-  double gain_lin = 0.0, gain_ang = 0.0;             ///< steady-state measured / commanded
-  double fit_rms_lin = 0.0, fit_rms_ang = 0.0;       ///< RMS residual of the fitted (averaged) responses
-  double stride_std_lin = 0.0, stride_std_ang = 0.0; ///< std of the raw second halves: the within-stride swing
-};
-
-/// Fits lag_step's model (lag, rate limit, noise) to step responses of `tandem bench locomotion`, each first
-/// averaged over a centred window of `window` samples (one gait cycle: the trot makes the base velocity swing
-/// within every stride, which the reduced-order model does not have): the time constant by least squares over a
-/// grid (with the measured steady-state gain), the rate limit as the 95th percentile of the averaged
-/// acceleration, the noise as the std of the averaged second half of each response.
-SysIdResult fit_reduced_order(const std::vector<StepResponse>& steps, double dt, int window);
-
-/// Centred moving average over `window` samples (shorter at the ends).
-std::vector<double> centred_moving_average(const std::vector<double>& x, int window);
 
 }  // namespace tandem

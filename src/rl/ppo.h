@@ -4,6 +4,9 @@
 // transitions. Task-independent: it sees flat float observations and actions and nothing of the carrying
 // task, so the locomotion policy of a later issue trains with the same code. libtorch stays behind this
 // header (PIMPL): including it does not pull torch/torch.h into the rest of the tree.
+// The pieces, in src/rl: ppo.cpp the algorithm (the four verbs), networks.{h,cpp} the MLP and its init,
+// storage.{h,cpp} the rollout buffer and GAE, checkpoint.{h,cpp} save/load, runtime.{h,cpp} the process-wide
+// set-up, ppo_math.cpp the torch-free distribution maths below, timing.cpp time_policy, normalizer.{h,cpp}.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -13,6 +16,7 @@
 #include "core/config.h"
 #include "core/mlp.h"
 #include "core/symmetry.h"
+#include "rl/storage.h"  // RolloutScalars, compute_gae
 
 namespace tandem {
 
@@ -49,15 +53,6 @@ struct PpoUpdateStats {
   double mirror_loss = 0.0;   ///< mean |mu(M_o o) - M_a mu(o)|^2 (0 unless mirror_loss_coef > 0)
 };
 
-/// Per-transition scalars of the rollout buffer, steps x envs, row-major by step. `rewards` include the
-/// timeout bootstrap; `returns` and `advantages` (normalised) are filled by compute_returns.
-struct RolloutScalars {
-  int steps = 0;  ///< transitions stored per env so far
-  int envs = 0;
-  std::vector<float> rewards, values, returns, advantages;
-  std::vector<std::uint8_t> dones;
-};
-
 /// The policy and its learner. The actor (centralized, or one shared MLP per agent: PolicySpec::agents) has an
 /// output y(o) that becomes, through the scaled tanh
 /// s(y) = low + (tanh(y) + 1)/2 (high - low), either (cfg.action_distribution) the mean of a Gaussian in
@@ -72,7 +67,7 @@ struct RolloutScalars {
 /// returns, and the buffer, GAE, the timeout bootstrap and values() use de-normalised values.
 /// Construction sets process-wide knobs: torch's thread count (cfg.num_threads), a single-threaded OpenBLAS
 /// (so that its pool and torch's do not oversubscribe the cores) and fixed glibc malloc thresholds (so that
-/// tensor memory is not page-faulted anew on every call).
+/// tensor memory is not page-faulted anew on every call): configure_torch_runtime of rl/runtime.h.
 class Ppo {
  public:
   Ppo(const PpoConfig& cfg, const PolicySpec& spec, int num_envs, std::uint64_t seed);
@@ -156,14 +151,6 @@ double squashed_gaussian_log_prob(const float* u, const float* mu, const float* 
 double squashed_gaussian_entropy_estimate(const float* mu, const float* log_std, const PolicySpec& spec, int samples,
                                           std::uint64_t seed);
 
-/// Generalised advantage estimation over steps x envs arrays (row-major by step, dones 0/1), with
-/// V(s_T) = last_values (one per env):
-///   delta_t = r_t + gamma * V(s_{t+1}) * (1 - done_t) - V(s_t)
-///   A_t     = delta_t + gamma * lambda * (1 - done_t) * A_{t+1},   A_T = 0,   R_t = A_t + V(s_t).
-/// Writes the raw (not normalised) advantages and the returns. Ppo::compute_returns uses it.
-void compute_gae(const float* rewards, const float* values, const std::uint8_t* dones, const float* last_values,
-                 int steps, int envs, double gamma, double lam, float* advantages, float* returns);
-
 /// Median wall-clock cost of policy evaluation [microseconds], for `tandem bench policy`: a raw libtorch forward
 /// of an actor MLP (cfg.actor_hidden_dims) at batch 1 and 512, Ppo::act_deterministic at batch 1 and Ppo::act
 /// (sampling, critic, normaliser update, buffer write) at batch 512.
@@ -175,6 +162,7 @@ struct PolicyTiming {
 };
 
 /// Measures PolicyTiming with `repeats` timed calls per figure (after a warm-up), on cfg.num_threads threads.
+/// In rl/timing.cpp: the raw forward needs torch, which stays inside src/rl.
 PolicyTiming time_policy(int obs_dim, int action_dim, const PpoConfig& cfg, int repeats);
 
 }  // namespace tandem

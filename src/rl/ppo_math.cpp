@@ -1,5 +1,5 @@
-// The torch-free parts of rl/ppo.h: the squash and clip maps, the Gaussian and squashed-Gaussian log-densities,
-// the squashed entropy estimate, and GAE.
+// The torch-free parts of rl/ppo.h: the squash and clip maps, the Gaussian and squashed-Gaussian log-densities
+// and the squashed entropy estimate (GAE is in rl/storage.cpp).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -83,22 +83,6 @@ double squashed_gaussian_entropy_estimate(const float* mu, const float* log_std,
     sum += squashed_gaussian_log_prob(u.data(), mu, log_std, spec);
   }
   return -sum / samples;
-}
-
-void compute_gae(const float* rewards, const float* values, const std::uint8_t* dones, const float* last_values,
-                 int steps, int envs, double gamma, double lam, float* advantages, float* returns) {
-  for (int e = 0; e < envs; ++e) {
-    double advantage = 0.0;  // A_{t+1}; A_T = 0
-    for (int t = steps - 1; t >= 0; --t) {
-      const std::size_t j = static_cast<std::size_t>(t) * envs + e;
-      const double next_value = t == steps - 1 ? last_values[e] : values[j + envs];
-      const double not_done = dones[j] ? 0.0 : 1.0;
-      const double delta = rewards[j] + gamma * next_value * not_done - values[j];
-      advantage = delta + gamma * lam * not_done * advantage;
-      advantages[j] = static_cast<float>(advantage);
-      returns[j] = static_cast<float>(advantage + values[j]);
-    }
-  }
 }
 
 }  // namespace tandem

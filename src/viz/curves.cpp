@@ -399,8 +399,22 @@ TrainingLog read_training_log(const std::string& csv_path) {
   return log;
 }
 
+TrainingLog mask_unmeasured_episode_stats(TrainingLog log) {
+  const int episodes = log.column("episodes");
+  if (episodes < 0) return log;
+  std::vector<int> stats;
+  for (int j = 0; j < static_cast<int>(log.columns.size()); ++j) {
+    const std::string& c = log.columns[j];
+    if (c == "mean_return" || c == "mean_episode_length_s" || c == "success_rate" || is_term_column(c)) stats.push_back(j);
+  }
+  for (auto& row : log.rows)
+    if (row[episodes] == 0.0)
+      for (int j : stats) row[j] = std::numeric_limits<double>::quiet_NaN();
+  return log;
+}
+
 void draw_learning_curves(const std::string& csv_path, const std::string& out_path) {
-  const TrainingLog log = read_training_log(csv_path);
+  const TrainingLog log = mask_unmeasured_episode_stats(read_training_log(csv_path));
   const std::vector<double> x = log.values("iteration");
 
   std::vector<Series> terms;

@@ -26,6 +26,10 @@ const std::vector<std::string>& training_log_fixed_columns();
 /// file (and line and column). An unterminated last row that is short is skipped (a log being written).
 TrainingLog read_training_log(const std::string& csv_path);
 
+/// The log with the episode statistics (mean_return, mean_episode_length_s, success_rate, term_*) of iterations
+/// in which no episode finished set to NaN: they were not measured, and the figures leave them out.
+TrainingLog mask_unmeasured_episode_stats(TrainingLog log);
+
 /// Draws the learning curves of the log at `csv_path` into `out_path` (.png or .svg); errors as
 /// read_training_log, and a bad extension or unwritable file as the other figures.
 void draw_learning_curves(const std::string& csv_path, const std::string& out_path);

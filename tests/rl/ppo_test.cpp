@@ -3,9 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <random>
 
@@ -13,116 +11,12 @@
 
 #include "core/error.h"
 #include "rl/normalizer.h"
+#include "support/ppo_helpers.h"
 
 namespace tandem {
 namespace {
 
-/// Small nets on one thread, so the suite stays fast and deterministic.
-PpoConfig small_config() {
-  PpoConfig c;
-  c.actor_hidden_dims = {32, 32};
-  c.critic_hidden_dims = {32, 32};
-  c.num_steps_per_env = 4;
-  c.num_learning_epochs = 2;
-  c.num_mini_batches = 2;
-  c.num_threads = 1;
-  return c;
-}
-
-PolicySpec make_spec(int obs_dim, int action_dim, const std::string& layout = "test-v1") {
-  PolicySpec s;
-  s.obs_dim = obs_dim;
-  s.action_dim = action_dim;
-  s.action_low.assign(action_dim, -1.0f);
-  s.action_high.assign(action_dim, 1.0f);
-  s.layout_id = layout;
-  return s;
-}
-
-std::vector<float> random_vector(std::size_t n, std::mt19937& rng, float scale = 1.0f) {
-  std::uniform_real_distribution<float> u(-scale, scale);
-  std::vector<float> v(n);
-  for (float& x : v) x = u(rng);
-  return v;
-}
-
-/// One act / process_env_step x num_steps_per_env, compute_returns, update, with rewards from `reward_of`.
-template <typename RewardFn>
-PpoUpdateStats run_iteration(Ppo& ppo, std::mt19937& rng, RewardFn&& reward_of, double* mean_reward = nullptr) {
-  const int n = ppo.num_envs(), d = ppo.spec().obs_dim, a = ppo.spec().action_dim;
-  std::vector<float> actions(static_cast<std::size_t>(n) * a), rewards(n);
-  std::vector<std::uint8_t> dones(n, 1);
-  double reward_sum = 0.0;
-  for (int s = 0; s < ppo.config().num_steps_per_env; ++s) {
-    const std::vector<float> obs = random_vector(static_cast<std::size_t>(n) * d, rng);
-    ppo.act(obs.data(), actions.data());
-    for (int i = 0; i < n; ++i) reward_sum += rewards[i] = reward_of(&actions[static_cast<std::size_t>(i) * a]);
-    ppo.process_env_step(rewards.data(), dones.data(), nullptr);
-  }
-  if (mean_reward) *mean_reward = reward_sum / (static_cast<double>(n) * ppo.config().num_steps_per_env);
-  const std::vector<float> last = random_vector(static_cast<std::size_t>(n) * d, rng);
-  ppo.compute_returns(last.data());
-  return ppo.update();
-}
-
-float zero_reward(const float*) { return 0.0f; }
-
-/// `a` and `b` give the same deterministic actions and values on `n` observations `obs`.
-void expect_same_policy(const Ppo& a, const Ppo& b, const std::vector<float>& obs, int n) {
-  const std::size_t act = static_cast<std::size_t>(n) * a.spec().action_dim;
-  std::vector<float> act_a(act), act_b(act), v_a(n), v_b(n);
-  a.act_deterministic(obs.data(), act_a.data(), n);
-  b.act_deterministic(obs.data(), act_b.data(), n);
-  a.values(obs.data(), v_a.data(), n);
-  b.values(obs.data(), v_b.data(), n);
-  EXPECT_EQ(act_a, act_b);
-  EXPECT_EQ(v_a, v_b);
-}
-
-std::string temp_file(const std::string& name) { return ::testing::TempDir() + "tandem_rl_" + name; }
-
-template <typename Fn>
-void expect_user_error(Fn&& fn, const std::string& substring) {
-  try {
-    fn();
-    ADD_FAILURE() << "no UserError; expected one mentioning '" << substring << "'";
-  } catch (const UserError& e) {
-    EXPECT_NE(std::string(e.what()).find(substring), std::string::npos) << e.what();
-  }
-}
-
-TEST(ComputeGae, MatchesHandComputedValuesWithDoneAndBootstrap) {
-  // steps 3 x envs 2, row-major by step; gamma 0.9, lambda 0.8 (gamma * lambda = 0.72).
-  const float rewards[] = {1.0f, -1.0f, 0.0f, 0.5f, 2.0f, 0.0f};
-  const float values[] = {0.5f, 0.0f, 1.0f, 0.2f, 1.5f, -0.4f};
-  const std::uint8_t dones[] = {0, 0, 1, 0, 0, 1};
-  const float last_values[] = {2.0f, 10.0f};
-  float adv[6], ret[6];
-  compute_gae(rewards, values, dones, last_values, 3, 2, 0.9, 0.8, adv, ret);
-  // env 0 (done at t = 1, bootstrapped from V = 2 at the end):
-  //   t2: delta = 2 + 0.9 * 2 - 1.5 = 2.3, A = 2.3;  t1: delta = 0 - 1 = -1 (done), A = -1;
-  //   t0: delta = 1 + 0.9 * 1 - 0.5 = 1.4, A = 1.4 + 0.72 * (-1) = 0.68.
-  // env 1 (done at the last step, so V = 10 is ignored):
-  //   t2: delta = 0 + 0.4 = 0.4, A = 0.4;  t1: delta = 0.5 + 0.9 * (-0.4) - 0.2 = -0.06, A = -0.06 + 0.72 * 0.4 = 0.228;
-  //   t0: delta = -1 + 0.9 * 0.2 = -0.82, A = -0.82 + 0.72 * 0.228 = -0.65584.
-  const float want_adv[] = {0.68f, -0.65584f, -1.0f, 0.228f, 2.3f, 0.4f};
-  for (int j = 0; j < 6; ++j) {
-    EXPECT_NEAR(adv[j], want_adv[j], 1e-6) << j;
-    EXPECT_NEAR(ret[j], want_adv[j] + values[j], 1e-6) << j;
-  }
-}
-
-TEST(ComputeGae, LambdaOneGivesDiscountedReturnsWithBootstrap) {
-  const float rewards[] = {1.0f, 2.0f, 3.0f};
-  const float values[] = {0.3f, -0.7f, 1.1f};
-  const std::uint8_t dones[] = {0, 0, 0};
-  const float last_value = 4.0f;
-  float adv[3], ret[3];
-  compute_gae(rewards, values, dones, &last_value, 3, 1, 0.5, 1.0, adv, ret);
-  EXPECT_NEAR(ret[2], 3.0 + 0.5 * 4.0, 1e-6);
-  EXPECT_NEAR(ret[1], 2.0 + 0.5 * 5.0, 1e-6);
-  EXPECT_NEAR(ret[0], 1.0 + 0.5 * 4.5, 1e-6);
-}
+using namespace tandem::testing;
 
 TEST(SquashedGaussian, SquashMapsOntoTheActionRange) {
   PolicySpec s = make_spec(1, 2);
@@ -364,78 +258,6 @@ TEST(Ppo, SquashedEntropyBonusFindsAFiniteStdInsteadOfTheClamp) {
   EXPECT_LT(stats.mean_std, 2.0);
 }
 
-TEST(Ppo, CheckpointRoundTripRestoresPolicyAndTraining) {
-  const PpoConfig c = small_config();
-  const PolicySpec s = make_spec(5, 2);
-  const int envs = 4;
-  Ppo a(c, s, envs, 1);
-  std::mt19937 rng(9);
-  run_iteration(a, rng, zero_reward);
-  run_iteration(a, rng, [](const float* x) { return x[0]; });
-  const std::string path = temp_file("roundtrip.pt");
-  a.save(path, 7);
-  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
-
-  Ppo b(c, s, envs, 12345);
-  EXPECT_EQ(b.load(path), 7);
-  EXPECT_EQ(b.learning_rate(), a.learning_rate());
-  const std::vector<float> obs = random_vector(envs * 5, rng, 3.0f);
-  expect_same_policy(a, b, obs, envs);
-
-  // Adam state, normaliser and sampler state came along: training goes on identically.
-  std::mt19937 rng_a(5), rng_b(5);
-  const auto reward = [](const float* x) { return -x[1]; };
-  const PpoUpdateStats sa = run_iteration(a, rng_a, reward), sb = run_iteration(b, rng_b, reward);
-  EXPECT_EQ(sa.value_loss, sb.value_loss);
-  expect_same_policy(a, b, obs, envs);
-  std::filesystem::remove(path);
-}
-
-TEST(Ppo, LoadRefusesMissingCorruptAndIncompatibleCheckpoints) {
-  const PpoConfig c = small_config();
-  const PolicySpec s = make_spec(5, 2);
-  Ppo a(c, s, 2, 1);
-  const std::string path = temp_file("compat.pt");
-  a.save(path, 3);
-
-  Ppo b(c, s, 2, 2);
-  std::vector<float> before(4), after(4);
-  const std::vector<float> obs(10, 0.5f);
-  b.act_deterministic(obs.data(), before.data(), 2);
-
-  expect_user_error([&] { b.load(temp_file("does_not_exist.pt")); }, "does_not_exist.pt");
-
-  const std::string junk = temp_file("junk.pt");
-  {
-    std::ofstream out(junk, std::ios::binary);
-    std::mt19937 rng(1);
-    for (int i = 0; i < 4096; ++i) out.put(static_cast<char>(rng() & 0xff));
-  }
-  expect_user_error([&] { b.load(junk); }, "junk.pt");
-
-  const std::string truncated = temp_file("truncated.pt");
-  {
-    std::ifstream in(path, std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    std::ofstream(truncated, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
-  }
-  expect_user_error([&] { b.load(truncated); }, "truncated.pt");
-
-  Ppo other_layout(c, make_spec(5, 2, "other-v2"), 2, 1);
-  expect_user_error([&] { other_layout.load(path); }, "layout_id");
-  Ppo other_obs(c, make_spec(6, 2), 2, 1);
-  expect_user_error([&] { other_obs.load(path); }, "obs_dim");
-  PpoConfig wider = c;
-  wider.actor_hidden_dims = {64, 32};
-  Ppo other_net(wider, s, 2, 1);
-  expect_user_error([&] { other_net.load(path); }, "actor_hidden_dims");
-
-  b.act_deterministic(obs.data(), after.data(), 2);
-  EXPECT_EQ(before, after) << "a failed load must leave the policy as it was";
-  EXPECT_EQ(b.load(path), 3);
-  for (const auto& f : {path, junk, truncated}) std::filesystem::remove(f);
-}
-
 TEST(Ppo, LogStdStaysFiniteAndClampedUnderHugeEntropyCoefficients) {
   for (const double coef : {100.0, -100.0}) {
     PpoConfig c = small_config();
@@ -548,14 +370,6 @@ TEST(ValueNormalizer, IsMappoDebiasedExponentialMovingAverage) {
   constant.update(same, 2);
   EXPECT_NEAR(constant.mean(), 5.0, 1e-9);
   EXPECT_EQ(constant.var(), ValueNormalizer::kMinVar) << "a constant target's variance is clamped";
-}
-
-/// Two agents of a 7-entry observation: agent 1 sees {0, 1, 2, 3}, agent 2 sees {0, 1, 4, 5} (entry 6 is nobody's,
-/// entries 0 and 1 everybody's); agent 1 outputs joint actions {0, 1}, agent 2 outputs {3, 2} (in that order).
-PolicySpec two_agent_spec(const std::string& layout = "test-v1:agents") {
-  PolicySpec s = make_spec(7, 4, layout);
-  s.agents = {AgentSlice{{0, 1, 2, 3}, {0, 1}}, AgentSlice{{0, 1, 4, 5}, {3, 2}}};
-  return s;
 }
 
 /// The actor of a checkpoint, run by hand: elu MLP with the stored weights, scaled tanh onto [-1, 1].
@@ -691,72 +505,13 @@ TEST(PpoValueNormalization, ValueLossIsOnNormalisedTargetsAndValuesAreDenormalis
   for (int i = 0; i < 32; ++i) EXPECT_FLOAT_EQ(r.values[i], v[i]) << i;
 }
 
-TEST(PpoAgents, CheckpointRoundTripAndStructureChecks) {
-  PpoConfig c = small_config();
-  c.value_normalization = true;
-  const PolicySpec s = two_agent_spec();
-  const int envs = 4;
-  Ppo a(c, s, envs, 1);
-  std::mt19937 rng(9);
-  const auto reward = [](const float* x) { return 50.0f + x[0] - x[2]; };
-  run_iteration(a, rng, reward);
-  run_iteration(a, rng, reward);
-  const std::string path = temp_file("agents_roundtrip.pt");
-  a.save(path, 2);
-
-  PpoConfig off = c;
-  off.value_normalization = false;  // adopted from the checkpoint, with its statistics
-  Ppo b(off, s, envs, 99);
-  EXPECT_EQ(b.load(path), 2);
-  EXPECT_TRUE(b.config().value_normalization);
-  const std::vector<float> obs = random_vector(envs * 7, rng, 2.0f);
-  expect_same_policy(a, b, obs, envs);
-  std::mt19937 rng_a(5), rng_b(5);
-  EXPECT_EQ(run_iteration(a, rng_a, reward).surrogate_loss, run_iteration(b, rng_b, reward).surrogate_loss);
-
-  // A centralized policy refuses the decentralized checkpoint, and the other way round, naming the actor.
-  Ppo centralized(c, make_spec(7, 4, "test-v1:agents"), envs, 1);
-  expect_user_error([&] { centralized.load(path); }, "actor decentralized: 2 agents of 4 observations and 2 actions");
-  const std::string central_path = temp_file("agents_central.pt");
-  centralized.save(central_path, 1);
-  Ppo d(c, s, envs, 3);
-  std::vector<float> before(envs * 4), after(envs * 4);
-  d.act_deterministic(obs.data(), before.data(), envs);
-  expect_user_error([&] { d.load(central_path); }, "actor centralized (this policy: decentralized");
-  // Same sizes, other entries: named per agent.
-  PolicySpec moved = s;
-  moved.agents[1].obs_indices = {0, 1, 4, 6};
-  Ppo e(c, moved, envs, 1);
-  expect_user_error([&] { e.load(path); }, "agent 2 obs_indices");
-  PolicySpec swapped = s;
-  swapped.agents[1].action_indices = {2, 3};
-  Ppo f(c, swapped, envs, 1);
-  expect_user_error([&] { f.load(path); }, "agent 2 action_indices");
-  d.act_deterministic(obs.data(), after.data(), envs);
-  EXPECT_EQ(before, after) << "a failed load must leave the policy as it was";
-  for (const auto& p : {path, central_path}) std::filesystem::remove(p);
-}
-
-TEST(PolicyTiming, PrintsMicroseconds) {
-  // The paper's [128, 128, 128] nets on one thread: with libgomp's default active wait, two torch threads on a
-  // core shared with another process run a batch-512 forward ~30x slower, which would make this test slow.
-  PpoConfig c;
-  c.num_threads = 1;
-  const PolicyTiming t = time_policy(313, 6, c, 100);
-  std::printf("[ timing ] obs 313, act 6, MLP [128,128,128], %d threads: raw forward b1 %.1f us, "
-              "act_deterministic b1 %.1f us, raw forward b512 %.1f us, act b512 %.1f us\n",
-              c.num_threads, t.raw_forward_us_b1, t.act_deterministic_us_b1, t.raw_forward_us_b512, t.act_us_b512);
-  EXPECT_GT(t.raw_forward_us_b1, 0.0);
-  EXPECT_GT(t.act_deterministic_us_b1, 0.0);
-  EXPECT_GT(t.raw_forward_us_b512, 0.0);
-  EXPECT_GT(t.act_us_b512, 0.0);
-}
-
 }  // namespace
 }  // namespace tandem
 
 namespace tandem {
 namespace {
+
+using namespace tandem::testing;
 
 /// A contextual bandit with a mirror symmetry: obs (x, y), best action (0.5 x, 0.5 y); the mirror flips y and
 /// a_1. Training only ever shows y > 0; returns the worst error of the deterministic action on y < 0.

@@ -152,3 +152,19 @@ TEST_F(CurvesTest, BadLogsAreUserErrorsNamingFileAndColumn) {
 
 }  // namespace
 }  // namespace tandem
+
+namespace tandem {
+namespace {
+
+TEST(LearningCurves, IterationsWithoutFinishedEpisodesAreNotPlottedAsZeros) {
+  TrainingLog log;
+  log.columns = {"iteration", "mean_return", "success_rate", "mean_level", "episodes", "term_tracking_command"};
+  log.rows = {{1, 0, 0, 1.5, 0, 0}, {2, -3.0, 0.5, 1.6, 4, 2.0}};
+  const TrainingLog m = mask_unmeasured_episode_stats(log);
+  EXPECT_TRUE(std::isnan(m.rows[0][1]) && std::isnan(m.rows[0][2]) && std::isnan(m.rows[0][5]));
+  EXPECT_EQ(m.rows[0][3], 1.5);  // the level is measured every iteration
+  EXPECT_EQ(m.rows[1], log.rows[1]);
+}
+
+}  // namespace
+}  // namespace tandem
