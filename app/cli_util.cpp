@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "core/error.h"
@@ -18,7 +19,27 @@ std::vector<std::string>& overrides() {
 
 void set_config_overrides(std::vector<std::string> o) { overrides() = std::move(o); }
 
-Config load_cli_config(const std::string& path) { return load_config(path, overrides()); }
+std::string resolve_input(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (path.empty() || fs::exists(path) || fs::path(path).is_absolute()) return path;
+  const fs::path in_tree = fs::path(TANDEM_SOURCE_DIR) / path;
+  return fs::exists(in_tree) ? in_tree.string() : path;
+}
+
+CLI::Validator input_file() {
+  return CLI::Validator(
+      [](std::string& value) {
+        value = resolve_input(value);
+        return std::string();
+      },
+      "", "input file");
+}
+
+Config load_cli_config(const std::string& path) {
+  Config cfg = load_config(resolve_input(path), overrides());
+  cfg.locomotion.policy = resolve_input(cfg.locomotion.policy);
+  return cfg;
+}
 
 void emit_json(const std::string& text, const std::string& out) {
   if (out.empty()) return;

@@ -11,6 +11,13 @@
 
 namespace tandem::cli {
 
+/// An input file as the user named it when it exists there, else the same relative path inside the source tree
+/// the binary was built from (configs, scenarios and models then resolve from any working directory), else as
+/// given (its loader then names it in the error). Outputs are never resolved: they go where the user is.
+std::string resolve_input(const std::string& path);
+/// A CLI11 transform applying resolve_input to an option's value.
+CLI::Validator input_file();
+
 /// The `--set key=value` overrides of this invocation (set once by main), applied by load_cli_config.
 void set_config_overrides(std::vector<std::string> overrides);
 /// load_config(path) with this invocation's --set overrides.

@@ -52,7 +52,7 @@ json pose_json(const SE2& p) { return {p.x, p.y, p.yaw}; }
 // ---- tandem check -------------------------------------------------------------------------------------
 int run_check(const std::string& config_path, const std::vector<std::string>& scenarios) {
   const Config cfg = load_cli_config(config_path);
-  std::printf("%s: ok (L = %.2f m, N_C = %d, %d physics steps per %.0f Hz decision)\n", config_path.c_str(),
+  std::printf("%s: ok (L = %.2f m, N_C = %d, %d physics steps per %.0f Hz decision)\n", cfg.source.c_str(),
               cfg.system.L, cfg.terrain.N_C, cfg.sim.decimation(), cfg.sim.hl_rate_hz);
   for (const std::string& s : scenarios) {
     const Scenario sc = load_scenario(s);
@@ -300,8 +300,12 @@ int run_rollout_verb(const std::string& config_path, const std::string& scenario
   traj.base_width = cfg.system.base_width;
   for (const RolloutSample& s : r.samples) traj.samples.push_back({s.t, s.object, s.base1, s.base2});
   const fs::path png = fs::path(out_dir) / "rollout.png", svg = fs::path(out_dir) / "rollout.svg";
-  draw_rollout_figure(png.string(), sc, traj, snapshot_s);
-  draw_rollout_figure(svg.string(), sc, traj, snapshot_s);
+  const std::string controller =
+      fmt::format("{}{}, seed {}, {}{}", method, policy_path.empty() ? "" : " " + fs::path(policy_path).filename().string(),
+                  seed, r.success ? "goal" : end_reason_name(r.reason),
+                  r.success ? (r.collision_free ? ", collision-free" : ", with contact") : "");
+  draw_rollout_figure(png.string(), sc, traj, snapshot_s, controller);
+  draw_rollout_figure(svg.string(), sc, traj, snapshot_s, controller);
 
   json terms = json::object();
   for (std::size_t k = 0; k < r.term_names.size(); ++k) terms[r.term_names[k]] = r.term_sums[k];
@@ -368,7 +372,7 @@ int run_bench_policy(const std::string& config_path, const std::string& policy_p
   PpoConfig pc = cfg.ppo;
   pc.num_threads = 1;
   const PolicyTiming t = time_policy(layout.dim(), ObsLayout::kActionDim, pc, 2000);
-  const Scenario sc = load_scenario("configs/scenarios/boxes.yaml");
+  const Scenario sc = load_scenario(cli::resolve_input("configs/scenarios/boxes.yaml"));
   const LoadedPolicy policy = policy_path.empty() ? LoadedPolicy{} : load_policy(cfg, "ppo", policy_path, 0.0);
   double decisions = 0.0;
   if (policy.fn) decisions = measure_decision_rate(cfg, sc, policy.fn, 5000);
@@ -412,7 +416,7 @@ int run_report(const std::string& config_path, const std::string& method, const 
   const Config cfg = load_cli_config(config_path);
   const LoadedPolicy policy = load_policy(cfg, method, policy_path, 0.0);
   const LoadedPolicy mappo = with.mappo_policy.empty() ? LoadedPolicy{} : load_policy(cfg, "mappo", with.mappo_policy, 0.0);
-  const PaperResults paper = load_paper_results("configs/paper_results.yaml");
+  const PaperResults paper = load_paper_results(cli::resolve_input("configs/paper_results.yaml"));
   ReportInput in;
   in.policy_path = policy_path + (with.mappo_policy.empty() ? "" : ", MAPPO: " + with.mappo_policy);
   in.command = command;
@@ -432,7 +436,7 @@ int run_report(const std::string& config_path, const std::string& method, const 
     return Job{file, 0.0, true, "planner", cli::PlannerFlags{samples, map, with.planner_execution}};
   };
   std::vector<Job> jobs;
-  const auto scenario_file = [](const std::string& name) { return "configs/scenarios/" + name + ".yaml"; };
+  const auto scenario_file = [](const std::string& name) { return cli::resolve_input("configs/scenarios/" + name + ".yaml"); };
   for (const std::string file : {scenario_file("empty"), scenario_file("corridor"), scenario_file("boxes")}) {
     if (mappo.fn) jobs.push_back({file, 0.0, true, "mappo"});
     if (with.planners) {
@@ -449,8 +453,9 @@ int run_report(const std::string& config_path, const std::string& method, const 
       jobs.push_back({scenario_file(name), bar, false, "policy"});
     // The probe scenarios (configs/probe/README.md): never trained or selected on.
     std::vector<std::string> probes;
-    if (fs::is_directory("configs/probe"))
-      for (const auto& e : fs::directory_iterator("configs/probe"))
+    const std::string probe_dir = cli::resolve_input("configs/probe");
+    if (fs::is_directory(probe_dir))
+      for (const auto& e : fs::directory_iterator(probe_dir))
         if (e.path().extension() == ".yaml") probes.push_back(e.path().string());
     std::sort(probes.begin(), probes.end());
     for (const std::string& f : probes) jobs.push_back({f, 0.0, false, "policy"});
@@ -520,17 +525,17 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough();  // --config may come before or after the verb
   std::string config = "configs/paper.yaml";
-  app.add_option("--config", config, "config file (the paper's parameters)")->check(CLI::ExistingFile);
+  app.add_option("--config", config, "config file (the paper's parameters)")->transform(cli::input_file());
   std::vector<std::string> config_overrides;
   app.add_option("--set", config_overrides, "override one config value, KEY=VALUE (dotted key, YAML value); repeatable");
 
   auto* check = app.add_subcommand("check", "validate a config and scenario files");
   std::vector<std::string> check_scenarios;
-  check->add_option("scenarios", check_scenarios, "scenario files to validate too");
+  check->add_option("scenarios", check_scenarios, "scenario files to validate too")->transform(cli::input_file());
 
   auto* world = app.add_subcommand("world", "write the MuJoCo world as MJCF");
   std::string world_scenario, world_export;
-  world->add_option("--scenario", world_scenario, "place this scenario's boxes and start pose");
+  world->add_option("--scenario", world_scenario, "place this scenario's boxes and start pose")->transform(cli::input_file());
   world->add_option("--export", world_export, "output .xml file")->required();
 
   auto* terrain = app.add_subcommand("terrain", "generate the curriculum terrain and path library, draw them");
@@ -546,10 +551,10 @@ int main(int argc, char** argv) {
   std::uint64_t rollout_seed = 0;
   double rollout_duration = 0.0, snapshot_s = 5.0;
   std::string rollout_method = "scripted", rollout_policy;
-  rollout->add_option("--scenario", rollout_scenario, "scenario file")->required();
+  rollout->add_option("--scenario", rollout_scenario, "scenario file")->transform(cli::input_file())->required();
   rollout->add_option("--method", rollout_method, "scripted, ppo or mappo")
       ->check(CLI::IsMember({"ppo", "mappo", "scripted"}));
-  rollout->add_option("--policy", rollout_policy, "checkpoint (.pt) for --method ppo or mappo");
+  rollout->add_option("--policy", rollout_policy, "checkpoint (.pt) for --method ppo or mappo")->transform(cli::input_file());
   rollout->add_option("--out", rollout_out, "output directory");
   rollout->add_option("--seed", rollout_seed, "trial seed (start jitter, noise)");
   rollout->add_option("--duration", rollout_duration, "override the scenario's duration [s]")->check(CLI::PositiveNumber);
@@ -562,7 +567,7 @@ int main(int argc, char** argv) {
   std::string bench_scenario = "configs/scenarios/boxes.yaml", bench_json;
   bool bench_curriculum = false;
   EnvBenchOptions bopt;
-  bench_env_cmd->add_option("--scenario", bench_scenario, "world to step");
+  bench_env_cmd->add_option("--scenario", bench_scenario, "world to step")->transform(cli::input_file());
   bench_env_cmd->add_flag("--curriculum", bench_curriculum, "step the training curriculum instead");
   bench_env_cmd->add_option("--envs", bopt.envs, "envs per measurement")->check(CLI::Range(1, 100000));
   bench_env_cmd->add_option("--steps", bopt.steps, "high-level steps per measurement")->check(CLI::Range(1, 10000000));
@@ -588,7 +593,7 @@ int main(int argc, char** argv) {
   train->add_option("--task", train_task, "carry (the high-level policy) or locomotion (the full-body robot's low level)")
       ->check(CLI::IsMember({"carry", "locomotion"}));
   std::string train_init;
-  train->add_option("--init", train_init, "start from this checkpoint (fine-tuning; iterations count from 0)");
+  train->add_option("--init", train_init, "start from this checkpoint (fine-tuning; iterations count from 0)")->transform(cli::input_file());
 
   auto* eval = app.add_subcommand("eval", "evaluate a policy on a scenario over seeded trials");
   std::string eval_method = "ppo", eval_policy, eval_scenario, eval_json_out;
@@ -604,8 +609,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"local", "full"}));
   eval->add_option("--execution", eval_planner.execution, "planner: kinematic (the paper's) or low_level")
       ->check(CLI::IsMember({"kinematic", "low_level"}));
-  eval->add_option("--policy", eval_policy, "checkpoint (.pt) for --method ppo or mappo");
-  eval->add_option("--scenario", eval_scenario, "scenario file")->required();
+  eval->add_option("--policy", eval_policy, "checkpoint (.pt) for --method ppo or mappo")->transform(cli::input_file());
+  eval->add_option("--scenario", eval_scenario, "scenario file")->transform(cli::input_file())->required();
   auto* eval_trials_opt = eval->add_option("--trials", eval_trials, "trials (planner: 10 unless given, as in the paper)")
                               ->check(CLI::Range(1, 100000));
   eval->add_option("--duration", eval_duration, "override the scenario's duration [s]")->check(CLI::PositiveNumber);
@@ -615,14 +620,14 @@ int main(int argc, char** argv) {
 
   auto* bench_policy_cmd = bench->add_subcommand("policy", "one high-level decision next to a raw libtorch forward");
   std::string bench_policy_path, bench_policy_json;
-  bench_policy_cmd->add_option("--policy", bench_policy_path, "checkpoint to time observation + policy with");
+  bench_policy_cmd->add_option("--policy", bench_policy_path, "checkpoint to time observation + policy with")->transform(cli::input_file());
   cli::add_json_option(bench_policy_cmd, bench_policy_json);
 
   auto* plan = app.add_subcommand("plan", "one trial of the configuration planner; draws its roadmap and path");
   std::string plan_scenario, plan_out = "out/plan";
   std::uint64_t plan_seed = 0;
   cli::PlannerFlags plan_flags;
-  plan->add_option("--scenario", plan_scenario, "scenario file")->required();
+  plan->add_option("--scenario", plan_scenario, "scenario file")->transform(cli::input_file())->required();
   plan->add_option("--samples", plan_flags.samples, "roadmap configurations (default planner.n_samples)")
       ->check(CLI::PositiveNumber);
   plan->add_option("--map", plan_flags.map, "local (height-map area, receding horizon) or full")
@@ -642,7 +647,7 @@ int main(int argc, char** argv) {
       bench->add_subcommand("locomotion", "the full-body robot's velocity tracking, falls and step responses");
   std::string bench_loco_policy, bench_loco_json, bench_loco_figure;
   double bench_loco_fall_s = 1000.0;
-  bench_loco_cmd->add_option("--policy", bench_loco_policy, "frozen locomotion policy (.mlp; default locomotion.policy)");
+  bench_loco_cmd->add_option("--policy", bench_loco_policy, "frozen locomotion policy (.mlp; default locomotion.policy)")->transform(cli::input_file());
   bench_loco_cmd->add_option("--fall-seconds", bench_loco_fall_s, "simulated seconds of random commands for the fall count")
       ->check(CLI::NonNegativeNumber);
   bench_loco_cmd->add_option("--figure", bench_loco_figure, "step-response figure (.svg or .png)");
@@ -650,7 +655,7 @@ int main(int argc, char** argv) {
 
   auto* sysid = app.add_subcommand("sysid", "fit the reduced-order model's lag, limits and noise to the full-body robot");
   std::string sysid_policy, sysid_json;
-  sysid->add_option("--policy", sysid_policy, "frozen locomotion policy (.mlp; default locomotion.policy)");
+  sysid->add_option("--policy", sysid_policy, "frozen locomotion policy (.mlp; default locomotion.policy)")->transform(cli::input_file());
   cli::add_json_option(sysid, sysid_json);
 
   auto* plot = app.add_subcommand("plot", "draw a training run's learning curves");
@@ -664,14 +669,14 @@ int main(int argc, char** argv) {
   bool report_no_gen = false;
   report->add_option("--method", report_method, "ppo, mappo or scripted")
       ->check(CLI::IsMember({"ppo", "mappo", "scripted"}));
-  report->add_option("--policy", report_policy, "checkpoint (.pt) for --method ppo or mappo");
+  report->add_option("--policy", report_policy, "checkpoint (.pt) for --method ppo or mappo")->transform(cli::input_file());
   report->add_option("--trials", report_trials, "trials per scenario")->check(CLI::Range(1, 100000));
   report->add_option("--seed", report_seed, "seed of trial 0");
   report->add_option("--out", report_out, "output directory");
   report->add_flag("--no-generalization", report_no_gen, "only the paper's three scenarios");
   ReportMethods report_with;
   bool report_no_planners = false;
-  report->add_option("--mappo", report_with.mappo_policy, "MAPPO checkpoint for the MAPPO column");
+  report->add_option("--mappo", report_with.mappo_policy, "MAPPO checkpoint for the MAPPO column")->transform(cli::input_file());
   report->add_flag("--no-planners", report_no_planners, "leave out the planner columns");
   report->add_option("--planner-trials", report_with.planner_trials, "trials per planner cell (the paper: 10)")
       ->check(CLI::Range(1, 100000));

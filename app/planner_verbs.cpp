@@ -107,7 +107,7 @@ int run_bench_planner(const std::string& config_path, int samples, int repeats, 
   const Config cfg = load_cli_config(config_path);
   if (samples < 1) throw UserError(fmt::format("--samples must be >= 1, got {}", samples));
   if (repeats < 1) throw UserError(fmt::format("--repeats must be >= 1, got {}", repeats));
-  const Scenario sc = load_scenario("configs/scenarios/boxes.yaml");
+  const Scenario sc = load_scenario(resolve_input("configs/scenarios/boxes.yaml"));
   const double H = cfg.observation.H, W = cfg.observation.W;
   const SystemGeometry g = SystemGeometry::from_config(cfg.system, cfg.system.L, cfg.planner.margin);
   // A local plan of a Boxes trial in front of the first corridor (object 1.5 m short of waypoint 1, both

@@ -28,6 +28,8 @@ constexpr Rgb kLevelSeparator{0.55, 0.55, 0.55};
 constexpr double kLevelSeparatorPx = 0.8;
 constexpr int kLevelLabelEvery = 5;
 constexpr double kLevelLabelSize = 12.0;
+const Rgb kPassageOpening{0.95, 0.55, 0.05};  ///< passage openings (orange)
+constexpr double kPassageOpeningPx = 3.0;
 constexpr double kXLabelOffsetTerrainPx = 26.0;
 constexpr Rgb kColdLevel = rgb_hex(0x1f4fd8);
 constexpr Rgb kMidLevel = rgb_hex(0x9b3fb5);
@@ -198,6 +200,8 @@ void draw_terrain_figure(const std::string& path, const CurriculumTerrain& terra
     if (!p.waypoints.empty())
       c.dot(p.waypoints.front(), kPathStartDotPx, level_colour(p.level, levels), kPathStartOutline, 0.6);
   }
+  // Passage openings (layout passages): a bright segment across each gate's gap.
+  for (const Passage& g : terrain.passages) c.polyline({g.a, g.b}, kPassageOpening, kPassageOpeningPx, 1.0);
   c.clip_to_plot(false);
 
   // Occupancy strip: one bar per level (measured), a black tick at the level's target.
@@ -231,8 +235,11 @@ void draw_terrain_figure(const std::string& path, const CurriculumTerrain& terra
   for (int l = 0; l < level_columns; l += kLevelLabelEvery) {
     const Rect r = terrain.sub_terrain(l, 0);
     const double uc = c.px({0.5 * (r.min_x + r.max_x), 0.0}).x();
-    c.text(uc, c.plot_bottom() + 4.0, std::to_string(l), kLevelLabelSize, HAlign::centre, VAlign::top,
-           level_colour(l, levels), true);
+    double gap = 0.0;  // the level's passage gap, if it has passages
+    for (const Passage& g : terrain.passages)
+      if (g.level == l) gap = g.gap;
+    c.text(uc, c.plot_bottom() + 4.0, std::to_string(l) + (gap > 0.0 ? format(" (gap %.2f m)", gap) : ""),
+           kLevelLabelSize, HAlign::centre, VAlign::top, level_colour(l, levels), true);
   }
   c.text(c.plot_left() - 8.0, c.plot_bottom() + 4.0, "level", kLevelLabelSize, HAlign::right, VAlign::top,
          kInkText);
@@ -243,6 +250,7 @@ void draw_terrain_figure(const std::string& path, const CurriculumTerrain& terra
                       ", " + std::to_string(picked.size());
   if (picked.size() < paths.paths.size()) title += " of " + std::to_string(paths.paths.size());
   title += " paths";
+  if (!terrain.passages.empty()) title += ", " + std::to_string(terrain.passages.size()) + " passages (gap openings in orange)";
   c.title(title, kTerrainTitleV);
   c.finish();
 }
@@ -356,11 +364,13 @@ void draw_scene(Canvas& c, const Scenario& scenario, const Trajectory& trajector
   c.clip_to_plot(false);
 }
 
-/// "boxes: 21.4 s trajectory, footprint every 5 s".
-std::string rollout_title(const Scenario& scenario, const Trajectory& trajectory, double snapshot_every_s) {
+/// "boxes, ppo model_800.pt, seed 0, goal: 21.4 s trajectory, footprint every 5 s".
+std::string rollout_title(const Scenario& scenario, const Trajectory& trajectory, double snapshot_every_s,
+                          const std::string& controller) {
   const auto& samples = trajectory.samples;
   const double duration = samples.empty() ? 0.0 : samples.back().t - samples.front().t;
-  const std::string name = scenario.name.empty() ? std::string("rollout") : scenario.name;
+  const std::string name =
+      (scenario.name.empty() ? std::string("rollout") : scenario.name) + (controller.empty() ? "" : ", " + controller);
   std::string title = name + ": " + format("%.1f", duration) + " s trajectory";
   if (!samples.empty())
     title += snapshot_every_s > 0.0 ? ", footprint every " + format("%g", snapshot_every_s) + " s"
@@ -377,8 +387,9 @@ FigureLayout rollout_figure_layout(const Scenario& scenario, const Trajectory& t
 }
 
 void draw_rollout_figure(const std::string& path, const Scenario& scenario, const Trajectory& trajectory,
-                         double snapshot_every_s) {
-  draw_trajectory_comparison(path, scenario, {{rollout_title(scenario, trajectory, snapshot_every_s), trajectory}},
+                         double snapshot_every_s, const std::string& controller) {
+  draw_trajectory_comparison(path, scenario,
+                             {{rollout_title(scenario, trajectory, snapshot_every_s, controller), trajectory}},
                              snapshot_every_s);
 }
 

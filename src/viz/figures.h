@@ -54,9 +54,10 @@ void draw_terrain_figure(const std::string& path, const CurriculumTerrain& terra
 
 /// Draws a rollout over its scenario: static boxes (moving boxes at their first and last keyframe, dashed),
 /// waypoints as red stars, the object path in black, agent 1 and agent 2 in colour, and the system's
-/// footprint (both bases and the bar) every `snapshot_every_s` seconds.
+/// footprint (both bases and the bar) every `snapshot_every_s` seconds. `controller` (e.g. "ppo model_800.pt,
+/// seed 3, goal, collision-free") is put in the title after the scenario's name when given.
 void draw_rollout_figure(const std::string& path, const Scenario& scenario, const Trajectory& trajectory,
-                         double snapshot_every_s);
+                         double snapshot_every_s, const std::string& controller = "");
 
 /// A panel of a trajectory comparison: its title and the trajectory it draws.
 using TitledTrajectory = std::pair<std::string, Trajectory>;

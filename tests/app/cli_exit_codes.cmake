@@ -174,8 +174,22 @@ run_tandem(eval_full_body 0 ARGS --config configs/full_body.yaml eval --policy m
 run_tandem(bench_env 0 ARGS bench env --envs 2 --steps 2 --memory-envs 0)
 run_tandem(bench_planner 0 ARGS bench planner --samples 100 --repeats 2)
 
+# ---- inputs resolve from the source tree when the working directory lacks them -------------------------------
+execute_process(COMMAND "${TANDEM}" check configs/scenarios/boxes.yaml WORKING_DIRECTORY "${TMP}"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "configs/scenarios/boxes.yaml: ok")
+  message(SEND_ERROR "[resolve_from_elsewhere] rc ${rc}: ${out}${err}")
+  math(EXPR failures "${failures} + 1")
+endif()
+
+# ---- train refuses to overwrite a run ----------------------------------------------------------------------
+file(MAKE_DIRECTORY "${TMP}/old_run")
+file(WRITE "${TMP}/old_run/log.csv" "iteration\n1\n")
+run_tandem(train_into_existing_run 2 ARGS train --out "${TMP}/old_run" --iterations 1 STDERR "already holds a run" "--force")
+
 if(failures GREATER 0)
   message(FATAL_ERROR "${failures} tandem command-line check(s) failed")
 endif()
 file(REMOVE_RECURSE "${TMP}")
 message(STATUS "all tandem command-line checks passed")
+

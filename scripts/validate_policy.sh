@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Mean collision-free success (and success) of a policy over configs/validation/*.yaml, 30 trials each with
+# seeds 2000+ (never the benchmark's seeds or scenarios): the rule that picks which seed's final checkpoint ships.
+# Usage: scripts/validate_policy.sh CHECKPOINT [METHOD]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+policy=$1 method=${2:-ppo}
+cf=0 sr=0 n=0
+for sc in configs/validation/*.yaml; do
+  j=$(build/tandem eval --method "$method" --policy "$policy" --scenario "$sc" --trials 30 --seed 2000 --json 2>/dev/null)
+  cf=$(jq -n "$cf + $(jq .collision_free_success_rate <<<"$j")")
+  sr=$(jq -n "$sr + $(jq .success_rate <<<"$j")")
+  n=$((n + 1))
+  printf '%-40s SR %5.3f  CF-SR %5.3f\n' "$sc" "$(jq .success_rate <<<"$j")" "$(jq .collision_free_success_rate <<<"$j")"
+done
+printf 'mean over %d validation scenarios: SR %.4f  CF-SR %.4f  (%s)\n' "$n" "$(jq -n "$sr / $n")" "$(jq -n "$cf / $n")" "$policy"
