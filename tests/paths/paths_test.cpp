@@ -212,3 +212,55 @@ TEST(PathLibrary, PaperConfigBuildsQuickly) {
 
 }  // namespace
 }  // namespace tandem
+
+namespace tandem {
+namespace {
+
+TEST(NarrowGaps, CrossingsOfHandBuiltPassages) {
+  // Two passages: a 2.0 m opening on x = 0 (y in [-1, 1]) and a 3.0 m one on x = 5 (y in [1.5, 4.5]).
+  std::vector<Passage> passages(2);
+  passages[0].a = {0.0, -1.0}, passages[0].b = {0.0, 1.0}, passages[0].gap = 2.0;
+  passages[1].a = {5.0, 1.5}, passages[1].b = {5.0, 4.5}, passages[1].gap = 3.0;
+  EXPECT_EQ(narrowest_crossed_gap({{-2.0, 0.0}, {2.0, 0.5}}, passages), 2.0);            // through the first
+  EXPECT_EQ(narrowest_crossed_gap({{-2.0, 0.0}, {3.0, 0.0}, {6.0, 3.0}}, passages), 2.0);  // through both
+  EXPECT_EQ(narrowest_crossed_gap({{3.0, 0.0}, {6.0, 3.0}}, passages), 3.0);
+  EXPECT_TRUE(std::isinf(narrowest_crossed_gap({{-2.0, 2.0}, {2.0, 2.0}}, passages)));   // past the opening
+  EXPECT_TRUE(std::isinf(narrowest_crossed_gap({{-2.0, 0.0}, {-0.5, 0.0}}, passages)));  // stops short
+}
+
+TEST(NarrowGaps, PassageTerrainGatesFaceEachOtherAndLanesCrossThem) {
+  TerrainConfig tc = small_terrain();
+  tc.N_C = 12;
+  tc.layout = TerrainLayout::kPassages;
+  tc.passages.first_level = 2;
+  std::mt19937_64 rng(4);
+  const CurriculumTerrain ct = generate_curriculum_terrain(tc, rng);
+  ASSERT_EQ(ct.passages.size(), static_cast<std::size_t>((tc.N_C - tc.passages.first_level) * tc.rows));
+  for (const Passage& p : ct.passages) {
+    EXPECT_NEAR((p.b - p.a).norm(), p.gap, 1e-9);
+    EXPECT_GE(p.gap, tc.passages.gap_min - 1e-9);
+    EXPECT_LE(p.gap, tc.passages.gap_max + 1e-9);
+    // The opening's ends touch the two gate boxes: the distance field is 0 there and the centre is gap/2 clear.
+    EXPECT_LT(ct.terrain.distance.query(p.a.x(), p.a.y()), 0.15);
+    const Vec2 c = 0.5 * (p.a + p.b);
+    EXPECT_NEAR(ct.terrain.distance.query(c.x(), c.y()), 0.5 * p.gap, 0.15);
+  }
+  // Gaps narrow with the level: the last level's is gap_min, the first passage level's gap_max.
+  EXPECT_NEAR(ct.passages.back().gap, tc.passages.gap_min, 1e-9);
+  EXPECT_NEAR(ct.passages.front().gap, tc.passages.gap_max, 1e-9);
+  PathStats st;
+  const PathLibrary lib = build_path_library(ct, small_paths(), rng, &st);
+  EXPECT_GT(st.passage_paths, 0);
+  int lanes = 0;
+  for (const Path& path : lib.paths) {
+    const double g = narrowest_crossed_gap(path.waypoints, ct.passages);
+    if (std::isfinite(g)) ++lanes;
+  }
+  EXPECT_GE(lanes, st.passage_paths);  // every lane crosses its gate (Dijkstra paths may cross one too)
+  EXPECT_GE(st.narrow_gap_fraction_upper, 0.3);
+  ASSERT_EQ(st.narrow_gap_fraction.size(), static_cast<std::size_t>(tc.N_C));
+  EXPECT_EQ(st.narrow_gap_fraction[0], 0.0);  // no passage below first_level, and no path crosses one
+}
+
+}  // namespace
+}  // namespace tandem
