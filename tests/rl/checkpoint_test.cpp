@@ -193,15 +193,16 @@ StoredPolicy stored_policy(const std::string& path) {
 }
 
 TEST(Checkpoint, TheShippedModelsLoadIncludingTheOlderLayout) {
-  // models/ppo_centralized.pt predates spec.num_agents and config.value_normalization: it reads as a centralized
-  // actor without value normalization. models/mappo.pt holds a decentralized actor with value normalization.
+  // models/ppo_paper_recipe.pt predates spec.num_agents and config.value_normalization: it reads as a centralized
+  // actor without value normalization. The mappo files hold a decentralized actor with value normalization.
   struct Shipped {
     const char* name;
     bool older_layout;
     std::size_t agents;
     bool value_normalization;
   };
-  for (const Shipped& m : {Shipped{"ppo_centralized", true, 0, false}, Shipped{"mappo", false, 2, true},
+  for (const Shipped& m : {Shipped{"ppo_paper_recipe", true, 0, false}, Shipped{"ppo_centralized", false, 0, false},
+                           Shipped{"mappo", false, 2, true}, Shipped{"mappo_paper_recipe", false, 2, true},
                            Shipped{"locomotion", false, 0, false}}) {
     const std::string path = std::string(TANDEM_SOURCE_DIR) + "/models/" + m.name + ".pt";
     const StoredPolicy stored = stored_policy(path);
