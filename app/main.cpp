@@ -107,9 +107,7 @@ int run_terrain(const std::string& config_path, const std::string& out_dir, int 
   for (int l = 0; l < ct.levels; ++l) {
     const int n = static_cast<int>(lib.by_level[l].size());
     worst = std::max(worst, std::abs(ct.measured_occupancy[l] - ct.target_occupancy[l]));
-    double gap = 0.0;  // the level's passage gap (0: none)
-    for (const Passage& p : ct.passages)
-      if (p.level == l) gap = p.gap;
+    const double gap = ct.passage_gap(l);
     const double narrow = st.narrow_gap_fraction[l];
     if (l % std::max(1, ct.levels / 10) == 0 || l == ct.levels - 1)
       std::printf("%6d %10.4f %10.4f %8d %10.2f %12.1f\n", l, ct.target_occupancy[l], ct.measured_occupancy[l], n, gap,

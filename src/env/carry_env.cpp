@@ -74,9 +74,9 @@ void CarryEnv::start_episode() {
   const LowLevelRandomization& rnd = cfg_.locomotion.randomization;
   latency_steps_ = 0;
   if (rnd.enabled) {
-    loco_->set_parameters(draw_low_level(rnd, rng_));
-    const double latency = std::uniform_real_distribution<double>(rnd.latency_s[0], std::nextafter(rnd.latency_s[1], 2.0))(rng_);
-    latency_steps_ = static_cast<int>(std::lround(latency / cfg_.sim.dt));
+    const LowLevelDraw draw = draw_low_level(rnd, rng_);
+    loco_->set_parameters(draw);
+    latency_steps_ = static_cast<int>(std::lround(draw.latency_s / cfg_.sim.dt));
   }
   pending_.clear();
   loco_->reset(*world_);

@@ -30,14 +30,6 @@ double axis_aligned_distance(double cx, double cy, double sx, double sy, const V
   return std::hypot(dx, dy);
 }
 
-/// The four footprint corners of a box in world coordinates.
-std::array<Vec2, 4> corners(const Box& b) {
-  const double hx = 0.5 * b.size_x, hy = 0.5 * b.size_y;
-  const SE2 pose{b.x, b.y, b.yaw};
-  return {pose.transform({hx, hy}), pose.transform({-hx, hy}), pose.transform({-hx, -hy}),
-          pose.transform({hx, -hy})};
-}
-
 Box read_box(const YamlMap& m) {
   Box b;
   b.x = m.number("x");
@@ -225,10 +217,10 @@ Terrain scenario_terrain(const Scenario& scenario, double resolution, double mar
   grow(scenario.start.position());
   for (const Vec2& w : scenario.waypoints) grow(w);
   for (const Box& b : scenario.obstacles)
-    for (const Vec2& c : corners(b)) grow(c);
+    for (const Vec2& c : b.corners()) grow(c);
   for (const MovingBox& mb : scenario.moving_obstacles)
     for (const Keyframe& k : mb.keyframes)
-      for (const Vec2& c : corners(Box{k.x, k.y, mb.size_x, mb.size_y, mb.height, k.yaw})) grow(c);
+      for (const Vec2& c : Box{k.x, k.y, mb.size_x, mb.size_y, mb.height, k.yaw}.corners()) grow(c);
   r.min_x -= margin;
   r.min_y -= margin;
   r.max_x += margin;
@@ -238,22 +230,16 @@ Terrain scenario_terrain(const Scenario& scenario, double resolution, double mar
 
 namespace {
 
-/// True when the footprints of two boxes (any yaw) overlap: a corner of one inside the other, or the centres.
+/// True when the footprints of two boxes (any yaw) overlap: a corner, an edge midpoint or the centre of one lies
+/// inside the other (the midpoints catch a thin box crossing a wide one).
 bool footprints_overlap(const Box& a, const Box& b) {
-  const auto corners = [](const Box& x) {
-    std::vector<Vec2> c;
-    for (const double sx : {-0.5, 0.5})
-      for (const double sy : {-0.5, 0.5}) c.push_back(Vec2(x.x, x.y) + rotate({sx * x.size_x, sy * x.size_y}, x.yaw));
-    // Edge midpoints too, so that a thin box crossing a wide one is seen.
-    for (const double sx : {-0.5, 0.0, 0.5})
-      for (const double sy : {-0.5, 0.0, 0.5}) c.push_back(Vec2(x.x, x.y) + rotate({sx * x.size_x, sy * x.size_y}, x.yaw));
-    return c;
+  const auto reaches = [](const Box& from, const Box& into) {
+    for (const double u : {-0.5, 0.0, 0.5})
+      for (const double v : {-0.5, 0.0, 0.5})
+        if (into.contains(from.at(u, v))) return true;
+    return false;
   };
-  for (const Vec2& p : corners(a))
-    if (b.contains(p)) return true;
-  for (const Vec2& p : corners(b))
-    if (a.contains(p)) return true;
-  return false;
+  return reaches(a, b) || reaches(b, a);
 }
 
 }  // namespace

@@ -27,6 +27,7 @@ LowLevelDraw draw_low_level(const LowLevelRandomization& r, std::mt19937& rng) {
   d.acc_limit_lin = uniform(r.acc_limit_lin);
   d.acc_limit_ang = uniform(r.acc_limit_ang);
   d.cmd_noise_scale = uniform(r.cmd_noise_scale);
+  d.latency_s = uniform(r.latency_s);
   return d;
 }
 

@@ -19,6 +19,7 @@ struct LowLevelDraw {
   double lag_tau_lin = 0.0, lag_tau_ang = 0.0;
   double acc_limit_lin = 1.0, acc_limit_ang = 1.0;
   double cmd_noise_scale = 1.0;
+  double latency_s = 0.0;  ///< applied by the env, which delivers the commands
 };
 
 /// Draws an episode's low-level parameters uniformly from the ranges of `r`.

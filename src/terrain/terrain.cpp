@@ -78,6 +78,8 @@ bool Box::contains(const Vec2& p) const {
   return std::abs(local.x()) <= 0.5 * size_x && std::abs(local.y()) <= 0.5 * size_y;
 }
 
+Vec2 Box::at(double u, double v) const { return Vec2(x, y) + rotate({u * size_x, v * size_y}, yaw); }
+
 double Box::distance(const Vec2& p) const {
   const Vec2 local = rotate(p - Vec2(x, y), -yaw);
   const double dx = std::max(std::abs(local.x()) - 0.5 * size_x, 0.0);
@@ -228,6 +230,12 @@ double narrowest_crossed_gap(const std::vector<Vec2>& polyline, const std::vecto
   return gap;
 }
 
+double CurriculumTerrain::passage_gap(int level) const {
+  for (const Passage& p : passages)
+    if (p.level == level) return p.gap;
+  return 0.0;
+}
+
 int CurriculumTerrain::level_at(const Vec2& p) const {
   TANDEM_CHECK(levels > 0 && sub_size > 0.0, "curriculum terrain is empty");
   const double l = std::floor((p.x() - border) / sub_size);
@@ -251,10 +259,8 @@ constexpr int kLaneAttempts = 16;
 constexpr double kLaneMargin = 1.0;
 
 bool box_inside(const Box& b, const Rect& r) {
-  for (const double sx : {-0.5, 0.5})
-    for (const double sy : {-0.5, 0.5})
-      if (!r.contains(Vec2(b.x, b.y) + rotate({sx * b.size_x, sy * b.size_y}, b.yaw))) return false;
-  return true;
+  const auto c = b.corners();
+  return std::all_of(c.begin(), c.end(), [&](const Vec2& p) { return r.contains(p); });
 }
 
 /// A gate in sub-terrain `sub` of gap `gap` (two boxes appended to `boxes`) and its lanes, or nullopt.

@@ -1,6 +1,7 @@
 #pragma once
 // Obstacles and the fields derived from them: boxes, a height grid for the height-map observation and a
 // Euclidean distance field for the d_min queries of the distance penalty (paper III-B and III-F).
+#include <array>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -19,6 +20,10 @@ struct Box {
   bool contains(const Vec2& p) const;
   /// Distance from a world point to the box footprint (0 inside).
   double distance(const Vec2& p) const;
+  /// The point at fractions (u, v) in [-0.5, 0.5] of the box's sides from its centre, in world coordinates.
+  Vec2 at(double u, double v) const;
+  /// The four footprint corners, counter-clockwise from (+x, +y) of the box's frame.
+  std::array<Vec2, 4> corners() const { return {at(0.5, 0.5), at(-0.5, 0.5), at(-0.5, -0.5), at(0.5, -0.5)}; }
 };
 
 /// Axis-aligned world rectangle [min_x, max_x] x [min_y, max_y].
@@ -114,6 +119,8 @@ struct CurriculumTerrain {
   double border = 0.0;
   std::vector<double> target_occupancy;    ///< D_l = D_max * l / (N_C - 1), per level
   std::vector<double> measured_occupancy;  ///< measured on the height grid, per level (mean over rows)
+  /// The passage gap of `level` [m], 0 when the level has no passage.
+  double passage_gap(int level) const;
   /// Curriculum level of the sub-terrain holding a point (clamped to [0, levels-1]).
   int level_at(const Vec2& p) const;
   /// The rectangle of sub-terrain (level, row).

@@ -86,10 +86,8 @@ FigureLayout fit_layout(const Rect& world_in, double max_plot_width, double max_
 }
 
 std::vector<Vec2> box_corners(const Box& box) {
-  const SE2 pose{box.x, box.y, box.yaw};
-  const double hx = 0.5 * box.size_x, hy = 0.5 * box.size_y;
-  return {pose.transform({-hx, -hy}), pose.transform({hx, -hy}), pose.transform({hx, hy}),
-          pose.transform({-hx, hy})};
+  const auto c = box.corners();
+  return {c.begin(), c.end()};
 }
 
 Canvas::Canvas(const std::string& path, const FigureLayout& layout) : path_(path), layout_(layout) {

@@ -235,9 +235,7 @@ void draw_terrain_figure(const std::string& path, const CurriculumTerrain& terra
   for (int l = 0; l < level_columns; l += kLevelLabelEvery) {
     const Rect r = terrain.sub_terrain(l, 0);
     const double uc = c.px({0.5 * (r.min_x + r.max_x), 0.0}).x();
-    double gap = 0.0;  // the level's passage gap, if it has passages
-    for (const Passage& g : terrain.passages)
-      if (g.level == l) gap = g.gap;
+    const double gap = terrain.passage_gap(l);
     c.text(uc, c.plot_bottom() + 4.0, std::to_string(l) + (gap > 0.0 ? format(" (gap %.2f m)", gap) : ""),
            kLevelLabelSize, HAlign::centre, VAlign::top, level_colour(l, levels), true);
   }
