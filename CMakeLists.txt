@@ -70,7 +70,9 @@ tandem_module(eval tandem_env tandem_planner nlohmann_json::nlohmann_json)
 tandem_module(train tandem_env tandem_rl)
 tandem_module(report tandem_eval tandem_viz nlohmann_json::nlohmann_json)
 
-add_executable(tandem app/main.cpp app/cli_util.cpp app/planner_verbs.cpp app/locomotion_verbs.cpp)
+# The CLI: main.cpp dispatches, one app/<group>_verbs.cpp per verb group registers its subcommands.
+file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+add_executable(tandem ${app_srcs})
 target_link_libraries(tandem PRIVATE tandem_viz tandem_bench tandem_train tandem_eval tandem_report tandem_planner tandem_env nlohmann_json::nlohmann_json)
 target_link_libraries(tandem PRIVATE spdlog::spdlog)
 target_compile_definitions(tandem PRIVATE TANDEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
