@@ -28,10 +28,19 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Sanitized builds (scripts/sanitize.sh, the fuzzers of fuzz/): ASan and UBSan on everything built here; the
+# Debian libraries (libtorch, yaml-cpp, MuJoCo, ...) stay uninstrumented.
+option(TANDEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(TANDEM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
 
 # One static library per module; the link lines below are the one-way data flow (docs/design.md, "Architecture").
 function(tandem_module name)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
+  list(FILTER srcs EXCLUDE REGEX "_config\\.cpp$")  # a module's config section builds into tandem_config
   if(srcs)
     add_library(tandem_${name} STATIC ${srcs})
     target_include_directories(tandem_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -44,7 +53,14 @@ function(tandem_module name)
 endfunction()
 
 tandem_module(core Eigen3::Eigen yaml-cpp fmt::fmt)
-tandem_module(terrain tandem_core)
+# Every module owns its config section (src/<module>/<module>_config.{h,cpp}: a plain struct and its reader);
+# they build into one library on core alone, with the assembly in src/config, so any module may read any section.
+file(GLOB config_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*_config.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/config/*.cpp)
+add_library(tandem_config STATIC ${config_srcs})
+target_include_directories(tandem_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(tandem_config PUBLIC tandem_core)
+tandem_module(terrain tandem_config)
 tandem_module(paths tandem_terrain)
 tandem_module(scenarios tandem_terrain)
 tandem_module(sim tandem_terrain mujoco::mujoco)
@@ -56,7 +72,7 @@ tandem_module(bench tandem_env tandem_sysid)
 # The learner; libtorch stays private to it (Debian: /usr/lib/x86_64-linux-gnu/cmake/Torch). Torch's usage
 # requirements (include dirs, -D_GLIBCXX_USE_CXX11_ABI=1) reach only tandem_rl and rl_tests.
 find_package(Torch REQUIRED)
-tandem_module(rl tandem_core)
+tandem_module(rl tandem_config)
 target_link_libraries(tandem_rl PRIVATE ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
 # The sampling-based baseline on OMPL (Debian: /usr/share/ompl/cmake); OMPL stays private to it.
 find_package(ompl REQUIRED)
@@ -86,7 +102,7 @@ endif()
 enable_testing()
 include(GoogleTest)
 # One test binary per module; tests/<module>/<file>_test.cpp mirrors src/<module>/<file>.cpp.
-foreach(module core terrain paths scenarios sim sysid env viz bench rl planner eval train report)
+foreach(module core config terrain paths scenarios sim sysid env viz bench rl planner eval train report)
   file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${module}/*_test.cpp)
   if(test_srcs)
     add_executable(${module}_tests ${test_srcs})
@@ -110,4 +126,20 @@ add_test(NAME cli_docs
          COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/cli_docs.cmake)
 set_tests_properties(cli_docs PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)  # spares tandem's restart
+endif()
+
+# libtorch 1.13's headers are C++20 that GCC takes and clang 14 does not (std::vector of the then incomplete
+# c10::IValue in ATen/core/List.h, pytorch#97689): under clang (scripts/sanitize.sh, fuzz/), torch's users are C++17.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  foreach(target tandem_rl rl_tests)
+    if(TARGET ${target})
+      set_target_properties(${target} PROPERTIES CXX_STANDARD 17)
+      target_compile_options(${target} PRIVATE -Wno-c++20-extensions)  # clang takes `= default` comparisons
+    endif()
+  endforeach()
+endif()
+
+# libFuzzer harnesses of the file readers (clang only; scripts/fuzz.sh builds and runs them).
+if(TANDEM_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -2,11 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 #include "core/error.h"
+#include "core/io.h"
+#include "train/trainer.h"
 
 namespace tandem::cli {
 
@@ -45,6 +49,7 @@ void emit_json(const std::string& text, const std::string& out) {
   if (out.empty()) return;
   if (out == "-") {
     std::printf("%s\n", text.c_str());
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) throw UserError("cannot write the JSON to stdout");
   } else {
     write_text(out, text + "\n");
     std::printf("wrote %s\n", out.c_str());
@@ -62,9 +67,7 @@ namespace fs = std::filesystem;
 
 void write_text(const fs::path& path, const std::string& text) {
   if (path.has_parent_path()) make_dir(path.parent_path());
-  std::ofstream out(path);
-  if (!out) throw UserError(fmt::format("cannot write {}", path.string()));
-  out << text;
+  write_file_atomic(path.string(), text);
 }
 
 void make_dir(const fs::path& dir) {
@@ -72,5 +75,71 @@ void make_dir(const fs::path& dir) {
   fs::create_directories(dir, ec);
   if (ec) throw UserError(fmt::format("cannot create directory {}: {}", dir.string(), ec.message()));
 }
+
+LoadedPolicy load_policy(const Config& cfg, const std::string& method, const std::string& path, double L) {
+  LoadedPolicy p;
+  if (method == "scripted") {
+    p.scripted = std::make_unique<ScriptedController>(cfg.scripted, ObsLayout::from_config(cfg.observation), cfg.action,
+                                                      L > 0.0 ? L : cfg.system.L);
+    const int dim = ObsLayout::from_config(cfg.observation).dim();
+    p.fn = [c = p.scripted.get(), dim](const float* obs, float* act, int n) {
+      for (int i = 0; i < n; ++i) {
+        const auto a = c->act(obs + static_cast<std::size_t>(i) * dim);
+        std::copy(a.begin(), a.end(), act + 6 * i);
+      }
+    };
+    return p;
+  }
+  if (path.empty()) throw UserError("--policy FILE is required for --method " + method);
+  const PolicySpec spec = carry_policy_spec(cfg, method);  // ppo or mappo
+  PpoConfig pc = carry_ppo_config(cfg, method);
+  pc.num_threads = 1;
+  p.ppo = std::make_unique<Ppo>(pc, spec, 1, 0);
+  p.ppo->load(path);
+  p.fn = [q = p.ppo.get()](const float* obs, float* act, int n) { q->act_deterministic(obs, act, n); };
+  return p;
+}
+
+void VerbTable::add(CLI::App* cmd, std::function<int()> run) { verbs_.emplace_back(cmd, std::move(run)); }
+
+int VerbTable::dispatch() const {
+  for (const auto& [cmd, run] : verbs_)
+    if (*cmd) return run();
+  return 0;
+}
+
+namespace {
+
+CLI::Validator number_check(double lo, double hi, bool lo_open, bool whole, const std::string& name) {
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        double v = 0.0;
+        std::size_t used = 0;
+        try {
+          v = std::stod(text, &used);
+        } catch (const std::exception&) {
+          return "must be a number, got '" + text + "'";
+        }
+        if (used != text.size()) return "must be a number, got '" + text + "'";
+        const std::string range = fmt::format("{}{}, {}]", lo_open ? "(" : "[", lo, hi);
+        if (!std::isfinite(v)) return "must be a finite number in " + range + ", got " + text;
+        if ((lo_open ? v <= lo : v < lo) || v > hi) return "must be in " + range + ", got " + text;
+        if (whole && v != std::floor(v)) return "must be a whole number, got " + text;
+        return "";
+      },
+      name);
+}
+
+}  // namespace
+
+CLI::Validator in_range(double lo, double hi) {
+  return number_check(lo, hi, false, false, fmt::format("in [{}, {}]", lo, hi));
+}
+
+CLI::Validator above(double lo, double hi) {
+  return number_check(lo, hi, true, false, fmt::format("in ({}, {}]", lo, hi));
+}
+
+CLI::Validator seed_range() { return number_check(0, 2147483647, false, true, "in [0, 2147483647]"); }
 
 }  // namespace tandem::cli

@@ -1,13 +1,20 @@
 #pragma once
-// Small file helpers shared by the command line's translation units.
+// Helpers shared by the command line's translation units: input files, the config, outputs, the policies the
+// verbs run, and the table of registered verbs that main dispatches on.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "core/config.h"
+#include "config/config.h"
+#include "env/scripted.h"
+#include "eval/evaluate.h"
+#include "rl/ppo.h"
 
 namespace tandem::cli {
 
@@ -17,6 +24,12 @@ namespace tandem::cli {
 std::string resolve_input(const std::string& path);
 /// A CLI11 transform applying resolve_input to an option's value.
 CLI::Validator input_file();
+/// A number flag's physical range: a finite number in [lo, hi] (CLI11's Range and PositiveNumber let NaN through).
+CLI::Validator in_range(double lo, double hi);
+/// (lo, hi]: a flag that must be strictly above lo, e.g. a duration or a length.
+CLI::Validator above(double lo, double hi);
+/// A seed: a whole number in [0, 2^31 - 1] (a negative seed is not wrapped to 2^64 - 1).
+CLI::Validator seed_range();
 
 /// The `--set key=value` overrides of this invocation (set once by main), applied by load_cli_config.
 void set_config_overrides(std::vector<std::string> overrides);
@@ -36,5 +49,33 @@ CLI::Option* add_json_option(CLI::App* cmd, std::string& out);
 inline double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+
+/// A policy the verbs run: the scripted controller or a loaded checkpoint, behind one batched call.
+struct LoadedPolicy {
+  std::unique_ptr<Ppo> ppo;
+  std::unique_ptr<ScriptedController> scripted;
+  BatchPolicy fn;
+};
+/// The policy of `method` (scripted, ppo or mappo; the learned ones from checkpoint `path`, required); `L` > 0
+/// is the bar length the scripted controller plans for (else the config's).
+LoadedPolicy load_policy(const Config& cfg, const std::string& method, const std::string& path, double L);
+
+/// What every verb reads beside its own flags: the global options and the command line as typed.
+struct Invocation {
+  std::string config = "configs/paper.yaml";  ///< --config
+  std::string command;                        ///< the command line as typed, for run records
+};
+
+/// The registered verbs: each (sub)command with what it runs when it is the one given.
+class VerbTable {
+ public:
+  /// Runs `run` after parsing when `cmd` was given.
+  void add(CLI::App* cmd, std::function<int()> run);
+  /// The exit code of the verb given; 0 when it is none of the table's.
+  int dispatch() const;
+
+ private:
+  std::vector<std::pair<CLI::App*, std::function<int()>>> verbs_;
+};
 
 }  // namespace tandem::cli

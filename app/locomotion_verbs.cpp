@@ -9,7 +9,7 @@
 
 #include "bench/locomotion_bench.h"
 #include "cli_util.h"
-#include "core/config.h"
+#include "config/config.h"
 #include "sim/locomotion.h"
 #include "viz/curves.h"
 

@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "core/config.h"
+#include "config/config.h"
 #include "env/episode_source.h"
 
 namespace tandem {

@@ -4,9 +4,13 @@
 
 #include <cmath>
 #include <cstdint>
-#include <fstream>
+#include <cstring>
+#include <sstream>
+#include <string_view>
 
+#include "core/digest.h"
 #include "core/error.h"
+#include "core/io.h"
 
 namespace tandem {
 
@@ -14,34 +18,107 @@ namespace {
 constexpr char kMagic[8] = {'T', 'A', 'N', 'D', 'E', 'M', 'L', 'P'};
 constexpr std::int32_t kVersion = 1;
 
-void write_i32(std::ofstream& f, std::int32_t v) { f.write(reinterpret_cast<const char*>(&v), sizeof v); }
-void write_floats(std::ofstream& f, const float* p, Eigen::Index n) {
+void write_i32(std::ostream& f, std::int32_t v) { f.write(reinterpret_cast<const char*>(&v), sizeof v); }
+void write_floats(std::ostream& f, const float* p, Eigen::Index n) {
   f.write(reinterpret_cast<const char*>(p), static_cast<std::streamsize>(sizeof(float) * n));
 }
 
+std::string where(const std::string& path) { return "frozen policy '" + path + "'"; }
+
+/// Reads the fields of a payload in memory; running out of bytes is a UserError naming the field.
 struct Reader {
-  std::ifstream f;
-  std::string path;
+  std::string_view bytes;
+  std::string where;
+  std::size_t pos = 0;
+  void need(std::size_t n, const char* what) const {
+    if (bytes.size() - pos < n) throw UserError(fmt::format("{} is truncated at {}", where, what));
+  }
+  void raw(void* dst, std::size_t n, const char* what) {
+    need(n, what);
+    if (n == 0) return;  // an empty field: an empty Eigen vector's data() is null, which memcpy must not get
+    std::memcpy(dst, bytes.data() + pos, n);
+    pos += n;
+  }
   std::int32_t i32(const char* what) {
     std::int32_t v = 0;
-    if (!f.read(reinterpret_cast<char*>(&v), sizeof v)) throw UserError(fmt::format("{}: truncated at {}", path, what));
+    raw(&v, sizeof v, what);
     return v;
   }
-  void floats(float* p, Eigen::Index n, const char* what) {
-    if (!f.read(reinterpret_cast<char*>(p), static_cast<std::streamsize>(sizeof(float) * n)))
-      throw UserError(fmt::format("{}: truncated at {}", path, what));
-  }
+  void floats(float* p, Eigen::Index n, const char* what) { raw(p, sizeof(float) * static_cast<std::size_t>(n), what); }
   int size(const char* what, int max) {
     const std::int32_t v = i32(what);
-    if (v < 0 || v > max) throw UserError(fmt::format("{}: {} = {} is out of range [0, {}]", path, what, v, max));
+    if (v < 0 || v > max) throw UserError(fmt::format("{}: {} = {} is out of range [0, {}]", where, what, v, max));
     return v;
   }
   Eigen::VectorXf vector(const char* what) {
-    Eigen::VectorXf v(size(what, 1 << 16));
+    const int n = size(what, 1 << 16);
+    need(sizeof(float) * static_cast<std::size_t>(n), what);
+    Eigen::VectorXf v(n);
     floats(v.data(), v.size(), what);
     return v;
   }
 };
+
+/// The policy in `payload` (magic, version, fields; nothing after the last layer), checked.
+MlpPolicy parse(std::string_view payload, const std::string& path) {
+  Reader r{payload, where(path)};
+  char magic[8] = {};
+  r.raw(magic, sizeof magic, "magic");
+  if (std::memcmp(magic, kMagic, sizeof magic) != 0)
+    throw UserError(r.where + " is not a frozen tandem policy (bad magic)");
+  const std::int32_t version = r.i32("version");
+  if (version != kVersion) throw UserError(fmt::format("{}: version {} is not {}", r.where, version, kVersion));
+  MlpPolicy p;
+  p.layout_id.resize(r.size("layout_id length", 1024));
+  r.raw(p.layout_id.data(), p.layout_id.size(), "layout_id");
+  const int act = r.size("activation", 2);
+  p.activation = static_cast<MlpPolicy::Activation>(act);
+  p.obs_mean = r.vector("obs_mean");
+  p.obs_denom = r.vector("obs_denom");
+  r.floats(&p.obs_clip, 1, "obs_clip");
+  p.action_low = r.vector("action_low");
+  p.action_high = r.vector("action_high");
+  const int layers = r.size("layers", 64);
+  for (int k = 0; k < layers; ++k) {
+    const int rows = r.size("rows", 1 << 16), cols = r.size("cols", 1 << 16);
+    r.need(sizeof(float) * static_cast<std::size_t>(rows) * (static_cast<std::size_t>(cols) + 1), "weights");
+    Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> w(rows, cols);
+    r.floats(w.data(), w.size(), "weights");
+    p.weights.emplace_back(w);
+    Eigen::VectorXf b(rows);
+    r.floats(b.data(), b.size(), "biases");
+    p.biases.push_back(b);
+  }
+  if (r.pos != payload.size())
+    throw UserError(fmt::format("{} is corrupt: {} stray bytes after the last layer", r.where, payload.size() - r.pos));
+  const std::string bad = p.inconsistency();
+  if (!bad.empty()) throw UserError(r.where + ": " + bad);
+  return p;
+}
+
+/// The payload of the file bytes `bytes` of `path`, its digest checked; with `undigested_ok`, also that of a file
+/// written before digests (a complete payload without a trailer). Anything else is a UserError.
+std::string_view checked_payload(std::string_view bytes, const std::string& path, bool undigested_ok) {
+  if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+    throw UserError(where(path) + " is not a frozen tandem policy (bad magic)");
+  if (const auto payload = verified_payload(bytes, where(path))) return *payload;
+  try {
+    parse(bytes, path);
+  } catch (const UserError&) {
+    throw UserError(where(path) + " is truncated or corrupted: no payload digest at its end");
+  }
+  if (undigested_ok) return bytes;
+  throw UserError(where(path) + " was written before payload digests: re-save it (resave_mlp_policy in core/mlp.h)");
+}
+
+/// The bytes of the file at `path`; a file that cannot be read is a UserError.
+std::string read_policy_file(const std::string& path) {
+  try {
+    return read_file(path);
+  } catch (const UserError& e) {
+    throw UserError(fmt::format("{} (train one with `tandem train --task locomotion`)", e.what()));
+  }
+}
 }  // namespace
 
 std::string MlpPolicy::inconsistency() const {
@@ -79,8 +156,7 @@ void MlpPolicy::act(const float* obs, float* action) const {
 void MlpPolicy::save(const std::string& path) const {
   const std::string bad = inconsistency();
   TANDEM_CHECK(bad.empty(), "MlpPolicy::save of an inconsistent policy: " + bad);
-  std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  if (!f) throw UserError("cannot write " + path);
+  std::ostringstream f(std::ios::out | std::ios::binary);
   f.write(kMagic, sizeof kMagic);
   write_i32(f, kVersion);
   write_i32(f, static_cast<std::int32_t>(layout_id.size()));
@@ -103,41 +179,19 @@ void MlpPolicy::save(const std::string& path) const {
     write_floats(f, w.data(), w.size());
     write_floats(f, biases[k].data(), biases[k].size());
   }
-  if (!f) throw UserError("failed writing " + path);
+  write_file_atomic(path, with_digest_trailer(std::move(f).str()));
 }
 
 MlpPolicy MlpPolicy::load(const std::string& path) {
-  Reader r{std::ifstream(path, std::ios::binary), path};
-  if (!r.f) throw UserError(fmt::format("cannot read frozen policy {} (train one with `tandem train --task locomotion`)", path));
-  char magic[8] = {};
-  if (!r.f.read(magic, sizeof magic) || std::string(magic, 8) != std::string(kMagic, 8))
-    throw UserError(path + ": not a frozen tandem policy (bad magic)");
-  const std::int32_t version = r.i32("version");
-  if (version != kVersion) throw UserError(fmt::format("{}: version {} is not {}", path, version, kVersion));
-  MlpPolicy p;
-  p.layout_id.resize(r.size("layout_id length", 1024));
-  if (!r.f.read(p.layout_id.data(), static_cast<std::streamsize>(p.layout_id.size())))
-    throw UserError(path + ": truncated at layout_id");
-  const int act = r.size("activation", 2);
-  p.activation = static_cast<Activation>(act);
-  p.obs_mean = r.vector("obs_mean");
-  p.obs_denom = r.vector("obs_denom");
-  r.floats(&p.obs_clip, 1, "obs_clip");
-  p.action_low = r.vector("action_low");
-  p.action_high = r.vector("action_high");
-  const int layers = r.size("layers", 64);
-  for (int k = 0; k < layers; ++k) {
-    const int rows = r.size("rows", 1 << 16), cols = r.size("cols", 1 << 16);
-    Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> w(rows, cols);
-    r.floats(w.data(), w.size(), "weights");
-    p.weights.emplace_back(w);
-    Eigen::VectorXf b(rows);
-    r.floats(b.data(), b.size(), "biases");
-    p.biases.push_back(b);
-  }
-  const std::string bad = p.inconsistency();
-  if (!bad.empty()) throw UserError(path + ": " + bad);
-  return p;
+  const std::string bytes = read_policy_file(path);
+  return parse(checked_payload(bytes, path, false), path);
+}
+
+void resave_mlp_policy(const std::string& in, const std::string& out) {
+  const std::string bytes = read_policy_file(in);
+  const std::string_view payload = checked_payload(bytes, in, true);
+  parse(payload, in);
+  write_file_atomic(out, with_digest_trailer(std::string(payload)));
 }
 
 }  // namespace tandem

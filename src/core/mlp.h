@@ -26,13 +26,19 @@ struct MlpPolicy {
   /// The deterministic action for one observation.
   void act(const float* obs, float* action) const;
 
-  /// Writes the binary file (magic "TANDEMLP", version 1); an unwritable path is a UserError.
+  /// Writes the binary file (magic "TANDEMLP", version 1, the fields, then core/digest.h's SHA-256 trailer) with
+  /// core/io.h's write_file_atomic; an unwritable path is a UserError.
   void save(const std::string& path) const;
-  /// Reads a file written by save(); a missing, truncated or inconsistent file is a UserError naming it.
+  /// Reads a file written by save(); a missing, truncated, corrupted (digest mismatch), undigested (older) or
+  /// inconsistent file is a UserError naming it.
   static MlpPolicy load(const std::string& path);
   /// What is inconsistent (layer sizes that do not chain or do not match the normaliser or the action range, a
   /// non-positive normaliser std), or "" when nothing is.
   std::string inconsistency() const;
 };
+
+/// Writes the frozen policy at `in` to `out` with a payload digest, the payload byte for byte: the upgrade of a file
+/// written before digests (which MlpPolicy::load refuses). A file that does not parse is a UserError.
+void resave_mlp_policy(const std::string& in, const std::string& out);
 
 }  // namespace tandem

@@ -24,19 +24,21 @@ std::string scalar_text(const YAML::Node& n) {
 
 bool Bound::admits(double v) const {
   if (!std::isfinite(v)) return false;
-  if (lo && (lo_open ? v <= *lo : v < *lo)) return false;
-  if (hi && (hi_open ? v >= *hi : v > *hi)) return false;
+  if (lo_open ? v <= lo : v < lo) return false;
+  if (hi_open ? v >= hi : v > hi) return false;
   return true;
 }
 
-std::string Bound::describe() const {
-  if (lo && hi) return fmt::format("must be in {}{}, {}{}", lo_open ? "(" : "[", *lo, *hi, hi_open ? ")" : "]");
-  if (lo) return fmt::format("must be {} {}", lo_open ? ">" : ">=", *lo);
-  if (hi) return fmt::format("must be {} {}", hi_open ? "<" : "<=", *hi);
-  return "must be a finite number";
+std::string Bound::interval() const {
+  return fmt::format("{}{}, {}{}", lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]");
 }
 
+std::string Bound::describe() const { return "must be in " + interval(); }
+
 namespace {
+
+/// The longest list of numbers read at once (the config's longest lists hold a few entries).
+constexpr std::size_t kMaxListLength = 4096;
 
 /// Overlays deeper than this are taken for a cycle of `base:` references.
 constexpr int kMaxOverlayDepth = 8;
@@ -204,6 +206,8 @@ double YamlMap::to_number(const YAML::Node& n, const std::string& key, Bound bou
     const int at = n.Mark().line >= 0 ? n.Mark().line + 1 : line(key);
     throw UserError(fmt::format("{}:{}: {}{} {}", file_of(key), at, full(key), element, what));
   };
+  if (!std::isfinite(bound.lo) || !std::isfinite(bound.hi) || bound.lo > bound.hi)
+    panic(fmt::format("{} is read without a finite physical range ({})", full(key), bound.describe()));
   if (!n.IsScalar()) bad(fmt::format("must be a number, got {}", scalar_text(n)));
   double v = 0.0;
   try {
@@ -211,6 +215,7 @@ double YamlMap::to_number(const YAML::Node& n, const std::string& key, Bound bou
   } catch (const YAML::Exception&) {
     bad(fmt::format("must be a number, got {}", scalar_text(n)));
   }
+  if (!std::isfinite(v)) bad(fmt::format("must be a finite number in {}, got {}", bound.interval(), n.Scalar()));
   if (!bound.admits(v)) bad(fmt::format("{}, got {}", bound.describe(), n.Scalar()));
   return v;
 }
@@ -283,15 +288,18 @@ std::vector<double> YamlMap::numbers(const std::string& key, std::size_t size, B
   if (!n) fail(key, "is required but missing");
   if (!n.IsSequence()) fail(key, fmt::format("must be a list of numbers, got {}", scalar_text(n)));
   if (size != 0 && n.size() != size) fail(key, fmt::format("must have {} numbers, got {}", size, n.size()));
+  if (n.size() > kMaxListLength) fail(key, fmt::format("must have at most {} numbers, got {}", kMaxListLength, n.size()));
   std::vector<double> out;
   for (std::size_t i = 0; i < n.size(); ++i) out.push_back(to_number(n[i], key, bound, fmt::format("[{}]", i)));
   return out;
 }
 
-std::vector<std::vector<double>> YamlMap::number_rows(const std::string& key, std::size_t row_size) const {
+std::vector<std::vector<double>> YamlMap::number_rows(const std::string& key, std::size_t row_size,
+                                                     std::size_t max_rows, Bound bound) const {
   const YAML::Node n = get(key);
   if (!n) fail(key, "is required but missing");
   if (!n.IsSequence()) fail(key, fmt::format("must be a list of [{}-number] rows, got {}", row_size, scalar_text(n)));
+  if (n.size() > max_rows) fail(key, fmt::format("must have at most {} rows, got {}", max_rows, n.size()));
   std::vector<std::vector<double>> rows;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const YAML::Node r = n[i];
@@ -300,7 +308,7 @@ std::vector<std::vector<double>> YamlMap::number_rows(const std::string& key, st
                                   r.Mark().line + 1, full(key), i, row_size, scalar_text(r)));
     std::vector<double> row;
     for (std::size_t j = 0; j < row_size; ++j)
-      row.push_back(to_number(r[j], key, Bound::any(), fmt::format("[{}][{}]", i, j)));
+      row.push_back(to_number(r[j], key, bound, fmt::format("[{}][{}]", i, j)));
     rows.push_back(std::move(row));
   }
   return rows;
@@ -321,11 +329,12 @@ std::optional<YamlMap> YamlMap::map_opt(const std::string& key) const {
   return map(key);
 }
 
-std::vector<YamlMap> YamlMap::maps(const std::string& key) const {
+std::vector<YamlMap> YamlMap::maps(const std::string& key, std::size_t max_items) const {
   const YAML::Node n = get(key);
   if (!n) fail(key, "is required but missing");
   if (n.IsNull()) return {};
   if (!n.IsSequence()) fail(key, fmt::format("must be a list of mappings, got {}", scalar_text(n)));
+  if (n.size() > max_items) fail(key, fmt::format("must have at most {} entries, got {}", max_items, n.size()));
   std::vector<YamlMap> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (!n[i].IsMap())
@@ -346,6 +355,15 @@ void YamlMap::finish() const {
       throw UserError(fmt::format("{}:{}: unknown key '{}'{}", file_of(k), it->first.Mark().line + 1, full(k),
                                   prefix_.empty() ? "" : " (in " + prefix_ + ")"));
   }
+}
+
+void require_order(const YamlMap& m, const std::string& lo_key, double lo, const std::string& hi_key, double hi) {
+  if (lo > hi) m.fail(hi_key, fmt::format("must be >= {} ({}), got {}", lo_key, lo, hi));
+}
+
+void read_range(const YamlMap& m, const std::string& key, double (&out)[2], Bound bound) {
+  read_array(m, key, out, bound);
+  if (out[0] > out[1]) m.fail(key, fmt::format("must be [lo, hi] with lo <= hi, got [{}, {}]", out[0], out[1]));
 }
 
 }  // namespace tandem

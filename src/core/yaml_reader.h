@@ -12,18 +12,18 @@
 
 namespace tandem {
 
-/// An interval a number read from YAML must lie in; `describe()` words it for error messages.
+/// The physical range a number read from YAML must lie in, always finite on both sides (reading a number with
+/// an unbounded range is a programmer's bug); `describe()` words it for error messages.
 struct Bound {
-  std::optional<double> lo, hi;
+  double lo, hi;
   bool lo_open = false, hi_open = false;
 
-  static Bound any() { return {}; }
-  static Bound positive() { return {0.0, std::nullopt, true, false}; }
-  static Bound non_negative() { return {0.0, std::nullopt, false, false}; }
-  static Bound at_least(double lo) { return {lo, std::nullopt, false, false}; }
   static Bound closed(double lo, double hi) { return {lo, hi, false, false}; }
+  /// (lo, hi]: a quantity that must be strictly above lo, e.g. a length or a time constant above 0.
+  static Bound left_open(double lo, double hi) { return {lo, hi, true, false}; }
   bool admits(double v) const;
-  std::string describe() const;
+  std::string interval() const;  ///< "[lo, hi]", "(lo, hi]", ...
+  std::string describe() const;  ///< "must be in [lo, hi]"
 };
 
 /// One YAML mapping read strictly; keys read are remembered so that `finish()` can reject the others.
@@ -49,25 +49,25 @@ class YamlMap {
   YamlMap(YAML::Node node, std::string file, std::string prefix, std::shared_ptr<const Origins> origins = nullptr);
 
   bool has(const std::string& key) const;
-  double number(const std::string& key, Bound bound = Bound::any()) const;
-  double number_or(const std::string& key, double fallback, Bound bound = Bound::any()) const;
-  int integer(const std::string& key, Bound bound = Bound::any()) const;
-  int integer_or(const std::string& key, int fallback, Bound bound = Bound::any()) const;
+  double number(const std::string& key, Bound bound) const;
+  double number_or(const std::string& key, double fallback, Bound bound) const;
+  int integer(const std::string& key, Bound bound) const;
+  int integer_or(const std::string& key, int fallback, Bound bound) const;
   bool boolean(const std::string& key) const;
   bool boolean_or(const std::string& key, bool fallback) const;
   /// A string that must be one of `choices` (any string when `choices` is empty).
   std::string text(const std::string& key, const std::vector<std::string>& choices = {}) const;
   std::string text_or(const std::string& key, const std::string& fallback,
                       const std::vector<std::string>& choices = {}) const;
-  /// A flat list of numbers; `size` 0 accepts any length.
-  std::vector<double> numbers(const std::string& key, std::size_t size = 0,
-                              Bound bound = Bound::any()) const;
-  /// A list of fixed-length number rows, e.g. waypoints `[[x, y], ...]`.
-  std::vector<std::vector<double>> number_rows(const std::string& key, std::size_t row_size) const;
+  /// A flat list of numbers, each in `bound`; `size` 0 accepts any length up to 4096.
+  std::vector<double> numbers(const std::string& key, std::size_t size, Bound bound) const;
+  /// A list of at most `max_rows` fixed-length number rows, each number in `bound`, e.g. waypoints `[[x, y], ...]`.
+  std::vector<std::vector<double>> number_rows(const std::string& key, std::size_t row_size, std::size_t max_rows,
+                                               Bound bound) const;
   YamlMap map(const std::string& key) const;
   std::optional<YamlMap> map_opt(const std::string& key) const;
-  /// A list of mappings, e.g. a scenario's obstacles.
-  std::vector<YamlMap> maps(const std::string& key) const;
+  /// A list of at most `max_items` mappings, e.g. a scenario's obstacles.
+  std::vector<YamlMap> maps(const std::string& key, std::size_t max_items) const;
 
   /// Rejects every key that was not read and every duplicated key, naming the first one and its line.
   void finish() const;
@@ -93,5 +93,18 @@ class YamlMap {
   std::shared_ptr<const Origins> origins_;
   mutable std::set<std::string> used_;
 };
+
+/// Fails at `hi_key` unless lo <= hi (two fields that form an interval).
+void require_order(const YamlMap& m, const std::string& lo_key, double lo, const std::string& hi_key, double hi);
+
+/// Reads a list of exactly N numbers, each inside `bound`, into `out`.
+template <std::size_t N>
+void read_array(const YamlMap& m, const std::string& key, double (&out)[N], Bound bound) {
+  const auto v = m.numbers(key, N, bound);
+  for (std::size_t k = 0; k < N; ++k) out[k] = v[k];
+}
+
+/// Reads a [lo, hi] range inside `bound`, lo <= hi.
+void read_range(const YamlMap& m, const std::string& key, double (&out)[2], Bound bound);
 
 }  // namespace tandem

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/config.h"
+#include "config/config.h"
 #include "env/episode_source.h"
 #include "env/observation.h"
 #include "env/rewards.h"

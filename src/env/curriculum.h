@@ -3,7 +3,7 @@
 #include <random>
 #include <vector>
 
-#include "core/config.h"
+#include "config/config.h"
 #include "core/geometry.h"
 
 namespace tandem {

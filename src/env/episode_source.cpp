@@ -116,6 +116,12 @@ EpisodeSpec CurriculumSource::sample(int level, std::mt19937& rng) const {
 
 ScenarioSource::ScenarioSource(const Config& cfg, Scenario scenario) : cfg_(cfg), scenario_(std::move(scenario)) {
   const double L = scenario_.bar_length.value_or(cfg.system.L);
+  const double reach = 0.5 * L + 0.5 * std::hypot(cfg.system.base_length, cfg.system.base_width) + kNearFieldMargin;
+  if (scenario_.bar_length && reach > cfg.sim.near_field_radius)
+    throw UserError(fmt::format("{}: bar_length {} m puts the robots beyond sim.near_field_radius ({} m, {}): boxes "
+                                "touching them would be left out of the physics; the bar may be at most {:.2f} m",
+                                scenario_.source, L, cfg.sim.near_field_radius, cfg.source,
+                                2.0 * (cfg.sim.near_field_radius - reach + 0.5 * L)));
   const auto problems = scenario_geometry_problems(scenario_, cfg.system.base_length, cfg.system.base_width, L);
   if (!problems.empty())
     throw UserError(fmt::format("{}: {}{}", scenario_.source, problems.front(),

@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "core/config.h"
+#include "config/config.h"
 #include "paths/paths.h"
 #include "scenarios/scenario.h"
 #include "sim/world.h"

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "core/config.h"
+#include "config/config.h"
 #include "env/vec_env.h"
 #include "sim/quadruped.h"
 

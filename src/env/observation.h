@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/agent_slice.h"
-#include "core/config.h"
+#include "config/config.h"
 #include "core/geometry.h"
 #include "core/symmetry.h"
 #include "terrain/terrain.h"

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/config.h"
+#include "config/config.h"
 #include "env/carry_env.h"
 #include "env/episode_source.h"
 

@@ -4,7 +4,7 @@
 // sees in the height map by a potential field. It is a baseline to look at, not the paper's policy.
 #include <array>
 
-#include "core/config.h"
+#include "config/config.h"
 #include "core/geometry.h"
 #include "env/observation.h"
 

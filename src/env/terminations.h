@@ -3,7 +3,7 @@
 // step's state and the config, checked in table order; the first that fires ends the episode with its reason.
 #include <vector>
 
-#include "core/config.h"
+#include "config/config.h"
 
 namespace tandem {
 

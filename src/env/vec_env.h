@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/config.h"
+#include "config/config.h"
 #include "core/error.h"
 #include "env/carry_env.h"
 #include "env/episode_source.h"

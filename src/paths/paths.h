@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "core/config.h"
+#include "config/config.h"
 #include "core/geometry.h"
 #include "terrain/terrain.h"
 

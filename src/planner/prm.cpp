@@ -220,15 +220,13 @@ double ConfigurationPlanner::distance(const SystemConfiguration& a, const System
   return d;
 }
 
-Plan ConfigurationPlanner::plan(const PlanRequest& req) {
-  const auto t0 = std::chrono::steady_clock::now();
-  Impl& m = *impl_;
-  const PlannerConfig& cfg = m.cfg;
-  TANDEM_CHECK(req.region.half_x > 0.0 && req.region.half_y > 0.0, "plan region must have positive area");
+namespace {
 
-  auto space = make_space(cfg, req.region);
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  const SystemGeometry geometry = m.geometry;
+/// The space information of one plan: states valid inside `req.region` and clear of `req.obstacles`, edges
+/// checked at the paper's interpolation steps, configurations sampled over the region from `rng`.
+ob::SpaceInformationPtr plan_space(const PlannerConfig& cfg, const SystemGeometry& geometry, const PlanRequest& req,
+                                   std::mt19937_64* rng) {
+  auto si = std::make_shared<ob::SpaceInformation>(make_space(cfg, req.region));
   const OrientedRect region = req.region;
   const std::vector<Box> obstacles = req.obstacles;
   si->setStateValidityChecker([geometry, region, obstacles](const ob::State* s) {
@@ -237,13 +235,145 @@ Plan ConfigurationPlanner::plan(const PlanRequest& req) {
   });
   si->setMotionValidator(std::make_shared<StepMotionValidator>(si.get(), cfg.max_edge, cfg.interpolation_steps));
   const double psi_max = cfg.psi_max_deg * kDegToRad;
-  std::mt19937_64* rng = &m.rng;
   si->setValidStateSamplerAllocator([region, psi_max, rng](const ob::SpaceInformation* s) -> ob::ValidStateSamplerPtr {
     return std::make_shared<RegionSampler>(s, region, psi_max, rng);
   });
   si->setup();
+  return si;
+}
 
-  ob::ScopedState<> start(space);
+/// Goal milestones: configurations at the target (any yaw and relative yaws), when it lies in the region.
+std::vector<og::PRM::Vertex> add_goals(OpenPrm& prm, const ob::SpaceInformationPtr& si, const PlannerConfig& cfg,
+                                       const PlanRequest& req, std::mt19937_64& rng) {
+  std::vector<og::PRM::Vertex> goals;
+  if (!req.region.contains(req.target)) return goals;
+  const double psi_max = cfg.psi_max_deg * kDegToRad;
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  ob::ScopedState<> g(si->getStateSpace());
+  for (int k = 0; k < cfg.goal_samples; ++k) {
+    from_configuration({SE2{req.target.x(), req.target.y(), u(rng) * std::numbers::pi}, u(rng) * psi_max,
+                        u(rng) * psi_max},
+                       g.get());
+    if (si->isValid(g.get())) goals.push_back(prm.add(g.get()));
+  }
+  return goals;
+}
+
+/// The roadmap vertex a plan heads for: the connected goal milestone nearest to the start, else (best effort)
+/// the connected vertex nearest to the target when nearer than the start, else the start itself.
+struct PlanTarget {
+  og::PRM::Vertex vertex;
+  bool reached = false;  ///< a goal milestone
+};
+
+PlanTarget choose_target(OpenPrm& prm, const ob::SpaceInformationPtr& si, const ob::State* start,
+                         og::PRM::Vertex start_v, const std::vector<og::PRM::Vertex>& goals, const PlanRequest& req) {
+  PlanTarget t{start_v, false};
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto g : goals) {
+    if (!prm.connected(start_v, g)) continue;
+    const double d = si->distance(start, prm.state(g));
+    if (d < best) {
+      best = d;
+      t = {g, true};
+    }
+  }
+  if (t.reached || !req.best_effort) return t;
+  best = (req.start.object.position() - req.target).norm();
+  for (const auto v : boost::make_iterator_range(boost::vertices(prm.getRoadmap()))) {
+    if (v == start_v || !prm.connected(start_v, v)) continue;
+    const double d = (to_configuration(prm.state(v)).object.position() - req.target).norm();
+    if (d < best) {
+      best = d;
+      t.vertex = v;
+    }
+  }
+  return t;
+}
+
+/// Shortcutting, the usual PRM post-processing: a random pair of via configurations two or more apart is
+/// joined straight when every configuration between them at max_step is valid.
+void shortcut(std::vector<const ob::State*>& via, const ob::SpaceInformationPtr& si, const PlannerConfig& cfg,
+              std::mt19937_64& rng) {
+  ob::State* work = si->allocState();
+  // Every configuration within max_step along the straight line a-b is valid.
+  const auto segment_valid = [&](const ob::State* a, const ob::State* b) {
+    const int n = std::max(1, static_cast<int>(std::ceil(si->distance(a, b) / cfg.max_step)));
+    for (int j = 1; j < n; ++j) {
+      si->getStateSpace()->interpolate(a, b, static_cast<double>(j) / n, work);
+      if (!si->isValid(work)) return false;
+    }
+    return true;
+  };
+  for (int it = 0; it < cfg.shortcut_iterations && via.size() > 2; ++it) {
+    std::uniform_int_distribution<std::size_t> pick(0, via.size() - 1);
+    std::size_t i = pick(rng), j = pick(rng);
+    if (i > j) std::swap(i, j);
+    if (j - i < 2 || !segment_valid(via[i], via[j])) continue;
+    via.erase(via.begin() + static_cast<std::ptrdiff_t>(i) + 1, via.begin() + static_cast<std::ptrdiff_t>(j));
+  }
+  si->freeState(work);
+}
+
+/// Densify: `start`, then successive configurations within max_step in the planner's metric along `via`.
+std::vector<SystemConfiguration> densify(const std::vector<const ob::State*>& via, const ob::SpaceInformationPtr& si,
+                                         const PlannerConfig& cfg, const SystemConfiguration& start) {
+  std::vector<SystemConfiguration> path{start};
+  ob::State* work = si->allocState();
+  for (std::size_t k = 1; k < via.size(); ++k) {
+    const int n = std::max(1, static_cast<int>(std::ceil(si->distance(via[k - 1], via[k]) / cfg.max_step)));
+    for (int j = 1; j <= n; ++j) {
+      si->getStateSpace()->interpolate(via[k - 1], via[k], static_cast<double>(j) / n, work);
+      path.push_back(to_configuration(work));
+    }
+  }
+  si->freeState(work);
+  return path;
+}
+
+/// The roadmap path from `start_v` to `target_v`, shortcut and densified; empty when there is none.
+std::vector<SystemConfiguration> roadmap_path(OpenPrm& prm, const ob::SpaceInformationPtr& si, const PlannerConfig& cfg,
+                                              og::PRM::Vertex start_v, og::PRM::Vertex target_v,
+                                              const SystemConfiguration& start, std::mt19937_64& rng) {
+  if (target_v == start_v) return {};
+  const ob::PathPtr path = prm.path(start_v, target_v);
+  const auto* geometric = path ? path->as<og::PathGeometric>() : nullptr;
+  if (!geometric || geometric->getStateCount() < 1) return {};
+  std::vector<const ob::State*> via;
+  for (std::size_t k = 0; k < geometric->getStateCount(); ++k) via.push_back(geometric->getState(k));
+  shortcut(via, si, cfg, rng);
+  return densify(via, si, cfg, start);
+}
+
+PlanStatus plan_status(const Plan& p, bool reached, double start_distance, const PlanRequest& req,
+                       const PlannerConfig& cfg) {
+  if (reached && !p.path.empty()) return PlanStatus::kReachedGoal;
+  if (req.best_effort && !p.path.empty() && p.distance_to_target <= start_distance - cfg.min_progress)
+    return p.distance_to_target <= req.goal_radius ? PlanStatus::kReachedGoal : PlanStatus::kProgress;
+  return PlanStatus::kNoPath;
+}
+
+/// The roadmap for drawing: every vertex's configuration and every edge.
+Roadmap roadmap_of(const OpenPrm& prm) {
+  Roadmap roadmap;
+  const auto& graph = prm.getRoadmap();
+  for (const auto v : boost::make_iterator_range(boost::vertices(graph)))
+    roadmap.vertices.push_back(to_configuration(prm.state(v)));
+  for (const auto e : boost::make_iterator_range(boost::edges(graph)))
+    roadmap.edges.emplace_back(static_cast<int>(boost::source(e, graph)), static_cast<int>(boost::target(e, graph)));
+  return roadmap;
+}
+
+}  // namespace
+
+Plan ConfigurationPlanner::plan(const PlanRequest& req) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Impl& m = *impl_;
+  const PlannerConfig& cfg = m.cfg;
+  TANDEM_CHECK(req.region.half_x > 0.0 && req.region.half_y > 0.0, "plan region must have positive area");
+  const ob::SpaceInformationPtr si = plan_space(cfg, m.geometry, req, &m.rng);
+
+  ob::ScopedState<> start(si->getStateSpace());
   from_configuration(req.start, start.get());
   const std::unique_ptr<OpenPrm> prm_owner = make_prm(si, start, cfg.k_neighbors);
   OpenPrm& prm = *prm_owner;
@@ -252,98 +382,15 @@ Plan ConfigurationPlanner::plan(const PlanRequest& req) {
   out.start_valid = si->isValid(start.get());
   prm.grow_to(static_cast<unsigned long>(m.n_samples), cfg.plan_timeout_s);
   const auto start_v = prm.add(start.get());
+  const std::vector<og::PRM::Vertex> goals = add_goals(prm, si, cfg, req, m.rng);
+  const PlanTarget target = choose_target(prm, si, start.get(), start_v, goals, req);
 
-  // Goal milestones: configurations at the target (any yaw and relative yaws), when it lies in the region.
-  std::vector<og::PRM::Vertex> goals;
-  if (region.contains(req.target)) {
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    ob::ScopedState<> g(space);
-    for (int k = 0; k < cfg.goal_samples; ++k) {
-      from_configuration({SE2{req.target.x(), req.target.y(), u(m.rng) * std::numbers::pi}, u(m.rng) * psi_max,
-                          u(m.rng) * psi_max},
-                         g.get());
-      if (si->isValid(g.get())) goals.push_back(prm.add(g.get()));
-    }
-  }
-
-  const auto position = [&](og::PRM::Vertex v) { return to_configuration(prm.state(v)).object.position(); };
   const double start_distance = (req.start.object.position() - req.target).norm();
-  og::PRM::Vertex target_v = start_v;
-  bool reached = false;
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto g : goals) {
-    if (!prm.connected(start_v, g)) continue;
-    const double d = si->distance(start.get(), prm.state(g));
-    if (d < best) {
-      best = d;
-      target_v = g;
-      reached = true;
-    }
-  }
-  if (!reached && req.best_effort) {
-    best = start_distance;
-    for (const auto v : boost::make_iterator_range(boost::vertices(prm.getRoadmap()))) {
-      if (v == start_v || !prm.connected(start_v, v)) continue;
-      const double d = (position(v) - req.target).norm();
-      if (d < best) {
-        best = d;
-        target_v = v;
-      }
-    }
-  }
+  out.path = roadmap_path(prm, si, cfg, start_v, target.vertex, req.start, m.rng);
+  out.distance_to_target = out.path.empty() ? start_distance : (out.path.back().object.position() - req.target).norm();
+  out.status = plan_status(out, target.reached, start_distance, req, cfg);
 
-  out.distance_to_target = start_distance;
-  if (target_v != start_v) {
-    const ob::PathPtr path = prm.path(start_v, target_v);
-    const auto* geometric = path ? path->as<og::PathGeometric>() : nullptr;
-    if (geometric && geometric->getStateCount() >= 1) {
-      std::vector<const ob::State*> via;
-      for (std::size_t k = 0; k < geometric->getStateCount(); ++k) via.push_back(geometric->getState(k));
-      ob::State* work = si->allocState();
-      // Every configuration within max_step along the straight line a-b is valid.
-      const auto segment_valid = [&](const ob::State* a, const ob::State* b) {
-        const int n = std::max(1, static_cast<int>(std::ceil(si->distance(a, b) / cfg.max_step)));
-        for (int j = 1; j < n; ++j) {
-          space->interpolate(a, b, static_cast<double>(j) / n, work);
-          if (!si->isValid(work)) return false;
-        }
-        return true;
-      };
-      // Shortcutting, the usual PRM post-processing: a random pair of via configurations two or more apart is
-      // joined straight when every configuration between them at max_step is valid.
-      for (int it = 0; it < cfg.shortcut_iterations && via.size() > 2; ++it) {
-        std::uniform_int_distribution<std::size_t> pick(0, via.size() - 1);
-        std::size_t i = pick(m.rng), j = pick(m.rng);
-        if (i > j) std::swap(i, j);
-        if (j - i < 2 || !segment_valid(via[i], via[j])) continue;
-        via.erase(via.begin() + static_cast<std::ptrdiff_t>(i) + 1, via.begin() + static_cast<std::ptrdiff_t>(j));
-      }
-      // Densify: successive configurations within max_step in the planner's metric.
-      out.path.push_back(req.start);
-      for (std::size_t k = 1; k < via.size(); ++k) {
-        const int n = std::max(1, static_cast<int>(std::ceil(si->distance(via[k - 1], via[k]) / cfg.max_step)));
-        for (int j = 1; j <= n; ++j) {
-          space->interpolate(via[k - 1], via[k], static_cast<double>(j) / n, work);
-          out.path.push_back(to_configuration(work));
-        }
-      }
-      si->freeState(work);
-      out.distance_to_target = (out.path.back().object.position() - req.target).norm();
-    }
-  }
-  if (reached && !out.path.empty())
-    out.status = PlanStatus::kReachedGoal;
-  else if (req.best_effort && !out.path.empty() && out.distance_to_target <= start_distance - cfg.min_progress)
-    out.status = out.distance_to_target <= req.goal_radius ? PlanStatus::kReachedGoal : PlanStatus::kProgress;
-  else
-    out.status = PlanStatus::kNoPath;
-
-  // Keep the roadmap for drawing.
-  m.roadmap = Roadmap{};
-  const auto& graph = prm.getRoadmap();
-  for (const auto v : boost::make_iterator_range(boost::vertices(graph))) m.roadmap.vertices.push_back(to_configuration(prm.state(v)));
-  for (const auto e : boost::make_iterator_range(boost::edges(graph)))
-    m.roadmap.edges.emplace_back(static_cast<int>(boost::source(e, graph)), static_cast<int>(boost::target(e, graph)));
+  m.roadmap = roadmap_of(prm);  // kept for drawing
   out.milestones = static_cast<int>(prm.milestoneCount());
   out.edges = static_cast<int>(prm.edgeCount());
   out.plan_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

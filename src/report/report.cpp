@@ -8,13 +8,13 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <set>
 #include <utility>
 
 #include "core/error.h"
+#include "core/io.h"
 #include "core/yaml_reader.h"
 #include "env/carry_env.h"
 
@@ -44,8 +44,8 @@ const std::map<std::string, std::string>& paper_method_titles() {
 
 void read_mean_std(const YamlMap& cell, const std::string& key, double& mean, double& sd) {
   const YamlMap m = cell.map(key);
-  mean = m.number("mean", Bound::non_negative());
-  sd = m.number("std", Bound::non_negative());
+  mean = m.number("mean", Bound::closed(0.0, 1e9));
+  sd = m.number("std", Bound::closed(0.0, 1e9));
   m.finish();
 }
 
@@ -116,14 +116,6 @@ const EvalResult* find_result(const std::vector<EvalResult>& results, const std:
   for (const EvalResult& r : results)
     if (r.scenario == scenario && r.method == method) return &r;
   return nullptr;
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw UserError(fmt::format("cannot write {}", path.string()));
-  out << text;
-  out.flush();
-  if (!out) throw UserError(fmt::format("cannot write {}", path.string()));
 }
 
 // ---- Markdown ---------------------------------------------------------------------------------------
@@ -446,7 +438,7 @@ void write_report(const ReportInput& in, const PaperResults& paper, const Scenar
   md += "\n## Run\n\n";
   md += "- command: `" + (in.command.empty() ? std::string(kNone) : in.command) + "`\n";
   md += "- policy: `" + (in.policy_path.empty() ? std::string(kNone) : in.policy_path) + "`\n";
-  write_file(dir / "report.md", md);
+  write_file_atomic((dir / "report.md").string(), md);
 
   std::string csv;
   for (const std::string& c : csv_columns()) csv += (csv.empty() ? "" : ",") + c;
@@ -464,8 +456,8 @@ void write_report(const ReportInput& in, const PaperResults& paper, const Scenar
   }
   j["figures"] = panels.empty() ? ojson::array()
                                 : ojson::array({std::string(kFigureStem) + ".png", std::string(kFigureStem) + ".svg"});
-  write_file(dir / "report.csv", csv);
-  write_file(dir / "report.json", j.dump(2) + "\n");
+  write_file_atomic((dir / "report.csv").string(), csv);
+  write_file_atomic((dir / "report.json").string(), j.dump(2) + "\n");
 }
 
 }  // namespace tandem

@@ -1,5 +1,6 @@
 // Checkpoint I/O of rl/checkpoint.h: the archive's keys, the header record's compatibility checks and the
-// corruption checks of everything else.
+// corruption checks of everything else. A checkpoint file is the libtorch archive (a zip, serialized in memory)
+// followed by core/digest.h's trailer, the archive's SHA-256: any changed, lost or added byte fails the load.
 #include "rl/checkpoint.h"
 
 #include <ATen/CPUGeneratorImpl.h>
@@ -8,8 +9,11 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <string_view>
 
+#include "core/digest.h"
 #include "core/error.h"
+#include "core/io.h"
 
 namespace tandem {
 namespace {
@@ -32,6 +36,43 @@ std::string agents_text(const std::vector<AgentSlice>& agents) {
   return "decentralized: " + std::to_string(agents.size()) + " agents of " +
          std::to_string(agents[0].obs_indices.size()) + " observations and " +
          std::to_string(agents[0].action_indices.size()) + " actions";
+}
+
+/// Whether `bytes` end in a zip's end-of-central-directory record without a comment, as a libtorch archive does.
+bool ends_as_zip(std::string_view bytes) {
+  constexpr std::size_t kEocdSize = 22;
+  return bytes.size() >= kEocdSize && bytes.substr(bytes.size() - kEocdSize, 4) == std::string_view("PK\x05\x06", 4) &&
+         bytes.substr(bytes.size() - 2) == std::string_view("\0\0", 2);
+}
+
+/// The archive in the file bytes `bytes`, its digest checked; with `undigested_ok`, also that of a file written
+/// before digests (a complete archive without a trailer). Anything else is a UserError naming `where`.
+std::string_view checked_archive(std::string_view bytes, const std::string& where, bool undigested_ok) {
+  if (const auto payload = verified_payload(bytes, where)) return *payload;
+  if (!ends_as_zip(bytes))
+    throw UserError(where + " is truncated or not a tandem checkpoint: no payload digest at its end");
+  if (undigested_ok) return bytes;
+  throw UserError(where + " was written before payload digests: re-save it (resave_checkpoint in rl/checkpoint.h)");
+}
+
+/// The bytes of the checkpoint file at `path`; a missing or unreadable file is a UserError.
+std::string read_checkpoint_file(const std::string& path, const std::string& where) {
+  if (!std::filesystem::is_regular_file(path)) throw UserError(where + " does not exist or is not a file");
+  return read_file(path);
+}
+
+/// `f()`, with libtorch's (and the standard library's) exceptions turned into UserErrors naming `where`.
+template <class F>
+auto torch_errors_as_user_errors(const std::string& where, F&& f) {
+  try {
+    return f();
+  } catch (const UserError&) {
+    throw;
+  } catch (const c10::Error& e) {
+    throw UserError(where + " is unreadable or corrupt: " + e.what_without_backtrace());
+  } catch (const std::exception& e) {
+    throw UserError(where + " is unreadable or corrupt: " + e.what());
+  }
 }
 
 /// An input archive with reads that return what they read (a missing key or a wrong type is a c10::Error).
@@ -72,7 +113,7 @@ void write_header(torch::serialize::OutputArchive& ar, const CheckpointHeader& h
   ar.write("value_norm.debiasing_term", IValue(h.value_norm_debiasing_term));
 }
 
-/// The stored header record; keys younger than the file read as the older layout (CheckpointHeader).
+/// The stored header record (one layout: every key save_checkpoint writes is required).
 CheckpointHeader read_header(Reader& in, const std::string& where) {
   CheckpointHeader h;
   h.layout_id = in.value("spec.layout_id").toStringRef();
@@ -82,10 +123,9 @@ CheckpointHeader read_header(Reader& in, const std::string& where) {
   h.critic_hidden_dims = tensor_vector<int64_t>(in.tensor("config.critic_hidden_dims"));
   h.activation = in.value("config.activation").toStringRef();
   h.normalize_observations = in.value("config.normalize_observations").toBool();
-  // The actor's structure; checkpoints written before the key existed hold a centralized actor.
-  IValue agents_value;
-  if (in.ar.try_read("spec.num_agents", agents_value) && agents_value.toInt() > 0) {
-    const int64_t k = agents_value.toInt();
+  const int64_t k = in.value("spec.num_agents").toInt();
+  if (k < 0) throw UserError(where + " is corrupt: spec.num_agents " + std::to_string(k));
+  if (k > 0) {
     const torch::Tensor obs_idx = in.tensor("spec.agents.obs_indices").to(torch::kLong);
     const torch::Tensor act_idx = in.tensor("spec.agents.action_indices").to(torch::kLong);
     if (obs_idx.dim() != 2 || act_idx.dim() != 2 || obs_idx.size(0) != k || act_idx.size(0) != k)
@@ -99,20 +139,12 @@ CheckpointHeader read_header(Reader& in, const std::string& where) {
   }
   h.action_low = tensor_vector<float>(in.tensor("spec.action_low"));
   h.action_high = tensor_vector<float>(in.tensor("spec.action_high"));
-  // Checkpoints written before the key existed hold a squashed policy.
-  IValue distribution_value;
-  h.action_distribution = in.ar.try_read("config.action_distribution", distribution_value)
-                              ? distribution_value.toStringRef()
-                              : std::string("squashed");
-  // ... and no value normalization.
-  IValue value_norm_value;
-  h.value_normalization = in.ar.try_read("config.value_normalization", value_norm_value) && value_norm_value.toBool();
-  if (h.value_normalization) {
-    h.value_norm_beta = in.value("value_norm.beta").toDouble();
-    h.value_norm_running_mean = in.value("value_norm.running_mean").toDouble();
-    h.value_norm_running_mean_sq = in.value("value_norm.running_mean_sq").toDouble();
-    h.value_norm_debiasing_term = in.value("value_norm.debiasing_term").toDouble();
-  }
+  h.action_distribution = in.value("config.action_distribution").toStringRef();
+  h.value_normalization = in.value("config.value_normalization").toBool();
+  h.value_norm_beta = in.value("value_norm.beta").toDouble();
+  h.value_norm_running_mean = in.value("value_norm.running_mean").toDouble();
+  h.value_norm_running_mean_sq = in.value("value_norm.running_mean_sq").toDouble();
+  h.value_norm_debiasing_term = in.value("value_norm.debiasing_term").toDouble();
   return h;
 }
 
@@ -236,24 +268,23 @@ void save_checkpoint(const std::string& path, const CheckpointHeader& header, in
   ar.write("optimizer", optimizer_ar);
   ar.write("rng_state", gen.get_state());
 
-  const std::string tmp = path + ".tmp";
+  std::ostringstream archive(std::ios::out | std::ios::binary);
   try {
-    ar.save_to(tmp);
+    ar.save_to(archive);
   } catch (const c10::Error& e) {
-    throw UserError("cannot write checkpoint '" + tmp + "': " + e.what_without_backtrace());
+    throw UserError("cannot write checkpoint '" + path + "': " + e.what_without_backtrace());
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw UserError("cannot move checkpoint '" + tmp + "' to '" + path + "': " + ec.message());
+  write_file_atomic(path, with_digest_trailer(std::move(archive).str()));
 }
 
 LoadedCheckpoint read_checkpoint(const std::string& path, const CheckpointHeader& ours, const CheckpointNets& nets,
                                  const std::vector<torch::Tensor>& parameters, double value_norm_beta) {
   const std::string where = "checkpoint '" + path + "'";
-  if (!std::filesystem::is_regular_file(path)) throw UserError(where + " does not exist or is not a file");
-  try {
+  const std::string bytes = read_checkpoint_file(path, where);
+  const std::string_view archive = checked_archive(bytes, where, false);
+  return torch_errors_as_user_errors(where, [&] {
     Reader in;
-    in.ar.load_from(path);
+    in.ar.load_from(archive.data(), archive.size());
     if (in.value("format").toStringRef() != kCheckpointFormat)
       throw UserError(where + " is not a " + kCheckpointFormat + " checkpoint");
     const CheckpointHeader stored = read_header(in, where);
@@ -269,13 +300,21 @@ LoadedCheckpoint read_checkpoint(const std::string& path, const CheckpointHeader
     c.gen = at::detail::createCPUGenerator();
     c.gen.set_state(in.tensor("rng_state"));
     return c;
-  } catch (const UserError&) {
-    throw;
-  } catch (const c10::Error& e) {
-    throw UserError(where + " is unreadable or corrupt: " + e.what_without_backtrace());
-  } catch (const std::exception& e) {
-    throw UserError(where + " is unreadable or corrupt: " + e.what());
-  }
+  });
+}
+
+void resave_checkpoint(const std::string& in, const std::string& out) {
+  const std::string where = "checkpoint '" + in + "'";
+  const std::string bytes = read_checkpoint_file(in, where);
+  const std::string_view archive = checked_archive(bytes, where, true);
+  torch_errors_as_user_errors(where, [&] {
+    Reader r;
+    r.ar.load_from(archive.data(), archive.size());
+    if (r.value("format").toStringRef() != kCheckpointFormat)
+      throw UserError(where + " is not a " + kCheckpointFormat + " checkpoint");
+    read_header(r, where);
+  });
+  write_file_atomic(out, with_digest_trailer(std::string(archive)));
 }
 
 }  // namespace tandem

@@ -1,8 +1,9 @@
 #pragma once
 // Checkpoints of rl/ppo.h's learner: one libtorch archive holding the format tag, the iteration and the adaptive
 // learning rate, one header record (what a policy must match to load the file, and the settings it adopts from
-// it), and the learner's state (networks, log-std, observation normaliser, Adam, sampler). Ppo::save and
-// Ppo::load are the interface; this header is internal to src/rl (it includes torch through rl/networks.h).
+// it), and the learner's state (networks, log-std, observation normaliser, Adam, sampler), then the archive's
+// SHA-256 (core/digest.h's trailer). Ppo::save and Ppo::load are the interface; this header is internal to src/rl
+// (it includes torch through rl/networks.h).
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -15,10 +16,8 @@
 
 namespace tandem {
 
-/// The header record, written by save_checkpoint and read and checked by read_checkpoint, each in one place.
-/// Checkpoints written before a key existed read as the older layout: no spec.num_agents is a centralized actor,
-/// no config.action_distribution a squashed one, no config.value_normalization none (models/ppo_centralized.pt
-/// has neither spec.num_agents nor config.value_normalization).
+/// The header record, written by save_checkpoint and read and checked by read_checkpoint, each in one place;
+/// one layout, every key required (the shipped models were re-saved in it).
 struct CheckpointHeader {
   // What the loading policy must match (a UserError naming every difference otherwise).
   std::string layout_id;
@@ -32,7 +31,7 @@ struct CheckpointHeader {
   // outputs nothing without the value statistics.
   std::string action_distribution = "squashed";
   bool value_normalization = false;
-  /// The ValueNormalizer's state (always written; read under value_normalization only).
+  /// The ValueNormalizer's state (always written and read; adopted under value_normalization only).
   double value_norm_beta = 0.0, value_norm_running_mean = 0.0, value_norm_running_mean_sq = 0.0,
          value_norm_debiasing_term = 0.0;
 };
@@ -47,7 +46,8 @@ struct CheckpointNets {
   const torch::Tensor& log_std;
 };
 
-/// Writes the checkpoint atomically (a temporary file, then rename); an unwritable path is a UserError.
+/// Writes the checkpoint: the archive, serialized in memory, and its SHA-256 trailer (core/digest.h), through
+/// core/io.h's write_file_atomic (a temporary file, then rename); a failed write is a UserError naming the path.
 void save_checkpoint(const std::string& path, const CheckpointHeader& header, int iteration, double learning_rate,
                      const CheckpointNets& nets, const RunningNormalizer& normalizer,
                      const torch::optim::Adam& optimizer, const at::Generator& gen);
@@ -68,9 +68,15 @@ struct LoadedCheckpoint {
 
 /// Reads the checkpoint at `path` for a policy whose header record is `ours`, networks `nets` (their shapes are
 /// checked) and parameter list `parameters` (the restored Adam's). A missing, corrupt or incompatible file is a
-/// UserError ("checkpoint '<path>' ..."). `value_norm_beta` is the beta of the fresh statistics of a checkpoint
-/// without value normalization.
+/// UserError ("checkpoint '<path>' ..."), as is one whose archive does not match its digest ("is corrupted") or one
+/// without a digest (written before digests: resave_checkpoint). `value_norm_beta` is the beta of the fresh
+/// statistics of a checkpoint without value normalization.
 LoadedCheckpoint read_checkpoint(const std::string& path, const CheckpointHeader& ours, const CheckpointNets& nets,
                                  const std::vector<torch::Tensor>& parameters, double value_norm_beta);
+
+/// Writes the checkpoint at `in` to `out` with a payload digest, its archive byte for byte: the upgrade of a file
+/// written before digests (which read_checkpoint refuses). A file whose archive is not a checkpoint with a
+/// readable header record is a UserError.
+void resave_checkpoint(const std::string& in, const std::string& out);
 
 }  // namespace tandem

@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <numbers>
 
 #include "core/error.h"
 #include "rl/checkpoint.h"
@@ -27,7 +26,7 @@ constexpr double kKlLogEps = 1e-5;       // rsl_rl's log(sigma / sigma_old + 1e-
 constexpr double kAdaptiveKlHigh = 2.0;  // lr /= kLrFactor when kl > kAdaptiveKlHigh * desired_kl
 constexpr double kAdaptiveKlLow = 0.5;   // lr *= kLrFactor when 0 < kl < kAdaptiveKlLow * desired_kl
 constexpr double kLrFactor = 1.5;
-const double kHalfLog2Pi = 0.5 * std::log(2.0 * std::numbers::pi);
+const double kHalfLog2Pi = 0.5 * std::log(2.0 * M_PI);  // M_PI: C++17 under clang (CMakeLists.txt)
 
 bool all_finite(const float* x, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i)

@@ -13,15 +13,14 @@
 #include <vector>
 
 #include "core/agent_slice.h"
-#include "core/config.h"
+#include "config/config.h"
 #include "core/mlp.h"
 #include "core/symmetry.h"
 #include "rl/storage.h"  // RolloutScalars, compute_gae
 
 namespace tandem {
 
-// PpoConfig (the hyper-parameters, rsl_rl names and defaults) lives in core/config.h with the rest of the
-// YAML-loaded configuration.
+// PpoConfig (the hyper-parameters, rsl_rl names) is the rl module's config section, rl/ppo_config.h.
 
 /// What the policy is for: sizes, the action range of the scaled tanh, an id of the observation layout (a
 /// checkpoint for another layout is refused) and the actor's structure.

@@ -2,7 +2,6 @@
 // and the squashed entropy estimate (GAE is in rl/storage.cpp).
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <random>
 
 #include "core/error.h"
@@ -11,7 +10,7 @@
 namespace tandem {
 namespace {
 
-const double kHalfLog2Pi = 0.5 * std::log(2.0 * std::numbers::pi);
+const double kHalfLog2Pi = 0.5 * std::log(2.0 * M_PI);  // M_PI: C++17 under clang (CMakeLists.txt)
 
 void check_spec_range(const PolicySpec& spec) {
   TANDEM_CHECK(spec.action_dim > 0, "policy spec without actions");

@@ -19,7 +19,11 @@ namespace {
 /// Largest random-obstacle area fraction accepted (beyond it the region is mostly wall).
 constexpr double kMaxRandomDensity = 0.6;
 
-const Bound kPos = Bound::positive();
+/// A coordinate in the scenario's world [m], a box side [m], a box height [m], a yaw in the file [deg].
+const Bound kCoord = Bound::closed(-kScenarioExtent, kScenarioExtent);
+const Bound kSide = Bound::left_open(0.0, 50.0);
+const Bound kHeight = Bound::left_open(0.0, 10.0);
+const Bound kYawDeg = Bound::closed(-720.0, 720.0);
 
 double deg_to_rad(double deg) { return deg * std::numbers::pi / 180.0; }
 
@@ -32,29 +36,29 @@ double axis_aligned_distance(double cx, double cy, double sx, double sy, const V
 
 Box read_box(const YamlMap& m) {
   Box b;
-  b.x = m.number("x");
-  b.y = m.number("y");
-  b.size_x = m.number("size_x", kPos);
-  b.size_y = m.number("size_y", kPos);
-  b.height = m.number("height", kPos);
-  b.yaw = deg_to_rad(m.number_or("yaw_deg", 0.0));
+  b.x = m.number("x", kCoord);
+  b.y = m.number("y", kCoord);
+  b.size_x = m.number("size_x", kSide);
+  b.size_y = m.number("size_y", kSide);
+  b.height = m.number("height", kHeight);
+  b.yaw = deg_to_rad(m.number_or("yaw_deg", 0.0, kYawDeg));
   m.finish();
   return b;
 }
 
 MovingBox read_moving_box(const YamlMap& m) {
   MovingBox mb;
-  mb.size_x = m.number("size_x", kPos);
-  mb.size_y = m.number("size_y", kPos);
-  mb.height = m.number("height", kPos);
-  const std::vector<YamlMap> kfs = m.maps("keyframes");
+  mb.size_x = m.number("size_x", kSide);
+  mb.size_y = m.number("size_y", kSide);
+  mb.height = m.number("height", kHeight);
+  const std::vector<YamlMap> kfs = m.maps("keyframes", kMaxKeyframes);
   if (kfs.empty()) m.fail("keyframes", "must list at least one keyframe");
   for (const YamlMap& k : kfs) {
     Keyframe f;
-    f.t = k.number("t", Bound::non_negative());
-    f.x = k.number("x");
-    f.y = k.number("y");
-    f.yaw = deg_to_rad(k.number_or("yaw_deg", 0.0));
+    f.t = k.number("t", Bound::closed(0.0, kMaxScenarioDuration));
+    f.x = k.number("x", kCoord);
+    f.y = k.number("y", kCoord);
+    f.yaw = deg_to_rad(k.number_or("yaw_deg", 0.0, kYawDeg));
     if (!mb.keyframes.empty() && f.t <= mb.keyframes.back().t)
       k.fail("t", fmt::format("must be strictly greater than the previous keyframe's t ({}), got {}",
                               mb.keyframes.back().t, f.t));
@@ -68,13 +72,13 @@ MovingBox read_moving_box(const YamlMap& m) {
 RandomObstacles read_random(const YamlMap& m) {
   RandomObstacles r;
   r.density = m.number("density", Bound::closed(0.0, kMaxRandomDensity));
-  r.seed = static_cast<unsigned>(m.integer("seed", Bound::non_negative()));
-  const std::vector<double> reg = m.numbers("region", 4);
+  r.seed = static_cast<unsigned>(m.integer("seed", Bound::closed(0, 2147483647)));
+  const std::vector<double> reg = m.numbers("region", 4, kCoord);
   if (reg[0] >= reg[2] || reg[1] >= reg[3])
     m.fail("region", fmt::format("must be [min_x, min_y, max_x, max_y] with min_x < max_x and min_y < max_y, "
                                  "got [{}, {}, {}, {}]", reg[0], reg[1], reg[2], reg[3]));
   r.region = {reg[0], reg[1], reg[2], reg[3]};
-  const std::vector<double> size = m.numbers("size", 2, kPos);
+  const std::vector<double> size = m.numbers("size", 2, Bound::closed(0.2, 50.0));
   if (size[0] > size[1])
     m.fail("size", fmt::format("must be [min, max] with min <= max, got [{}, {}]", size[0], size[1]));
   r.size_min = size[0];
@@ -82,7 +86,13 @@ RandomObstacles read_random(const YamlMap& m) {
   if (r.size_max > r.region.width() || r.size_max > r.region.height())
     m.fail("region", fmt::format("must be at least size max ({}) wide and high, got {} x {}", r.size_max,
                                  r.region.width(), r.region.height()));
-  r.height = m.number("height", kPos);
+  r.height = m.number("height", kHeight);
+  // Work budget: the boxes the density asks for, at the smallest side, must stay within the obstacle count.
+  const double most_boxes = r.density * r.region.width() * r.region.height() / (r.size_min * r.size_min);
+  if (most_boxes > kMaxScenarioObstacles)
+    m.fail("density", fmt::format("asks for up to {:.0f} boxes of side {} m in the region, more than the {} a scenario "
+                                  "may hold; lower the density or the region, or raise size", most_boxes, r.size_min,
+                                  kMaxScenarioObstacles));
   m.finish();
   return r;
 }
@@ -131,22 +141,23 @@ Scenario read_scenario(const YamlMap& m, const std::string& source) {
   s.name = m.text("name");
   if (s.name.find_first_not_of(" \t") == std::string::npos) m.fail("name", "must not be empty");
   s.description = m.text_or("description", "");
-  s.duration_s = m.number("duration_s", kPos);
-  if (m.has("bar_length")) s.bar_length = m.number("bar_length", kPos);
+  s.duration_s = m.number("duration_s", Bound::left_open(0.0, kMaxScenarioDuration));
+  if (m.has("bar_length")) s.bar_length = m.number("bar_length", Bound::closed(0.5, 10.0));
 
   const YamlMap st = m.map("start");
-  s.start.x = st.number("x");
-  s.start.y = st.number("y");
-  s.start.yaw = deg_to_rad(st.number_or("yaw_deg", 0.0));
+  s.start.x = st.number("x", kCoord);
+  s.start.y = st.number("y", kCoord);
+  s.start.yaw = deg_to_rad(st.number_or("yaw_deg", 0.0, kYawDeg));
   st.finish();
 
-  for (const auto& row : m.number_rows("waypoints", 2)) s.waypoints.emplace_back(row[0], row[1]);
+  for (const auto& row : m.number_rows("waypoints", 2, kMaxWaypoints, kCoord)) s.waypoints.emplace_back(row[0], row[1]);
   if (s.waypoints.empty()) m.fail("waypoints", "must list at least one waypoint [x, y]");
 
   if (m.has("obstacles"))
-    for (const YamlMap& o : m.maps("obstacles")) s.obstacles.push_back(read_box(o));
+    for (const YamlMap& o : m.maps("obstacles", kMaxScenarioObstacles)) s.obstacles.push_back(read_box(o));
   if (m.has("moving_obstacles"))
-    for (const YamlMap& o : m.maps("moving_obstacles")) s.moving_obstacles.push_back(read_moving_box(o));
+    for (const YamlMap& o : m.maps("moving_obstacles", kMaxMovingObstacles))
+      s.moving_obstacles.push_back(read_moving_box(o));
 
   if (const auto r = m.map_opt("random_obstacles")) {
     s.random_obstacles = read_random(*r);
@@ -158,6 +169,9 @@ Scenario read_scenario(const YamlMap& m, const std::string& source) {
                                      "waypoint, and only {:.2f} of {:.2f} m^2 fit in the region",
                                      kRandomStartClearance, kRandomWaypointClearance, summed_area(scattered), target));
     s.obstacles.insert(s.obstacles.end(), scattered.begin(), scattered.end());
+    if (s.obstacles.size() > static_cast<std::size_t>(kMaxScenarioObstacles))
+      r->fail("density", fmt::format("gives {} boxes with the obstacles listed, more than the {} a scenario may hold",
+                                     s.obstacles.size(), kMaxScenarioObstacles));
   }
   m.finish();
   return s;

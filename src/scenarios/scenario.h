@@ -33,6 +33,16 @@ struct RandomObstacles {
   double height = 1.0;
 };
 
+/// The work budget of a scenario, checked at load: every coordinate within +-kScenarioExtent [m] (so the height
+/// grid stays within (2 kScenarioExtent / resolution)^2 cells), at most this many boxes (given or scattered),
+/// moving boxes, keyframes per moving box and waypoints, and a duration of at most kMaxScenarioDuration [s].
+inline constexpr double kScenarioExtent = 100.0;
+inline constexpr int kMaxScenarioObstacles = 2000;
+inline constexpr int kMaxMovingObstacles = 64;
+inline constexpr int kMaxKeyframes = 1000;
+inline constexpr int kMaxWaypoints = 1000;
+inline constexpr double kMaxScenarioDuration = 1800.0;
+
 /// One benchmark scenario.
 struct Scenario {
   std::string name;

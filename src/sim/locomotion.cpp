@@ -127,10 +127,12 @@ std::shared_ptr<const MlpPolicy> load_locomotion_policy(const std::string& path)
 }
 
 std::unique_ptr<LocomotionModel> make_locomotion_model(const Config& cfg) {
-  if (cfg.locomotion.model == "reduced_order") return std::make_unique<ReducedOrderModel>(cfg.locomotion);
-  if (cfg.locomotion.model == "full_body")
-    return std::make_unique<FullBodyModel>(cfg, load_locomotion_policy(cfg.locomotion.policy));
-  panic("unknown locomotion model '" + cfg.locomotion.model + "' passed config validation");
+  switch (cfg.locomotion.model) {
+    case LocomotionFidelity::kReducedOrder: return std::make_unique<ReducedOrderModel>(cfg.locomotion);
+    case LocomotionFidelity::kFullBody:
+      return std::make_unique<FullBodyModel>(cfg, load_locomotion_policy(cfg.locomotion.policy));
+  }
+  panic("unknown locomotion fidelity");
 }
 
 }  // namespace tandem

@@ -6,7 +6,7 @@
 #include <random>
 #include <string>
 
-#include "core/config.h"
+#include "config/config.h"
 #include "core/geometry.h"
 #include "core/mlp.h"
 #include "sim/quadruped.h"

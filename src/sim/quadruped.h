@@ -14,7 +14,7 @@
 #include <array>
 #include <string>
 
-#include "core/config.h"
+#include "config/config.h"
 #include "core/geometry.h"
 
 namespace tandem {

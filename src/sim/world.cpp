@@ -150,7 +150,7 @@ WorldSpec WorldSpec::from_config(const Config& cfg, double bar_length) {
 }
 
 std::string build_world_mjcf(const WorldSpec& spec, const std::vector<Box>& boxes) {
-  if (spec.locomotion.model == "full_body") return build_full_body_mjcf(spec, boxes);
+  if (spec.locomotion.model == LocomotionFidelity::kFullBody) return build_full_body_mjcf(spec, boxes);
   const SystemConfig& sys = spec.system;
   const LocomotionConfig& lo = spec.locomotion;
   const double L = sys.L;
@@ -238,7 +238,7 @@ std::string export_world_mjcf(WorldSpec spec, const std::vector<Box>& boxes, con
 }
 
 World::World(std::shared_ptr<const mjModel> prototype, const WorldSpec& spec)
-    : prototype_(std::move(prototype)), spec_(spec), full_body_(spec.locomotion.model == "full_body") {
+    : prototype_(std::move(prototype)), spec_(spec), full_body_(spec.locomotion.model == LocomotionFidelity::kFullBody) {
   m_ = mj_copyModel(nullptr, prototype_.get());
   d_ = mj_makeData(m_);
   TANDEM_CHECK(m_ && d_, "out of memory building a world");

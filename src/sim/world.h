@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "core/config.h"
+#include "config/config.h"
 #include "core/geometry.h"
 #include "sim/quadruped.h"
 #include "terrain/terrain.h"

@@ -2,7 +2,7 @@
 // System identification of the reduced-order locomotion model (sim/locomotion.h): its first-order lag, rate
 // limits and tracking noise fitted to step responses of the full-body robot, each averaged over one stride
 // first. `tandem sysid` measures the responses (bench/locomotion_bench.h) and prints this fit; its values are
-// the reduced-order defaults (`locomotion:` of configs/paper.yaml and LocomotionConfig in core/config.h).
+// the reduced-order defaults (`locomotion:` of configs/paper.yaml and LocomotionConfig in sim/sim_config.h).
 #include <string>
 #include <vector>
 

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/io.h"
 #include "core/process.h"
 #include "env/observation.h"
 #include "env/locomotion_env.h"
@@ -35,15 +36,7 @@ std::string eta_text(double s) {
   return t >= 3600 ? fmt::format("{}h{:02}m", t / 3600, t / 60 % 60) : fmt::format("{}m{:02}s", t / 60, t % 60);
 }
 
-void write_atomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw UserError(fmt::format("cannot write {}", tmp.string()));
-    out << text;
-  }
-  fs::rename(tmp, path);
-}
+void write_atomically(const fs::path& path, const std::string& text) { write_file_atomic(path.string(), text); }
 
 std::string csv_row(const TrainLogRow& r) {
   std::string s = fmt::format("{},{:.6g},{:.4g},{:.4g},{:.4g},{}", r.iteration, r.mean_return, r.mean_episode_length_s,
@@ -237,16 +230,31 @@ PolicySpec locomotion_policy_spec() {
   return spec;
 }
 
-std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt) {
+namespace {
+
+/// How long a run trains and how often it writes a checkpoint.
+struct RunLength {
+  int max_iterations = 0, save_interval = 0;
+};
+
+/// The run length of `opt`'s task; a task or method that train_policy cannot train is a UserError.
+RunLength run_length(const Config& cfg, const TrainOptions& opt) {
   const bool locomotion = opt.task == "locomotion";
-  if (!locomotion && opt.task != "carry") throw UserError(fmt::format("training task '{}' is not carry or locomotion", opt.task));
+  if (!locomotion && opt.task != "carry")
+    throw UserError(fmt::format("training task '{}' is not carry or locomotion", opt.task));
   if (locomotion && opt.method != "ppo") throw UserError("--task locomotion trains with --method ppo only");
   check_method(opt.method);
-  const int max_it = opt.max_iterations > 0 ? opt.max_iterations
-                     : locomotion         ? cfg.locomotion_task.max_iterations
-                                          : cfg.train.max_iterations;
-  const int save_interval = locomotion ? cfg.locomotion_task.save_interval : cfg.train.save_interval;
-  const fs::path out(opt.out_dir);
+  RunLength len;
+  len.max_iterations = opt.max_iterations > 0 ? opt.max_iterations
+                       : locomotion         ? cfg.locomotion_task.max_iterations
+                                            : cfg.train.max_iterations;
+  len.save_interval = locomotion ? cfg.locomotion_task.save_interval : cfg.train.save_interval;
+  return len;
+}
+
+/// Readies the run directory `out`: refuses a run already there (unless resume, or force: then its run files
+/// are removed), creates it, and checks what resume and init need.
+void prepare_run_dir(const fs::path& out, const TrainOptions& opt) {
   std::error_code ec;
   if (!opt.resume && fs::is_directory(out)) {
     std::vector<fs::path> run_files;
@@ -259,7 +267,8 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
     }
     if (!run_files.empty() && !opt.force)
       throw UserError(fmt::format("{} already holds a run ({} files, e.g. {}): pass --resume to continue it or --force "
-                                  "to replace it", out.string(), run_files.size(), run_files.front().filename().string()));
+                                  "to replace it",
+                                  out.string(), run_files.size(), run_files.front().filename().string()));
     for (const fs::path& f : run_files) fs::remove(f);
   }
   fs::create_directories(out, ec);
@@ -267,119 +276,159 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
   if (opt.resume && !opt.init_from.empty()) throw UserError("--resume and --init exclude each other");
   if (opt.resume && !fs::exists(out / kLatest))
     throw UserError(fmt::format("--resume: no checkpoint {} to resume from", (out / kLatest).string()));
+}
 
-  const auto t_start = std::chrono::steady_clock::now();
+/// A task to train, with the policy it trains and the learner's hyper-parameters.
+struct TaskSetup {
   std::unique_ptr<TrainTask> task;
   PolicySpec spec;
   PpoConfig pc;
-  if (locomotion) {
-    task = std::make_unique<LocomotionTask>(cfg);
-    spec = locomotion_policy_spec();
-    pc = cfg.locomotion_task.ppo;
-  } else {
-    task = std::make_unique<CarryTask>(cfg, std::make_shared<const CurriculumSource>(cfg, cfg.seed));
-    spec = carry_policy_spec(cfg, opt.method);
-    pc = carry_ppo_config(cfg, opt.method);
-  }
-  Ppo ppo(pc, spec, task->num_envs(), cfg.seed);
-  const std::vector<std::string> term_names = task->term_names();
+};
 
+TaskSetup make_task(const Config& cfg, const TrainOptions& opt) {
+  TaskSetup t;
+  if (opt.task == "locomotion") {
+    t.task = std::make_unique<LocomotionTask>(cfg);
+    t.spec = locomotion_policy_spec();
+    t.pc = cfg.locomotion_task.ppo;
+  } else {
+    t.task = std::make_unique<CarryTask>(cfg, std::make_shared<const CurriculumSource>(cfg, cfg.seed));
+    t.spec = carry_policy_spec(cfg, opt.method);
+    t.pc = carry_ppo_config(cfg, opt.method);
+  }
+  return t;
+}
+
+/// Loads what the run starts from (the latest checkpoint on resume, else --init's, else nothing) and writes
+/// the log's header (on resume: the rows up to the checkpoint); returns the iteration the run continues after.
+int start_run(Ppo& ppo, TrainTask& task, const fs::path& out, const TrainOptions& opt,
+              const std::vector<std::string>& term_names) {
   int it0 = 0;
   if (opt.resume) {
     it0 = ppo.load((out / kLatest).string());
-    task->load_extra(out);
+    task.load_extra(out);
   } else if (!opt.init_from.empty()) {
     ppo.load(opt.init_from);
   }
-  {
-    std::string header;
-    for (const std::string& c : train_log_columns(term_names)) header += (header.empty() ? "" : ",") + c;
-    const std::string kept = opt.resume ? kept_log(out / kLog, it0) : "";
-    write_atomically(out / kLog, kept.empty() ? header + "\n" : kept);
+  std::string header;
+  for (const std::string& c : train_log_columns(term_names)) header += (header.empty() ? "" : ",") + c;
+  const std::string kept = opt.resume ? kept_log(out / kLog, it0) : "";
+  write_atomically(out / kLog, kept.empty() ? header + "\n" : kept);
+  return it0;
+}
+
+void save_checkpoint(const Ppo& ppo, const TrainTask& task, const fs::path& out, int iteration) {
+  ppo.save((out / fmt::format("model_{}.pt", iteration)).string(), iteration);
+  ppo.save((out / kLatest).string(), iteration);
+  task.save_extra(out, ppo, iteration);
+}
+
+/// One iteration's rollouts: `steps` steps of every env, the episodes they finished, the returns computed.
+std::vector<TaskEpisode> collect(Ppo& ppo, TrainTask& task, int steps, std::vector<float>& actions) {
+  std::vector<TaskEpisode> episodes;
+  for (int s = 0; s < steps; ++s) {
+    ppo.act(task.observations(), actions.data());
+    task.step(actions.data());
+    ppo.process_env_step(task.rewards(), task.dones(), task.time_outs());
+    for (TaskEpisode& e : task.drain()) episodes.push_back(std::move(e));
   }
-  std::ofstream log(out / kLog, std::ios::app);
+  ppo.compute_returns(task.observations());
+  return episodes;
+}
+
+/// The log row of iteration `it` without its timings: episode means, the learner's figures, the task's state.
+TrainLogRow iteration_row(int it, const std::vector<TaskEpisode>& episodes, const PpoUpdateStats& st,
+                          const TrainTask& task, std::size_t n_terms) {
+  TrainLogRow r;
+  r.iteration = it;
+  r.episodes = static_cast<int>(episodes.size());
+  r.term_means.assign(n_terms, 0.0);
+  for (const TaskEpisode& e : episodes) {
+    r.mean_return += e.episode_return;
+    r.mean_episode_length_s += e.length_s;
+    r.success_rate += e.success;
+    for (std::size_t k = 0; k < n_terms; ++k) r.term_means[k] += e.term_sums[k];
+  }
+  if (!episodes.empty()) {
+    const double n = static_cast<double>(episodes.size());
+    r.mean_return /= n;
+    r.mean_episode_length_s /= n;
+    r.success_rate /= n;
+    for (double& t : r.term_means) t /= n;
+  }
+  r.mean_level = task.mean_level();
+  r.value_loss = st.value_loss;
+  r.surrogate_loss = st.surrogate_loss;
+  r.entropy = st.entropy;
+  r.kl = st.kl;
+  r.learning_rate = st.learning_rate;
+  r.mean_std = st.mean_std;
+  r.invalid_action_resets = task.invalid_action_resets();
+  r.diverged_resets = task.diverged_resets();
+  return r;
+}
+
+/// The progress line of row `r`; `samples` is the iteration's env steps over all envs.
+void print_progress(const TrainLogRow& r, int max_it, int samples) {
+  std::string terms;
+  for (double t : r.term_means) terms += fmt::format(" {:+.2f}", t);
+  std::printf("it %5d/%d | return %7.2f | success %4.2f | level %5.2f | ep %5.1fs | terms%s | kl %.4f lr %.1e std "
+              "%.2f | %6.0f env-steps/s, update %.2fs (%.0f samples/s) | ETA %s\n",
+              r.iteration, max_it, r.mean_return, r.success_rate, r.mean_level, r.mean_episode_length_s, terms.c_str(),
+              r.kl, r.learning_rate, r.mean_std, r.env_steps_per_s, r.update_s, samples / std::max(r.update_s, 1e-9),
+              eta_text(r.eta_s).c_str());
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt) {
+  const auto [max_it, save_interval] = run_length(cfg, opt);
+  const fs::path out(opt.out_dir);
+  prepare_run_dir(out, opt);
+
+  const auto t_start = std::chrono::steady_clock::now();
+  const TaskSetup setup = make_task(cfg, opt);
+  TrainTask& task = *setup.task;
+  Ppo ppo(setup.pc, setup.spec, task.num_envs(), cfg.seed);
+  const std::vector<std::string> term_names = task.term_names();
+  const int it0 = start_run(ppo, task, out, opt, term_names);
   // The config as resolved (overlays and --set applied), so that the run directory alone reproduces the run.
-  if (!opt.resume) write_atomically(out / "config.yaml", "# resolved from " + cfg.source + "\n" + cfg.resolved_yaml + "\n");
+  if (!opt.resume)
+    write_atomically(out / "config.yaml", "# resolved from " + cfg.source + "\n" + cfg.resolved_yaml + "\n");
 
-  auto save = [&](int iteration) {
-    ppo.save((out / fmt::format("model_{}.pt", iteration)).string(), iteration);
-    ppo.save((out / kLatest).string(), iteration);
-    task->save_extra(out, ppo, iteration);
-  };
-
-  task->reset();
-  std::vector<float> actions(static_cast<std::size_t>(task->num_envs()) * spec.action_dim);
+  task.reset();
+  std::vector<float> actions(static_cast<std::size_t>(task.num_envs()) * setup.spec.action_dim);
   std::vector<TrainLogRow> rows;
-  const int steps = pc.num_steps_per_env;
+  const int steps = setup.pc.num_steps_per_env;
   double iter_time_sum = 0.0;
   if (!opt.quiet)
     std::printf("training %s (%s task) with %s: %d envs x %d steps per iteration, iterations %d..%d, %d env threads\n",
-                out.string().c_str(), opt.task.c_str(), opt.method.c_str(), task->num_envs(), steps, it0 + 1, max_it,
-                task->num_threads());
+                out.string().c_str(), opt.task.c_str(), opt.method.c_str(), task.num_envs(), steps, it0 + 1, max_it,
+                task.num_threads());
   int it = it0;
   while (it < max_it) {
     const auto t_iter = std::chrono::steady_clock::now();
-    std::vector<TaskEpisode> episodes;
-    for (int s = 0; s < steps; ++s) {
-      ppo.act(task->observations(), actions.data());
-      task->step(actions.data());
-      ppo.process_env_step(task->rewards(), task->dones(), task->time_outs());
-      for (TaskEpisode& e : task->drain()) episodes.push_back(std::move(e));
-    }
-    ppo.compute_returns(task->observations());
+    const std::vector<TaskEpisode> episodes = collect(ppo, task, steps, actions);
     const double collect_s = since(t_iter);
     const auto t_update = std::chrono::steady_clock::now();
     const PpoUpdateStats st = ppo.update();
+    const double update_s = since(t_update);
     ++it;
 
-    TrainLogRow r;
-    r.iteration = it;
+    TrainLogRow r = iteration_row(it, episodes, st, task, term_names.size());
     r.collect_s = collect_s;
-    r.update_s = since(t_update);
-    r.env_steps_per_s = static_cast<double>(task->num_envs()) * steps / collect_s;
-    r.episodes = static_cast<int>(episodes.size());
-    r.term_means.assign(term_names.size(), 0.0);
-    for (const TaskEpisode& e : episodes) {
-      r.mean_return += e.episode_return;
-      r.mean_episode_length_s += e.length_s;
-      r.success_rate += e.success;
-      for (std::size_t k = 0; k < term_names.size(); ++k) r.term_means[k] += e.term_sums[k];
-    }
-    if (!episodes.empty()) {
-      const double n = static_cast<double>(episodes.size());
-      r.mean_return /= n;
-      r.mean_episode_length_s /= n;
-      r.success_rate /= n;
-      for (double& t : r.term_means) t /= n;
-    }
-    r.mean_level = task->mean_level();
-    r.value_loss = st.value_loss;
-    r.surrogate_loss = st.surrogate_loss;
-    r.entropy = st.entropy;
-    r.kl = st.kl;
-    r.learning_rate = st.learning_rate;
-    r.mean_std = st.mean_std;
-    r.invalid_action_resets = task->invalid_action_resets();
-    r.diverged_resets = task->diverged_resets();
+    r.update_s = update_s;
+    r.env_steps_per_s = static_cast<double>(task.num_envs()) * steps / collect_s;
     iter_time_sum += since(t_iter);
     r.elapsed_s = since(t_start);
     r.eta_s = iter_time_sum / (it - it0) * (max_it - it);
     r.peak_rss_mib = peak_rss_mib();
-    log << csv_row(r);
-    log.flush();
+    append_to_file((out / kLog).string(), csv_row(r));
     rows.push_back(r);
-    if (!opt.quiet) {
-      std::string terms;
-      for (double t : r.term_means) terms += fmt::format(" {:+.2f}", t);
-      std::printf("it %5d/%d | return %7.2f | success %4.2f | level %5.2f | ep %5.1fs | terms%s | kl %.4f lr %.1e std "
-                  "%.2f | %6.0f env-steps/s, update %.2fs (%.0f samples/s) | ETA %s\n",
-                  it, max_it, r.mean_return, r.success_rate, r.mean_level, r.mean_episode_length_s, terms.c_str(), r.kl,
-                  r.learning_rate, r.mean_std, r.env_steps_per_s, r.update_s,
-                  task->num_envs() * steps / std::max(r.update_s, 1e-9), eta_text(r.eta_s).c_str());
-      std::fflush(stdout);
-    }
+    if (!opt.quiet) print_progress(r, max_it, task.num_envs() * steps);
     const bool stopping = opt.stop && opt.stop->load();
-    if (it % save_interval == 0 || it == max_it || stopping) save(it);
+    if (it % save_interval == 0 || it == max_it || stopping) save_checkpoint(ppo, task, out, it);
     if (stopping) {
       if (!opt.quiet) std::printf("stopped at iteration %d; checkpoint %s\n", it, (out / kLatest).string().c_str());
       break;

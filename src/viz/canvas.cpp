@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "core/error.h"
+#include "core/io.h"
 
 namespace tandem {
 namespace {
@@ -47,6 +48,12 @@ std::string tick_label(double value, double step) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, std::abs(value) < 0.5 * step * 1e-6 ? 0.0 : value);
   return buf;
+}
+
+/// A cairo write function appending to the std::string `closure`.
+cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
 }
 
 std::string lower_extension(const std::string& path) {
@@ -96,7 +103,7 @@ Canvas::Canvas(const std::string& path, const FigureLayout& layout) : path_(path
     surface_ = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, layout.width, layout.height);
   } else if (ext == ".svg") {
     svg_ = true;
-    surface_ = cairo_svg_surface_create(path.c_str(), layout.width, layout.height);
+    surface_ = cairo_svg_surface_create_for_stream(append_bytes, &svg_bytes_, layout.width, layout.height);
   } else {
     throw UserError("cannot write figure " + path + ": unsupported extension '" + ext +
                     "' (use .png or .svg)");
@@ -121,7 +128,7 @@ Canvas::~Canvas() {
 
 void Canvas::check(cairo_status_t status) const {
   if (status != CAIRO_STATUS_SUCCESS)
-    throw UserError("cannot write " + path_ + ": " + cairo_status_to_string(status));
+    throw UserError("cannot write '" + path_ + "': " + cairo_status_to_string(status));
 }
 
 void Canvas::set(const Rgb& c, double alpha) { cairo_set_source_rgba(cr_, c.r, c.g, c.b, alpha); }
@@ -397,13 +404,16 @@ void Canvas::legend(double u, double v, const std::vector<LegendEntry>& entries)
 void Canvas::finish() {
   clip_to_plot(false);
   check(cairo_status(cr_));
+  std::string bytes;
   if (svg_) {
     cairo_surface_finish(surface_);
     check(cairo_surface_status(surface_));
+    bytes.swap(svg_bytes_);
   } else {
     cairo_surface_flush(surface_);
-    check(cairo_surface_write_to_png(surface_, path_.c_str()));
+    check(cairo_surface_write_to_png_stream(surface_, append_bytes, &bytes));
   }
+  write_file_atomic(path_, bytes);
 }
 
 }  // namespace tandem

@@ -55,8 +55,8 @@ Vec2 legend_size(const std::vector<LegendEntry>& entries);
 /// A cairo surface for one figure. Construct, draw, then finish() to write the file.
 class Canvas {
  public:
-  /// Opens a PNG (.png) or SVG (.svg) surface for `path`; any other extension, or a file cairo cannot
-  /// create, is a UserError naming the path.
+  /// Opens a PNG (.png) or SVG (.svg) surface in memory for `path`; any other extension is a UserError naming the
+  /// path. Nothing is written before finish().
   Canvas(const std::string& path, const FigureLayout& layout);
   ~Canvas();
   Canvas(const Canvas&) = delete;
@@ -109,7 +109,8 @@ class Canvas {
   /// A framed legend whose top-left corner is at pixel (u, v).
   void legend(double u, double v, const std::vector<LegendEntry>& entries);
 
-  /// Writes the file; a cairo failure is a UserError "cannot write <path>: <cairo status>".
+  /// Writes the file with core/io.h's write_file_atomic; a cairo failure or a failed write is a UserError
+  /// "cannot write '<path>': <cairo status or strerror>".
   void finish();
 
  private:
@@ -119,6 +120,7 @@ class Canvas {
 
   std::string path_;
   bool svg_ = false;
+  std::string svg_bytes_;  ///< the SVG surface's output so far
   FigureLayout layout_;
   cairo_surface_t* surface_ = nullptr;
   cairo_t* cr_ = nullptr;

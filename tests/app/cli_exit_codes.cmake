@@ -66,7 +66,7 @@ if(bad_paper STREQUAL paper)
 endif()
 file(WRITE "${TMP}/bad_rwp.yaml" "${bad_paper}")
 run_tandem(bad_config 2 ARGS --config "${TMP}/bad_rwp.yaml" check
-           STDERR "R_wp" "bad_rwp.yaml:" "paths.R_wp must be > 0, got -1")
+           STDERR "R_wp" "bad_rwp.yaml:" "paths.R_wp must be in [0.01, 10], got -1")
 run_tandem(bad_config_world 2 ARGS --config "${TMP}/bad_rwp.yaml" world --export "${TMP}/never.xml" STDERR "R_wp")
 if(EXISTS "${TMP}/never.xml")
   message(SEND_ERROR "[bad_config_world] wrote ${TMP}/never.xml despite the bad config")
@@ -104,7 +104,7 @@ run_tandem(eval_box_on_start 2 ARGS eval --method scripted --scenario "${TMP}/bo
 # ---- config overlays and --set -----------------------------------------------------------------------------
 run_tandem(check_overlay 0 ARGS --config configs/ours.yaml check STDOUT "configs/ours.yaml: ok")
 run_tandem(set_unknown_key 2 ARGS --set rewards.w_99=1 check STDERR "unknown key 'rewards.w_99'")
-run_tandem(set_bad_value 2 ARGS --set rewards.alpha=-1 check STDERR "--set rewards.alpha" "rewards.alpha must be >= 0")
+run_tandem(set_bad_value 2 ARGS --set rewards.alpha=-1 check STDERR "--set rewards.alpha" "rewards.alpha must be in [0, 1000]")
 
 # ---- world export ------------------------------------------------------------------------------------------
 run_tandem(world_export 0 ARGS world --export "${TMP}/w.xml")

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
+#include "core/digest.h"
 #include "support/files.h"
 
 namespace tandem {
@@ -60,6 +62,65 @@ TEST_F(MlpFileTest, SaveLoadRoundTripsAndBadFilesAreUserErrors) {
   std::ifstream in(file("p.mlp"), std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_THROW(MlpPolicy::load(write("cut.mlp", bytes.substr(0, bytes.size() - 3))), UserError);
+}
+
+TEST_F(MlpFileTest, TheDigestCatchesOverwrittenTruncatedAndForeignBytes) {
+  const std::string path = file("p.mlp");
+  tiny().save(path);
+  const std::string bytes = testing::read_all(path);
+  ASSERT_GT(bytes.size(), kDigestTrailerSize);
+  const std::string payload = bytes.substr(0, bytes.size() - kDigestTrailerSize);
+  EXPECT_EQ(bytes, with_digest_trailer(payload)) << "the file is its payload and the payload's digest";
+
+  std::string flipped = bytes;
+  flipped[payload.size() / 2] ^= 0x40;  // inside a weight: still a well-formed policy, only the digest can tell
+  const std::string corrupted = write("flipped.mlp", flipped);
+  const std::string msg = testing::user_error([&] { MlpPolicy::load(corrupted); });
+  EXPECT_NE(msg.find("frozen policy '" + corrupted + "' is corrupted: payload digest " +
+                     to_hex(sha256(flipped.substr(0, payload.size()))) + " does not match the recorded " +
+                     to_hex(sha256(payload))),
+            std::string::npos)
+      << msg;
+  for (std::size_t cut : {std::size_t{1}, kDigestTrailerSize, bytes.size() / 2}) {
+    const std::string cut_path = write("cut.mlp", bytes.substr(0, bytes.size() - cut));
+    EXPECT_NE(testing::user_error([&] { MlpPolicy::load(cut_path); }).find("cut.mlp"), std::string::npos) << cut;
+  }
+  std::string foreign = bytes;
+  foreign[0] = 'X';
+  const std::string bad_magic = write("magic.mlp", foreign);
+  EXPECT_NE(testing::user_error([&] { MlpPolicy::load(bad_magic); }).find("bad magic"), std::string::npos);
+}
+
+TEST_F(MlpFileTest, AnUndigestedFileIsRefusedUntilReSaved) {
+  const std::string path = file("p.mlp");
+  tiny().save(path);
+  const std::string bytes = testing::read_all(path);
+  const std::string old = write("old.mlp", bytes.substr(0, bytes.size() - kDigestTrailerSize));
+  const std::string msg = testing::user_error([&] { MlpPolicy::load(old); });
+  EXPECT_NE(msg.find("'" + old + "' was written before payload digests: re-save it"), std::string::npos) << msg;
+  resave_mlp_policy(old, file("new.mlp"));
+  EXPECT_EQ(testing::read_all(file("new.mlp")), bytes) << "the payload byte for byte, and its digest";
+  EXPECT_EQ(MlpPolicy::load(file("new.mlp")).layout_id, "tiny");
+  resave_mlp_policy(file("new.mlp"), file("again.mlp"));
+  EXPECT_EQ(testing::read_all(file("again.mlp")), bytes) << "a digested file re-saves as itself";
+}
+
+TEST_F(MlpFileTest, AFailedSaveIsAUserErrorAndLeavesNoTemporary) {
+  const std::string missing = file("no_such_dir/p.mlp");
+  const std::string msg = testing::user_error([&] { tiny().save(missing); });
+  EXPECT_NE(msg.find("cannot write '" + missing + "': No such file or directory"), std::string::npos) << msg;
+  EXPECT_FALSE(std::filesystem::exists(missing + ".tmp"));
+  EXPECT_NE(testing::user_error([&] { tiny().save("/dev/full"); }).find("cannot write '/dev/full': No space left"),
+            std::string::npos);
+}
+
+TEST(MlpPolicy, TheShippedLocomotionPolicyCarriesADigest) {
+  const std::string path = std::string(TANDEM_SOURCE_DIR) + "/models/locomotion.mlp";
+  const std::string bytes = testing::read_all(path);
+  ASSERT_TRUE(verified_payload(bytes, path).has_value());
+  const MlpPolicy p = MlpPolicy::load(path);
+  EXPECT_GT(p.obs_dim(), 0);
+  EXPECT_GT(p.action_dim(), 0);
 }
 
 }  // namespace

@@ -39,67 +39,79 @@ std::string error_of(const std::string& text, const std::function<void(const Yam
   return "";
 }
 
+/// Wide enough for any value these tests read; the project's readers give each key its physical range.
+const Bound kAny = Bound::closed(-1e300, 1e300);
+
 // ---- Bound ------------------------------------------------------------------------------------------------
 
 TEST(Bound, DescribeWording) {
-  EXPECT_EQ(Bound::positive().describe(), "must be > 0");
-  EXPECT_EQ(Bound::non_negative().describe(), "must be >= 0");
-  EXPECT_EQ(Bound::at_least(2).describe(), "must be >= 2");
   EXPECT_EQ(Bound::closed(0.0, 1.0).describe(), "must be in [0, 1]");
   EXPECT_EQ(Bound::closed(0.01, 0.6).describe(), "must be in [0.01, 0.6]");
-  EXPECT_EQ((Bound{0.0, 0.05, true, false}).describe(), "must be in (0, 0.05]");
+  EXPECT_EQ(Bound::left_open(0.0, 0.05).describe(), "must be in (0, 0.05]");
   EXPECT_EQ((Bound{-1.0, 1.0, false, true}).describe(), "must be in [-1, 1)");
-  EXPECT_EQ((Bound{std::nullopt, 3.0, false, true}).describe(), "must be < 3");
-  EXPECT_EQ((Bound{std::nullopt, 3.0, false, false}).describe(), "must be <= 3");
-  EXPECT_EQ(Bound::any().describe(), "must be a finite number");
 }
 
 TEST(Bound, Admits) {
-  EXPECT_FALSE(Bound::positive().admits(0.0));
-  EXPECT_TRUE(Bound::positive().admits(1e-12));
-  EXPECT_TRUE(Bound::non_negative().admits(0.0));
-  EXPECT_FALSE(Bound::non_negative().admits(-1e-12));
+  EXPECT_FALSE(Bound::left_open(0.0, 1.0).admits(0.0));
+  EXPECT_TRUE(Bound::left_open(0.0, 1.0).admits(1e-12));
   EXPECT_TRUE(Bound::closed(0.0, 1.0).admits(0.0));
   EXPECT_TRUE(Bound::closed(0.0, 1.0).admits(1.0));
   EXPECT_FALSE(Bound::closed(0.0, 1.0).admits(1.0000001));
+  EXPECT_FALSE(Bound::closed(0.0, 1.0).admits(-1e-12));
   EXPECT_FALSE((Bound{0.0, 1.0, true, true}).admits(1.0));
   EXPECT_FALSE((Bound{0.0, 1.0, true, true}).admits(0.0));
   EXPECT_TRUE((Bound{0.0, 1.0, true, true}).admits(0.5));
-  EXPECT_TRUE(Bound::any().admits(-1e300));
-  EXPECT_FALSE(Bound::any().admits(std::numeric_limits<double>::quiet_NaN()));
-  EXPECT_FALSE(Bound::any().admits(std::numeric_limits<double>::infinity()));
-  EXPECT_FALSE(Bound::any().admits(-std::numeric_limits<double>::infinity()));
+  EXPECT_TRUE(kAny.admits(-1e300));
+  EXPECT_FALSE(kAny.admits(std::numeric_limits<double>::quiet_NaN()));
+  EXPECT_FALSE(kAny.admits(std::numeric_limits<double>::infinity()));
+  EXPECT_FALSE(kAny.admits(-std::numeric_limits<double>::infinity()));
+}
+
+TEST(BoundDeathTest, ReadingWithoutAFiniteRangeIsABug) {
+  const YamlMap m = YamlMap::from_string("a: 1\n", "t.yaml");
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_DEATH(m.number("a", Bound::closed(0.0, inf)), "a is read without a finite physical range");
+  EXPECT_DEATH(m.number("a", Bound::closed(2.0, 1.0)), "a is read without a finite physical range");
+}
+
+TEST(YamlMap, ListLengthsAreBounded) {
+  expect_error("w: [[1, 2], [3, 4], [5, 6]]\n", [](const YamlMap& m) { m.number_rows("w", 2, 2, kAny); },
+               {"t.yaml:1:", "w must have at most 2 rows, got 3"});
+  expect_error("o: [{a: 1}, {a: 2}]\n", [](const YamlMap& m) { m.maps("o", 1); },
+               {"t.yaml:1:", "o must have at most 1 entries, got 2"});
+  expect_error("w: [[1, 2], [3, 400]]\n", [](const YamlMap& m) { m.number_rows("w", 2, 10, Bound::closed(0.0, 100.0)); },
+               {"w[1][1] must be in [0, 100], got 400"});
 }
 
 // ---- reading valid values ---------------------------------------------------------------------------------
 
 TEST(YamlMap, Numbers) {
   const YamlMap m = YamlMap::from_string("a: 2.5\nb: -3\nc: 1e-3\nd: 0\n", "t.yaml");
-  EXPECT_DOUBLE_EQ(m.number("a"), 2.5);
-  EXPECT_DOUBLE_EQ(m.number("b"), -3.0);
-  EXPECT_DOUBLE_EQ(m.number("c", Bound::positive()), 1e-3);
-  EXPECT_DOUBLE_EQ(m.number("d", Bound::non_negative()), 0.0);
+  EXPECT_DOUBLE_EQ(m.number("a", kAny), 2.5);
+  EXPECT_DOUBLE_EQ(m.number("b", kAny), -3.0);
+  EXPECT_DOUBLE_EQ(m.number("c", Bound::left_open(0.0, 1e300)), 1e-3);
+  EXPECT_DOUBLE_EQ(m.number("d", Bound::closed(0.0, 1e300)), 0.0);
   EXPECT_NO_THROW(m.finish());
 }
 
 TEST(YamlMap, Integers) {
   const YamlMap m = YamlMap::from_string("n: 50\nneg: -7\nbig: 2147483647\nsmall: -2147483648\n", "t.yaml");
-  EXPECT_EQ(m.integer("n", Bound::at_least(1)), 50);
-  EXPECT_EQ(m.integer("neg"), -7);
-  EXPECT_EQ(m.integer("big"), std::numeric_limits<int>::max());
-  EXPECT_EQ(m.integer("small"), std::numeric_limits<int>::min());
+  EXPECT_EQ(m.integer("n", Bound::closed(1, 1e300)), 50);
+  EXPECT_EQ(m.integer("neg", kAny), -7);
+  EXPECT_EQ(m.integer("big", kAny), std::numeric_limits<int>::max());
+  EXPECT_EQ(m.integer("small", kAny), std::numeric_limits<int>::min());
   EXPECT_NO_THROW(m.finish());
 }
 
 TEST(YamlMap, IntegerRejectsFractionsAndOverflow) {
-  expect_error("a: 1\nn: 2.5\n", [](const YamlMap& m) { m.integer("n"); },
+  expect_error("a: 1\nn: 2.5\n", [](const YamlMap& m) { m.integer("n", kAny); },
                {"t.yaml:2:", "n must be an integer", "'2.5'"});
-  expect_error("n: abc\n", [](const YamlMap& m) { m.integer("n"); }, {"t.yaml:1:", "n must be an integer", "'abc'"});
-  expect_error("n: [1]\n", [](const YamlMap& m) { m.integer("n"); }, {"t.yaml:1:", "n must be an integer", "a list"});
-  expect_error("n: 0\n", [](const YamlMap& m) { m.integer("n", Bound::at_least(1)); },
-               {"t.yaml:1:", "n must be >= 1, got 0"});
+  expect_error("n: abc\n", [](const YamlMap& m) { m.integer("n", kAny); }, {"t.yaml:1:", "n must be an integer", "'abc'"});
+  expect_error("n: [1]\n", [](const YamlMap& m) { m.integer("n", kAny); }, {"t.yaml:1:", "n must be an integer", "a list"});
+  expect_error("n: 0\n", [](const YamlMap& m) { m.integer("n", Bound::closed(1, 1e300)); },
+               {"t.yaml:1:", "n must be in [1, 1e+300], got 0"});
   // Out of int range: the message must say so, not pretend the value is not finite.
-  const std::string msg = error_of("n: 99999999999\n", [](const YamlMap& m) { m.integer("n"); });
+  const std::string msg = error_of("n: 99999999999\n", [](const YamlMap& m) { m.integer("n", kAny); });
   EXPECT_NE(msg.find("t.yaml:1: n must be an integer in ["), std::string::npos) << msg;
   EXPECT_NE(msg.find("99999999999"), std::string::npos) << msg;
   EXPECT_EQ(msg.find("finite"), std::string::npos) << msg;
@@ -132,40 +144,40 @@ TEST(YamlMap, TextWithChoices) {
 
 TEST(YamlMap, NumbersWithFixedSize) {
   const YamlMap m = YamlMap::from_string("hw: [4.0, 6.0]\nany: [1, 2, 3]\nnone: []\n", "t.yaml");
-  EXPECT_EQ(m.numbers("hw", 2, Bound::positive()), (std::vector<double>{4.0, 6.0}));
-  EXPECT_EQ(m.numbers("any"), (std::vector<double>{1.0, 2.0, 3.0}));
-  EXPECT_TRUE(m.numbers("none").empty());
+  EXPECT_EQ(m.numbers("hw", 2, Bound::left_open(0.0, 1e300)), (std::vector<double>{4.0, 6.0}));
+  EXPECT_EQ(m.numbers("any", 0, kAny), (std::vector<double>{1.0, 2.0, 3.0}));
+  EXPECT_TRUE(m.numbers("none", 0, kAny).empty());
   EXPECT_NO_THROW(m.finish());
 
-  expect_error("a: 1\nhw: [1, 2, 3]\n", [](const YamlMap& m) { m.numbers("hw", 2); },
+  expect_error("a: 1\nhw: [1, 2, 3]\n", [](const YamlMap& m) { m.numbers("hw", 2, kAny); },
                {"t.yaml:2:", "hw must have 2 numbers, got 3"});
-  expect_error("hw: 4\n", [](const YamlMap& m) { m.numbers("hw", 2); },
+  expect_error("hw: 4\n", [](const YamlMap& m) { m.numbers("hw", 2, kAny); },
                {"t.yaml:1:", "hw must be a list of numbers", "'4'"});
-  expect_error("hw: [1, -2]\n", [](const YamlMap& m) { m.numbers("hw", 2, Bound::positive()); },
-               {"t.yaml:1:", "hw", "must be > 0, got -2"});
+  expect_error("hw: [1, -2]\n", [](const YamlMap& m) { m.numbers("hw", 2, Bound::left_open(0.0, 1e300)); },
+               {"t.yaml:1:", "hw", "must be in (0, 1e+300], got -2"});
   // A bad element of a block list is located at its own line.
-  expect_error("hw:\n  - 1\n  - abc\n", [](const YamlMap& m) { m.numbers("hw"); },
+  expect_error("hw:\n  - 1\n  - abc\n", [](const YamlMap& m) { m.numbers("hw", 0, kAny); },
                {"t.yaml:3:", "hw[1]", "must be a number", "'abc'"});
 }
 
 TEST(YamlMap, NumberRows) {
   const YamlMap m = YamlMap::from_string("wp: [[3.0, 0.0], [6.89, 3.89]]\nblock:\n  - [1, 2]\n  - [3, 4]\n", "t.yaml");
-  const auto wp = m.number_rows("wp", 2);
+  const auto wp = m.number_rows("wp", 2, 1000, kAny);
   ASSERT_EQ(wp.size(), 2u);
   EXPECT_EQ(wp[0], (std::vector<double>{3.0, 0.0}));
   EXPECT_EQ(wp[1], (std::vector<double>{6.89, 3.89}));
-  const auto block = m.number_rows("block", 2);
+  const auto block = m.number_rows("block", 2, 1000, kAny);
   ASSERT_EQ(block.size(), 2u);
   EXPECT_EQ(block[1], (std::vector<double>{3.0, 4.0}));
   EXPECT_NO_THROW(m.finish());
 
-  expect_error("a: 1\nwp:\n  - [1, 2]\n  - [1, 2, 3]\n", [](const YamlMap& m) { m.number_rows("wp", 2); },
+  expect_error("a: 1\nwp:\n  - [1, 2]\n  - [1, 2, 3]\n", [](const YamlMap& m) { m.number_rows("wp", 2, 1000, kAny); },
                {"t.yaml:4:", "wp[1] must be a list of 2 numbers"});
-  expect_error("wp: [[1, 2], 5]\n", [](const YamlMap& m) { m.number_rows("wp", 2); },
+  expect_error("wp: [[1, 2], 5]\n", [](const YamlMap& m) { m.number_rows("wp", 2, 1000, kAny); },
                {"t.yaml:1:", "wp[1] must be a list of 2 numbers", "'5'"});
-  expect_error("wp: 5\n", [](const YamlMap& m) { m.number_rows("wp", 2); },
+  expect_error("wp: 5\n", [](const YamlMap& m) { m.number_rows("wp", 2, 1000, kAny); },
                {"t.yaml:1:", "wp must be a list of [2-number] rows"});
-  expect_error("wp:\n  - [1, 2]\n  - [3, abc]\n", [](const YamlMap& m) { m.number_rows("wp", 2); },
+  expect_error("wp:\n  - [1, 2]\n  - [3, abc]\n", [](const YamlMap& m) { m.number_rows("wp", 2, 1000, kAny); },
                {"t.yaml:3:", "wp[1][1]", "must be a number", "'abc'"});
 }
 
@@ -177,9 +189,9 @@ TEST(YamlMap, NestedMaps) {
       "    k: 3\n";
   const YamlMap root = YamlMap::from_string(text, "t.yaml");
   const YamlMap r = root.map("rewards");
-  EXPECT_DOUBLE_EQ(r.number("w_1"), 0.5);
+  EXPECT_DOUBLE_EQ(r.number("w_1", kAny), 0.5);
   const YamlMap inner = r.map("inner");
-  EXPECT_EQ(inner.integer("k"), 3);
+  EXPECT_EQ(inner.integer("k", kAny), 3);
   EXPECT_EQ(inner.file(), "t.yaml");
   EXPECT_NO_THROW(inner.finish());
   EXPECT_NO_THROW(r.finish());
@@ -189,10 +201,10 @@ TEST(YamlMap, NestedMaps) {
 
   expect_error("rewards: 3\n", [](const YamlMap& m) { m.map("rewards"); },
                {"t.yaml:1:", "rewards must be a mapping of keys", "'3'"});
-  expect_error("a: 1\nrewards:\n  w_1: abc\n", [](const YamlMap& m) { m.map("rewards").number("w_1"); },
+  expect_error("a: 1\nrewards:\n  w_1: abc\n", [](const YamlMap& m) { m.map("rewards").number("w_1", kAny); },
                {"t.yaml:3:", "rewards.w_1 must be a number", "'abc'"});
   expect_error("a: 1\nrewards:\n  w_1: 1\n  inner:\n    k: 2.5\n",
-               [](const YamlMap& m) { m.map("rewards").map("inner").integer("k"); },
+               [](const YamlMap& m) { m.map("rewards").map("inner").integer("k", kAny); },
                {"t.yaml:5:", "rewards.inner.k must be an integer", "'2.5'"});
 }
 
@@ -204,29 +216,29 @@ TEST(YamlMap, MapsList) {
       "  - x: 2\n"
       "    size_x: -1\n";
   const YamlMap m = YamlMap::from_string(text, "t.yaml");
-  const std::vector<YamlMap> obs = m.maps("obstacles");
+  const std::vector<YamlMap> obs = m.maps("obstacles", 1000);
   ASSERT_EQ(obs.size(), 2u);
-  EXPECT_DOUBLE_EQ(obs[0].number("x"), 1.0);
-  EXPECT_DOUBLE_EQ(obs[0].number("size_x", Bound::positive()), 1.5);
-  EXPECT_DOUBLE_EQ(obs[1].number("x"), 2.0);
+  EXPECT_DOUBLE_EQ(obs[0].number("x", kAny), 1.0);
+  EXPECT_DOUBLE_EQ(obs[0].number("size_x", Bound::left_open(0.0, 1e300)), 1.5);
+  EXPECT_DOUBLE_EQ(obs[1].number("x", kAny), 2.0);
   try {
-    obs[1].number("size_x", Bound::positive());
+    obs[1].number("size_x", Bound::left_open(0.0, 1e300));
     ADD_FAILURE() << "no UserError";
   } catch (const UserError& e) {
-    EXPECT_NE(std::string(e.what()).find("t.yaml:5: obstacles[1].size_x must be > 0, got -1"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("t.yaml:5: obstacles[1].size_x must be in (0, 1e+300], got -1"), std::string::npos)
         << e.what();
   }
   // An empty (null) list is no list entries; a non-mapping entry is an error at its line.
-  EXPECT_TRUE(YamlMap::from_string("obstacles:\n", "t.yaml").maps("obstacles").empty());
-  EXPECT_TRUE(YamlMap::from_string("obstacles: []\n", "t.yaml").maps("obstacles").empty());
-  expect_error("obstacles:\n  - {x: 1}\n  - 7\n", [](const YamlMap& m) { m.maps("obstacles"); },
+  EXPECT_TRUE(YamlMap::from_string("obstacles:\n", "t.yaml").maps("obstacles", 1000).empty());
+  EXPECT_TRUE(YamlMap::from_string("obstacles: []\n", "t.yaml").maps("obstacles", 1000).empty());
+  expect_error("obstacles:\n  - {x: 1}\n  - 7\n", [](const YamlMap& m) { m.maps("obstacles", 1000); },
                {"t.yaml:3:", "obstacles[1] must be a mapping", "'7'"});
-  expect_error("obstacles: 7\n", [](const YamlMap& m) { m.maps("obstacles"); },
+  expect_error("obstacles: 7\n", [](const YamlMap& m) { m.maps("obstacles", 1000); },
                {"t.yaml:1:", "obstacles must be a list of mappings"});
   expect_error("a: 1\nobstacles:\n  - {x: 1}\n  - x: 2\n    colour: red\n",
                [](const YamlMap& m) {
-                 for (const YamlMap& o : m.maps("obstacles")) {
-                   o.number("x");
+                 for (const YamlMap& o : m.maps("obstacles", 1000)) {
+                   o.number("x", kAny);
                    o.finish();
                  }
                },
@@ -237,19 +249,19 @@ TEST(YamlMap, OptionalKeysWithFallbacks) {
   const YamlMap m = YamlMap::from_string("a: 3\nflag: false\nmode: force\nk: 4\n", "t.yaml");
   EXPECT_TRUE(m.has("a"));
   EXPECT_FALSE(m.has("zz"));
-  EXPECT_DOUBLE_EQ(m.number_or("a", 1.0), 3.0);
-  EXPECT_DOUBLE_EQ(m.number_or("b", 1.5), 1.5);
-  EXPECT_EQ(m.integer_or("k", 9), 4);
-  EXPECT_EQ(m.integer_or("j", 9), 9);
+  EXPECT_DOUBLE_EQ(m.number_or("a", 1.0, kAny), 3.0);
+  EXPECT_DOUBLE_EQ(m.number_or("b", 1.5, kAny), 1.5);
+  EXPECT_EQ(m.integer_or("k", 9, kAny), 4);
+  EXPECT_EQ(m.integer_or("j", 9, kAny), 9);
   EXPECT_FALSE(m.boolean_or("flag", true));
   EXPECT_TRUE(m.boolean_or("other", true));
   EXPECT_EQ(m.text_or("mode", "count", {"count", "force"}), "force");
   EXPECT_EQ(m.text_or("mode2", "count", {"count", "force"}), "count");
   EXPECT_NO_THROW(m.finish());
   // A present optional key is still checked.
-  expect_error("a: -1\n", [](const YamlMap& m) { m.number_or("a", 1.0, Bound::positive()); },
-               {"t.yaml:1:", "a must be > 0, got -1"});
-  expect_error("k: 2.5\n", [](const YamlMap& m) { m.integer_or("k", 1); }, {"t.yaml:1:", "k must be an integer"});
+  expect_error("a: -1\n", [](const YamlMap& m) { m.number_or("a", 1.0, Bound::left_open(0.0, 1e300)); },
+               {"t.yaml:1:", "a must be in (0, 1e+300], got -1"});
+  expect_error("k: 2.5\n", [](const YamlMap& m) { m.integer_or("k", 1, kAny); }, {"t.yaml:1:", "k must be an integer"});
   expect_error("mode: x\n", [](const YamlMap& m) { m.text_or("mode", "count", {"count"}); },
                {"t.yaml:1:", "mode must be one of [count]"});
 }
@@ -259,15 +271,15 @@ TEST(YamlMap, OptionalKeysWithFallbacks) {
 TEST(YamlMapErrors, UnknownKeyNamesKeyAndLine) {
   expect_error("a: 1\nb: 2\ncolour: red\n",
                [](const YamlMap& m) {
-                 m.number("a");
-                 m.number("b");
+                 m.number("a", kAny);
+                 m.number("b", kAny);
                  m.finish();
                },
                {"t.yaml:3:", "unknown key 'colour'"});
   expect_error("rewards:\n  w_1: 1\n  w_99: 2\n",
                [](const YamlMap& m) {
                  const YamlMap r = m.map("rewards");
-                 r.number("w_1");
+                 r.number("w_1", kAny);
                  r.finish();
                },
                {"t.yaml:3:", "unknown key 'rewards.w_99'"});
@@ -276,16 +288,16 @@ TEST(YamlMapErrors, UnknownKeyNamesKeyAndLine) {
 TEST(YamlMapErrors, DuplicateKey) {
   expect_error("a: 1\nb: 2\na: 3\n",
                [](const YamlMap& m) {
-                 m.number("a");
-                 m.number("b");
+                 m.number("a", kAny);
+                 m.number("b", kAny);
                  m.finish();
                },
                {"t.yaml:3:", "duplicate key 'a'"});
   expect_error("paths:\n  R_wp: 0.5\n  n_p: 3\n  R_wp: 0.7\n",
                [](const YamlMap& m) {
                  const YamlMap p = m.map("paths");
-                 p.number("R_wp");
-                 p.integer("n_p");
+                 p.number("R_wp", kAny);
+                 p.integer("n_p", kAny);
                  p.finish();
                },
                {"t.yaml:4:", "duplicate key 'paths.R_wp'"});
@@ -303,50 +315,50 @@ TEST(YamlMapErrors, TopLevelMustBeAMapping) {
 }
 
 TEST(YamlMapErrors, MissingRequiredKey) {
-  expect_error("a: 1\n", [](const YamlMap& m) { m.number("b"); }, {"t.yaml:1:", "b is required but missing"});
+  expect_error("a: 1\n", [](const YamlMap& m) { m.number("b", kAny); }, {"t.yaml:1:", "b is required but missing"});
   // Inside a map, the error is located at the map (its first key).
-  expect_error("a: 1\nrewards:\n  w_1: 1\n  w_2: 2\n", [](const YamlMap& m) { m.map("rewards").number("w_3"); },
+  expect_error("a: 1\nrewards:\n  w_1: 1\n  w_2: 2\n", [](const YamlMap& m) { m.map("rewards").number("w_3", kAny); },
                {"t.yaml:3:", "rewards.w_3 is required but missing"});
-  expect_error("a: 1\n", [](const YamlMap& m) { m.integer("n"); }, {"t.yaml:1:", "n is required but missing"});
+  expect_error("a: 1\n", [](const YamlMap& m) { m.integer("n", kAny); }, {"t.yaml:1:", "n is required but missing"});
   expect_error("a: 1\n", [](const YamlMap& m) { m.boolean("f"); }, {"t.yaml:1:", "f is required but missing"});
   expect_error("a: 1\n", [](const YamlMap& m) { m.text("s"); }, {"t.yaml:1:", "s is required but missing"});
-  expect_error("a: 1\n", [](const YamlMap& m) { m.numbers("v"); }, {"t.yaml:1:", "v is required but missing"});
-  expect_error("a: 1\n", [](const YamlMap& m) { m.number_rows("v", 2); }, {"t.yaml:1:", "v is required but missing"});
+  expect_error("a: 1\n", [](const YamlMap& m) { m.numbers("v", 0, kAny); }, {"t.yaml:1:", "v is required but missing"});
+  expect_error("a: 1\n", [](const YamlMap& m) { m.number_rows("v", 2, 1000, kAny); }, {"t.yaml:1:", "v is required but missing"});
   expect_error("a: 1\n", [](const YamlMap& m) { m.map("m"); }, {"t.yaml:1:", "m is required but missing"});
-  expect_error("a: 1\n", [](const YamlMap& m) { m.maps("m"); }, {"t.yaml:1:", "m is required but missing"});
+  expect_error("a: 1\n", [](const YamlMap& m) { m.maps("m", 1000); }, {"t.yaml:1:", "m is required but missing"});
 }
 
 TEST(YamlMapErrors, EmptyValueIsLocatedAtItsKey) {
   // An empty value's node is marked at the next token; the error must still name the key's line.
-  expect_error("a: 1\nb:\nc: 3\n", [](const YamlMap& m) { m.number("b"); },
+  expect_error("a: 1\nb:\nc: 3\n", [](const YamlMap& m) { m.number("b", kAny); },
                {"t.yaml:2:", "b must be a number, got nothing"});
-  expect_error("a: 1\nb:\n", [](const YamlMap& m) { m.number("b"); }, {"t.yaml:2:", "b must be a number"});
-  expect_error("a: 1\nrewards:\n  w_1:\n  w_2: 3\n", [](const YamlMap& m) { m.map("rewards").number("w_1"); },
+  expect_error("a: 1\nb:\n", [](const YamlMap& m) { m.number("b", kAny); }, {"t.yaml:2:", "b must be a number"});
+  expect_error("a: 1\nrewards:\n  w_1:\n  w_2: 3\n", [](const YamlMap& m) { m.map("rewards").number("w_1", kAny); },
                {"t.yaml:3:", "rewards.w_1 must be a number, got nothing"});
   // A block value starts on the line after its key: the error names the key's line.
-  expect_error("a: 1\nn:\n  x: 1\n", [](const YamlMap& m) { m.number("n"); },
+  expect_error("a: 1\nn:\n  x: 1\n", [](const YamlMap& m) { m.number("n", kAny); },
                {"t.yaml:2:", "n must be a number, got a mapping"});
 }
 
 TEST(YamlMapErrors, NonFiniteRejected) {
   for (const std::string v : {".nan", ".NaN", ".inf", "-.inf", ".Inf"}) {
-    expect_error("a: 1\nx: " + v + "\n", [](const YamlMap& m) { m.number("x"); },
-                 {"t.yaml:2:", "x must be a finite number, got " + v});
-    expect_error("a: 1\nx: " + v + "\n", [](const YamlMap& m) { m.number("x", Bound::positive()); },
-                 {"t.yaml:2:", "x must be > 0, got " + v});
+    expect_error("a: 1\nx: " + v + "\n", [](const YamlMap& m) { m.number("x", kAny); },
+                 {"t.yaml:2:", "x must be a finite number in [-1e+300, 1e+300], got " + v});
+    expect_error("a: 1\nx: " + v + "\n", [](const YamlMap& m) { m.number("x", Bound::left_open(0.0, 1e300)); },
+                 {"t.yaml:2:", "x must be a finite number in (0, 1e+300], got " + v});
   }
-  expect_error("hw: [1, .nan]\n", [](const YamlMap& m) { m.numbers("hw"); }, {"t.yaml:1:", "hw", "finite"});
-  expect_error("wp: [[1, .inf]]\n", [](const YamlMap& m) { m.number_rows("wp", 2); }, {"t.yaml:1:", "wp", "finite"});
+  expect_error("hw: [1, .nan]\n", [](const YamlMap& m) { m.numbers("hw", 0, kAny); }, {"t.yaml:1:", "hw", "finite"});
+  expect_error("wp: [[1, .inf]]\n", [](const YamlMap& m) { m.number_rows("wp", 2, 1000, kAny); }, {"t.yaml:1:", "wp", "finite"});
 }
 
 TEST(YamlMapErrors, WrongType) {
-  expect_error("a: 1\nrewards:\n  w_1: abc\n", [](const YamlMap& m) { m.map("rewards").number("w_1"); },
+  expect_error("a: 1\nrewards:\n  w_1: abc\n", [](const YamlMap& m) { m.map("rewards").number("w_1", kAny); },
                {"t.yaml:3:", "rewards.w_1 must be a number, got 'abc'"});
-  expect_error("x: [1, 2]\n", [](const YamlMap& m) { m.number("x"); }, {"t.yaml:1:", "x must be a number, got a list"});
-  expect_error("x: {a: 1}\n", [](const YamlMap& m) { m.number("x"); },
+  expect_error("x: [1, 2]\n", [](const YamlMap& m) { m.number("x", kAny); }, {"t.yaml:1:", "x must be a number, got a list"});
+  expect_error("x: {a: 1}\n", [](const YamlMap& m) { m.number("x", kAny); },
                {"t.yaml:1:", "x must be a number, got a mapping"});
-  expect_error("x: true\n", [](const YamlMap& m) { m.number("x"); }, {"t.yaml:1:", "x must be a number", "'true'"});
-  expect_error("x: 1.5m\n", [](const YamlMap& m) { m.number("x"); }, {"t.yaml:1:", "x must be a number", "'1.5m'"});
+  expect_error("x: true\n", [](const YamlMap& m) { m.number("x", kAny); }, {"t.yaml:1:", "x must be a number", "'true'"});
+  expect_error("x: 1.5m\n", [](const YamlMap& m) { m.number("x", kAny); }, {"t.yaml:1:", "x must be a number", "'1.5m'"});
 }
 
 TEST(YamlMapErrors, FullPathInListOfMaps) {
@@ -358,12 +370,12 @@ TEST(YamlMapErrors, FullPathInListOfMaps) {
       "    size_x: abc\n";
   expect_error(text,
                [](const YamlMap& m) {
-                 for (const YamlMap& o : m.maps("obstacles")) o.number("size_x", Bound::positive());
+                 for (const YamlMap& o : m.maps("obstacles", 1000)) o.number("size_x", Bound::left_open(0.0, 1e300));
                },
                {"t.yaml:5:", "obstacles[1].size_x must be a number", "'abc'"});
   expect_error("obstacles:\n  - {x: 1}\n  - {y: 2}\n",
                [](const YamlMap& m) {
-                 for (const YamlMap& o : m.maps("obstacles")) o.number("x");
+                 for (const YamlMap& o : m.maps("obstacles", 1000)) o.number("x", kAny);
                },
                {"t.yaml:3:", "obstacles[1].x is required but missing"});
 }
@@ -392,10 +404,10 @@ TEST(YamlMapErrors, LoadFile) {
   const YamlMap m = YamlMap::load_file(p.string());
   EXPECT_EQ(m.file(), p.string());
   try {
-    m.number("b", Bound::positive());
+    m.number("b", Bound::left_open(0.0, 1e300));
     ADD_FAILURE() << "no UserError";
   } catch (const UserError& e) {
-    EXPECT_NE(std::string(e.what()).find(p.string() + ":2: b must be > 0, got -2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(p.string() + ":2: b must be in (0, 1e+300], got -2"), std::string::npos) << e.what();
   }
   std::filesystem::remove(p);
 }

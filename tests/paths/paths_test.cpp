@@ -9,7 +9,8 @@
 #include <limits>
 #include <set>
 
-#include "core/config.h"
+#include "config/config.h"
+#include "support/test_config.h"
 
 namespace tandem {
 namespace {
@@ -25,7 +26,7 @@ double nearest_box_distance(const std::vector<Box>& boxes, const Vec2& p) {
 }
 
 TerrainConfig small_terrain() {
-  TerrainConfig c;
+  TerrainConfig c = testing::paper_config().terrain;
   c.N_C = 6;
   c.rows = 2;
   c.sub_terrain_size = 10.0;
@@ -33,7 +34,7 @@ TerrainConfig small_terrain() {
 }
 
 PathConfig small_paths() {
-  PathConfig c;
+  PathConfig c = testing::paper_config().paths;
   c.n_p = 400;  // 60 m x 20 m of sub-terrains: ~6 neighbours per point within connect_radius
   c.N_P = 200;
   return c;

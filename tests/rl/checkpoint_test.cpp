@@ -1,13 +1,20 @@
 // Ppo::save and Ppo::load, i.e. rl/checkpoint.cpp: round trips, refusals, and the shipped models.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
+#include <string_view>
 
 #include <torch/torch.h>
 
+#include "core/digest.h"
 #include "core/error.h"
+#include "core/io.h"
+#include "rl/checkpoint.h"
 #include "rl/ppo.h"
 #include "support/ppo_helpers.h"
 
@@ -134,6 +141,124 @@ TEST(PpoAgents, CheckpointRoundTripAndStructureChecks) {
   for (const auto& p : {path, central_path}) std::filesystem::remove(p);
 }
 
+/// A small saved policy and its file's bytes.
+struct Saved {
+  std::string path, bytes;
+};
+Saved save_small(const std::string& name) {
+  Ppo a(small_config(), make_spec(5, 2), 2, 1);
+  std::mt19937 rng(4);
+  run_iteration(a, rng, zero_reward);
+  Saved s{temp_file(name), ""};
+  a.save(s.path, 4);
+  s.bytes = read_file(s.path);
+  return s;
+}
+
+/// Writes `bytes` to the temp file `name` and returns its path.
+std::string write_temp(const std::string& name, const std::string& bytes) {
+  const std::string path = temp_file(name);
+  write_file_atomic(path, bytes);
+  return path;
+}
+
+TEST(Checkpoint, TheFileIsTheArchiveAndItsDigest) {
+  const Saved s = save_small("digest.pt");
+  ASSERT_GT(s.bytes.size(), 4000u + kDigestTrailerSize);
+  const std::string archive = s.bytes.substr(0, s.bytes.size() - kDigestTrailerSize);
+  EXPECT_EQ(s.bytes, with_digest_trailer(archive));
+  EXPECT_EQ(archive.substr(0, 4), std::string("PK\x03\x04", 4)) << "a libtorch (zip) archive";
+  Ppo b(small_config(), make_spec(5, 2), 2, 2);
+  EXPECT_EQ(b.load(s.path), 4);
+  std::filesystem::remove(s.path);
+}
+
+TEST(Checkpoint, OverwrittenTruncatedOrForeignBytesAreUserErrors) {
+  const Saved s = save_small("corrupt_src.pt");
+  const std::size_t archive_size = s.bytes.size() - kDigestTrailerSize;
+  Ppo b(small_config(), make_spec(5, 2), 2, 2);
+  std::vector<float> before(4), after(4);
+  const std::vector<float> obs(10, 0.5f);
+  b.act_deterministic(obs.data(), before.data(), 2);
+
+  std::string overwritten = s.bytes;
+  std::mt19937 rng(2);
+  for (std::size_t i = 0; i < 4000; ++i) overwritten[archive_size / 2 - 2000 + i] = static_cast<char>(rng() & 0xff);
+  const std::string corrupted = write_temp("overwritten.pt", overwritten);
+  expect_user_error([&] { b.load(corrupted); }, "checkpoint '" + corrupted + "' is corrupted: payload digest ");
+  const std::string recorded = to_hex(sha256(s.bytes.substr(0, archive_size)));
+  expect_user_error([&] { b.load(corrupted); }, " does not match the recorded " + recorded);
+
+  std::string one_bit = s.bytes;
+  one_bit[archive_size - 30] ^= 0x01;  // one bit near the archive's end
+  const std::string flipped = write_temp("one_bit.pt", one_bit);
+  expect_user_error([&] { b.load(flipped); }, "is corrupted");
+
+  for (const std::size_t cut : {std::size_t{1}, kDigestTrailerSize + 1, s.bytes.size() / 2, s.bytes.size() - 8}) {
+    const std::string truncated = write_temp("truncated.pt", s.bytes.substr(0, s.bytes.size() - cut));
+    expect_user_error([&] { b.load(truncated); },
+                      "checkpoint '" + truncated + "' is truncated or not a tandem checkpoint");
+  }
+  std::string zip_magic = s.bytes;
+  zip_magic.replace(0, 2, "XX");
+  const std::string foreign = write_temp("magic.pt", zip_magic);
+  expect_user_error([&] { b.load(foreign); }, "is corrupted");
+  std::string trailer_tag = s.bytes;
+  trailer_tag[archive_size] = 'T';
+  const std::string no_tag = write_temp("trailer_tag.pt", trailer_tag);
+  expect_user_error([&] { b.load(no_tag); }, "is truncated or not a tandem checkpoint");
+
+  b.act_deterministic(obs.data(), after.data(), 2);
+  EXPECT_EQ(before, after) << "a failed load must leave the policy as it was";
+  for (const auto& f : {s.path, corrupted, flipped, temp_file("truncated.pt"), foreign, no_tag})
+    std::filesystem::remove(f);
+}
+
+TEST(Checkpoint, AnUndigestedCheckpointIsRefusedUntilReSaved) {
+  const Saved s = save_small("resave_src.pt");
+  const std::string old = write_temp("undigested.pt", s.bytes.substr(0, s.bytes.size() - kDigestTrailerSize));
+  Ppo b(small_config(), make_spec(5, 2), 2, 2);
+  expect_user_error([&] { b.load(old); }, "checkpoint '" + old + "' was written before payload digests: re-save it");
+  const std::string upgraded = temp_file("resaved.pt");
+  resave_checkpoint(old, upgraded);
+  EXPECT_EQ(read_file(upgraded), s.bytes) << "the archive byte for byte, and its digest";
+  EXPECT_EQ(b.load(upgraded), 4);
+  resave_checkpoint(upgraded, upgraded);
+  EXPECT_EQ(read_file(upgraded), s.bytes) << "a digested checkpoint re-saves as itself";
+  EXPECT_FALSE(std::filesystem::exists(upgraded + ".tmp"));
+
+  std::string corrupted = s.bytes;
+  corrupted[100] ^= 0x10;
+  const std::string bad = write_temp("resave_bad.pt", corrupted);
+  expect_user_error([&] { resave_checkpoint(bad, temp_file("resave_out.pt")); }, "is corrupted");
+  EXPECT_FALSE(std::filesystem::exists(temp_file("resave_out.pt")));
+  const std::string junk = write_temp("resave_junk.pt", std::string(5000, 'j'));
+  expect_user_error([&] { resave_checkpoint(junk, temp_file("resave_out.pt")); }, "resave_junk.pt");
+  for (const auto& f : {s.path, old, upgraded, bad, junk}) std::filesystem::remove(f);
+}
+
+TEST(Checkpoint, AFailedSaveIsAUserErrorNamingThePathAndLeavesNoTemporary) {
+  Ppo a(small_config(), make_spec(5, 2), 2, 1);
+  const std::string missing = temp_file("no_such_dir/x.pt");
+  expect_user_error([&] { a.save(missing, 1); }, "cannot write '" + missing + "': No such file or directory");
+  EXPECT_FALSE(std::filesystem::exists(missing + ".tmp"));
+  expect_user_error([&] { a.save("/dev/full", 1); }, "cannot write '/dev/full': No space left on device");
+  // An existing checkpoint survives a failed overwrite: a read-only directory refuses the temporary file.
+  const std::string dir = temp_file("read_only_dir");
+  std::filesystem::create_directories(dir);
+  const std::string kept = dir + "/kept.pt";
+  a.save(kept, 2);
+  const std::string before = read_file(kept);
+  std::filesystem::permissions(dir, std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+  if (::access(dir.c_str(), W_OK) != 0) {  // root writes anyway
+    expect_user_error([&] { a.save(kept, 3); }, "cannot write '" + kept + "': Permission denied");
+    EXPECT_EQ(read_file(kept), before);
+    EXPECT_FALSE(std::filesystem::exists(kept + ".tmp"));
+  }
+  std::filesystem::permissions(dir, std::filesystem::perms::owner_all);
+  std::filesystem::remove_all(dir);
+}
+
 /// The policy a checkpoint was written for, read from its own header record with torch.
 struct StoredPolicy {
   PpoConfig cfg;
@@ -142,8 +267,11 @@ struct StoredPolicy {
 };
 
 StoredPolicy stored_policy(const std::string& path) {
+  const std::string bytes = read_file(path);
+  const std::optional<std::string_view> archive = verified_payload(bytes, path);
+  EXPECT_TRUE(archive.has_value()) << path << " has no payload digest";
   torch::serialize::InputArchive ar;
-  ar.load_from(path);
+  ar.load_from(archive ? archive->data() : bytes.data(), archive ? archive->size() : bytes.size());
   const auto value = [&](const std::string& key) {
     c10::IValue v;
     ar.read(key, v);
@@ -192,21 +320,20 @@ StoredPolicy stored_policy(const std::string& path) {
   return p;
 }
 
-TEST(Checkpoint, TheShippedModelsLoadIncludingTheOlderLayout) {
-  // models/ppo_paper_recipe.pt predates spec.num_agents and config.value_normalization: it reads as a centralized
-  // actor without value normalization. The mappo files hold a decentralized actor with value normalization.
+TEST(Checkpoint, TheShippedModelsCarryDigestsAndTheOneHeaderLayout) {
+  // The mappo files hold a decentralized actor with value normalization, the others a centralized one without.
   struct Shipped {
     const char* name;
-    bool older_layout;
     std::size_t agents;
     bool value_normalization;
   };
-  for (const Shipped& m : {Shipped{"ppo_paper_recipe", true, 0, false}, Shipped{"ppo_centralized", false, 0, false},
-                           Shipped{"mappo", false, 2, true}, Shipped{"mappo_paper_recipe", false, 2, true},
-                           Shipped{"locomotion", false, 0, false}}) {
+  for (const Shipped& m : {Shipped{"ppo_paper_recipe", 0, false}, Shipped{"ppo_centralized", 0, false},
+                           Shipped{"mappo", 2, true}, Shipped{"mappo_paper_recipe", 2, true},
+                           Shipped{"locomotion", 0, false}, Shipped{"seeds/ppo_ours_s2", 0, false},
+                           Shipped{"seeds/ppo_ours_s3", 0, false}}) {
     const std::string path = std::string(TANDEM_SOURCE_DIR) + "/models/" + m.name + ".pt";
     const StoredPolicy stored = stored_policy(path);
-    EXPECT_EQ(!stored.has_num_agents && !stored.has_value_normalization, m.older_layout) << m.name;
+    EXPECT_TRUE(stored.has_num_agents && stored.has_value_normalization) << m.name;
     EXPECT_EQ(stored.spec.agents.size(), m.agents) << m.name;
     PpoConfig cfg = stored.cfg;
     cfg.value_normalization = !m.value_normalization;  // adopted from the checkpoint
@@ -216,7 +343,7 @@ TEST(Checkpoint, TheShippedModelsLoadIncludingTheOlderLayout) {
     EXPECT_EQ(ppo.config().action_distribution, "clipped") << m.name;
 
     // What it writes reads back as the same policy.
-    const std::string copy = temp_file(std::string("shipped_") + m.name + ".pt");
+    const std::string copy = temp_file("shipped_" + std::filesystem::path(m.name).filename().string() + ".pt");
     ppo.save(copy, 5);
     Ppo again(cfg, stored.spec, 2, 2);
     EXPECT_EQ(again.load(copy), 5) << m.name;

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <numbers>
 #include <random>
 
 #include <torch/torch.h>
@@ -62,12 +61,12 @@ TEST(SquashedGaussian, EntropyEstimateMatchesNumericalIntegration) {
     const double y = 2.0 * ((low + (i + 0.5) * h) - low) / range - 1.0;
     const double u = std::atanh(y);
     const double z = (u - mu) / sigma;
-    const double p = std::exp(-0.5 * z * z) / (sigma * std::sqrt(2.0 * std::numbers::pi)) / (0.5 * range * (1.0 - y * y));
+    const double p = std::exp(-0.5 * z * z) / (sigma * std::sqrt(2.0 * M_PI)) / (0.5 * range * (1.0 - y * y));
     if (p > 0.0) entropy -= p * std::log(p) * h;
   }
   const double estimate = squashed_gaussian_entropy_estimate(&mu, &log_std, s, 200000, 11);
   EXPECT_NEAR(estimate, entropy, 2e-2);
-  EXPECT_LT(entropy, 0.5 * std::log(2.0 * std::numbers::pi * std::numbers::e * sigma * sigma));  // the squash shrinks it
+  EXPECT_LT(entropy, 0.5 * std::log(2.0 * M_PI * M_E * sigma * sigma));  // the squash shrinks it
 }
 
 TEST(ClippedGaussian, LogProbIsTheDiagonalGaussiansAtTheUnclippedSample) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include "support/test_config.h"
 
 
 namespace tandem {
@@ -11,7 +12,7 @@ namespace {
 TEST(PolicyTiming, PrintsMicroseconds) {
   // The paper's [128, 128, 128] nets on one thread: with libgomp's default active wait, two torch threads on a
   // core shared with another process run a batch-512 forward ~30x slower, which would make this test slow.
-  PpoConfig c;
+  PpoConfig c = testing::paper_config().ppo;
   c.num_threads = 1;
   const PolicyTiming t = time_policy(313, 6, c, 100);
   std::printf("[ timing ] obs 313, act 6, MLP [128,128,128], %d threads: raw forward b1 %.1f us, "

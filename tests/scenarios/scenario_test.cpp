@@ -194,12 +194,12 @@ TEST(ScenarioErrors, WrongTypes) {
 
 TEST(ScenarioErrors, OutOfRangeValues) {
   expect_error(kHead + "obstacles:\n  - {x: 1, y: 1, size_x: -1, size_y: 1, height: 1}\n",
-               {"bad.yaml:6:", "obstacles[0].size_x", "must be > 0", "-1"});
+               {"bad.yaml:6:", "obstacles[0].size_x", "must be in (0, 50]", "-1"});
   expect_error(kHead + "obstacles:\n  - {x: 1, y: 1, size_x: 1, size_y: 1, height: 0}\n",
                {"bad.yaml:6:", "obstacles[0].height"});
   expect_error("name: bad\nduration_s: 0\nstart: {x: 0, y: 0}\nwaypoints: [[3, 0]]\n",
-               {"bad.yaml:2:", "duration_s", "must be > 0"});
-  expect_error(kHead + "bar_length: -2\n", {"bad.yaml:5:", "bar_length", "must be > 0"});
+               {"bad.yaml:2:", "duration_s", "must be in (0, 1800]"});
+  expect_error(kHead + "bar_length: -2\n", {"bad.yaml:5:", "bar_length", "must be in [0.5, 10]"});
   expect_error("name: ''\nduration_s: 70\nstart: {x: 0, y: 0}\nwaypoints: [[3, 0]]\n",
                {"bad.yaml:1:", "name", "must not be empty"});
   expect_error(kHead + "random_obstacles: {density: 0.7, seed: 1, region: [0, 0, 5, 5], size: [1, 1], height: 1}\n",

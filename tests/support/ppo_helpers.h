@@ -9,12 +9,13 @@
 
 #include "core/error.h"
 #include "rl/ppo.h"
+#include "config/config.h"
 
 namespace tandem::testing {
 
 /// Small nets on one thread, so the suite stays fast and deterministic.
 inline PpoConfig small_config() {
-  PpoConfig c;
+  PpoConfig c = load_config(std::string(TANDEM_SOURCE_DIR) + "/configs/paper.yaml").ppo;
   c.actor_hidden_dims = {32, 32};
   c.critic_hidden_dims = {32, 32};
   c.num_steps_per_env = 4;

@@ -4,7 +4,7 @@
 #include <sstream>
 #include <string>
 
-#include "core/config.h"
+#include "config/config.h"
 #include "core/mlp.h"
 
 namespace tandem::testing {

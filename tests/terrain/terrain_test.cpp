@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include "support/test_config.h"
 
 namespace tandem {
 namespace {
@@ -154,7 +155,7 @@ TEST(DistanceField, NoObstacleIsTheLargeFiniteValue) {
 }
 
 TerrainConfig small_config() {
-  TerrainConfig c;
+  TerrainConfig c = testing::paper_config().terrain;
   c.N_C = 6;
   c.rows = 2;
   c.sub_terrain_size = 10.0;

@@ -195,7 +195,7 @@ TEST_F(FiguresTest, UnwritablePathIsUserError) {
       FAIL() << "expected a UserError for " << path;
     } catch (const UserError& e) {
       const std::string msg = e.what();
-      EXPECT_NE(msg.find("cannot write " + path + ": "), std::string::npos) << msg;
+      EXPECT_NE(msg.find("cannot write '" + path + "': "), std::string::npos) << msg;
     }
     EXPECT_THROW(draw_terrain_figure(path, tiny_terrain(), tiny_paths(), 3), UserError) << path;
   }

@@ -1,4 +1,4 @@
-#include "core/config.h"
+#include "config/config.h"
 #include "support/test_config.h"
 
 #include <gtest/gtest.h>
@@ -187,8 +187,8 @@ TEST(ConfigErrors, NegativeWaypointRadius) {
   const Edited e = with_line("paths", "R_wp", "R_wp: -1");
   ASSERT_GT(e.line, 0);
   const std::string msg = error_of(e.text);
-  expect_parts(msg, {at(e.line), "paths.R_wp must be > 0, got -1"});
-  EXPECT_EQ(msg, at(e.line) + " paths.R_wp must be > 0, got -1");
+  expect_parts(msg, {at(e.line), "paths.R_wp must be in [0.01, 10], got -1"});
+  EXPECT_EQ(msg, at(e.line) + " paths.R_wp must be in [0.01, 10], got -1");
 }
 
 TEST(ConfigErrors, UnknownKeyInSection) {
@@ -269,9 +269,9 @@ TEST(ConfigErrors, StringForANumber) {
 
 TEST(ConfigErrors, NonFiniteValues) {
   const Edited e = with_line("rewards", "w_1", "w_1: .nan");
-  expect_parts(error_of(e.text), {at(e.line), "rewards.w_1 must be a finite number, got .nan"});
+  expect_parts(error_of(e.text), {at(e.line), "rewards.w_1 must be a finite number in [-10000, 10000], got .nan"});
   const Edited f = with_line("terrain", "H_obs", "H_obs: .inf");
-  expect_parts(error_of(f.text), {at(f.line), "terrain.H_obs must be > 0, got .inf"});
+  expect_parts(error_of(f.text), {at(f.line), "terrain.H_obs must be a finite number in [0.05, 5], got .inf"});
 }
 
 TEST(ConfigErrors, NestedNoiseKey) {
@@ -309,7 +309,7 @@ namespace {
 TEST(Config, FullBodyFileIsAnOverlayOfThePaperFile) {
   const Config paper = load_config(testing::repo_path("configs/paper.yaml"));
   const Config c = load_config(testing::repo_path("configs/full_body.yaml"));
-  EXPECT_EQ(c.locomotion.model, "full_body");
+  EXPECT_EQ(c.locomotion.model, LocomotionFidelity::kFullBody);
   EXPECT_DOUBLE_EQ(c.sim.dt, 0.005);
   EXPECT_EQ(c.sim.decimation(), 10);
   EXPECT_DOUBLE_EQ(c.rewards.w_3, paper.rewards.w_3);  // the rest is the base's
@@ -334,7 +334,7 @@ class ConfigOverlay : public testing::TempDirTest {
 TEST_F(ConfigOverlay, ErrorsNameTheFileTheValueCameFrom) {
   const std::string base = write("base.yaml", paper_text());
   const std::string over = write("over.yaml", "base: base.yaml\nrewards:\n  w_3: -1.0\n  alpha: -2.0\n");
-  expect_parts(error_of_file(over), {over + ":4:", "rewards.alpha", "must be >= 0", "-2.0"});
+  expect_parts(error_of_file(over), {over + ":4:", "rewards.alpha", "must be in [0, 1000]", "-2.0"});
   { std::ofstream(over) << "base: base.yaml\nrewards:\n  w_33: 1.0\n"; }
   expect_parts(error_of_file(over), {over + ":3:", "rewards.w_33", "not in its base"});
   { std::ofstream(over) << "base: over.yaml\n"; }
@@ -345,7 +345,7 @@ TEST_F(ConfigOverlay, ErrorsNameTheFileTheValueCameFrom) {
   EXPECT_DOUBLE_EQ(c.rewards.alpha, 10.0);
   // Errors in values the overlay did not touch name the base file.
   { std::ofstream(base) << with_line("paths", "R_wp", "R_wp: -1").text; }
-  expect_parts(error_of_file(over), {base + ":", "paths.R_wp", "must be > 0"});
+  expect_parts(error_of_file(over), {base + ":", "paths.R_wp", "must be in [0.01, 10]"});
 }
 
 TEST(Config, SetOverridesAKeyAndRejectsUnknownOnes) {

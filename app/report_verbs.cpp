@@ -1,0 +1,176 @@
+#include "report_verbs.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "config/config.h"
+#include "eval/evaluate.h"
+#include "planner_verbs.h"
+#include "report/report.h"
+#include "scenarios/scenario.h"
+#include "viz/curves.h"
+
+namespace tandem::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+int run_plot(const std::string& run_dir) {
+  const fs::path log = fs::path(run_dir) / "log.csv";
+  for (const char* ext : {"png", "svg"}) {
+    const fs::path out = fs::path(run_dir) / (std::string("learning_curves.") + ext);
+    draw_learning_curves(log.string(), out.string());
+    std::printf("wrote %s\n", out.c_str());
+  }
+  return 0;
+}
+
+/// Which methods a report compares beside the policy under test.
+struct ReportMethods {
+  std::string mappo_policy;          ///< a MAPPO checkpoint for the MAPPO column ("" leaves it out)
+  bool planners = true;              ///< the planner columns: local 100, local 1500, full 1500
+  int planner_trials = 10;           ///< the paper's 10 planner trials
+  std::string planner_execution = "kinematic";
+};
+
+/// One evaluation of a report: a scenario file (a bar length > 0 overrides its own) and a method.
+struct Job {
+  std::string file;
+  double bar_length;
+  bool main;
+  std::string method;            ///< "policy", "mappo" or "planner"
+  PlannerFlags planner{};
+};
+
+std::string scenario_file(const std::string& name) { return resolve_input("configs/scenarios/" + name + ".yaml"); }
+
+Job planner_job(const ReportMethods& with, const std::string& file, const char* map, int samples) {
+  return Job{file, 0.0, true, "planner", PlannerFlags{samples, map, with.planner_execution}};
+}
+
+/// The report's jobs, in the paper's column order: MAPPO, planner local 100, local 1500, ours, planner full
+/// 1500 per scenario; then the generalization runs of the policy under test.
+std::vector<Job> report_jobs(const ReportMethods& with, bool mappo, bool generalization) {
+  std::vector<Job> jobs;
+  for (const std::string& file : {scenario_file("empty"), scenario_file("corridor"), scenario_file("boxes")}) {
+    if (mappo) jobs.push_back({file, 0.0, true, "mappo"});
+    if (with.planners) {
+      jobs.push_back(planner_job(with, file, "local", 100));
+      jobs.push_back(planner_job(with, file, "local", 1500));
+    }
+    jobs.push_back({file, 0.0, true, "policy"});
+    if (with.planners) jobs.push_back(planner_job(with, file, "full", 1500));
+  }
+  if (generalization) {
+    for (const auto& [name, bar] : std::vector<std::pair<std::string, double>>{
+             {"corridor_3p0", 0.0}, {"corridor_2p5", 0.0}, {"corridor_2p0", 0.0}, {"dynamic", 0.0}, {"boxes", 1.5},
+             {"boxes", 2.5}, {"boxes_mirror", 0.0}})
+      jobs.push_back({scenario_file(name), bar, false, "policy"});
+    // The probe scenarios (configs/probe/README.md): never trained or selected on.
+    std::vector<std::string> probes;
+    const std::string probe_dir = resolve_input("configs/probe");
+    if (fs::is_directory(probe_dir))
+      for (const auto& e : fs::directory_iterator(probe_dir))
+        if (e.path().extension() == ".yaml") probes.push_back(e.path().string());
+    std::sort(probes.begin(), probes.end());
+    for (const std::string& f : probes) jobs.push_back({f, 0.0, false, "policy"});
+  }
+  return jobs;
+}
+
+struct ReportFlags {
+  std::string method = "ppo", policy, out = "out/report";
+  int trials = 100;
+  std::uint64_t seed = 0;
+  bool no_generalization = false, no_planners = false;
+  ReportMethods with;
+};
+
+int run_report(const std::string& config_path, const ReportFlags& f, const std::string& command) {
+  const Config cfg = load_cli_config(config_path);
+  ReportMethods with = f.with;
+  with.planners = !f.no_planners;
+  const LoadedPolicy policy = load_policy(cfg, f.method, f.policy, 0.0);
+  const LoadedPolicy mappo =
+      with.mappo_policy.empty() ? LoadedPolicy{} : load_policy(cfg, "mappo", with.mappo_policy, 0.0);
+  const PaperResults paper = load_paper_results(resolve_input("configs/paper_results.yaml"));
+  ReportInput in;
+  in.policy_path = f.policy + (with.mappo_policy.empty() ? "" : ", MAPPO: " + with.mappo_policy);
+  in.command = command;
+  in.base_length = cfg.system.base_length;
+  in.base_width = cfg.system.base_width;
+  const std::vector<Job> jobs = report_jobs(with, static_cast<bool>(mappo.fn), !f.no_generalization);
+  const auto boxes_planner = [&](const char* map) {
+    return planner_method_name(cfg, planner_job(with, scenario_file("boxes"), map, 1500).planner.options());
+  };
+  in.figure_methods = {"mappo", boxes_planner("local"), f.method, boxes_planner("full")};
+
+  Scenario boxes;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const Job& job = jobs[k];
+    Scenario sc = load_scenario(job.file);
+    if (job.bar_length > 0.0) {
+      sc.bar_length = job.bar_length;
+      sc.name += fmt::format("_L{:.1f}", job.bar_length);
+    }
+    if (job.file == scenario_file("boxes") && job.main) boxes = sc;
+    EvalResult r;
+    if (job.method == "planner") {
+      r = evaluate_planner(cfg, sc, job.planner.options(), with.planner_trials, f.seed);
+    } else {
+      const LoadedPolicy& p = job.method == "mappo" ? mappo : policy;
+      r = evaluate(cfg, sc, p.fn, job.method == "mappo" ? "mappo" : f.method, f.trials, f.seed, cfg.num_threads);
+      r.decisions_per_s = measure_decision_rate(cfg, sc, p.fn, 1000);
+    }
+    const double done_s = since(t0);
+    std::printf("[%zu/%zu] %-14s %-20s L %.1f m: success %5.1f%%, collision-free %5.1f%%, L_obj %.2f +- %.2f m | ETA %.0f s\n",
+                k + 1, jobs.size(), sc.name.c_str(), r.method.c_str(), r.bar_length, 100.0 * r.success_rate,
+                100.0 * r.collision_free_success_rate, r.length_object.mean, r.length_object.std,
+                done_s / (k + 1) * (jobs.size() - k - 1));
+    std::fflush(stdout);
+    (job.main ? in.main : in.generalization).push_back(std::move(r));
+  }
+  write_report(in, paper, boxes, f.out);
+  std::printf("wrote %s/report.md, report.csv, report.json, boxes_trajectories.png/.svg\n", f.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void add_report_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
+  auto* report = app.add_subcommand("report", "evaluate a policy on the paper's scenarios and write the table");
+  auto f = std::make_shared<ReportFlags>();
+  report->add_option("--method", f->method, "ppo, mappo or scripted")
+      ->check(CLI::IsMember({"ppo", "mappo", "scripted"}));
+  report->add_option("--policy", f->policy, "checkpoint (.pt) for --method ppo or mappo")->transform(input_file());
+  report->add_option("--trials", f->trials, "trials per scenario")->check(in_range(1, 100000));
+  report->add_option("--seed", f->seed, "seed of trial 0")->check(seed_range());
+  report->add_option("--out", f->out, "output directory");
+  report->add_flag("--no-generalization", f->no_generalization, "only the paper's three scenarios");
+  report->add_option("--mappo", f->with.mappo_policy, "MAPPO checkpoint for the MAPPO column")->transform(input_file());
+  report->add_flag("--no-planners", f->no_planners, "leave out the planner columns");
+  report->add_option("--planner-trials", f->with.planner_trials, "trials per planner cell (the paper: 10)")
+      ->check(in_range(1, 100000));
+  report->add_option("--planner-execution", f->with.planner_execution, "kinematic (the paper's) or low_level")
+      ->check(CLI::IsMember({"kinematic", "low_level"}));
+  verbs.add(report, [&inv, f] { return run_report(inv.config, *f, inv.command); });
+}
+
+void add_plot_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
+  auto* plot = app.add_subcommand("plot", "draw a training run's learning curves");
+  auto run = std::make_shared<std::string>();
+  plot->add_option("run", *run, "run directory holding log.csv")->required();
+  verbs.add(plot, [run] { return run_plot(*run); });
+}
+
+}  // namespace tandem::cli

@@ -1,0 +1,83 @@
+#include "train_verbs.h"
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "config/config.h"
+#include "train/trainer.h"
+
+namespace tandem::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+std::atomic<bool> g_stop{false};
+void on_sigint(int) { g_stop.store(true); }
+
+std::string git_commit() {
+  std::string out;
+  if (FILE* p = popen("git rev-parse --short HEAD 2>/dev/null", "r")) {
+    char buf[64] = {0};
+    if (fgets(buf, sizeof(buf), p)) out = buf;
+    pclose(p);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  return out.empty() ? "unknown" : out;
+}
+
+struct TrainFlags {
+  std::string out;
+  bool resume = false, force = false;
+  int iterations = 0;
+  std::string method = "ppo", task = "carry", init;
+};
+
+int run_train(const std::string& config_path, const TrainFlags& f, const std::string& command) {
+  const Config cfg = load_cli_config(config_path);
+  std::signal(SIGINT, on_sigint);
+  TrainOptions opt;
+  opt.out_dir = f.out;
+  opt.resume = f.resume;
+  opt.force = f.force;
+  opt.max_iterations = f.iterations;
+  opt.method = f.method;
+  opt.task = f.task;
+  opt.init_from = f.init;
+  opt.stop = &g_stop;
+  make_dir(f.out);
+  const json meta = {{"command", command}, {"commit", git_commit()}, {"config", config_path}, {"resume", f.resume},
+                     {"method", f.method}, {"task", f.task}, {"init", f.init}};
+  write_text(fs::path(f.out) / (f.resume ? "meta_resume.json" : "meta.json"), meta.dump(2) + "\n");
+  const auto rows = train_policy(cfg, opt);
+  if (!rows.empty())
+    std::printf("done: %d iterations, success %.2f, level %.2f, %.1f min\n", rows.back().iteration,
+                rows.back().success_rate, rows.back().mean_level, rows.back().elapsed_s / 60.0);
+  return 0;
+}
+
+}  // namespace
+
+void add_train_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
+  auto* train = app.add_subcommand("train", "train the high-level policy with PPO (or MAPPO) on the curriculum");
+  auto f = std::make_shared<TrainFlags>();
+  train->add_option("--out", f->out, "run directory, e.g. runs/NAME")->required();
+  train->add_flag("--resume", f->resume, "continue from the run's latest checkpoint");
+  train->add_flag("--force", f->force, "replace the run already in --out (its log and checkpoints are removed)");
+  train->add_option("--iterations", f->iterations, "override train.max_iterations")->check(in_range(1, 1000000));
+  train->add_option("--method", f->method, "ppo (centralized policy) or mappo (decentralized baseline)")
+      ->check(CLI::IsMember({"ppo", "mappo"}));
+  train->add_option("--task", f->task, "carry (the high-level policy) or locomotion (the full-body robot's low level)")
+      ->check(CLI::IsMember({"carry", "locomotion"}));
+  train->add_option("--init", f->init, "start from this checkpoint (fine-tuning; iterations count from 0)")
+      ->transform(input_file());
+  verbs.add(train, [&inv, f] { return run_train(inv.config, *f, inv.command); });
+}
+
+}  // namespace tandem::cli

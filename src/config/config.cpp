@@ -1,0 +1,83 @@
+#include "config/config.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "core/yaml_reader.h"
+
+namespace tandem {
+
+namespace {
+
+/// Checks that span sections: the near field covers the whole system, the work budgets of the rollout and the
+/// height map, the full-body step. A failure names the key to change.
+void check_across_sections(const Config& c, const YamlMap& root) {
+  const double reach = 0.5 * c.system.L + 0.5 * std::hypot(c.system.base_length, c.system.base_width);
+  if (c.sim.near_field_radius < reach + kNearFieldMargin)
+    root.map("sim").fail("near_field_radius",
+                         fmt::format("must cover the system (L/2 + half the base diagonal + {} m = {:.3f} m) so that "
+                                     "no box touching it is left out of the physics, got {}",
+                                     kNearFieldMargin, reach + kNearFieldMargin, c.sim.near_field_radius));
+  if (c.system.bar_height < c.quadruped.stand_height + 0.5 * c.quadruped.torso_size[2] + 0.02)
+    root.map("quadruped").fail("stand_height", fmt::format("leaves no room for the mount under system.bar_height ({} m), got {}", c.system.bar_height, c.quadruped.stand_height));
+  if (c.locomotion.model == LocomotionFidelity::kFullBody) {
+    const double ratio = c.gait.policy_dt / c.sim.dt;
+    if (std::abs(ratio - std::round(ratio)) > 1e-6 || ratio < 1.0 - 1e-9)
+      root.map("sim").fail("dt", fmt::format("must divide gait.policy_dt ({} s) into whole steps under locomotion.model full_body, got {}", c.gait.policy_dt, c.sim.dt));
+  }
+  const auto check_rollout = [&](const YamlMap& m, const std::string& key, int envs, int steps) {
+    if (static_cast<long>(envs) * steps > kMaxRolloutTransitions)
+      m.fail(key, fmt::format("gives {} x {} = {} transitions per iteration, more than the {} allowed", envs, steps,
+                              static_cast<long>(envs) * steps, kMaxRolloutTransitions));
+  };
+  check_rollout(root, "num_envs", c.num_envs, c.ppo.num_steps_per_env);
+  check_rollout(root.map("locomotion_task"), "num_envs", c.locomotion_task.num_envs,
+                c.locomotion_task.ppo.num_steps_per_env);
+  const double cells = std::ceil(c.observation.H / c.observation.h_res) * std::ceil(c.observation.W / c.observation.h_res);
+  if (cells > kMaxHeightMapCells)
+    root.map("observation").fail("h_res", fmt::format("gives a {:.0f}-cell height map, more than the {} allowed",
+                                                      cells, kMaxHeightMapCells));
+}
+
+Config read_config(const YamlMap& root) {
+  Config c;
+  c.source = root.file();
+  c.resolved_yaml = root.dump();
+  c.system = read_system(root.map("system"));
+  c.terrain = read_terrain(root.map("terrain"));
+  c.paths = read_paths(root.map("paths"));
+  c.observation = read_observation(root.map("observation"));
+  c.action = read_action(root.map("action"));
+  c.rewards = read_rewards(root.map("rewards"));
+  c.terminations = read_terminations(root.map("terminations"));
+  c.sim = read_sim(root.map("sim"));
+  c.locomotion = read_locomotion(root.map("locomotion"));
+  c.quadruped = read_quadruped(root.map("quadruped"));
+  c.gait = read_gait(root.map("gait"));
+  c.locomotion_task = read_locomotion_task(root.map("locomotion_task"), c.gait.policy_dt);
+  c.curriculum = read_curriculum(root.map("curriculum"), c.terrain.N_C);
+  c.spawn = read_spawn(root.map("spawn"));
+  c.scripted = read_scripted(root.map("scripted"));
+  c.ppo = read_ppo(root.map("ppo"));
+  c.planner = read_planner(root.map("planner"));
+  c.train = read_train(root.map("train"));
+  c.seed = static_cast<std::uint64_t>(root.integer("seed", Bound::closed(0, 2147483647)));
+  c.num_envs = root.integer("num_envs", Bound::closed(1, 65536));
+  c.num_threads = root.integer("num_threads", Bound::closed(1, 256));
+  check_across_sections(c, root);
+  root.finish();
+  return c;
+}
+
+}  // namespace
+
+Config load_config(const std::string& path, const std::vector<std::string>& overrides) {
+  return read_config(YamlMap::load_file(path, overrides));
+}
+
+Config load_config_from_string(const std::string& text, const std::string& name) {
+  return read_config(YamlMap::from_string(text, name));
+}
+
+}  // namespace tandem

@@ -1,0 +1,58 @@
+#pragma once
+// The whole configuration, assembled from the sections each module owns (terrain/terrain_config.h,
+// paths/path_config.h, sim/sim_config.h, env/env_config.h, rl/ppo_config.h, planner/planner_config.h,
+// train/train_config.h). The section headers are plain data on core alone; configs/paper.yaml is the one source
+// of values and documents the meaning, unit and range of every key.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "env/env_config.h"
+#include "paths/path_config.h"
+#include "planner/planner_config.h"
+#include "rl/ppo_config.h"
+#include "sim/sim_config.h"
+#include "terrain/terrain_config.h"
+#include "train/train_config.h"
+
+namespace tandem {
+
+/// The near field (sim.near_field_radius) must reach this far past the system's own extent [m].
+inline constexpr double kNearFieldMargin = 0.25;
+/// The largest observed height map (cells of H x W at h_res).
+inline constexpr int kMaxHeightMapCells = 4096;
+
+/// Everything, as loaded from one file.
+struct Config {
+  SystemConfig system;
+  TerrainConfig terrain;
+  PathConfig paths;
+  ObservationConfig observation;
+  ActionConfig action;
+  RewardConfig rewards;
+  TerminationConfig terminations;
+  SimConfig sim;
+  LocomotionConfig locomotion;
+  QuadrupedConfig quadruped;
+  GaitConfig gait;
+  LocomotionTaskConfig locomotion_task;
+  CurriculumConfig curriculum;
+  SpawnConfig spawn;
+  ScriptedConfig scripted;
+  PpoConfig ppo;
+  PlannerConfig planner;
+  TrainConfig train;
+  std::uint64_t seed;
+  int num_envs;
+  int num_threads;
+  std::string source;         ///< file it was loaded from
+  std::string resolved_yaml;  ///< the YAML it was read from, overlays and --set applied (no comments)
+};
+
+/// Loads and validates a config file (an overlay `base: FILE` is resolved, see YamlMap::load_file) with
+/// `overrides` (`dotted.key=value`, the CLI's --set) applied; any problem is a UserError naming file, line and key.
+Config load_config(const std::string& path, const std::vector<std::string>& overrides = {});
+/// The same from YAML text (for tests); `name` stands for the file in messages.
+Config load_config_from_string(const std::string& text, const std::string& name);
+
+}  // namespace tandem
