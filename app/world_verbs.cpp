@@ -29,8 +29,7 @@ int run_check(const std::string& config_path, const std::vector<std::string>& sc
               cfg.system.L, cfg.terrain.N_C, cfg.sim.decimation(), cfg.sim.hl_rate_hz);
   for (const std::string& s : scenarios) {
     const Scenario sc = load_scenario(s);
-    const auto problems = scenario_geometry_problems(sc, cfg.system.base_length, cfg.system.base_width,
-                                                     sc.bar_length.value_or(cfg.system.L));
+    const auto problems = scenario_problems(cfg, sc);
     for (const std::string& p : problems) std::fprintf(stderr, "tandem: error: %s: %s\n", s.c_str(), p.c_str());
     if (!problems.empty()) return 2;
     std::printf("%s: ok (%s, %zu waypoints, %zu boxes, %zu moving)\n", s.c_str(), sc.name.c_str(), sc.waypoints.size(),

@@ -16,9 +16,12 @@ void check_across_sections(const Config& c, const YamlMap& root) {
   const double reach = 0.5 * c.system.L + 0.5 * std::hypot(c.system.base_length, c.system.base_width);
   if (c.sim.near_field_radius < reach + kNearFieldMargin)
     root.map("sim").fail("near_field_radius",
-                         fmt::format("must cover the system (L/2 + half the base diagonal + {} m = {:.3f} m) so that "
-                                     "no box touching it is left out of the physics, got {}",
-                                     kNearFieldMargin, reach + kNearFieldMargin, c.sim.near_field_radius));
+                         fmt::format("must cover the system (L/2 + half the base diagonal + {} m = {:.3f} m, with "
+                                     "system.L = {} from {}:{}) so that no box touching it is left out of the "
+                                     "physics, got {}",
+                                     kNearFieldMargin, reach + kNearFieldMargin, c.system.L,
+                                     root.map("system").file_of("L"), root.map("system").line("L"),
+                                     c.sim.near_field_radius));
   if (c.system.bar_height < c.quadruped.stand_height + 0.5 * c.quadruped.torso_size[2] + 0.02)
     root.map("quadruped").fail("stand_height", fmt::format("leaves no room for the mount under system.bar_height ({} m), got {}", c.system.bar_height, c.quadruped.stand_height));
   if (c.locomotion.model == LocomotionFidelity::kFullBody) {
@@ -32,6 +35,9 @@ void check_across_sections(const Config& c, const YamlMap& root) {
                               static_cast<long>(envs) * steps, kMaxRolloutTransitions));
   };
   check_rollout(root, "num_envs", c.num_envs, c.ppo.num_steps_per_env);
+  if (c.ppo.num_mini_batches > c.num_envs * c.ppo.num_steps_per_env)
+    root.map("ppo").fail("num_mini_batches", fmt::format("must be at most the {} transitions of an iteration, got {}",
+                                                         c.num_envs * c.ppo.num_steps_per_env, c.ppo.num_mini_batches));
   check_rollout(root.map("locomotion_task"), "num_envs", c.locomotion_task.num_envs,
                 c.locomotion_task.ppo.num_steps_per_env);
   const double cells = std::ceil(c.observation.H / c.observation.h_res) * std::ceil(c.observation.W / c.observation.h_res);

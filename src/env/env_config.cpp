@@ -133,7 +133,7 @@ ScriptedConfig read_scripted(const YamlMap& m) {
 
 LocomotionTaskConfig read_locomotion_task(const YamlMap& m, double gait_policy_dt) {
   LocomotionTaskConfig c;
-  c.physics_dt = m.number("physics_dt", Bound{0.0, 0.02, true, false});
+  c.physics_dt = m.number("physics_dt", Bound::closed(0.0005, 0.02));
   const double ratio = gait_policy_dt / c.physics_dt;
   if (std::abs(ratio - std::round(ratio)) > 1e-6 || ratio < 1.0 - 1e-9)
     m.fail("physics_dt", fmt::format("must divide gait.policy_dt ({} s) into a whole number of steps, got {}", gait_policy_dt, c.physics_dt));

@@ -114,15 +114,23 @@ EpisodeSpec CurriculumSource::sample(int level, std::mt19937& rng) const {
   return e;
 }
 
-ScenarioSource::ScenarioSource(const Config& cfg, Scenario scenario) : cfg_(cfg), scenario_(std::move(scenario)) {
-  const double L = scenario_.bar_length.value_or(cfg.system.L);
+std::vector<std::string> scenario_problems(const Config& cfg, const Scenario& sc) {
+  const double L = sc.bar_length.value_or(cfg.system.L);
+  std::vector<std::string> problems = scenario_geometry_problems(sc, cfg.system.base_length, cfg.system.base_width, L);
   const double reach = 0.5 * L + 0.5 * std::hypot(cfg.system.base_length, cfg.system.base_width) + kNearFieldMargin;
-  if (scenario_.bar_length && reach > cfg.sim.near_field_radius)
-    throw UserError(fmt::format("{}: bar_length {} m puts the robots beyond sim.near_field_radius ({} m, {}): boxes "
-                                "touching them would be left out of the physics; the bar may be at most {:.2f} m",
-                                scenario_.source, L, cfg.sim.near_field_radius, cfg.source,
-                                2.0 * (cfg.sim.near_field_radius - reach + 0.5 * L)));
-  const auto problems = scenario_geometry_problems(scenario_, cfg.system.base_length, cfg.system.base_width, L);
+  if (sc.bar_length && reach > cfg.sim.near_field_radius)
+    problems.push_back(fmt::format("bar_length {} m puts the robots beyond sim.near_field_radius ({} m, {}): boxes "
+                                   "touching them would be left out of the physics; the bar may be at most {:.2f} m",
+                                   L, cfg.sim.near_field_radius, cfg.source,
+                                   2.0 * (cfg.sim.near_field_radius - reach + 0.5 * L)));
+  if (static_cast<int>(sc.moving_obstacles.size()) > cfg.sim.box_slots)
+    problems.push_back(fmt::format("{} moving obstacles need as many box slots, but sim.box_slots is {} ({})",
+                                   sc.moving_obstacles.size(), cfg.sim.box_slots, cfg.source));
+  return problems;
+}
+
+ScenarioSource::ScenarioSource(const Config& cfg, Scenario scenario) : cfg_(cfg), scenario_(std::move(scenario)) {
+  const auto problems = scenario_problems(cfg, scenario_);
   if (!problems.empty())
     throw UserError(fmt::format("{}: {}{}", scenario_.source, problems.front(),
                                 problems.size() > 1 ? fmt::format(" (and {} more)", problems.size() - 1) : ""));
@@ -130,9 +138,6 @@ ScenarioSource::ScenarioSource(const Config& cfg, Scenario scenario) : cfg_(cfg)
   const double margin = 0.5 * std::hypot(cfg.observation.H, cfg.observation.W) + cfg.system.L;
   terrain_ = scenario_terrain(scenario_, cfg.terrain.grid_resolution, margin);
   index_ = BoxIndex(terrain_.boxes, cfg.terrain.s_max);
-  if (static_cast<int>(scenario_.moving_obstacles.size()) > cfg.sim.box_slots)
-    throw UserError(fmt::format("{}: {} moving obstacles need as many box slots, but sim.box_slots is {} ({})",
-                                scenario_.source, scenario_.moving_obstacles.size(), cfg.sim.box_slots, cfg.source));
 }
 
 EpisodeSpec ScenarioSource::sample(int, std::mt19937& rng) const {

@@ -87,6 +87,11 @@ class CurriculumSource final : public EpisodeSource {
   BoxIndex index_;
 };
 
+/// Everything that makes a scenario unusable with this config, one sentence each (empty when all is well): the
+/// geometry at the start (scenario_geometry_problems), a bar the near field cannot cover, more moving boxes than
+/// box slots. ScenarioSource refuses such a scenario; `tandem check` lists the problems.
+std::vector<std::string> scenario_problems(const Config& cfg, const Scenario& scenario);
+
 /// A fixed scenario: its boxes, moving boxes and waypoints; the start is jittered per episode.
 class ScenarioSource final : public EpisodeSource {
  public:

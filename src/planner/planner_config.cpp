@@ -21,7 +21,7 @@ PlannerConfig read_planner(const YamlMap& m) {
   c.psi_max_deg = m.number("psi_max_deg", Bound{0.0, 180.0, true, false});
   c.margin = m.number("margin", Bound::closed(0.0, 2.0));
   c.goal_samples = m.integer("goal_samples", Bound::closed(1, 10000));
-  c.plan_timeout_s = m.number("plan_timeout_s", Bound::left_open(0.0, 600.0));
+  c.plan_timeout_s = m.number("plan_timeout_s", Bound::left_open(0.0, 60.0));
   c.execute_distance = m.number("execute_distance", Bound::left_open(0.0, 100.0));
   c.min_progress = m.number("min_progress", Bound::closed(0.0, 100.0));
   c.max_stuck_plans = m.integer("max_stuck_plans", Bound::closed(1, 10000));

@@ -62,6 +62,14 @@ MovingBox read_moving_box(const YamlMap& m) {
     if (!mb.keyframes.empty() && f.t <= mb.keyframes.back().t)
       k.fail("t", fmt::format("must be strictly greater than the previous keyframe's t ({}), got {}",
                               mb.keyframes.back().t, f.t));
+    if (!mb.keyframes.empty()) {
+      const Keyframe& prev = mb.keyframes.back();
+      const double speed = std::hypot(f.x - prev.x, f.y - prev.y) / (f.t - prev.t);
+      if (speed > kMaxObstacleSpeed)
+        k.fail("t", fmt::format("makes the box move at {:.3g} m/s from the previous keyframe, faster than the {} m/s "
+                                "a moving obstacle may have",
+                                speed, kMaxObstacleSpeed));
+    }
     k.finish();
     mb.keyframes.push_back(f);
   }

@@ -42,6 +42,8 @@ inline constexpr int kMaxMovingObstacles = 64;
 inline constexpr int kMaxKeyframes = 1000;
 inline constexpr int kMaxWaypoints = 1000;
 inline constexpr double kMaxScenarioDuration = 1800.0;
+/// The fastest a moving obstacle may move between keyframes [m/s] (the system moves at most ~1 m/s).
+inline constexpr double kMaxObstacleSpeed = 10.0;
 
 /// One benchmark scenario.
 struct Scenario {

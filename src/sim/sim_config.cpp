@@ -32,8 +32,8 @@ SystemConfig read_system(const YamlMap& m) {
 
 SimConfig read_sim(const YamlMap& m) {
   SimConfig c;
-  c.dt = m.number("dt", Bound::left_open(0.0, 0.05));
-  c.hl_rate_hz = m.number("hl_rate_hz", Bound::left_open(0.0, 1000.0));
+  c.dt = m.number("dt", Bound::closed(0.0005, 0.05));
+  c.hl_rate_hz = m.number("hl_rate_hz", Bound::closed(1.0, 200.0));
   const double ratio = 1.0 / (c.hl_rate_hz * c.dt);
   if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6)
     m.fail("hl_rate_hz", fmt::format("must divide the physics rate 1/dt = {} Hz into a whole number of steps, got {}", 1.0 / c.dt, c.hl_rate_hz));

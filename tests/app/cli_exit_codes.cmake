@@ -187,6 +187,72 @@ file(MAKE_DIRECTORY "${TMP}/old_run")
 file(WRITE "${TMP}/old_run/log.csv" "iteration\n1\n")
 run_tandem(train_into_existing_run 2 ARGS train --out "${TMP}/old_run" --iterations 1 STDERR "already holds a run" "--force")
 
+# ---- Hostile input: one check per class, each exit 2 naming the key (or flag, or file) --------------------
+function(overlay name text)
+  file(WRITE "${TMP}/${name}.yaml" "base: ${SRC}/configs/paper.yaml\n${text}\n")
+endfunction()
+function(scenario name text)
+  file(WRITE "${TMP}/${name}.yaml" "name: ${name}\nduration_s: 10\nstart: {x: 0, y: 0}\n${text}\n")
+endfunction()
+# A value the loader accepts but no physics allows.
+overlay(h_bar_length "system: {L: 1e308}")
+run_tandem(hostile_bar_length 2 ARGS --config ${TMP}/h_bar_length.yaml check STDERR "system.L must be in [0.5, 10], got 1e308")
+overlay(h_bar_mass "system: {bar_mass: 1e-12}")
+run_tandem(hostile_bar_mass 2 ARGS --config ${TMP}/h_bar_mass.yaml check STDERR "system.bar_mass must be in")
+overlay(h_sub_terrain "terrain: {sub_terrain_size: 1e9}")
+run_tandem(hostile_sub_terrain 2 ARGS --config ${TMP}/h_sub_terrain.yaml check STDERR "terrain.sub_terrain_size must be in")
+overlay(h_n_p "paths: {n_p: 2000000000}")
+run_tandem(hostile_n_p 2 ARGS --config ${TMP}/h_n_p.yaml check STDERR "paths.n_p must be in [2, 100000]")
+overlay(h_box_slots "sim: {box_slots: 0}")
+run_tandem(hostile_box_slots 2 ARGS --config ${TMP}/h_box_slots.yaml check STDERR "sim.box_slots must be in [1, 256], got 0")
+overlay(h_dt "sim: {dt: 1e-9}")
+run_tandem(hostile_dt 2 ARGS --config ${TMP}/h_dt.yaml check STDERR "sim.dt must be in")
+# Coordinates far away.
+scenario(h_far_wp "waypoints: [[10000000, 0]]")
+run_tandem(hostile_far_waypoint 2 ARGS check ${TMP}/h_far_wp.yaml STDERR "waypoints[0][0] must be in [-100, 100], got 10000000")
+scenario(h_huge_wp "waypoints: [[1e308, 0]]")
+run_tandem(hostile_huge_waypoint 2 ARGS eval --method scripted --trials 1 --scenario ${TMP}/h_huge_wp.yaml
+           STDERR "waypoints[0][0] must be in [-100, 100], got 1e308")
+# Geometry that makes no sense.
+scenario(h_start_in_box "waypoints: [[5, 0]]\nobstacles:\n  - {x: 0, y: 1, size_x: 1, size_y: 1, height: 1}")
+run_tandem(hostile_start_in_box 2 ARGS rollout --method scripted --scenario ${TMP}/h_start_in_box.yaml --out ${TMP}/r
+           STDERR "obstacles[0]" "overlaps robot 2 at the start pose")
+scenario(h_long_bar "bar_length: 8\nwaypoints: [[5, 0]]")
+run_tandem(hostile_bar_beyond_near_field 2 ARGS check ${TMP}/h_long_bar.yaml STDERR "bar_length 8 m" "sim.near_field_radius")
+overlay(h_near_field "sim: {near_field_radius: 1.0}")
+run_tandem(hostile_near_field 2 ARGS --config ${TMP}/h_near_field.yaml check STDERR "sim.near_field_radius must cover the system")
+scenario(h_teleport "waypoints: [[5, 0]]\nmoving_obstacles:\n  - size_x: 1\n    size_y: 1\n    height: 1\n    keyframes:\n      - {t: 0, x: 5, y: 5}\n      - {t: 0.001, x: 90, y: 5}")
+run_tandem(hostile_keyframes 2 ARGS check ${TMP}/h_teleport.yaml STDERR "keyframes[1].t makes the box move at")
+# Unbounded work.
+scenario(h_region "waypoints: [[5, 0]]\nrandom_obstacles: {density: 0.3, seed: 1, region: [-1000000, -1000000, 1000000, 1000000], size: [1, 1.5], height: 1}")
+run_tandem(hostile_region 2 ARGS check ${TMP}/h_region.yaml STDERR "random_obstacles.region[0] must be in [-100, 100]")
+scenario(h_dense "waypoints: [[5, 0]]\nrandom_obstacles: {density: 0.6, seed: 1, region: [-100, -100, 100, 100], size: [0.2, 0.3], height: 1}")
+run_tandem(hostile_obstacle_budget 2 ARGS check ${TMP}/h_dense.yaml STDERR "random_obstacles.density asks for up to")
+overlay(h_rollout "num_envs: 65536\nppo: {num_steps_per_env: 10000}")
+run_tandem(hostile_rollout_budget 2 ARGS --config ${TMP}/h_rollout.yaml check STDERR "num_envs gives 65536 x 10000")
+# Flags.
+run_tandem(hostile_duration_nan 2 ARGS eval --method scripted --scenario configs/scenarios/boxes.yaml --duration nan
+           STDERR "--duration: must be a finite number")
+run_tandem(hostile_bar_length_nan 2 ARGS eval --method scripted --scenario configs/scenarios/boxes.yaml --bar-length nan
+           STDERR "--bar-length: must be a finite number")
+run_tandem(hostile_bar_length_flag 2 ARGS eval --method scripted --scenario configs/scenarios/boxes.yaml --bar-length 1e308
+           STDERR "--bar-length: must be in [0.5, 10], got 1e308")
+run_tandem(hostile_seed 2 ARGS rollout --method scripted --scenario configs/scenarios/boxes.yaml --seed -1
+           STDERR "--seed: must be in [0, 2147483647], got -1")
+# Writes.
+if(EXISTS /dev/full)
+  run_tandem(hostile_json_full 2 ARGS eval --method scripted --scenario configs/scenarios/empty.yaml --trials 1 --duration 1
+             --json /dev/full STDERR "cannot write '/dev/full': No space left on device")
+  run_tandem(hostile_export_full 2 ARGS world --export /dev/full STDERR "cannot write '/dev/full'")
+endif()
+# Checkpoints: 4,000 overwritten payload bytes are refused by the digest.
+file(COPY_FILE "${SRC}/models/ppo_centralized.pt" "${TMP}/corrupt.pt")
+execute_process(COMMAND dd if=/dev/zero of=${TMP}/corrupt.pt bs=1 seek=900000 count=4000 conv=notrunc
+                OUTPUT_QUIET ERROR_QUIET)
+run_tandem(hostile_corrupt_checkpoint 2 ARGS eval --method ppo --policy ${TMP}/corrupt.pt --scenario configs/scenarios/boxes.yaml
+           --trials 1 STDERR "is corrupted: payload digest")
+
+
 if(failures GREATER 0)
   message(FATAL_ERROR "${failures} tandem command-line check(s) failed")
 endif()
