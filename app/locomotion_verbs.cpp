@@ -84,10 +84,13 @@ int run_bench_locomotion(const std::string& config_path, const std::string& poli
   if (!figure_out.empty()) {
     const TrainingLog table = step_table(r.steps);
     std::vector<SeriesPanel> panels;
-    for (std::size_t k = 0; k < r.steps.size(); ++k)
-      panels.push_back({fmt::format("step {} = {:.1f}", r.steps[k].axis, r.steps[k].magnitude),
+    for (std::size_t k = 0; k < r.steps.size(); ++k) {
+      const char* unit = r.steps[k].axis.rfind("w", 0) == 0 ? "rad/s" : "m/s";  // wz is a yaw rate
+      panels.push_back({fmt::format("step {} = {:.1f} {} (velocity [{}])", r.steps[k].axis, r.steps[k].magnitude,
+                                    unit, unit),
                         {fmt::format("cmd{}", k), fmt::format("meas{}", k)},
                         {"command", "measured (base frame)"}});
+    }
     draw_series_figure(table, "t", "time since the step [s]", panels,
                        "step responses of the full-body robot, base frame (blue: command, orange: measured)",
                        figure_out);
