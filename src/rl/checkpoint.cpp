@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <string_view>
 
@@ -183,9 +184,9 @@ void check_fits(const CheckpointHeader& stored, const CheckpointHeader& ours, co
 /// The adopted settings of the stored record, checked: the action distribution, and value normalization with
 /// its statistics (fresh ones with `beta` when off).
 void adopt_settings(const CheckpointHeader& h, double beta, const std::string& where, LoadedCheckpoint& c) {
-  if (h.action_distribution != "clipped" && h.action_distribution != "squashed")
-    throw UserError(where + " is corrupt: action_distribution '" + h.action_distribution + "'");
-  c.action_distribution = h.action_distribution;
+  const std::optional<ActionDistribution> distribution = parse_action_distribution(h.action_distribution);
+  if (!distribution) throw UserError(where + " is corrupt: action_distribution '" + h.action_distribution + "'");
+  c.action_distribution = *distribution;
   c.value_normalization = h.value_normalization;
   c.value_norm = ValueNormalizer(beta);
   if (h.value_normalization) {
@@ -238,9 +239,9 @@ CheckpointHeader checkpoint_header(const PpoConfig& cfg, const PolicySpec& spec,
   h.agents = spec.agents;
   h.actor_hidden_dims = to_int64(cfg.actor_hidden_dims);
   h.critic_hidden_dims = to_int64(cfg.critic_hidden_dims);
-  h.activation = cfg.activation;
+  h.activation = to_string(cfg.activation);
   h.normalize_observations = cfg.normalize_observations;
-  h.action_distribution = cfg.action_distribution;
+  h.action_distribution = to_string(cfg.action_distribution);
   h.value_normalization = cfg.value_normalization;
   h.value_norm_beta = value_norm.beta();
   h.value_norm_running_mean = value_norm.running_mean();

@@ -17,7 +17,8 @@
 namespace tandem {
 
 /// The header record, written by save_checkpoint and read and checked by read_checkpoint, each in one place;
-/// one layout, every key required (the shipped models were re-saved in it).
+/// one layout, every key required (the shipped models were re-saved in it). The modes are stored by their names
+/// (rl/ppo_config.h's to_string), as in the file.
 struct CheckpointHeader {
   // What the loading policy must match (a UserError naming every difference otherwise).
   std::string layout_id;
@@ -56,7 +57,7 @@ void save_checkpoint(const std::string& path, const CheckpointHeader& header, in
 struct LoadedCheckpoint {
   int iteration = 0;
   double learning_rate = 0.0;
-  std::string action_distribution;
+  ActionDistribution action_distribution = ActionDistribution::kSquashed;
   bool value_normalization = false;
   ValueNormalizer value_norm{0.5};  ///< the stored statistics, or fresh ones (the config's beta) when off
   std::vector<double> obs_mean, obs_var;

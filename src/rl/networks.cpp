@@ -8,13 +8,6 @@
 
 namespace tandem {
 
-Activation parse_activation(const std::string& name) {
-  if (name == "elu") return Activation::kElu;
-  if (name == "relu") return Activation::kRelu;
-  if (name == "tanh") return Activation::kTanh;
-  throw UserError("ppo config: activation '" + name + "' is not one of elu, relu, tanh");
-}
-
 MlpImpl::MlpImpl(int in, const std::vector<int>& hidden, int out, Activation activation) : activation_(activation) {
   int width_in = in;
   for (std::size_t i = 0; i <= hidden.size(); ++i) {

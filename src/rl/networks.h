@@ -1,8 +1,8 @@
 #pragma once
 // The learner's networks on libtorch: the fully connected MLP that serves as actor and as critic, its
-// activations and its initialisation (PyTorch's default uniform init, an orthogonal actor head). Internal to
-// src/rl: this header includes torch, and only src/rl's .cpp files (and tests/rl) include it; rl/ppo.h keeps
-// torch out of the rest of the tree.
+// activations (rl/ppo_config.h's Activation) and its initialisation (PyTorch's default uniform init, an
+// orthogonal actor head). Internal to src/rl: this header includes torch, and only src/rl's .cpp files (and
+// tests/rl) include it; rl/ppo.h keeps torch out of the rest of the tree.
 #include <torch/torch.h>
 
 #include <string>
@@ -10,16 +10,12 @@
 
 #include "core/agent_slice.h"
 #include "core/mlp.h"
+#include "rl/ppo_config.h"  // Activation
 
 namespace tandem {
 
 /// Orthogonal gain of the actor's output layer: mu(o) ~ 0 at the start.
 inline constexpr double kActorHeadGain = 0.01;
-
-enum class Activation { kElu, kRelu, kTanh };
-
-/// "elu", "relu" or "tanh"; another name is a UserError ("ppo config: activation ...").
-Activation parse_activation(const std::string& name);
 
 /// A fully connected net in -> hidden... -> out with the activation between layers and none after the last.
 struct MlpImpl : torch::nn::Module {

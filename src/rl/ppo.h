@@ -4,9 +4,11 @@
 // transitions. Task-independent: it sees flat float observations and actions and nothing of the carrying
 // task, so the locomotion policy of a later issue trains with the same code. libtorch stays behind this
 // header (PIMPL): including it does not pull torch/torch.h into the rest of the tree.
-// The pieces, in src/rl: ppo.cpp the algorithm (the four verbs), networks.{h,cpp} the MLP and its init,
-// storage.{h,cpp} the rollout buffer and GAE, checkpoint.{h,cpp} save/load, runtime.{h,cpp} the process-wide
-// set-up, ppo_math.cpp the torch-free distribution maths below, timing.cpp time_policy, normalizer.{h,cpp}.
+// The pieces, in src/rl: ppo.cpp the algorithm's construction and act, process_env_step, compute_returns,
+// ppo_update.cpp update (its loss terms and learning-rate schedule), ppo_impl.h their shared state,
+// ppo_config.{h,cpp} the hyper-parameters and their modes, networks.{h,cpp} the MLP and its init, storage.{h,cpp}
+// the rollout buffer and GAE, checkpoint.{h,cpp} save/load, runtime.{h,cpp} the process-wide set-up, ppo_math.cpp
+// the torch-free distribution maths below, timing.cpp time_policy, normalizer.{h,cpp}.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -55,8 +57,8 @@ struct PpoUpdateStats {
 /// The policy and its learner. The actor (centralized, or one shared MLP per agent: PolicySpec::agents) has an
 /// output y(o) that becomes, through the scaled tanh
 /// s(y) = low + (tanh(y) + 1)/2 (high - low), either (cfg.action_distribution) the mean of a Gaussian in
-/// action units, a ~ N(s(y), sigma), clipped to [low, high] for the env ("clipped"), or a squashed Gaussian,
-/// u ~ N(y, sigma), a = s(u) ("squashed"). sigma is a learned, state-independent, clamped log-std; the
+/// action units, a ~ N(s(y), sigma), clipped to [low, high] for the env (kClipped), or a squashed Gaussian,
+/// u ~ N(y, sigma), a = s(u) (kSquashed). sigma is a learned, state-independent, clamped log-std; the
 /// deterministic action is s(y) in both.
 /// With agents, each agent's log-prob is the sum over its own action entries and the surrogate takes one ratio
 /// and one clip per agent and transition (MAPPO's per-agent samples), all with the transition's advantage; the

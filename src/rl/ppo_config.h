@@ -1,13 +1,31 @@
 #pragma once
 // PPO section of the config (rsl_rl names): the learner and its networks; the locomotion task has its own.
 // The struct holds no defaults: configs/paper.yaml does (every key is required), the reader below checks ranges.
+#include <optional>
 #include <string>
 #include <vector>
-
 
 namespace tandem {
 
 class YamlMap;
+
+/// The learning-rate schedule: rsl_rl's adaptive one (driven by the KL, within [lr_min, lr_max]) or a fixed rate.
+enum class LrSchedule { kAdaptive, kFixed };
+/// The policy's action head (PpoConfig::action_distribution): a clipped Gaussian or a squashed one.
+enum class ActionDistribution { kClipped, kSquashed };
+/// The nonlinearity between the hidden layers of the actor and the critic.
+enum class Activation { kElu, kRelu, kTanh };
+
+/// The YAML (and checkpoint header) spelling of a mode: "adaptive", "fixed"; "clipped", "squashed"; "elu",
+/// "relu", "tanh".
+const char* to_string(LrSchedule schedule);
+const char* to_string(ActionDistribution distribution);
+const char* to_string(Activation activation);
+
+/// The mode that to_string spells `name`; nullopt for any other name.
+std::optional<LrSchedule> parse_lr_schedule(const std::string& name);
+std::optional<ActionDistribution> parse_action_distribution(const std::string& name);
+std::optional<Activation> parse_activation(const std::string& name);
 
 /// Network size budget: hidden layers per network and units per layer.
 inline constexpr int kMaxHiddenLayers = 8;
@@ -27,18 +45,18 @@ struct PpoConfig {
   bool use_clipped_value_loss;
   double entropy_coef;
   double learning_rate;
-  std::string schedule;  ///< "adaptive" (KL-driven) or "fixed"
+  LrSchedule schedule;  ///< YAML "adaptive" (KL-driven) or "fixed"
   double desired_kl;
   double lr_min, lr_max;
   double max_grad_norm;
-  /// "clipped": a ~ N(low + (tanh(mu(o)) + 1)/2 (high - low), sigma) in action units, clipped to the range
-  /// for the env (legged_gym's head); "squashed": u ~ N(mu(o), sigma), a = the same map of u (SAC's head).
-  std::string action_distribution;
+  /// kClipped: a ~ N(low + (tanh(mu(o)) + 1)/2 (high - low), sigma) in action units, clipped to the range
+  /// for the env (legged_gym's head); kSquashed: u ~ N(mu(o), sigma), a = the same map of u (SAC's head).
+  ActionDistribution action_distribution;
   double init_noise_std;  ///< initial std of the Gaussian (action units if clipped, pre-squash if squashed)
   double min_log_std, max_log_std;  ///< clamp of the learned log-std
   std::vector<int> actor_hidden_dims;
   std::vector<int> critic_hidden_dims;
-  std::string activation;  ///< "elu", "relu" or "tanh"
+  Activation activation;  ///< YAML "elu", "relu" or "tanh"
   bool normalize_observations;  ///< running mean/std normaliser, stored in checkpoints
   /// MAPPO's ValueNorm: the critic predicts values normalised by a running mean/std of the returns (stored in
   /// checkpoints). `tandem train --method mappo` turns it on whatever this says.
@@ -52,7 +70,8 @@ struct PpoConfig {
   int num_threads;  ///< torch intra-op threads (set explicitly)
 };
 
-/// Reads and range-checks the `ppo` section; a bad value is a UserError naming file, line and key.
+/// Reads and range-checks the `ppo` section, the modes' names into their enums; a bad value is a UserError naming
+/// file, line and key.
 PpoConfig read_ppo(const YamlMap& m);
 
 }  // namespace tandem

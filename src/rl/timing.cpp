@@ -54,7 +54,7 @@ PolicyTiming time_policy(int obs_dim, int action_dim, const PpoConfig& cfg, int 
   Ppo one(one_cfg, spec, 1, /*seed=*/0);  // also validates cfg and sets the thread count
   {
     at::Generator gen = at::detail::createCPUGenerator(0);
-    Mlp raw(obs_dim, cfg.actor_hidden_dims, action_dim, parse_activation(cfg.activation));
+    Mlp raw(obs_dim, cfg.actor_hidden_dims, action_dim, cfg.activation);
     init_mlp(raw, kActorHeadGain, true, gen);
     torch::InferenceMode inference;
     const torch::Tensor x1 = torch::randn({1, obs_dim}, gen, torch::kFloat);

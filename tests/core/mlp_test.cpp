@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "core/digest.h"
 #include "support/files.h"
@@ -121,6 +123,17 @@ TEST(MlpPolicy, TheShippedLocomotionPolicyCarriesADigest) {
   const MlpPolicy p = MlpPolicy::load(path);
   EXPECT_GT(p.obs_dim(), 0);
   EXPECT_GT(p.action_dim(), 0);
+}
+
+// Found by fuzz/fuzz_mlp: an empty field (here obs_mean of size 0) handed memcpy the null data() of an empty Eigen
+// vector, undefined behaviour (UBSan under scripts/sanitize.sh); the file is only a truncated one.
+TEST_F(MlpFileTest, AnEmptyFieldIsReadWithoutUndefinedBehaviour) {
+  std::string payload("TANDEMLP");
+  for (const std::int32_t v : {1, 0, 0, 0})  // version, layout_id length, activation, obs_mean size
+    payload.append(reinterpret_cast<const char*>(&v), sizeof v);
+  const std::string path = write("empty_field.mlp", with_digest_trailer(payload));
+  const std::string msg = testing::user_error([&] { MlpPolicy::load(path); });
+  EXPECT_NE(msg.find("is truncated at obs_denom"), std::string::npos) << msg;
 }
 
 }  // namespace

@@ -315,7 +315,7 @@ StoredPolicy stored_policy(const std::string& path) {
   p.cfg.critic_hidden_dims.clear();
   for (int64_t w : ints("config.actor_hidden_dims")) p.cfg.actor_hidden_dims.push_back(static_cast<int>(w));
   for (int64_t w : ints("config.critic_hidden_dims")) p.cfg.critic_hidden_dims.push_back(static_cast<int>(w));
-  p.cfg.activation = value("config.activation").toStringRef();
+  p.cfg.activation = parse_activation(value("config.activation").toStringRef()).value();
   p.cfg.normalize_observations = value("config.normalize_observations").toBool();
   return p;
 }
@@ -340,7 +340,7 @@ TEST(Checkpoint, TheShippedModelsCarryDigestsAndTheOneHeaderLayout) {
     Ppo ppo(cfg, stored.spec, 2, 1);
     EXPECT_GT(ppo.load(path), 0) << m.name;
     EXPECT_EQ(ppo.config().value_normalization, m.value_normalization) << m.name;
-    EXPECT_EQ(ppo.config().action_distribution, "clipped") << m.name;
+    EXPECT_EQ(ppo.config().action_distribution, ActionDistribution::kClipped) << m.name;
 
     // What it writes reads back as the same policy.
     const std::string copy = temp_file("shipped_" + std::filesystem::path(m.name).filename().string() + ".pt");

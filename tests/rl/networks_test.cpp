@@ -6,18 +6,23 @@
 
 #include <cmath>
 
-#include "core/error.h"
-#include "support/files.h"
-
 namespace tandem {
 namespace {
 
-TEST(Networks, ActivationsByName) {
-  EXPECT_EQ(parse_activation("elu"), Activation::kElu);
-  EXPECT_EQ(parse_activation("relu"), Activation::kRelu);
-  EXPECT_EQ(parse_activation("tanh"), Activation::kTanh);
-  EXPECT_NE(testing::user_error([] { parse_activation("sigmoid"); }).find("ppo config: activation 'sigmoid'"),
-            std::string::npos);
+TEST(Networks, ModesByName) {
+  // The YAML's and the checkpoint header's names, each read back as its mode.
+  for (const Activation a : {Activation::kElu, Activation::kRelu, Activation::kTanh})
+    EXPECT_EQ(parse_activation(to_string(a)), a) << to_string(a);
+  EXPECT_STREQ(to_string(Activation::kRelu), "relu");
+  EXPECT_FALSE(parse_activation("sigmoid"));
+  for (const ActionDistribution d : {ActionDistribution::kClipped, ActionDistribution::kSquashed})
+    EXPECT_EQ(parse_action_distribution(to_string(d)), d) << to_string(d);
+  EXPECT_STREQ(to_string(ActionDistribution::kClipped), "clipped");
+  EXPECT_FALSE(parse_action_distribution("beta"));
+  for (const LrSchedule s : {LrSchedule::kAdaptive, LrSchedule::kFixed})
+    EXPECT_EQ(parse_lr_schedule(to_string(s)), s) << to_string(s);
+  EXPECT_STREQ(to_string(LrSchedule::kAdaptive), "adaptive");
+  EXPECT_FALSE(parse_lr_schedule("cosine"));
 }
 
 TEST(Networks, MlpLayersAreNamedInOrderAndActivatedBetweenLayers) {

@@ -175,7 +175,12 @@ TEST(Ppo, ComputeReturnsIsGaeOnTheBufferWithNormalisedAdvantages) {
   }
 }
 
-class PpoDistribution : public ::testing::TestWithParam<const char*> {};
+class PpoDistribution : public ::testing::TestWithParam<ActionDistribution> {};
+
+/// "clipped" or "squashed", the test name of a distribution parameter.
+std::string distribution_name(const ::testing::TestParamInfo<ActionDistribution>& info) {
+  return to_string(info.param);
+}
 
 TEST_P(PpoDistribution, BanditLearnsTheBestAction) {
   // One-step bandit: reward -(a - 0.3)^2 whatever the observation; the deterministic action must move to 0.3.
@@ -223,29 +228,32 @@ TEST_P(PpoDistribution, SampledActionsStayInTheRangeAndCheckpointsKeepTheDistrib
     EXPECT_TRUE(x >= -1.0f && x <= 1.0f) << x;
     at_bound += std::abs(x) == 1.0f;
   }
-  if (std::string(GetParam()) == "clipped") {
+  if (GetParam() == ActionDistribution::kClipped) {
     EXPECT_GT(at_bound, envs);  // P(|N(0, 3)| > 1) = 0.74 per action
   }
 
-  const std::string path = temp_file(std::string("distribution_") + GetParam() + ".pt");
+  const std::string path = temp_file(std::string("distribution_") + to_string(GetParam()) + ".pt");
   ppo.save(path, 1);
   PpoConfig other = c;
-  other.action_distribution = std::string(GetParam()) == "clipped" ? "squashed" : "clipped";
+  other.action_distribution =
+      GetParam() == ActionDistribution::kClipped ? ActionDistribution::kSquashed : ActionDistribution::kClipped;
   Ppo loaded(other, s, envs, 5);
   loaded.load(path);
   EXPECT_EQ(loaded.config().action_distribution, GetParam());
   std::filesystem::remove(path);
 }
 
-INSTANTIATE_TEST_SUITE_P(Ppo, PpoDistribution, ::testing::Values("clipped", "squashed"));
+INSTANTIATE_TEST_SUITE_P(Ppo, PpoDistribution,
+                         ::testing::Values(ActionDistribution::kClipped, ActionDistribution::kSquashed),
+                         distribution_name);
 
 TEST(Ppo, SquashedEntropyBonusFindsAFiniteStdInsteadOfTheClamp) {
   // H(a) of a squashed Gaussian peaks at a finite sigma (a wider u only piles mass on the bounds); the
   // pre-squash entropy H(u) would drive sigma to exp(max_log_std) = 7.4.
   PpoConfig c = small_config();
-  c.action_distribution = "squashed";
+  c.action_distribution = ActionDistribution::kSquashed;
   c.entropy_coef = 1.0;
-  c.schedule = "fixed";
+  c.schedule = LrSchedule::kFixed;
   c.learning_rate = 2e-2;
   c.init_noise_std = 0.5;
   c.max_log_std = 2.0;
@@ -261,7 +269,7 @@ TEST(Ppo, LogStdStaysFiniteAndClampedUnderHugeEntropyCoefficients) {
   for (const double coef : {100.0, -100.0}) {
     PpoConfig c = small_config();
     c.entropy_coef = coef;
-    c.schedule = "fixed";
+    c.schedule = LrSchedule::kFixed;
     c.learning_rate = 1e-2;
     c.min_log_std = -0.3;
     c.max_log_std = 0.1;
@@ -307,8 +315,11 @@ TEST(Ppo, SameSeedSameNumbers) {
 
 TEST(Ppo, BadConfigIsAUserError) {
   PpoConfig c = small_config();
-  c.activation = "sigmoid";
-  expect_user_error([&] { Ppo(c, make_spec(2, 1), 2, 0); }, "activation");
+  c.schedule = LrSchedule::kAdaptive;
+  c.desired_kl = 0.0;
+  expect_user_error([&] { Ppo(c, make_spec(2, 1), 2, 0); }, "desired_kl");
+  c.schedule = LrSchedule::kFixed;  // desired_kl is the adaptive schedule's alone
+  Ppo(c, make_spec(2, 1), 2, 0);
   c = small_config();
   c.num_mini_batches = 9;  // 4 steps x 2 envs = 8 transitions
   expect_user_error([&] { Ppo(c, make_spec(2, 1), 2, 0); }, "num_mini_batches");
@@ -436,7 +447,7 @@ TEST(PpoAgents, OneSharedActorOnEachLocalObservationAndOneHot) {
   std::filesystem::remove(path);
 }
 
-class PpoAgentsDistribution : public ::testing::TestWithParam<const char*> {};
+class PpoAgentsDistribution : public ::testing::TestWithParam<ActionDistribution> {};
 
 TEST_P(PpoAgentsDistribution, SharedActorLearnsADifferentBestActionPerAgent) {
   // Bandit: two agents that see the same (random) observation entry; the reward pays agent 1 for a = 0.3 and
@@ -469,7 +480,9 @@ TEST_P(PpoAgentsDistribution, SharedActorLearnsADifferentBestActionPerAgent) {
   EXPECT_GT(last, first + 0.1) << "mean reward " << first << " -> " << last;
 }
 
-INSTANTIATE_TEST_SUITE_P(Ppo, PpoAgentsDistribution, ::testing::Values("clipped", "squashed"));
+INSTANTIATE_TEST_SUITE_P(Ppo, PpoAgentsDistribution,
+                         ::testing::Values(ActionDistribution::kClipped, ActionDistribution::kSquashed),
+                         distribution_name);
 
 TEST(PpoValueNormalization, ValueLossIsOnNormalisedTargetsAndValuesAreDenormalised) {
   // Rewards near 1000: without value normalization the first value loss is ~1e6, with it ~1.
