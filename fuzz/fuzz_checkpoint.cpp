@@ -1,18 +1,31 @@
-// libFuzzer harness of the checkpoint reader (Ppo::load, resave_checkpoint; rl/checkpoint.h). Each input is read
-// as the file itself (a libtorch archive without a digest is refused unless resaved: resave_checkpoint reads its
-// header record), and as the archive of a file with a valid digest trailer appended, so that mutations reach the
-// archive, the header record and the learner's state. The loading policies are tiny: a centralized one (3
-// observations, 2 actions) and, for an archive that does not fit it, a decentralized one of two agents.
-// TANDEM_FUZZ_WRITE_SEEDS=DIR writes the seed archives of fuzz/corpus/fuzz_checkpoint into DIR and exits.
+// libFuzzer harness of the checkpoint reader (Ppo::load, resave_checkpoint; rl/checkpoint.h), structure-aware.
+// At start it trains and saves two tiny policies with the project's own code (Ppo::save): a centralized one (3
+// observations, 2 actions) and a decentralized one of two agents, and keeps each archive's entries. An input is a
+// recipe (FuzzedDataProvider): which template, then edits to its entries (remove a key; replace a value by an int,
+// a double, a bool, a string or a tensor of any dtype and shape, as parameter or buffer; poke a NaN, an infinity or
+// a huge value into a tensor; reshape it; change its dtype; make it non-contiguous; swap the optimizer state for
+// one of another size or none), then the archive is written by libtorch, with a valid digest trailer (Ppo::load
+// into the policy of the template) or without one (resave_checkpoint, which reads the header record). Byte-level
+// mutation of the archive mostly fuzzes libtorch's own zip, pickle and TorchScript readers, which crash on hostile
+// archives (fuzz/known/README.md): checkpoints are trusted input there, and this harness fuzzes what tandem reads.
+#include <fuzzer/FuzzedDataProvider.h>
+
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <torch/torch.h>
 
 #include "config/config.h"
 #include "core/digest.h"
@@ -74,61 +87,190 @@ void train_once(tandem::Ppo& ppo, unsigned seed) {
   ppo.update();
 }
 
-/// Saves a trained `ppo` as DIR/name.pt (digest trailer included) and DIR/name.archive (the archive alone).
-void write_seed(tandem::Ppo& ppo, const std::string& dir, const std::string& name) {
-  train_once(ppo, 7);
-  const std::string file = dir + "/" + name + ".pt";
-  ppo.save(file, 3);
-  std::ifstream in(file, std::ios::binary);
+/// One entry of an archive: a value (a tensor is written as a parameter or a buffer), or the optimizer's state.
+struct Entry {
+  std::string key;
+  c10::IValue value;
+  bool buffer = false;
+  bool optimizer = false;
+};
+
+/// A saved checkpoint's entries, the loading policy and Adam optimizers over its parameters' shapes.
+struct Template {
+  std::unique_ptr<tandem::Ppo> ppo;
+  std::vector<Entry> entries;
+  std::vector<torch::Tensor> params;            ///< shaped as the policy's, for the optimizers below
+  std::unique_ptr<torch::optim::Adam> stepped;  ///< with state, as after training
+  std::unique_ptr<torch::optim::Adam> fresh;    ///< without state
+  std::unique_ptr<torch::optim::Adam> other;    ///< over one parameter more
+};
+
+Template make_template(const tandem::PpoConfig& cfg, const tandem::PolicySpec& spec, std::uint64_t seed) {
+  Template t;
+  t.ppo = std::make_unique<tandem::Ppo>(cfg, spec, kNumEnvs, seed);
+  train_once(*t.ppo, static_cast<unsigned>(seed));
+  const std::string path = tandem::fuzz::scratch_path("template.pt");
+  t.ppo->save(path, 3);
+  std::ifstream in(path, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  tandem::fuzz::write_bytes(dir + "/" + name + ".archive", bytes.substr(0, bytes.size() - tandem::kDigestTrailerSize));
+  std::remove(path.c_str());
+  torch::serialize::InputArchive ar;
+  ar.load_from(bytes.data(), bytes.size() - tandem::kDigestTrailerSize);
+  for (const std::string& key : ar.keys()) {
+    if (key == "optimizer") {
+      t.entries.push_back({key, c10::IValue(), false, true});
+      continue;
+    }
+    torch::Tensor tensor;
+    if (ar.try_read(key, tensor)) {
+      t.entries.push_back({key, c10::IValue(tensor), false, false});
+      if (key.rfind("actor.", 0) == 0 || key.rfind("critic.", 0) == 0 || key == "log_std")
+        t.params.push_back(torch::zeros_like(tensor).requires_grad_(true));
+    } else if (ar.try_read(key, tensor, /*is_buffer=*/true)) {
+      t.entries.push_back({key, c10::IValue(tensor), true, false});
+    } else {
+      c10::IValue v;
+      ar.read(key, v);
+      t.entries.push_back({key, v, false, false});
+    }
+  }
+  const auto adam = [](const std::vector<torch::Tensor>& params, bool step) {
+    auto a = std::make_unique<torch::optim::Adam>(params, torch::optim::AdamOptions(1e-3));
+    if (step) {
+      for (const auto& p : params) p.mutable_grad() = torch::ones_like(p);
+      a->step();
+    }
+    return a;
+  };
+  t.stepped = adam(t.params, true);
+  t.fresh = adam(t.params, false);
+  std::vector<torch::Tensor> more = t.params;
+  more.push_back(torch::zeros({1}).requires_grad_(true));
+  t.other = adam(more, true);
+  return t;
 }
 
-std::unique_ptr<tandem::Ppo> centralized, agents;
+std::vector<Template> templates;
+
+double special_double(FuzzedDataProvider& in) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double specials[] = {std::nan(""), kInf, -kInf, 0.0, -0.0, 1.0, -1.0, 0.5, 1e308, -1e308, 5e-324, 1e9};
+  return in.ConsumeBool() ? in.PickValueInArray(specials) : in.ConsumeFloatingPoint<double>();
+}
+
+torch::Dtype some_dtype(FuzzedDataProvider& in) {
+  const torch::Dtype dtypes[] = {torch::kFloat, torch::kDouble, torch::kLong, torch::kInt, torch::kBool,
+                                 torch::kUInt8, torch::kInt8,   torch::kHalf, torch::kShort};
+  return in.PickValueInArray(dtypes);
+}
+
+/// A tensor of any (small) shape and dtype, its values from the input.
+torch::Tensor some_tensor(FuzzedDataProvider& in) {
+  std::vector<int64_t> sizes(in.ConsumeIntegralInRange<int>(0, 3));
+  int64_t n = 1;
+  for (auto& s : sizes) n *= (s = in.ConsumeIntegralInRange<int64_t>(0, 9));
+  std::vector<double> values(static_cast<std::size_t>(n));
+  for (double& v : values) v = special_double(in);
+  return torch::tensor(values, torch::kDouble).reshape(sizes).to(some_dtype(in));
+}
+
+/// `t` with one of the edits a corrupt file could hold.
+torch::Tensor edit_tensor(torch::Tensor t, FuzzedDataProvider& in) {
+  switch (in.ConsumeIntegralInRange<int>(0, 4)) {
+    case 0: {  // one entry NaN, infinite or huge
+      t = t.contiguous();
+      if (t.numel() == 0) return t;
+      const int64_t i = in.ConsumeIntegralInRange<int64_t>(0, t.numel() - 1);
+      if (t.scalar_type() == torch::kDouble) t.data_ptr<double>()[i] = special_double(in);
+      if (t.scalar_type() == torch::kFloat) {
+        constexpr float kMax = std::numeric_limits<float>::max();
+        const float specials[] = {std::nanf(""), std::numeric_limits<float>::infinity(), kMax, -kMax, 1e-45f, -0.0f};
+        t.data_ptr<float>()[i] = in.PickValueInArray(specials);
+      }
+      return t;
+    }
+    case 1:  // the same values in another shape, or fewer of them
+      return in.ConsumeBool() ? t.reshape(-1) : t.reshape(-1).narrow(0, 0, in.ConsumeIntegralInRange<int64_t>(0, t.numel()));
+    case 2:
+      return t.to(some_dtype(in));
+    case 3:  // non-contiguous
+      return t.dim() >= 2 ? t.transpose(0, 1) : torch::stack({t, t}, -1).select(-1, 0);
+    default:
+      return t.unsqueeze(0);
+  }
+}
+
+/// The archive of template `t` with the edits `in` asks for, serialized by libtorch.
+std::string edited_archive(const Template& t, FuzzedDataProvider& in) {
+  std::vector<Entry> entries = t.entries;
+  torch::optim::Adam* optimizer = t.stepped.get();
+  for (int e = in.ConsumeIntegralInRange<int>(0, 6); e > 0 && !entries.empty(); --e) {
+    const std::size_t k = in.ConsumeIntegralInRange<std::size_t>(0, entries.size() - 1);
+    Entry& entry = entries[k];
+    if (entry.optimizer) {
+      torch::optim::Adam* choices[] = {t.fresh.get(), t.other.get(), nullptr};
+      optimizer = in.PickValueInArray(choices);
+      continue;
+    }
+    switch (in.ConsumeIntegralInRange<int>(0, 7)) {
+      case 0: entries.erase(entries.begin() + static_cast<std::ptrdiff_t>(k)); break;
+      case 1: entry.value = c10::IValue(in.ConsumeIntegral<int64_t>()); break;
+      case 2: entry.value = c10::IValue(special_double(in)); break;
+      case 3: entry.value = c10::IValue(in.ConsumeBool()); break;
+      case 4: entry.value = c10::IValue(in.ConsumeRandomLengthString(40)); break;
+      case 5:
+        entry.value = c10::IValue(some_tensor(in));
+        entry.buffer = in.ConsumeBool();
+        break;
+      default:
+        if (entry.value.isTensor()) entry.value = c10::IValue(edit_tensor(entry.value.toTensor().clone(), in));
+        break;
+    }
+  }
+  torch::serialize::OutputArchive ar;
+  for (const Entry& entry : entries) {
+    if (entry.optimizer) {
+      if (!optimizer) continue;
+      torch::serialize::OutputArchive sub;
+      optimizer->save(sub);
+      ar.write(entry.key, sub);
+    } else if (entry.value.isTensor()) {
+      ar.write(entry.key, entry.value.toTensor(), entry.buffer);
+    } else {
+      ar.write(entry.key, entry.value);
+    }
+  }
+  std::ostringstream out(std::ios::out | std::ios::binary);
+  ar.save_to(out);
+  return std::move(out).str();
+}
 
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   const tandem::PpoConfig cfg = tiny_config();
-  if (const char* dir = std::getenv("TANDEM_FUZZ_WRITE_SEEDS")) {
-    tandem::Ppo c(cfg, centralized_spec(), kNumEnvs, 1);
-    write_seed(c, dir, "centralized");
-    tandem::PpoConfig mappo = cfg;
-    mappo.value_normalization = true;
-    mappo.action_distribution = "squashed";
-    tandem::Ppo a(mappo, agents_spec(), kNumEnvs, 2);
-    write_seed(a, dir, "agents_value_norm");
-    std::exit(0);
-  }
-  centralized = std::make_unique<tandem::Ppo>(cfg, centralized_spec(), kNumEnvs, 1);
-  agents = std::make_unique<tandem::Ppo>(cfg, agents_spec(), kNumEnvs, 2);
+  templates.push_back(make_template(cfg, centralized_spec(), 1));
+  tandem::PpoConfig mappo = cfg;
+  mappo.value_normalization = true;
+  mappo.action_distribution = tandem::ActionDistribution::kSquashed;
+  templates.push_back(make_template(mappo, agents_spec(), 2));
   return 0;
 }
-
-namespace {
-
-/// Ppo::load into the centralized policy, and into the decentralized one when the file does not fit the first.
-void load_into_either(const std::string& path) {
-  try {
-    centralized->load(path);
-    if (tandem::fuzz::verbose()) std::fprintf(stderr, "fuzz harness: read (centralized)\n");
-  } catch (const tandem::UserError& e) {
-    if (tandem::fuzz::verbose()) std::fprintf(stderr, "fuzz harness: UserError: %s\n", e.what());
-    if (std::string(e.what()).find("does not fit this policy") == std::string::npos) return;
-    tandem::fuzz::expect_user_error_or_success([&] { agents->load(path); });
-  }
-}
-
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = tandem::fuzz::scratch_path("checkpoint.pt");
   static const std::string out = tandem::fuzz::scratch_path("resaved.pt");
-  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  tandem::fuzz::write_bytes(path, bytes);
-  load_into_either(path);
-  tandem::fuzz::expect_user_error_or_success([&] { tandem::resave_checkpoint(path, out); });
-  tandem::fuzz::write_bytes(path, tandem::with_digest_trailer(std::string(bytes)));
-  load_into_either(path);
+  FuzzedDataProvider in(data, size);
+  const Template& t = templates[in.ConsumeBool() ? 1 : 0];
+  const bool digested = !in.ConsumeBool();  // an empty input: the centralized template as saved, digested
+  std::string archive;
+  try {
+    archive = edited_archive(t, in);
+  } catch (const c10::Error&) {
+    return -1;  // an edit libtorch does not write (e.g. a tensor it cannot serialize): no input for the reader
+  }
+  tandem::fuzz::write_bytes(path, digested ? tandem::with_digest_trailer(archive) : archive);
+  tandem::fuzz::expect_user_error_or_success([&] { t.ppo->load(path); });
+  if (!digested) tandem::fuzz::expect_user_error_or_success([&] { tandem::resave_checkpoint(path, out); });
   return 0;
 }

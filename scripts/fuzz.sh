@@ -14,8 +14,9 @@ jobs=${JOBS:-$(nproc)}
 read -r -a harnesses <<< "${FUZZ_HARNESSES:-fuzz_config fuzz_scenario fuzz_mlp fuzz_checkpoint}"
 
 if [ ! -f "$build/build.ninja" ]; then
+  mkdir -p "$build"
   CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DTANDEM_FUZZ=ON -DTANDEM_SANITIZE=ON > "$build.configure.log" || { cat "$build.configure.log"; exit 1; }
+    -DTANDEM_FUZZ=ON -DTANDEM_SANITIZE=ON > "$build/configure.log" || { cat "$build/configure.log"; exit 1; }
 fi
 cmake --build "$build" -j "$jobs" --target fuzzers
 
@@ -26,6 +27,7 @@ trap 'rm -rf "$scratch"' EXIT
 export TANDEM_FUZZ_SCRATCH=$scratch  # the harnesses' files for readers that take a path
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:symbolize=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer  # stacks with function names and lines
 export LSAN_OPTIONS=suppressions=$PWD/scripts/lsan.supp:print_suppressions=0
 export OMP_NUM_THREADS=1
 
@@ -36,11 +38,8 @@ for h in "${harnesses[@]}"; do
   args=(-max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1
         -artifact_prefix="$out/$h/")
   case $h in fuzz_config | fuzz_scenario) args+=(-dict=fuzz/yaml.dict) ;; esac
-  asan=$ASAN_OPTIONS
-  # libtorch has no frame pointers: its leaks (scripts/lsan.supp) match only on full malloc stacks (slower).
-  [ "$h" = fuzz_checkpoint ] && asan=$asan:fast_unwind_on_malloc=0
   rc=0
-  ASAN_OPTIONS=$asan "$build/fuzz/$h" "${args[@]}" "$out/$h/corpus" > "$out/$h/log" 2>&1 || rc=$?
+  "$build/fuzz/$h" "${args[@]}" "$out/$h/corpus" > "$out/$h/log" 2>&1 || rc=$?
   execs=$(awk '/stat::number_of_executed_units/ {print $2}' "$out/$h/log")
   mapfile -t crashes < <(find "$out/$h" -maxdepth 1 -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' \
                                                              -o -name 'oom-*' \) | sort)

@@ -14,6 +14,7 @@ PACKAGES=(
   nlohmann-json3-dev
   libcairo2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang-14 libclang-rt-14-dev llvm-14   # scripts/sanitize.sh and scripts/fuzz.sh: ASan, UBSan, libFuzzer, symbolizer
 )
 
 missing=()
