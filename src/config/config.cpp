@@ -8,18 +8,22 @@
 
 namespace tandem {
 
+double near_field_needed(const SystemConfig& system, double L) {
+  return 0.5 * L + 0.5 * std::hypot(system.base_length, system.base_width) + kNearFieldMargin;
+}
+
 namespace {
 
 /// Checks that span sections: the near field covers the whole system, the work budgets of the rollout and the
 /// height map, the full-body step. A failure names the key to change.
 void check_across_sections(const Config& c, const YamlMap& root) {
-  const double reach = 0.5 * c.system.L + 0.5 * std::hypot(c.system.base_length, c.system.base_width);
-  if (c.sim.near_field_radius < reach + kNearFieldMargin)
+  const double needed = near_field_needed(c.system, c.system.L);
+  if (c.sim.near_field_radius < needed)
     root.map("sim").fail("near_field_radius",
                          fmt::format("must cover the system (L/2 + half the base diagonal + {} m = {:.3f} m, with "
                                      "system.L = {} from {}:{}) so that no box touching it is left out of the "
                                      "physics, got {}",
-                                     kNearFieldMargin, reach + kNearFieldMargin, c.system.L,
+                                     kNearFieldMargin, needed, c.system.L,
                                      root.map("system").file_of("L"), root.map("system").line("L"),
                                      c.sim.near_field_radius));
   if (c.system.bar_height < c.quadruped.stand_height + 0.5 * c.quadruped.torso_size[2] + 0.02)

@@ -19,6 +19,8 @@ namespace tandem {
 
 /// The near field (sim.near_field_radius) must reach this far past the system's own extent [m].
 inline constexpr double kNearFieldMargin = 0.25;
+/// The near-field radius a system of bar length `L` needs: L/2 + half the base diagonal + kNearFieldMargin [m].
+double near_field_needed(const SystemConfig& system, double L);
 /// The largest observed height map (cells of H x W at h_res).
 inline constexpr int kMaxHeightMapCells = 4096;
 

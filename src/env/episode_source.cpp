@@ -117,7 +117,7 @@ EpisodeSpec CurriculumSource::sample(int level, std::mt19937& rng) const {
 std::vector<std::string> scenario_problems(const Config& cfg, const Scenario& sc) {
   const double L = sc.bar_length.value_or(cfg.system.L);
   std::vector<std::string> problems = scenario_geometry_problems(sc, cfg.system.base_length, cfg.system.base_width, L);
-  const double reach = 0.5 * L + 0.5 * std::hypot(cfg.system.base_length, cfg.system.base_width) + kNearFieldMargin;
+  const double reach = near_field_needed(cfg.system, L);
   if (sc.bar_length && reach > cfg.sim.near_field_radius)
     problems.push_back(fmt::format("bar_length {} m puts the robots beyond sim.near_field_radius ({} m, {}): boxes "
                                    "touching them would be left out of the physics; the bar may be at most {:.2f} m",
