@@ -57,18 +57,28 @@ int run_bench_env(const std::string& config_path, const std::string& scenario_pa
     source = std::make_shared<const ScenarioSource>(cfg, sc);
     world = sc.name;
   }
-  std::fprintf(stderr, "bench env: %s, %d envs x %d steps, bare mj_step, then 1 and 2 worker threads, then %d envs "
-               "for memory...\n", world.c_str(), opt.envs, opt.steps, opt.memory_envs);
+  std::fprintf(stderr,
+               "bench env: %s, %d envs x %d steps, bare mj_step, then 1 and 2 worker threads, then %d envs "
+               "for memory...\n",
+               world.c_str(), opt.envs, opt.steps, opt.memory_envs);
   const EnvBenchResult r = bench_env(cfg, source, world, opt);
   print_bench_env(r, cfg.locomotion.model == LocomotionFidelity::kFullBody);
   if (!json_out.empty()) {
-    const json j = {{"world", r.world}, {"locomotion", to_string(cfg.locomotion.model)}, {"envs", r.envs},
-                    {"steps", r.steps}, {"decimation", r.decimation}, {"repeats", r.repeats},
-                    {"bare_mj_steps_per_s", r.bare_mj_steps_per_s}, {"env_steps_per_s_1_thread", r.env_steps_per_s_1},
+    const json j = {{"world", r.world},
+                    {"locomotion", to_string(cfg.locomotion.model)},
+                    {"envs", r.envs},
+                    {"steps", r.steps},
+                    {"decimation", r.decimation},
+                    {"repeats", r.repeats},
+                    {"bare_mj_steps_per_s", r.bare_mj_steps_per_s},
+                    {"env_steps_per_s_1_thread", r.env_steps_per_s_1},
                     {"env_steps_per_s_2_threads", r.env_steps_per_s_2},
-                    {"env_steps_per_s_per_core", r.env_steps_per_s_2 / 2.0}, {"cost_ratio", r.cost_ratio},
-                    {"scaling_2_threads", r.scaling_2_threads}, {"memory_envs", r.memory_envs},
-                    {"peak_rss_mib", r.peak_rss_mib}, {"rss_per_env_kib", r.rss_per_env_kib}};
+                    {"env_steps_per_s_per_core", r.env_steps_per_s_2 / 2.0},
+                    {"cost_ratio", r.cost_ratio},
+                    {"scaling_2_threads", r.scaling_2_threads},
+                    {"memory_envs", r.memory_envs},
+                    {"peak_rss_mib", r.peak_rss_mib},
+                    {"rss_per_env_kib", r.rss_per_env_kib}};
     emit_json(j.dump(2), json_out);
   }
   return 0;
@@ -94,8 +104,10 @@ int run_bench_policy(const std::string& config_path, const std::string& policy_p
   if (decisions > 0.0)
     std::fprintf(human, "  %-52s %8.1f us (target <= 100)\n", "one decision: observation + policy, batch 1",
                  1e6 / decisions);
-  json j = {{"raw_forward_us_b1", t.raw_forward_us_b1}, {"act_deterministic_us_b1", t.act_deterministic_us_b1},
-            {"raw_forward_us_b512", t.raw_forward_us_b512}, {"act_us_b512", t.act_us_b512}};
+  json j = {{"raw_forward_us_b1", t.raw_forward_us_b1},
+            {"act_deterministic_us_b1", t.act_deterministic_us_b1},
+            {"raw_forward_us_b512", t.raw_forward_us_b512},
+            {"act_us_b512", t.act_us_b512}};
   j["decision_us_b1"] = decisions > 0.0 ? json(1e6 / decisions) : json(nullptr);  // measured only with --policy
   emit_json(j.dump(2), json_out);
   return 0;
@@ -113,8 +125,7 @@ void add_bench_env(CLI::App* bench, const Invocation& inv, VerbTable& verbs) {
   cmd->add_flag("--curriculum", f->curriculum, "step the training curriculum instead");
   cmd->add_option("--envs", f->opt.envs, "envs per measurement")->check(in_range(1, 65536));
   cmd->add_option("--steps", f->opt.steps, "high-level steps per measurement")->check(in_range(1, 10000000));
-  cmd->add_option("--repeats", f->opt.repeats, "interleaved repetitions; figures are medians")
-      ->check(in_range(1, 100));
+  cmd->add_option("--repeats", f->opt.repeats, "interleaved repetitions; figures are medians")->check(in_range(1, 100));
   cmd->add_option("--memory-envs", f->opt.memory_envs, "envs for the memory measurement (0 skips)")
       ->check(in_range(0, 65536));
   add_json_option(cmd, f->json_out);

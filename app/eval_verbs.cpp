@@ -29,16 +29,17 @@ json pose_json(const SE2& p) { return {p.x, p.y, p.yaw}; }
 
 /// trajectory.csv: one row per high-level step (see docs/cli.md, `tandem rollout`).
 std::string trajectory_csv(const RolloutResult& r) {
-  std::string text = "t,obj_x,obj_y,obj_yaw,base1_x,base1_y,base1_yaw,base2_x,base2_y,base2_yaw,"
-                     "a1_vx,a1_vy,a1_wz,a2_vx,a2_vy,a2_wz,reward,d_min_base1,d_min_base2,d_min_obj,"
-                     "f_base1,f_base2,f_bar,f_bar_joint,next_waypoint\n";
+  std::string text =
+      "t,obj_x,obj_y,obj_yaw,base1_x,base1_y,base1_yaw,base2_x,base2_y,base2_yaw,"
+      "a1_vx,a1_vy,a1_wz,a2_vx,a2_vy,a2_wz,reward,d_min_base1,d_min_base2,d_min_obj,"
+      "f_base1,f_base2,f_bar,f_bar_joint,next_waypoint\n";
   for (const RolloutSample& s : r.samples) {
     text += fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}", s.t, s.object.x,
                         s.object.y, s.object.yaw, s.base1.x, s.base1.y, s.base1.yaw, s.base2.x, s.base2.y, s.base2.yaw);
     for (float a : s.action) text += fmt::format(",{:.4f}", a);
     text += fmt::format(",{:.5f},{:.4f},{:.4f},{:.4f},{:.2f},{:.2f},{:.2f},{:.2f},{}\n", s.reward, s.d_min[0],
-                        s.d_min[1], s.d_min[2], s.contact_force[0], s.contact_force[1], s.contact_force[2],
-                        s.bar_force, s.next_waypoint);
+                        s.d_min[1], s.d_min[2], s.contact_force[0], s.contact_force[1], s.contact_force[2], s.bar_force,
+                        s.next_waypoint);
   }
   return text;
 }
@@ -60,13 +61,25 @@ json trajectory_json(const Scenario& sc, const std::string& method, std::uint64_
   for (std::size_t k = 0; k < r.term_names.size(); ++k) terms[r.term_names[k]] = r.term_sums[k];
   json samples = json::array();
   for (const RolloutSample& s : r.samples)
-    samples.push_back({{"t", s.t}, {"object", pose_json(s.object)}, {"base1", pose_json(s.base1)},
-                       {"base2", pose_json(s.base2)}, {"action", s.action}, {"reward", s.reward}});
-  return {{"scenario", sc.name}, {"method", method}, {"seed", seed}, {"duration_s", sc.duration_s},
-          {"success", r.success}, {"collision_free", r.collision_free}, {"end", end_reason_name(r.reason)},
-          {"time_s", r.time_s}, {"wall_s", wall},
+    samples.push_back({{"t", s.t},
+                       {"object", pose_json(s.object)},
+                       {"base1", pose_json(s.base1)},
+                       {"base2", pose_json(s.base2)},
+                       {"action", s.action},
+                       {"reward", s.reward}});
+  return {{"scenario", sc.name},
+          {"method", method},
+          {"seed", seed},
+          {"duration_s", sc.duration_s},
+          {"success", r.success},
+          {"collision_free", r.collision_free},
+          {"end", end_reason_name(r.reason)},
+          {"time_s", r.time_s},
+          {"wall_s", wall},
           {"path_length", {{"agent1", r.length_agent1}, {"agent2", r.length_agent2}, {"object", r.length_object}}},
-          {"return", r.episode_return}, {"term_sums", terms}, {"samples", samples}};
+          {"return", r.episode_return},
+          {"term_sums", terms},
+          {"samples", samples}};
 }
 
 void print_rollout(const Scenario& sc, const std::string& method, std::uint64_t seed, const RolloutResult& r,
@@ -97,11 +110,14 @@ int run_rollout_verb(const std::string& config_path, const RolloutFlags& f) {
   const double L = source->bar_length() > 0.0 ? source->bar_length() : cfg.system.L;
   const LoadedPolicy policy = load_policy(cfg, f.method, f.policy, L);
   const auto t0 = std::chrono::steady_clock::now();
-  const RolloutResult r = run_rollout(cfg, source, [&](const float* o) {
-    std::array<float, 6> a{};
-    policy.fn(o, a.data(), 1);
-    return a;
-  }, f.seed);
+  const RolloutResult r = run_rollout(
+      cfg, source,
+      [&](const float* o) {
+        std::array<float, 6> a{};
+        policy.fn(o, a.data(), 1);
+        return a;
+      },
+      f.seed);
   const double wall = since(t0);
 
   make_dir(f.out);
@@ -143,19 +159,22 @@ int run_eval(const std::string& config_path, const EvalFlags& f) {
                sc.duration_s);
   EvalResult r = evaluate(cfg, sc, policy.fn, f.method, f.trials, f.seed, cfg.num_threads);
   r.decisions_per_s = measure_decision_rate(cfg, sc, policy.fn, 2000);
-  std::fprintf(human, "%s on '%s' (%d trials, %.0f s, L = %.2f m): success %.1f%% [%.1f, %.1f], collision-free success "
-              "%.1f%% [%.1f, %.1f] (95 %% Wilson)\n",
-              f.method.c_str(), sc.name.c_str(), r.trials, r.duration_s, r.bar_length, 100.0 * r.success_rate,
-              100.0 * r.success_rate_ci95.lo, 100.0 * r.success_rate_ci95.hi, 100.0 * r.collision_free_success_rate,
-              100.0 * r.collision_free_success_rate_ci95.lo, 100.0 * r.collision_free_success_rate_ci95.hi);
-  std::fprintf(human, "  commands: mean |a_t - a_t-1| %.4f per step and entry, %.1f%% of entries at the bounds; "
-              "mirror equivariance error %.4f per entry\n",
-              r.mean_action_rate, 100.0 * r.fraction_at_bounds, r.equivariance_error);
-  std::fprintf(human, "  path length over %d successes: agent1 %.2f +- %.2f, agent2 %.2f +- %.2f, object %.2f +- %.2f m\n",
-              r.length_object.n, r.length_agent1.mean, r.length_agent1.std, r.length_agent2.mean, r.length_agent2.std,
-              r.length_object.mean, r.length_object.std);
+  std::fprintf(human,
+               "%s on '%s' (%d trials, %.0f s, L = %.2f m): success %.1f%% [%.1f, %.1f], collision-free success "
+               "%.1f%% [%.1f, %.1f] (95 %% Wilson)\n",
+               f.method.c_str(), sc.name.c_str(), r.trials, r.duration_s, r.bar_length, 100.0 * r.success_rate,
+               100.0 * r.success_rate_ci95.lo, 100.0 * r.success_rate_ci95.hi, 100.0 * r.collision_free_success_rate,
+               100.0 * r.collision_free_success_rate_ci95.lo, 100.0 * r.collision_free_success_rate_ci95.hi);
+  std::fprintf(human,
+               "  commands: mean |a_t - a_t-1| %.4f per step and entry, %.1f%% of entries at the bounds; "
+               "mirror equivariance error %.4f per entry\n",
+               r.mean_action_rate, 100.0 * r.fraction_at_bounds, r.equivariance_error);
+  std::fprintf(human,
+               "  path length over %d successes: agent1 %.2f +- %.2f, agent2 %.2f +- %.2f, object %.2f +- %.2f m\n",
+               r.length_object.n, r.length_agent1.mean, r.length_agent1.std, r.length_agent2.mean, r.length_agent2.std,
+               r.length_object.mean, r.length_object.std);
   std::fprintf(human, "  time to goal %.2f +- %.2f s; control %.0f Hz; %.0f decisions/s on one core; %.1f s wall\n",
-              r.time_to_goal.mean, r.time_to_goal.std, r.control_rate_hz, r.decisions_per_s, r.wall_s);
+               r.time_to_goal.mean, r.time_to_goal.std, r.control_rate_hz, r.decisions_per_s, r.wall_s);
   emit_json(eval_json(r), f.json_out);
   return 0;
 }
@@ -171,7 +190,8 @@ void add_rollout_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
   rollout->add_option("--policy", f->policy, "checkpoint (.pt) for --method ppo or mappo")->transform(input_file());
   rollout->add_option("--out", f->out, "output directory");
   rollout->add_option("--seed", f->seed, "trial seed (start jitter, noise)")->check(seed_range());
-  rollout->add_option("--duration", f->duration, "override the scenario's duration [s]")->check(above(0, kMaxScenarioDuration));
+  rollout->add_option("--duration", f->duration, "override the scenario's duration [s]")
+      ->check(above(0, kMaxScenarioDuration));
   rollout->add_option("--snapshot-every", f->snapshot_s, "footprint drawn every this many seconds")
       ->check(above(0, 3600));
   verbs.add(rollout, [&inv, f] { return run_rollout_verb(inv.config, *f); });
@@ -192,7 +212,8 @@ void add_eval_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
   eval->add_option("--scenario", f->scenario, "scenario file")->transform(input_file())->required();
   f->trials_option = eval->add_option("--trials", f->trials, "trials (planner: 10 unless given, as in the paper)")
                          ->check(in_range(1, 100000));
-  eval->add_option("--duration", f->duration, "override the scenario's duration [s]")->check(above(0, kMaxScenarioDuration));
+  eval->add_option("--duration", f->duration, "override the scenario's duration [s]")
+      ->check(above(0, kMaxScenarioDuration));
   eval->add_option("--bar-length", f->bar_length, "override the bar length [m]")->check(in_range(0.5, 10));
   eval->add_option("--seed", f->seed, "seed of trial 0 (trial k uses seed + k)")->check(seed_range());
   add_json_option(eval, f->json_out);

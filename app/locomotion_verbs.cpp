@@ -67,8 +67,12 @@ int run_bench_locomotion(const std::string& config_path, const std::string& poli
     std::printf("%+5.2f %+5.2f %+5.2f      %+5.2f %+5.2f %+5.2f      %6.3f    %6.3f  %s\n", c.command.vx, c.command.vy,
                 c.command.wz, c.mean.vx, c.mean.vy, c.mean.wz, c.rms_lin, c.rms_ang, c.fell ? "FELL" : "");
     tracking.push_back({{"command", {c.command.vx, c.command.vy, c.command.wz}},
-                        {"mean", {c.mean.vx, c.mean.vy, c.mean.wz}}, {"rms_lin", c.rms_lin}, {"rms_ang", c.rms_ang},
-                        {"fell", c.fell}, {"stride_rms_lin", c.stride_rms_lin}, {"stride_rms_ang", c.stride_rms_ang}});
+                        {"mean", {c.mean.vx, c.mean.vy, c.mean.wz}},
+                        {"rms_lin", c.rms_lin},
+                        {"rms_ang", c.rms_ang},
+                        {"fell", c.fell},
+                        {"stride_rms_lin", c.stride_rms_lin},
+                        {"stride_rms_ang", c.stride_rms_ang}});
   }
   std::printf("steady-state RMS over all commands: %.3f m/s (worst %.3f), %.3f rad/s (worst %.3f); target <= 0.1\n",
               r.rms_lin, r.worst_rms_lin, r.rms_ang, r.worst_rms_ang);
@@ -76,20 +80,20 @@ int run_bench_locomotion(const std::string& config_path, const std::string& poli
               r.stride_rms_ang);
   std::printf("falls: %d in %.0f s of random commands (|cmd| <= %.1f, redrawn every %.0f s); target 0\n", r.falls,
               r.fall_test_s, opt.command_range, opt.command_resample_s);
-  std::printf("cost: policy %.1f us; %.0f policy steps/s (%d physics steps each) vs bare mj_step %.0f/s = %.0f "
-              "policy-step equivalents/s (%.2fx)  [%.0f s]\n",
-              r.policy_us, r.policy_steps_per_s, r.decimation, r.bare_mj_steps_per_s,
-              r.bare_mj_steps_per_s / r.decimation, r.bare_mj_steps_per_s / r.decimation / r.policy_steps_per_s,
-              since(t0));
+  std::printf(
+      "cost: policy %.1f us; %.0f policy steps/s (%d physics steps each) vs bare mj_step %.0f/s = %.0f "
+      "policy-step equivalents/s (%.2fx)  [%.0f s]\n",
+      r.policy_us, r.policy_steps_per_s, r.decimation, r.bare_mj_steps_per_s, r.bare_mj_steps_per_s / r.decimation,
+      r.bare_mj_steps_per_s / r.decimation / r.policy_steps_per_s, since(t0));
   if (!figure_out.empty()) {
     const TrainingLog table = step_table(r.steps);
     std::vector<SeriesPanel> panels;
     for (std::size_t k = 0; k < r.steps.size(); ++k) {
       const char* unit = r.steps[k].axis.rfind("w", 0) == 0 ? "rad/s" : "m/s";  // wz is a yaw rate
-      panels.push_back({fmt::format("step {} = {:.1f} {} (velocity [{}])", r.steps[k].axis, r.steps[k].magnitude,
-                                    unit, unit),
-                        {fmt::format("cmd{}", k), fmt::format("meas{}", k)},
-                        {"command", "measured (base frame)"}});
+      panels.push_back(
+          {fmt::format("step {} = {:.1f} {} (velocity [{}])", r.steps[k].axis, r.steps[k].magnitude, unit, unit),
+           {fmt::format("cmd{}", k), fmt::format("meas{}", k)},
+           {"command", "measured (base frame)"}});
     }
     draw_series_figure(table, "t", "time since the step [s]", panels,
                        "step responses of the full-body robot, base frame (blue: command, orange: measured)",
@@ -98,12 +102,22 @@ int run_bench_locomotion(const std::string& config_path, const std::string& poli
   }
   json steps = json::array();
   for (const StepResponse& s : r.steps) steps.push_back(step_json(s));
-  emit_json(json{{"rms_lin", r.rms_lin}, {"rms_ang", r.rms_ang}, {"stride_rms_lin", r.stride_rms_lin},
-             {"stride_rms_ang", r.stride_rms_ang}, {"worst_rms_lin", r.worst_rms_lin},
-             {"worst_rms_ang", r.worst_rms_ang}, {"falls", r.falls}, {"fall_test_s", r.fall_test_s},
-             {"policy_us", r.policy_us}, {"policy_steps_per_s", r.policy_steps_per_s},
-             {"bare_mj_steps_per_s", r.bare_mj_steps_per_s}, {"decimation", r.decimation}, {"tracking", tracking},
-             {"steps", steps}}.dump(2), json_out);
+  emit_json(json{{"rms_lin", r.rms_lin},
+                 {"rms_ang", r.rms_ang},
+                 {"stride_rms_lin", r.stride_rms_lin},
+                 {"stride_rms_ang", r.stride_rms_ang},
+                 {"worst_rms_lin", r.worst_rms_lin},
+                 {"worst_rms_ang", r.worst_rms_ang},
+                 {"falls", r.falls},
+                 {"fall_test_s", r.fall_test_s},
+                 {"policy_us", r.policy_us},
+                 {"policy_steps_per_s", r.policy_steps_per_s},
+                 {"bare_mj_steps_per_s", r.bare_mj_steps_per_s},
+                 {"decimation", r.decimation},
+                 {"tracking", tracking},
+                 {"steps", steps}}
+                .dump(2),
+            json_out);
   return 0;
 }
 
@@ -127,16 +141,28 @@ int run_sysid(const std::string& config_path, const std::string& policy_path, co
               window * cfg.gait.policy_dt);
   std::printf("steady-state gain (measured / commanded): linear %.2f, angular %.2f; fit RMS %.3f m/s, %.3f rad/s\n",
               s.gain_lin, s.gain_ang, s.fit_rms_lin, s.fit_rms_ang);
-  std::printf("within-stride swing of the raw velocities (std): %.3f m/s, %.3f rad/s (not in the reduced-order model)\n",
-              s.stride_std_lin, s.stride_std_ang);
-  std::printf("as YAML for locomotion: (configs/paper.yaml)\n  lag_tau_lin: %.2f\n  lag_tau_ang: %.2f\n  acc_limit_lin: "
-              "%.1f\n  acc_limit_ang: %.1f\n  cmd_noise_lin: %.3f\n  cmd_noise_ang: %.3f\n",
-              s.lag_tau_lin, s.lag_tau_ang, s.acc_limit_lin, s.acc_limit_ang, s.cmd_noise_lin, s.cmd_noise_ang);
-  emit_json(json{{"lag_tau_lin", s.lag_tau_lin}, {"lag_tau_ang", s.lag_tau_ang}, {"acc_limit_lin", s.acc_limit_lin},
-             {"acc_limit_ang", s.acc_limit_ang}, {"cmd_noise_lin", s.cmd_noise_lin}, {"cmd_noise_ang", s.cmd_noise_ang},
-             {"gain_lin", s.gain_lin}, {"gain_ang", s.gain_ang}, {"fit_rms_lin", s.fit_rms_lin},
-             {"fit_rms_ang", s.fit_rms_ang}, {"stride_std_lin", s.stride_std_lin}, {"stride_std_ang", s.stride_std_ang},
-             {"smoothing_window", window}}.dump(2), json_out);
+  std::printf(
+      "within-stride swing of the raw velocities (std): %.3f m/s, %.3f rad/s (not in the reduced-order model)\n",
+      s.stride_std_lin, s.stride_std_ang);
+  std::printf(
+      "as YAML for locomotion: (configs/paper.yaml)\n  lag_tau_lin: %.2f\n  lag_tau_ang: %.2f\n  acc_limit_lin: "
+      "%.1f\n  acc_limit_ang: %.1f\n  cmd_noise_lin: %.3f\n  cmd_noise_ang: %.3f\n",
+      s.lag_tau_lin, s.lag_tau_ang, s.acc_limit_lin, s.acc_limit_ang, s.cmd_noise_lin, s.cmd_noise_ang);
+  emit_json(json{{"lag_tau_lin", s.lag_tau_lin},
+                 {"lag_tau_ang", s.lag_tau_ang},
+                 {"acc_limit_lin", s.acc_limit_lin},
+                 {"acc_limit_ang", s.acc_limit_ang},
+                 {"cmd_noise_lin", s.cmd_noise_lin},
+                 {"cmd_noise_ang", s.cmd_noise_ang},
+                 {"gain_lin", s.gain_lin},
+                 {"gain_ang", s.gain_ang},
+                 {"fit_rms_lin", s.fit_rms_lin},
+                 {"fit_rms_ang", s.fit_rms_ang},
+                 {"stride_std_lin", s.stride_std_lin},
+                 {"stride_std_ang", s.stride_std_ang},
+                 {"smoothing_window", window}}
+                .dump(2),
+            json_out);
   return 0;
 }
 

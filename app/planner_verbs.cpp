@@ -54,11 +54,13 @@ int run_plan(const std::string& config_path, const std::string& scenario_path, c
   const RolloutResult& r = t.rollout;
   std::printf("%s on '%s' (%s execution, seed %llu): %s after %d plans (%.2f plans/s), success %s, collision-free %s\n",
               planner_method_name(cfg, opt).c_str(), sc.name.c_str(), plan_execution_name(opt.execution),
-              static_cast<unsigned long long>(seed), t.end.c_str(), t.plans, t.plan_wall_s > 0 ? t.plans / t.plan_wall_s : 0.0,
-              r.success ? "yes" : "no", r.collision_free ? "yes" : "no");
-  std::printf("  path lengths: agent1 %.2f, agent2 %.2f, object %.2f m; time %.1f s; first roadmap %zu vertices, %zu edges\n",
-              r.length_agent1, r.length_agent2, r.length_object, r.time_s, t.first_roadmap.vertices.size(),
-              t.first_roadmap.edges.size());
+              static_cast<unsigned long long>(seed), t.end.c_str(), t.plans,
+              t.plan_wall_s > 0 ? t.plans / t.plan_wall_s : 0.0, r.success ? "yes" : "no",
+              r.collision_free ? "yes" : "no");
+  std::printf(
+      "  path lengths: agent1 %.2f, agent2 %.2f, object %.2f m; time %.1f s; first roadmap %zu vertices, %zu edges\n",
+      r.length_agent1, r.length_agent2, r.length_object, r.time_s, t.first_roadmap.vertices.size(),
+      t.first_roadmap.edges.size());
 
   Trajectory traj = to_trajectory(r, L, cfg.system.base_length, cfg.system.base_width);
   for (const SystemConfiguration& v : t.first_roadmap.vertices) traj.roadmap_vertices.push_back(v.object.position());
@@ -73,18 +75,19 @@ int run_plan(const std::string& config_path, const std::string& scenario_path, c
     const std::string path = fmt::format("{}/plan.{}", out_dir, ext);
     draw_trajectory_comparison(path, sc, {{title, traj}}, 5.0);
   }
-  json j = {{"scenario", sc.name},
-            {"method", planner_method_name(cfg, opt)},
-            {"execution", plan_execution_name(opt.execution)},
-            {"seed", seed},
-            {"end", t.end},
-            {"success", r.success},
-            {"collision_free", r.collision_free},
-            {"plans", t.plans},
-            {"plan_wall_s", t.plan_wall_s},
-            {"time_s", r.time_s},
-            {"path_length", {{"agent1", r.length_agent1}, {"agent2", r.length_agent2}, {"object", r.length_object}}},
-            {"first_roadmap", {{"vertices", t.first_roadmap.vertices.size()}, {"edges", t.first_roadmap.edges.size()}}}};
+  json j = {
+      {"scenario", sc.name},
+      {"method", planner_method_name(cfg, opt)},
+      {"execution", plan_execution_name(opt.execution)},
+      {"seed", seed},
+      {"end", t.end},
+      {"success", r.success},
+      {"collision_free", r.collision_free},
+      {"plans", t.plans},
+      {"plan_wall_s", t.plan_wall_s},
+      {"time_s", r.time_s},
+      {"path_length", {{"agent1", r.length_agent1}, {"agent2", r.length_agent2}, {"object", r.length_object}}},
+      {"first_roadmap", {{"vertices", t.first_roadmap.vertices.size()}, {"edges", t.first_roadmap.edges.size()}}}};
   write_text(fmt::format("{}/plan.json", out_dir), j.dump(2) + "\n");
   std::printf("wrote %s/plan.png, plan.svg, plan.json\n", out_dir.c_str());
   return 0;
@@ -130,16 +133,21 @@ int run_bench_planner(const std::string& config_path, int samples, int repeats, 
     bare.push_back(time_bare_prm(cfg.planner, req.region, samples));
   }
   const double ours_s = median(ours), bare_s = median(bare);
-  std::printf("planner, %d configurations, k = %d, %d interpolation steps, Boxes local map before the corridor (%zu boxes), "
-              "median of %d, one thread\n",
-              samples, cfg.planner.k_neighbors, cfg.planner.interpolation_steps, req.obstacles.size(), repeats);
+  std::printf(
+      "planner, %d configurations, k = %d, %d interpolation steps, Boxes local map before the corridor (%zu boxes), "
+      "median of %d, one thread\n",
+      samples, cfg.planner.k_neighbors, cfg.planner.interpolation_steps, req.obstacles.size(), repeats);
   std::printf("  %-50s %9.2f ms  (%.1f plans/s, target >= 1)\n", "one plan (roadmap + query + densify)", 1e3 * ours_s,
               1.0 / ours_s);
   std::printf("  %-50s %9.2f ms\n", "bare OMPL PRM, same size, every state valid", 1e3 * bare_s);
   std::printf("  %-50s %9.2f x\n", "ratio", ours_s / bare_s);
   std::printf("  plans that moved toward the waypoint: %d of %d\n", reached, repeats);
-  const json j = {{"samples", samples}, {"repeats", repeats}, {"plan_ms", 1e3 * ours_s},
-                  {"plans_per_s", 1.0 / ours_s}, {"bare_prm_ms", 1e3 * bare_s}, {"ratio", ours_s / bare_s},
+  const json j = {{"samples", samples},
+                  {"repeats", repeats},
+                  {"plan_ms", 1e3 * ours_s},
+                  {"plans_per_s", 1.0 / ours_s},
+                  {"bare_prm_ms", 1e3 * bare_s},
+                  {"ratio", ours_s / bare_s},
                   {"plans_with_progress", reached}};
   emit_json(j.dump(2), json_out);
   return 0;

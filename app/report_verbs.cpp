@@ -36,9 +36,9 @@ int run_plot(const std::string& run_dir) {
 
 /// Which methods a report compares beside the policy under test.
 struct ReportMethods {
-  std::string mappo_policy;          ///< a MAPPO checkpoint for the MAPPO column ("" leaves it out)
-  bool planners = true;              ///< the planner columns: local 100, local 1500, full 1500
-  int planner_trials = 10;           ///< the paper's 10 planner trials
+  std::string mappo_policy;  ///< a MAPPO checkpoint for the MAPPO column ("" leaves it out)
+  bool planners = true;      ///< the planner columns: local 100, local 1500, full 1500
+  int planner_trials = 10;   ///< the paper's 10 planner trials
   std::string planner_execution = "kinematic";
 };
 
@@ -47,7 +47,7 @@ struct Job {
   std::string file;
   double bar_length;
   bool main;
-  std::string method;            ///< "policy", "mappo" or "planner"
+  std::string method;  ///< "policy", "mappo" or "planner"
   PlannerFlags planner{};
 };
 
@@ -71,9 +71,13 @@ std::vector<Job> report_jobs(const ReportMethods& with, bool mappo, bool general
     if (with.planners) jobs.push_back(planner_job(with, file, "full", 1500));
   }
   if (generalization) {
-    for (const auto& [name, bar] : std::vector<std::pair<std::string, double>>{
-             {"corridor_3p0", 0.0}, {"corridor_2p5", 0.0}, {"corridor_2p0", 0.0}, {"dynamic", 0.0}, {"boxes", 1.5},
-             {"boxes", 2.5}, {"boxes_mirror", 0.0}})
+    for (const auto& [name, bar] : std::vector<std::pair<std::string, double>>{{"corridor_3p0", 0.0},
+                                                                               {"corridor_2p5", 0.0},
+                                                                               {"corridor_2p0", 0.0},
+                                                                               {"dynamic", 0.0},
+                                                                               {"boxes", 1.5},
+                                                                               {"boxes", 2.5},
+                                                                               {"boxes_mirror", 0.0}})
       jobs.push_back({scenario_file(name), bar, false, "policy"});
     // The probe scenarios (configs/probe/README.md): never trained or selected on.
     std::vector<std::string> probes;
@@ -133,10 +137,11 @@ int run_report(const std::string& config_path, const ReportFlags& f, const std::
       r.decisions_per_s = measure_decision_rate(cfg, sc, p.fn, 1000);
     }
     const double done_s = since(t0);
-    std::printf("[%zu/%zu] %-14s %-20s L %.1f m: success %5.1f%%, collision-free %5.1f%%, L_obj %.2f +- %.2f m | ETA %.0f s\n",
-                k + 1, jobs.size(), sc.name.c_str(), r.method.c_str(), r.bar_length, 100.0 * r.success_rate,
-                100.0 * r.collision_free_success_rate, r.length_object.mean, r.length_object.std,
-                done_s / (k + 1) * (jobs.size() - k - 1));
+    std::printf(
+        "[%zu/%zu] %-14s %-20s L %.1f m: success %5.1f%%, collision-free %5.1f%%, L_obj %.2f +- %.2f m | ETA %.0f s\n",
+        k + 1, jobs.size(), sc.name.c_str(), r.method.c_str(), r.bar_length, 100.0 * r.success_rate,
+        100.0 * r.collision_free_success_rate, r.length_object.mean, r.length_object.std,
+        done_s / (k + 1) * (jobs.size() - k - 1));
     std::fflush(stdout);
     (job.main ? in.main : in.generalization).push_back(std::move(r));
   }

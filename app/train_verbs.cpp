@@ -53,7 +53,7 @@ int run_train(const std::string& config_path, const TrainFlags& f, const std::st
   opt.stop = &g_stop;
   make_dir(f.out);
   const json meta = {{"command", command}, {"commit", git_commit()}, {"config", config_path}, {"resume", f.resume},
-                     {"method", f.method}, {"task", f.task}, {"init", f.init}};
+                     {"method", f.method}, {"task", f.task},         {"init", f.init}};
   write_text(fs::path(f.out) / (f.resume ? "meta_resume.json" : "meta.json"), meta.dump(2) + "\n");
   const auto rows = train_policy(cfg, opt);
   if (!rows.empty())

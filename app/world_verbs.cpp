@@ -59,14 +59,26 @@ int run_world(const std::string& config_path, const std::string& scenario_path, 
 /// terrain.json: the run's terrain, its per-level rows and the path statistics.
 json terrain_json(const Config& cfg, const CurriculumTerrain& ct, const PathStats& st, double build_s, double worst,
                   const json& levels) {
-  return {{"config", cfg.source}, {"seed", cfg.seed}, {"levels", ct.levels}, {"rows", ct.rows},
-          {"sub_terrain_size", ct.sub_size}, {"boxes", ct.terrain.boxes.size()},
-          {"build_seconds", build_s}, {"occupancy_worst_error", worst}, {"per_level", levels},
-          {"paths", {{"count", st.paths}, {"free_points", st.free_points}, {"edges", st.edges},
-                     {"min_length", st.min_length}, {"max_length", st.max_length},
-                     {"mean_length", st.mean_length}, {"min_clearance", st.min_clearance},
-                     {"passage_paths", st.passage_paths}, {"narrow_gap_max", kNarrowGap},
-                     {"narrow_gap_fraction_upper", st.narrow_gap_fraction_upper}}},
+  return {{"config", cfg.source},
+          {"seed", cfg.seed},
+          {"levels", ct.levels},
+          {"rows", ct.rows},
+          {"sub_terrain_size", ct.sub_size},
+          {"boxes", ct.terrain.boxes.size()},
+          {"build_seconds", build_s},
+          {"occupancy_worst_error", worst},
+          {"per_level", levels},
+          {"paths",
+           {{"count", st.paths},
+            {"free_points", st.free_points},
+            {"edges", st.edges},
+            {"min_length", st.min_length},
+            {"max_length", st.max_length},
+            {"mean_length", st.mean_length},
+            {"min_clearance", st.min_clearance},
+            {"passage_paths", st.passage_paths},
+            {"narrow_gap_max", kNarrowGap},
+            {"narrow_gap_fraction_upper", st.narrow_gap_fraction_upper}}},
           {"passages", ct.passages.size()}};
 }
 
@@ -83,8 +95,8 @@ int run_terrain(const std::string& config_path, const std::string& out_dir, int 
   draw_terrain_figure(png.string(), ct, lib, max_paths);
   draw_terrain_figure(svg.string(), ct, lib, max_paths);
 
-  std::printf("curriculum terrain: %d levels x %d rows of %.0f m, %zu boxes, built with %zu paths in %.2f s\n", ct.levels,
-              ct.rows, ct.sub_size, ct.terrain.boxes.size(), lib.paths.size(), build_s);
+  std::printf("curriculum terrain: %d levels x %d rows of %.0f m, %zu boxes, built with %zu paths in %.2f s\n",
+              ct.levels, ct.rows, ct.sub_size, ct.terrain.boxes.size(), lib.paths.size(), build_s);
   std::printf("%6s %10s %10s %8s %10s %12s\n", "level", "target", "measured", "paths", "gap [m]", "narrow gap %");
   json levels = json::array();
   double worst = 0.0;
@@ -96,15 +108,21 @@ int run_terrain(const std::string& config_path, const std::string& out_dir, int 
     if (l % std::max(1, ct.levels / 10) == 0 || l == ct.levels - 1)
       std::printf("%6d %10.4f %10.4f %8d %10.2f %12.1f\n", l, ct.target_occupancy[l], ct.measured_occupancy[l], n, gap,
                   100.0 * narrow);
-    levels.push_back({{"level", l}, {"target_occupancy", ct.target_occupancy[l]},
-                      {"measured_occupancy", ct.measured_occupancy[l]}, {"paths", n}, {"passage_gap", gap},
+    levels.push_back({{"level", l},
+                      {"target_occupancy", ct.target_occupancy[l]},
+                      {"measured_occupancy", ct.measured_occupancy[l]},
+                      {"paths", n},
+                      {"passage_gap", gap},
                       {"narrow_gap_fraction", narrow}});
   }
-  std::printf("worst occupancy error %.4f; %d free points, %d edges; path length %.2f..%.2f m (mean %.2f), "
-              "min clearance %.3f m\n", worst, st.free_points, st.edges, st.min_length, st.max_length, st.mean_length,
-              st.min_clearance);
-  std::printf("%zu passages, %d passage paths; paths crossing a gap <= %.1f m: %.1f %% over the upper half of the "
-              "levels\n", ct.passages.size(), st.passage_paths, kNarrowGap, 100.0 * st.narrow_gap_fraction_upper);
+  std::printf(
+      "worst occupancy error %.4f; %d free points, %d edges; path length %.2f..%.2f m (mean %.2f), "
+      "min clearance %.3f m\n",
+      worst, st.free_points, st.edges, st.min_length, st.max_length, st.mean_length, st.min_clearance);
+  std::printf(
+      "%zu passages, %d passage paths; paths crossing a gap <= %.1f m: %.1f %% over the upper half of the "
+      "levels\n",
+      ct.passages.size(), st.passage_paths, kNarrowGap, 100.0 * st.narrow_gap_fraction_upper);
   std::printf("wrote %s and %s\n", png.c_str(), svg.c_str());
   if (want_json) {
     const fs::path jp = fs::path(out_dir) / "terrain.json";

@@ -159,7 +159,7 @@ double special_double(FuzzedDataProvider& in) {
 }
 
 torch::Dtype some_dtype(FuzzedDataProvider& in) {
-  const torch::Dtype dtypes[] = {torch::kFloat, torch::kDouble, torch::kLong, torch::kInt, torch::kBool,
+  const torch::Dtype dtypes[] = {torch::kFloat, torch::kDouble, torch::kLong, torch::kInt,  torch::kBool,
                                  torch::kUInt8, torch::kInt8,   torch::kHalf, torch::kShort};
   return in.PickValueInArray(dtypes);
 }
@@ -190,13 +190,12 @@ torch::Tensor edit_tensor(torch::Tensor t, FuzzedDataProvider& in) {
       return t;
     }
     case 1:  // the same values in another shape, or fewer of them
-      return in.ConsumeBool() ? t.reshape(-1) : t.reshape(-1).narrow(0, 0, in.ConsumeIntegralInRange<int64_t>(0, t.numel()));
-    case 2:
-      return t.to(some_dtype(in));
+      return in.ConsumeBool() ? t.reshape(-1)
+                              : t.reshape(-1).narrow(0, 0, in.ConsumeIntegralInRange<int64_t>(0, t.numel()));
+    case 2: return t.to(some_dtype(in));
     case 3:  // non-contiguous
       return t.dim() >= 2 ? t.transpose(0, 1) : torch::stack({t, t}, -1).select(-1, 0);
-    default:
-      return t.unsqueeze(0);
+    default: return t.unsqueeze(0);
   }
 }
 

@@ -15,6 +15,7 @@ PACKAGES=(
   libcairo2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev llvm-14   # scripts/sanitize.sh and scripts/fuzz.sh: ASan, UBSan, libFuzzer, symbolizer
+  clang-format-14                       # scripts/format.sh --check (.ci/run)
 )
 
 missing=()

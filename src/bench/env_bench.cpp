@@ -31,8 +31,8 @@ std::vector<float> random_actions(const Config& cfg, int envs, int steps, unsign
   return a;
 }
 
-double env_rate(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const EnvBenchOptions& opt,
-                int threads, const std::vector<float>& actions) {
+double env_rate(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const EnvBenchOptions& opt, int threads,
+                const std::vector<float>& actions) {
   VecEnv venv(cfg, source, opt.envs, threads);
   venv.reset();
   const std::size_t per_step = static_cast<std::size_t>(opt.envs) * 6;
@@ -53,7 +53,8 @@ double bare_rate(const Config& cfg, std::shared_ptr<const EpisodeSource> source,
   venv.reset();
   const bool full_body = venv.env(0).world().full_body();
   if (full_body)
-    for (int s = 0; s < std::min(kFullBodyWarmupSteps, opt.steps); ++s) venv.step(actions.data() + static_cast<std::size_t>(opt.envs) * 6 * s);
+    for (int s = 0; s < std::min(kFullBodyWarmupSteps, opt.steps); ++s)
+      venv.step(actions.data() + static_cast<std::size_t>(opt.envs) * 6 * s);
   std::vector<mjData*> data;
   std::vector<std::vector<mjtNum>> saved;
   for (int i = 0; i < opt.envs; ++i) {

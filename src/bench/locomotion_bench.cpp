@@ -173,8 +173,10 @@ LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const 
       const bool fell = drv.step();
       const bool over = drv.env.take_finished_episode().has_value();  // fell or timed out (20 s episodes)
       if (fell) ++r.falls;
-      if (over) drv.restart({u(rng), u(rng), u(rng)});
-      else if (k % resample == 0) drv.env.set_fixed_command(Twist2{u(rng), u(rng), u(rng)});
+      if (over)
+        drv.restart({u(rng), u(rng), u(rng)});
+      else if (k % resample == 0)
+        drv.env.set_fixed_command(Twist2{u(rng), u(rng), u(rng)});
     }
     r.fall_test_s = steps * dt;
   }

@@ -22,37 +22,37 @@ namespace tandem {
 
 /// Protocol of the benchmark.
 struct LocomotionBenchOptions {
-  double command_range = 0.8;     ///< |v_x|, |v_y| [m/s], |w_z| [rad/s] of tested and random commands
-  double hold_s = 5.0;            ///< each tracking command is held this long
-  double settle_s = 2.0;          ///< and measured after this transient
-  double fall_test_s = 1000.0;    ///< simulated seconds of random commands for the fall count
+  double command_range = 0.8;   ///< |v_x|, |v_y| [m/s], |w_z| [rad/s] of tested and random commands
+  double hold_s = 5.0;          ///< each tracking command is held this long
+  double settle_s = 2.0;        ///< and measured after this transient
+  double fall_test_s = 1000.0;  ///< simulated seconds of random commands for the fall count
   double command_resample_s = 5.0;
-  double step_s = 4.0;            ///< length of each recorded step response
+  double step_s = 4.0;  ///< length of each recorded step response
   unsigned seed = 11;
 };
 
 /// Steady-state tracking of one held command.
 struct CommandTracking {
   Twist2 command;
-  Twist2 mean;               ///< mean measured base twist in the base frame
-  double rms_lin = 0.0;      ///< RMS of |v_xy - v_cmd| [m/s]
-  double rms_ang = 0.0;      ///< RMS of |w_z - w_cmd| [rad/s]
+  Twist2 mean;                                        ///< mean measured base twist in the base frame
+  double rms_lin = 0.0;                               ///< RMS of |v_xy - v_cmd| [m/s]
+  double rms_ang = 0.0;                               ///< RMS of |w_z - w_cmd| [rad/s]
   double stride_rms_lin = 0.0, stride_rms_ang = 0.0;  ///< the same of velocities averaged over one stride
   bool fell = false;
 };
 
 struct LocomotionBenchResult {
   std::vector<CommandTracking> tracking;
-  double rms_lin = 0.0, rms_ang = 0.0;   ///< over every steady-state sample of every command
+  double rms_lin = 0.0, rms_ang = 0.0;                ///< over every steady-state sample of every command
   double stride_rms_lin = 0.0, stride_rms_ang = 0.0;  ///< the same after averaging over one stride (1 / f_0)
   double worst_rms_lin = 0.0, worst_rms_ang = 0.0;
   double fall_test_s = 0.0;
   int falls = 0;
   std::vector<StepResponse> steps;
-  double policy_us = 0.0;                 ///< one MlpPolicy::act, median
-  double policy_steps_per_s = 0.0;        ///< policy steps (physics included) per second, one thread
-  double bare_mj_steps_per_s = 0.0;       ///< bare mj_step of the same world, one thread
-  int decimation = 0;                     ///< physics steps per policy step
+  double policy_us = 0.0;            ///< one MlpPolicy::act, median
+  double policy_steps_per_s = 0.0;   ///< policy steps (physics included) per second, one thread
+  double bare_mj_steps_per_s = 0.0;  ///< bare mj_step of the same world, one thread
+  int decimation = 0;                ///< physics steps per policy step
 };
 
 /// The held commands of the tracking measurement: +-r and +-r/2 on each axis alone, standing, and four

@@ -23,15 +23,19 @@ void check_across_sections(const Config& c, const YamlMap& root) {
                          fmt::format("must cover the system (L/2 + half the base diagonal + {} m = {:.3f} m, with "
                                      "system.L = {} from {}:{}) so that no box touching it is left out of the "
                                      "physics, got {}",
-                                     kNearFieldMargin, needed, c.system.L,
-                                     root.map("system").file_of("L"), root.map("system").line("L"),
-                                     c.sim.near_field_radius));
+                                     kNearFieldMargin, needed, c.system.L, root.map("system").file_of("L"),
+                                     root.map("system").line("L"), c.sim.near_field_radius));
   if (c.system.bar_height < c.quadruped.stand_height + 0.5 * c.quadruped.torso_size[2] + 0.02)
-    root.map("quadruped").fail("stand_height", fmt::format("leaves no room for the mount under system.bar_height ({} m), got {}", c.system.bar_height, c.quadruped.stand_height));
+    root.map("quadruped")
+        .fail("stand_height", fmt::format("leaves no room for the mount under system.bar_height ({} m), got {}",
+                                          c.system.bar_height, c.quadruped.stand_height));
   if (c.locomotion.model == LocomotionFidelity::kFullBody) {
     const double ratio = c.gait.policy_dt / c.sim.dt;
     if (std::abs(ratio - std::round(ratio)) > 1e-6 || ratio < 1.0 - 1e-9)
-      root.map("sim").fail("dt", fmt::format("must divide gait.policy_dt ({} s) into whole steps under locomotion.model full_body, got {}", c.gait.policy_dt, c.sim.dt));
+      root.map("sim").fail(
+          "dt",
+          fmt::format("must divide gait.policy_dt ({} s) into whole steps under locomotion.model full_body, got {}",
+                      c.gait.policy_dt, c.sim.dt));
   }
   const auto check_rollout = [&](const YamlMap& m, const std::string& key, int envs, int steps) {
     if (static_cast<long>(envs) * steps > kMaxRolloutTransitions)
@@ -44,10 +48,12 @@ void check_across_sections(const Config& c, const YamlMap& root) {
                                                          c.num_envs * c.ppo.num_steps_per_env, c.ppo.num_mini_batches));
   check_rollout(root.map("locomotion_task"), "num_envs", c.locomotion_task.num_envs,
                 c.locomotion_task.ppo.num_steps_per_env);
-  const double cells = std::ceil(c.observation.H / c.observation.h_res) * std::ceil(c.observation.W / c.observation.h_res);
+  const double cells =
+      std::ceil(c.observation.H / c.observation.h_res) * std::ceil(c.observation.W / c.observation.h_res);
   if (cells > kMaxHeightMapCells)
-    root.map("observation").fail("h_res", fmt::format("gives a {:.0f}-cell height map, more than the {} allowed",
-                                                      cells, kMaxHeightMapCells));
+    root.map("observation")
+        .fail("h_res",
+              fmt::format("gives a {:.0f}-cell height map, more than the {} allowed", cells, kMaxHeightMapCells));
 }
 
 Config read_config(const YamlMap& root) {

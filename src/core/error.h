@@ -39,7 +39,7 @@ struct SourceLocation {
 }  // namespace tandem
 
 /// Aborts with a message when an internal invariant does not hold.
-#define TANDEM_CHECK(cond, message)                                                   \
-  do {                                                                                \
+#define TANDEM_CHECK(cond, message)                                                     \
+  do {                                                                                  \
     if (!(cond)) ::tandem::panic(std::string("check failed: " #cond ": ") + (message)); \
   } while (0)

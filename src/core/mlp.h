@@ -16,10 +16,10 @@ struct MlpPolicy {
   std::vector<Eigen::MatrixXf> weights;  ///< layer k: out_k x in_k
   std::vector<Eigen::VectorXf> biases;
   Activation activation = Activation::kElu;
-  Eigen::VectorXf obs_mean, obs_denom;   ///< y = clip((x - mean) / denom, -obs_clip, obs_clip)
+  Eigen::VectorXf obs_mean, obs_denom;  ///< y = clip((x - mean) / denom, -obs_clip, obs_clip)
   float obs_clip = 5.0f;
   Eigen::VectorXf action_low, action_high;
-  std::string layout_id;                 ///< what the observation means (checked by users)
+  std::string layout_id;  ///< what the observation means (checked by users)
 
   int obs_dim() const { return static_cast<int>(obs_mean.size()); }
   int action_dim() const { return static_cast<int>(action_low.size()); }

@@ -62,7 +62,9 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-std::string join_key(const std::string& prefix, const std::string& key) { return prefix.empty() ? key : prefix + "." + key; }
+std::string join_key(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
 
 /// Writes every key of `over` into `base` (maps recursively), recording where each replaced value came from.
 void merge_into(YAML::Node base, const YAML::Node& over, const std::string& prefix, const std::string& file,
@@ -198,8 +200,7 @@ void YamlMap::fail(const std::string& key, const std::string& what) const {
   throw UserError(fmt::format("{}:{}: {} {}", file_of(key), line(key), full(key), what));
 }
 
-double YamlMap::to_number(const YAML::Node& n, const std::string& key, Bound bound,
-                          const std::string& element) const {
+double YamlMap::to_number(const YAML::Node& n, const std::string& key, Bound bound, const std::string& element) const {
   // A list element is located at its own line and named with its index, e.g. "waypoints[1][0]".
   const auto bad = [&](const std::string& what) {
     if (element.empty()) fail(key, what);
@@ -288,14 +289,15 @@ std::vector<double> YamlMap::numbers(const std::string& key, std::size_t size, B
   if (!n) fail(key, "is required but missing");
   if (!n.IsSequence()) fail(key, fmt::format("must be a list of numbers, got {}", scalar_text(n)));
   if (size != 0 && n.size() != size) fail(key, fmt::format("must have {} numbers, got {}", size, n.size()));
-  if (n.size() > kMaxListLength) fail(key, fmt::format("must have at most {} numbers, got {}", kMaxListLength, n.size()));
+  if (n.size() > kMaxListLength)
+    fail(key, fmt::format("must have at most {} numbers, got {}", kMaxListLength, n.size()));
   std::vector<double> out;
   for (std::size_t i = 0; i < n.size(); ++i) out.push_back(to_number(n[i], key, bound, fmt::format("[{}]", i)));
   return out;
 }
 
 std::vector<std::vector<double>> YamlMap::number_rows(const std::string& key, std::size_t row_size,
-                                                     std::size_t max_rows, Bound bound) const {
+                                                      std::size_t max_rows, Bound bound) const {
   const YAML::Node n = get(key);
   if (!n) fail(key, "is required but missing");
   if (!n.IsSequence()) fail(key, fmt::format("must be a list of [{}-number] rows, got {}", row_size, scalar_text(n)));
@@ -304,8 +306,8 @@ std::vector<std::vector<double>> YamlMap::number_rows(const std::string& key, st
   for (std::size_t i = 0; i < n.size(); ++i) {
     const YAML::Node r = n[i];
     if (!r.IsSequence() || r.size() != row_size)
-      throw UserError(fmt::format("{}:{}: {}[{}] must be a list of {} numbers, got {}", file_of(key),
-                                  r.Mark().line + 1, full(key), i, row_size, scalar_text(r)));
+      throw UserError(fmt::format("{}:{}: {}[{}] must be a list of {} numbers, got {}", file_of(key), r.Mark().line + 1,
+                                  full(key), i, row_size, scalar_text(r)));
     std::vector<double> row;
     for (std::size_t j = 0; j < row_size; ++j)
       row.push_back(to_number(r[j], key, bound, fmt::format("[{}][{}]", i, j)));

@@ -37,7 +37,8 @@ CarryEnv::CarryEnv(const Config& cfg, std::shared_ptr<const EpisodeSource> sourc
   term_sums_.assign(terms_.size(), 0.0);
   last_terms_.assign(terms_.size(), 0.0);
   if (source_->uses_curriculum())
-    level_ = std::uniform_int_distribution<int>(0, std::min(cfg.curriculum.init_max_level, source_->num_levels() - 1))(rng_);
+    level_ =
+        std::uniform_int_distribution<int>(0, std::min(cfg.curriculum.init_max_level, source_->num_levels() - 1))(rng_);
 }
 
 void CarryEnv::set_level(int level) {
@@ -139,7 +140,8 @@ void CarryEnv::compute_state() {
     const Vec2 y_axis = rotate({0.0, 1.0}, object_.yaw);
     d_min_[2] = kNoObstacleDistance;
     for (int k = 0; k <= n; ++k)
-      d_min_[2] = std::min(d_min_[2], min_distance(object_.position() + y_axis * (-half + 2.0 * half * k / n), moving_now_));
+      d_min_[2] =
+          std::min(d_min_[2], min_distance(object_.position() + y_axis * (-half + 2.0 * half * k / n), moving_now_));
   } else {
     d_min_[2] = min_distance(object_.position(), moving_now_);
   }
@@ -163,8 +165,10 @@ void CarryEnv::write_observation(float* obs) {
   for (int k = 0; k < ObsLayout::kActionDim; ++k) obs[ObsLayout::kLastAction + k] = static_cast<float>(action_[k]);
   put_twist(ObsLayout::kBase1Twist, world_->base_twist_in_world(0).expressed_in_rotated(object_.yaw));
   put_twist(ObsLayout::kBase2Twist, world_->base_twist_in_world(1).expressed_in_rotated(object_.yaw));
-  obs[ObsLayout::kPsi1] = static_cast<float>(wrap_angle(world_->base_pose(0).yaw - object_.yaw) + nc.noise_yaw * n01(rng_));
-  obs[ObsLayout::kPsi2] = static_cast<float>(wrap_angle(world_->base_pose(1).yaw - object_.yaw) + nc.noise_yaw * n01(rng_));
+  obs[ObsLayout::kPsi1] =
+      static_cast<float>(wrap_angle(world_->base_pose(0).yaw - object_.yaw) + nc.noise_yaw * n01(rng_));
+  obs[ObsLayout::kPsi2] =
+      static_cast<float>(wrap_angle(world_->base_pose(1).yaw - object_.yaw) + nc.noise_yaw * n01(rng_));
   float* z = obs + ObsLayout::kHeightMap;
   sample_height_map(layout_, object_, source_->terrain(), moving_now_, z);
   augment_height_map(layout_, nc, cfg_.terrain.H_obs, L_, rng_, z);
@@ -251,7 +255,8 @@ StepResult CarryEnv::step(const float* action, float* obs) {
   r.reward = evaluate_rewards(terms_, s, cfg_.rewards, last_terms_.data());
   for (std::size_t k = 0; k < terms_.size(); ++k) term_sums_[k] += last_terms_[k];
   return_ += r.reward;
-  if (*std::max_element(contact_force_.begin(), contact_force_.end()) > cfg_.rewards.contact_threshold) ++contact_steps_;
+  if (*std::max_element(contact_force_.begin(), contact_force_.end()) > cfg_.rewards.contact_threshold)
+    ++contact_steps_;
 
   TerminationState ts;
   ts.goal_reached = next_wp_ >= static_cast<int>(episode_.path.size());

@@ -37,7 +37,8 @@ ObservationConfig read_observation(const YamlMap& m) {
   c.H = hw[0];
   c.W = hw[1];
   c.h_res = m.number("h_res", Bound::closed(0.02, 5.0));
-  if (c.h_res > std::min(c.H, c.W)) m.fail("h_res", fmt::format("must be <= min(H, W) = {}, got {}", std::min(c.H, c.W), c.h_res));
+  if (c.h_res > std::min(c.H, c.W))
+    m.fail("h_res", fmt::format("must be <= min(H, W) = {}, got {}", std::min(c.H, c.W), c.h_res));
   const YamlMap n = m.map("noise");
   c.noise_lin_vel = n.number("lin_vel", Bound::closed(0.0, 5.0));
   c.noise_ang_vel = n.number("ang_vel", Bound::closed(0.0, 5.0));
@@ -136,7 +137,8 @@ LocomotionTaskConfig read_locomotion_task(const YamlMap& m, double gait_policy_d
   c.physics_dt = m.number("physics_dt", Bound::closed(0.0005, 0.02));
   const double ratio = gait_policy_dt / c.physics_dt;
   if (std::abs(ratio - std::round(ratio)) > 1e-6 || ratio < 1.0 - 1e-9)
-    m.fail("physics_dt", fmt::format("must divide gait.policy_dt ({} s) into a whole number of steps, got {}", gait_policy_dt, c.physics_dt));
+    m.fail("physics_dt", fmt::format("must divide gait.policy_dt ({} s) into a whole number of steps, got {}",
+                                     gait_policy_dt, c.physics_dt));
   c.episode_length_s = m.number("episode_length_s", Bound::left_open(0.0, 3600.0));
   c.command_resample_s = m.number("command_resample_s", Bound::left_open(0.0, 3600.0));
   read_array(m, "command_max", c.command_max, Bound::closed(0.0, 5.0));
@@ -162,6 +164,5 @@ LocomotionTaskConfig read_locomotion_task(const YamlMap& m, double gait_policy_d
   m.finish();
   return c;
 }
-
 
 }  // namespace tandem

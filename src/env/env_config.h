@@ -3,7 +3,6 @@
 // The struct holds no defaults: configs/paper.yaml does (every key is required), the reader below checks ranges.
 #include "rl/ppo_config.h"
 
-
 namespace tandem {
 
 class YamlMap;
@@ -12,12 +11,12 @@ class YamlMap;
 struct ObservationConfig {
   double H, W;  ///< height-map extent along object x and object y [m]
   double h_res;
-  double noise_lin_vel;  ///< std of additive noise on linear velocities [m/s]
-  double noise_ang_vel;  ///< [rad/s]
-  double noise_yaw;  ///< on relative yaws [rad]
-  double noise_height;  ///< per-cell height noise std [m]
+  double noise_lin_vel;        ///< std of additive noise on linear velocities [m/s]
+  double noise_ang_vel;        ///< [rad/s]
+  double noise_yaw;            ///< on relative yaws [rad]
+  double noise_height;         ///< per-cell height noise std [m]
   double height_outlier_prob;  ///< chance a cell reads a random height in [0, H_obs]
-  double bar_artifact_prob;  ///< chance per step that the bar shows up in the height map
+  double bar_artifact_prob;    ///< chance per step that the bar shows up in the height map
   double bar_artifact_height;  ///< height the bar artefact reads [m]
 };
 
@@ -36,8 +35,8 @@ enum class ObjectDistance { kCentre, kBar };
 /// Reward terms (paper III-F). Sign convention: positive weights pay, negative weights charge.
 struct RewardConfig {
   double w_1, w_2, w_3, w_4, w_5, w_6, w_7, w_8, w_9;  ///< the paper's weights, Table I
-  double w_action_rate_sq;  ///< ours: |a_t-1 - a_t|^2 (0 in the paper's recipe)
-  double w_action_l2;  ///< ours: |a_t|^2 (0 in the paper's recipe)
+  double w_action_rate_sq;                             ///< ours: |a_t-1 - a_t|^2 (0 in the paper's recipe)
+  double w_action_l2;                                  ///< ours: |a_t|^2 (0 in the paper's recipe)
   ObjectDistance d_min_obj;
   double alpha;
   double d_s_base, d_s_obj;
@@ -48,7 +47,7 @@ struct RewardConfig {
   double contact_threshold;  ///< |F| above which a body counts as in contact [N]
   ContactMode contact_mode;
   double tracking_min_speed;  ///< below this speed the velocity is normalised by it [m/s]
-  bool scale_by_dt;  ///< multiply every term by the high-level step, as Isaac Lab does
+  bool scale_by_dt;           ///< multiply every term by the high-level step, as Isaac Lab does
 };
 
 /// Terminations (paper III-G).
@@ -69,19 +68,19 @@ struct CurriculumConfig {
 struct SpawnConfig {
   double yaw_range_deg;  ///< object yaw drawn from +-this around the first path segment
   int attempts;
-  double pos_jitter;  ///< scenario start jitter [m]
+  double pos_jitter;      ///< scenario start jitter [m]
   double yaw_jitter_deg;  ///< scenario start jitter [deg]
 };
 
 /// The scripted demo controller (not the paper's policy): command following with potential-field avoidance.
 struct ScriptedConfig {
-  double speed;  ///< object speed toward the waypoint [m/s]
-  double k_align;  ///< yaw-rate gain turning the bar along the command [1/s]
-  bool align_bar;  ///< turn the bar along the command (what R_a pays for)
-  double k_psi;  ///< gain turning each base back to face object +x [1/s]
-  double repulsion_gain;  ///< potential-field gain [m^2/s]
+  double speed;             ///< object speed toward the waypoint [m/s]
+  double k_align;           ///< yaw-rate gain turning the bar along the command [1/s]
+  bool align_bar;           ///< turn the bar along the command (what R_a pays for)
+  double k_psi;             ///< gain turning each base back to face object +x [1/s]
+  double repulsion_gain;    ///< potential-field gain [m^2/s]
   double influence_radius;  ///< cells closer than this to a base or the object repel it [m]
-  double obstacle_height;  ///< a height-map cell above this is an obstacle [m]
+  double obstacle_height;   ///< a height-map cell above this is an obstacle [m]
 };
 
 /// Reward weights of the locomotion task (legged_gym names; each term is multiplied by the policy period).
@@ -100,12 +99,12 @@ struct LocomotionTaskConfig {
   double physics_dt;  ///< [s] (200 Hz)
   double episode_length_s;
   double command_resample_s;
-  double command_max[3];  ///< |v_x|, |v_y| [m/s], |w_z| [rad/s] of sampled commands
+  double command_max[3];     ///< |v_x|, |v_y| [m/s], |w_z| [rad/s] of sampled commands
   double zero_command_prob;  ///< chance a resampled command is zero (standing)
   double push_interval_s;
-  double push_velocity;  ///< largest horizontal base velocity kick [m/s]
+  double push_velocity;   ///< largest horizontal base velocity kick [m/s]
   double pull_force_max;  ///< largest horizontal pull at the mount, redrawn with each command [N]
-  double payload;  ///< mass carried at the mount: the bar's share [kg]
+  double payload;         ///< mass carried at the mount: the bar's share [kg]
   double friction_range[2];
   double noise_lin_vel, noise_ang_vel, noise_gravity, noise_dof_pos, noise_dof_vel;  ///< observation noise std
   LocomotionRewardConfig rewards;

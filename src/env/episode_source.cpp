@@ -84,9 +84,10 @@ CurriculumSource::CurriculumSource(const Config& cfg, std::uint64_t seed) : cfg_
   curriculum_ = generate_curriculum_terrain(cfg.terrain, rng);
   paths_ = build_path_library(curriculum_, cfg.paths, rng, &stats_);
   if (paths_.paths.empty())
-    throw UserError(fmt::format("{}: the curriculum terrain yields no path with length in [l_min, l_max] = [{}, {}]; "
-                                "lower paths.l_min or raise paths.n_p",
-                                cfg.source, cfg.paths.l_min, cfg.paths.l_max));
+    throw UserError(
+        fmt::format("{}: the curriculum terrain yields no path with length in [l_min, l_max] = [{}, {}]; "
+                    "lower paths.l_min or raise paths.n_p",
+                    cfg.source, cfg.paths.l_min, cfg.paths.l_max));
   index_ = BoxIndex(curriculum_.terrain.boxes, cfg.terrain.s_max);
 }
 
@@ -119,10 +120,10 @@ std::vector<std::string> scenario_problems(const Config& cfg, const Scenario& sc
   std::vector<std::string> problems = scenario_geometry_problems(sc, cfg.system.base_length, cfg.system.base_width, L);
   const double reach = near_field_needed(cfg.system, L);
   if (sc.bar_length && reach > cfg.sim.near_field_radius)
-    problems.push_back(fmt::format("bar_length {} m puts the robots beyond sim.near_field_radius ({} m, {}): boxes "
-                                   "touching them would be left out of the physics; the bar may be at most {:.2f} m",
-                                   L, cfg.sim.near_field_radius, cfg.source,
-                                   2.0 * (cfg.sim.near_field_radius - reach + 0.5 * L)));
+    problems.push_back(
+        fmt::format("bar_length {} m puts the robots beyond sim.near_field_radius ({} m, {}): boxes "
+                    "touching them would be left out of the physics; the bar may be at most {:.2f} m",
+                    L, cfg.sim.near_field_radius, cfg.source, 2.0 * (cfg.sim.near_field_radius - reach + 0.5 * L)));
   if (static_cast<int>(sc.moving_obstacles.size()) > cfg.sim.box_slots)
     problems.push_back(fmt::format("{} moving obstacles need as many box slots, but sim.box_slots is {} ({})",
                                    sc.moving_obstacles.size(), cfg.sim.box_slots, cfg.source));

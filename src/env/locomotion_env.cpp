@@ -11,21 +11,33 @@
 namespace tandem {
 
 namespace {
-enum Term { kTrackLin, kTrackAng, kLinVelZ, kAngVelXY, kOrientation, kBaseHeight, kTorques, kDofAcc, kActionRate,
-            kCollision, kTermination, kNumTerms };
+enum Term {
+  kTrackLin,
+  kTrackAng,
+  kLinVelZ,
+  kAngVelXY,
+  kOrientation,
+  kBaseHeight,
+  kTorques,
+  kDofAcc,
+  kActionRate,
+  kCollision,
+  kTermination,
+  kNumTerms
+};
 constexpr double kSpawnClearance = 0.02;  // the robot is dropped from this far above its nominal height [m]
 }  // namespace
 
 const std::vector<std::string>& locomotion_term_names() {
-  static const std::vector<std::string> names = {"tracking_lin_vel", "tracking_ang_vel", "lin_vel_z", "ang_vel_xy",
-                                                 "orientation", "base_height", "torques", "dof_acc", "action_rate",
-                                                 "collision", "termination"};
+  static const std::vector<std::string> names = {"tracking_lin_vel", "tracking_ang_vel", "lin_vel_z",  "ang_vel_xy",
+                                                 "orientation",      "base_height",      "torques",    "dof_acc",
+                                                 "action_rate",      "collision",        "termination"};
   return names;
 }
 
 std::vector<double> locomotion_term_weights(const LocomotionRewardConfig& c) {
-  return {c.tracking_lin_vel, c.tracking_ang_vel, c.lin_vel_z, c.ang_vel_xy, c.orientation, c.base_height,
-          c.torques, c.dof_acc, c.action_rate, c.collision, c.termination};
+  return {c.tracking_lin_vel, c.tracking_ang_vel, c.lin_vel_z,   c.ang_vel_xy, c.orientation, c.base_height,
+          c.torques,          c.dof_acc,          c.action_rate, c.collision,  c.termination};
 }
 
 LocomotionEnv::LocomotionEnv(const Config& cfg, std::shared_ptr<const mjModel> prototype, int env_id,
@@ -177,9 +189,11 @@ StepResult LocomotionEnv::step(const float* action, float* obs) {
     raw[kDofAcc] += std::pow((s.qd[j] - last_qd_[j]) / policy_dt_, 2);
     raw[kActionRate] += std::pow(a[j] - last_action_[j], 2);
   }
-  for (int k = kNumJoints; k < LocomotionLayout::kActionDim; ++k) raw[kActionRate] += std::pow(a[k] - last_action_[k], 2);
+  for (int k = kNumJoints; k < LocomotionLayout::kActionDim; ++k)
+    raw[kActionRate] += std::pow(a[k] - last_action_[k], 2);
   raw[kCollision] = collisions;
-  const bool fell = torso_contact || std::acos(std::clamp(-s.gravity_in_base.z(), -1.0, 1.0)) > cfg_.terminations.gamma ||
+  const bool fell = torso_contact ||
+                    std::acos(std::clamp(-s.gravity_in_base.z(), -1.0, 1.0)) > cfg_.terminations.gamma ||
                     s.height < cfg_.terminations.T_h;
   raw[kTermination] = fell ? 1.0 : 0.0;
   for (int k = 0; k < kNumTerms; ++k) {

@@ -112,8 +112,6 @@ SignedPermutation mirror_observation_map(const ObsLayout& layout) {
   return m;
 }
 
-SignedPermutation mirror_action_map() {
-  return {{3, 4, 5, 0, 1, 2}, {1.0f, -1.0f, -1.0f, 1.0f, -1.0f, -1.0f}};
-}
+SignedPermutation mirror_action_map() { return {{3, 4, 5, 0, 1, 2}, {1.0f, -1.0f, -1.0f, 1.0f, -1.0f, -1.0f}}; }
 
 }  // namespace tandem

@@ -43,9 +43,7 @@ struct ObsLayout {
   int height_points() const { return nx * ny; }
   int dim() const { return kHeightMap + height_points(); }
   /// Object-frame position of height-map point (i, j).
-  Vec2 point_in_obj(int i, int j) const {
-    return {(i - 0.5 * (nx - 1)) * h_res, (j - 0.5 * (ny - 1)) * h_res};
-  }
+  Vec2 point_in_obj(int i, int j) const { return {(i - 0.5 * (nx - 1)) * h_res, (j - 0.5 * (ny - 1)) * h_res}; }
   /// A name per index, e.g. "v_obj_in_obj.vx", "z[3,7]" (for logs and docs/design.md).
   std::vector<std::string> names() const;
 };

@@ -13,16 +13,16 @@ namespace tandem {
 
 /// Everything the reward terms read at one high-level step.
 struct RewardState {
-  Vec2 c_obj{1.0, 0.0};          ///< command: unit direction to the next waypoint, object frame
-  Twist2 v_obj_in_obj;           ///< object twist now
-  Twist2 v_obj_in_obj_prev;      ///< object twist one high-level step earlier
-  double dt_hl = 0.05;           ///< high-level step [s]
-  std::array<double, 3> d_min{};    ///< distance to the nearest obstacle of base1, base2, object [m]
-  std::array<double, 6> action{};   ///< a^t: (vx, vy, wz) of base 1 then base 2, object frame
-  std::array<double, 6> last_action{};  ///< a^{t-1}
-  std::array<double, 3> contact_force{};  ///< per body (base1, base2, bar) [N]
-  bool stand_history_full = false;  ///< T_stand increments recorded
-  double stand_dx = 0.0, stand_dy = 0.0;  ///< accumulated |increments| of the object along x, y [m]
+  Vec2 c_obj{1.0, 0.0};                     ///< command: unit direction to the next waypoint, object frame
+  Twist2 v_obj_in_obj;                      ///< object twist now
+  Twist2 v_obj_in_obj_prev;                 ///< object twist one high-level step earlier
+  double dt_hl = 0.05;                      ///< high-level step [s]
+  std::array<double, 3> d_min{};            ///< distance to the nearest obstacle of base1, base2, object [m]
+  std::array<double, 6> action{};           ///< a^t: (vx, vy, wz) of base 1 then base 2, object frame
+  std::array<double, 6> last_action{};      ///< a^{t-1}
+  std::array<double, 3> contact_force{};    ///< per body (base1, base2, bar) [N]
+  bool stand_history_full = false;          ///< T_stand increments recorded
+  double stand_dx = 0.0, stand_dy = 0.0;    ///< accumulated |increments| of the object along x, y [m]
   double w_base1_z = 0.0, w_base2_z = 0.0;  ///< base yaw rates [rad/s]
 };
 

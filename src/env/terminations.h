@@ -14,12 +14,12 @@ const char* end_reason_name(EndReason r);
 
 /// What the termination terms read after a step.
 struct TerminationState {
-  bool goal_reached = false;       ///< the last waypoint is within R_wp
-  double max_tilt = 0.0;           ///< largest base tilt from the world's z [rad]
-  double min_base_height = 1.0;    ///< lowest base height [m]
-  bool leaves_terrain = false;     ///< the object left the curriculum terrain (curriculum only)
-  double episode_time = 0.0;       ///< [s]
-  double duration = 0.0;           ///< the episode's length [s]
+  bool goal_reached = false;     ///< the last waypoint is within R_wp
+  double max_tilt = 0.0;         ///< largest base tilt from the world's z [rad]
+  double min_base_height = 1.0;  ///< lowest base height [m]
+  bool leaves_terrain = false;   ///< the object left the curriculum terrain (curriculum only)
+  double episode_time = 0.0;     ///< [s]
+  double duration = 0.0;         ///< the episode's length [s]
 };
 
 /// One row of the termination table; `time_out` rows end the episode without a terminal value (bootstrapped).

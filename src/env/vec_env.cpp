@@ -69,7 +69,8 @@ void WorkerPool::run(int n, const std::function<void(int, int)>& fn) {
 }
 
 namespace {
-std::vector<std::unique_ptr<CarryEnv>> make_carry_envs(const Config& cfg, const std::shared_ptr<const EpisodeSource>& source,
+std::vector<std::unique_ptr<CarryEnv>> make_carry_envs(const Config& cfg,
+                                                       const std::shared_ptr<const EpisodeSource>& source,
                                                        int num_envs) {
   TANDEM_CHECK(num_envs >= 1, "a VecEnv needs at least one env");
   const auto prototype = compile_world_model(source->world_spec(cfg));
@@ -80,7 +81,8 @@ std::vector<std::unique_ptr<CarryEnv>> make_carry_envs(const Config& cfg, const 
 }  // namespace
 
 VecEnv::VecEnv(const Config& cfg, std::shared_ptr<const EpisodeSource> source, int num_envs, int num_threads)
-    : BatchedEnv(make_carry_envs(cfg, source, num_envs), ObsLayout::kActionDim, num_threads), source_(std::move(source)) {}
+    : BatchedEnv(make_carry_envs(cfg, source, num_envs), ObsLayout::kActionDim, num_threads),
+      source_(std::move(source)) {}
 
 double VecEnv::mean_level() const {
   double s = 0.0;

@@ -30,7 +30,8 @@ WilsonInterval wilson_interval(int successes, int trials, double z) {
   const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
   const double half = z / (1.0 + z2 / n) * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
   // At p = 0 (p = 1) the lower (upper) end is 0 (1) up to rounding.
-  return {successes == 0 ? 0.0 : std::max(0.0, centre - half), successes == trials ? 1.0 : std::min(1.0, centre + half)};
+  return {successes == 0 ? 0.0 : std::max(0.0, centre - half),
+          successes == trials ? 1.0 : std::min(1.0, centre + half)};
 }
 
 ActionSmoothness action_smoothness(const std::vector<RolloutResult>& rollouts, double v_min, double v_max) {
@@ -150,8 +151,7 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
     policy(batch_obs.data(), batch_act.data(), n);
     // Observations kept for the equivariance check after the trials (a stateful controller must not see
     // extra calls while it drives).
-    if (decision % kEquivarianceEvery == 0)
-      probe_obs.insert(probe_obs.end(), batch_obs.begin(), batch_obs.end());
+    if (decision % kEquivarianceEvery == 0) probe_obs.insert(probe_obs.end(), batch_obs.begin(), batch_obs.end());
     ++decision;
     std::vector<std::uint8_t> done(n, 0);
     pool.run(n, [&](int b, int e) {
@@ -250,12 +250,14 @@ nlohmann::ordered_json eval_result_json(const EvalResult& r) {
          {"decisions_per_s", r.decisions_per_s},
          {"mean_action_rate", action(r.mean_action_rate)},
          {"fraction_at_bounds", action(r.fraction_at_bounds)},
-         {"equivariance_error", r.plans > 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.equivariance_error)}};
+         {"equivariance_error",
+          r.plans > 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.equivariance_error)}};
   if (r.plans > 0) {
     j["frequency_hz"] = r.frequency_hz;
     j["plans"] = r.plans;
   }
-  j["path_length"] = {{"agent1", ms(r.length_agent1)}, {"agent2", ms(r.length_agent2)}, {"object", ms(r.length_object)}};
+  j["path_length"] = {
+      {"agent1", ms(r.length_agent1)}, {"agent2", ms(r.length_agent2)}, {"object", ms(r.length_object)}};
   j["time_to_goal_s"] = ms(r.time_to_goal);
   j["end_reasons"] = r.end_reasons;
   j["wall_s"] = r.wall_s;

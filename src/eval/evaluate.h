@@ -65,12 +65,12 @@ struct EvalResult {
   /// 0 for a perfectly mirror-symmetric controller. RL and scripted methods only.
   double equivariance_error = 0.0;
   double control_rate_hz = 20.0;
-  double decisions_per_s = 0.0;      ///< observation + policy, batch 1, one core (RL methods)
-  double frequency_hz = 0.0;         ///< planner: plans per second of wall-clock, one core (0 for RL methods)
-  int plans = 0;                     ///< planner: plans over all trials
+  double decisions_per_s = 0.0;  ///< observation + policy, batch 1, one core (RL methods)
+  double frequency_hz = 0.0;     ///< planner: plans per second of wall-clock, one core (0 for RL methods)
+  int plans = 0;                 ///< planner: plans over all trials
   MeanStd length_agent1, length_agent2, length_object, time_to_goal;  ///< over successful trials
-  std::vector<std::string> end_reasons;  ///< per trial
-  std::vector<RolloutResult> rollouts;   ///< per trial (kept for figures)
+  std::vector<std::string> end_reasons;                               ///< per trial
+  std::vector<RolloutResult> rollouts;                                ///< per trial (kept for figures)
   double wall_s = 0.0;
 };
 

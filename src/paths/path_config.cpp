@@ -23,5 +23,4 @@ PathConfig read_paths(const YamlMap& m) {
   return c;
 }
 
-
 }  // namespace tandem

@@ -14,7 +14,7 @@ struct PathConfig {
   double l_min, l_max;
   double R_wp;
   double connect_radius;  ///< free points closer than this are graph neighbours [m]
-  int paths_per_source;  ///< Dijkstra targets kept per source node
+  int paths_per_source;   ///< Dijkstra targets kept per source node
 };
 
 /// Reads and range-checks the `paths` section; a bad value is a UserError naming file, line and key.

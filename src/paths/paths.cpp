@@ -42,8 +42,8 @@ std::vector<Vec2> sample_free_points(const CurriculumTerrain& ct, const PathConf
 
 /// Graph of free points closer than connect_radius whose joining segment keeps clearance >= d_s_wp. Neighbours
 /// are found through a uniform bucket grid of cell size connect_radius (3 x 3 buckets per point).
-std::vector<std::vector<Edge>> connect(const std::vector<Vec2>& pts, const DistanceField& field,
-                                       const PathConfig& cfg, double step, int& edges) {
+std::vector<std::vector<Edge>> connect(const std::vector<Vec2>& pts, const DistanceField& field, const PathConfig& cfg,
+                                       double step, int& edges) {
   const int n = static_cast<int>(pts.size());
   std::vector<std::vector<Edge>> adj(static_cast<std::size_t>(n));
   edges = 0;
@@ -201,7 +201,8 @@ PathLibrary build_path_library(const CurriculumTerrain& terrain, const PathConfi
       bool ok = true;
       for (std::size_t w = 0; w < lane.size() && ok; ++w) {
         ok = field.query(lane[w].x(), lane[w].y()) >= cfg.d_s_wp;
-        if (ok && w > 0) ok = segment_clearance(field, lane[w - 1], lane[w], step) >= std::min(cfg.d_s_wp, 0.4 * passage.gap);
+        if (ok && w > 0)
+          ok = segment_clearance(field, lane[w - 1], lane[w], step) >= std::min(cfg.d_s_wp, 0.4 * passage.gap);
       }
       if (!ok) continue;
       Path path;
@@ -222,8 +223,10 @@ PathLibrary build_path_library(const CurriculumTerrain& terrain, const PathConfi
       const auto& ids = lib.by_level[static_cast<std::size_t>(l)];
       int narrow = 0;
       for (const int id : ids)
-        narrow += narrowest_crossed_gap(lib.paths[static_cast<std::size_t>(id)].waypoints, terrain.passages) <= kNarrowGap;
-      if (!ids.empty()) stats->narrow_gap_fraction[static_cast<std::size_t>(l)] = static_cast<double>(narrow) / ids.size();
+        narrow +=
+            narrowest_crossed_gap(lib.paths[static_cast<std::size_t>(id)].waypoints, terrain.passages) <= kNarrowGap;
+      if (!ids.empty())
+        stats->narrow_gap_fraction[static_cast<std::size_t>(l)] = static_cast<double>(narrow) / ids.size();
       if (2 * l >= terrain.levels) {
         upper_paths += static_cast<int>(ids.size());
         upper_narrow += narrow;

@@ -20,13 +20,13 @@ struct SystemConfiguration {
 
 /// Dimensions of the system's footprints and the heights that decide which boxes they can touch.
 struct SystemGeometry {
-  double L = 2.0;                ///< bar length between the mounts
-  double base_length = 0.9;      ///< base footprint along base x
-  double base_width = 0.5;       ///< base footprint along base y
-  double base_bottom = 0.35;     ///< lowest point of a base: a box lower than this passes under it
+  double L = 2.0;             ///< bar length between the mounts
+  double base_length = 0.9;   ///< base footprint along base x
+  double base_width = 0.5;    ///< base footprint along base y
+  double base_bottom = 0.35;  ///< lowest point of a base: a box lower than this passes under it
   double bar_radius = 0.03;
-  double bar_bottom = 0.82;      ///< lowest point of the bar
-  double margin = 0.0;           ///< every footprint is grown by this [m]
+  double bar_bottom = 0.82;  ///< lowest point of the bar
+  double margin = 0.0;       ///< every footprint is grown by this [m]
 
   /// The geometry of a config's system (bar length `L` may differ from cfg.system.L), grown by `margin`.
   static SystemGeometry from_config(const SystemConfig& cfg, double L, double margin);

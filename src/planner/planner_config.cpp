@@ -35,5 +35,4 @@ PlannerConfig read_planner(const YamlMap& m) {
   return c;
 }
 
-
 }  // namespace tandem

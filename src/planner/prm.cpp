@@ -251,9 +251,8 @@ std::vector<og::PRM::Vertex> add_goals(OpenPrm& prm, const ob::SpaceInformationP
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   ob::ScopedState<> g(si->getStateSpace());
   for (int k = 0; k < cfg.goal_samples; ++k) {
-    from_configuration({SE2{req.target.x(), req.target.y(), u(rng) * std::numbers::pi}, u(rng) * psi_max,
-                        u(rng) * psi_max},
-                       g.get());
+    from_configuration(
+        {SE2{req.target.x(), req.target.y(), u(rng) * std::numbers::pi}, u(rng) * psi_max, u(rng) * psi_max}, g.get());
     if (si->isValid(g.get())) goals.push_back(prm.add(g.get()));
   }
   return goals;

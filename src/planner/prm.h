@@ -17,12 +17,12 @@ namespace tandem {
 /// What one plan is asked for.
 struct PlanRequest {
   SystemConfiguration start;
-  Vec2 target{0.0, 0.0};         ///< the waypoint the plan heads for
-  double goal_radius = 0.5;      ///< a configuration within this of the target reaches it (R_wp)
-  std::vector<Box> obstacles;    ///< what the planner knows (cropped to the height map for a local plan)
-  OrientedRect region;           ///< where object positions are sampled and must stay
-  bool best_effort = false;      ///< local map: when the target is not reachable, go to the reachable
-                                 ///< configuration nearest to it
+  Vec2 target{0.0, 0.0};       ///< the waypoint the plan heads for
+  double goal_radius = 0.5;    ///< a configuration within this of the target reaches it (R_wp)
+  std::vector<Box> obstacles;  ///< what the planner knows (cropped to the height map for a local plan)
+  OrientedRect region;         ///< where object positions are sampled and must stay
+  bool best_effort = false;    ///< local map: when the target is not reachable, go to the reachable
+                               ///< configuration nearest to it
 };
 
 /// How a plan ended.

@@ -29,8 +29,8 @@ OrientedRect full_region(const Scenario& sc, const EpisodeSpec& ep, double borde
   };
   for (const Vec2& p : ep.path) grow(p.x(), p.y(), 0.0);
   for (const Box& b : sc.obstacles) grow(b.x, b.y, 0.5 * std::hypot(b.size_x, b.size_y));
-  return OrientedRect{{0.5 * (lo_x + hi_x), 0.5 * (lo_y + hi_y)}, 0.5 * (hi_x - lo_x) + border,
-                      0.5 * (hi_y - lo_y) + border, 0.0};
+  return OrientedRect{
+      {0.5 * (lo_x + hi_x), 0.5 * (lo_y + hi_y)}, 0.5 * (hi_x - lo_x) + border, 0.5 * (hi_y - lo_y) + border, 0.0};
 }
 
 Knowledge knowledge(const Config& cfg, MapMode map, const Scenario& sc, const OrientedRect& full, const SE2& object) {
@@ -82,8 +82,8 @@ SystemConfiguration measured_configuration(const World& w) {
   return {object, wrap_angle(w.base_pose(0).yaw - object.yaw), wrap_angle(w.base_pose(1).yaw - object.yaw)};
 }
 
-PlannerTrial run_kinematic(const Config& cfg, const Scenario& sc, const PlannerTrialOptions& opt,
-                           std::uint64_t seed, int trial) {
+PlannerTrial run_kinematic(const Config& cfg, const Scenario& sc, const PlannerTrialOptions& opt, std::uint64_t seed,
+                           int trial) {
   const ScenarioSource source(cfg, sc);
   std::mt19937 rng(static_cast<std::uint32_t>(seed + trial));
   const EpisodeSpec ep = source.sample(0, rng);
@@ -141,7 +141,8 @@ PlannerTrial run_kinematic(const Config& cfg, const Scenario& sc, const PlannerT
 }
 
 /// Index of the path configuration nearest to the object among `window` ones from `from`.
-std::size_t nearest_ahead(const std::vector<SystemConfiguration>& path, std::size_t from, const Vec2& p, std::size_t window) {
+std::size_t nearest_ahead(const std::vector<SystemConfiguration>& path, std::size_t from, const Vec2& p,
+                          std::size_t window) {
   std::size_t best = from;
   double best_d = (path[from].object.position() - p).norm();
   for (std::size_t k = from + 1; k < path.size() && k <= from + window; ++k) {
@@ -166,8 +167,7 @@ PlannerTrial run_low_level(const Config& cfg, Scenario sc, const PlannerTrialOpt
   RolloutRecorder rec(env);
   const EpisodeSpec& ep = env.episode();
   const double L = sc.bar_length.value_or(cfg.system.L);
-  ConfigurationPlanner planner(pc, SystemGeometry::from_config(cfg.system, L, pc.margin), opt.n_samples,
-                               seed + trial);
+  ConfigurationPlanner planner(pc, SystemGeometry::from_config(cfg.system, L, pc.margin), opt.n_samples, seed + trial);
   const OrientedRect full = full_region(sc, ep, cfg.terrain.border);
   // Configurations the tracker may skip ahead per step when looking for the nearest one.
   const std::size_t window = static_cast<std::size_t>(std::ceil(2.0 * pc.track_lookahead / pc.max_step)) + 2;
@@ -219,8 +219,7 @@ PlannerTrial run_low_level(const Config& cfg, Scenario sc, const PlannerTrialOpt
         rigid_body_action(twist, L, wrap_angle(q.psi_obj_base1 - goal.psi_obj_base1),
                           wrap_angle(q.psi_obj_base2 - goal.psi_obj_base2), pc.track_k_psi);
     std::array<float, 6> a;
-    for (int j = 0; j < 6; ++j)
-      a[j] = static_cast<float>(std::clamp(a6[j], cfg.action.v_min, cfg.action.v_max));
+    for (int j = 0; j < 6; ++j) a[j] = static_cast<float>(std::clamp(a6[j], cfg.action.v_min, cfg.action.v_max));
     const StepResult r = env.step(a.data(), obs.data());
     rec.record(env, a, r.reward);
     if (r.done()) {

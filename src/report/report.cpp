@@ -29,16 +29,15 @@ constexpr const char* kPaperOurs = "ours";
 constexpr double kDefaultBarLength = 2.0;      ///< [m] when neither the result nor the scenario gives one
 constexpr double kFigureSnapshotEveryS = 5.0;  ///< footprints in the Boxes figure, as in the README figure
 constexpr const char* kFigureStem = "boxes_trajectories";
-constexpr const char* kNone = "--";            ///< a cell with no value, as in the paper
+constexpr const char* kNone = "--";  ///< a cell with no value, as in the paper
 
 /// The paper's column headings, by paper method.
 const std::map<std::string, std::string>& paper_method_titles() {
-  static const std::map<std::string, std::string> titles{
-      {"mappo", "MAPPO"},
-      {"planner_local_100", "Opt.-based local, n_samples 100"},
-      {"planner_local_1500", "Opt.-based local, n_samples 1500"},
-      {"ours", "Ours"},
-      {"planner_full_1500", "Opt.-based full, n_samples 1500"}};
+  static const std::map<std::string, std::string> titles{{"mappo", "MAPPO"},
+                                                         {"planner_local_100", "Opt.-based local, n_samples 100"},
+                                                         {"planner_local_1500", "Opt.-based local, n_samples 1500"},
+                                                         {"ours", "Ours"},
+                                                         {"planner_full_1500", "Opt.-based full, n_samples 1500"}};
   return titles;
 }
 
@@ -99,8 +98,8 @@ void check_unique(const std::vector<EvalResult>& results, const std::string& tab
   std::set<std::pair<std::string, std::string>> seen;
   for (const EvalResult& r : results)
     if (!seen.insert({r.scenario, r.method}).second)
-      throw UserError(fmt::format("report: two {} results for scenario '{}' and method '{}'", table, r.scenario,
-                                  r.method));
+      throw UserError(
+          fmt::format("report: two {} results for scenario '{}' and method '{}'", table, r.scenario, r.method));
 }
 
 template <class T>
@@ -171,9 +170,12 @@ std::string main_table(const ReportInput& in, const PaperResults& paper) {
       for (const std::string& m : methods) {
         const EvalResult* r = find_result(in.main, sc, m);
         const PaperCell* p = paper.find(sc, paper_method_for(m));
-        if (!r) cells.push_back(kNone);
-        else if (p && metric.paper) cells.push_back(beside(metric.ours(*r), metric.paper(*p)));
-        else cells.push_back(metric.ours(*r));
+        if (!r)
+          cells.push_back(kNone);
+        else if (p && metric.paper)
+          cells.push_back(beside(metric.ours(*r), metric.paper(*p)));
+        else
+          cells.push_back(metric.ours(*r));
       }
       s += markdown_row(cells);
     }
@@ -182,8 +184,8 @@ std::string main_table(const ReportInput& in, const PaperResults& paper) {
 }
 
 std::string generalization_table(const std::vector<EvalResult>& results) {
-  const std::vector<std::string> head{"scenario",  "method",           "bar length [m]", "SR", "CF-SR",
-                                      "L_obj [m]", "time to goal [s]", "Δa",             "at bounds"};
+  const std::vector<std::string> head{"scenario",         "method", "bar length [m]", "SR", "CF-SR", "L_obj [m]",
+                                      "time to goal [s]", "Δa",     "at bounds"};
   std::string s = markdown_row(head) + markdown_row(std::vector<std::string>(head.size(), "---"));
   for (const EvalResult& r : results) {
     const std::string ttg =
@@ -213,12 +215,14 @@ std::string trials_note(const std::vector<EvalResult>& results) {
       const double rate = planner ? r.frequency_hz : r.decisions_per_s;
       lo = std::min(lo, rate), hi = std::max(hi, rate);
     }
-    const std::string rate = planner ? (hi - lo < 0.05 ? fmt::format("{:.1f}", hi) : fmt::format("{:.1f}-{:.1f}", lo, hi))
-                             : (hi - lo < 0.5 ? fmt::format("{:.0f}", hi) : fmt::format("{:.0f}-{:.0f}", lo, hi));
+    const std::string rate = planner
+                                 ? (hi - lo < 0.05 ? fmt::format("{:.1f}", hi) : fmt::format("{:.1f}-{:.1f}", lo, hi))
+                                 : (hi - lo < 0.5 ? fmt::format("{:.0f}", hi) : fmt::format("{:.0f}-{:.0f}", lo, hi));
     if (planner)
-      s += fmt::format("- {}: trials {}; {} plans at {} plans/s of wall-clock (one core), f in the table is this "
-                       "re-planning rate\n",
-                       m, runs, plans, rate);
+      s += fmt::format(
+          "- {}: trials {}; {} plans at {} plans/s of wall-clock (one core), f in the table is this "
+          "re-planning rate\n",
+          m, runs, plans, rate);
     else
       s += fmt::format("- {}: trials {}; {} decisions/s (observation + policy, batch 1, one core)\n", m, runs, rate);
   }
@@ -228,14 +232,39 @@ std::string trials_note(const std::vector<EvalResult>& results) {
 // ---- CSV and JSON -----------------------------------------------------------------------------------
 
 const std::vector<std::string>& csv_columns() {
-  static const std::vector<std::string> columns{
-      "table", "scenario", "method", "paper_method", "trials", "duration_s", "bar_length",
-      "success_rate", "success_rate_ci95_lo", "success_rate_ci95_hi",
-      "collision_free_success_rate", "collision_free_success_rate_ci95_lo", "collision_free_success_rate_ci95_hi",
-      "frequency_hz", "decisions_per_s", "mean_action_rate", "fraction_at_bounds",
-      "l1_mean", "l1_std", "l2_mean", "l2_std", "lo_mean", "lo_std", "time_to_goal_mean", "time_to_goal_std",
-      "paper_success_rate", "paper_frequency", "paper_l1_mean", "paper_l1_std", "paper_l2_mean", "paper_l2_std",
-      "paper_lo_mean", "paper_lo_std"};
+  static const std::vector<std::string> columns{"table",
+                                                "scenario",
+                                                "method",
+                                                "paper_method",
+                                                "trials",
+                                                "duration_s",
+                                                "bar_length",
+                                                "success_rate",
+                                                "success_rate_ci95_lo",
+                                                "success_rate_ci95_hi",
+                                                "collision_free_success_rate",
+                                                "collision_free_success_rate_ci95_lo",
+                                                "collision_free_success_rate_ci95_hi",
+                                                "frequency_hz",
+                                                "decisions_per_s",
+                                                "mean_action_rate",
+                                                "fraction_at_bounds",
+                                                "l1_mean",
+                                                "l1_std",
+                                                "l2_mean",
+                                                "l2_std",
+                                                "lo_mean",
+                                                "lo_std",
+                                                "time_to_goal_mean",
+                                                "time_to_goal_std",
+                                                "paper_success_rate",
+                                                "paper_frequency",
+                                                "paper_l1_mean",
+                                                "paper_l1_std",
+                                                "paper_l2_mean",
+                                                "paper_l2_std",
+                                                "paper_lo_mean",
+                                                "paper_lo_std"};
   return columns;
 }
 
@@ -282,7 +311,6 @@ std::string csv_row(const std::string& table, const EvalResult& r, const PaperCe
   for (const std::string& v : f) s += (s.empty() ? "" : ",") + v;
   return s + "\n";
 }
-
 
 ojson result_json(const EvalResult& r, const PaperCell* p) {
   ojson j = eval_result_json(r);
@@ -412,14 +440,15 @@ void write_report(const ReportInput& in, const PaperResults& paper, const Scenar
                                  kFigureSnapshotEveryS);
 
   std::string md = "# tandem evaluation report\n\n## Paper benchmarks\n\n";
-  md += "Our results beside the paper's Table I (in parentheses, from configs/paper_results.yaml). SR: success rate "
-        "over all trials, with its 95 % Wilson score interval; CF-SR: collision-free success rate (goal reached with "
-        "no system-obstacle contact above threshold) over all trials, with its interval; f: control rate of an RL "
-        "policy, re-planning rate (plans per second of wall-clock, one core) of a planner; L: path lengths of agent 1, "
-        "agent 2 and the object over successful trials, mean ± std; Δa: mean |a_t - a_(t-1)| of consecutive commands, "
-        "per step and entry [m/s, rad/s], and at bounds: the fraction of command entries at v_min or v_max, both over "
-        "all trials of an RL method. The paper gives SR, f and L only. The paper evaluates RL methods over 100 trials "
-        "of 70 s and the planners over 10.\n\n";
+  md +=
+      "Our results beside the paper's Table I (in parentheses, from configs/paper_results.yaml). SR: success rate "
+      "over all trials, with its 95 % Wilson score interval; CF-SR: collision-free success rate (goal reached with "
+      "no system-obstacle contact above threshold) over all trials, with its interval; f: control rate of an RL "
+      "policy, re-planning rate (plans per second of wall-clock, one core) of a planner; L: path lengths of agent 1, "
+      "agent 2 and the object over successful trials, mean ± std; Δa: mean |a_t - a_(t-1)| of consecutive commands, "
+      "per step and entry [m/s, rad/s], and at bounds: the fraction of command entries at v_min or v_max, both over "
+      "all trials of an RL method. The paper gives SR, f and L only. The paper evaluates RL methods over 100 trials "
+      "of 70 s and the planners over 10.\n\n";
   md += in.main.empty() ? std::string("No evaluations.\n") : main_table(in, paper);
   if (!in.main.empty()) md += "\n" + trials_note(in.main);
   md += "\n## Boxes trajectories\n\n";
@@ -429,9 +458,10 @@ void write_report(const ReportInput& in, const PaperResults& paper, const Scenar
     md += fmt::format("![Boxes trajectories]({}.png)\n\n", kFigureStem);
     std::string titles;
     for (const TitledTrajectory& p : panels) titles += (titles.empty() ? "" : "; ") + p.first;
-    md += fmt::format("*{} ({}.svg): {}. Object path black, agent 1 blue, agent 2 orange, waypoints red stars, the "
-                      "footprint of both bases and the bar every {:g} s.*\n",
-                      capitalised(boxes.name), kFigureStem, titles, kFigureSnapshotEveryS);
+    md += fmt::format(
+        "*{} ({}.svg): {}. Object path black, agent 1 blue, agent 2 orange, waypoints red stars, the "
+        "footprint of both bases and the bar every {:g} s.*\n",
+        capitalised(boxes.name), kFigureStem, titles, kFigureSnapshotEveryS);
   }
   md += "\n## Generalization\n\nScenarios beyond the paper's table (no paper values).\n\n";
   md += in.generalization.empty() ? std::string("No generalization runs.\n") : generalization_table(in.generalization);
@@ -443,7 +473,9 @@ void write_report(const ReportInput& in, const PaperResults& paper, const Scenar
   std::string csv;
   for (const std::string& c : csv_columns()) csv += (csv.empty() ? "" : ",") + c;
   csv += "\n";
-  ojson j{{"command", in.command}, {"policy", in.policy_path}, {"main", ojson::array()},
+  ojson j{{"command", in.command},
+          {"policy", in.policy_path},
+          {"main", ojson::array()},
           {"generalization", ojson::array()}};
   for (const EvalResult& r : in.main) {
     const PaperCell* p = paper.find(r.scenario, paper_method_for(r.method));

@@ -43,7 +43,7 @@ struct ReportInput {
   std::vector<EvalResult> main;            ///< the paper's scenarios (one result per scenario and method)
   std::vector<EvalResult> generalization;  ///< other scenarios (e.g. bar lengths), no paper column
   std::string policy_path;
-  std::string command;                     ///< the command line that produced the evaluations
+  std::string command;                         ///< the command line that produced the evaluations
   double base_length = 0.9, base_width = 0.5;  ///< base footprint for the figure [m]
   std::vector<std::string> figure_methods;     ///< methods drawn in the Boxes figure (empty: all)
 };

@@ -62,7 +62,7 @@ void init_mlp(Mlp& net, double head_gain, bool orthogonal_head, at::Generator& g
 
 void export_layers(const Mlp& net, MlpPolicy& p) {
   const Activation a = net->activation();
-  p.activation = a == Activation::kElu ? MlpPolicy::Activation::kElu
+  p.activation = a == Activation::kElu    ? MlpPolicy::Activation::kElu
                  : a == Activation::kRelu ? MlpPolicy::Activation::kRelu
                                           : MlpPolicy::Activation::kTanh;
   p.weights.clear();

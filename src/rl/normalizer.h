@@ -12,8 +12,8 @@ namespace tandem {
 /// Per-dimension running statistics of observation vectors, and the normalisation they define.
 class RunningNormalizer {
  public:
-  static constexpr double kEps = 1e-8;   ///< added to the std before dividing
-  static constexpr double kClip = 5.0;   ///< bound of the normalised value
+  static constexpr double kEps = 1e-8;  ///< added to the std before dividing
+  static constexpr double kClip = 5.0;  ///< bound of the normalised value
 
   /// Starts at mean 0, variance 1, count 0 (the identity map up to the clip), as rsl_rl does.
   explicit RunningNormalizer(int dim);

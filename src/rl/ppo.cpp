@@ -110,8 +110,8 @@ Ppo::Impl::Impl(const PpoConfig& c, const PolicySpec& s, int envs, std::uint64_t
   init_agents();
   init_networks();
   init_symmetry();
-  rollout = RolloutStorage(cfg.num_steps_per_env, num_envs, spec.obs_dim, spec.action_dim, log_prob_groups(),
-                           symmetric);
+  rollout =
+      RolloutStorage(cfg.num_steps_per_env, num_envs, spec.obs_dim, spec.action_dim, log_prob_groups(), symmetric);
 }
 
 void Ppo::Impl::check_spec() {
@@ -308,12 +308,13 @@ MlpPolicy Ppo::export_actor() const {
 
 void Ppo::values(const float* obs, float* out, int n) const {
   Impl& m = *impl_;
-  m.frozen_forward([&](const torch::Tensor& x) { return m.critic->forward(x); }, obs, n, [&](const float* v) {
-    if (m.cfg.value_normalization)
-      m.value_norm.denormalize(v, out, static_cast<std::size_t>(n));
-    else
-      std::memcpy(out, v, sizeof(float) * n);
-  });
+  m.frozen_forward([&](const torch::Tensor& x) { return m.critic->forward(x); }, obs, n,
+                   [&](const float* v) {
+                     if (m.cfg.value_normalization)
+                       m.value_norm.denormalize(v, out, static_cast<std::size_t>(n));
+                     else
+                       std::memcpy(out, v, sizeof(float) * n);
+                   });
 }
 
 void Ppo::save(const std::string& path, int iteration) const {

@@ -46,12 +46,12 @@ struct PolicySpec {
 struct PpoUpdateStats {
   double value_loss = 0.0;
   double surrogate_loss = 0.0;
-  double entropy = 0.0;       ///< mean entropy of the action distribution [nats] (estimated if squashed)
-  double kl = 0.0;            ///< mean KL(old || new) over the last epoch's mini-batches
-  double learning_rate = 0.0; ///< after the adaptive schedule
-  double mean_std = 0.0;      ///< mean Gaussian std (action units if clipped, pre-squash if squashed)
+  double entropy = 0.0;        ///< mean entropy of the action distribution [nats] (estimated if squashed)
+  double kl = 0.0;             ///< mean KL(old || new) over the last epoch's mini-batches
+  double learning_rate = 0.0;  ///< after the adaptive schedule
+  double mean_std = 0.0;       ///< mean Gaussian std (action units if clipped, pre-squash if squashed)
   double clip_fraction = 0.0;
-  double mirror_loss = 0.0;   ///< mean |mu(M_o o) - M_a mu(o)|^2 (0 unless mirror_loss_coef > 0)
+  double mirror_loss = 0.0;  ///< mean |mu(M_o o) - M_a mu(o)|^2 (0 unless mirror_loss_coef > 0)
 };
 
 /// The policy and its learner. The actor (centralized, or one shared MLP per agent: PolicySpec::agents) has an

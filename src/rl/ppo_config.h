@@ -52,11 +52,11 @@ struct PpoConfig {
   /// kClipped: a ~ N(low + (tanh(mu(o)) + 1)/2 (high - low), sigma) in action units, clipped to the range
   /// for the env (legged_gym's head); kSquashed: u ~ N(mu(o), sigma), a = the same map of u (SAC's head).
   ActionDistribution action_distribution;
-  double init_noise_std;  ///< initial std of the Gaussian (action units if clipped, pre-squash if squashed)
+  double init_noise_std;            ///< initial std of the Gaussian (action units if clipped, pre-squash if squashed)
   double min_log_std, max_log_std;  ///< clamp of the learned log-std
   std::vector<int> actor_hidden_dims;
   std::vector<int> critic_hidden_dims;
-  Activation activation;  ///< YAML "elu", "relu" or "tanh"
+  Activation activation;        ///< YAML "elu", "relu" or "tanh"
   bool normalize_observations;  ///< running mean/std normaliser, stored in checkpoints
   /// MAPPO's ValueNorm: the critic predicts values normalised by a running mean/std of the returns (stored in
   /// checkpoints). `tandem train --method mappo` turns it on whatever this says.

@@ -21,8 +21,7 @@ void compute_gae(const float* rewards, const float* values, const std::uint8_t* 
   }
 }
 
-RolloutStorage::RolloutStorage(int steps, int num_envs, int obs_dim, int action_dim, int log_prob_groups,
-                               bool mirrored)
+RolloutStorage::RolloutStorage(int steps, int num_envs, int obs_dim, int action_dim, int log_prob_groups, bool mirrored)
     : steps_per_env(steps), envs(num_envs) {
   const std::size_t n = transitions();
   obs.resize(n * obs_dim);
@@ -40,8 +39,8 @@ void RolloutStorage::clear() {
 }
 
 void RolloutStorage::compute_returns(const float* last_values, double gamma, double lam) {
-  compute_gae(reward.data(), value.data(), done.data(), last_values, steps_per_env, envs, gamma, lam,
-              advantage.data(), ret.data());
+  compute_gae(reward.data(), value.data(), done.data(), last_values, steps_per_env, envs, gamma, lam, advantage.data(),
+              ret.data());
   const std::size_t n = transitions();
   if (n > 1) {
     double mean = 0.0, sq = 0.0;

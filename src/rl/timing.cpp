@@ -23,9 +23,9 @@ constexpr int kTimingActChunk = 16;      // rollout length of the Ppo that times
 template <typename Fn>
 double time_us(int repeats, Fn&& fn) {
   const auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < kTimingWarmup ||
-                  std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() <
-                      kTimingWarmupUs;
+  for (int i = 0;
+       i < kTimingWarmup ||
+       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() < kTimingWarmupUs;
        ++i)
     fn();
   std::vector<double> us(repeats);
@@ -50,7 +50,7 @@ PolicyTiming time_policy(int obs_dim, int action_dim, const PpoConfig& cfg, int 
   PolicyTiming t;
 
   PpoConfig one_cfg = cfg;
-  one_cfg.num_mini_batches = 1;  // a one-env rollout may be shorter than cfg's mini-batch count
+  one_cfg.num_mini_batches = 1;           // a one-env rollout may be shorter than cfg's mini-batch count
   Ppo one(one_cfg, spec, 1, /*seed=*/0);  // also validates cfg and sets the thread count
   {
     at::Generator gen = at::detail::createCPUGenerator(0);

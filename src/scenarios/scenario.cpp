@@ -84,7 +84,8 @@ RandomObstacles read_random(const YamlMap& m) {
   const std::vector<double> reg = m.numbers("region", 4, kCoord);
   if (reg[0] >= reg[2] || reg[1] >= reg[3])
     m.fail("region", fmt::format("must be [min_x, min_y, max_x, max_y] with min_x < max_x and min_y < max_y, "
-                                 "got [{}, {}, {}, {}]", reg[0], reg[1], reg[2], reg[3]));
+                                 "got [{}, {}, {}, {}]",
+                                 reg[0], reg[1], reg[2], reg[3]));
   r.region = {reg[0], reg[1], reg[2], reg[3]};
   const std::vector<double> size = m.numbers("size", 2, Bound::closed(0.2, 50.0));
   if (size[0] > size[1])
@@ -99,8 +100,8 @@ RandomObstacles read_random(const YamlMap& m) {
   const double most_boxes = r.density * r.region.width() * r.region.height() / (r.size_min * r.size_min);
   if (most_boxes > kMaxScenarioObstacles)
     m.fail("density", fmt::format("asks for up to {:.0f} boxes of side {} m in the region, more than the {} a scenario "
-                                  "may hold; lower the density or the region, or raise size", most_boxes, r.size_min,
-                                  kMaxScenarioObstacles));
+                                  "may hold; lower the density or the region, or raise size",
+                                  most_boxes, r.size_min, kMaxScenarioObstacles));
   m.finish();
   return r;
 }
@@ -129,8 +130,7 @@ std::vector<Box> scatter(const RandomObstacles& spec, const Vec2* start, const s
       b.x = reg.min_x + 0.5 * b.size_x + unit(rng) * (reg.width() - b.size_x);
       b.y = reg.min_y + 0.5 * b.size_y + unit(rng) * (reg.height() - b.size_y);
       bool clear = true;
-      if (start && axis_aligned_distance(b.x, b.y, b.size_x, b.size_y, *start) < kRandomStartClearance)
-        clear = false;
+      if (start && axis_aligned_distance(b.x, b.y, b.size_x, b.size_y, *start) < kRandomStartClearance) clear = false;
       for (const Vec2& w : waypoints)
         if (axis_aligned_distance(b.x, b.y, b.size_x, b.size_y, w) < kRandomWaypointClearance) clear = false;
       if (!clear) continue;
@@ -193,8 +193,8 @@ Box MovingBox::at(double t) const {
   b.size_x = size_x;
   b.size_y = size_y;
   b.height = height;
-  const auto next = std::upper_bound(keyframes.begin(), keyframes.end(), t,
-                                     [](double tt, const Keyframe& k) { return tt < k.t; });
+  const auto next =
+      std::upper_bound(keyframes.begin(), keyframes.end(), t, [](double tt, const Keyframe& k) { return tt < k.t; });
   Keyframe k;
   if (next == keyframes.begin()) {
     k = keyframes.front();
@@ -266,7 +266,8 @@ bool footprints_overlap(const Box& a, const Box& b) {
 
 }  // namespace
 
-std::vector<std::string> scenario_geometry_problems(const Scenario& sc, double base_length, double base_width, double L) {
+std::vector<std::string> scenario_geometry_problems(const Scenario& sc, double base_length, double base_width,
+                                                    double L) {
   std::vector<std::string> problems;
   const Vec2 y_axis = rotate({0.0, 1.0}, sc.start.yaw);
   const Vec2 centre{sc.start.x, sc.start.y};
@@ -287,15 +288,17 @@ std::vector<std::string> scenario_geometry_problems(const Scenario& sc, double b
     constexpr int kBarSamples = 20;
     for (int k = 0; k <= kBarSamples; ++k)
       if (box.contains(centre + y_axis * L * (static_cast<double>(k) / kBarSamples - 0.5))) {
-        problems.push_back(fmt::format("{} (at {:.2f}, {:.2f}) overlaps the bar at the start pose", name, box.x, box.y));
+        problems.push_back(
+            fmt::format("{} (at {:.2f}, {:.2f}) overlaps the bar at the start pose", name, box.x, box.y));
         break;
       }
   }
   for (std::size_t w = 0; w < sc.waypoints.size(); ++w)
     for (std::size_t k = 0; k < sc.obstacles.size(); ++k)
       if (sc.obstacles[k].contains(sc.waypoints[w]))
-        problems.push_back(fmt::format("waypoints[{}] ({:.2f}, {:.2f}) lies inside obstacles[{}] (at {:.2f}, {:.2f})", w,
-                                       sc.waypoints[w].x(), sc.waypoints[w].y(), k, sc.obstacles[k].x, sc.obstacles[k].y));
+        problems.push_back(fmt::format("waypoints[{}] ({:.2f}, {:.2f}) lies inside obstacles[{}] (at {:.2f}, {:.2f})",
+                                       w, sc.waypoints[w].x(), sc.waypoints[w].y(), k, sc.obstacles[k].x,
+                                       sc.obstacles[k].y));
   return problems;
 }
 

@@ -55,8 +55,8 @@ struct Scenario {
   std::vector<Box> obstacles;        ///< static boxes (random ones already expanded)
   std::vector<MovingBox> moving_obstacles;
   std::optional<RandomObstacles> random_obstacles;  ///< as given in the file (expanded into obstacles)
-  std::string source;                ///< file it was loaded from
-  std::string description;           ///< optional free text from the file (empty when absent)
+  std::string source;                               ///< file it was loaded from
+  std::string description;                          ///< optional free text from the file (empty when absent)
 };
 
 /// Loads a scenario; every problem is a UserError naming file, line and key.

@@ -18,7 +18,7 @@ double lag_step(double x, double target, double tau, double rate_limit, double d
 }
 
 LowLevelDraw draw_low_level(const LowLevelRandomization& r, std::mt19937& rng) {
-  const auto uniform = [&](const double (&range)[2]) {
+  const auto uniform = [&](const double(&range)[2]) {
     return std::uniform_real_distribution<double>(range[0], std::nextafter(range[1], range[1] + 1.0))(rng);
   };
   LowLevelDraw d;

@@ -82,8 +82,8 @@ class FullBodyModel final : public LocomotionModel {
   LocomotionConfig cfg_;
   std::array<GaitController, 2> gait_;
   std::array<Twist2, 2> target_{}, filtered_{};  // the high level's command and its filtered value
-  int decimation_ = 4;   // physics steps per policy step
-  int step_ = 0;         // physics steps since reset
+  int decimation_ = 4;                           // physics steps per policy step
+  int step_ = 0;                                 // physics steps since reset
 };
 
 /// The frozen locomotion policy at `path`, loaded once per process and shared; a missing or bad file, or one

@@ -38,7 +38,8 @@ Eigen::Vector3d leg_forward_kinematics(const QuadrupedConfig& cfg, int leg, cons
   return {x, c * y - s * z, s * y + c * z};
 }
 
-bool leg_inverse_kinematics(const QuadrupedConfig& cfg, int leg, const Eigen::Vector3d& foot, std::array<double, 3>& q) {
+bool leg_inverse_kinematics(const QuadrupedConfig& cfg, int leg, const Eigen::Vector3d& foot,
+                            std::array<double, 3>& q) {
   const double l1 = cfg.thigh_length, l2 = cfg.shank_length;
   const double y_leg = leg_side_sign(leg) * cfg.hip_offset;
   bool reachable = true;
@@ -94,15 +95,18 @@ std::string quadruped_body_mjcf(const QuadrupedConfig& cfg, const SystemConfig& 
   const double mount_dz = sys.bar_height - cfg.stand_height;
   const double post = std::max(mount_dz - hz, 0.01);
   const std::string bits = fmt::format("contype=\"{}\" conaffinity=\"{}\"", contype, conaffinity);
-  const std::string jdef = fmt::format("armature=\"{}\" damping=\"{}\" limited=\"true\"", cfg.armature, cfg.joint_damping);
+  const std::string jdef =
+      fmt::format("armature=\"{}\" damping=\"{}\" limited=\"true\"", cfg.armature, cfg.joint_damping);
   std::string x;
   x += fmt::format("<body name=\"{}\" pos=\"{}\">\n", base_name, pos);
   if (!base_joint.empty()) x += base_joint + "\n";
   x += fmt::format("<geom name=\"{}torso\" type=\"box\" size=\"{} {} {}\" mass=\"{}\" {} rgba=\"{}\"/>\n", prefix,
                    0.5 * cfg.torso_size[0], 0.5 * cfg.torso_size[1], hz, cfg.torso_mass, bits,
                    prefix == "r2_" ? "1.0 0.5 0.05 1" : "0.12 0.47 0.71 1");
-  x += fmt::format("<geom name=\"{}post\" type=\"cylinder\" size=\"0.04 {}\" pos=\"0 0 {}\" mass=\"{}\" contype=\"0\" conaffinity=\"0\" rgba=\".3 .3 .3 1\"/>\n",
-                   prefix, 0.5 * post, hz + 0.5 * post, cfg.mount_mass);
+  x += fmt::format(
+      "<geom name=\"{}post\" type=\"cylinder\" size=\"0.04 {}\" pos=\"0 0 {}\" mass=\"{}\" contype=\"0\" "
+      "conaffinity=\"0\" rgba=\".3 .3 .3 1\"/>\n",
+      prefix, 0.5 * post, hz + 0.5 * post, cfg.mount_mass);
   x += fmt::format("<site name=\"{}mount\" pos=\"0 0 {}\" size=\"0.03\"/>\n", prefix, mount_dz);
   x += mount_children;
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -111,21 +115,29 @@ std::string quadruped_body_mjcf(const QuadrupedConfig& cfg, const SystemConfig& 
     x += fmt::format("<body name=\"{}_hip\" pos=\"{} {} 0\">\n", n, leg_front_sign(leg) * cfg.hip_x, s * cfg.hip_y);
     x += fmt::format("<joint name=\"{}_HAA\" type=\"hinge\" axis=\"1 0 0\" range=\"{} {}\" {}/>\n", n, -cfg.haa_range,
                      cfg.haa_range, jdef);
-    x += fmt::format("<geom type=\"sphere\" size=\"{}\" pos=\"0 {} 0\" mass=\"{}\" contype=\"0\" conaffinity=\"0\" rgba=\".4 .4 .4 1\"/>\n",
-                     kHipRadius, 0.5 * s * cfg.hip_offset, cfg.hip_mass);
+    x += fmt::format(
+        "<geom type=\"sphere\" size=\"{}\" pos=\"0 {} 0\" mass=\"{}\" contype=\"0\" conaffinity=\"0\" rgba=\".4 .4 .4 "
+        "1\"/>\n",
+        kHipRadius, 0.5 * s * cfg.hip_offset, cfg.hip_mass);
     x += fmt::format("<body name=\"{}_thigh\" pos=\"0 {} 0\">\n", n, s * cfg.hip_offset);
     x += fmt::format("<joint name=\"{}_HFE\" type=\"hinge\" axis=\"0 1 0\" range=\"{} {}\" {}/>\n", n, cfg.hfe_range[0],
                      cfg.hfe_range[1], jdef);
-    x += fmt::format("<geom name=\"{}_thigh\" type=\"capsule\" fromto=\"0 0 0 0 0 {}\" size=\"{}\" mass=\"{}\" {} rgba=\".25 .25 .25 1\"/>\n",
-                     n, -cfg.thigh_length, cfg.link_radius, cfg.thigh_mass, bits);
+    x += fmt::format(
+        "<geom name=\"{}_thigh\" type=\"capsule\" fromto=\"0 0 0 0 0 {}\" size=\"{}\" mass=\"{}\" {} rgba=\".25 .25 "
+        ".25 1\"/>\n",
+        n, -cfg.thigh_length, cfg.link_radius, cfg.thigh_mass, bits);
     x += fmt::format("<body name=\"{}_shank\" pos=\"0 0 {}\">\n", n, -cfg.thigh_length);
     x += fmt::format("<joint name=\"{}_KFE\" type=\"hinge\" axis=\"0 1 0\" range=\"{} {}\" {}/>\n", n, cfg.kfe_range[0],
                      cfg.kfe_range[1], jdef);
     const double shank_end = cfg.shank_length - 2.0 * cfg.foot_radius;
-    x += fmt::format("<geom name=\"{}_shank\" type=\"capsule\" fromto=\"0 0 0 0 0 {}\" size=\"{}\" mass=\"{}\" {} rgba=\".35 .35 .35 1\"/>\n",
-                     n, -shank_end, 0.75 * cfg.link_radius, std::max(cfg.shank_mass - kFootMass, 0.01), bits);
-    x += fmt::format("<geom name=\"{}_foot\" type=\"sphere\" size=\"{}\" pos=\"0 0 {}\" mass=\"{}\" friction=\"{} 0.005 0.0001\" {} rgba=\".1 .1 .1 1\"/>\n",
-                     n, cfg.foot_radius, -cfg.shank_length, kFootMass, cfg.foot_friction, bits);
+    x += fmt::format(
+        "<geom name=\"{}_shank\" type=\"capsule\" fromto=\"0 0 0 0 0 {}\" size=\"{}\" mass=\"{}\" {} rgba=\".35 .35 "
+        ".35 1\"/>\n",
+        n, -shank_end, 0.75 * cfg.link_radius, std::max(cfg.shank_mass - kFootMass, 0.01), bits);
+    x += fmt::format(
+        "<geom name=\"{}_foot\" type=\"sphere\" size=\"{}\" pos=\"0 0 {}\" mass=\"{}\" friction=\"{} 0.005 0.0001\" {} "
+        "rgba=\".1 .1 .1 1\"/>\n",
+        n, cfg.foot_radius, -cfg.shank_length, kFootMass, cfg.foot_friction, bits);
     x += "</body>\n</body>\n</body>\n";
   }
   x += "</body>\n";
@@ -146,14 +158,17 @@ std::string locomotion_task_mjcf(const QuadrupedConfig& cfg, const SystemConfig&
   x += fmt::format("<option timestep=\"{}\" integrator=\"Euler\" cone=\"pyramidal\" gravity=\"0 0 -9.81\"/>\n", dt);
   x += "<size njmax=\"120\" nconmax=\"30\" nstack=\"50000\"/>\n<worldbody>\n";
   x += "<light pos=\"0 0 10\" dir=\"0 0 -1\" directional=\"true\"/>\n";
-  x += fmt::format("<geom name=\"floor\" type=\"plane\" size=\"0 0 1\" contype=\"{}\" conaffinity=\"{}\" rgba=\".8 .8 .8 1\"/>\n",
-                   kEnvironmentContype, kEnvironmentConaffinity);
-  const std::string payload_body =
-      payload > 0.0 ? fmt::format("<body name=\"payload\" pos=\"0 0 {}\"><geom type=\"sphere\" size=\"0.05\" mass=\"{}\" contype=\"0\" conaffinity=\"0\"/></body>\n",
-                                  sys.bar_height - cfg.stand_height, payload)
-                    : std::string();
-  x += quadruped_body_mjcf(cfg, sys, "r1_", "base1", fmt::format("0 0 {}", cfg.stand_height), "<freejoint name=\"base1_free\"/>",
-                           payload_body, kRobotContype, kRobotConaffinity);
+  x += fmt::format(
+      "<geom name=\"floor\" type=\"plane\" size=\"0 0 1\" contype=\"{}\" conaffinity=\"{}\" rgba=\".8 .8 .8 1\"/>\n",
+      kEnvironmentContype, kEnvironmentConaffinity);
+  const std::string payload_body = payload > 0.0
+                                       ? fmt::format(
+                                             "<body name=\"payload\" pos=\"0 0 {}\"><geom type=\"sphere\" "
+                                             "size=\"0.05\" mass=\"{}\" contype=\"0\" conaffinity=\"0\"/></body>\n",
+                                             sys.bar_height - cfg.stand_height, payload)
+                                       : std::string();
+  x += quadruped_body_mjcf(cfg, sys, "r1_", "base1", fmt::format("0 0 {}", cfg.stand_height),
+                           "<freejoint name=\"base1_free\"/>", payload_body, kRobotContype, kRobotConaffinity);
   x += "</worldbody>\n<actuator>\n" + quadruped_actuators_mjcf(cfg, "r1_") + "</actuator>\n</mujoco>\n";
   return x;
 }
@@ -213,7 +228,7 @@ RobotState read_robot_state(const mjModel* m, const mjData* d, const RobotIndex&
   s.w_base_in_base = {vel[0], vel[1], vel[2]};
   s.v_base_in_base = {vel[3], vel[4], vel[5]};
   const mjtNum* R = d->xmat + 9 * idx.base_body;  // base to world, row-major
-  s.gravity_in_base = {-R[6], -R[7], -R[8]};        // R^T (0, 0, -1)
+  s.gravity_in_base = {-R[6], -R[7], -R[8]};      // R^T (0, 0, -1)
   s.yaw = std::atan2(R[3], R[0]);
   s.height = d->xpos[3 * idx.base_body + 2];
   for (int j = 0; j < kNumJoints; ++j) {
@@ -243,7 +258,8 @@ void GaitController::reset() {
 
 void GaitController::apply_action(const float* action) {
   for (int a = 0; a < LocomotionLayout::kActionDim; ++a) last_action_[a] = std::clamp(action[a], -1.0f, 1.0f);
-  for (int j = 0; j < kNumJoints; ++j) residual_[j] = gait_.residual_scale * last_action_[LocomotionLayout::kResidual + j];
+  for (int j = 0; j < kNumJoints; ++j)
+    residual_[j] = gait_.residual_scale * last_action_[LocomotionLayout::kResidual + j];
   for (int k = 0; k < kNumLegs; ++k)
     freq_[k] = std::max(0.0, gait_.frequency + gait_.frequency_scale * last_action_[LocomotionLayout::kFrequency + k]);
 }
@@ -265,7 +281,8 @@ Eigen::Vector3d GaitController::foot_target(int leg, double phi) const {
   p.x() += sweep * step.x();
   p.y() += sweep * step.y();
   const double blend = 0.5 * (1.0 - std::cos(phi - kPi));
-  const Eigen::Vector2d fb = phi < kPi ? landing_[leg] : Eigen::Vector2d((1.0 - blend) * landing_[leg] + blend * feedback_);
+  const Eigen::Vector2d fb =
+      phi < kPi ? landing_[leg] : Eigen::Vector2d((1.0 - blend) * landing_[leg] + blend * feedback_);
   p.x() += fb.x();
   p.y() += fb.y();
   p.z() += swing_height(phi, gait_.swing_height);
@@ -288,7 +305,8 @@ void GaitController::advance(double dt, const RobotState& s) {
 
 void GaitController::torques(const RobotState& s, std::array<double, kNumJoints>& tau) const {
   for (int j = 0; j < kNumJoints; ++j)
-    tau[j] = std::clamp(robot_.kp * (q_target_[j] - s.q[j]) - robot_.kd * s.qd[j], -robot_.torque_limit, robot_.torque_limit);
+    tau[j] = std::clamp(robot_.kp * (q_target_[j] - s.q[j]) - robot_.kd * s.qd[j], -robot_.torque_limit,
+                        robot_.torque_limit);
 }
 
 std::array<double, kNumJoints> GaitController::drive(const RobotState& s, double dt, const RobotIndex& robot,

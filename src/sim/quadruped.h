@@ -82,7 +82,7 @@ void place_robot(mjData* d, const RobotIndex& robot, double x, double y, double 
 struct RobotState {
   Eigen::Vector3d v_base_in_base = Eigen::Vector3d::Zero();  ///< base origin's linear velocity [m/s]
   Eigen::Vector3d w_base_in_base = Eigen::Vector3d::Zero();  ///< [rad/s]
-  Eigen::Vector3d gravity_in_base{0.0, 0.0, -1.0};          ///< unit gravity direction
+  Eigen::Vector3d gravity_in_base{0.0, 0.0, -1.0};           ///< unit gravity direction
   std::array<double, kNumJoints> q{}, qd{};
   double height = 0.0;  ///< base origin above the ground [m]
   double yaw = 0.0;     ///< base heading in the world [rad]
@@ -92,16 +92,16 @@ RobotState read_robot_state(const mjModel* m, const mjData* d, const RobotIndex&
 
 /// The locomotion policy's interface: observation size and layout, action size.
 struct LocomotionLayout {
-  static constexpr int kCommand = 0;       ///< (v_x, v_y, w_z) command in the base frame
-  static constexpr int kLinVel = 3;        ///< base linear velocity
-  static constexpr int kAngVel = 6;        ///< base angular velocity
-  static constexpr int kGravity = 9;       ///< projected gravity
-  static constexpr int kJointPos = 12;     ///< q - q_nominal
+  static constexpr int kCommand = 0;    ///< (v_x, v_y, w_z) command in the base frame
+  static constexpr int kLinVel = 3;     ///< base linear velocity
+  static constexpr int kAngVel = 6;     ///< base angular velocity
+  static constexpr int kGravity = 9;    ///< projected gravity
+  static constexpr int kJointPos = 12;  ///< q - q_nominal
   static constexpr int kJointVel = 24;
   static constexpr int kLastAction = 36;
-  static constexpr int kPhase = 52;        ///< cos, sin of each leg's phase
+  static constexpr int kPhase = 52;  ///< cos, sin of each leg's phase
   static constexpr int kObsDim = 60;
-  static constexpr int kResidual = 0;      ///< action: 12 joint residuals, then 4 frequency offsets, in [-1, 1]
+  static constexpr int kResidual = 0;  ///< action: 12 joint residuals, then 4 frequency offsets, in [-1, 1]
   static constexpr int kFrequency = 12;
   static constexpr int kActionDim = 16;
   /// Stored in checkpoints and frozen policies.
@@ -146,8 +146,8 @@ class GaitController {
   GaitConfig gait_;
   Twist2 cmd_;
   std::array<double, kNumLegs> phase_{}, freq_{};
-  Eigen::Vector2d feedback_ = Eigen::Vector2d::Zero();          // feedback_gain (v - v_cmd), base frame
-  std::array<Eigen::Vector2d, kNumLegs> landing_{};              // feedback each leg touched down with
+  Eigen::Vector2d feedback_ = Eigen::Vector2d::Zero();  // feedback_gain (v - v_cmd), base frame
+  std::array<Eigen::Vector2d, kNumLegs> landing_{};     // feedback each leg touched down with
   std::array<double, kNumJoints> residual_{}, q_target_{}, q_nominal_{};
   std::array<float, LocomotionLayout::kActionDim> last_action_{};
 };

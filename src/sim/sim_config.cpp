@@ -25,7 +25,8 @@ SystemConfig read_system(const YamlMap& m) {
   c.base_height = m.number("base_height", Bound::closed(0.1, 1.5));
   c.base_thickness = m.number("base_thickness", Bound::closed(0.05, 1.0));
   c.base_mass = m.number("base_mass", Bound::closed(1.0, 500.0));
-  if (c.L <= c.base_length) m.fail("L", fmt::format("must exceed base_length ({}) so the robots do not overlap, got {}", c.base_length, c.L));
+  if (c.L <= c.base_length)
+    m.fail("L", fmt::format("must exceed base_length ({}) so the robots do not overlap, got {}", c.base_length, c.L));
   m.finish();
   return c;
 }
@@ -36,7 +37,8 @@ SimConfig read_sim(const YamlMap& m) {
   c.hl_rate_hz = m.number("hl_rate_hz", Bound::closed(1.0, 200.0));
   const double ratio = 1.0 / (c.hl_rate_hz * c.dt);
   if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6)
-    m.fail("hl_rate_hz", fmt::format("must divide the physics rate 1/dt = {} Hz into a whole number of steps, got {}", 1.0 / c.dt, c.hl_rate_hz));
+    m.fail("hl_rate_hz", fmt::format("must divide the physics rate 1/dt = {} Hz into a whole number of steps, got {}",
+                                     1.0 / c.dt, c.hl_rate_hz));
   c.box_slots = m.integer("box_slots", Bound::closed(1, 256));
   c.near_field_radius = m.number("near_field_radius", Bound::left_open(0.0, 50.0));
   c.contact_friction = m.number("contact_friction", Bound::closed(0.0, 10.0));
@@ -47,7 +49,7 @@ SimConfig read_sim(const YamlMap& m) {
 LocomotionConfig read_locomotion(const YamlMap& m) {
   LocomotionConfig c;
   c.model = m.text("model", {"reduced_order", "full_body"}) == "full_body" ? LocomotionFidelity::kFullBody
-                                                                          : LocomotionFidelity::kReducedOrder;
+                                                                           : LocomotionFidelity::kReducedOrder;
   c.policy = m.text("policy");
   c.command_filter_tau = m.number("command_filter_tau", Bound::closed(0.0, 10.0));
   c.command_filter_acc_lin = m.number("command_filter_acc_lin", Bound::left_open(0.0, 100.0));
@@ -96,7 +98,8 @@ QuadrupedConfig read_quadruped(const YamlMap& m) {
   require_order(m, "hfe_range[0]", c.hfe_range[0], "hfe_range", c.hfe_range[1]);
   read_array(m, "kfe_range", c.kfe_range, Bound::closed(-3.14159, 3.14159));
   require_order(m, "kfe_range[0]", c.kfe_range[0], "kfe_range", c.kfe_range[1]);
-  if (c.kfe_range[1] >= 0.0) m.fail("kfe_range", fmt::format("must stay negative (knees bend backward), got upper {}", c.kfe_range[1]));
+  if (c.kfe_range[1] >= 0.0)
+    m.fail("kfe_range", fmt::format("must stay negative (knees bend backward), got upper {}", c.kfe_range[1]));
   c.armature = m.number("armature", Bound::closed(0.0, 10.0));
   c.joint_damping = m.number("joint_damping", Bound::closed(0.0, 100.0));
   c.kp = m.number("kp", Bound::left_open(0.0, 100000.0));
@@ -107,7 +110,8 @@ QuadrupedConfig read_quadruped(const YamlMap& m) {
   c.mount_damping = m.number("mount_damping", Bound::closed(0.0, 100.0));
   const double reach = c.thigh_length + c.shank_length - 0.02;
   if (c.stand_height - c.foot_radius > reach)
-    m.fail("stand_height", fmt::format("must leave the knees bent (foot centre within {} m of the hip), got {}", reach, c.stand_height));
+    m.fail("stand_height", fmt::format("must leave the knees bent (foot centre within {} m of the hip), got {}", reach,
+                                       c.stand_height));
   m.finish();
   return c;
 }
@@ -126,6 +130,5 @@ GaitConfig read_gait(const YamlMap& m) {
   m.finish();
   return c;
 }
-
 
 }  // namespace tandem

@@ -50,7 +50,6 @@ struct MjVfsDeleter {
   }
 };
 
-
 // The MJCF up to the floor: the model's name, Euler steps of `dt`, mjData's sizes, the checker material and the
 // light.
 std::string mjcf_header(const std::string& model, double dt, int njmax, int nconmax, int nstack) {
@@ -60,7 +59,8 @@ std::string mjcf_header(const std::string& model, double dt, int njmax, int ncon
   x += fmt::format("  <size njmax=\"{}\" nconmax=\"{}\" nstack=\"{}\"/>\n", njmax, nconmax, nstack);
   x += "  <visual><global offwidth=\"1280\" offheight=\"720\"/></visual>\n";
   x += "  <asset>\n"
-       "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\".85 .85 .85\" rgb2=\".75 .75 .75\" width=\"64\" height=\"64\"/>\n"
+       "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\".85 .85 .85\" rgb2=\".75 .75 .75\" "
+       "width=\"64\" height=\"64\"/>\n"
        "    <material name=\"grid\" texture=\"grid\" texrepeat=\"1 1\" texuniform=\"true\"/>\n"
        "  </asset>\n";
   x += "  <worldbody>\n";
@@ -77,7 +77,8 @@ std::string box_slots_mjcf(const WorldSpec& spec, const std::vector<Box>& boxes)
     x += fmt::format("    <body name=\"box{}\" mocap=\"true\" pos=\"{} {} {}\" euler=\"0 0 {}\">\n", k, b.x, b.y,
                      used ? 0.5 * b.height : kParkDepth, b.yaw);
     x += fmt::format(
-        "      <geom name=\"box{}\" type=\"box\" size=\"{} {} {}\" friction=\"{} 0.005 0.0001\" contype=\"{}\" conaffinity=\"{}\" rgba=\".55 .45 .35 1\"/>\n",
+        "      <geom name=\"box{}\" type=\"box\" size=\"{} {} {}\" friction=\"{} 0.005 0.0001\" contype=\"{}\" "
+        "conaffinity=\"{}\" rgba=\".55 .45 .35 1\"/>\n",
         k, 0.5 * b.size_x, 0.5 * b.size_y, 0.5 * b.height, spec.contact_friction, kEnvironmentContype,
         kEnvironmentConaffinity);
     x += "    </body>\n";
@@ -94,9 +95,13 @@ constexpr double kGimbalMass = 0.05, kGimbalInertia = 1e-4, kGimbalArmature = 0.
 
 std::string gimbal_hinge(const std::string& name, const char* axis, double limit, double damping) {
   // Stiff limits (the time constant is MuJoCo's floor of two steps at 200 Hz): the mount's stops are metal.
-  const std::string range = limit > 0.0 ? fmt::format(" limited=\"true\" range=\"{} {}\" solreflimit=\"0.01 1\" solimplimit=\"0.99 0.999 0.001\"", -limit, limit) : std::string();
-  return fmt::format("<joint name=\"{}\" type=\"hinge\" axis=\"{}\" armature=\"{}\" damping=\"{}\"{}/>\n", name,
-                     axis, kGimbalArmature, damping, range);
+  const std::string range =
+      limit > 0.0
+          ? fmt::format(" limited=\"true\" range=\"{} {}\" solreflimit=\"0.01 1\" solimplimit=\"0.99 0.999 0.001\"",
+                        -limit, limit)
+          : std::string();
+  return fmt::format("<joint name=\"{}\" type=\"hinge\" axis=\"{}\" armature=\"{}\" damping=\"{}\"{}/>\n", name, axis,
+                     kGimbalArmature, damping, range);
 }
 std::string gimbal_inertial() {
   return fmt::format("<inertial pos=\"0 0 0\" mass=\"{}\" diaginertia=\"{} {} {}\"/>\n", kGimbalMass, kGimbalInertia,
@@ -108,24 +113,30 @@ std::string build_full_body_mjcf(const WorldSpec& spec, const std::vector<Box>& 
   const QuadrupedConfig& q = spec.quadruped;
   const double L = sys.L, lim = q.mount_roll_pitch_limit, dmp = q.mount_damping;
   const double mount_dz = sys.bar_height - q.stand_height;
-  std::string x = mjcf_header("tandem_full_body", spec.dt, kFullBodyMaxConstraintRows, kFullBodyMaxContacts,
-                              kFullBodyStackSize);
-  x += fmt::format("<geom name=\"floor\" type=\"plane\" size=\"0 0 1\" material=\"grid\" contype=\"{}\" conaffinity=\"{}\"/>\n",
-                   kEnvironmentContype, kEnvironmentConaffinity);
+  std::string x =
+      mjcf_header("tandem_full_body", spec.dt, kFullBodyMaxConstraintRows, kFullBodyMaxContacts, kFullBodyStackSize);
+  x += fmt::format(
+      "<geom name=\"floor\" type=\"plane\" size=\"0 0 1\" material=\"grid\" contype=\"{}\" conaffinity=\"{}\"/>\n",
+      kEnvironmentContype, kEnvironmentConaffinity);
   // Robot 2 hangs from the bar's far end through yaw, pitch, roll: its roll and pitch are relative to its base.
   std::string chain2;
-  chain2 += fmt::format("<body name=\"mount2\" pos=\"0 {} 0\">\n", L) + gimbal_inertial() + gimbal_hinge("mount2_yaw", "0 0 1", 0.0, 0.0);
+  chain2 += fmt::format("<body name=\"mount2\" pos=\"0 {} 0\">\n", L) + gimbal_inertial() +
+            gimbal_hinge("mount2_yaw", "0 0 1", 0.0, 0.0);
   chain2 += "<body name=\"mount2_pitch\">\n" + gimbal_inertial() + gimbal_hinge("mount2_pitch", "0 1 0", lim, dmp);
   chain2 += "<body name=\"mount2_roll\">\n" + gimbal_inertial() + gimbal_hinge("mount2_roll", "1 0 0", lim, dmp);
-  chain2 += quadruped_body_mjcf(q, sys, "r2_", "base2", fmt::format("0 0 {}", -mount_dz), "", "", kRobotContype, kRobotConaffinity);
+  chain2 += quadruped_body_mjcf(q, sys, "r2_", "base2", fmt::format("0 0 {}", -mount_dz), "", "", kRobotContype,
+                                kRobotConaffinity);
   chain2 += "</body>\n</body>\n</body>\n";
   // The bar hangs from robot 1's mount through roll, pitch (relative to base 1) and the free yaw.
   std::string chain1;
-  chain1 += fmt::format("<body name=\"mount1_roll\" pos=\"0 0 {}\">\n", mount_dz) + gimbal_inertial() + gimbal_hinge("mount1_roll", "1 0 0", lim, dmp);
+  chain1 += fmt::format("<body name=\"mount1_roll\" pos=\"0 0 {}\">\n", mount_dz) + gimbal_inertial() +
+            gimbal_hinge("mount1_roll", "1 0 0", lim, dmp);
   chain1 += "<body name=\"mount1_pitch\">\n" + gimbal_inertial() + gimbal_hinge("mount1_pitch", "0 1 0", lim, dmp);
   chain1 += "<body name=\"bar\">\n" + gimbal_hinge("bar_yaw", "0 0 1", 0.0, 0.0);
-  chain1 += fmt::format("<geom name=\"bar\" type=\"capsule\" fromto=\"0 0 0 0 {} 0\" size=\"{}\" mass=\"{}\" friction=\"{} 0.005 0.0001\" contype=\"{}\" conaffinity=\"{}\" rgba=\".2 .2 .2 1\"/>\n",
-                        L, sys.bar_radius, sys.bar_mass, spec.contact_friction, kRobotContype, kRobotConaffinity);
+  chain1 += fmt::format(
+      "<geom name=\"bar\" type=\"capsule\" fromto=\"0 0 0 0 {} 0\" size=\"{}\" mass=\"{}\" friction=\"{} 0.005 "
+      "0.0001\" contype=\"{}\" conaffinity=\"{}\" rgba=\".2 .2 .2 1\"/>\n",
+      L, sys.bar_radius, sys.bar_mass, spec.contact_friction, kRobotContype, kRobotConaffinity);
   chain1 += chain2 + "</body>\n</body>\n</body>\n";
   x += quadruped_body_mjcf(q, sys, "r1_", "base1", fmt::format("0 {} {}", -0.5 * L, q.stand_height),
                            "<freejoint name=\"base1_free\"/>", chain1, kRobotContype, kRobotConaffinity);
@@ -170,13 +181,16 @@ std::string build_world_mjcf(const WorldSpec& spec, const std::vector<Box>& boxe
     x += fmt::format("      <joint name=\"base{}_yaw\" type=\"hinge\" axis=\"0 0 1\"/>\n", i);
     x += fmt::format("      <geom name=\"base{}\" {} rgba=\"{}\"/>\n", i, base_geom,
                      i == 1 ? "0.12 0.47 0.71 1" : "1.0 0.5 0.05 1");
-    x += fmt::format("      <geom name=\"mount{}\" type=\"cylinder\" size=\"0.04 {}\" pos=\"0 0 {}\" contype=\"0\" conaffinity=\"0\" mass=\"0\" rgba=\".3 .3 .3 1\"/>\n",
-                     i, 0.5 * mount_dz, 0.5 * mount_dz);
+    x += fmt::format(
+        "      <geom name=\"mount{}\" type=\"cylinder\" size=\"0.04 {}\" pos=\"0 0 {}\" contype=\"0\" "
+        "conaffinity=\"0\" mass=\"0\" rgba=\".3 .3 .3 1\"/>\n",
+        i, 0.5 * mount_dz, 0.5 * mount_dz);
     if (i == 1) {
       x += fmt::format("      <body name=\"bar\" pos=\"0 0 {}\">\n", mount_dz);
       x += "        <joint name=\"bar_yaw\" type=\"hinge\" axis=\"0 0 1\"/>\n";
       x += fmt::format(
-          "        <geom name=\"bar\" type=\"capsule\" fromto=\"0 0 0 0 {} 0\" size=\"{}\" mass=\"{}\" friction=\"{} 0.005 0.0001\" contype=\"{}\" conaffinity=\"{}\" rgba=\".2 .2 .2 1\"/>\n",
+          "        <geom name=\"bar\" type=\"capsule\" fromto=\"0 0 0 0 {} 0\" size=\"{}\" mass=\"{}\" friction=\"{} "
+          "0.005 0.0001\" contype=\"{}\" conaffinity=\"{}\" rgba=\".2 .2 .2 1\"/>\n",
           L, sys.bar_radius, sys.bar_mass, mu, kSystemContype, kSystemConaffinity);
       x += "      </body>\n";
     }
@@ -185,14 +199,19 @@ std::string build_world_mjcf(const WorldSpec& spec, const std::vector<Box>& boxe
   x += box_slots_mjcf(spec, boxes);
   x += "  </worldbody>\n";
   x += "  <contact><exclude body1=\"bar\" body2=\"base2\"/></contact>\n";
-  x += fmt::format("  <equality><connect name=\"bar_to_base2\" body1=\"bar\" body2=\"base2\" anchor=\"0 {} 0\"/></equality>\n", L);
+  x += fmt::format(
+      "  <equality><connect name=\"bar_to_base2\" body1=\"bar\" body2=\"base2\" anchor=\"0 {} 0\"/></equality>\n", L);
   x += "  <actuator>\n";
   for (int i = 1; i <= 2; ++i) {
     for (const char* ax : {"x", "y"})
-      x += fmt::format("    <velocity name=\"base{0}_v{1}\" joint=\"base{0}_{1}\" kv=\"{2}\" forcelimited=\"true\" forcerange=\"{3} {4}\"/>\n",
-                       i, ax, lo.kv_lin, -lo.force_limit, lo.force_limit);
-    x += fmt::format("    <velocity name=\"base{0}_wz\" joint=\"base{0}_yaw\" kv=\"{1}\" forcelimited=\"true\" forcerange=\"{2} {3}\"/>\n",
-                     i, lo.kv_ang, -lo.torque_limit, lo.torque_limit);
+      x += fmt::format(
+          "    <velocity name=\"base{0}_v{1}\" joint=\"base{0}_{1}\" kv=\"{2}\" forcelimited=\"true\" forcerange=\"{3} "
+          "{4}\"/>\n",
+          i, ax, lo.kv_lin, -lo.force_limit, lo.force_limit);
+    x += fmt::format(
+        "    <velocity name=\"base{0}_wz\" joint=\"base{0}_yaw\" kv=\"{1}\" forcelimited=\"true\" forcerange=\"{2} "
+        "{3}\"/>\n",
+        i, lo.kv_ang, -lo.torque_limit, lo.torque_limit);
   }
   x += "  </actuator>\n";
   x += "</mujoco>\n";
@@ -238,7 +257,9 @@ std::string export_world_mjcf(WorldSpec spec, const std::vector<Box>& boxes, con
 }
 
 World::World(std::shared_ptr<const mjModel> prototype, const WorldSpec& spec)
-    : prototype_(std::move(prototype)), spec_(spec), full_body_(spec.locomotion.model == LocomotionFidelity::kFullBody) {
+    : prototype_(std::move(prototype)),
+      spec_(spec),
+      full_body_(spec.locomotion.model == LocomotionFidelity::kFullBody) {
   m_ = mj_copyModel(nullptr, prototype_.get());
   d_ = mj_makeData(m_);
   TANDEM_CHECK(m_ && d_, "out of memory building a world");
@@ -283,9 +304,12 @@ World::World(std::shared_ptr<const mjModel> prototype, const WorldSpec& spec)
   // bar hangs from base 1; full body: base 2 hangs from the bar, its legs from base 2).
   for (int g = 0; g < m_->ngeom; ++g) {
     for (int b = m_->geom_bodyid[g]; b > 0; b = m_->body_parentid[b]) {
-      if (b == body_base_[1]) geom_system_body_[g] = kBase2;
-      else if (b == body_bar_) geom_system_body_[g] = kBar;
-      else if (b == body_base_[0]) geom_system_body_[g] = kBase1;
+      if (b == body_base_[1])
+        geom_system_body_[g] = kBase2;
+      else if (b == body_bar_)
+        geom_system_body_[g] = kBar;
+      else if (b == body_base_[0])
+        geom_system_body_[g] = kBase1;
       if (geom_system_body_[g] >= 0) break;
     }
   }
@@ -438,9 +462,7 @@ double World::bar_constraint_force() const {
 
 long mujoco_warning_count() { return g_mujoco_warnings.load(std::memory_order_relaxed); }
 
-double World::base_tilt(int i) const {
-  return std::acos(std::clamp(d_->xmat[9 * body_base_[i] + 8], -1.0, 1.0));
-}
+double World::base_tilt(int i) const { return std::acos(std::clamp(d_->xmat[9 * body_base_[i] + 8], -1.0, 1.0)); }
 
 double World::base_height(int i) const { return d_->xpos[3 * body_base_[i] + 2]; }
 

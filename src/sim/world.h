@@ -132,7 +132,7 @@ class World {
   std::array<std::array<int, 3>, 2> actuator_{};
   std::vector<int> slot_geoms_, slot_mocap_;
   std::vector<int> geom_system_body_;  // per geom: SystemBody or -1
-  std::vector<char> geom_foot_;         // per geom: a robot's foot (its floor contacts are not undesired)
+  std::vector<char> geom_foot_;        // per geom: a robot's foot (its floor contacts are not undesired)
   int geom_floor_ = -1;
   int eq_close_ = -1;
   // Full body.

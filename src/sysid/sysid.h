@@ -10,19 +10,19 @@ namespace tandem {
 
 /// One recorded step response: time, the command and the measured base twist, per policy step.
 struct StepResponse {
-  std::string axis;          ///< "v_x", "v_y" or "w_z"
+  std::string axis;  ///< "v_x", "v_y" or "w_z"
   double magnitude = 0.0;
   std::vector<double> t, command, measured;
 };
 
 /// The reduced-order model's parameters fitted to step responses.
 struct SysIdResult {
-  double lag_tau_lin = 0.0, lag_tau_ang = 0.0;       ///< first-order time constants [s]
-  double acc_limit_lin = 0.0, acc_limit_ang = 0.0;   ///< 95th percentile of |dv/dt| during the steps
-  double cmd_noise_lin = 0.0, cmd_noise_ang = 0.0;   ///< std of the steady-state deviation from the mean
-  double gain_lin = 0.0, gain_ang = 0.0;             ///< steady-state measured / commanded
-  double fit_rms_lin = 0.0, fit_rms_ang = 0.0;       ///< RMS residual of the fitted (averaged) responses
-  double stride_std_lin = 0.0, stride_std_ang = 0.0; ///< std of the raw second halves: the within-stride swing
+  double lag_tau_lin = 0.0, lag_tau_ang = 0.0;        ///< first-order time constants [s]
+  double acc_limit_lin = 0.0, acc_limit_ang = 0.0;    ///< 95th percentile of |dv/dt| during the steps
+  double cmd_noise_lin = 0.0, cmd_noise_ang = 0.0;    ///< std of the steady-state deviation from the mean
+  double gain_lin = 0.0, gain_ang = 0.0;              ///< steady-state measured / commanded
+  double fit_rms_lin = 0.0, fit_rms_ang = 0.0;        ///< RMS residual of the fitted (averaged) responses
+  double stride_std_lin = 0.0, stride_std_ang = 0.0;  ///< std of the raw second halves: the within-stride swing
 };
 
 /// Fits lag_step's model (lag, rate limit, noise) to step responses of `tandem bench locomotion` (v_x and v_y

@@ -271,7 +271,8 @@ std::optional<Passage> make_gate(const TerrainConfig& cfg, const Rect& sub, cons
   const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
   const Vec2 centre{0.5 * (sub.min_x + sub.max_x), 0.5 * (sub.min_y + sub.max_y)};
   for (int attempt = 0; attempt < kGateAttempts; ++attempt) {
-    const Vec2 c = centre + Vec2(uniform(-pc.centre_jitter, pc.centre_jitter), uniform(-pc.centre_jitter, pc.centre_jitter));
+    const Vec2 c =
+        centre + Vec2(uniform(-pc.centre_jitter, pc.centre_jitter), uniform(-pc.centre_jitter, pc.centre_jitter));
     const double theta = uniform(0.0, std::numbers::pi);
     const Vec2 t{std::cos(theta), std::sin(theta)};
     const double la = uniform(pc.wall_length[0], pc.wall_length[1]), lb = uniform(pc.wall_length[0], pc.wall_length[1]);
@@ -300,8 +301,8 @@ std::optional<Passage> make_gate(const TerrainConfig& cfg, const Rect& sub, cons
         const Vec2 exit = c + dir * uniform(pc.exit[0], pc.exit[1]);
         lane.push_back(exit);
         if (unit(rng) < pc.turn_prob) {
-          const double turn = uniform(pc.turn_deg[0], pc.turn_deg[1]) * std::numbers::pi / 180.0 *
-                              (unit(rng) < 0.5 ? -1.0 : 1.0);
+          const double turn =
+              uniform(pc.turn_deg[0], pc.turn_deg[1]) * std::numbers::pi / 180.0 * (unit(rng) < 0.5 ? -1.0 : 1.0);
           lane.push_back(exit + rotate(dir, turn) * uniform(pc.exit[0], pc.exit[1]));
         }
         if (std::all_of(lane.begin(), lane.end(), [&](const Vec2& q) { return inner.contains(q); })) {
@@ -357,7 +358,8 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
   std::vector<std::vector<int>> gate_of(static_cast<std::size_t>(cfg.N_C), std::vector<int>(cfg.rows, -1));
   if (cfg.layout == TerrainLayout::kPassages) {
     for (int l = pc.first_level; l < cfg.N_C; ++l) {
-      const double f = cfg.N_C - 1 > pc.first_level ? static_cast<double>(l - pc.first_level) / (cfg.N_C - 1 - pc.first_level) : 1.0;
+      const double f =
+          cfg.N_C - 1 > pc.first_level ? static_cast<double>(l - pc.first_level) / (cfg.N_C - 1 - pc.first_level) : 1.0;
       const double gap = pc.gap_max - f * (pc.gap_max - pc.gap_min);
       for (int row = 0; row < cfg.rows; ++row) {
         auto p = make_gate(cfg, ct.sub_terrain(l, row), bounds, gap, l, rng, boxes);

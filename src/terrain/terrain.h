@@ -111,7 +111,7 @@ double narrowest_crossed_gap(const std::vector<Vec2>& polyline, const std::vecto
 
 /// The training terrain: N_C levels along world x, `rows` sub-terrains per level along world y.
 struct CurriculumTerrain {
-  std::vector<Passage> passages;           ///< layout passages: one per sub-terrain from first_level on
+  std::vector<Passage> passages;  ///< layout passages: one per sub-terrain from first_level on
   Terrain terrain;
   int levels = 0;
   int rows = 0;

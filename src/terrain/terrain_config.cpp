@@ -36,7 +36,7 @@ PassageConfig read_passages(const YamlMap& m, int N_C) {
 TerrainConfig read_terrain(const YamlMap& m) {
   TerrainConfig c;
   c.layout = m.text("layout", {"random_boxes", "passages"}) == "passages" ? TerrainLayout::kPassages
-                                                                        : TerrainLayout::kRandomBoxes;
+                                                                          : TerrainLayout::kRandomBoxes;
   c.N_C = m.integer("N_C", Bound::closed(1, 200));
   c.D_max = m.number("D_max", Bound::closed(0.0, 0.6));
   c.H_obs = m.number("H_obs", Bound::closed(0.05, 5.0));
@@ -53,20 +53,21 @@ TerrainConfig read_terrain(const YamlMap& m) {
   const double cells = (c.N_C * c.sub_terrain_size + 2.0 * c.border) * (c.rows * c.sub_terrain_size + 2.0 * c.border) /
                        (c.grid_resolution * c.grid_resolution);
   if (cells > kMaxTerrainCells)
-    m.fail("grid_resolution", fmt::format("gives a {:.3g}-cell grid for N_C x rows = {} x {} sub-terrains of {} m, more "
-                                          "than the {:.3g} cells allowed; coarsen it or shrink the curriculum",
-                                          cells, c.N_C, c.rows, c.sub_terrain_size, kMaxTerrainCells));
+    m.fail("grid_resolution",
+           fmt::format("gives a {:.3g}-cell grid for N_C x rows = {} x {} sub-terrains of {} m, more "
+                       "than the {:.3g} cells allowed; coarsen it or shrink the curriculum",
+                       cells, c.N_C, c.rows, c.sub_terrain_size, kMaxTerrainCells));
   const double most_boxes = c.N_C * c.rows * c.sub_terrain_size * c.sub_terrain_size * c.D_max / (c.s_min * c.s_min);
   if (most_boxes > kMaxTerrainBoxes)
-    m.fail("s_min", fmt::format("lets the curriculum hold up to {:.3g} boxes (D_max {} of {} x {} sub-terrains of {} m), "
-                                "more than the {:.3g} allowed; raise s_min or shrink the curriculum",
-                                most_boxes, c.D_max, c.N_C, c.rows, c.sub_terrain_size, kMaxTerrainBoxes));
+    m.fail("s_min",
+           fmt::format("lets the curriculum hold up to {:.3g} boxes (D_max {} of {} x {} sub-terrains of {} m), "
+                       "more than the {:.3g} allowed; raise s_min or shrink the curriculum",
+                       most_boxes, c.D_max, c.N_C, c.rows, c.sub_terrain_size, kMaxTerrainBoxes));
   c.passages = read_passages(m.map("passages"), c.N_C);
   if (c.passages.centre_jitter + 0.5 * c.passages.gap_max + c.passages.wall_length[1] > c.sub_terrain_size)
     m.map("passages").fail("wall_length", fmt::format("gate does not fit a {} m sub-terrain", c.sub_terrain_size));
   m.finish();
   return c;
 }
-
 
 }  // namespace tandem

@@ -17,17 +17,17 @@ inline constexpr double kMaxTerrainBoxes = 1.0e5;
 /// after); the paper's random boxes fill the rest to the level's occupancy, kept `lane_clearance` off the lanes.
 struct PassageConfig {
   int first_level;
-  double gap_max, gap_min;  ///< gap between the gate's facing boxes [m]
-  double wall_length[2];  ///< side of a gate box along the gate line [m]
-  double approach[2];  ///< start distance before the gap [m]
-  double exit[2];  ///< end distance past the gap, and the turn's leg [m]
+  double gap_max, gap_min;    ///< gap between the gate's facing boxes [m]
+  double wall_length[2];      ///< side of a gate box along the gate line [m]
+  double approach[2];         ///< start distance before the gap [m]
+  double exit[2];             ///< end distance past the gap, and the turn's leg [m]
   double approach_angle_deg;  ///< lane direction drawn within +-this of the gate normal
-  double lateral_offset;  ///< start offset across the lane, +-[m]
-  double centre_jitter;  ///< gate centre within +-this of the sub-terrain centre [m]
+  double lateral_offset;      ///< start offset across the lane, +-[m]
+  double centre_jitter;       ///< gate centre within +-this of the sub-terrain centre [m]
   double gate_waypoint_prob;  ///< chance the gap centre is a waypoint of the lane
-  double turn_prob;  ///< chance a lane turns after the gap
-  double turn_deg[2];  ///< turn angle range (either side) [deg]
-  double lane_clearance;  ///< random boxes stay this far from every lane [m]
+  double turn_prob;           ///< chance a lane turns after the gap
+  double turn_deg[2];         ///< turn angle range (either side) [deg]
+  double lane_clearance;      ///< random boxes stay this far from every lane [m]
   int lanes_per_gate;
 };
 
@@ -43,9 +43,9 @@ struct TerrainConfig {
   double H_obs;
   double s_min, s_max;
   double sub_terrain_size;  ///< side of one square sub-terrain [m]
-  int rows;  ///< sub-terrains per level (independent random draws)
-  double border;  ///< free margin around the whole terrain [m]
-  double grid_resolution;  ///< height grid and distance field cell size [m]
+  int rows;                 ///< sub-terrains per level (independent random draws)
+  double border;            ///< free margin around the whole terrain [m]
+  double grid_resolution;   ///< height grid and distance field cell size [m]
 };
 
 /// Reads and range-checks the `terrain` section; a bad value is a UserError naming file, line and key.

@@ -16,5 +16,4 @@ TrainConfig read_train(const YamlMap& m) {
   return c;
 }
 
-
 }  // namespace tandem

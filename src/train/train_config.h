@@ -9,7 +9,7 @@ class YamlMap;
 /// The training loop around PPO.
 struct TrainConfig {
   int max_iterations;  ///< PPO iterations of num_envs x num_steps_per_env transitions
-  int save_interval;  ///< checkpoint every this many iterations (and at the end)
+  int save_interval;   ///< checkpoint every this many iterations (and at the end)
 };
 
 /// Reads and range-checks the `train` section; a bad value is a UserError naming file, line and key.

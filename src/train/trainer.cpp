@@ -101,12 +101,12 @@ PpoConfig carry_ppo_config(const Config& cfg, const std::string& method) {
 }
 
 std::vector<std::string> train_log_columns(const std::vector<std::string>& term_names) {
-  std::vector<std::string> c = {"iteration", "mean_return", "mean_episode_length_s", "success_rate", "mean_level",
-                                "episodes"};
+  std::vector<std::string> c = {"iteration",    "mean_return", "mean_episode_length_s",
+                                "success_rate", "mean_level",  "episodes"};
   for (const std::string& t : term_names) c.push_back("term_" + t);
-  for (const char* k : {"value_loss", "surrogate_loss", "entropy", "kl", "learning_rate", "mean_std",
-                        "env_steps_per_s", "collect_s", "update_s", "elapsed_s", "eta_s", "peak_rss_mib",
-                        "invalid_action_resets", "diverged_resets"})
+  for (const char* k :
+       {"value_loss", "surrogate_loss", "entropy", "kl", "learning_rate", "mean_std", "env_steps_per_s", "collect_s",
+        "update_s", "elapsed_s", "eta_s", "peak_rss_mib", "invalid_action_resets", "diverged_resets"})
     c.push_back(k);
   return c;
 }
@@ -167,7 +167,8 @@ class BatchedTask : public TrainTask {
 class CarryTask final : public BatchedTask<VecEnv> {
  public:
   CarryTask(const Config& cfg, std::shared_ptr<const CurriculumSource> source)
-      : BatchedTask(cfg, source, cfg.num_envs, cfg.num_threads), source_(std::move(source)),
+      : BatchedTask(cfg, source, cfg.num_envs, cfg.num_threads),
+        source_(std::move(source)),
         hl_dt_(1.0 / cfg.sim.hl_rate_hz) {}
   std::vector<TaskEpisode> drain() override {
     std::vector<TaskEpisode> out;
@@ -204,7 +205,8 @@ class LocomotionTask final : public BatchedTask<LocomotionVecEnv> {
   explicit LocomotionTask(const Config& cfg) : BatchedTask(cfg, cfg.locomotion_task.num_envs, cfg.num_threads) {}
   std::vector<TaskEpisode> drain() override {
     std::vector<TaskEpisode> out;
-    for (const LocomotionEpisode& e : venv_.drain_episode_logs()) out.push_back({e.episode_return, e.length_s, !e.fell, e.term_sums});
+    for (const LocomotionEpisode& e : venv_.drain_episode_logs())
+      out.push_back({e.episode_return, e.length_s, !e.fell, e.term_sums});
     return out;
   }
   double mean_level() const override { return 0.0; }
@@ -246,8 +248,8 @@ RunLength run_length(const Config& cfg, const TrainOptions& opt) {
   check_method(opt.method);
   RunLength len;
   len.max_iterations = opt.max_iterations > 0 ? opt.max_iterations
-                       : locomotion         ? cfg.locomotion_task.max_iterations
-                                            : cfg.train.max_iterations;
+                       : locomotion           ? cfg.locomotion_task.max_iterations
+                                              : cfg.train.max_iterations;
   len.save_interval = locomotion ? cfg.locomotion_task.save_interval : cfg.train.save_interval;
   return len;
 }
@@ -266,9 +268,10 @@ void prepare_run_dir(const fs::path& out, const TrainOptions& opt) {
         run_files.push_back(e.path());
     }
     if (!run_files.empty() && !opt.force)
-      throw UserError(fmt::format("{} already holds a run ({} files, e.g. {}): pass --resume to continue it or --force "
-                                  "to replace it",
-                                  out.string(), run_files.size(), run_files.front().filename().string()));
+      throw UserError(
+          fmt::format("{} already holds a run ({} files, e.g. {}): pass --resume to continue it or --force "
+                      "to replace it",
+                      out.string(), run_files.size(), run_files.front().filename().string()));
     for (const fs::path& f : run_files) fs::remove(f);
   }
   fs::create_directories(out, ec);
@@ -372,11 +375,12 @@ TrainLogRow iteration_row(int it, const std::vector<TaskEpisode>& episodes, cons
 void print_progress(const TrainLogRow& r, int max_it, int samples) {
   std::string terms;
   for (double t : r.term_means) terms += fmt::format(" {:+.2f}", t);
-  std::printf("it %5d/%d | return %7.2f | success %4.2f | level %5.2f | ep %5.1fs | terms%s | kl %.4f lr %.1e std "
-              "%.2f | %6.0f env-steps/s, update %.2fs (%.0f samples/s) | ETA %s\n",
-              r.iteration, max_it, r.mean_return, r.success_rate, r.mean_level, r.mean_episode_length_s, terms.c_str(),
-              r.kl, r.learning_rate, r.mean_std, r.env_steps_per_s, r.update_s, samples / std::max(r.update_s, 1e-9),
-              eta_text(r.eta_s).c_str());
+  std::printf(
+      "it %5d/%d | return %7.2f | success %4.2f | level %5.2f | ep %5.1fs | terms%s | kl %.4f lr %.1e std "
+      "%.2f | %6.0f env-steps/s, update %.2fs (%.0f samples/s) | ETA %s\n",
+      r.iteration, max_it, r.mean_return, r.success_rate, r.mean_level, r.mean_episode_length_s, terms.c_str(), r.kl,
+      r.learning_rate, r.mean_std, r.env_steps_per_s, r.update_s, samples / std::max(r.update_s, 1e-9),
+      eta_text(r.eta_s).c_str());
   std::fflush(stdout);
 }
 

@@ -16,14 +16,14 @@ namespace tandem {
 /// One row of the training log (also the progress line).
 struct TrainLogRow {
   int iteration = 0;
-  double mean_return = 0.0;         ///< over episodes finished this iteration
+  double mean_return = 0.0;  ///< over episodes finished this iteration
   double mean_episode_length_s = 0.0;
-  double success_rate = 0.0;        ///< goal reached, over episodes finished this iteration
-  double mean_level = 0.0;          ///< curriculum level, mean over envs
+  double success_rate = 0.0;  ///< goal reached, over episodes finished this iteration
+  double mean_level = 0.0;    ///< curriculum level, mean over envs
   int episodes = 0;
-  std::vector<double> term_means;   ///< per reward term, mean episode sum
+  std::vector<double> term_means;  ///< per reward term, mean episode sum
   double value_loss = 0.0, surrogate_loss = 0.0, entropy = 0.0, kl = 0.0, learning_rate = 0.0, mean_std = 0.0;
-  double env_steps_per_s = 0.0;     ///< high-level env steps per second during collection
+  double env_steps_per_s = 0.0;  ///< high-level env steps per second during collection
   double update_s = 0.0, collect_s = 0.0;
   double elapsed_s = 0.0, eta_s = 0.0;
   double peak_rss_mib = 0.0;
@@ -32,15 +32,15 @@ struct TrainLogRow {
 
 /// What a training run needs beside the config.
 struct TrainOptions {
-  std::string out_dir;        ///< runs/NAME: config copy, log.csv, checkpoints
-  bool resume = false;        ///< continue from out_dir/latest.pt
+  std::string out_dir;  ///< runs/NAME: config copy, log.csv, checkpoints
+  bool resume = false;  ///< continue from out_dir/latest.pt
   /// A run directory that already holds a run (log.csv or checkpoints) is refused unless resume, or force: then
   /// its run files (log, checkpoints, config copy, curriculum state) are removed first.
   bool force = false;
-  int max_iterations = 0;     ///< 0: the config's train.max_iterations
+  int max_iterations = 0;                   ///< 0: the config's train.max_iterations
   const std::atomic<bool>* stop = nullptr;  ///< set by a signal handler: stop after this iteration
-  bool quiet = false;         ///< no progress lines (tests)
-  std::string method = "ppo"; ///< "ppo": the centralized policy; "mappo": the decentralized baseline
+  bool quiet = false;                       ///< no progress lines (tests)
+  std::string method = "ppo";               ///< "ppo": the centralized policy; "mappo": the decentralized baseline
   /// "carry": the high-level task on the curriculum; "locomotion": the full-body robot's locomotion policy
   /// (locomotion_task section; checkpoints also write the frozen actor, model_N.mlp and latest.mlp).
   std::string task = "carry";

@@ -69,8 +69,7 @@ Rgb mix(const Rgb& a, const Rgb& b, double f) {
   return {a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b)};
 }
 
-FigureLayout fit_layout(const Rect& world_in, double max_plot_width, double max_plot_height,
-                        const Margins& margins) {
+FigureLayout fit_layout(const Rect& world_in, double max_plot_width, double max_plot_height, const Margins& margins) {
   Rect world = world_in;
   constexpr double kMinSide = 1.0;
   if (world.width() < kMinSide) {
@@ -105,8 +104,7 @@ Canvas::Canvas(const std::string& path, const FigureLayout& layout) : path_(path
     svg_ = true;
     surface_ = cairo_svg_surface_create_for_stream(append_bytes, &svg_bytes_, layout.width, layout.height);
   } else {
-    throw UserError("cannot write figure " + path + ": unsupported extension '" + ext +
-                    "' (use .png or .svg)");
+    throw UserError("cannot write figure " + path + ": unsupported extension '" + ext + "' (use .png or .svg)");
   }
   const cairo_status_t st = cairo_surface_status(surface_);
   if (st != CAIRO_STATUS_SUCCESS) {
@@ -307,8 +305,8 @@ void Canvas::axes(double x_label_offset_px) {
     pixel_line(l - kTickLengthPx, v, l, v, kFrame, kFrameWidthPx);
     text(l - kTickLengthPx - 3.0, v, tick_label(y, step), kTickLabelSize, HAlign::right, VAlign::middle, kInk);
   }
-  text(0.5 * (l + r), b + x_label_offset_px + kTickLabelSize + 6.0, "x [m]", kAxisNameSize, HAlign::centre,
-       VAlign::top, kInk);
+  text(0.5 * (l + r), b + x_label_offset_px + kTickLabelSize + 6.0, "x [m]", kAxisNameSize, HAlign::centre, VAlign::top,
+       kInk);
   text(l - 48.0, 0.5 * (t + b), "y [m]", kAxisNameSize, HAlign::centre, VAlign::middle, kInk, false,
        0.5 * std::numbers::pi);
   cairo_new_path(cr_);
@@ -365,9 +363,7 @@ void Canvas::legend(double u, double v, const std::vector<LegendEntry>& entries)
     const double cv = v + kLegendPadPx + (static_cast<double>(i) + 0.5) * kLegendRowPx;
     const double g0 = u + kLegendPadPx, g1 = g0 + kLegendGlyphPx, gc = 0.5 * (g0 + g1);
     switch (e.glyph) {
-      case LegendEntry::Glyph::line:
-        pixel_line(g0, cv, g1, cv, e.colour, 2.5);
-        break;
+      case LegendEntry::Glyph::line: pixel_line(g0, cv, g1, cv, e.colour, 2.5); break;
       case LegendEntry::Glyph::dashed_outline: {
         cairo_new_path(cr_);
         cairo_rectangle(cr_, g0 + 2.0, cv - 6.0, kLegendGlyphPx - 4.0, 12.0);
@@ -379,9 +375,7 @@ void Canvas::legend(double u, double v, const std::vector<LegendEntry>& entries)
         cairo_set_dash(cr_, nullptr, 0, 0.0);
         break;
       }
-      case LegendEntry::Glyph::patch:
-        pixel_rect(g0 + 2.0, cv - 6.0, kLegendGlyphPx - 4.0, 12.0, e.colour);
-        break;
+      case LegendEntry::Glyph::patch: pixel_rect(g0 + 2.0, cv - 6.0, kLegendGlyphPx - 4.0, 12.0, e.colour); break;
       case LegendEntry::Glyph::star:
         star_path(cr_, gc, cv, 8.0);
         set(e.colour);

@@ -50,10 +50,9 @@ constexpr Rgb kLearningRateCurve = rgb_hex(0x9467bd);
 constexpr Rgb kSuccessCurve = rgb_hex(0x2ca02c);
 constexpr Rgb kLevelCurve = rgb_hex(0xd62728);
 constexpr Rgb kThroughputCurve = rgb_hex(0x8c564b);
-constexpr std::array<Rgb, 10> kTermPalette{rgb_hex(0x1f77b4), rgb_hex(0xff7f0e), rgb_hex(0x2ca02c),
-                                           rgb_hex(0xd62728), rgb_hex(0x9467bd), rgb_hex(0x8c564b),
-                                           rgb_hex(0xe377c2), rgb_hex(0x7f7f7f), rgb_hex(0xbcbd22),
-                                           rgb_hex(0x17becf)};
+constexpr std::array<Rgb, 10> kTermPalette{rgb_hex(0x1f77b4), rgb_hex(0xff7f0e), rgb_hex(0x2ca02c), rgb_hex(0xd62728),
+                                           rgb_hex(0x9467bd), rgb_hex(0x8c564b), rgb_hex(0xe377c2), rgb_hex(0x7f7f7f),
+                                           rgb_hex(0xbcbd22), rgb_hex(0x17becf)};
 constexpr double kGridLinePx = 1.0;
 constexpr double kFramePx = 1.0;
 constexpr double kRawLinePx = 1.0;
@@ -118,8 +117,10 @@ std::vector<double> linear_ticks(double lo, double hi, double min_step, double& 
 std::string linear_label(double v, double step, double max_abs) {
   double div = 1.0;
   const char* suffix = "";
-  if (max_abs >= 1e7) div = 1e6, suffix = "M";
-  else if (max_abs >= 1e4) div = 1e3, suffix = "k";
+  if (max_abs >= 1e7)
+    div = 1e6, suffix = "M";
+  else if (max_abs >= 1e4)
+    div = 1e3, suffix = "k";
   if (std::abs(v) < 1e-9 * step) return "0";
   const double s = step / div;
   const int decimals = s >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(s) - 1e-9));
@@ -171,13 +172,12 @@ Vec2 at(double u, double v) { return {u, -v}; }
 /// One panel's plot area in pixels and its data ranges.
 class Panel {
  public:
-  Panel(double left, double top, double width, double height, double x0, double x1, double y0, double y1,
-        bool log_y)
+  Panel(double left, double top, double width, double height, double x0, double x1, double y0, double y1, bool log_y)
       : left_(left), top_(top), w_(width), h_(height), x0_(x0), x1_(x1), y0_(y0), y1_(y1), log_(log_y) {}
   double u(double x) const { return left_ + (x - x0_) / (x1_ - x0_) * w_; }
   double v(double y) const {
-    const double t = log_ ? (std::log10(y) - std::log10(y0_)) / (std::log10(y1_) - std::log10(y0_))
-                          : (y - y0_) / (y1_ - y0_);
+    const double t =
+        log_ ? (std::log10(y) - std::log10(y0_)) / (std::log10(y1_) - std::log10(y0_)) : (y - y0_) / (y1_ - y0_);
     return top_ + h_ - t * h_;
   }
   bool plottable(double y) const { return std::isfinite(y) && (!log_ || y > 0.0); }
@@ -201,13 +201,17 @@ void draw_curve(Canvas& c, const Panel& p, const std::vector<double>& x, const s
                 const Rgb& colour, double width_px, double alpha) {
   std::vector<Vec2> run;
   const auto flush = [&] {
-    if (run.size() == 1) c.dot(run.front(), kSinglePointDotPx, colour, colour, 0.0);
-    else c.polyline(run, colour, width_px, alpha);
+    if (run.size() == 1)
+      c.dot(run.front(), kSinglePointDotPx, colour, colour, 0.0);
+    else
+      c.polyline(run, colour, width_px, alpha);
     run.clear();
   };
   for (std::size_t i = 0; i < x.size(); ++i) {
-    if (p.plottable(y[i])) run.push_back(at(p.u(x[i]), p.v(y[i])));
-    else flush();
+    if (p.plottable(y[i]))
+      run.push_back(at(p.u(x[i]), p.v(y[i])));
+    else
+      flush();
   }
   flush();
 }
@@ -288,8 +292,7 @@ std::vector<LegendEntry> legend_of(const PanelSpec& spec) {
   return entries;
 }
 
-void draw_panel(Canvas& c, const PanelSpec& spec, const TrainingLog& log, const std::vector<double>& x,
-                int window) {
+void draw_panel(Canvas& c, const PanelSpec& spec, const TrainingLog& log, const std::vector<double>& x, int window) {
   const double cell_w = kPanelMargins.left + kPlotWidthPx + kPanelMargins.right;
   const double cell_h = kPanelMargins.top + kPlotHeightPx + kPanelMargins.bottom;
   const double cell_u = kFigurePadPx + spec.col * cell_w, cell_v = kFigureTitleHeightPx + spec.row * cell_h;
@@ -341,11 +344,26 @@ std::vector<double> TrainingLog::values(const std::string& name) const {
 }
 
 const std::vector<std::string>& training_log_fixed_columns() {
-  static const std::vector<std::string> columns{
-      "iteration",   "mean_return",     "mean_episode_length_s", "success_rate",          "mean_level",
-      "episodes",    "value_loss",      "surrogate_loss",        "entropy",               "kl",
-      "learning_rate", "mean_std",      "env_steps_per_s",       "collect_s",             "update_s",
-      "elapsed_s",   "eta_s",           "peak_rss_mib",          "invalid_action_resets", "diverged_resets"};
+  static const std::vector<std::string> columns{"iteration",
+                                                "mean_return",
+                                                "mean_episode_length_s",
+                                                "success_rate",
+                                                "mean_level",
+                                                "episodes",
+                                                "value_loss",
+                                                "surrogate_loss",
+                                                "entropy",
+                                                "kl",
+                                                "learning_rate",
+                                                "mean_std",
+                                                "env_steps_per_s",
+                                                "collect_s",
+                                                "update_s",
+                                                "elapsed_s",
+                                                "eta_s",
+                                                "peak_rss_mib",
+                                                "invalid_action_resets",
+                                                "diverged_resets"};
   return columns;
 }
 
@@ -405,7 +423,8 @@ TrainingLog mask_unmeasured_episode_stats(TrainingLog log) {
   std::vector<int> stats;
   for (int j = 0; j < static_cast<int>(log.columns.size()); ++j) {
     const std::string& c = log.columns[j];
-    if (c == "mean_return" || c == "mean_episode_length_s" || c == "success_rate" || is_term_column(c)) stats.push_back(j);
+    if (c == "mean_return" || c == "mean_episode_length_s" || c == "success_rate" || is_term_column(c))
+      stats.push_back(j);
   }
   for (auto& row : log.rows)
     if (row[episodes] == 0.0)
@@ -427,32 +446,47 @@ void draw_learning_curves(const std::string& csv_path, const std::string& out_pa
   };
   const std::vector<PanelSpec> panels{
       {.title = "mean return", .series = one("mean_return", kCurve), .row = 0, .col = 0},
-      {.title = "success rate", .series = one("success_rate", kSuccessCurve), .row = 0, .col = 1,
+      {.title = "success rate",
+       .series = one("success_rate", kSuccessCurve),
+       .row = 0,
+       .col = 1,
        .include_y = {0.0, 1.0}},
-      {.title = "mean curriculum level", .series = one("mean_level", kLevelCurve), .row = 0, .col = 2,
+      {.title = "mean curriculum level",
+       .series = one("mean_level", kLevelCurve),
+       .row = 0,
+       .col = 2,
        .include_y = {0.0}},
       {.title = "value loss", .series = one("value_loss", kCurve), .row = 0, .col = 3, .include_y = {0.0}},
       {.title = "mean action std", .series = one("mean_std", kCurve), .row = 0, .col = 4},
-      {.title = "reward terms: mean episode sum", .series = terms, .row = 1, .col = 0, .col_span = 2,
-       .include_y = {0.0}, .legend = true},
+      {.title = "reward terms: mean episode sum",
+       .series = terms,
+       .row = 1,
+       .col = 0,
+       .col_span = 2,
+       .include_y = {0.0},
+       .legend = true},
       {.title = "KL divergence", .series = one("kl", kCurve), .row = 1, .col = 2, .include_y = {0.0}},
-      {.title = "learning rate (log scale)", .series = one("learning_rate", kLearningRateCurve, false), .row = 1,
-       .col = 3, .log_y = true},
-      {.title = "env steps / s", .series = one("env_steps_per_s", kThroughputCurve), .row = 1, .col = 4,
+      {.title = "learning rate (log scale)",
+       .series = one("learning_rate", kLearningRateCurve, false),
+       .row = 1,
+       .col = 3,
+       .log_y = true},
+      {.title = "env steps / s",
+       .series = one("env_steps_per_s", kThroughputCurve),
+       .row = 1,
+       .col = 4,
        .include_y = {0.0}},
   };
 
   FigureLayout layout;
-  layout.width = static_cast<int>(std::ceil(
-      2.0 * kFigurePadPx + kGridColumns * (kPanelMargins.left + kPlotWidthPx + kPanelMargins.right)));
+  layout.width = static_cast<int>(
+      std::ceil(2.0 * kFigurePadPx + kGridColumns * (kPanelMargins.left + kPlotWidthPx + kPanelMargins.right)));
   layout.height = static_cast<int>(std::ceil(
-      kFigureTitleHeightPx + kGridRows * (kPanelMargins.top + kPlotHeightPx + kPanelMargins.bottom) +
-      kFigurePadPx));
+      kFigureTitleHeightPx + kGridRows * (kPanelMargins.top + kPlotHeightPx + kPanelMargins.bottom) + kFigurePadPx));
   layout.world = Rect{0.0, -static_cast<double>(layout.height), static_cast<double>(layout.width), 0.0};
   Canvas c(out_path, layout);
 
-  const int window =
-      std::clamp(static_cast<int>(log.rows.size()) / kSmoothDivisor, 1, kMaxSmoothWindow);
+  const int window = std::clamp(static_cast<int>(log.rows.size()) / kSmoothDivisor, 1, kMaxSmoothWindow);
   for (const PanelSpec& spec : panels) draw_panel(c, spec, log, x, window);
 
   const double elapsed_min = log.values("elapsed_s").back() / 60.0;
@@ -471,19 +505,21 @@ void draw_series_figure(const TrainingLog& data, const std::string& x_column, co
   const int columns = std::min<int>(kSeriesColumns, static_cast<int>(panels.size()));
   std::vector<PanelSpec> specs;
   for (std::size_t k = 0; k < panels.size(); ++k) {
-    PanelSpec spec{.title = panels[k].title, .row = static_cast<int>(k) / columns, .col = static_cast<int>(k) % columns};
+    PanelSpec spec{
+        .title = panels[k].title, .row = static_cast<int>(k) / columns, .col = static_cast<int>(k) % columns};
     for (std::size_t j = 0; j < panels[k].columns.size(); ++j)
       spec.series.push_back({.column = panels[k].columns[j],
                              .label = j < panels[k].labels.size() ? panels[k].labels[j] : panels[k].columns[j],
-                             .colour = kTermPalette[j % kTermPalette.size()], .smooth = false});
+                             .colour = kTermPalette[j % kTermPalette.size()],
+                             .smooth = false});
     spec.include_y = {0.0};
     spec.x_label = x_label;
     specs.push_back(spec);
   }
   const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
   FigureLayout layout;
-  layout.width = static_cast<int>(std::ceil(
-      2.0 * kFigurePadPx + columns * (kPanelMargins.left + kPlotWidthPx + kPanelMargins.right)));
+  layout.width = static_cast<int>(
+      std::ceil(2.0 * kFigurePadPx + columns * (kPanelMargins.left + kPlotWidthPx + kPanelMargins.right)));
   layout.height = static_cast<int>(std::ceil(
       kFigureTitleHeightPx + rows * (kPanelMargins.top + kPlotHeightPx + kPanelMargins.bottom) + kFigurePadPx));
   layout.world = Rect{0.0, -static_cast<double>(layout.height), static_cast<double>(layout.width), 0.0};

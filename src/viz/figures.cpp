@@ -46,7 +46,7 @@ constexpr Margins kRolloutMargins{75.0, 15.0, 50.0, 60.0};  ///< the legend's wi
 constexpr int kRolloutMinWidthPx = 700;
 constexpr double kRolloutBoundsMargin = 1.0;  ///< [m] around everything drawn
 constexpr double kRolloutTitleV = 14.0;
-constexpr Rgb kRoadmap{0.55, 0.7, 0.55};       ///< planner roadmap vertices and edges
+constexpr Rgb kRoadmap{0.55, 0.7, 0.55};  ///< planner roadmap vertices and edges
 constexpr double kRoadmapEdgePx = 0.6;
 constexpr double kRoadmapAlpha = 0.5;
 constexpr double kRoadmapDotPx = 1.6;
@@ -155,8 +155,7 @@ std::vector<LegendEntry> rollout_legend(const Scenario& scenario, const Trajecto
   };
   if (!scenario.moving_obstacles.empty())
     legend.push_back({LegendEntry::Glyph::dashed_outline, kMovingBox, "moving obstacle (first/last)"});
-  if (!trajectory.samples.empty())
-    legend.push_back({LegendEntry::Glyph::line, kBar, "bar and bases (snapshots)"});
+  if (!trajectory.samples.empty()) legend.push_back({LegendEntry::Glyph::line, kBar, "bar and bases (snapshots)"});
   if (!trajectory.roadmap_vertices.empty())
     legend.push_back({LegendEntry::Glyph::dot, kRoadmap, "roadmap (object position)"});
   if (!trajectory.planned_path.empty())
@@ -225,8 +224,7 @@ void draw_terrain_figure(const std::string& path, const CurriculumTerrain& terra
     }
   }
   c.text(c.plot_left(), kStripCaptionV,
-         "occupancy per level: measured (bars) and target D_l (black ticks); strip top = " +
-             format("%.3f", occ_max),
+         "occupancy per level: measured (bars) and target D_l (black ticks); strip top = " + format("%.3f", occ_max),
          12.0, HAlign::left, VAlign::top, kInkText);
   c.text(c.plot_left() - 6.0, strip_bottom, "0", 11.0, HAlign::right, VAlign::baseline, kInkText);
   c.text(c.plot_left() - 6.0, kStripTopV, format("%.3f", occ_max), 11.0, HAlign::right, VAlign::top, kInkText);
@@ -239,8 +237,7 @@ void draw_terrain_figure(const std::string& path, const CurriculumTerrain& terra
     c.text(uc, c.plot_bottom() + 4.0, std::to_string(l) + (gap > 0.0 ? format(" (gap %.2f m)", gap) : ""),
            kLevelLabelSize, HAlign::centre, VAlign::top, level_colour(l, levels), true);
   }
-  c.text(c.plot_left() - 8.0, c.plot_bottom() + 4.0, "level", kLevelLabelSize, HAlign::right, VAlign::top,
-         kInkText);
+  c.text(c.plot_left() - 8.0, c.plot_bottom() + 4.0, "level", kLevelLabelSize, HAlign::right, VAlign::top, kInkText);
   c.axes(kXLabelOffsetTerrainPx);
 
   const double d_max = terrain.target_occupancy.empty() ? 0.0 : terrain.target_occupancy.back();
@@ -248,7 +245,8 @@ void draw_terrain_figure(const std::string& path, const CurriculumTerrain& terra
                       ", " + std::to_string(picked.size());
   if (picked.size() < paths.paths.size()) title += " of " + std::to_string(paths.paths.size());
   title += " paths";
-  if (!terrain.passages.empty()) title += ", " + std::to_string(terrain.passages.size()) + " passages (gap openings in orange)";
+  if (!terrain.passages.empty())
+    title += ", " + std::to_string(terrain.passages.size()) + " passages (gap openings in orange)";
   c.title(title, kTerrainTitleV);
   c.finish();
 }
@@ -286,8 +284,8 @@ std::vector<LegendEntry> comparison_legend(const Scenario& scenario, const std::
 /// Panel 0 of a figure of `n` panels side by side over `world`, one legend on the right; the layout's width and
 /// height are the whole figure's. Panel k is this layout shifted right by k times `pitch` pixels.
 FigureLayout comparison_layout(const Rect& world, int n, const Vec2& legend, double& pitch) {
-  const double max_width = n == 1 ? kRolloutPlotMaxWidthPx
-                                  : std::max(kComparisonMinPanelPx, kComparisonPlotTotalPx / n);
+  const double max_width =
+      n == 1 ? kRolloutPlotMaxWidthPx : std::max(kComparisonMinPanelPx, kComparisonPlotTotalPx / n);
   FigureLayout l = fit_layout(world, max_width, kRolloutPlotMaxHeightPx, kRolloutMargins);
   pitch = kRolloutMargins.left + l.world.width() * l.scale + kRolloutMargins.right;
   l.width = std::max(static_cast<int>(std::ceil(n * pitch + kLegendGapPx + legend.x())), kRolloutMinWidthPx);
@@ -306,13 +304,13 @@ void draw_scene(Canvas& c, const Scenario& scenario, const Trajectory& trajector
     const Keyframe& last = m.keyframes.back();
     c.outline(box_corners(keyframe_box(m, first)), kMovingBox, kMovingBoxPx, true);
     const Vec2 p0{first.x, first.y};
-    c.text(c.px(p0).x(), c.px(p0).y(), format("t=%.0f s", first.t), kKeyframeLabelSize, HAlign::centre,
-           VAlign::middle, kMovingBox);
+    c.text(c.px(p0).x(), c.px(p0).y(), format("t=%.0f s", first.t), kKeyframeLabelSize, HAlign::centre, VAlign::middle,
+           kMovingBox);
     if (m.keyframes.size() < 2) continue;
     c.outline(box_corners(keyframe_box(m, last)), kMovingBox, kMovingBoxPx, true);
     const Vec2 p1{last.x, last.y};
-    c.text(c.px(p1).x(), c.px(p1).y(), format("t=%.0f s", last.t), kKeyframeLabelSize, HAlign::centre,
-           VAlign::middle, kMovingBox);
+    c.text(c.px(p1).x(), c.px(p1).y(), format("t=%.0f s", last.t), kKeyframeLabelSize, HAlign::centre, VAlign::middle,
+           kMovingBox);
     std::vector<Vec2> route;
     for (const Keyframe& k : m.keyframes) route.emplace_back(k.x, k.y);
     // Arrow from just outside the first box to just short of the last one's label, along the keyframes.
@@ -380,8 +378,8 @@ std::string rollout_title(const Scenario& scenario, const Trajectory& trajectory
 
 FigureLayout rollout_figure_layout(const Scenario& scenario, const Trajectory& trajectory) {
   double pitch = 0.0;
-  return comparison_layout(rollout_bounds(scenario, trajectory), 1,
-                           legend_size(rollout_legend(scenario, trajectory)), pitch);
+  return comparison_layout(rollout_bounds(scenario, trajectory), 1, legend_size(rollout_legend(scenario, trajectory)),
+                           pitch);
 }
 
 void draw_rollout_figure(const std::string& path, const Scenario& scenario, const Trajectory& trajectory,

@@ -52,7 +52,7 @@ int find_key(const std::vector<std::string>& lines, const std::string& section, 
     const std::size_t start = l.find_first_not_of(' ');
     if (start == std::string::npos) continue;
     if (!section.empty() && start == 0) return -1;  // left the section
-    if (section.empty() && start != 0) continue;     // top-level keys only
+    if (section.empty() && start != 0) continue;    // top-level keys only
     if (l.compare(start, key.size() + 1, key + ":") == 0) return static_cast<int>(i);
   }
   return -1;
@@ -169,9 +169,7 @@ TEST(Config, LoadFromStringMatchesLoadFromFile) {
   EXPECT_EQ(a.num_envs, b.num_envs);
 }
 
-TEST(Config, MissingFileIsAUserError) {
-  EXPECT_THROW(load_config("/nonexistent/paper.yaml"), UserError);
-}
+TEST(Config, MissingFileIsAUserError) { EXPECT_THROW(load_config("/nonexistent/paper.yaml"), UserError); }
 
 TEST(Config, TheHelpersEditTheRightLine) {
   const Edited e = with_line("paths", "R_wp", "R_wp: 0.7");

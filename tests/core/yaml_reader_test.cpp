@@ -79,7 +79,8 @@ TEST(YamlMap, ListLengthsAreBounded) {
                {"t.yaml:1:", "w must have at most 2 rows, got 3"});
   expect_error("o: [{a: 1}, {a: 2}]\n", [](const YamlMap& m) { m.maps("o", 1); },
                {"t.yaml:1:", "o must have at most 1 entries, got 2"});
-  expect_error("w: [[1, 2], [3, 400]]\n", [](const YamlMap& m) { m.number_rows("w", 2, 10, Bound::closed(0.0, 100.0)); },
+  expect_error("w: [[1, 2], [3, 400]]\n",
+               [](const YamlMap& m) { m.number_rows("w", 2, 10, Bound::closed(0.0, 100.0)); },
                {"w[1][1] must be in [0, 100], got 400"});
 }
 
@@ -106,8 +107,10 @@ TEST(YamlMap, Integers) {
 TEST(YamlMap, IntegerRejectsFractionsAndOverflow) {
   expect_error("a: 1\nn: 2.5\n", [](const YamlMap& m) { m.integer("n", kAny); },
                {"t.yaml:2:", "n must be an integer", "'2.5'"});
-  expect_error("n: abc\n", [](const YamlMap& m) { m.integer("n", kAny); }, {"t.yaml:1:", "n must be an integer", "'abc'"});
-  expect_error("n: [1]\n", [](const YamlMap& m) { m.integer("n", kAny); }, {"t.yaml:1:", "n must be an integer", "a list"});
+  expect_error("n: abc\n", [](const YamlMap& m) { m.integer("n", kAny); },
+               {"t.yaml:1:", "n must be an integer", "'abc'"});
+  expect_error("n: [1]\n", [](const YamlMap& m) { m.integer("n", kAny); },
+               {"t.yaml:1:", "n must be an integer", "a list"});
   expect_error("n: 0\n", [](const YamlMap& m) { m.integer("n", Bound::closed(1, 1e300)); },
                {"t.yaml:1:", "n must be in [1, 1e+300], got 0"});
   // Out of int range: the message must say so, not pretend the value is not finite.
@@ -136,7 +139,10 @@ TEST(YamlMap, TextWithChoices) {
   EXPECT_EQ(m.text("name"), "hello world");
   EXPECT_EQ(m.text("num"), "5");
   EXPECT_NO_THROW(m.finish());
-  expect_error("a: 1\nmode: sometimes\n", [](const YamlMap& m) { m.text("mode", {"count", "force"}); },
+  expect_error("a: 1\nmode: sometimes\n",
+               [](const YamlMap& m) {
+                 m.text("mode", {"count", "force"});
+               },
                {"t.yaml:2:", "mode must be one of [count, force], got 'sometimes'"});
   expect_error("mode: [a, b]\n", [](const YamlMap& m) { m.text("mode"); },
                {"t.yaml:1:", "mode must be a string", "a list"});
@@ -225,7 +231,8 @@ TEST(YamlMap, MapsList) {
     obs[1].number("size_x", Bound::left_open(0.0, 1e300));
     ADD_FAILURE() << "no UserError";
   } catch (const UserError& e) {
-    EXPECT_NE(std::string(e.what()).find("t.yaml:5: obstacles[1].size_x must be in (0, 1e+300], got -1"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("t.yaml:5: obstacles[1].size_x must be in (0, 1e+300], got -1"),
+              std::string::npos)
         << e.what();
   }
   // An empty (null) list is no list entries; a non-mapping entry is an error at its line.
@@ -323,7 +330,8 @@ TEST(YamlMapErrors, MissingRequiredKey) {
   expect_error("a: 1\n", [](const YamlMap& m) { m.boolean("f"); }, {"t.yaml:1:", "f is required but missing"});
   expect_error("a: 1\n", [](const YamlMap& m) { m.text("s"); }, {"t.yaml:1:", "s is required but missing"});
   expect_error("a: 1\n", [](const YamlMap& m) { m.numbers("v", 0, kAny); }, {"t.yaml:1:", "v is required but missing"});
-  expect_error("a: 1\n", [](const YamlMap& m) { m.number_rows("v", 2, 1000, kAny); }, {"t.yaml:1:", "v is required but missing"});
+  expect_error("a: 1\n", [](const YamlMap& m) { m.number_rows("v", 2, 1000, kAny); },
+               {"t.yaml:1:", "v is required but missing"});
   expect_error("a: 1\n", [](const YamlMap& m) { m.map("m"); }, {"t.yaml:1:", "m is required but missing"});
   expect_error("a: 1\n", [](const YamlMap& m) { m.maps("m", 1000); }, {"t.yaml:1:", "m is required but missing"});
 }
@@ -348,17 +356,21 @@ TEST(YamlMapErrors, NonFiniteRejected) {
                  {"t.yaml:2:", "x must be a finite number in (0, 1e+300], got " + v});
   }
   expect_error("hw: [1, .nan]\n", [](const YamlMap& m) { m.numbers("hw", 0, kAny); }, {"t.yaml:1:", "hw", "finite"});
-  expect_error("wp: [[1, .inf]]\n", [](const YamlMap& m) { m.number_rows("wp", 2, 1000, kAny); }, {"t.yaml:1:", "wp", "finite"});
+  expect_error("wp: [[1, .inf]]\n", [](const YamlMap& m) { m.number_rows("wp", 2, 1000, kAny); },
+               {"t.yaml:1:", "wp", "finite"});
 }
 
 TEST(YamlMapErrors, WrongType) {
   expect_error("a: 1\nrewards:\n  w_1: abc\n", [](const YamlMap& m) { m.map("rewards").number("w_1", kAny); },
                {"t.yaml:3:", "rewards.w_1 must be a number, got 'abc'"});
-  expect_error("x: [1, 2]\n", [](const YamlMap& m) { m.number("x", kAny); }, {"t.yaml:1:", "x must be a number, got a list"});
+  expect_error("x: [1, 2]\n", [](const YamlMap& m) { m.number("x", kAny); },
+               {"t.yaml:1:", "x must be a number, got a list"});
   expect_error("x: {a: 1}\n", [](const YamlMap& m) { m.number("x", kAny); },
                {"t.yaml:1:", "x must be a number, got a mapping"});
-  expect_error("x: true\n", [](const YamlMap& m) { m.number("x", kAny); }, {"t.yaml:1:", "x must be a number", "'true'"});
-  expect_error("x: 1.5m\n", [](const YamlMap& m) { m.number("x", kAny); }, {"t.yaml:1:", "x must be a number", "'1.5m'"});
+  expect_error("x: true\n", [](const YamlMap& m) { m.number("x", kAny); },
+               {"t.yaml:1:", "x must be a number", "'true'"});
+  expect_error("x: 1.5m\n", [](const YamlMap& m) { m.number("x", kAny); },
+               {"t.yaml:1:", "x must be a number", "'1.5m'"});
 }
 
 TEST(YamlMapErrors, FullPathInListOfMaps) {
@@ -407,7 +419,8 @@ TEST(YamlMapErrors, LoadFile) {
     m.number("b", Bound::left_open(0.0, 1e300));
     ADD_FAILURE() << "no UserError";
   } catch (const UserError& e) {
-    EXPECT_NE(std::string(e.what()).find(p.string() + ":2: b must be in (0, 1e+300], got -2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(p.string() + ":2: b must be in (0, 1e+300], got -2"), std::string::npos)
+        << e.what();
   }
   std::filesystem::remove(p);
 }

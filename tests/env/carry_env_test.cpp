@@ -24,7 +24,8 @@ waypoints: [[3.0, 0.0], [6.0, 0.0]]
 
 struct EnvFixture {
   explicit EnvFixture(const Config& c, const std::string& yaml = kStraight, std::uint64_t seed = 1)
-      : cfg(c), source(scenario_source(cfg, yaml)),
+      : cfg(c),
+        source(scenario_source(cfg, yaml)),
         env(cfg, source, compile_world_model(source->world_spec(cfg)), 0, seed),
         obs(env.obs_dim()) {
     env.reset(obs.data());

@@ -11,14 +11,16 @@ namespace tandem {
 namespace {
 
 std::shared_ptr<const mjModel> task_model(const Config& c) {
-  return compile_mjcf_model(locomotion_task_mjcf(c.quadruped, c.system, c.locomotion_task.physics_dt, c.locomotion_task.payload));
+  return compile_mjcf_model(
+      locomotion_task_mjcf(c.quadruped, c.system, c.locomotion_task.physics_dt, c.locomotion_task.payload));
 }
 
 TEST(LocomotionEnv, TermsHaveNamesAndConfiguredWeights) {
   const Config c = testing::paper_config();
   ASSERT_EQ(locomotion_term_names().size(), locomotion_term_weights(c.locomotion_task.rewards).size());
   EXPECT_EQ(locomotion_term_names().front(), "tracking_lin_vel");
-  EXPECT_DOUBLE_EQ(locomotion_term_weights(c.locomotion_task.rewards).front(), c.locomotion_task.rewards.tracking_lin_vel);
+  EXPECT_DOUBLE_EQ(locomotion_term_weights(c.locomotion_task.rewards).front(),
+                   c.locomotion_task.rewards.tracking_lin_vel);
 }
 
 TEST(LocomotionEnv, SameSeedSameObservationsOtherSeedOther) {

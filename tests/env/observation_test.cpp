@@ -127,8 +127,9 @@ obstacles:
     std::vector<float> local;
     for (int idx : agents[a].obs_indices) local.push_back(obs[idx]);
     const Twist2 v_base = w.base_twist_in_world(a).expressed_in_rotated(object.yaw);
-    const double expected[] = {v_obj.vx,  v_obj.vy,  v_obj.wz,  command.x(), command.y(),
-                               v_base.vx, v_base.vy, v_base.wz, wrap_angle(w.base_pose(a).yaw - object.yaw)};
+    const double expected[] = {v_obj.vx,    v_obj.vy,    v_obj.wz,
+                               command.x(), command.y(), v_base.vx,
+                               v_base.vy,   v_base.wz,   wrap_angle(w.base_pose(a).yaw - object.yaw)};
     for (int p = 0; p < 9; ++p) EXPECT_NEAR(local[p], expected[p], 1e-5) << "agent " << a + 1 << ", entry " << p;
     EXPECT_GT(std::abs(v_base.vx) + std::abs(v_base.vy) + std::abs(v_base.wz), 0.05) << "the bases move";
     double highest = 0.0;

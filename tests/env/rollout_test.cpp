@@ -12,7 +12,8 @@ RolloutResult scripted_rollout(const std::string& scenario, std::uint64_t seed) 
   const Config cfg = testing::paper_config();
   auto src = std::make_shared<const ScenarioSource>(cfg, load_scenario(testing::repo_path(scenario)));
   const ScriptedController ctl(cfg.scripted, ObsLayout::from_config(cfg.observation), cfg.action, cfg.system.L);
-  return run_rollout(cfg, src, [&](const float* o) { return ctl.act(o); }, seed);
+  return run_rollout(
+      cfg, src, [&](const float* o) { return ctl.act(o); }, seed);
 }
 
 TEST(Rollout, ScriptedControllerCrossesTheEmptyScenario) {

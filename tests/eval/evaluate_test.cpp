@@ -70,7 +70,7 @@ waypoints: [[2.0, 0.0]]
 obstacles:
   - {{x: 2.3, y: {}, size_x: 0.8, size_y: 0.8, height: 1.0}}
 )",
-                                                box_y),
+                                               box_y),
                                    "one_box");
 }
 
@@ -162,7 +162,8 @@ TEST(Evaluate, EquivarianceErrorOfASymmetricAndALopsidedPolicy) {
   sc.duration_s = 2.0;
   // Straight ahead: its mirror image is itself. Drifting +y with both bases: the mirror drifts -y, so entries
   // 1 and 4 differ by 2 x 0.3 and the mean over six entries is 0.2.
-  EXPECT_NEAR(evaluate(cfg, sc, constant({0.4f, 0.0f, 0.0f, 0.4f, 0.0f, 0.0f}), "s", 2, 0, 1).equivariance_error, 0.0, 1e-7);
+  EXPECT_NEAR(evaluate(cfg, sc, constant({0.4f, 0.0f, 0.0f, 0.4f, 0.0f, 0.0f}), "s", 2, 0, 1).equivariance_error, 0.0,
+              1e-7);
   const EvalResult r = evaluate(cfg, sc, constant({0.4f, 0.3f, 0.0f, 0.4f, 0.3f, 0.0f}), "l", 2, 0, 1);
   EXPECT_NEAR(r.equivariance_error, 0.2, 1e-6);
   EXPECT_NEAR(nlohmann::json::parse(eval_json(r))["equivariance_error"].get<double>(), 0.2, 1e-6);
@@ -176,7 +177,8 @@ TEST(Evaluate, TouchingABoxOnTheWayIsASuccessButNotACollisionFreeOne) {
   EXPECT_DOUBLE_EQ(touched.collision_free_success_rate, 0.0);
   EXPECT_FALSE(touched.rollouts[0].collision_free);
   double peak = 0.0;
-  for (const RolloutSample& s : touched.rollouts[0].samples) peak = std::max(peak, s.contact_force[0] + s.contact_force[1]);
+  for (const RolloutSample& s : touched.rollouts[0].samples)
+    peak = std::max(peak, s.contact_force[0] + s.contact_force[1]);
   EXPECT_GT(peak, cfg.rewards.contact_threshold) << "a base pressed against the box";
   EXPECT_NEAR(touched.success_rate_ci95.lo, 2.0 / (2.0 + 1.959964 * 1.959964), 1e-9);  // s = n: [n/(n+z^2), 1]
   EXPECT_DOUBLE_EQ(touched.collision_free_success_rate_ci95.lo, 0.0);

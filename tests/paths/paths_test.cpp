@@ -156,7 +156,7 @@ TEST(PathLibrary, SampleFallsBackToTheNearestLevel) {
   std::mt19937 rng(0);
   EXPECT_EQ(lib.sample(3, rng).level, 3);
   EXPECT_EQ(lib.sample(0, rng).level, 1);
-  EXPECT_EQ(lib.sample(2, rng).level, 1);   // 1 and 3 are both one away: lower first
+  EXPECT_EQ(lib.sample(2, rng).level, 1);  // 1 and 3 are both one away: lower first
   EXPECT_EQ(lib.sample(4, rng).level, 3);
   EXPECT_EQ(lib.sample(5, rng).level, 6);
   EXPECT_EQ(lib.sample(99, rng).level, 6);  // clamped to the last level
@@ -201,8 +201,7 @@ TEST(PathLibrary, PaperConfigBuildsQuickly) {
 
   EXPECT_EQ(ct.levels, cfg.terrain.N_C);
   const double S = cfg.terrain.sub_terrain_size;
-  EXPECT_LE(worst_occupancy_error,
-            cfg.terrain.s_max * cfg.terrain.s_max / (S * S) + cfg.terrain.grid_resolution / S);
+  EXPECT_LE(worst_occupancy_error, cfg.terrain.s_max * cfg.terrain.s_max / (S * S) + cfg.terrain.grid_resolution / S);
   EXPECT_EQ(stats.free_points, cfg.paths.n_p);
   EXPECT_GT(stats.paths, 0);
   EXPECT_GE(stats.min_length, cfg.paths.l_min);
@@ -222,7 +221,7 @@ TEST(NarrowGaps, CrossingsOfHandBuiltPassages) {
   std::vector<Passage> passages(2);
   passages[0].a = {0.0, -1.0}, passages[0].b = {0.0, 1.0}, passages[0].gap = 2.0;
   passages[1].a = {5.0, 1.5}, passages[1].b = {5.0, 4.5}, passages[1].gap = 3.0;
-  EXPECT_EQ(narrowest_crossed_gap({{-2.0, 0.0}, {2.0, 0.5}}, passages), 2.0);            // through the first
+  EXPECT_EQ(narrowest_crossed_gap({{-2.0, 0.0}, {2.0, 0.5}}, passages), 2.0);              // through the first
   EXPECT_EQ(narrowest_crossed_gap({{-2.0, 0.0}, {3.0, 0.0}, {6.0, 3.0}}, passages), 2.0);  // through both
   EXPECT_EQ(narrowest_crossed_gap({{3.0, 0.0}, {6.0, 3.0}}, passages), 3.0);
   EXPECT_TRUE(std::isinf(narrowest_crossed_gap({{-2.0, 2.0}, {2.0, 2.0}}, passages)));   // past the opening

@@ -77,7 +77,7 @@ TEST(Footprint, SeparatingAxisOfARotatedBox) {
   const OrientedRect a{{0.0, 0.0}, 0.5, 0.5, 0.0};
   EXPECT_FALSE(rects_overlap(a, {{1.2, 1.2}, 0.5, 0.5, kPi / 4}));
   EXPECT_TRUE(rects_overlap(a, {{0.8, 0.8}, 0.5, 0.5, kPi / 4}));  // 1.6 - 0.707 = 0.89 < 1
-  EXPECT_TRUE(rects_overlap(a, {{0.0, 0.0}, 0.1, 0.1, 0.3}));     // inside
+  EXPECT_TRUE(rects_overlap(a, {{0.0, 0.0}, 0.1, 0.1, 0.3}));      // inside
 }
 
 TEST(Footprint, SegmentToRectangleDistances) {
@@ -85,7 +85,7 @@ TEST(Footprint, SegmentToRectangleDistances) {
   EXPECT_NEAR(segment_rect_distance({0.0, -1.0}, {0.0, 1.0}, r), 0.5, 1e-12);
   EXPECT_EQ(segment_rect_distance({0.0, 0.0}, {2.0, 0.1}, r), 0.0);  // crosses it
   EXPECT_EQ(segment_rect_distance({1.1, 0.1}, {3.0, 3.0}, r), 0.0);  // starts inside
-  const OrientedRect corner{{1.0, 2.0}, 0.5, 0.5, 0.0};  // nearest: its corner (0.5, 1.5) to the end (0, 1)
+  const OrientedRect corner{{1.0, 2.0}, 0.5, 0.5, 0.0};              // nearest: its corner (0.5, 1.5) to the end (0, 1)
   EXPECT_NEAR(segment_rect_distance({0.0, -1.0}, {0.0, 1.0}, corner), std::sqrt(0.5), 1e-12);
   const OrientedRect turned{{0.0, 2.0}, 0.5, 0.5, kPi / 4};  // its lowest corner at y = 2 - 0.707
   EXPECT_NEAR(segment_rect_distance({0.0, -1.0}, {0.0, 1.0}, turned), 1.0 - std::sqrt(0.5), 1e-12);

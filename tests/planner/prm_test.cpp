@@ -90,9 +90,7 @@ TEST_F(PrmTest, SameSeedSamePlan) {
   }
 }
 
-TEST_F(PrmTest, BareOmplReferenceRuns) {
-  EXPECT_GT(time_bare_prm(cfg.planner, open_request().region, 200), 0.0);
-}
+TEST_F(PrmTest, BareOmplReferenceRuns) { EXPECT_GT(time_bare_prm(cfg.planner, open_request().region, 200), 0.0); }
 
 }  // namespace
 }  // namespace tandem

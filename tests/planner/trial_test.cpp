@@ -8,13 +8,17 @@
 namespace tandem {
 namespace {
 
-Scenario scenario(const std::string& name) { return load_scenario(testing::repo_path("configs/scenarios/" + name + ".yaml")); }
+Scenario scenario(const std::string& name) {
+  return load_scenario(testing::repo_path("configs/scenarios/" + name + ".yaml"));
+}
 
 /// Scenario text with the start at the origin and the goal 6 m ahead, plus `obstacles` (YAML list items).
 Scenario straight(const std::string& obstacles) {
-  return load_scenario_from_string("name: straight\nduration_s: 70\nstart: {x: 0.0, y: 0.0, yaw_deg: 0.0}\n"
-                                   "waypoints: [[6.0, 0.0]]\n" + obstacles,
-                                   "straight.yaml");
+  return load_scenario_from_string(
+      "name: straight\nduration_s: 70\nstart: {x: 0.0, y: 0.0, yaw_deg: 0.0}\n"
+      "waypoints: [[6.0, 0.0]]\n" +
+          obstacles,
+      "straight.yaml");
 }
 
 TEST(PlannerTrial, ModeNamesParseAndBadOnesAreUserErrors) {

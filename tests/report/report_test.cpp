@@ -144,35 +144,36 @@ TEST(PaperResults, MethodMapping) {
 }
 
 TEST_F(ReportTest, MalformedPaperFilesNameTheLine) {
-  const std::string cell = "    frequency: \"20 Hz\"\n    L_agent1: {mean: 1, std: 0.1}\n"
-                           "    L_agent2: {mean: 1, std: 0.1}\n    L_obj: {mean: 1, std: 0.1}\n";
+  const std::string cell =
+      "    frequency: \"20 Hz\"\n    L_agent1: {mean: 1, std: 0.1}\n"
+      "    L_agent2: {mean: 1, std: 0.1}\n    L_obj: {mean: 1, std: 0.1}\n";
   const std::string bad_number = write("bad_number.yaml", "boxes:\n  ours:\n    success_rate: 99%\n" + cell);
   EXPECT_NE(user_error([&] { load_paper_results(bad_number); }).find("bad_number.yaml:3: boxes.ours.success_rate"),
             std::string::npos);
 
   const std::string fraction = write("fraction.yaml", "boxes:\n  ours:\n    success_rate: 99\n" + cell);
-  EXPECT_NE(user_error([&] { load_paper_results(fraction); })
-                .find("fraction.yaml:3: boxes.ours.success_rate must be in"),
-            std::string::npos);
+  EXPECT_NE(
+      user_error([&] { load_paper_results(fraction); }).find("fraction.yaml:3: boxes.ours.success_rate must be in"),
+      std::string::npos);
 
-  const std::string unknown_method = write("method.yaml", "boxes:\n  ours:\n    success_rate: 0.99\n" + cell +
-                                                              "  maddpg:\n    success_rate: 0.5\n");
-  EXPECT_NE(user_error([&] { load_paper_results(unknown_method); })
-                .find("method.yaml:8: unknown key 'boxes.maddpg'"),
+  const std::string unknown_method =
+      write("method.yaml", "boxes:\n  ours:\n    success_rate: 0.99\n" + cell + "  maddpg:\n    success_rate: 0.5\n");
+  EXPECT_NE(user_error([&] { load_paper_results(unknown_method); }).find("method.yaml:8: unknown key 'boxes.maddpg'"),
             std::string::npos);
 
   const std::string missing =
       write("missing.yaml", "corridor:\n  mappo:\n    success_rate: 0.81\n    frequency: 20 Hz\n");
-  EXPECT_NE(user_error([&] { load_paper_results(missing); })
-                .find("missing.yaml:3: corridor.mappo.L_agent1 is required"),
-            std::string::npos);
+  EXPECT_NE(
+      user_error([&] { load_paper_results(missing); }).find("missing.yaml:3: corridor.mappo.L_agent1 is required"),
+      std::string::npos);
 
   const std::string syntax = write("syntax.yaml", "boxes:\n  ours: {success_rate: 0.99\n");
   EXPECT_NE(user_error([&] { load_paper_results(syntax); }).find("syntax.yaml:"), std::string::npos);
 
-  const std::string bad_std = write("std.yaml", "boxes:\n  ours:\n    success_rate: 0.99\n    frequency: 20 Hz\n"
-                                                "    L_agent1: {mean: 1, std: 0.1}\n    L_agent2: {mean: 1, std: x}\n"
-                                                "    L_obj: {mean: 1, std: 0.1}\n");
+  const std::string bad_std = write("std.yaml",
+                                    "boxes:\n  ours:\n    success_rate: 0.99\n    frequency: 20 Hz\n"
+                                    "    L_agent1: {mean: 1, std: 0.1}\n    L_agent2: {mean: 1, std: x}\n"
+                                    "    L_obj: {mean: 1, std: 0.1}\n");
   EXPECT_NE(user_error([&] { load_paper_results(bad_std); }).find("std.yaml:6: boxes.ours.L_agent2.std"),
             std::string::npos);
 
@@ -215,8 +216,9 @@ TEST_F(ReportTest, WritesMarkdownCsvJsonAndFigures) {
   EXPECT_NE(md.find("| L_obj [m] | 8.78 ± 1.54 (paper 8.78 ± 1.54) | 10.00 ± 1.00 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| L_agent1 [m] | 8.77 ± 0.30 (paper 8.77 ± 0.30) | -- |"), std::string::npos) << md;
   EXPECT_NE(md.find("## Generalization"), std::string::npos);
-  EXPECT_NE(md.find("| scenario | method | bar length [m] | SR | CF-SR | L_obj [m] | time to goal [s] | Δa | at bounds |"),
-            std::string::npos)
+  EXPECT_NE(
+      md.find("| scenario | method | bar length [m] | SR | CF-SR | L_obj [m] | time to goal [s] | Δa | at bounds |"),
+      std::string::npos)
       << md;
   EXPECT_NE(md.find("| corridor_2p5 | ppo | 2.50 | 90% [82.6, 94.5] | 89% [81.4, 93.7] | 7.50 ± 0.40 | 21.5 ± 1.2 | "
                     "0.012 | 4.5% |"),
@@ -242,8 +244,9 @@ TEST_F(ReportTest, WritesMarkdownCsvJsonAndFigures) {
             "paper_frequency,paper_l1_mean,paper_l1_std,paper_l2_mean,paper_l2_std,paper_lo_mean,paper_lo_std");
   const std::size_t columns = std::count(csv[0].begin(), csv[0].end(), ',');
   for (const std::string& line : csv) EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns) << line;
-  EXPECT_EQ(csv[3], "main,boxes,ppo,ours,100,70,2,0.99,0.945514,0.998233,0.98,0.929988,0.994498,20,5000,0.0123,0.045,"
-                    "10.42,1.87,8.82,1.69,8.78,1.54,21.5,1.25,0.99,20 Hz,10.42,1.87,8.82,1.69,8.78,1.54");
+  EXPECT_EQ(csv[3],
+            "main,boxes,ppo,ours,100,70,2,0.99,0.945514,0.998233,0.98,0.929988,0.994498,20,5000,0.0123,0.045,"
+            "10.42,1.87,8.82,1.69,8.78,1.54,21.5,1.25,0.99,20 Hz,10.42,1.87,8.82,1.69,8.78,1.54");
   EXPECT_EQ(csv[4].substr(0, 22), "main,boxes,scripted,,1");
   EXPECT_EQ(csv[4].substr(csv[4].size() - 8), ",,,,,,,,");
   EXPECT_EQ(csv[6].substr(0, 34), "generalization,corridor_3p0,ppo,,1");
@@ -300,7 +303,7 @@ TEST_F(ReportTest, PlannerResultsShowTheirReplanningRateAndTheFigureKeepsTheChos
   EvalResult planner = result("boxes", "planner_local_1500", 1.0, {9.3, 1.5, 10}, {9.2, 0.8, 10}, {8.4, 0.4, 10});
   planner.control_rate_hz = 0.0;  // kinematic execution has no control loop
   planner.trials = 10;
-  planner.duration_s = 0.0;       // no time limit
+  planner.duration_s = 0.0;  // no time limit
   planner.plans = 90;
   planner.frequency_hz = 14.7;
   planner.success_rate_ci95 = wilson_interval(10, 10);
@@ -318,7 +321,8 @@ TEST_F(ReportTest, PlannerResultsShowTheirReplanningRateAndTheFigureKeepsTheChos
   EXPECT_NE(md.find("| 49% [39.4, 58.7] | 90% [59.6, 98.2] |"), std::string::npos) << md;
   EXPECT_NE(md.find("| Δa | 0.012 | 0.250 | -- |"), std::string::npos) << md;
   EXPECT_NE(read_all(file("replan/report.csv")).find(",14.7,5000,0.3,0.045,"), std::string::npos);
-  EXPECT_NE(md.find("- planner_local_1500: trials boxes 10 x no time limit; 90 plans at 14.7 plans/s"), std::string::npos)
+  EXPECT_NE(md.find("- planner_local_1500: trials boxes 10 x no time limit; 90 plans at 14.7 plans/s"),
+            std::string::npos)
       << md;
   // Two panels (figure_methods) against three (all Boxes methods: ppo, scripted, planner).
   in.figure_methods.clear();
@@ -343,8 +347,9 @@ TEST_F(ReportTest, WithoutBoxesThereIsNoFigure) {
 TEST_F(ReportTest, DuplicateResultsAreUserErrors) {
   ReportInput in = sample_input();
   in.main.push_back(in.main.front());
-  EXPECT_NE(user_error([&] { write_report(in, PaperResults{}, load_scenario(kBoxesFile), file("dup")); })
-                .find("two main results for scenario 'empty' and method 'ppo'"),
+  EXPECT_NE(user_error([&] {
+              write_report(in, PaperResults{}, load_scenario(kBoxesFile), file("dup"));
+            }).find("two main results for scenario 'empty' and method 'ppo'"),
             std::string::npos);
 }
 

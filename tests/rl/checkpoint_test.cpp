@@ -327,10 +327,10 @@ TEST(Checkpoint, TheShippedModelsCarryDigestsAndTheOneHeaderLayout) {
     std::size_t agents;
     bool value_normalization;
   };
-  for (const Shipped& m : {Shipped{"ppo_paper_recipe", 0, false}, Shipped{"ppo_centralized", 0, false},
-                           Shipped{"mappo", 2, true}, Shipped{"mappo_paper_recipe", 2, true},
-                           Shipped{"locomotion", 0, false}, Shipped{"seeds/ppo_ours_s2", 0, false},
-                           Shipped{"seeds/ppo_ours_s3", 0, false}}) {
+  for (const Shipped& m :
+       {Shipped{"ppo_paper_recipe", 0, false}, Shipped{"ppo_centralized", 0, false}, Shipped{"mappo", 2, true},
+        Shipped{"mappo_paper_recipe", 2, true}, Shipped{"locomotion", 0, false}, Shipped{"seeds/ppo_ours_s2", 0, false},
+        Shipped{"seeds/ppo_ours_s3", 0, false}}) {
     const std::string path = std::string(TANDEM_SOURCE_DIR) + "/models/" + m.name + ".pt";
     const StoredPolicy stored = stored_policy(path);
     EXPECT_TRUE(stored.has_num_agents && stored.has_value_normalization) << m.name;

@@ -162,8 +162,8 @@ TEST(Ppo, ComputeReturnsIsGaeOnTheBufferWithNormalisedAdvantages) {
   const RolloutScalars r = ppo.rollout_scalars();
   const int n = c.num_steps_per_env * envs;
   std::vector<float> adv(n), ret(n);
-  compute_gae(r.rewards.data(), r.values.data(), r.dones.data(), last_values, c.num_steps_per_env, envs, c.gamma,
-              c.lam, adv.data(), ret.data());
+  compute_gae(r.rewards.data(), r.values.data(), r.dones.data(), last_values, c.num_steps_per_env, envs, c.gamma, c.lam,
+              adv.data(), ret.data());
   double mean = 0.0, var = 0.0;
   for (float x : adv) mean += x;
   mean /= n;

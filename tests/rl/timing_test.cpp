@@ -5,7 +5,6 @@
 #include <cstdio>
 #include "support/test_config.h"
 
-
 namespace tandem {
 namespace {
 
@@ -15,9 +14,10 @@ TEST(PolicyTiming, PrintsMicroseconds) {
   PpoConfig c = testing::paper_config().ppo;
   c.num_threads = 1;
   const PolicyTiming t = time_policy(313, 6, c, 100);
-  std::printf("[ timing ] obs 313, act 6, MLP [128,128,128], %d threads: raw forward b1 %.1f us, "
-              "act_deterministic b1 %.1f us, raw forward b512 %.1f us, act b512 %.1f us\n",
-              c.num_threads, t.raw_forward_us_b1, t.act_deterministic_us_b1, t.raw_forward_us_b512, t.act_us_b512);
+  std::printf(
+      "[ timing ] obs 313, act 6, MLP [128,128,128], %d threads: raw forward b1 %.1f us, "
+      "act_deterministic b1 %.1f us, raw forward b512 %.1f us, act b512 %.1f us\n",
+      c.num_threads, t.raw_forward_us_b1, t.act_deterministic_us_b1, t.raw_forward_us_b512, t.act_us_b512);
   EXPECT_GT(t.raw_forward_us_b1, 0.0);
   EXPECT_GT(t.act_deterministic_us_b1, 0.0);
   EXPECT_GT(t.raw_forward_us_b512, 0.0);

@@ -176,8 +176,9 @@ TEST(ScenarioErrors, UnknownKeys) {
                    "    height: 1\n"
                    "    keyframes: [{t: 0, x: 0, y: 5, z: 1}]\n",
                {"bad.yaml:9:", "moving_obstacles[0].keyframes[0].z"});
-  expect_error(kHead + "random_obstacles: {density: 0.1, seed: 1, region: [0, 0, 5, 5], size: [1, 1], height: 1, "
-                       "n: 3}\n",
+  expect_error(kHead +
+                   "random_obstacles: {density: 0.1, seed: 1, region: [0, 0, 5, 5], size: [1, 1], height: 1, "
+                   "n: 3}\n",
                {"bad.yaml:5:", "random_obstacles.n"});
 }
 
@@ -241,9 +242,10 @@ TEST(ScenarioErrors, BadRandomSpec) {
   expect_error(kHead + "random_obstacles: {density: 0.1, seed: -1, region: [0, 0, 5, 5], size: [1, 1], height: 1}\n",
                {"bad.yaml:5:", "random_obstacles.seed"});
   // Every box of a 3 x 3 m region around the start comes within 1.5 m of it: the density cannot be met.
-  expect_error("name: bad\nduration_s: 70\nstart: {x: 1.5, y: 1.5}\nwaypoints: [[9, 0]]\n"
-               "random_obstacles: {density: 0.1, seed: 1, region: [0, 0, 3, 3], size: [1, 1], height: 1}\n",
-               {"bad.yaml:5:", "random_obstacles.density", "cannot be reached"});
+  expect_error(
+      "name: bad\nduration_s: 70\nstart: {x: 1.5, y: 1.5}\nwaypoints: [[9, 0]]\n"
+      "random_obstacles: {density: 0.1, seed: 1, region: [0, 0, 3, 3], size: [1, 1], height: 1}\n",
+      {"bad.yaml:5:", "random_obstacles.density", "cannot be reached"});
 }
 
 TEST(MovingBox, InterpolatesAndHolds) {
@@ -379,8 +381,7 @@ TEST(ScenarioTerrain, BoundsContainEverything) {
     for (const Vec2& w : s.waypoints) EXPECT_TRUE(inner.contains(w)) << file;
     for (const Box& b : s.obstacles) {
       for (double sx : {-0.5, 0.5})
-        for (double sy : {-0.5, 0.5})
-          EXPECT_TRUE(inner.contains({b.x + sx * b.size_x, b.y + sy * b.size_y})) << file;
+        for (double sy : {-0.5, 0.5}) EXPECT_TRUE(inner.contains({b.x + sx * b.size_x, b.y + sy * b.size_y})) << file;
       EXPECT_NEAR(t.height.sample(b.x, b.y), b.height, 1e-6) << file;
     }
     for (const MovingBox& m : s.moving_obstacles)

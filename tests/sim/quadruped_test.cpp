@@ -34,8 +34,8 @@ TEST(LegKinematics, ForwardKinematicsAgainstHandValues) {
 TEST(LegKinematics, InverseKinematicsInvertsForwardKinematics) {
   const QuadrupedConfig q = testing::paper_config().quadruped;
   for (int leg = 0; leg < kNumLegs; ++leg)
-    for (const Eigen::Vector3d target : {Eigen::Vector3d(0.1, 0.05, -0.45), Eigen::Vector3d(-0.15, 0.0, -0.4),
-                                         Eigen::Vector3d(0.0, -0.1, -0.5)}) {
+    for (const Eigen::Vector3d target :
+         {Eigen::Vector3d(0.1, 0.05, -0.45), Eigen::Vector3d(-0.15, 0.0, -0.4), Eigen::Vector3d(0.0, -0.1, -0.5)}) {
       std::array<double, 3> ang{};
       ASSERT_TRUE(leg_inverse_kinematics(q, leg, target, ang));
       EXPECT_LT(ang[2], 0.0) << "the knee bends backward";

@@ -61,8 +61,8 @@ TEST(World, ObjectTwistFollowsPaperEquations10And11) {
   // Mounts at (0, -1) and (0, 1). Base velocities (0.5, 0) and (-0.3, 0): v_obj = (0.1, 0),
   // w_z = (v2 - v1) . (-r_y, r_x) / |r|^2 with r = (0, 2): (-0.8, 0) . (-2, 0) / 4 = 0.4.
   mjData* d = w.data();
-  d->qvel[0] = 0.5;  // base1_x
-  d->qvel[4] = -0.3; // base2_x
+  d->qvel[0] = 0.5;   // base1_x
+  d->qvel[4] = -0.3;  // base2_x
   const Twist2 v = w.object_twist_in_world();
   EXPECT_NEAR(v.vx, 0.1, 1e-12);
   EXPECT_NEAR(v.vy, 0.0, 1e-12);
@@ -135,9 +135,7 @@ TEST(World, DivergenceIsDetected) {
 namespace tandem {
 namespace {
 
-WorldSpec full_body_spec() {
-  return WorldSpec::from_config(load_config(testing::repo_path("configs/full_body.yaml")));
-}
+WorldSpec full_body_spec() { return WorldSpec::from_config(load_config(testing::repo_path("configs/full_body.yaml"))); }
 
 /// Holds both robots' joints at the nominal stance with the PD controller for `seconds`.
 void hold_stance(World& w, double seconds) {

@@ -43,9 +43,9 @@ TEST(Box, RotatedQuarterTurnSwapsSides) {
 
 TEST(Box, RotatedDiamond) {
   const Box b{0.0, 0.0, 2.0, 2.0, 1.0, kPi / 4};  // a 2 x 2 square turned 45 deg: vertices at distance sqrt 2
-  EXPECT_TRUE(b.contains({1.3, 0.0}));   // local |x| = |y| = 1.3 / sqrt 2 = 0.92 < 1
-  EXPECT_FALSE(b.contains({1.5, 0.0}));  // 1.06 > 1
-  EXPECT_NEAR(b.distance({3.0, 0.0}), 3.0 - std::sqrt(2.0), 1e-12);      // to the vertex (sqrt 2, 0)
+  EXPECT_TRUE(b.contains({1.3, 0.0}));            // local |x| = |y| = 1.3 / sqrt 2 = 0.92 < 1
+  EXPECT_FALSE(b.contains({1.5, 0.0}));           // 1.06 > 1
+  EXPECT_NEAR(b.distance({3.0, 0.0}), 3.0 - std::sqrt(2.0), 1e-12);        // to the vertex (sqrt 2, 0)
   EXPECT_NEAR(b.distance({2.0, 2.0}), 2.0 * std::sqrt(2.0) - 1.0, 1e-12);  // along the face normal
   EXPECT_DOUBLE_EQ(b.distance({0.2, -0.3}), 0.0);
 }

@@ -20,18 +20,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kTerms{"tracking_command",     "align_object_to_command", "distance_from_obstacles",
-                                      "internal_forces",      "undesired_contacts",      "stand_in_place",
-                                      "object_acceleration",  "action_rate",             "base_angular_velocity"};
+const std::vector<std::string> kTerms{
+    "tracking_command",     "align_object_to_command", "distance_from_obstacles", "internal_forces",
+    "undesired_contacts",   "stand_in_place",          "object_acceleration",     "action_rate",
+    "base_angular_velocity"};
 
 /// log.csv's header as train_log_columns writes it for the env's nine reward terms.
 std::string real_header() {
-  std::vector<std::string> c = {"iteration", "mean_return", "mean_episode_length_s", "success_rate", "mean_level",
-                                "episodes"};
+  std::vector<std::string> c = {"iteration",    "mean_return", "mean_episode_length_s",
+                                "success_rate", "mean_level",  "episodes"};
   for (const std::string& t : kTerms) c.push_back("term_" + t);
-  for (const char* k : {"value_loss", "surrogate_loss", "entropy", "kl", "learning_rate", "mean_std",
-                        "env_steps_per_s", "collect_s", "update_s", "elapsed_s", "eta_s", "peak_rss_mib",
-                        "invalid_action_resets", "diverged_resets"})
+  for (const char* k :
+       {"value_loss", "surrogate_loss", "entropy", "kl", "learning_rate", "mean_std", "env_steps_per_s", "collect_s",
+        "update_s", "elapsed_s", "eta_s", "peak_rss_mib", "invalid_action_resets", "diverged_resets"})
     c.push_back(k);
   std::string h;
   for (const std::string& s : c) h += (h.empty() ? "" : ",") + s;
@@ -132,14 +133,14 @@ TEST_F(CurvesTest, BadLogsAreUserErrorsNamingFileAndColumn) {
   std::string header = real_header();
   header.replace(header.find(",kl,"), 4, ",");
   const std::string no_kl = write("no_kl.csv", header + "\n");
-  EXPECT_NE(user_error([&] { read_training_log(no_kl); }).find("no_kl.csv:1: missing column 'kl'"),
-            std::string::npos);
+  EXPECT_NE(user_error([&] { read_training_log(no_kl); }).find("no_kl.csv:1: missing column 'kl'"), std::string::npos);
 
   std::string row = synthetic_row(2, 3);
   row.replace(row.find(",30,"), 4, ",abc,");
   const std::string bad_number = write("bad.csv", real_header() + "\n" + synthetic_row(1, 3) + "\n" + row + "\n");
-  EXPECT_NE(user_error([&] { draw_learning_curves(bad_number, file("bad.png")); })
-                .find("bad.csv:3: column 'mean_episode_length_s' must be a number, got 'abc'"),
+  EXPECT_NE(user_error([&] {
+              draw_learning_curves(bad_number, file("bad.png"));
+            }).find("bad.csv:3: column 'mean_episode_length_s' must be a number, got 'abc'"),
             std::string::npos);
 
   const std::string short_row = write("short.csv", real_header() + "\n1,2,3\n" + synthetic_row(2, 3) + "\n");

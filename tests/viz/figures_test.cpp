@@ -33,8 +33,8 @@ CurriculumTerrain tiny_terrain() {
   ct.rows = 1;
   ct.sub_size = 10.0;
   ct.border = 2.0;
-  std::vector<Box> boxes{{17.0, 7.0, 1.5, 1.5, 1.0, 0.0}, {26.0, 5.0, 1.2, 1.4, 1.0, 0.3},
-                         {28.0, 10.0, 1.0, 1.0, 1.0, 0.0}};
+  std::vector<Box> boxes{
+      {17.0, 7.0, 1.5, 1.5, 1.0, 0.0}, {26.0, 5.0, 1.2, 1.4, 1.0, 0.3}, {28.0, 10.0, 1.0, 1.0, 1.0, 0.0}};
   ct.terrain = make_terrain(std::move(boxes), Rect{0.0, 0.0, 34.0, 14.0}, 0.1);
   ct.target_occupancy = {0.0, 0.05, 0.1};
   ct.measured_occupancy = {0.0, 0.045, 0.09};
@@ -84,8 +84,7 @@ Pixel pixel_at(cairo_surface_t* s, const Vec2& uv) {
   const int u = static_cast<int>(std::floor(uv.x())), v = static_cast<int>(std::floor(uv.y()));
   const unsigned char* data = cairo_image_surface_get_data(s);
   const auto word = *reinterpret_cast<const std::uint32_t*>(data + v * cairo_image_surface_get_stride(s) + 4 * u);
-  return {static_cast<int>((word >> 16) & 0xff), static_cast<int>((word >> 8) & 0xff),
-          static_cast<int>(word & 0xff)};
+  return {static_cast<int>((word >> 16) & 0xff), static_cast<int>((word >> 8) & 0xff), static_cast<int>(word & 0xff)};
 }
 
 TEST_F(FiguresTest, TerrainPngHasSignatureAndLayoutSize) {
@@ -98,8 +97,8 @@ TEST_F(FiguresTest, TerrainPngHasSignatureAndLayoutSize) {
   EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
 
   const FigureLayout layout = terrain_figure_layout(ct);
-  EXPECT_GT(layout.width, 2400);                  // plot area alone is ~2400 px wide
-  EXPECT_LT(layout.height, layout.width);         // the terrain is wider than tall, aspect kept
+  EXPECT_GT(layout.width, 2400);           // plot area alone is ~2400 px wide
+  EXPECT_LT(layout.height, layout.width);  // the terrain is wider than tall, aspect kept
   EXPECT_NEAR(layout.scale, 2400.0 / 34.0, 1e-9);
   cairo_surface_t* img = cairo_image_surface_create_from_png(png.c_str());
   ASSERT_EQ(cairo_surface_status(img), CAIRO_STATUS_SUCCESS);
