@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # Fuzzes the readers of hostile input: builds the libFuzzer harnesses of fuzz/ (clang-14, ASan + UBSan, in
-# build-fuzz) if needed and runs each for SECONDS (default 60) on a copy of its seed corpus fuzz/corpus/<harness>/.
+# build-asan, shared with scripts/sanitize.sh) if needed and runs each for SECONDS (default 60) on a copy of its seed corpus fuzz/corpus/<harness>/.
 # Prints the executions of each harness and its crashes (inputs that raise anything but tandem::UserError, abort,
 # trip a sanitizer, run past 10 s or allocate past 2 GB); exits 1 if there is any. A crash's input is kept as
-# build-fuzz/fuzz-out/<harness>/crash-*, its log beside it: `build-fuzz/fuzz/<harness> FILE` replays it.
-#   scripts/fuzz.sh [SECONDS]       env: FUZZ_BUILD (build-fuzz), JOBS (nproc), FUZZ_HARNESSES (all four)
+# build-asan/fuzz-out/<harness>/crash-*, its log beside it: `build-asan/fuzz/<harness> FILE` replays it.
+#   scripts/fuzz.sh [SECONDS]       env: FUZZ_BUILD (build-asan), JOBS (nproc), FUZZ_HARNESSES (all four)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 seconds=${1:-60}
-build=${FUZZ_BUILD:-build-fuzz}
+build=${FUZZ_BUILD:-build-asan}
 jobs=${JOBS:-$(nproc)}
 read -r -a harnesses <<< "${FUZZ_HARNESSES:-fuzz_config fuzz_scenario fuzz_mlp fuzz_checkpoint}"
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The test suite under AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer: configures build-asan
-# with clang-14 and -DTANDEM_SANITIZE=ON (clang builds this about twice as fast as GCC 12 does), builds the tests
-# and the CLI, and runs ctest. Any sanitizer report fails its test. Leaks of Debian's libraries that tandem cannot
+# with clang-14, -DTANDEM_SANITIZE=ON and -DTANDEM_FUZZ=ON (one build serves this script and scripts/fuzz.sh; clang
+# builds this about twice as fast as GCC 12 does), builds the tests and the CLI, and runs ctest. Any sanitizer report fails its test. Leaks of Debian's libraries that tandem cannot
 # fix are suppressed in scripts/lsan.supp, each with its reason. The Debian libraries (libtorch, yaml-cpp, MuJoCo,
 # OMPL, cairo) are not instrumented: their memory errors show only where they touch tandem's memory.
 #   scripts/sanitize.sh [CTEST ARGS...]       env: ASAN_BUILD (build-asan), JOBS (nproc)
@@ -19,7 +19,7 @@ export LSAN_OPTIONS=suppressions=$PWD/scripts/lsan.supp:print_suppressions=0
 if [ ! -f "$build/build.ninja" ]; then
   mkdir -p "$build"
   CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTANDEM_SANITIZE=ON \
-    > "$build/configure.log" || { cat "$build/configure.log"; exit 1; }
+    -DTANDEM_FUZZ=ON > "$build/configure.log" || { cat "$build/configure.log"; exit 1; }
 fi
 start=$(date +%s)
 cmake --build "$build" -j "$jobs"
