@@ -37,6 +37,15 @@ if(TANDEM_SANITIZE)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
+# The Python module (python/) links the static libraries into a shared object, so they are built position-
+# independent; not under TANDEM_SANITIZE: an ASan-instrumented .so cannot load into an uninstrumented python.
+option(TANDEM_PYTHON "Build the Python module tandem into build/python (python/)" ON)
+if(TANDEM_PYTHON AND TANDEM_SANITIZE)
+  message(STATUS "python: the tandem Python module is not built with TANDEM_SANITIZE (an ASan .so cannot load into "
+                 "an uninstrumented python)")
+  set(TANDEM_PYTHON OFF)
+endif()
+
 # One static library per module; the link lines below are the one-way data flow (docs/design.md, "Architecture").
 function(tandem_module name)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
@@ -45,6 +54,7 @@ function(tandem_module name)
     add_library(tandem_${name} STATIC ${srcs})
     target_include_directories(tandem_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
     target_link_libraries(tandem_${name} PUBLIC ${ARGN})
+    set_target_properties(tandem_${name} PROPERTIES POSITION_INDEPENDENT_CODE ${TANDEM_PYTHON})
   else()  # a header-only module
     add_library(tandem_${name} INTERFACE)
     target_include_directories(tandem_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -60,11 +70,14 @@ file(GLOB config_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*_conf
 add_library(tandem_config STATIC ${config_srcs})
 target_include_directories(tandem_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tandem_config PUBLIC tandem_core)
+set_target_properties(tandem_config PROPERTIES POSITION_INDEPENDENT_CODE ${TANDEM_PYTHON})
 tandem_module(terrain tandem_config)
 tandem_module(paths tandem_terrain)
 tandem_module(scenarios tandem_terrain)
 tandem_module(sim tandem_terrain mujoco::mujoco)
 tandem_module(env tandem_sim tandem_paths tandem_scenarios Threads::Threads)
+# The deployed high level of paper V (object frame, elevation maps, 20 Hz loop, simulated onboard sensing); torch-free.
+tandem_module(deploy tandem_env)
 tandem_module(viz tandem_paths tandem_scenarios PkgConfig::CAIRO)
 # The reduced-order model's system identification (the fit behind `tandem sysid`); bench measures what it fits.
 tandem_module(sysid tandem_sim)
@@ -74,6 +87,13 @@ tandem_module(bench tandem_env tandem_sysid)
 find_package(Torch REQUIRED)
 tandem_module(rl tandem_config)
 target_link_libraries(tandem_rl PRIVATE ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
+# Data-parallel training over libtorch's c10d ProcessGroupGloo (exported by Debian's libtorch 1.13); its headers
+# need libgloo-dev and USE_C10D_GLOO, for rl/distributed.cpp alone. OFF: `train --distributed` is a UserError.
+option(TANDEM_DISTRIBUTED "Data-parallel training over c10d Gloo (needs libgloo-dev)" ON)
+if(TANDEM_DISTRIBUTED)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/rl/distributed.cpp
+                              PROPERTIES COMPILE_DEFINITIONS "USE_C10D_GLOO;USE_DISTRIBUTED")
+endif()
 # The sampling-based baseline on OMPL (Debian: /usr/share/ompl/cmake); OMPL stays private to it.
 find_package(ompl REQUIRED)
 tandem_module(planner tandem_env)
@@ -82,15 +102,21 @@ target_include_directories(tandem_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIR})
 # own runtime dependencies already cover.
 list(GET OMPL_LIBRARIES 0 TANDEM_OMPL_LIBRARY)
 target_link_libraries(tandem_planner PRIVATE ${TANDEM_OMPL_LIBRARY})
-tandem_module(eval tandem_env tandem_planner nlohmann_json::nlohmann_json)
+tandem_module(eval tandem_env tandem_deploy tandem_planner nlohmann_json::nlohmann_json)
 tandem_module(train tandem_env tandem_rl)
 tandem_module(report tandem_eval tandem_viz nlohmann_json::nlohmann_json)
+# `tandem render`: MuJoCo's renderer offscreen in a headless EGL context (Mesa surfaceless), frames piped to ffmpeg.
+# EGL and OpenGL (Debian: libegl-dev libopengl-dev) reach only this module.
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+tandem_module(render tandem_env nlohmann_json::nlohmann_json)
+target_link_libraries(tandem_render PRIVATE OpenGL::EGL OpenGL::OpenGL)
 
 # The CLI: main.cpp dispatches, one app/<group>_verbs.cpp per verb group registers its subcommands.
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(tandem ${app_srcs})
 target_link_libraries(tandem PRIVATE tandem_viz tandem_bench tandem_train tandem_eval tandem_report tandem_planner tandem_env nlohmann_json::nlohmann_json)
 target_link_libraries(tandem PRIVATE spdlog::spdlog)
+target_link_libraries(tandem PRIVATE tandem_render)
 target_compile_definitions(tandem PRIVATE TANDEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/env_benchmark.cpp)
@@ -102,7 +128,7 @@ endif()
 enable_testing()
 include(GoogleTest)
 # One test binary per module; tests/<module>/<file>_test.cpp mirrors src/<module>/<file>.cpp.
-foreach(module core config terrain paths scenarios sim sysid env viz bench rl planner eval train report)
+foreach(module core config terrain paths scenarios sim sysid env deploy viz bench rl planner eval train report render)
   file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${module}/*_test.cpp)
   if(test_srcs)
     add_executable(${module}_tests ${test_srcs})
@@ -119,6 +145,13 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/cli_exit_codes.cmake)
 add_test(NAME cli_exit_codes
          COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/cli_exit_codes.cmake)
+endif()
+# Data-parallel training from the command line: `tandem launch`, and a killed rank stopping the other.
+if(TANDEM_DISTRIBUTED AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/train/distributed_cli.sh)
+add_test(NAME train_distributed_cli
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/train/distributed_cli.sh $<TARGET_FILE:tandem>
+                 ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(train_distributed_cli PROPERTIES TIMEOUT 240)
 endif()
 # docs/cli.md keeps every verb's flags in step with the CLI's --help (scripts/cli_docs.sh regenerates it).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/cli_docs.cmake)
@@ -137,6 +170,11 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
       target_compile_options(${target} PRIVATE -Wno-c++20-extensions)  # clang takes `= default` comparisons
     endif()
   endforeach()
+endif()
+
+# The Python module and its pytest tests (python/CMakeLists.txt).
+if(TANDEM_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)
 endif()
 
 # libFuzzer harnesses of the file readers (clang only; scripts/fuzz.sh builds and runs them).

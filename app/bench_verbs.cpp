@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bench/env_bench.h"
+#include "deploy_verbs.h"
 #include "config/config.h"
 #include "env/episode_source.h"
 #include "env/observation.h"
@@ -185,6 +186,7 @@ void add_bench_verbs(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
   add_bench_policy(bench, inv, verbs);
   add_bench_planner(bench, inv, verbs);
   add_bench_locomotion(bench, inv, verbs);
+  add_bench_deploy(bench, inv, verbs);
 }
 
 void add_sysid_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {

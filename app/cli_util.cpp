@@ -22,6 +22,7 @@ std::vector<std::string>& overrides() {
 }  // namespace
 
 void set_config_overrides(std::vector<std::string> o) { overrides() = std::move(o); }
+const std::vector<std::string>& config_overrides() { return overrides(); }
 
 std::string resolve_input(const std::string& path) {
   namespace fs = std::filesystem;

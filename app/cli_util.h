@@ -33,6 +33,8 @@ CLI::Validator seed_range();
 
 /// The `--set key=value` overrides of this invocation (set once by main), applied by load_cli_config.
 void set_config_overrides(std::vector<std::string> overrides);
+/// Those overrides, for verbs that start tandem again (launch, sweep).
+const std::vector<std::string>& config_overrides();
 /// load_config(path) with this invocation's --set overrides.
 Config load_cli_config(const std::string& path);
 

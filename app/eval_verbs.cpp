@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "config/config.h"
@@ -16,6 +17,7 @@
 #include "env/rollout.h"
 #include "eval/evaluate.h"
 #include "planner_verbs.h"
+#include "render/replay.h"
 #include "scenarios/scenario.h"
 #include "viz/figures.h"
 
@@ -117,7 +119,7 @@ int run_rollout_verb(const std::string& config_path, const RolloutFlags& f) {
         policy.fn(o, a.data(), 1);
         return a;
       },
-      f.seed);
+      f.seed, true);
   const double wall = since(t0);
 
   make_dir(f.out);
@@ -133,14 +135,17 @@ int run_rollout_verb(const std::string& config_path, const RolloutFlags& f) {
   draw_rollout_figure(svg.string(), sc, traj, f.snapshot_s, controller);
   const fs::path jp = fs::path(f.out) / "trajectory.json";
   write_text(jp, trajectory_json(sc, f.method, f.seed, r, wall).dump(1) + "\n");
+  write_replay(f.out, make_replay(cfg, *source, sc.waypoints, r, sc.name, f.method));  // for `tandem render --replay`
 
   print_rollout(sc, f.method, f.seed, r, wall);
-  std::printf("wrote %s, %s, %s, %s\n", csv.c_str(), jp.c_str(), png.c_str(), svg.c_str());
+  std::printf("wrote %s, %s, %s, %s and replay.json, world.xml (tandem render --replay %s)\n", csv.c_str(), jp.c_str(),
+              png.c_str(), svg.c_str(), f.out.c_str());
   return 0;
 }
 
 struct EvalFlags {
-  std::string method = "ppo", policy, scenario, json_out;
+  std::string method = "ppo", policy, scenario, json_out, perception;
+  double latency_ms = -1.0;  ///< --latency-ms; negative: deploy.sensing.latency_s
   int trials = 100;
   double duration = 0.0, bar_length = 0.0;
   std::uint64_t seed = 0;
@@ -157,7 +162,11 @@ int run_eval(const std::string& config_path, const EvalFlags& f) {
   const LoadedPolicy policy = load_policy(cfg, f.method, f.policy, sc.bar_length.value_or(cfg.system.L));
   std::fprintf(stderr, "eval %s on '%s': %d trials of %.0f s...\n", f.method.c_str(), sc.name.c_str(), f.trials,
                sc.duration_s);
-  EvalResult r = evaluate(cfg, sc, policy.fn, f.method, f.trials, f.seed, cfg.num_threads);
+  std::optional<DeployEvalOptions> deploy;
+  if (!f.perception.empty())
+    deploy = DeployEvalOptions{parse_perception(f.perception),
+                               f.latency_ms >= 0.0 ? 1e-3 * f.latency_ms : cfg.deploy.sensing.latency_s};
+  EvalResult r = evaluate(cfg, sc, policy.fn, f.method, f.trials, f.seed, cfg.num_threads, deploy);
   r.decisions_per_s = measure_decision_rate(cfg, sc, policy.fn, 2000);
   std::fprintf(human,
                "%s on '%s' (%d trials, %.0f s, L = %.2f m): success %.1f%% [%.1f, %.1f], collision-free success "
@@ -175,6 +184,16 @@ int run_eval(const std::string& config_path, const EvalFlags& f) {
                r.length_object.mean, r.length_object.std);
   std::fprintf(human, "  time to goal %.2f +- %.2f s; control %.0f Hz; %.0f decisions/s on one core; %.1f s wall\n",
                r.time_to_goal.mean, r.time_to_goal.std, r.control_rate_hz, r.decisions_per_s, r.wall_s);
+  if (deploy) {
+    const DeployStats& d = r.deploy;
+    std::fprintf(human,
+                 "  deploy pipeline, %s perception, %.0f ms latency: object position error %.3f m mean (max %.3f), "
+                 "yaw %.4f rad (max %.4f); %.1f%% of submap cells within %.1f m of the true map; %ld of %ld "
+                 "decisions stopped by the watchdog\n",
+                 r.perception.c_str(), r.latency_ms, d.estimates ? d.sum_position_error / d.estimates : 0.0,
+                 d.max_position_error, d.estimates ? d.sum_yaw_error / d.estimates : 0.0, d.max_yaw_error,
+                 d.cells ? 100.0 * d.cells_within / d.cells : 0.0, kMapTolerance, d.stopped, d.decisions);
+  }
   emit_json(eval_json(r), f.json_out);
   return 0;
 }
@@ -216,8 +235,20 @@ void add_eval_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
       ->check(above(0, kMaxScenarioDuration));
   eval->add_option("--bar-length", f->bar_length, "override the bar length [m]")->check(in_range(0.5, 10));
   eval->add_option("--seed", f->seed, "seed of trial 0 (trial k uses seed + k)")->check(seed_range());
+  auto* perception =
+      eval->add_option("--perception", f->perception,
+                       "run through the deploy pipeline (src/deploy): onboard (simulated sensors) or privileged "
+                       "(exact poses and map); default: the env's own observation")
+          ->check(CLI::IsMember({"onboard", "privileged"}));
+  eval->add_option("--latency-ms", f->latency_ms,
+                   "--perception: end-to-end input latency [ms] (default "
+                   "deploy.sensing.latency_s)")
+      ->check(in_range(0, 2000))
+      ->needs(perception);
   add_json_option(eval, f->json_out);
   verbs.add(eval, [&inv, f] {
+    if (f->method == "planner" && !f->perception.empty())
+      throw UserError("--perception runs a policy through the deploy pipeline; the planner has none");
     if (f->method == "planner")
       return run_eval_planner(inv.config, f->scenario, f->planner, f->trials_option->count() > 0 ? f->trials : 10,
                               f->seed, f->json_out);

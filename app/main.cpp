@@ -13,7 +13,10 @@
 #include "bench_verbs.h"
 #include "cli_util.h"
 #include "core/error.h"
+#include "deploy_verbs.h"
 #include "eval_verbs.h"
+#include "launch_verbs.h"
+#include "render_verbs.h"
 #include "report_verbs.h"
 #include "train_verbs.h"
 #include "world_verbs.h"
@@ -49,9 +52,12 @@ void add_verbs(CLI::App& app, const cli::Invocation& inv, cli::VerbTable& verbs)
   cli::add_world_verb(app, inv, verbs);
   cli::add_terrain_verb(app, inv, verbs);
   cli::add_rollout_verb(app, inv, verbs);
+  cli::add_render_verb(app, inv, verbs);
   cli::add_bench_verbs(app, inv, verbs);
   cli::add_train_verb(app, inv, verbs);
+  cli::add_launch_verbs(app, inv, verbs);
   cli::add_eval_verb(app, inv, verbs);
+  cli::add_export_verb(app, inv, verbs);
   cli::add_plan_verb(app, inv, verbs);
   cli::add_sysid_verb(app, inv, verbs);
   cli::add_plot_verb(app, inv, verbs);

@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "config/config.h"
+#include "rl/distributed.h"
 #include "train/trainer.h"
 
 namespace tandem::cli {
@@ -34,7 +36,7 @@ std::string git_commit() {
 
 struct TrainFlags {
   std::string out;
-  bool resume = false, force = false;
+  bool resume = false, force = false, distributed = false;
   int iterations = 0;
   std::string method = "ppo", task = "carry", init;
 };
@@ -51,12 +53,20 @@ int run_train(const std::string& config_path, const TrainFlags& f, const std::st
   opt.task = f.task;
   opt.init_from = f.init;
   opt.stop = &g_stop;
-  make_dir(f.out);
+  if (f.distributed) opt.distributed = distributed_options_from_env(cfg.train.distributed_timeout_s);
+  const bool lead = !opt.distributed || opt.distributed->rank == 0;  // only rank 0 writes the run directory
+  if (lead) make_dir(f.out);
   const json meta = {{"command", command}, {"commit", git_commit()}, {"config", config_path}, {"resume", f.resume},
                      {"method", f.method}, {"task", f.task},         {"init", f.init}};
-  write_text(fs::path(f.out) / (f.resume ? "meta_resume.json" : "meta.json"), meta.dump(2) + "\n");
-  const auto rows = train_policy(cfg, opt);
-  if (!rows.empty())
+  if (lead) write_text(fs::path(f.out) / (f.resume ? "meta_resume.json" : "meta.json"), meta.dump(2) + "\n");
+  std::vector<TrainLogRow> rows;
+  try {
+    rows = train_policy(cfg, opt);
+  } catch (const DistributedError& e) {
+    std::fprintf(stderr, "tandem: error: distributed training stopped: %s\n", e.what());
+    return 3;
+  }
+  if (!rows.empty() && lead)
     std::printf("done: %d iterations, success %.2f, level %.2f, %.1f min\n", rows.back().iteration,
                 rows.back().success_rate, rows.back().mean_level, rows.back().elapsed_s / 60.0);
   return 0;
@@ -75,6 +85,9 @@ void add_train_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
       ->check(CLI::IsMember({"ppo", "mappo"}));
   train->add_option("--task", f->task, "carry (the high-level policy) or locomotion (the full-body robot's low level)")
       ->check(CLI::IsMember({"carry", "locomotion"}));
+  train->add_flag("--distributed", f->distributed,
+                  "one rank of a data-parallel run: RANK, WORLD_SIZE, MASTER_ADDR, MASTER_PORT from the "
+                  "environment (tandem launch sets them)");
   train->add_option("--init", f->init, "start from this checkpoint (fine-tuning; iterations count from 0)")
       ->transform(input_file());
   verbs.add(train, [&inv, f] { return run_train(inv.config, *f, inv.command); });

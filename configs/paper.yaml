@@ -307,9 +307,51 @@ planner:                 # the sampling-based baseline (paper: "Optimization-bas
   track_k_psi: 1.5       # low-level execution: relative-yaw gain, 1/s (ours)
   max_duration_s: 300.0  # low-level execution: simulated time limit of a trial, s (ours)
 
+deploy:                  # the paper's hardware pipeline (Sec. V; src/deploy): object frame, maps, 20 Hz loop
+  watchdog_max_age_s: 0.15     # a pose or command older than this commands zero velocity, s (ours; paper's delay 0.1 s)
+  watchdog_max_map_age_s: 0.5  # the same for each robot's map, which updates at map.update_rate_hz, s (ours)
+  map:
+    size: 8.0                  # each robot's elevation map, square, centred on the robot, m (paper: 8 x 8 m)
+    resolution: 0.04           # its cells, m (paper: 4 cm)
+    max_filter_radius: 0.6     # the paper's max filter: an empty cell takes the highest height within this, m (radius ours)
+    unknown_height: 0.0        # cells still empty after the filter read this, m (ours: the ground)
+    update_rate_hz: 5.0        # elevation-map updates (paper: 5 Hz)
+  joystick:
+    deadzone: 0.2              # stick deflection below this norm keeps the last direction (ours)
+  sensing:                     # simulated onboard sensing, `tandem eval --perception onboard` (magnitudes ours)
+    latency_s: 0.1             # end to end, every input (paper: 25 ms map transfer + 50 ms at 20 Hz + 25 ms back)
+    range: 3.5                 # depth range from the camera, m
+    ray_spacing: 0.1           # the depth rays aim at a ground grid of this spacing, m
+    camera_height: 0.6         # camera above the ground, m (below the bar, so the bar is not seen)
+    noise_height: 0.02         # std of each sensed height, m
+    robot_height: 0.65         # top of a robot's body as the other robot's rays see it, m
+    pose_drift_xy: 0.01        # odometry position random walk, m / sqrt(s)
+    pose_drift_yaw: 0.003      # odometry yaw random walk, rad / sqrt(s)
+    pose_noise_xy: 0.005       # white noise on each position estimate, m
+    pose_noise_yaw: 0.005      # white noise on each yaw estimate, rad
+    twist_noise_lin: 0.05      # white noise on each linear velocity estimate, m/s (= observation.noise.lin_vel)
+    twist_noise_ang: 0.05      # white noise on each yaw-rate estimate, rad/s (= observation.noise.ang_vel)
+
 train:
   max_iterations: 2000   # PPO iterations of num_envs x num_steps_per_env transitions (~50 min here)
   save_interval: 50      # checkpoint every this many iterations and at the end
+  distributed_timeout_s: 30.0  # `train --distributed`: limit of the rendezvous and of every collective (a dead rank), s
+
+render:                  # `tandem render`: MuJoCo's renderer offscreen (EGL), frames piped to ffmpeg (ours)
+  width: 640             # default frame width, px (--width)
+  height: 360            # default frame height, px (--height)
+  fps: 30.0              # default frame rate, 1/s (--fps)
+  crf: 30                # libx264 constant rate factor: 0 lossless .. 51 smallest
+  camera_distance: 7.0   # tracking camera distance from the object frame, m
+  camera_elevation_deg: -30.0  # its elevation (negative looks down), deg
+  camera_azimuth_deg: 30.0     # its azimuth in the world frame (0 looks along +x; 30: from behind the start, to the right), deg
+  camera_lookat_height: 0.5    # the point it looks at, above the object frame's xy, m
+  camera_tau: 0.5        # time constant of its low-pass follow of the object, s (0: rigid)
+  axis_length: 0.6       # object frame axes (x red, y green, z blue) drawn this long, m
+  waypoint_height: 1.2   # waypoint marker post height, m
+  box_rgba: [0.55, 0.45, 0.35, 1.0]              # obstacles (the world's box colour)
+  waypoint_rgba: [0.1, 0.75, 0.2, 0.8]           # a waypoint still to reach
+  reached_waypoint_rgba: [0.6, 0.6, 0.6, 0.5]    # a waypoint passed
 
 seed: 1                  # base seed; env i uses seed + i
 num_envs: 512            # vectorized envs for training and benchmarks

@@ -6,6 +6,7 @@ PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config
   libmujoco-dev libqhull-dev   # Debian's mujocoConfig.cmake names /usr/include/libqhull_r
   libtorch-dev libopenblas0-pthread
+  libgloo-dev                           # headers of libtorch's c10d ProcessGroupGloo: `train --distributed`
   libompl-dev
   libeigen3-dev
   libyaml-cpp-dev
@@ -16,6 +17,9 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev llvm-14   # scripts/sanitize.sh and scripts/fuzz.sh: ASan, UBSan, libFuzzer, symbolizer
   clang-format-14                       # scripts/format.sh --check (.ci/run)
+  python3-dev python3-pybind11 python3-numpy python3-pytest  # the Python module tandem (python/) and its python_* tests
+  python3-torch                         # examples/python/ppo_torch.py only
+  libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri ffmpeg  # tandem render: EGL surfaceless (Mesa), encoder
 )
 
 missing=()

@@ -78,6 +78,8 @@ Config read_config(const YamlMap& root) {
   c.ppo = read_ppo(root.map("ppo"));
   c.planner = read_planner(root.map("planner"));
   c.train = read_train(root.map("train"));
+  c.render = read_render(root.map("render"));
+  c.deploy = read_deploy(root.map("deploy"));
   c.seed = static_cast<std::uint64_t>(root.integer("seed", Bound::closed(0, 2147483647)));
   c.num_envs = root.integer("num_envs", Bound::closed(1, 65536));
   c.num_threads = root.integer("num_threads", Bound::closed(1, 256));

@@ -1,15 +1,17 @@
 #pragma once
 // The whole configuration, assembled from the sections each module owns (terrain/terrain_config.h,
 // paths/path_config.h, sim/sim_config.h, env/env_config.h, rl/ppo_config.h, planner/planner_config.h,
-// train/train_config.h). The section headers are plain data on core alone; configs/paper.yaml is the one source
+// train/train_config.h, deploy/deploy_config.h, render/render_config.h). The section headers are plain data on core alone; configs/paper.yaml is the one source
 // of values and documents the meaning, unit and range of every key.
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "deploy/deploy_config.h"
 #include "env/env_config.h"
 #include "paths/path_config.h"
 #include "planner/planner_config.h"
+#include "render/render_config.h"
 #include "rl/ppo_config.h"
 #include "sim/sim_config.h"
 #include "terrain/terrain_config.h"
@@ -44,6 +46,8 @@ struct Config {
   PpoConfig ppo;
   PlannerConfig planner;
   TrainConfig train;
+  RenderConfig render;
+  DeployConfig deploy;
   std::uint64_t seed;
   int num_envs;
   int num_threads;

@@ -154,21 +154,23 @@ void CarryEnv::compute_state() {
 void CarryEnv::write_observation(float* obs) {
   std::normal_distribution<double> n01(0.0, 1.0);
   const ObservationConfig& nc = cfg_.observation;
-  auto put_twist = [&](int at, const Twist2& v) {
-    obs[at] = static_cast<float>(v.vx + nc.noise_lin_vel * n01(rng_));
-    obs[at + 1] = static_cast<float>(v.vy + nc.noise_lin_vel * n01(rng_));
-    obs[at + 2] = static_cast<float>(v.wz + nc.noise_ang_vel * n01(rng_));
+  // The noise is drawn in layout order: object twist, base 1 twist, base 2 twist, the two relative yaws.
+  const auto noisy = [&](const Twist2& v) {
+    Twist2 o;
+    o.vx = v.vx + nc.noise_lin_vel * n01(rng_);
+    o.vy = v.vy + nc.noise_lin_vel * n01(rng_);
+    o.wz = v.wz + nc.noise_ang_vel * n01(rng_);
+    return o;
   };
-  put_twist(ObsLayout::kObjTwist, v_obj_in_obj_);
-  obs[ObsLayout::kCommand] = static_cast<float>(c_obj_.x());
-  obs[ObsLayout::kCommand + 1] = static_cast<float>(c_obj_.y());
-  for (int k = 0; k < ObsLayout::kActionDim; ++k) obs[ObsLayout::kLastAction + k] = static_cast<float>(action_[k]);
-  put_twist(ObsLayout::kBase1Twist, world_->base_twist_in_world(0).expressed_in_rotated(object_.yaw));
-  put_twist(ObsLayout::kBase2Twist, world_->base_twist_in_world(1).expressed_in_rotated(object_.yaw));
-  obs[ObsLayout::kPsi1] =
-      static_cast<float>(wrap_angle(world_->base_pose(0).yaw - object_.yaw) + nc.noise_yaw * n01(rng_));
-  obs[ObsLayout::kPsi2] =
-      static_cast<float>(wrap_angle(world_->base_pose(1).yaw - object_.yaw) + nc.noise_yaw * n01(rng_));
+  ObservationState s;
+  s.v_obj_in_obj = noisy(v_obj_in_obj_);
+  s.c_obj = c_obj_;
+  s.last_action = action_;
+  s.v_base1_in_obj = noisy(world_->base_twist_in_world(0).expressed_in_rotated(object_.yaw));
+  s.v_base2_in_obj = noisy(world_->base_twist_in_world(1).expressed_in_rotated(object_.yaw));
+  s.psi_obj_base1 = wrap_angle(world_->base_pose(0).yaw - object_.yaw) + nc.noise_yaw * n01(rng_);
+  s.psi_obj_base2 = wrap_angle(world_->base_pose(1).yaw - object_.yaw) + nc.noise_yaw * n01(rng_);
+  write_observation_state(s, obs);
   float* z = obs + ObsLayout::kHeightMap;
   sample_height_map(layout_, object_, source_->terrain(), moving_now_, z);
   augment_height_map(layout_, nc, cfg_.terrain.H_obs, L_, rng_, z);

@@ -28,6 +28,23 @@ std::vector<std::string> ObsLayout::names() const {
   return n;
 }
 
+void write_observation_state(const ObservationState& s, float* obs) {
+  const auto put_twist = [&](int at, const Twist2& v) {
+    obs[at] = static_cast<float>(v.vx);
+    obs[at + 1] = static_cast<float>(v.vy);
+    obs[at + 2] = static_cast<float>(v.wz);
+  };
+  put_twist(ObsLayout::kObjTwist, s.v_obj_in_obj);
+  obs[ObsLayout::kCommand] = static_cast<float>(s.c_obj.x());
+  obs[ObsLayout::kCommand + 1] = static_cast<float>(s.c_obj.y());
+  for (int k = 0; k < ObsLayout::kActionDim; ++k)
+    obs[ObsLayout::kLastAction + k] = static_cast<float>(s.last_action[k]);
+  put_twist(ObsLayout::kBase1Twist, s.v_base1_in_obj);
+  put_twist(ObsLayout::kBase2Twist, s.v_base2_in_obj);
+  obs[ObsLayout::kPsi1] = static_cast<float>(s.psi_obj_base1);
+  obs[ObsLayout::kPsi2] = static_cast<float>(s.psi_obj_base2);
+}
+
 std::vector<AgentSlice> mappo_agent_slices(const ObsLayout& layout) {
   const int columns = (layout.ny + 1) / 2;  // ceil(ny / 2): the centre column of an odd ny is in both halves
   std::vector<AgentSlice> agents(2);

@@ -2,6 +2,7 @@
 // The centralized observation of paper III-D: its exact index layout (written once, here, and in the
 // docs/design.md), the two agents' local observations of the decentralized baseline, the height-map sampler and the
 // noise augmentation.
+#include <array>
 #include <random>
 #include <string>
 #include <vector>
@@ -47,6 +48,20 @@ struct ObsLayout {
   /// A name per index, e.g. "v_obj_in_obj.vx", "z[3,7]" (for logs and docs/design.md).
   std::vector<std::string> names() const;
 };
+
+/// The non-map entries of the observation ([0, kHeightMap)), all in the object frame: CarryEnv fills it from the
+/// simulator's state (plus its noise), the deploy pipeline (src/deploy) from the two robots' estimates. One writer,
+/// write_observation_state, puts it into the layout for both.
+struct ObservationState {
+  Twist2 v_obj_in_obj;
+  Vec2 c_obj;
+  std::array<double, ObsLayout::kActionDim> last_action;
+  Twist2 v_base1_in_obj, v_base2_in_obj;
+  double psi_obj_base1, psi_obj_base2;
+};
+
+/// Writes entries [0, ObsLayout::kHeightMap) of an observation from `s`.
+void write_observation_state(const ObservationState& s, float* obs);
 
 /// The decentralized MAPPO baseline (paper IV): each agent's local observation as indices of the global one,
 /// and its entries of the joint action. Agent 1 is base 1 (at -y of the object frame), agent 2 base 2 (+y):

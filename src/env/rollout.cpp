@@ -4,7 +4,7 @@
 
 namespace tandem {
 
-RolloutRecorder::RolloutRecorder(const CarryEnv& env) {
+RolloutRecorder::RolloutRecorder(const CarryEnv& env, bool record_state) : record_state_(record_state) {
   for (const RewardTerm& t : env.reward_terms()) out_.term_names.push_back(t.name);
   record(env, {}, 0.0);
 }
@@ -21,6 +21,10 @@ void RolloutRecorder::record(const CarryEnv& env, const std::array<float, 6>& ac
   s.contact_force = env.contact_forces();
   s.bar_force = env.bar_constraint_force();
   s.next_waypoint = env.next_waypoint();
+  if (record_state_) {
+    const mjModel* m = env.world().model();
+    s.qpos.assign(env.world().data()->qpos, env.world().data()->qpos + m->nq);
+  }
   out_.samples.push_back(s);
 }
 
@@ -47,13 +51,13 @@ void measure_path_lengths(RolloutResult& r) {
 }
 
 RolloutResult run_rollout(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const Policy& policy,
-                          std::uint64_t seed) {
+                          std::uint64_t seed, bool record_state) {
   const auto prototype = compile_world_model(source->world_spec(cfg));
   CarryEnv env(cfg, source, prototype, 0, seed);
   env.set_auto_reset(false);
   std::vector<float> obs(env.obs_dim());
   env.reset(obs.data());
-  RolloutRecorder rec(env);
+  RolloutRecorder rec(env, record_state);
   for (;;) {
     const std::array<float, 6> a = policy(obs.data());
     const StepResult r = env.step(a.data(), obs.data());

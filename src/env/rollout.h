@@ -27,6 +27,7 @@ struct RolloutSample {
   std::array<double, 3> contact_force{};  ///< base1, base2, bar [N]
   double bar_force = 0.0;                 ///< bar closing-joint force [N]
   int next_waypoint = 1;
+  std::vector<double> qpos;  ///< the world's full MuJoCo qpos, when the recorder keeps the state (replays)
 };
 
 /// A finished rollout and its metrics.
@@ -48,8 +49,8 @@ void measure_path_lengths(RolloutResult& r);
 /// Records an env's episode step by step and turns it into a RolloutResult.
 class RolloutRecorder {
  public:
-  /// Records the env's current (start) state.
-  explicit RolloutRecorder(const CarryEnv& env);
+  /// Records the env's current (start) state; `record_state` also keeps each sample's full qpos.
+  explicit RolloutRecorder(const CarryEnv& env, bool record_state = false);
   /// Records the state after a step taken with `action` that earned `reward`.
   void record(const CarryEnv& env, const std::array<float, 6>& action, double reward);
   /// The result, from the finished episode's log.
@@ -57,10 +58,12 @@ class RolloutRecorder {
 
  private:
   RolloutResult out_;
+  bool record_state_;
 };
 
-/// Runs one episode of `policy` on `source` with env seed `seed` (the env's rng is seeded seed + 0).
+/// Runs one episode of `policy` on `source` with env seed `seed` (the env's rng is seeded seed + 0);
+/// `record_state` keeps every sample's full qpos (what a replay needs).
 RolloutResult run_rollout(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const Policy& policy,
-                          std::uint64_t seed);
+                          std::uint64_t seed, bool record_state = false);
 
 }  // namespace tandem

@@ -121,13 +121,14 @@ double equivariance_error(const Config& cfg, const BatchPolicy& policy, const st
 }  // namespace
 
 EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPolicy& policy, const std::string& method,
-                    int trials, std::uint64_t seed, int threads) {
+                    int trials, std::uint64_t seed, int threads, const std::optional<DeployEvalOptions>& deploy) {
   TANDEM_CHECK(trials >= 1, "evaluate needs at least one trial");
   const auto t0 = std::chrono::steady_clock::now();
   auto source = std::make_shared<const ScenarioSource>(cfg, scenario);
   const auto prototype = compile_world_model(source->world_spec(cfg));
   std::vector<std::unique_ptr<CarryEnv>> envs;
   std::vector<RolloutRecorder> recorders;
+  std::vector<std::unique_ptr<DeployedTrial>> deployed;
   std::vector<RolloutResult> results(trials);
   const int obs_dim = ObsLayout::from_config(cfg.observation).dim();
   std::vector<float> obs(static_cast<std::size_t>(trials) * obs_dim);
@@ -136,6 +137,11 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
     envs.back()->set_auto_reset(false);
     envs.back()->reset(obs.data() + static_cast<std::size_t>(k) * obs_dim);
     recorders.emplace_back(*envs.back());
+    if (deploy) {
+      deployed.push_back(std::make_unique<DeployedTrial>(cfg, source, deploy->perception, deploy->latency_s,
+                                                         seed + static_cast<std::uint64_t>(k)));
+      deployed.back()->reset(*envs.back());
+    }
   }
   WorkerPool pool(threads);
   std::vector<int> active(trials);
@@ -146,8 +152,15 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
     const int n = static_cast<int>(active.size());
     batch_obs.resize(static_cast<std::size_t>(n) * obs_dim);
     batch_act.resize(static_cast<std::size_t>(n) * 6);
-    for (int j = 0; j < n; ++j)
-      std::copy_n(obs.data() + static_cast<std::size_t>(active[j]) * obs_dim, obs_dim, batch_obs.data() + j * obs_dim);
+    if (deploy) {
+      pool.run(n, [&](int b, int e) {
+        for (int j = b; j < e; ++j) deployed[active[j]]->observe(*envs[active[j]], batch_obs.data() + j * obs_dim);
+      });
+    } else {
+      for (int j = 0; j < n; ++j)
+        std::copy_n(obs.data() + static_cast<std::size_t>(active[j]) * obs_dim, obs_dim,
+                    batch_obs.data() + j * obs_dim);
+    }
     policy(batch_obs.data(), batch_act.data(), n);
     // Observations kept for the equivariance check after the trials (a stateful controller must not see
     // extra calls while it drives).
@@ -158,7 +171,10 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
       for (int j = b; j < e; ++j) {
         const int k = active[j];
         std::array<float, 6> a;
-        std::copy_n(batch_act.data() + 6 * j, 6, a.begin());
+        if (deploy)
+          a = deployed[k]->act(*envs[k], batch_act.data() + 6 * j);
+        else
+          std::copy_n(batch_act.data() + 6 * j, 6, a.begin());
         const StepResult r = envs[k]->step(a.data(), obs.data() + static_cast<std::size_t>(k) * obs_dim);
         recorders[k].record(*envs[k], a, r.reward);
         if (r.done()) {
@@ -180,6 +196,11 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
   r.bar_length = source->world_spec(cfg).system.L;
   r.control_rate_hz = cfg.sim.hl_rate_hz;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (deploy) {
+    r.perception = perception_name(deploy->perception);
+    r.latency_ms = 1000.0 * deploy->latency_s;
+    for (const auto& d : deployed) r.deploy.merge(d->stats());
+  }
   return r;
 }
 
@@ -261,6 +282,20 @@ nlohmann::ordered_json eval_result_json(const EvalResult& r) {
   j["time_to_goal_s"] = ms(r.time_to_goal);
   j["end_reasons"] = r.end_reasons;
   j["wall_s"] = r.wall_s;
+  j["perception"] = r.perception;
+  j["latency_ms"] = r.latency_ms;
+  if (r.perception != "env") {
+    const DeployStats& d = r.deploy;
+    const auto mean = [](double sum, long n) { return n > 0 ? sum / static_cast<double>(n) : 0.0; };
+    j["deploy"] = {
+        {"object_position_error_m", {{"mean", mean(d.sum_position_error, d.estimates)}, {"max", d.max_position_error}}},
+        {"object_yaw_error_rad", {{"mean", mean(d.sum_yaw_error, d.estimates)}, {"max", d.max_yaw_error}}},
+        {"submap_cells_within_0p1m", mean(static_cast<double>(d.cells_within), d.cells)},
+        {"submap_unknown_fraction", mean(static_cast<double>(d.unknown_cells), d.cells)},
+        {"decisions", d.decisions},
+        {"watchdog_stops", d.stopped},
+        {"oldest_input_age_s", {{"mean", mean(d.sum_max_age, d.decisions)}, {"max", d.max_age}}}};
+  }
   return j;
 }
 

@@ -4,11 +4,13 @@
 // measured decision rate of observation building plus policy on one core.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "config/config.h"
+#include "deploy/sim_trial.h"
 #include "env/rollout.h"
 #include "planner/trial.h"
 #include "scenarios/scenario.h"
@@ -72,12 +74,24 @@ struct EvalResult {
   std::vector<std::string> end_reasons;                               ///< per trial
   std::vector<RolloutResult> rollouts;                                ///< per trial (kept for figures)
   double wall_s = 0.0;
+  /// "env": CarryEnv's privileged observation; "privileged" / "onboard": through the deploy pipeline (src/deploy).
+  std::string perception = "env";
+  double latency_ms = 0.0;  ///< end-to-end input latency of the deploy pipeline
+  DeployStats deploy;       ///< deploy pipeline only: estimation and map accuracy, watchdog
+};
+
+/// `tandem eval --perception`: run the trials through the deploy pipeline with this perception and latency.
+struct DeployEvalOptions {
+  Perception perception;
+  double latency_s;
 };
 
 /// Runs `trials` episodes of `scenario` (trial k seeds its env with seed + k: start jitter, sensor and
-/// low-level noise), `threads` workers stepping the envs.
+/// low-level noise), `threads` workers stepping the envs. With `deploy`, every trial's observation and applied
+/// action come from its DeployedTrial (seeded seed + k) instead of the env's observation.
 EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPolicy& policy, const std::string& method,
-                    int trials, std::uint64_t seed, int threads);
+                    int trials, std::uint64_t seed, int threads,
+                    const std::optional<DeployEvalOptions>& deploy = std::nullopt);
 
 /// Runs `trials` planner trials of `scenario` (trial k: run_planner_trial(..., seed, k)) on one thread; method
 /// is "planner_<map>_<n_samples>" with "_ll" appended for low-level execution.

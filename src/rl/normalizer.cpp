@@ -24,12 +24,18 @@ void RunningNormalizer::update(const float* x, int n) {
       const double e = x[static_cast<std::size_t>(i) * d + k] - mean_x[k];
       var_x[k] += e * e;
     }
+  for (double& v : var_x) v /= n;
+  update_moments(n, mean_x.data(), var_x.data());
+}
+
+void RunningNormalizer::update_moments(double n, const double* mean_x, const double* var_x) {
+  if (n <= 0) return;
   count_ += n;
   const double rate = n / count_;
-  for (int k = 0; k < d; ++k) {
+  for (int k = 0; k < dim(); ++k) {
     const double delta = mean_x[k] - mean_[k];
     mean_[k] += rate * delta;
-    var_[k] += rate * (var_x[k] / n - var_[k] + delta * (mean_x[k] - mean_[k]));
+    var_[k] += rate * (var_x[k] - var_[k] + delta * (mean_x[k] - mean_[k]));
     var_[k] = std::max(var_[k], 0.0);
   }
   refresh();
@@ -75,9 +81,13 @@ void ValueNormalizer::update(const float* x, std::size_t n) {
     sum += x[i];
     sum_sq += static_cast<double>(x[i]) * x[i];
   }
+  update_moments(sum / static_cast<double>(n), sum_sq / static_cast<double>(n));
+}
+
+void ValueNormalizer::update_moments(double mean_x, double mean_sq_x) {
   const double w = beta_;
-  m_ = w * m_ + (1.0 - w) * (sum / static_cast<double>(n));
-  q_ = w * q_ + (1.0 - w) * (sum_sq / static_cast<double>(n));
+  m_ = w * m_ + (1.0 - w) * mean_x;
+  q_ = w * q_ + (1.0 - w) * mean_sq_x;
   b_ = w * b_ + (1.0 - w);
 }
 

@@ -21,6 +21,9 @@ class RunningNormalizer {
   /// Merges a batch of `n` row-major vectors: with rate = n / (count + n),
   ///   mean += rate * (mean_x - mean),  var += rate * (var_x - var + d * (mean_x - mean_new)),  d = mean_x - mean_old.
   void update(const float* x, int n);
+  /// The same merge from a batch's moments: `n` vectors of mean `mean_x` and (population) variance `var_x`, e.g.
+  /// the moments of the union of every rank's batch in a data-parallel run.
+  void update_moments(double n, const double* mean_x, const double* var_x);
   /// Writes the normalised `n` vectors of `x` to `y` (which may equal x).
   void normalize(const float* x, float* y, int n) const;
 
@@ -53,6 +56,8 @@ class ValueNormalizer {
 
   /// One EMA step with the mean and mean square of the `n` values of `x` (nothing when n = 0).
   void update(const float* x, std::size_t n);
+  /// The same EMA step from a batch's mean and mean square (e.g. over every rank's values).
+  void update_moments(double mean_x, double mean_sq_x);
   /// (x - mu) / sqrt(var), for `n` values; `y` may equal `x`.
   void normalize(const float* x, float* y, std::size_t n) const;
   /// y sqrt(var) + mu, for `n` values; `x` may equal `y`.

@@ -187,7 +187,9 @@ void Ppo::Impl::store_observations(const float* obs, std::size_t row) {
     obs_scratch.resize(static_cast<std::size_t>(n) * d);
     spec.obs_mirror.apply(obs, obs_scratch.data(), n);
   }
-  if (cfg.normalize_observations) {
+  if (cfg.normalize_observations && comm) {
+    update_normalizer_distributed(obs, symmetric ? obs_scratch.data() : nullptr);
+  } else if (cfg.normalize_observations) {
     normalizer.update(obs, n);
     if (symmetric) normalizer.update(obs_scratch.data(), n);  // symmetric statistics
   }
@@ -238,7 +240,11 @@ void Ppo::act(const float* obs, float* actions) {
   const torch::Tensor x = torch::from_blob(m.rollout.obs.data() + row * d, {n, d}, torch::kFloat);
   const torch::Tensor mean = m.actor_forward(x).contiguous();
   const torch::Tensor v = m.critic->forward(x).contiguous();
-  const torch::Tensor noise = torch::randn({n, a}, m.gen, torch::kFloat);
+  // Distributed: this rank's rows of one draw for all ranks' envs, the noise of one learner with all of them.
+  const torch::Tensor noise = m.comm ? torch::randn({int64_t{m.comm->world_size()} * n, a}, m.gen, torch::kFloat)
+                                           .slice(0, int64_t{m.comm->rank()} * n, int64_t{m.comm->rank() + 1} * n)
+                                           .contiguous()
+                                     : torch::randn({n, a}, m.gen, torch::kFloat);
   m.store_samples(row, mean.data_ptr<float>(), noise.data_ptr<float>());
   std::memcpy(m.rollout.value_pred.data() + row, v.data_ptr<float>(), sizeof(float) * n);
   if (m.cfg.value_normalization)
@@ -276,7 +282,11 @@ void Ppo::compute_returns(const float* last_obs) {
                "non-finite observation passed to Ppo::compute_returns");
   std::vector<float> last_values(m.num_envs);
   values(last_obs, last_values.data(), m.num_envs);
-  m.rollout.compute_returns(last_values.data(), m.cfg.gamma, m.cfg.lam);
+  if (m.comm)
+    m.rollout.compute_returns(last_values.data(), m.cfg.gamma, m.cfg.lam,
+                              [&m](double* x, std::size_t k) { m.reduce_sum(x, k); });
+  else
+    m.rollout.compute_returns(last_values.data(), m.cfg.gamma, m.cfg.lam);
 }
 
 void Ppo::act_deterministic(const float* obs, float* actions, int n) const {

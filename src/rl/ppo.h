@@ -22,6 +22,8 @@
 
 namespace tandem {
 
+class Distributed;
+
 // PpoConfig (the hyper-parameters, rsl_rl names) is the rl module's config section, rl/ppo_config.h.
 
 /// What the policy is for: sizes, the action range of the scaled tanh, an id of the observation layout (a
@@ -111,6 +113,20 @@ class Ppo {
   /// value normalization with its statistics (older checkpoints: off) replace the config's. Returns the
   /// iteration stored in it. A rollout in progress is discarded.
   int load(const std::string& path);
+
+  /// Makes this learner one rank of a data-parallel run over `comm` (not owned, outlives this; null: alone).
+  /// Rank 0's parameters are broadcast now. From then on every rank samples its slice of one noise draw for
+  /// world_size x num_envs envs, the observation normaliser merges every rank's batch, the advantages and the
+  /// returns' statistics are normalised over every rank's rollout, and every optimiser step averages the
+  /// gradients and the KL of the adaptive learning rate over the ranks: all ranks step identically, as one
+  /// learner with world_size x num_envs envs would (up to the order of float sums).
+  void set_distributed(Distributed* comm);
+  /// The parameters (actor, critic, log-std) flattened in that order, for checks that ranks agree.
+  std::vector<float> flat_parameters() const;
+  /// The gradient of the PPO loss over the whole rollout as one mini-batch at the current parameters (averaged
+  /// over the ranks when distributed), flattened as flat_parameters; needs compute_returns and steps nothing
+  /// (under value normalization the returns' statistics take the rollout, as update() would). For tests.
+  std::vector<float> rollout_gradient();
 
   const PpoConfig& config() const;
   const PolicySpec& spec() const;

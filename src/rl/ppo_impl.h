@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "rl/distributed.h"
 #include "rl/networks.h"
 #include "rl/normalizer.h"
 #include "rl/ppo.h"
@@ -45,7 +46,22 @@ struct Ppo::Impl {
   torch::Tensor log_std_of_joint;    // [action_dim] long: the shared log-std entry of joint action j
   std::vector<int> log_std_of_joint_v;
 
-  RolloutStorage rollout;  // num_steps_per_env x num_envs transitions
+  RolloutStorage rollout;       // num_steps_per_env x num_envs transitions
+  Distributed* comm = nullptr;  // a data-parallel run's group (Ppo::set_distributed); null: alone
+
+  // The data-parallel steps (ppo_distributed.cpp).
+  /// The normaliser's merge of every rank's `obs` (and then `mirror`, when not null) batch.
+  void update_normalizer_distributed(const float* obs, const float* mirror);
+  /// The gradients of `params` flattened (zeros where a gradient is undefined), and their inverse.
+  std::vector<float> flat_gradients(const std::vector<torch::Tensor>& params) const;
+  void set_gradients(const std::vector<torch::Tensor>& params, const std::vector<float>& flat) const;
+  /// optimizer_step with the gradients and `kl` averaged over the ranks (one all-reduce) and the adaptive
+  /// learning rate driven by the mean KL; returns that KL.
+  double distributed_step(const torch::Tensor& loss, const std::vector<torch::Tensor>& params, double kl);
+  /// Sums `n` doubles over the ranks in place (nothing when alone).
+  void reduce_sum(double* x, std::size_t n) const {
+    if (comm) comm->all_reduce_sum(x, n);
+  }
 
   // Mirror symmetry (cfg.symmetry_augmentation, cfg.mirror_loss_coef > 0): the mirrored observations of the
   // rollout (normalised as obs, in rollout.obs_mirror), and the action map as tensors.

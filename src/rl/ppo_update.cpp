@@ -94,8 +94,18 @@ Ppo::Impl::RolloutTensors Ppo::Impl::rollout_tensors() {
   // The critic's old outputs and its targets, both normalised under value normalization.
   r.v_old = torch::from_blob(rollout.value_pred.data(), {batch}, torch::kFloat);
   r.adv = torch::from_blob(rollout.advantage.data(), {batch}, torch::kFloat);
-  if (cfg.value_normalization) {
+  if (cfg.value_normalization && comm) {
+    double sums[3] = {0.0, 0.0, static_cast<double>(rollout.ret.size())};  // sum, sum of squares, count
+    for (float x : rollout.ret) {
+      sums[0] += x;
+      sums[1] += static_cast<double>(x) * x;
+    }
+    reduce_sum(sums, 3);
+    value_norm.update_moments(sums[0] / sums[2], sums[1] / sums[2]);
+  } else if (cfg.value_normalization) {
     value_norm.update(rollout.ret.data(), rollout.ret.size());
+  }
+  if (cfg.value_normalization) {
     r.ret = torch::empty({batch}, torch::kFloat);
     value_norm.normalize(rollout.ret.data(), r.ret.data_ptr<float>(), rollout.ret.size());
   } else {
@@ -272,12 +282,15 @@ PpoUpdateStats Ppo::update() {
     for (int b = 0; b < m.cfg.num_mini_batches; ++b) {
       const Impl::MiniBatch mb = m.mini_batch(r, perm.slice(0, b * r.mini_batch, (b + 1) * r.mini_batch));
       const Impl::PolicyOutput p = m.policy(mb, r);
-      const double kl = m.policy_kl(p, mb, r);
-      sums.kl_last_epoch += kl;
-      if (m.cfg.schedule == LrSchedule::kAdaptive) m.adapt_learning_rate(kl);
+      double kl = m.policy_kl(p, mb, r);
+      if (!m.comm && m.cfg.schedule == LrSchedule::kAdaptive) m.adapt_learning_rate(kl);
       const Impl::LossTerms t = m.losses(p, mb, r);
       if (m.cfg.mirror_loss_coef > 0.0) sums.mirror += t.mirror.item<double>();
-      m.optimizer_step(t.loss, params);
+      if (m.comm)
+        kl = m.distributed_step(t.loss, params, kl);  // the lr adapts there, to the ranks' mean KL
+      else
+        m.optimizer_step(t.loss, params);
+      sums.kl_last_epoch += kl;
       sums.value += t.value.item<double>();
       sums.surrogate += t.surrogate.item<double>();
       sums.entropy += t.entropy.item<double>();
@@ -285,9 +298,32 @@ PpoUpdateStats Ppo::update() {
       ++sums.updates;
     }
   }
+  if (m.comm) {  // the logged figures: means over the ranks (the KL already is)
+    double s[5] = {sums.value, sums.surrogate, sums.entropy, sums.clip, sums.mirror};
+    m.reduce_sum(s, 5);
+    const double w = m.comm->world_size();
+    sums.value = s[0] / w, sums.surrogate = s[1] / w, sums.entropy = s[2] / w, sums.clip = s[3] / w,
+    sums.mirror = s[4] / w;
+  }
   const PpoUpdateStats stats = m.update_stats(sums);
   m.rollout.clear();
   return stats;
+}
+
+std::vector<float> Ppo::rollout_gradient() {
+  Impl& m = *impl_;
+  TANDEM_CHECK(m.rollout.returns_ready, "rollout_gradient needs compute_returns first");
+  const Impl::RolloutTensors r = m.rollout_tensors();
+  const std::vector<torch::Tensor> params = m.parameters();
+  const Impl::MiniBatch mb = m.mini_batch(r, torch::arange(r.batch, torch::kLong));
+  const Impl::PolicyOutput p = m.policy(mb, r);
+  const Impl::LossTerms t = m.losses(p, mb, r);
+  m.optimizer->zero_grad();
+  t.loss.backward();
+  std::vector<float> g = m.flat_gradients(params);
+  if (m.comm) m.comm->all_reduce_mean(g.data(), g.size());
+  m.optimizer->zero_grad();
+  return g;
 }
 
 }  // namespace tandem

@@ -38,16 +38,21 @@ void RolloutStorage::clear() {
   awaiting_env_step = returns_ready = false;
 }
 
-void RolloutStorage::compute_returns(const float* last_values, double gamma, double lam) {
+void RolloutStorage::compute_returns(const float* last_values, double gamma, double lam,
+                                     const std::function<void(double*, std::size_t)>& reduce_sum) {
   compute_gae(reward.data(), value.data(), done.data(), last_values, steps_per_env, envs, gamma, lam, advantage.data(),
               ret.data());
-  const std::size_t n = transitions();
+  double n = static_cast<double>(transitions());
+  double sums[2] = {0.0, n};  // sum of A, count
+  for (float x : advantage) sums[0] += x;
+  if (reduce_sum) reduce_sum(sums, 2);
+  n = sums[1];
   if (n > 1) {
-    double mean = 0.0, sq = 0.0;
-    for (float x : advantage) mean += x;
-    mean /= static_cast<double>(n);
+    double mean = sums[0], sq = 0.0;
+    mean /= n;
     for (float x : advantage) sq += (x - mean) * (x - mean);
-    const double denom = std::sqrt(sq / static_cast<double>(n - 1)) + kAdvantageEps;
+    if (reduce_sum) reduce_sum(&sq, 1);
+    const double denom = std::sqrt(sq / (n - 1)) + kAdvantageEps;
     for (float& x : advantage) x = static_cast<float>((x - mean) / denom);
   }
   returns_ready = true;

@@ -4,6 +4,7 @@
 // over it. Plain C++, no torch.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace tandem {
@@ -60,7 +61,10 @@ struct RolloutStorage {
   void clear();
   /// GAE (compute_gae) over the full buffer with V(s_T) = last_values (one per env), then the advantages
   /// normalised over the whole rollout, A <- (A - mean) / (std + kAdvantageEps), std unbiased (as torch.std).
-  void compute_returns(const float* last_values, double gamma, double lam);
+  /// With `reduce_sum` (a data-parallel run: sums its doubles over every rank in place), the mean and std are
+  /// those of every rank's advantages together.
+  void compute_returns(const float* last_values, double gamma, double lam,
+                       const std::function<void(double*, std::size_t)>& reduce_sum = {});
   /// A copy of the per-transition scalars stored so far (returns and advantages once computed).
   RolloutScalars scalars() const;
 };

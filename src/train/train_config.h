@@ -8,8 +8,9 @@ class YamlMap;
 
 /// The training loop around PPO.
 struct TrainConfig {
-  int max_iterations;  ///< PPO iterations of num_envs x num_steps_per_env transitions
-  int save_interval;   ///< checkpoint every this many iterations (and at the end)
+  int max_iterations;            ///< PPO iterations of num_envs x num_steps_per_env transitions
+  int save_interval;             ///< checkpoint every this many iterations (and at the end)
+  double distributed_timeout_s;  ///< a data-parallel run's limit of the rendezvous and of every collective [s]
 };
 
 /// Reads and range-checks the `train` section; a bad value is a UserError naming file, line and key.

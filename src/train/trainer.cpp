@@ -9,6 +9,8 @@
 #include <memory>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "core/error.h"
 #include "core/io.h"
 #include "core/process.h"
@@ -138,9 +140,14 @@ class TrainTask {
   virtual int invalid_action_resets() const = 0;
   virtual int diverged_resets() const = 0;
   virtual std::vector<std::string> term_names() const = 0;
-  /// Writes what a checkpoint keeps beside the policy (curriculum levels, the frozen actor).
-  virtual void save_extra(const fs::path& out, const Ppo& ppo, int iteration) const = 0;
-  virtual void load_extra(const fs::path& out) = 0;
+  /// The envs' curriculum levels (empty: the task has none).
+  virtual std::vector<double> levels() const = 0;
+  /// Writes what a checkpoint keeps beside the policy: `all_levels` (every rank's envs, rank order), the frozen
+  /// actor.
+  virtual void save_extra(const fs::path& out, const Ppo& ppo, int iteration,
+                          const std::vector<double>& all_levels) const = 0;
+  /// Restores the levels of this rank's envs: entries first.. of a saved levels file's text.
+  virtual void load_extra(const std::string& levels_text, std::size_t first) = 0;
 };
 
 /// The TrainTask verbs every batched env answers the same way.
@@ -183,14 +190,21 @@ class CarryTask final : public BatchedTask<VecEnv> {
     for (const RewardTerm& t : venv_.env(0).reward_terms()) n.push_back(t.name);
     return n;
   }
-  void save_extra(const fs::path& out, const Ppo&, int) const override {
+  std::vector<double> levels() const override {
+    std::vector<double> v;
+    for (int i = 0; i < venv_.num_envs(); ++i) v.push_back(venv_.env(i).level());
+    return v;
+  }
+  void save_extra(const fs::path& out, const Ppo&, int, const std::vector<double>& all_levels) const override {
     std::string levels;
-    for (int i = 0; i < venv_.num_envs(); ++i) levels += fmt::format("{}\n", venv_.env(i).level());
+    for (double l : all_levels) levels += fmt::format("{}\n", static_cast<int>(l));
     write_atomically(out / kLevels, levels);
   }
-  void load_extra(const fs::path& out) override {
-    std::ifstream lv(out / kLevels);
-    for (int i = 0, l; i < venv_.num_envs() && (lv >> l); ++i)
+  void load_extra(const std::string& levels_text, std::size_t first) override {
+    std::istringstream lv(levels_text);
+    int l = 0;
+    for (std::size_t k = 0; k < first && (lv >> l); ++k) {}
+    for (int i = 0; i < venv_.num_envs() && (lv >> l); ++i)
       if (l >= 0 && l < source_->num_levels()) venv_.env(i).set_level(l);
   }
 
@@ -212,12 +226,13 @@ class LocomotionTask final : public BatchedTask<LocomotionVecEnv> {
   double mean_level() const override { return 0.0; }
   int invalid_action_resets() const override { return 0; }
   std::vector<std::string> term_names() const override { return locomotion_term_names(); }
-  void save_extra(const fs::path& out, const Ppo& ppo, int iteration) const override {
+  std::vector<double> levels() const override { return {}; }
+  void save_extra(const fs::path& out, const Ppo& ppo, int iteration, const std::vector<double>&) const override {
     const MlpPolicy frozen = ppo.export_actor();
     frozen.save((out / fmt::format("model_{}.mlp", iteration)).string());
     frozen.save((out / "latest.mlp").string());
   }
-  void load_extra(const fs::path&) override {}
+  void load_extra(const std::string&, std::size_t) override {}
 };
 
 }  // namespace
@@ -288,31 +303,64 @@ struct TaskSetup {
   PpoConfig pc;
 };
 
-TaskSetup make_task(const Config& cfg, const TrainOptions& opt) {
+/// The task of `rank`, whose envs seed rank_env_seed(...) + env_id; the curriculum's paths are every rank's.
+TaskSetup make_task(const Config& cfg, const TrainOptions& opt, int rank) {
   TaskSetup t;
+  Config env_cfg = cfg;
   if (opt.task == "locomotion") {
-    t.task = std::make_unique<LocomotionTask>(cfg);
+    env_cfg.seed = rank_env_seed(cfg.seed, rank, cfg.locomotion_task.num_envs);
+    t.task = std::make_unique<LocomotionTask>(env_cfg);
     t.spec = locomotion_policy_spec();
     t.pc = cfg.locomotion_task.ppo;
   } else {
-    t.task = std::make_unique<CarryTask>(cfg, std::make_shared<const CurriculumSource>(cfg, cfg.seed));
+    env_cfg.seed = rank_env_seed(cfg.seed, rank, cfg.num_envs);
+    t.task = std::make_unique<CarryTask>(env_cfg, std::make_shared<const CurriculumSource>(cfg, cfg.seed));
     t.spec = carry_policy_spec(cfg, opt.method);
     t.pc = carry_ppo_config(cfg, opt.method);
   }
   return t;
 }
 
-/// Loads what the run starts from (the latest checkpoint on resume, else --init's, else nothing) and writes
-/// the log's header (on resume: the rows up to the checkpoint); returns the iteration the run continues after.
-int start_run(Ppo& ppo, TrainTask& task, const fs::path& out, const TrainOptions& opt,
-              const std::vector<std::string>& term_names) {
-  int it0 = 0;
-  if (opt.resume) {
-    it0 = ppo.load((out / kLatest).string());
-    task.load_extra(out);
-  } else if (!opt.init_from.empty()) {
-    ppo.load(opt.init_from);
+/// Rank 0's bytes of `path` on every rank ("" where rank 0 has no such file); alone: the file's bytes.
+std::string rank0_file(const fs::path& path, Distributed* comm) {
+  std::string bytes;
+  if (!comm || comm->rank() == 0) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    bytes = ss.str();
   }
+  if (comm) comm->broadcast_bytes(bytes);
+  return bytes;
+}
+
+/// Loads rank 0's checkpoint `path` into every rank's `ppo` (other ranks load a temporary copy); returns its
+/// iteration.
+int load_on_all(Ppo& ppo, const std::string& path, Distributed* comm) {
+  if (!comm) return ppo.load(path);
+  const std::string bytes = rank0_file(path, comm);
+  if (comm->rank() == 0) return ppo.load(path);
+  const fs::path copy = fs::temp_directory_path() / fmt::format("tandem_rank{}_{}.pt", comm->rank(), ::getpid());
+  write_file_atomic(copy.string(), bytes);
+  const int it = ppo.load(copy.string());
+  fs::remove(copy);
+  return it;
+}
+
+/// Loads what the run starts from (the latest checkpoint on resume, else --init's, else nothing) and writes
+/// the log's header on rank 0 (on resume: the rows up to the checkpoint); returns the iteration the run
+/// continues after.
+int start_run(Ppo& ppo, TrainTask& task, const fs::path& out, const TrainOptions& opt,
+              const std::vector<std::string>& term_names, Distributed* comm) {
+  int it0 = 0;
+  const int rank = comm ? comm->rank() : 0;
+  if (opt.resume) {
+    it0 = load_on_all(ppo, (out / kLatest).string(), comm);
+    task.load_extra(rank0_file(out / kLevels, comm), static_cast<std::size_t>(rank) * task.num_envs());
+  } else if (!opt.init_from.empty()) {
+    load_on_all(ppo, opt.init_from, comm);
+  }
+  if (rank != 0) return it0;
   std::string header;
   for (const std::string& c : train_log_columns(term_names)) header += (header.empty() ? "" : ",") + c;
   const std::string kept = opt.resume ? kept_log(out / kLog, it0) : "";
@@ -320,10 +368,21 @@ int start_run(Ppo& ppo, TrainTask& task, const fs::path& out, const TrainOptions
   return it0;
 }
 
-void save_checkpoint(const Ppo& ppo, const TrainTask& task, const fs::path& out, int iteration) {
+/// Every rank's curriculum levels in rank order (one all-reduce; alone: the task's).
+std::vector<double> all_levels(const TrainTask& task, Distributed* comm) {
+  const std::vector<double> own = task.levels();
+  if (!comm) return own;
+  std::vector<double> all(own.size() * comm->world_size(), 0.0);
+  std::copy(own.begin(), own.end(), all.begin() + static_cast<std::ptrdiff_t>(own.size() * comm->rank()));
+  comm->all_reduce_sum(all);
+  return all;
+}
+
+void save_checkpoint(const Ppo& ppo, const TrainTask& task, const fs::path& out, int iteration,
+                     const std::vector<double>& levels) {
   ppo.save((out / fmt::format("model_{}.pt", iteration)).string(), iteration);
   ppo.save((out / kLatest).string(), iteration);
-  task.save_extra(out, ppo, iteration);
+  task.save_extra(out, ppo, iteration, levels);
 }
 
 /// One iteration's rollouts: `steps` steps of every env, the episodes they finished, the returns computed.
@@ -339,35 +398,53 @@ std::vector<TaskEpisode> collect(Ppo& ppo, TrainTask& task, int steps, std::vect
   return episodes;
 }
 
-/// The log row of iteration `it` without its timings: episode means, the learner's figures, the task's state.
+/// The log row of iteration `it` without its timings: episode means, the learner's figures, the task's state;
+/// distributed, the episode figures and the task's state are every rank's (one all-reduce), and `stop` is set
+/// on every rank when one rank was asked to stop.
 TrainLogRow iteration_row(int it, const std::vector<TaskEpisode>& episodes, const PpoUpdateStats& st,
-                          const TrainTask& task, std::size_t n_terms) {
+                          const TrainTask& task, std::size_t n_terms, Distributed* comm, bool& stop) {
+  // episodes, sums of return, length, success, the terms; mean level, invalid and diverged resets, stop
+  std::vector<double> sums(4 + n_terms + 4, 0.0);
+  sums[0] = static_cast<double>(episodes.size());
+  for (const TaskEpisode& e : episodes) {
+    sums[1] += e.episode_return;
+    sums[2] += e.length_s;
+    sums[3] += e.success;
+    for (std::size_t k = 0; k < n_terms; ++k) sums[4 + k] += e.term_sums[k];
+  }
+  double* tail = sums.data() + 4 + n_terms;
+  tail[0] = task.mean_level();
+  tail[1] = task.invalid_action_resets();
+  tail[2] = task.diverged_resets();
+  tail[3] = stop ? 1.0 : 0.0;
+  if (comm) {
+    comm->all_reduce_sum(sums);
+    tail[0] /= comm->world_size();  // equal env counts per rank
+  }
   TrainLogRow r;
   r.iteration = it;
-  r.episodes = static_cast<int>(episodes.size());
-  r.term_means.assign(n_terms, 0.0);
-  for (const TaskEpisode& e : episodes) {
-    r.mean_return += e.episode_return;
-    r.mean_episode_length_s += e.length_s;
-    r.success_rate += e.success;
-    for (std::size_t k = 0; k < n_terms; ++k) r.term_means[k] += e.term_sums[k];
-  }
-  if (!episodes.empty()) {
-    const double n = static_cast<double>(episodes.size());
+  r.episodes = static_cast<int>(sums[0]);
+  r.mean_return = sums[1];
+  r.mean_episode_length_s = sums[2];
+  r.success_rate = sums[3];
+  r.term_means.assign(sums.begin() + 4, sums.begin() + 4 + static_cast<std::ptrdiff_t>(n_terms));
+  if (r.episodes > 0) {
+    const double n = sums[0];
     r.mean_return /= n;
     r.mean_episode_length_s /= n;
     r.success_rate /= n;
     for (double& t : r.term_means) t /= n;
   }
-  r.mean_level = task.mean_level();
+  r.mean_level = tail[0];
   r.value_loss = st.value_loss;
   r.surrogate_loss = st.surrogate_loss;
   r.entropy = st.entropy;
   r.kl = st.kl;
   r.learning_rate = st.learning_rate;
   r.mean_std = st.mean_std;
-  r.invalid_action_resets = task.invalid_action_resets();
-  r.diverged_resets = task.diverged_resets();
+  r.invalid_action_resets = static_cast<int>(tail[1]);
+  r.diverged_resets = static_cast<int>(tail[2]);
+  stop = tail[3] > 0.0;
   return r;
 }
 
@@ -386,30 +463,44 @@ void print_progress(const TrainLogRow& r, int max_it, int samples) {
 
 }  // namespace
 
+std::uint64_t rank_env_seed(std::uint64_t seed, int rank, int num_envs) {
+  return seed + static_cast<std::uint64_t>(rank) * static_cast<std::uint64_t>(num_envs);
+}
+
 std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt) {
   const auto [max_it, save_interval] = run_length(cfg, opt);
   const fs::path out(opt.out_dir);
-  prepare_run_dir(out, opt);
+  // Distributed: the ranks meet first, so that a rank 0 that refuses the run directory ends every rank's run.
+  std::unique_ptr<Distributed> comm;
+  if (opt.distributed) comm = Distributed::connect(*opt.distributed);
+  const int rank = comm ? comm->rank() : 0, world = comm ? comm->world_size() : 1;
+  const bool lead = rank == 0;  // writes the run directory and prints
+  const bool quiet = opt.quiet || !lead;
+  if (lead) prepare_run_dir(out, opt);
+  if (comm) comm->barrier();
 
   const auto t_start = std::chrono::steady_clock::now();
-  const TaskSetup setup = make_task(cfg, opt);
+  const TaskSetup setup = make_task(cfg, opt, rank);
   TrainTask& task = *setup.task;
   Ppo ppo(setup.pc, setup.spec, task.num_envs(), cfg.seed);
   const std::vector<std::string> term_names = task.term_names();
-  const int it0 = start_run(ppo, task, out, opt, term_names);
+  const int it0 = start_run(ppo, task, out, opt, term_names, comm.get());
+  ppo.set_distributed(comm.get());  // rank 0's parameters on every rank
   // The config as resolved (overlays and --set applied), so that the run directory alone reproduces the run.
-  if (!opt.resume)
+  if (!opt.resume && lead)
     write_atomically(out / "config.yaml", "# resolved from " + cfg.source + "\n" + cfg.resolved_yaml + "\n");
 
   task.reset();
   std::vector<float> actions(static_cast<std::size_t>(task.num_envs()) * setup.spec.action_dim);
   std::vector<TrainLogRow> rows;
   const int steps = setup.pc.num_steps_per_env;
+  const int all_envs = task.num_envs() * world;
   double iter_time_sum = 0.0;
-  if (!opt.quiet)
-    std::printf("training %s (%s task) with %s: %d envs x %d steps per iteration, iterations %d..%d, %d env threads\n",
-                out.string().c_str(), opt.task.c_str(), opt.method.c_str(), task.num_envs(), steps, it0 + 1, max_it,
-                task.num_threads());
+  if (!quiet)
+    std::printf(
+        "training %s (%s task) with %s: %d envs x %d steps per iteration, iterations %d..%d, %d env threads%s\n",
+        out.string().c_str(), opt.task.c_str(), opt.method.c_str(), all_envs, steps, it0 + 1, max_it,
+        task.num_threads(), world > 1 ? fmt::format(" per rank, {} ranks", world).c_str() : "");
   int it = it0;
   while (it < max_it) {
     const auto t_iter = std::chrono::steady_clock::now();
@@ -420,24 +511,28 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
     const double update_s = since(t_update);
     ++it;
 
-    TrainLogRow r = iteration_row(it, episodes, st, task, term_names.size());
+    bool stopping = opt.stop && opt.stop->load();
+    TrainLogRow r = iteration_row(it, episodes, st, task, term_names.size(), comm.get(), stopping);
     r.collect_s = collect_s;
     r.update_s = update_s;
-    r.env_steps_per_s = static_cast<double>(task.num_envs()) * steps / collect_s;
+    r.env_steps_per_s = static_cast<double>(all_envs) * steps / collect_s;
     iter_time_sum += since(t_iter);
     r.elapsed_s = since(t_start);
     r.eta_s = iter_time_sum / (it - it0) * (max_it - it);
     r.peak_rss_mib = peak_rss_mib();
-    append_to_file((out / kLog).string(), csv_row(r));
+    if (lead) append_to_file((out / kLog).string(), csv_row(r));
     rows.push_back(r);
-    if (!opt.quiet) print_progress(r, max_it, task.num_envs() * steps);
-    const bool stopping = opt.stop && opt.stop->load();
-    if (it % save_interval == 0 || it == max_it || stopping) save_checkpoint(ppo, task, out, it);
+    if (!quiet) print_progress(r, max_it, all_envs * steps);
+    if (it % save_interval == 0 || it == max_it || stopping) {
+      const std::vector<double> levels = all_levels(task, comm.get());
+      if (lead) save_checkpoint(ppo, task, out, it, levels);
+    }
     if (stopping) {
-      if (!opt.quiet) std::printf("stopped at iteration %d; checkpoint %s\n", it, (out / kLatest).string().c_str());
+      if (!quiet) std::printf("stopped at iteration %d; checkpoint %s\n", it, (out / kLatest).string().c_str());
       break;
     }
   }
+  if (opt.final_parameters) *opt.final_parameters = ppo.flat_parameters();
   return rows;
 }
 

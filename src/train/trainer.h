@@ -5,10 +5,12 @@
 // (iteration count and curriculum levels continue), and a clean stop with a checkpoint on request.
 #include <atomic>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "config/config.h"
+#include "rl/distributed.h"
 #include "rl/ppo.h"
 
 namespace tandem {
@@ -47,7 +49,16 @@ struct TrainOptions {
   /// Non-empty: start from this checkpoint's policy, normalisers and optimiser (fine-tuning, e.g. the
   /// reduced-order policy on the full-body world); the run counts its iterations from 0. Not with resume.
   std::string init_from;
+  /// Set: this process is one rank of a data-parallel run (rl/distributed.h): the ranks join, rank 0's
+  /// parameters (and checkpoint, on resume or init) reach all, every update averages gradients, normaliser
+  /// statistics, KL and logged episode figures over the ranks, and only rank 0 writes the run directory. A dead
+  /// rank stops the others with a DistributedError within train.distributed_timeout_s.
+  std::optional<DistributedOptions> distributed;
+  std::vector<float>* final_parameters = nullptr;  ///< tests: receives Ppo::flat_parameters at the end
 };
+
+/// The seed of a rank's env 0: a rank's env i seeds seed + rank * num_envs + i (rank 0 has the 1-rank seeds).
+std::uint64_t rank_env_seed(std::uint64_t seed, int rank, int num_envs);
 
 /// The locomotion policy: LocomotionLayout's observation and action, actions in [-1, 1].
 PolicySpec locomotion_policy_spec();

@@ -253,6 +253,72 @@ run_tandem(hostile_corrupt_checkpoint 2 ARGS eval --method ppo --policy ${TMP}/c
            --trials 1 STDERR "is corrupted: payload digest")
 
 
+# tandem render: bad flags and missing inputs exit 2 before any rollout; a short replay renders (exit 0).
+run_tandem(render_no_source 2 ARGS render --out ${TMP}/v.mp4 STDERR "exactly one of --scenario FILE")
+run_tandem(render_two_sources 2 ARGS render --scenario configs/scenarios/empty.yaml --replay ${TMP} --out ${TMP}/v.mp4
+           STDERR "exactly one of --scenario FILE")
+run_tandem(render_bad_fps 2 ARGS render --scenario configs/scenarios/empty.yaml --fps 0 --out ${TMP}/v.mp4
+           STDERR "--fps: must be in [1, 240], got 0")
+run_tandem(render_nan_fps 2 ARGS render --scenario configs/scenarios/empty.yaml --fps nan --out ${TMP}/v.mp4
+           STDERR "--fps: must be a finite number")
+run_tandem(render_bad_width 2 ARGS render --scenario configs/scenarios/empty.yaml --width 8 --out ${TMP}/v.mp4
+           STDERR "--width: must be in [16, 3840], got 8")
+run_tandem(render_no_out 2 ARGS render --scenario configs/scenarios/empty.yaml STDERR "--out is required")
+run_tandem(render_bad_extension 2 ARGS render --scenario configs/scenarios/empty.yaml --out ${TMP}/v.gif
+           STDERR "must end in .mp4, .mkv, .mov or .avi")
+run_tandem(render_no_out_dir 2 ARGS render --scenario configs/scenarios/empty.yaml --out ${TMP}/no/such/v.mp4
+           STDERR "no directory")
+run_tandem(render_no_replay 2 ARGS render --replay ${TMP}/no_replay --out ${TMP}/v.mp4 STDERR "holds no replay.json")
+execute_process(COMMAND ${CMAKE_COMMAND} -E env PATH=/nonexistent "${TANDEM}" render --scenario configs/scenarios/empty.yaml
+                        --out ${TMP}/v.mp4
+                WORKING_DIRECTORY "${SRC}" RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET TIMEOUT 60)
+string(FIND "${err}" "ffmpeg is not on PATH" pos)
+if(NOT rc EQUAL 2 OR pos EQUAL -1)
+  message(SEND_ERROR "[render_no_ffmpeg] exit code '${rc}' (expected 2), stderr: ${err}")
+  math(EXPR failures "${failures} + 1")
+endif()
+run_tandem(render_rollout_replay 0 ARGS rollout --scenario configs/scenarios/boxes.yaml --duration 0.5 --out ${TMP}/replay
+           STDOUT "replay.json")
+run_tandem(render_replay 0 ARGS render --replay ${TMP}/replay --width 64 --height 48 --fps 10 --out ${TMP}/replay/v.mp4
+           STDOUT "5 frames of 64x48")
+if(NOT EXISTS ${TMP}/replay/v.mp4)
+  message(SEND_ERROR "[render_replay] wrote no ${TMP}/replay/v.mp4")
+  math(EXPR failures "${failures} + 1")
+endif()
+
+# ---- the deploy pipeline: eval --perception / --latency-ms, export -------------------------------------------------
+run_tandem(eval_bad_perception 2 ARGS eval --policy models/ppo_centralized.pt --scenario configs/scenarios/empty.yaml
+           --trials 1 --perception lidar STDERR "lidar")
+run_tandem(eval_negative_latency 2 ARGS eval --policy models/ppo_centralized.pt --scenario configs/scenarios/empty.yaml
+           --trials 1 --perception onboard --latency-ms -5 STDERR "-5")
+run_tandem(eval_nan_latency 2 ARGS eval --policy models/ppo_centralized.pt --scenario configs/scenarios/empty.yaml
+           --trials 1 --perception onboard --latency-ms nan STDERR "nan")
+run_tandem(eval_latency_without_perception 2 ARGS eval --policy models/ppo_centralized.pt
+           --scenario configs/scenarios/empty.yaml --trials 1 --latency-ms 50 STDERR "--perception")
+run_tandem(eval_planner_perception 2 ARGS eval --method planner --scenario configs/scenarios/empty.yaml --trials 1
+           --perception onboard STDERR "planner")
+run_tandem(eval_onboard 0 ARGS eval --policy models/ppo_centralized.pt --scenario configs/scenarios/empty.yaml
+           --trials 1 --duration 2 --perception onboard --latency-ms 100 --json "${TMP}/onboard.json")
+if(EXISTS "${TMP}/onboard.json")
+  file(READ "${TMP}/onboard.json" onboard_json)
+  if(NOT onboard_json MATCHES "\"perception\": \"onboard\"" OR NOT onboard_json MATCHES "\"latency_ms\": 100")
+    message(SEND_ERROR "[eval_onboard] the JSON lacks the perception mode or the latency")
+    math(EXPR failures "${failures} + 1")
+  endif()
+else()
+  message(SEND_ERROR "[eval_onboard] ${TMP}/onboard.json was not written")
+  math(EXPR failures "${failures} + 1")
+endif()
+run_tandem(export_mappo 2 ARGS export --policy models/mappo.pt --out "${TMP}/m.mlp" STDERR "tandem: error")
+
+# Data-parallel training and sweeps (issue 15): bad launches are user errors.
+run_tandem(launch_no_verb 2 ARGS launch --nproc 2 STDERR "name the verb")
+run_tandem(launch_bad_node_rank 2 ARGS launch --nnodes 2 --node-rank 2 --master-port 29500 -- train --out "${TMP}/l"
+           STDERR "--node-rank 2")
+run_tandem(sweep_bad_seed 2 ARGS sweep --seeds 1,x --out "${TMP}/s" -- train STDERR "'x' is not a seed")
+run_tandem(sweep_out_twice 2 ARGS sweep --seeds 1 --out "${TMP}/s" -- train --out "${TMP}/t" STDERR "--out goes")
+run_tandem(train_distributed_without_env 2 ARGS train --distributed --out "${TMP}/d" STDERR "WORLD_SIZE is not set")
+
 if(failures GREATER 0)
   message(FATAL_ERROR "${failures} tandem command-line check(s) failed")
 endif()

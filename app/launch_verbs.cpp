@@ -1,0 +1,221 @@
+#include "launch_verbs.h"
+
+#include <fmt/format.h>
+
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/error.h"
+
+namespace tandem::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The children of this launcher, for the signal handler that forwards SIGINT and SIGTERM to them.
+constexpr int kMaxChildren = 1024;
+pid_t g_children[kMaxChildren];
+std::atomic<int> g_num_children{0};
+
+void forward_signal(int sig) {
+  for (int i = 0; i < g_num_children.load(); ++i)
+    if (g_children[i] > 0) kill(g_children[i], sig);
+}
+
+/// A TCP port free on this machine now (the kernel's pick for port 0).
+int free_port() {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  if (fd < 0) throw UserError("launch: cannot open a socket to find a free port");
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = 0;
+  socklen_t len = sizeof(a);
+  const bool ok = bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof(a)) == 0 &&
+                  getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) == 0;
+  close(fd);
+  if (!ok) throw UserError("launch: cannot find a free port (pass --master-port)");
+  return ntohs(a.sin_port);
+}
+
+/// tandem's own command line for `args` under this invocation's --config and --set (and `extra_sets`).
+std::vector<std::string> tandem_argv(const Invocation& inv, const std::vector<std::string>& extra_sets,
+                                     const std::vector<std::string>& args) {
+  std::vector<std::string> argv = {"/proc/self/exe", "--config", inv.config};
+  for (const std::string& kv : config_overrides()) argv.insert(argv.end(), {"--set", kv});
+  for (const std::string& kv : extra_sets) argv.insert(argv.end(), {"--set", kv});
+  argv.insert(argv.end(), args.begin(), args.end());
+  return argv;
+}
+
+/// Starts `argv` with `env` (NAME=VALUE) added to this process's environment; returns its pid.
+pid_t spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env) {
+  const pid_t pid = fork();
+  if (pid < 0) throw UserError("cannot fork a child process");
+  if (pid == 0) {
+    for (const std::string& e : env) putenv(const_cast<char*>(e.c_str()));
+    std::vector<char*> c;
+    for (const std::string& a : argv) c.push_back(const_cast<char*>(a.c_str()));
+    c.push_back(nullptr);
+    execv(c[0], c.data());
+    std::perror("tandem: exec");
+    _exit(127);
+  }
+  return pid;
+}
+
+/// A child's exit status as a shell reports it (128 + signal when killed).
+int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status); }
+
+struct LaunchFlags {
+  int nproc = 1, nnodes = 1, node_rank = 0, master_port = 0;
+  std::string master_addr = "127.0.0.1";
+  double grace_s = 60.0;
+  std::vector<std::string> args;
+};
+
+int run_launch(const Invocation& inv, const LaunchFlags& f) {
+  if (f.args.empty()) throw UserError("launch: name the verb to run after --, e.g. launch --nproc 2 -- train --out X");
+  if (f.node_rank >= f.nnodes)
+    throw UserError(fmt::format("launch: --node-rank {} is not below --nnodes {}", f.node_rank, f.nnodes));
+  if (f.nnodes > 1 && f.master_port == 0) throw UserError("launch: --nnodes > 1 needs --master-port");
+  const int port = f.master_port > 0 ? f.master_port : free_port();
+  std::vector<std::string> args = f.args;
+  if (args.front() == "train" && std::find(args.begin(), args.end(), "--distributed") == args.end())
+    args.push_back("--distributed");
+  const std::vector<std::string> argv = tandem_argv(inv, {}, args);
+  const int world = f.nproc * f.nnodes;
+  std::signal(SIGINT, forward_signal);
+  std::signal(SIGTERM, forward_signal);
+  std::vector<pid_t> pids;
+  for (int local = 0; local < f.nproc; ++local) {
+    const int rank = f.node_rank * f.nproc + local;
+    const pid_t pid = spawn(
+        argv, {fmt::format("RANK={}", rank), fmt::format("LOCAL_RANK={}", local), fmt::format("WORLD_SIZE={}", world),
+               "MASTER_ADDR=" + f.master_addr, fmt::format("MASTER_PORT={}", port)});
+    pids.push_back(pid);
+    g_children[local] = pid;
+    g_num_children.store(local + 1);
+  }
+  std::printf("launch: %d ranks (%d of world %d here), master %s:%d\n", f.nproc, f.nproc, world, f.master_addr.c_str(),
+              port);
+  std::fflush(stdout);
+  // Waits for every rank; after the first failure the others get grace_s to stop on their own (their
+  // collectives fail within train.distributed_timeout_s), then SIGKILL.
+  int first_failure = 0, running = f.nproc;
+  std::chrono::steady_clock::time_point failed_at;
+  while (running > 0) {
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid > 0) {
+      const auto it = std::find(pids.begin(), pids.end(), pid);
+      if (it == pids.end()) continue;
+      const int local = static_cast<int>(it - pids.begin());
+      g_children[local] = 0;
+      --running;
+      const int code = exit_code(status);
+      if (code != 0) {
+        std::fprintf(stderr, "launch: rank %d exited with %d\n", f.node_rank * f.nproc + local, code);
+        if (first_failure == 0) {
+          first_failure = code;
+          failed_at = std::chrono::steady_clock::now();
+        }
+      }
+      continue;
+    }
+    if (first_failure != 0 && since(failed_at) > f.grace_s) {
+      std::fprintf(stderr, "launch: killing the ranks still running %.0f s after the first failure\n", f.grace_s);
+      forward_signal(SIGKILL);
+      failed_at = std::chrono::steady_clock::now() + std::chrono::hours(1);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return first_failure;
+}
+
+struct SweepFlags {
+  std::string seeds, out;
+  std::vector<std::string> args;
+};
+
+int run_sweep(const Invocation& inv, const SweepFlags& f) {
+  if (f.args.empty() || f.args.front() != "train")
+    throw UserError("sweep: give the training command after --, e.g. sweep --seeds 1,2 --out runs/s -- train");
+  if (std::find(f.args.begin(), f.args.end(), "--out") != f.args.end())
+    throw UserError("sweep: --out goes before -- (each seed trains into OUT/seed_N)");
+  std::vector<long> seeds;
+  std::string rest = f.seeds;
+  while (!rest.empty()) {
+    const std::string item = rest.substr(0, rest.find(','));
+    rest = rest.find(',') == std::string::npos ? "" : rest.substr(rest.find(',') + 1);
+    char* end = nullptr;
+    const long s = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || s < 0 || s > 2147483647L)
+      throw UserError(fmt::format("sweep: --seeds '{}': '{}' is not a seed in [0, 2^31 - 1]", f.seeds, item));
+    seeds.push_back(s);
+  }
+  std::signal(SIGINT, forward_signal);
+  std::signal(SIGTERM, forward_signal);
+  for (const long seed : seeds) {
+    const std::string dir = (fs::path(f.out) / fmt::format("seed_{}", seed)).string();
+    std::vector<std::string> args = f.args;
+    args.insert(args.end(), {"--out", dir});
+    std::printf("sweep: seed %ld -> %s\n", seed, dir.c_str());
+    std::fflush(stdout);
+    const pid_t pid = spawn(tandem_argv(inv, {fmt::format("seed={}", seed)}, args), {});
+    g_children[0] = pid;
+    g_num_children.store(1);
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0) {}
+    g_num_children.store(0);
+    if (exit_code(status) != 0) {
+      std::fprintf(stderr, "sweep: seed %ld failed with exit code %d; stopping the sweep\n", seed, exit_code(status));
+      return exit_code(status);
+    }
+  }
+  std::printf("sweep: %zu runs in %s\n", seeds.size(), f.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void add_launch_verbs(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
+  auto* launch = app.add_subcommand(
+      "launch", "start the ranks of a data-parallel run on this machine: launch --nproc N -- train --out X ...");
+  auto lf = std::make_shared<LaunchFlags>();
+  launch->add_option("--nproc", lf->nproc, "ranks on this machine")->check(in_range(1, kMaxChildren));
+  launch->add_option("--nnodes", lf->nnodes, "machines in the run (each runs one launch)")->check(in_range(1, 4096));
+  launch->add_option("--node-rank", lf->node_rank, "this machine's index; its ranks are node_rank x nproc + i")
+      ->check(in_range(0, 4095));
+  launch->add_option("--master-addr", lf->master_addr, "address of rank 0's machine (MASTER_ADDR)");
+  launch->add_option("--master-port", lf->master_port, "rank 0's TCP port (MASTER_PORT; 0: a free one, one machine)")
+      ->check(in_range(0, 65535));
+  launch->add_option("--grace", lf->grace_s, "seconds the ranks get to stop after one failed, then SIGKILL")
+      ->check(in_range(0, 3600));
+  launch->add_option("args", lf->args, "the verb and its flags, after --")->expected(-1);
+  verbs.add(launch, [&inv, lf] { return run_launch(inv, *lf); });
+
+  auto* sweep = app.add_subcommand(
+      "sweep", "train one run per seed, one after another: sweep --seeds 1,2,3 --out runs/S -- train ...");
+  auto sf = std::make_shared<SweepFlags>();
+  sweep->add_option("--seeds", sf->seeds, "comma-separated seeds, each a run OUT/seed_N (--set seed=N)")->required();
+  sweep->add_option("--out", sf->out, "directory of the runs")->required();
+  sweep->add_option("args", sf->args, "the train verb and its flags, after --")->expected(-1);
+  verbs.add(sweep, [&inv, sf] { return run_sweep(inv, *sf); });
+}
+
+}  // namespace tandem::cli

@@ -1,0 +1,201 @@
+#include "deploy/pipeline.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+
+namespace tandem {
+
+namespace {
+
+constexpr double kNever = std::numeric_limits<double>::infinity();
+
+bool finite_estimate(const RobotEstimate& e) {
+  return std::isfinite(e.stamp) && std::isfinite(e.pose_in_odom.x) && std::isfinite(e.pose_in_odom.y) &&
+         std::isfinite(e.pose_in_odom.yaw) && std::isfinite(e.twist_in_base.vx) && std::isfinite(e.twist_in_base.vy) &&
+         std::isfinite(e.twist_in_base.wz);
+}
+
+}  // namespace
+
+double InputAges::max_pose_or_command() const { return std::max({command, robot[0], robot[1]}); }
+double InputAges::max_map() const { return std::max(map[0], map[1]); }
+double InputAges::max() const { return std::max(max_pose_or_command(), max_map()); }
+
+DeployPipeline::DeployPipeline(const Config& cfg, const std::array<SE2, 2>& world_from_odom)
+    : cfg_(cfg),
+      layout_(ObsLayout::from_config(cfg.observation)),
+      world_from_odom_(world_from_odom),
+      maps_{ElevationMap(cfg.deploy.map.size, cfg.deploy.map.resolution),
+            ElevationMap(cfg.deploy.map.size, cfg.deploy.map.resolution)},
+      map_stamp_{-kNever, -kNever},
+      direct_map_stamp_(-kNever),
+      joystick_(cfg.deploy.joystick.deadzone),
+      command_stamp_(-kNever) {}
+
+std::optional<std::string> DeployPipeline::reject(int& counter, std::string reason) {
+  ++counter;
+  diag_.last_reason = reason;
+  return reason;
+}
+
+std::optional<std::string> DeployPipeline::set_robot(int i, const RobotEstimate& e) {
+  if (i != 0 && i != 1) return reject(diag_.rejected_robot_index, fmt::format("robot index {} is not 0 or 1", i));
+  if (!finite_estimate(e))
+    return reject(diag_.rejected_non_finite, fmt::format("robot {} estimate is not finite", i + 1));
+  if (robot_[i] && e.stamp < robot_[i]->stamp)
+    return reject(diag_.rejected_out_of_order,
+                  fmt::format("robot {} estimate stamped {} after {}", i + 1, e.stamp, robot_[i]->stamp));
+  robot_[i] = e;
+  return std::nullopt;
+}
+
+std::optional<std::string> DeployPipeline::add_scan(int i, double stamp, const std::vector<HeightSample>& scan) {
+  if (i != 0 && i != 1) return reject(diag_.rejected_robot_index, fmt::format("robot index {} is not 0 or 1", i));
+  if (!std::isfinite(stamp)) return reject(diag_.rejected_non_finite, fmt::format("robot {} scan stamp", i + 1));
+  if (stamp < map_stamp_[i])
+    return reject(diag_.rejected_out_of_order,
+                  fmt::format("robot {} scan stamped {} after {}", i + 1, stamp, map_stamp_[i]));
+  for (const HeightSample& s : scan)
+    if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.z))
+      return reject(diag_.rejected_non_finite, fmt::format("robot {} scan holds a non-finite point", i + 1));
+  if (robot_[i]) maps_[i].recentre(robot_[i]->pose_in_odom.position());
+  maps_[i].integrate(scan);
+  map_stamp_[i] = stamp;
+  use_direct_map_ = false;
+  return std::nullopt;
+}
+
+std::optional<std::string> DeployPipeline::set_height_map(double stamp, const std::vector<float>& z) {
+  if (static_cast<int>(z.size()) != layout_.height_points())
+    return reject(diag_.rejected_map_size,
+                  fmt::format("height map of {} cells, the layout has {}", z.size(), layout_.height_points()));
+  if (!std::isfinite(stamp)) return reject(diag_.rejected_non_finite, "height map stamp is not finite");
+  for (const float h : z)
+    if (!std::isfinite(h)) return reject(diag_.rejected_non_finite, "height map holds a non-finite height");
+  if (stamp < direct_map_stamp_)
+    return reject(diag_.rejected_out_of_order, fmt::format("height map stamped {} after {}", stamp, direct_map_stamp_));
+  direct_map_ = z;
+  direct_map_stamp_ = stamp;
+  use_direct_map_ = true;
+  return std::nullopt;
+}
+
+void DeployPipeline::set_waypoints(double stamp, std::vector<Vec2> waypoints) {
+  waypoints_.emplace(std::move(waypoints), cfg_.paths.R_wp);
+  use_joystick_ = false;
+  command_stamp_ = stamp;
+}
+
+std::optional<std::string> DeployPipeline::set_joystick(double stamp, double forward, double left) {
+  if (!std::isfinite(stamp)) return reject(diag_.rejected_non_finite, "joystick stamp is not finite");
+  if (stamp < command_stamp_ && use_joystick_)
+    return reject(diag_.rejected_out_of_order, fmt::format("joystick stamped {} after {}", stamp, command_stamp_));
+  if (auto why = joystick_.set_axes(forward, left)) return reject(diag_.rejected_joystick, *why);
+  use_joystick_ = true;
+  command_stamp_ = stamp;
+  return std::nullopt;
+}
+
+InputAges DeployPipeline::ages(double now) const {
+  InputAges a;
+  a.now = now;
+  for (int i = 0; i < 2; ++i) {
+    a.robot[i] = robot_[i] ? now - robot_[i]->stamp : kNever;
+    a.map[i] = now - (use_direct_map_ ? direct_map_stamp_ : map_stamp_[i]);
+  }
+  // A waypoint list does not expire; the stick does.
+  a.command = use_joystick_ ? now - command_stamp_ : (waypoints_ ? 0.0 : kNever);
+  return a;
+}
+
+bool DeployPipeline::observe(double now, float* obs) {
+  const InputAges a = ages(now);
+  age_log_.push_back(a);
+  observed_ = false;
+  // Negated so that a NaN `now` (or age) stops too.
+  if (!(a.max_pose_or_command() <= cfg_.deploy.watchdog_max_age_s && a.max_map() <= cfg_.deploy.watchdog_max_map_age_s))
+    return false;
+  state_ = object_state({*robot_[0], *robot_[1]}, world_from_odom_);
+  ObservationState s;
+  s.v_obj_in_obj = state_.v_obj_in_obj;
+  s.c_obj = use_joystick_ ? joystick_.c_obj() : waypoints_->update(state_.object);
+  s.last_action = last_action_;
+  s.v_base1_in_obj = state_.v_base_in_obj[0];
+  s.v_base2_in_obj = state_.v_base_in_obj[1];
+  s.psi_obj_base1 = state_.psi_obj_base[0];
+  s.psi_obj_base2 = state_.psi_obj_base[1];
+  write_observation_state(s, obs);
+  float* z = obs + ObsLayout::kHeightMap;
+  if (use_direct_map_) {
+    std::copy(direct_map_.begin(), direct_map_.end(), z);
+    unknown_cells_ = 0;
+  } else {
+    const std::array<PlacedMap, 2> placed{PlacedMap{&maps_[0], world_from_odom_[0]},
+                                          PlacedMap{&maps_[1], world_from_odom_[1]}};
+    unknown_cells_ = merged_submap(layout_, state_.object, placed, cfg_.deploy.map.max_filter_radius,
+                                   static_cast<float>(cfg_.deploy.map.unknown_height), z);
+  }
+  observed_ = true;
+  return true;
+}
+
+DeployDecision DeployPipeline::act(double now, const float* raw) {
+  DeployDecision d;
+  d.stamp = now;
+  d.ages = age_log_.empty() ? ages(now) : age_log_.back();
+  d.stopped = !observed_ || raw == nullptr;
+  if (d.stopped) {
+    ++diag_.watchdog_stops;
+    diag_.last_reason = fmt::format("watchdog: oldest input {:.3f} s old at {:.3f} s", d.ages.max(), now);
+  } else {
+    for (int k = 0; k < 6; ++k)
+      if (!std::isfinite(raw[k])) {
+        d.stopped = true;
+        ++diag_.invalid_actions;
+        diag_.last_reason = fmt::format("the policy's action {} is not finite", k);
+        break;
+      }
+  }
+  d.action_in_obj = {};
+  if (!d.stopped)
+    for (int k = 0; k < 6; ++k)
+      d.action_in_obj[k] = std::clamp(static_cast<double>(raw[k]), cfg_.action.v_min, cfg_.action.v_max);
+  // As CarryEnv::step: each base's object-frame velocity rotated into its base frame.
+  for (int i = 0; i < 2; ++i) {
+    const double psi = observed_ ? state_.psi_obj_base[i] : 0.0;
+    const Vec2 v = rotate({d.action_in_obj[3 * i], d.action_in_obj[3 * i + 1]}, -psi);
+    d.cmd_in_base[i] = {v.x(), v.y(), d.action_in_obj[3 * i + 2]};
+  }
+  last_action_ = d.action_in_obj;
+  observed_ = false;
+  ++diag_.decisions;
+  return d;
+}
+
+DeployDecision DeployPipeline::decide(double now, const DeployPolicy& policy) {
+  std::vector<float> obs(static_cast<std::size_t>(layout_.dim()));
+  std::array<float, 6> raw{};
+  if (!observe(now, obs.data())) return act(now, nullptr);
+  policy(obs.data(), raw.data());
+  return act(now, raw.data());
+}
+
+DeployDecision DeployPipeline::decide(double now, const MlpPolicy& policy) {
+  TANDEM_CHECK(policy.obs_dim() == layout_.dim() && policy.action_dim() == 6,
+               fmt::format("the policy takes {} observations and gives {} actions, the layout has {} and 6",
+                           policy.obs_dim(), policy.action_dim(), layout_.dim()));
+  return decide(now, [&](const float* o, float* a) { policy.act(o, a); });
+}
+
+std::vector<InputAges> DeployPipeline::take_age_log() {
+  std::vector<InputAges> out;
+  out.swap(age_log_);
+  return out;
+}
+
+}  // namespace tandem

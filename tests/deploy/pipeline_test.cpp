@@ -1,0 +1,135 @@
+#include "deploy/pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "support/test_config.h"
+
+namespace tandem {
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+/// A pipeline with both robots at rest at stamp `t` on the paper's alignment, a flat direct map and a waypoint list.
+struct Fixture {
+  Fixture() : cfg(testing::paper_config()), pipe(cfg, paper_odometry_alignment(cfg.system.L)) {
+    pipe.set_waypoints(0.0, {{0.0, 1.0}, {5.0, 1.0}});
+    feed(0.0);
+    EXPECT_FALSE(pipe.set_height_map(0.0, std::vector<float>(pipe.layout().height_points(), 0.0f)).has_value());
+  }
+  void feed(double t) {
+    EXPECT_FALSE(pipe.set_robot(0, {t, {0, 0, 0}, {0.1, 0, 0}}).has_value());
+    EXPECT_FALSE(pipe.set_robot(1, {t, {0, 0, 0}, {0.1, 0, 0}}).has_value());
+  }
+  Config cfg;
+  DeployPipeline pipe;
+};
+
+const DeployPolicy kConstant = [](const float*, float* a) {
+  for (int k = 0; k < 6; ++k) a[k] = 0.5f * (k + 1);  // 0.5 .. 3.0: clamped to 0.8 from the second entry on
+};
+
+TEST(DeployPipeline, DecidesClampsAndRotatesIntoTheBaseFrames) {
+  Fixture f;
+  const DeployDecision d = f.pipe.decide(0.05, kConstant);
+  ASSERT_FALSE(d.stopped);
+  EXPECT_DOUBLE_EQ(d.action_in_obj[0], 0.5);
+  for (int k = 1; k < 6; ++k) EXPECT_DOUBLE_EQ(d.action_in_obj[k], 0.8);
+  // Both bases yawed like the object (psi = 0): base commands equal the object-frame ones.
+  EXPECT_NEAR(d.cmd_in_base[0].vx, 0.5, 1e-12);
+  EXPECT_NEAR(d.cmd_in_base[1].wz, 0.8, 1e-12);
+  EXPECT_NEAR(d.ages.robot[0], 0.05, 1e-12);
+  // The observation: command toward (5, 1) from the object at (0, 1) = +x; last action = the clamped one.
+  std::vector<float> obs(f.pipe.layout().dim());
+  ASSERT_TRUE(f.pipe.observe(0.05, obs.data()));
+  EXPECT_FLOAT_EQ(obs[ObsLayout::kCommand], 1.0f);
+  EXPECT_FLOAT_EQ(obs[ObsLayout::kCommand + 1], 0.0f);
+  EXPECT_FLOAT_EQ(obs[ObsLayout::kLastAction], 0.5f);
+  EXPECT_FLOAT_EQ(obs[ObsLayout::kLastAction + 5], 0.8f);
+  EXPECT_NEAR(obs[ObsLayout::kObjTwist], 0.1f, 1e-7);
+}
+
+TEST(DeployPipeline, WatchdogStopsWhenAnInputIsTooOld) {
+  Fixture f;
+  // Poses: 0.15 s allowed (watchdog_max_age_s); at 0.149 s old the loop runs, at 0.151 s it commands zero.
+  EXPECT_FALSE(f.pipe.decide(0.149, kConstant).stopped);
+  const DeployDecision late = f.pipe.decide(0.151, kConstant);
+  EXPECT_TRUE(late.stopped);
+  for (const double a : late.action_in_obj) EXPECT_EQ(a, 0.0);
+  EXPECT_EQ(late.cmd_in_base[0].vx, 0.0);
+  EXPECT_EQ(f.pipe.diagnostics().watchdog_stops, 1);
+  // Fresh poses again: the map (stamp 0) may be 0.5 s old (watchdog_max_map_age_s), not more.
+  f.feed(0.45);
+  EXPECT_FALSE(f.pipe.decide(0.5, kConstant).stopped);
+  f.feed(0.5);
+  EXPECT_TRUE(f.pipe.decide(0.501, kConstant).stopped);
+  // Every decision logged every input's age.
+  const std::vector<InputAges> log = f.pipe.take_age_log();
+  ASSERT_EQ(log.size(), 4u);
+  EXPECT_NEAR(log[1].robot[1], 0.151, 1e-12);
+  EXPECT_NEAR(log[3].map[0], 0.501, 1e-12);
+  EXPECT_EQ(log[3].command, 0.0);  // a waypoint list does not expire
+  EXPECT_TRUE(f.pipe.take_age_log().empty());
+}
+
+TEST(DeployPipeline, NothingReceivedMeansStop) {
+  const Config cfg = testing::paper_config();
+  DeployPipeline pipe(cfg, paper_odometry_alignment(cfg.system.L));
+  const DeployDecision d = pipe.decide(0.0, kConstant);
+  EXPECT_TRUE(d.stopped);
+  EXPECT_TRUE(std::isinf(d.ages.robot[0]));
+}
+
+TEST(DeployPipeline, BadInputIsRejectedAndCountedNeverANaNCommand) {
+  Fixture f;
+  EXPECT_TRUE(f.pipe.set_robot(0, {0.01, {NAN, 0, 0}, {}}).has_value());
+  EXPECT_TRUE(f.pipe.set_robot(1, {NAN, {0, 0, 0}, {}}).has_value());
+  EXPECT_EQ(f.pipe.diagnostics().rejected_non_finite, 2);
+  EXPECT_TRUE(f.pipe.set_robot(0, {-0.01, {0, 0, 0}, {}}).has_value());  // older than the last (0)
+  EXPECT_TRUE(f.pipe.set_height_map(-1.0, std::vector<float>(f.pipe.layout().height_points(), 0.0f)).has_value());
+  EXPECT_TRUE(f.pipe.add_scan(0, 1.0, {}).has_value() == false);
+  EXPECT_TRUE(f.pipe.add_scan(0, 0.5, {}).has_value());  // out of order after 1.0
+  EXPECT_EQ(f.pipe.diagnostics().rejected_out_of_order, 3);
+  EXPECT_TRUE(f.pipe.set_height_map(0.1, std::vector<float>(293, 0.0f)).has_value());
+  EXPECT_TRUE(f.pipe.set_height_map(0.1, std::vector<float>(295, 0.0f)).has_value());
+  EXPECT_EQ(f.pipe.diagnostics().rejected_map_size, 2);
+  EXPECT_TRUE(f.pipe.add_scan(1, 0.2, {{0.0, 0.0, kNaN}}).has_value());
+  EXPECT_EQ(f.pipe.diagnostics().rejected_non_finite, 3);
+  EXPECT_TRUE(f.pipe.set_joystick(0.0, 1.2, 0.0).has_value());
+  EXPECT_TRUE(f.pipe.set_joystick(0.0, 0.0, -1.01).has_value());
+  EXPECT_EQ(f.pipe.diagnostics().rejected_joystick, 2);
+  EXPECT_TRUE(f.pipe.set_robot(2, {0.0, {}, {}}).has_value());
+  EXPECT_EQ(f.pipe.diagnostics().rejected_robot_index, 1);
+  EXPECT_FALSE(f.pipe.diagnostics().last_reason.empty());
+  // The direct map (stamp 0) still stands; a policy answering NaN gives a zero command, counted.
+  f.pipe.set_height_map(0.0, std::vector<float>(f.pipe.layout().height_points(), 0.0f));
+  const DeployDecision d = f.pipe.decide(0.05, [](const float*, float* a) {
+    for (int k = 0; k < 6; ++k) a[k] = k == 2 ? kNaN : 0.3f;
+  });
+  EXPECT_TRUE(d.stopped);
+  EXPECT_EQ(f.pipe.diagnostics().invalid_actions, 1);
+  for (const Twist2& c : d.cmd_in_base) {
+    EXPECT_EQ(c.vx, 0.0);
+    EXPECT_EQ(c.vy, 0.0);
+    EXPECT_EQ(c.wz, 0.0);
+  }
+  // A NaN clock stops as well.
+  EXPECT_TRUE(f.pipe.decide(NAN, kConstant).stopped);
+}
+
+TEST(DeployPipeline, JoystickCommandsAndExpires) {
+  Fixture f;
+  ASSERT_FALSE(f.pipe.set_joystick(0.0, 0.0, 1.0).has_value());
+  std::vector<float> obs(f.pipe.layout().dim());
+  ASSERT_TRUE(f.pipe.observe(0.1, obs.data()));
+  EXPECT_FLOAT_EQ(obs[ObsLayout::kCommand], 0.0f);
+  EXPECT_FLOAT_EQ(obs[ObsLayout::kCommand + 1], 1.0f);
+  f.feed(0.2);
+  EXPECT_TRUE(f.pipe.decide(0.2, kConstant).stopped);  // the stick last spoke 0.2 s ago
+  EXPECT_NEAR(f.pipe.take_age_log().back().command, 0.2, 1e-12);
+}
+
+}  // namespace
+}  // namespace tandem
