@@ -181,3 +181,7 @@ endif()
 if(TANDEM_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# The ROS 1 node tandem_ros and the simulated robot pair tandem_ros_sim (ros/CMakeLists.txt: option TANDEM_ROS, ON
+# when Debian's ROS 1 packages are found, OFF under TANDEM_SANITIZE).
+add_subdirectory(ros)
