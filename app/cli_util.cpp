@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -75,6 +76,16 @@ void make_dir(const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw UserError(fmt::format("cannot create directory {}: {}", dir.string(), ec.message()));
+}
+
+RolloutResult rollout_with(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const LoadedPolicy& policy,
+                           std::uint64_t seed) {
+  const auto act = [&](const float* o) {
+    std::array<float, 6> a{};
+    policy.fn(o, a.data(), 1);
+    return a;
+  };
+  return run_rollout(cfg, std::move(source), act, seed, true);
 }
 
 LoadedPolicy load_policy(const Config& cfg, const std::string& method, const std::string& path, double L) {

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -61,6 +62,9 @@ struct LoadedPolicy {
 /// The policy of `method` (scripted, ppo or mappo; the learned ones from checkpoint `path`, required); `L` > 0
 /// is the bar length the scripted controller plans for (else the config's).
 LoadedPolicy load_policy(const Config& cfg, const std::string& method, const std::string& path, double L);
+/// One recorded rollout of `policy` (batch 1) on `source`, seeded `seed` (env/rollout.h's run_rollout).
+RolloutResult rollout_with(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const LoadedPolicy& policy,
+                           std::uint64_t seed);
 
 /// What every verb reads beside its own flags: the global options and the command line as typed.
 struct Invocation {

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include <array>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -112,14 +111,7 @@ int run_rollout_verb(const std::string& config_path, const RolloutFlags& f) {
   const double L = source->bar_length() > 0.0 ? source->bar_length() : cfg.system.L;
   const LoadedPolicy policy = load_policy(cfg, f.method, f.policy, L);
   const auto t0 = std::chrono::steady_clock::now();
-  const RolloutResult r = run_rollout(
-      cfg, source,
-      [&](const float* o) {
-        std::array<float, 6> a{};
-        policy.fn(o, a.data(), 1);
-        return a;
-      },
-      f.seed, true);
+  const RolloutResult r = rollout_with(cfg, source, policy, f.seed);
   const double wall = since(t0);
 
   make_dir(f.out);

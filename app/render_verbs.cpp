@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include <array>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -48,14 +47,7 @@ int run_render(const std::string& config_path, const RenderFlags& f) {
     std::fprintf(stderr, "render: rollout of %s on '%s' for up to %.0f s (seed %llu)...\n", f.method.c_str(),
                  sc.name.c_str(), sc.duration_s, static_cast<unsigned long long>(f.seed));
     const auto t0 = std::chrono::steady_clock::now();
-    const RolloutResult r = run_rollout(
-        cfg, source,
-        [&](const float* o) {
-          std::array<float, 6> a{};
-          policy.fn(o, a.data(), 1);
-          return a;
-        },
-        f.seed, true);
+    const RolloutResult r = rollout_with(cfg, source, policy, f.seed);
     rollout_wall = since(t0);
     std::fprintf(stderr, "render: rollout ended (%s) after %.2f s simulated, %.1f s wall\n",
                  r.success ? "goal" : end_reason_name(r.reason), r.time_s, rollout_wall);
