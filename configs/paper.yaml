@@ -310,6 +310,7 @@ planner:                 # the sampling-based baseline (paper: "Optimization-bas
 deploy:                  # the paper's hardware pipeline (Sec. V; src/deploy): object frame, maps, 20 Hz loop
   watchdog_max_age_s: 0.15     # a pose or command older than this commands zero velocity, s (ours; paper's delay 0.1 s)
   watchdog_max_map_age_s: 0.5  # the same for each robot's map, which updates at map.update_rate_hz, s (ours)
+  watchdog_latency_allowance_s: 0.0  # the inputs' known transport delay, added to both limits above, s (ours; 0.1 on robots with the paper's delay)
   map:
     size: 8.0                  # each robot's elevation map, square, centred on the robot, m (paper: 8 x 8 m)
     resolution: 0.04           # its cells, m (paper: 4 cm)

@@ -46,14 +46,25 @@ foreach(node tandem_ros tandem_ros_sim)
   target_link_libraries(${node} PRIVATE tandem_ros_bridge PkgConfig::TANDEM_ROSCPP)
 endforeach()
 
+# roslaunch finds a node through its package (rospack, on ROS_PACKAGE_PATH) and an executable of that name under the
+# package's folder; without catkin, BUILD/ros_package holds ros/package.xml and links to the two binaries:
+#   ROS_PACKAGE_PATH=BUILD/ros_package roslaunch ros/tandem_pair.launch policy:=X.mlp
+set(tandem_ros_package ${PROJECT_BINARY_DIR}/ros_package)
+file(MAKE_DIRECTORY ${tandem_ros_package})
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/package.xml ${tandem_ros_package}/package.xml COPYONLY)
+foreach(node tandem_ros tandem_ros_sim)
+  file(CREATE_LINK ${PROJECT_BINARY_DIR}/${node} ${tandem_ros_package}/${node} SYMBOLIC)
+endforeach()
+
 # The in-process check of tandem_ros (C++20, tandem's DeployPipeline directly): replays a node's ~record.
 add_executable(tandem_ros_replay ${CMAKE_CURRENT_SOURCE_DIR}/tandem_ros_replay.cpp)
 set_target_properties(tandem_ros_replay PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(tandem_ros_replay PRIVATE tandem_deploy)
 
 # ros_pair (tests/ros/ros_pair_test.py): a ROS master on a free loopback port, tandem_ros_sim on Empty and tandem_ros;
-# the goal, 20 +- 1 Hz, rejected faults, in-process equality (tandem_ros_replay) and the watchdog. About 40 s of wall
-# time: the simulator runs in real time.
+# the goal, 20 +- 1 Hz, rejected faults, the tf and the joystick (tests/ros/ros_pair_probe.py, Debian's python3 with
+# rospy), in-process equality (tandem_ros_replay) and the watchdog. About 40 s of wall time: the simulator runs in
+# real time.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/tests/ros/ros_pair_test.py)
   add_test(NAME ros_pair

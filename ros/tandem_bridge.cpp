@@ -50,8 +50,14 @@ struct Deploy::Impl {
 };
 
 Deploy::Deploy(const std::string& config_path, const std::string& policy_path,
-               const std::array<Pose2, 2>& world_from_odom) {
-  const tandem::Config cfg = load(config_path);
+               const std::array<Pose2, 2>& world_from_odom, std::optional<double> latency_allowance_s) {
+  tandem::Config cfg = load(config_path);
+  if (latency_allowance_s) {
+    // The config reader's range for deploy.watchdog_latency_allowance_s.
+    if (!(*latency_allowance_s >= 0.0 && *latency_allowance_s <= 2.0))
+      throw tandem::UserError("the latency allowance " + std::to_string(*latency_allowance_s) + " s is outside [0, 2]");
+    cfg.deploy.watchdog_latency_allowance_s = *latency_allowance_s;
+  }
   tandem::MlpPolicy policy = tandem::MlpPolicy::load(resolve(policy_path));
   impl_ = std::make_unique<Impl>(cfg, std::move(policy),
                                  std::array<tandem::SE2, 2>{to_se2(world_from_odom[0]), to_se2(world_from_odom[1])});
@@ -72,6 +78,7 @@ std::array<Pose2, 2> Deploy::paper_alignment(const std::string& config_path) {
 double Deploy::rate_hz() const { return impl_->cfg.sim.hl_rate_hz; }
 double Deploy::max_age_s() const { return impl_->cfg.deploy.watchdog_max_age_s; }
 double Deploy::max_map_age_s() const { return impl_->cfg.deploy.watchdog_max_map_age_s; }
+double Deploy::latency_allowance_s() const { return impl_->cfg.deploy.watchdog_latency_allowance_s; }
 int Deploy::height_points() const { return impl_->pipeline.layout().height_points(); }
 
 std::string Deploy::set_odometry(int robot, const Odometry& odom) {
@@ -117,6 +124,7 @@ Decision Deploy::decide(double now) {
   out.action_in_obj = d.action_in_obj;
   out.ages = Ages{d.ages.robot, d.ages.map, d.ages.command};
   out.object_in_world = to_pose(impl_->pipeline.object_state_now().object);
+  out.c_obj = {impl_->pipeline.c_obj_now().x(), impl_->pipeline.c_obj_now().y()};
   return out;
 }
 
@@ -128,6 +136,11 @@ Counters Deploy::counters() const {
 }
 
 bool Deploy::goal_reached() const { return impl_->pipeline.goal_reached(); }
+
+std::string Deploy::command_source() const {
+  if (impl_->pipeline.joystick_commands()) return "joystick";
+  return impl_->pipeline.waypoints() != nullptr ? "waypoints" : "none";
+}
 
 struct SimPair::Impl {
   tandem::Config cfg;

@@ -5,6 +5,7 @@
 // header: standard types, no tandem or ROS type. tandem_bridge.cpp (C++20) implements it over src/deploy and env.
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,8 @@ struct Decision {
   std::array<double, 6> action_in_obj;  ///< base 1 then base 2 (v_x, v_y, w_z), object frame
   Ages ages;
   Pose2 object_in_world;  ///< the object frame of this decision (valid when not stopped)
+  std::array<double, 2>
+      c_obj;  ///< the unit command of this decision's observation, object frame (valid when not stopped)
 };
 
 /// The pipeline's rejection and watchdog counters (tandem::DeployDiagnostics).
@@ -60,8 +63,11 @@ struct Counters {
 class Deploy {
  public:
   /// Reads the config YAML at `config_path` and the frozen actor at `policy_path`; `world_from_odom`: each robot's
-  /// odometry frame in the shared world. Bad files throw std::runtime_error (tandem::UserError) with the reason.
-  Deploy(const std::string& config_path, const std::string& policy_path, const std::array<Pose2, 2>& world_from_odom);
+  /// odometry frame in the shared world; `latency_allowance_s`: the watchdog's allowance for the inputs' transport
+  /// delay [s] in [0, 2] (nullopt: deploy.watchdog_latency_allowance_s). Bad files or values throw
+  /// std::runtime_error (tandem::UserError) with the reason.
+  Deploy(const std::string& config_path, const std::string& policy_path, const std::array<Pose2, 2>& world_from_odom,
+         std::optional<double> latency_allowance_s = std::nullopt);
   ~Deploy();
   Deploy(const Deploy&) = delete;
   Deploy& operator=(const Deploy&) = delete;
@@ -71,9 +77,11 @@ class Deploy {
   static std::array<Pose2, 2> paper_alignment(const std::string& config_path);
   /// The decision rate of the config (sim.hl_rate_hz, the paper's 20 Hz) [Hz].
   double rate_hz() const;
-  /// The watchdog's age limits [s] (deploy.watchdog_max_age_s, deploy.watchdog_max_map_age_s).
+  /// The watchdog's age limits [s] (deploy.watchdog_max_age_s, deploy.watchdog_max_map_age_s), before the allowance.
   double max_age_s() const;
   double max_map_age_s() const;
+  /// The allowance [s] added to both limits (the constructor's, else deploy.watchdog_latency_allowance_s).
+  double latency_allowance_s() const;
   /// The observation's height-map cell count (a ready submap must have this many points).
   int height_points() const;
 
@@ -89,6 +97,8 @@ class Deploy {
   Counters counters() const;
   /// True when the last waypoint of the waypoint command was reached.
   bool goal_reached() const;
+  /// The command source: "joystick", "waypoints" or "none" (nothing received yet).
+  std::string command_source() const;
 
  private:
   struct Impl;

@@ -5,10 +5,14 @@
 // a ready submap in the observation's order); publishes agent{1,2}/hl_cmd (geometry_msgs/TwistStamped, base frame)
 // at the config's rate (20 Hz), world -> object on tf and /diagnostics (rate, input ages, watchdog, rejections).
 // Parameters: ~config (tandem YAML), ~policy (.mlp of `tandem export`), ~world_from_odom1 / ~world_from_odom2
-// ([x, y, yaw]; default the paper's alignment), ~joy_axis_forward (1), ~joy_axis_left (0), ~world_frame ("world"),
-// ~object_frame ("object"), ~record (a text file of every input the pipeline was given and every decision, for
-// tandem_ros_replay: A world_from_odom, then O odometry, S scan, M height map, W waypoints, J joystick, D decision
-// lines in the order the node took them; "" none), ~record_points (false: scans are recorded by stamp and size only).
+// ([x, y, yaw]; default the paper's alignment), ~world_from_odom2_from (the name of a parameter to wait for, up to
+// ~world_from_odom2_wait_s (60 s), and read ~world_from_odom2 from when it is not set, e.g.
+// /tandem_ros_sim/world_from_odom2 under roslaunch; "" none), ~latency_allowance_s (the inputs' known transport delay
+// the watchdog allows on top of its age limits, s; default deploy.watchdog_latency_allowance_s), ~joy_axis_forward
+// (1), ~joy_axis_left (0), ~world_frame ("world"), ~object_frame ("object"), ~record (a text file of every input the
+// pipeline was given and every decision, for tandem_ros_replay: L latency allowance, A world_from_odom, then O
+// odometry, S scan, M height map, W waypoints, J joystick, D decision lines in the order the node took them; ""
+// none), ~record_points (false: scans are recorded by stamp and size only).
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -67,9 +71,13 @@ class Node {
     if (!pn.getParam("config", config)) throw std::runtime_error("the parameter ~config (tandem YAML) is not set");
     if (!pn.getParam("policy", policy)) throw std::runtime_error("the parameter ~policy (.mlp) is not set");
     const std::array<Pose2, 2> paper = Deploy::paper_alignment(config);
+    wait_for_alignment(pn);
     const std::array<Pose2, 2> w{pose_param(pn, "world_from_odom1", paper[0]),
                                  pose_param(pn, "world_from_odom2", paper[1])};
-    deploy_ = std::make_unique<Deploy>(config, policy, w);
+    std::optional<double> allowance;
+    double a = 0.0;
+    if (pn.getParam("latency_allowance_s", a)) allowance = a;
+    deploy_ = std::make_unique<Deploy>(config, policy, w, allowance);
     pn.param("joy_axis_forward", joy_forward_, 1);
     pn.param("joy_axis_left", joy_left_, 0);
     pn.param<std::string>("world_frame", world_frame_, "world");
@@ -81,6 +89,7 @@ class Node {
       rec_ = std::fopen(record.c_str(), "w");
       if (rec_ == nullptr) throw std::runtime_error("cannot write ~record " + record);
       std::setvbuf(rec_, nullptr, _IOFBF, 1 << 20);
+      std::fprintf(rec_, "L %.17g\n", deploy_->latency_allowance_s());
       std::fprintf(rec_, "A %.17g %.17g %.17g %.17g %.17g %.17g\n", w[0].x, w[0].y, w[0].yaw, w[1].x, w[1].y, w[1].yaw);
     }
     for (int i = 0; i < 2; ++i) {
@@ -100,8 +109,9 @@ class Node {
     diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 2);
     timer_ = nh.createTimer(ros::Duration(1.0 / deploy_->rate_hz()), [this](const ros::TimerEvent&) { tick(); });
     diag_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { publish_diagnostics(); });
-    ROS_INFO("tandem_ros: %.1f Hz, watchdog %.3f s (maps %.3f s), config %s, policy %s", deploy_->rate_hz(),
-             deploy_->max_age_s(), deploy_->max_map_age_s(), config.c_str(), policy.c_str());
+    ROS_INFO("tandem_ros: %.1f Hz, watchdog %.3f s (maps %.3f s) + latency allowance %.3f s, config %s, policy %s",
+             deploy_->rate_hz(), deploy_->max_age_s(), deploy_->max_map_age_s(), deploy_->latency_allowance_s(),
+             config.c_str(), policy.c_str());
   }
 
   /// Prints the counters (the ros_ test reads them) and flushes the record.
@@ -118,6 +128,26 @@ class Node {
   Node& operator=(const Node&) = delete;
 
  private:
+  /// With ~world_from_odom2 unset and ~world_from_odom2_from naming a parameter, waits for that parameter (set by
+  /// the simulator once its world is built) and copies it to ~world_from_odom2.
+  static void wait_for_alignment(ros::NodeHandle& pn) {
+    std::string from;
+    pn.param<std::string>("world_from_odom2_from", from, "");
+    if (from.empty() || pn.hasParam("world_from_odom2")) return;
+    double wait_s = 60.0;
+    pn.param("world_from_odom2_wait_s", wait_s, 60.0);
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(wait_s);
+    std::vector<double> v;
+    while (!ros::param::get(from, v)) {
+      if (!ros::ok() || ros::WallTime::now() > until)
+        throw std::runtime_error("the parameter " + from + " (~world_from_odom2_from) was not set within " +
+                                 std::to_string(wait_s) + " s");
+      ros::WallDuration(0.1).sleep();
+    }
+    pn.setParam("world_from_odom2", v);
+    ROS_INFO("tandem_ros: ~world_from_odom2 from %s", from.c_str());
+  }
+
   void note(const std::string& why) {
     if (!why.empty()) ROS_WARN_THROTTLE(1.0, "tandem_ros: rejected: %s", why.c_str());
   }
@@ -269,6 +299,15 @@ class Node {
       s.values.push_back(kv("age_command_s", last_->ages.command));
     }
     s.values.push_back(kv("watchdog_stopped", stopped ? 1.0 : 0.0));
+    s.values.push_back(kv("latency_allowance_s", deploy_->latency_allowance_s()));
+    diagnostic_msgs::KeyValue source;
+    source.key = "command_source";
+    source.value = deploy_->command_source();
+    s.values.push_back(source);
+    if (last_ && !last_->stopped) {
+      s.values.push_back(kv("c_obj_x", last_->c_obj[0]));
+      s.values.push_back(kv("c_obj_y", last_->c_obj[1]));
+    }
     s.values.push_back(kv("decisions", c.decisions));
     s.values.push_back(kv("watchdog_stops", c.watchdog_stops));
     s.values.push_back(kv("invalid_actions", c.invalid_actions));

@@ -1,6 +1,7 @@
 // tandem_ros_replay: the in-process check of tandem_ros. Feeds the inputs a tandem_ros ~record holds, in the order
 // the node took them, to tandem's DeployPipeline (C++20, directly, not through tandem_bridge.h) with the same frozen
-// actor, decides at the node's decision times and compares every command with the node's. Exit 0 when all match
+// actor and watchdog latency allowance (the record's 'L' line), decides at the node's decision times and compares
+// every command with the node's. Exit 0 when all match
 // within the tolerance, 1 when one does not, 2 on bad input.
 //   tandem_ros_replay CONFIG POLICY RECORD [TOLERANCE (default 1e-5)]
 #include <fmt/format.h>
@@ -24,7 +25,7 @@ namespace {
 using namespace tandem;
 
 int replay(const std::string& config_path, const std::string& policy_path, const std::string& record, double tol) {
-  const Config cfg = load_config(config_path);
+  Config cfg = load_config(config_path);
   const MlpPolicy policy = MlpPolicy::load(policy_path);
   std::ifstream in(record);
   if (!in) throw UserError(fmt::format("cannot read {}", record));
@@ -38,6 +39,11 @@ int replay(const std::string& config_path, const std::string& policy_path, const
     char kind = 0;
     s >> kind;
     const auto bad = [&] { return UserError(fmt::format("{}:{}: a malformed '{}' line", record, line_no, kind)); };
+    if (kind == 'L') {  // the node's watchdog latency allowance, before the 'A' line
+      s >> cfg.deploy.watchdog_latency_allowance_s;
+      if (!s || pipe) throw bad();
+      continue;
+    }
     if (kind == 'A') {
       std::array<SE2, 2> w;
       for (SE2& p : w) s >> p.x >> p.y >> p.yaw;

@@ -39,8 +39,9 @@ struct DeploySensingConfig {
 
 /// The deployed loop of paper V.
 struct DeployConfig {
-  double watchdog_max_age_s;      ///< a pose or command older than this commands zero velocity [s]
-  double watchdog_max_map_age_s;  ///< a robot's map older than this commands zero velocity [s]
+  double watchdog_max_age_s;            ///< a pose or command older than this commands zero velocity [s]
+  double watchdog_max_map_age_s;        ///< a robot's map older than this commands zero velocity [s]
+  double watchdog_latency_allowance_s;  ///< the inputs' known transport delay, added to both age limits [s]
   DeployMapConfig map;
   DeployJoystickConfig joystick;
   DeploySensingConfig sensing;

@@ -117,13 +117,17 @@ bool DeployPipeline::observe(double now, float* obs) {
   const InputAges a = ages(now);
   age_log_.push_back(a);
   observed_ = false;
-  // Negated so that a NaN `now` (or age) stops too.
-  if (!(a.max_pose_or_command() <= cfg_.deploy.watchdog_max_age_s && a.max_map() <= cfg_.deploy.watchdog_max_map_age_s))
+  // The ages are measured from the sensing stamps; the inputs' known transport delay is allowed on top of both
+  // limits. Negated so that a NaN `now` (or age) stops too.
+  const double allowance = cfg_.deploy.watchdog_latency_allowance_s;
+  if (!(a.max_pose_or_command() <= cfg_.deploy.watchdog_max_age_s + allowance &&
+        a.max_map() <= cfg_.deploy.watchdog_max_map_age_s + allowance))
     return false;
   state_ = object_state({*robot_[0], *robot_[1]}, world_from_odom_);
   ObservationState s;
   s.v_obj_in_obj = state_.v_obj_in_obj;
   s.c_obj = use_joystick_ ? joystick_.c_obj() : waypoints_->update(state_.object);
+  c_obj_ = s.c_obj;
   s.last_action = last_action_;
   s.v_base1_in_obj = state_.v_base_in_obj[0];
   s.v_base2_in_obj = state_.v_base_in_obj[1];

@@ -4,7 +4,8 @@
 // with an explicit stamp [s]), the two base commands out, at 20 Hz. It assembles the observation with the same
 // layout and writer as CarryEnv (env/observation.h), runs the frozen actor (core/MlpPolicy), clamps, and a watchdog
 // commands zero when a pose or command is older than deploy.watchdog_max_age_s or a map older than
-// deploy.watchdog_max_map_age_s. Bad input is rejected and counted.
+// deploy.watchdog_max_map_age_s, each plus deploy.watchdog_latency_allowance_s (the inputs' known transport delay;
+// ages are measured from the sensing stamps). Bad input is rejected and counted.
 #include <array>
 #include <functional>
 #include <optional>
@@ -90,6 +91,10 @@ class DeployPipeline {
   std::vector<InputAges> take_age_log();
   /// The object state of the last observation (world frame), for logs and tf.
   const ObjectState& object_state_now() const { return state_; }
+  /// The unit command c_obj (object frame) of the last observation.
+  const Vec2& c_obj_now() const { return c_obj_; }
+  /// True when the joystick is the command source (else the waypoint list, or none yet).
+  bool joystick_commands() const { return use_joystick_; }
   /// The waypoint source, when it is the command source (else nullptr).
   const WaypointCommand* waypoints() const { return waypoints_ ? &*waypoints_ : nullptr; }
   const ElevationMap& map(int i) const { return maps_[i]; }
@@ -117,6 +122,7 @@ class DeployPipeline {
   double command_stamp_;
   std::array<double, 6> last_action_{};
   ObjectState state_{};
+  Vec2 c_obj_ = Vec2::Zero();
   bool observed_ = false;
   int unknown_cells_ = 0;
   DeployDiagnostics diag_;

@@ -41,8 +41,7 @@ DeployedTrial::DeployedTrial(const Config& cfg, std::shared_ptr<const EpisodeSou
       layout_(ObsLayout::from_config(cfg.observation)),
       sensing_(cfg, seed, perception == Perception::kPrivileged) {
   TANDEM_CHECK(latency_s >= 0.0, "a negative latency");
-  cfg_.deploy.watchdog_max_age_s += latency_s;
-  cfg_.deploy.watchdog_max_map_age_s += latency_s;
+  cfg_.deploy.watchdog_latency_allowance_s = latency_s;
   truth_.resize(static_cast<std::size_t>(layout_.height_points()));
 }
 

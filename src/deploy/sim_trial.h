@@ -40,7 +40,8 @@ inline constexpr double kMapTolerance = 0.1;
 /// One trial's deploy pipeline and sensors.
 class DeployedTrial {
  public:
-  /// The watchdog's ages are the config's plus `latency_s`: it stops on inputs late beyond the latency simulated.
+  /// The watchdog's latency allowance (deploy.watchdog_latency_allowance_s) is `latency_s`: it stops on inputs late
+  /// beyond the latency simulated.
   DeployedTrial(const Config& cfg, std::shared_ptr<const EpisodeSource> source, Perception perception, double latency_s,
                 std::uint64_t seed);
   /// Starts over for the env's new episode (call after env.reset).

@@ -74,6 +74,32 @@ TEST(DeployPipeline, WatchdogStopsWhenAnInputIsTooOld) {
   EXPECT_TRUE(f.pipe.take_age_log().empty());
 }
 
+TEST(DeployPipeline, LatencyAllowanceWidensBothAgeLimits) {
+  // Allowance 0.1 s on the paper's 0.15 s (poses) and 0.5 s (maps): poses aged 0.15 + 0.05 = 0.2 s and a map aged
+  // 0.5 + 0.05 = 0.55 s pass with it (limits 0.25 and 0.6 s) and stop without it (0.15 and 0.5 s).
+  Fixture without;
+  ASSERT_EQ(without.cfg.deploy.watchdog_latency_allowance_s, 0.0);  // paper.yaml: today's limits unchanged
+  Config cfg = testing::paper_config();
+  cfg.deploy.watchdog_latency_allowance_s = 0.1;
+  DeployPipeline allowed(cfg, paper_odometry_alignment(cfg.system.L));
+  allowed.set_waypoints(0.0, {{0.0, 1.0}, {5.0, 1.0}});
+  ASSERT_FALSE(allowed.set_height_map(0.0, std::vector<float>(allowed.layout().height_points(), 0.0f)).has_value());
+  for (int i = 0; i < 2; ++i) ASSERT_FALSE(allowed.set_robot(i, {0.0, {0, 0, 0}, {0.1, 0, 0}}).has_value());
+  EXPECT_FALSE(allowed.decide(0.2, kConstant).stopped);
+  EXPECT_TRUE(without.pipe.decide(0.2, kConstant).stopped);
+  EXPECT_TRUE(allowed.decide(0.26, kConstant).stopped);  // beyond 0.15 + 0.1
+  // The ages logged are the measured ones, not reduced by the allowance.
+  EXPECT_NEAR(allowed.take_age_log()[0].robot[0], 0.2, 1e-12);
+  // Maps: fresh poses, the map (stamp 0) 0.55 s old.
+  for (int i = 0; i < 2; ++i) ASSERT_FALSE(allowed.set_robot(i, {0.5, {0, 0, 0}, {0.1, 0, 0}}).has_value());
+  without.feed(0.5);
+  EXPECT_FALSE(allowed.decide(0.55, kConstant).stopped);
+  EXPECT_TRUE(without.pipe.decide(0.55, kConstant).stopped);
+  EXPECT_TRUE(allowed.decide(0.61, kConstant).stopped);  // beyond 0.5 + 0.1
+  EXPECT_EQ(allowed.diagnostics().watchdog_stops, 2);
+  EXPECT_EQ(without.pipe.diagnostics().watchdog_stops, 2);
+}
+
 TEST(DeployPipeline, NothingReceivedMeansStop) {
   const Config cfg = testing::paper_config();
   DeployPipeline pipe(cfg, paper_odometry_alignment(cfg.system.L));

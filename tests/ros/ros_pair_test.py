@@ -3,7 +3,11 @@
 (ros/tandem_ros_pair.sh), issue 13's assertions:
   A. Empty to the goal, with one bad message of each kind injected at 5 s: the goal reached, commands at 20 +- 1 Hz,
      no NaN command, each bad message rejected and counted once.
-  B. 4 s on Empty recording every input, odometry stopped at 3 s: the commands identical (1e-5) to tandem's
+     The world -> object tf (recorded by tests/ros/ros_pair_probe.py): at 20 +- 1 Hz, each the midpoint of the two
+     odometries (agent 2's through the simulator's world_from_odom2) it was computed from.
+  B. 4 s on Empty recording every input, a joystick (the probe: stick full left from 0.5 s after the first tf, and
+     one reading out of range), odometry stopped at 3 s: the node switches to the joystick and c_obj = (0, 1), the
+     object moves to its left, the out-of-range reading is counted, the commands identical (1e-5) to tandem's
      in-process DeployPipeline on the same inputs (tandem_ros_replay), and zero within 200 ms after odometry stops.
 usage: ros_pair_test.py --bin BUILD_DIR --tandem TANDEM --src SOURCE_DIR --work WORK_DIR
 """
@@ -13,6 +17,7 @@ import math
 import os
 import re
 import shutil
+import signal
 import socket
 import subprocess
 import sys
@@ -24,14 +29,82 @@ def free_port():
         return s.getsockname()[1]
 
 
-def run_pair(a, out, sim_params, node_params):
+def run_pair(a, out, sim_params, node_params, probe_args):
+    """ros/tandem_ros_pair.sh with the probe listening on the same master; the probe's CSVs land in out/probe."""
     shutil.rmtree(out, ignore_errors=True)
-    os.makedirs(out)
-    cmd = [os.path.join(a.src, "ros", "tandem_ros_pair.sh"), a.bin, str(free_port()), out, a.policy,
+    os.makedirs(os.path.join(out, "probe"))
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_IP="127.0.0.1",
+               ROS_HOME=os.path.join(out, "probe"), ROS_LOG_DIR=os.path.join(out, "probe"))
+    probe = subprocess.Popen(["/usr/bin/python3", os.path.join(a.src, "tests", "ros", "ros_pair_probe.py"), "--out",
+                              os.path.join(out, "probe")] + probe_args, env=env,
+                             stdout=open(os.path.join(out, "probe", "probe.log"), "w"), stderr=subprocess.STDOUT)
+    cmd = [os.path.join(a.src, "ros", "tandem_ros_pair.sh"), a.bin, str(port), out, a.policy,
            os.path.join(a.src, "configs", "scenarios", "empty.yaml"), "--"] + sim_params + ["--"] + node_params
-    p = subprocess.run(cmd, capture_output=True, text=True, timeout=150)
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=150)
+    finally:
+        probe.send_signal(signal.SIGINT)
+        try:
+            probe.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            probe.kill()
+            probe.wait()
     print(p.stdout, p.stderr, sep="", end="")
     return p.returncode
+
+
+def rows(path):
+    return list(csv.DictReader(open(path))) if os.path.exists(path) else []
+
+
+def world_from_odom2(out):
+    """Agent 2's odometry frame in agent 1's: the simulator's parameter the node was given, as the probe read it."""
+    path = os.path.join(out, "probe", "world_from_odom2.txt")
+    return tuple(float(v) for v in open(path).read().split()) if os.path.exists(path) else None
+
+
+def check_tf(out):
+    """A: the world -> object tf at 20 +- 1 Hz, each the midpoint of two odometries the probe saw.
+
+    The node publishes r_obj = (r_base1 + w2 * r_base2) / 2 (float64 throughout) from the latest odometry it had
+    taken at the tick, the probe sees the same messages: one of the last three each robot sent up to the tf's stamp
+    (the node may not have taken the newest yet) gives the tf's translation to float64 rounding, < 1e-9 m."""
+    tf = [r for r in rows(os.path.join(out, "probe", "tf.csv")) if r["parent"] == "world" and r["child"] == "object"]
+    stamps = [float(r["stamp_s"]) for r in tf]
+    rate = (len(stamps) - 1) / (stamps[-1] - stamps[0]) if len(stamps) > 1 else 0.0
+    check(len(tf) > 100 and abs(rate - 20.0) <= 1.0, f"A: world -> object on /tf at {rate:.3f} Hz over {len(tf)}")
+    w = world_from_odom2(out)
+    check(w is not None, "A: the probe read /tandem_ros_sim/world_from_odom2")
+    if w is None or not tf:
+        return
+    odom = []
+    for i in (1, 2):
+        kept, last = [], -math.inf
+        for r in rows(os.path.join(out, "probe", f"odom{i}.csv")):
+            v = [float(r[k]) for k in ("stamp_s", "x", "y")]
+            if all(math.isfinite(x) for x in v) and v[0] >= last:  # what the node takes (it rejects the rest)
+                kept.append(v)
+                last = v[0]
+        odom.append(kept)
+    c, s = math.cos(w[2]), math.sin(w[2])
+    worst, far, judged = 0.0, 0, 0
+    for r in tf:
+        t, x, y = float(r["stamp_s"]), float(r["x"]), float(r["y"])
+        cands = [[o for o in odom[i] if o[0] <= t][-3:] for i in (0, 1)]
+        if not cands[0] or not cands[1]:
+            continue
+        judged += 1
+        best = math.inf
+        for p1 in cands[0]:
+            for p2 in cands[1]:
+                mx = 0.5 * (p1[1] + w[0] + c * p2[1] - s * p2[2])
+                my = 0.5 * (p1[2] + w[1] + s * p2[1] + c * p2[2])
+                best = min(best, math.hypot(mx - x, my - y))
+        worst = max(worst, best)
+        far += best > TF_TOLERANCE
+    check(judged > 100 and far == 0,
+          f"A: {judged} tf translations the midpoint of two odometries within {TF_TOLERANCE} m (worst {worst:.2e} m)")
 
 
 def commands(path):
@@ -48,12 +121,47 @@ def counters(node_log):
 
 
 failures = []
+JOY_MIN_LEFT = 0.1  # [m] measured: see docs/results.md "ROS 1"
+TF_TOLERANCE = 1e-9  # [m] float64 rounding of a few operations on coordinates of at most ~10 m (~1e-14)
 
 
 def check(ok, what):
     print(("ok:   " if ok else "FAIL: ") + what)
     if not ok:
         failures.append(what)
+
+
+def check_joystick(out):
+    """B: the probe's stick (full left) makes the joystick the command source with c_obj = (0, 1), the object moves to
+    its left, and the one reading out of range is rejected and counted."""
+    joy = rows(os.path.join(out, "probe", "joy.csv"))
+    check(len(joy) > 20, f"B: the probe published {len(joy)} joystick readings")
+    if not joy:
+        return
+    t_joy = float(joy[0]["wall_s"])
+    diag = [r for r in rows(os.path.join(out, "probe", "diag.csv")) if float(r["recv_s"]) >= t_joy + 0.1]
+    joy_diag = [r for r in diag if r["command_source"] == "joystick"]
+    check(joy_diag and len(joy_diag) == len(diag),
+          f"B: /diagnostics' command_source joystick in {len(joy_diag)} of {len(diag)} messages after the stick")
+    c_obj = [(float(r["c_obj_x"]), float(r["c_obj_y"])) for r in joy_diag if r["c_obj_x"]]
+    check(c_obj and all(abs(x) < 1e-6 and abs(y - 1.0) < 1e-6 for x, y in c_obj),
+          f"B: c_obj = (0, 1) (stick full left) in /diagnostics: {c_obj}")
+    tf = [r for r in rows(os.path.join(out, "probe", "tf.csv")) if r["child"] == "object"]
+    before = [r for r in tf if float(r["stamp_s"]) <= t_joy]
+    after = [r for r in tf if float(r["stamp_s"]) > t_joy + 1.0]
+    if before and after:
+        x0, y0, yaw0 = (float(before[-1][k]) for k in ("x", "y", "yaw"))
+        dx, dy = float(after[-1]["x"]) - x0, float(after[-1]["y"]) - y0
+        left = -math.sin(yaw0) * dx + math.cos(yaw0) * dy
+        ahead = math.cos(yaw0) * dx + math.sin(yaw0) * dy
+        dt = float(after[-1]["stamp_s"]) - float(before[-1]["stamp_s"])
+        check(left > JOY_MIN_LEFT,
+              f"B: the object moved {left:.3f} m to its left (> {JOY_MIN_LEFT}) and {ahead:.3f} m ahead in {dt:.2f} s "
+              "of the stick")
+    else:
+        check(False, "B: tf before and more than 1 s after the stick")
+    check(counters(os.path.join(out, "node.log")).get("rejected_joystick") == 1,
+          "B: the joystick reading out of range rejected and counted once")
 
 
 def main():
@@ -68,7 +176,8 @@ def main():
 
     # A: to the goal on Empty, faults injected on the way.
     out = os.path.join(a.work, "goal")
-    rc = run_pair(a, out, ["_inject_faults_at_s:=5.0", "_log:=" + os.path.join(out, "cmds.csv")], [])
+    rc = run_pair(a, out, ["_inject_faults_at_s:=5.0", "_log:=" + os.path.join(out, "cmds.csv")], [],
+                  ["--joy-after-s", "-1"])
     check(rc == 0, f"A: the goal on Empty reached over ROS (tandem_ros_sim exit {rc})")
     cmds = commands(os.path.join(out, "cmds.csv"))
     for agent, rows in cmds.items():
@@ -84,12 +193,14 @@ def main():
     # The simulator judges the goal on the true object; the node's own waypoint list, on its drifting estimate, may
     # end a little later (informational).
     print(f"A: the node's waypoint command done: {c.get('goal_reached')}")
+    check_tf(out)
 
     # B: in-process equality and the watchdog.
     out = os.path.join(a.work, "watchdog")
     rec = os.path.join(out, "record.txt")
     run_pair(a, out, ["_max_time_s:=4.0", "_stop_odom_after_s:=3.0", "_log:=" + os.path.join(out, "cmds.csv")],
-             ["_record:=" + rec, "_record_points:=true"])
+             ["_record:=" + rec, "_record_points:=true"], ["--joy-after-s", "0.5"])
+    check_joystick(out)
     p = subprocess.run([os.path.join(a.bin, "tandem_ros_replay"), os.path.join(a.src, "configs", "paper.yaml"),
                         a.policy, rec, "1e-5"], capture_output=True, text=True)
     print(p.stdout, p.stderr, sep="", end="")
