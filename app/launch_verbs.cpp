@@ -187,7 +187,10 @@ int run_sweep(const Invocation& inv, const SweepFlags& f) {
       return exit_code(status);
     }
   }
-  std::printf("sweep: %zu runs in %s\n", seeds.size(), f.out.c_str());
+  std::string dirs;
+  for (const long seed : seeds) dirs += " " + (fs::path(f.out) / fmt::format("seed_{}", seed)).string();
+  std::printf("sweep: %zu runs in %s; mean ± std over them: tandem report --runs%s\n", seeds.size(), f.out.c_str(),
+              dirs.c_str());
   return 0;
 }
 

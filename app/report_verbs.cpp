@@ -1,6 +1,7 @@
 #include "report_verbs.h"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -15,7 +16,11 @@
 #include "config/config.h"
 #include "eval/evaluate.h"
 #include "planner_verbs.h"
+#include "core/error.h"
+#include "core/io.h"
+#include "env/observation.h"
 #include "report/report.h"
+#include "report/runs_report.h"
 #include "scenarios/scenario.h"
 #include "viz/curves.h"
 
@@ -93,6 +98,8 @@ std::vector<Job> report_jobs(const ReportMethods& with, bool mappo, bool general
 
 struct ReportFlags {
   std::string method = "ppo", policy, out = "out/report";
+  std::vector<std::string> runs;  ///< --runs: training run directories, evaluated one after another
+  int checkpoint = 0;             ///< --checkpoint N: each run's model_N.pt instead of latest.pt
   int trials = 100;
   std::uint64_t seed = 0;
   bool no_generalization = false, no_planners = false;
@@ -100,6 +107,8 @@ struct ReportFlags {
 };
 
 int run_report(const std::string& config_path, const ReportFlags& f, const std::string& command) {
+  if (f.checkpoint > 0)
+    throw UserError("report: --checkpoint picks a checkpoint of each --runs directory; give --runs");
   const Config cfg = load_cli_config(config_path);
   ReportMethods with = f.with;
   with.planners = !f.no_planners;
@@ -150,10 +159,100 @@ int run_report(const std::string& config_path, const ReportFlags& f, const std::
   return 0;
 }
 
+/// The checkpoint of run directory `run` (latest.pt, or model_N.pt for N > 0) and its method from meta.json
+/// (`fallback` when the run has none).
+std::pair<std::string, std::string> run_checkpoint(const std::string& run, int n, const std::string& fallback) {
+  const fs::path dir(run);
+  if (!fs::is_directory(dir)) throw UserError(fmt::format("report --runs: '{}' is not a directory", run));
+  const fs::path ckpt = dir / (n > 0 ? fmt::format("model_{}.pt", n) : std::string("latest.pt"));
+  if (!fs::is_regular_file(ckpt))
+    throw UserError(
+        fmt::format("report --runs: run '{}' has no {} (a `tandem train --out` directory holds "
+                    "latest.pt and model_N.pt)",
+                    run, ckpt.filename().string()));
+  std::string method = fallback;
+  const fs::path meta = dir / "meta.json";
+  if (fs::is_regular_file(meta)) {
+    const nlohmann::json j = nlohmann::json::parse(read_file(meta.string()), nullptr, false);
+    if (j.is_discarded() || !j.is_object())
+      throw UserError(fmt::format("report --runs: {} is not a JSON object", meta.string()));
+    if (j.contains("method")) {
+      if (!j["method"].is_string() || (j["method"] != "ppo" && j["method"] != "mappo"))
+        throw UserError(fmt::format("report --runs: {}: method must be \"ppo\" or \"mappo\", got {}", meta.string(),
+                                    j["method"].dump()));
+      method = j["method"].get<std::string>();
+    }
+  }
+  return {ckpt.string(), method};
+}
+
+/// The config a run's policy was built with: the run's resolved config.yaml (written by `tandem train`) when it
+/// has one, else `eval_cfg`. The run's networks come from it; the evaluation runs under `eval_cfg`, whose
+/// observation must be the one the run was trained on.
+Config policy_config(const Config& eval_cfg, const std::string& run) {
+  const fs::path resolved = fs::path(run) / "config.yaml";
+  if (!fs::is_regular_file(resolved) || read_file(resolved.string()).rfind("# resolved from ", 0) != 0) return eval_cfg;
+  const Config net = load_config(resolved.string());
+  const int trained = ObsLayout::from_config(net.observation).dim();
+  const int evaluated = ObsLayout::from_config(eval_cfg.observation).dim();
+  if (trained != evaluated)
+    throw UserError(
+        fmt::format("report --runs: run '{}' observes {} entries ({}), the evaluation config {}: give "
+                    "--config a config with the run's observation section",
+                    run, trained, resolved.string(), evaluated));
+  return net;
+}
+
+/// `tandem report --runs A B ...`: each run's checkpoint on the report's policy scenarios, then mean ± std.
+int run_runs_report(const std::string& config_path, const ReportFlags& f, const std::string& command) {
+  if (!f.policy.empty() || !f.with.mappo_policy.empty())
+    throw UserError("report: --runs evaluates each run's own checkpoint; it takes neither --policy nor --mappo");
+  const Config cfg = load_cli_config(config_path);
+  std::vector<RunEvaluation> runs;
+  for (const std::string& run : f.runs) {
+    const auto [ckpt, method] = run_checkpoint(run, f.checkpoint, f.method);
+    runs.push_back({run, ckpt, method, {}});
+  }
+  std::vector<Job> jobs;
+  for (const Job& j : report_jobs(ReportMethods{"", false, 0, ""}, false, !f.no_generalization))
+    if (j.method == "policy") jobs.push_back(j);
+  const std::size_t total = runs.size() * jobs.size();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::size_t done = 0;
+  for (RunEvaluation& run : runs) {
+    const Config net = policy_config(cfg, run.run);
+    const LoadedPolicy policy = load_policy(net, run.method, run.checkpoint, 0.0);
+    for (const Job& job : jobs) {
+      Scenario sc = load_scenario(job.file);
+      if (job.bar_length > 0.0) {
+        sc.bar_length = job.bar_length;
+        sc.name += fmt::format("_L{:.1f}", job.bar_length);
+      }
+      EvalResult r = evaluate(cfg, sc, policy.fn, run.method, f.trials, f.seed, cfg.num_threads);
+      ++done;
+      std::printf("[%zu/%zu] %-24s %-18s success %5.1f%%, collision-free %5.1f%%, L_obj %.2f m | ETA %.0f s\n", done,
+                  total, run.run.c_str(), sc.name.c_str(), 100.0 * r.success_rate,
+                  100.0 * r.collision_free_success_rate, r.length_object.mean, since(t0) / done * (total - done));
+      std::fflush(stdout);
+      r.rollouts.clear();
+      run.results.push_back(std::move(r));
+    }
+  }
+  write_runs_report(runs, command, f.out);
+  std::printf("\n");
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    std::printf("run %zu: %s (%s, %s)\n", k + 1, runs[k].run.c_str(), runs[k].checkpoint.c_str(),
+                runs[k].method.c_str());
+  std::printf("\n%s\nwrote %s/runs.md, runs.csv, runs.json\n", runs_markdown_table(runs, summarize_runs(runs)).c_str(),
+              f.out.c_str());
+  return 0;
+}
+
 }  // namespace
 
 void add_report_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
-  auto* report = app.add_subcommand("report", "evaluate a policy on the paper's scenarios and write the table");
+  auto* report = app.add_subcommand(
+      "report", "evaluate a policy on the paper's scenarios and write the table (or several runs: mean ± std)");
   auto f = std::make_shared<ReportFlags>();
   report->add_option("--method", f->method, "ppo, mappo or scripted")
       ->check(CLI::IsMember({"ppo", "mappo", "scripted"}));
@@ -168,7 +267,16 @@ void add_report_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
       ->check(in_range(1, 100000));
   report->add_option("--planner-execution", f->with.planner_execution, "kinematic (the paper's) or low_level")
       ->check(CLI::IsMember({"kinematic", "low_level"}));
-  verbs.add(report, [&inv, f] { return run_report(inv.config, *f, inv.command); });
+  report
+      ->add_option("--runs", f->runs,
+                   "training run directories: evaluate each one's latest.pt (meta.json's method) on the policy "
+                   "scenarios and write runs.md/.csv/.json with mean ± std over the runs")
+      ->expected(1, 1000);
+  report->add_option("--checkpoint", f->checkpoint, "with --runs: each run's model_N.pt instead of latest.pt")
+      ->check(in_range(1, 1000000));
+  verbs.add(report, [&inv, f] {
+    return f->runs.empty() ? run_report(inv.config, *f, inv.command) : run_runs_report(inv.config, *f, inv.command);
+  });
 }
 
 void add_plot_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {

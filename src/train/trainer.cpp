@@ -18,6 +18,7 @@
 #include "env/locomotion_env.h"
 #include "env/vec_env.h"
 #include "rl/ppo.h"
+#include "train/run_identity.h"
 
 namespace fs = std::filesystem;
 
@@ -476,6 +477,7 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
   const int rank = comm ? comm->rank() : 0, world = comm ? comm->world_size() : 1;
   const bool lead = rank == 0;  // writes the run directory and prints
   const bool quiet = opt.quiet || !lead;
+  if (comm) check_same_run(*comm, run_identity(cfg, opt.method, opt.task));  // before anything is written
   if (lead) prepare_run_dir(out, opt);
   if (comm) comm->barrier();
 

@@ -319,6 +319,28 @@ run_tandem(sweep_bad_seed 2 ARGS sweep --seeds 1,x --out "${TMP}/s" -- train STD
 run_tandem(sweep_out_twice 2 ARGS sweep --seeds 1 --out "${TMP}/s" -- train --out "${TMP}/t" STDERR "--out goes")
 run_tandem(train_distributed_without_env 2 ARGS train --distributed --out "${TMP}/d" STDERR "WORLD_SIZE is not set")
 
+# report --runs (issue 15): two one-iteration runs of the tiny config through sweep, then their spread.
+set(tiny --config tests/train/tiny_distributed.yaml)
+run_tandem(sweep_tiny 0 ARGS ${tiny} sweep --seeds 1,2 --out "${TMP}/sw" -- train --iterations 1
+           STDOUT "tandem report --runs ${TMP}/sw/seed_1 ${TMP}/sw/seed_2")
+run_tandem(report_runs 0 ARGS ${tiny} report --runs "${TMP}/sw/seed_1" "${TMP}/sw/seed_2" --trials 1
+           --no-generalization --out "${TMP}/rr" STDOUT "run 2: ${TMP}/sw/seed_2" "SR [%] mean ± std" "| boxes | 1 |"
+           "wrote ${TMP}/rr/runs.md")
+run_tandem(report_runs_checkpoint 0 ARGS ${tiny} report --runs "${TMP}/sw/seed_1" --checkpoint 1 --trials 1
+           --no-generalization --out "${TMP}/rr1" STDOUT "seed_1/model_1.pt")
+run_tandem(report_runs_missing 2 ARGS report --runs "${TMP}/nope" STDERR "'${TMP}/nope' is not a directory")
+run_tandem(report_runs_not_a_run 2 ARGS report --runs configs STDERR "run 'configs' has no latest.pt")
+run_tandem(report_runs_no_such_checkpoint 2 ARGS ${tiny} report --runs "${TMP}/sw/seed_1" --checkpoint 7
+           STDERR "has no model_7.pt")
+run_tandem(report_runs_with_policy 2 ARGS report --runs "${TMP}/sw/seed_1" --policy models/ppo_centralized.pt
+           STDERR "neither --policy nor --mappo")
+run_tandem(report_checkpoint_without_runs 2 ARGS report --checkpoint 3 STDERR "give --runs")
+run_tandem(report_runs_other_observation 2 ARGS --set observation.h_res=0.4 report --runs "${TMP}/sw/seed_1"
+           STDERR "observes 313 entries")
+file(WRITE "${TMP}/badmeta/latest.pt" "x")
+file(WRITE "${TMP}/badmeta/meta.json" "{\"method\": 3}")
+run_tandem(report_runs_bad_meta 2 ARGS report --runs "${TMP}/badmeta" STDERR "method must be \"ppo\" or \"mappo\", got 3")
+
 if(failures GREATER 0)
   message(FATAL_ERROR "${failures} tandem command-line check(s) failed")
 endif()

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -12,6 +13,7 @@
 #include <unistd.h>
 
 #include "config/config.h"
+#include "core/error.h"
 #include "env/episode_source.h"
 #include "env/vec_env.h"
 #include "rl/distributed.h"
@@ -141,6 +143,74 @@ TEST(Distributed, TwoRanksOfNEnvsMatchOneRankOfTwoNInTheFirstGradient) {
   // sums (mean of two rank means against one mean). Tolerance: 1e-4 of the largest gradient entry.
   EXPECT_LE(max_diff, 1e-4 * max_abs) << "max |g_2ranks - g_1rank| " << max_diff << ", max |g| " << max_abs;
   RecordProperty("max_relative_gradient_difference", std::to_string(max_diff / max_abs));
+}
+
+/// Trains `iterations` updates of `method` on `task` with two ranks (rank 1 with its own `rank1_overrides`);
+/// returns each rank's final parameters.
+std::array<std::vector<float>, 2> two_rank_parameters(const std::string& name, const std::string& method,
+                                                      const std::string& task, int iterations,
+                                                      const std::vector<std::string>& overrides,
+                                                      const std::vector<std::string>& rank1_overrides) {
+  const fs::path out = fresh(name), store = fresh(name + "_store");
+  std::array<std::vector<float>, 2> params;
+  on_ranks(2, [&](int rank) {
+    std::vector<std::string> o = overrides;
+    if (rank == 1) o.insert(o.end(), rank1_overrides.begin(), rank1_overrides.end());
+    const Config cfg = load_config(testing::repo_path("tests/train/tiny_distributed.yaml"), o);
+    TrainOptions opt;
+    opt.out_dir = out.string();
+    opt.max_iterations = iterations;
+    opt.quiet = true;
+    opt.method = method;
+    opt.task = task;
+    opt.distributed = rank_options(store, rank, 2);
+    opt.final_parameters = &params[rank];
+    train_policy(cfg, opt);
+  });
+  return params;
+}
+
+TEST(Distributed, MappoRanksHoldIdenticalParametersWhateverTheirThreadCounts) {
+  if (!Distributed::available()) GTEST_SKIP() << "built with -DTANDEM_DISTRIBUTED=OFF";
+  const auto params = two_rank_parameters("mappo", "mappo", "carry", 3, {}, {"num_threads=2", "ppo.num_threads=2"});
+  ASSERT_FALSE(params[0].empty());
+  EXPECT_EQ(params[0], params[1]);
+}
+
+TEST(Distributed, LocomotionTaskRanksHoldIdenticalParameters) {
+  if (!Distributed::available()) GTEST_SKIP() << "built with -DTANDEM_DISTRIBUTED=OFF";
+  // Two full-body robots per rank, 8 policy steps of the legged robot per update.
+  const std::vector<std::string> small = {"locomotion_task.num_envs=2", "locomotion_task.ppo.num_steps_per_env=8",
+                                          "locomotion_task.ppo.num_mini_batches=2"};
+  const auto params = two_rank_parameters("locomotion", "ppo", "locomotion", 2, small, {});
+  ASSERT_FALSE(params[0].empty());
+  EXPECT_EQ(params[0], params[1]);
+}
+
+TEST(Distributed, RanksStartedWithDifferentConfigsStopWithAUserErrorNamingTheKey) {
+  if (!Distributed::available()) GTEST_SKIP() << "built with -DTANDEM_DISTRIBUTED=OFF";
+  const fs::path out = fresh("mismatch"), store = fresh("mismatch_store");
+  std::string errors[2];
+  on_ranks(2, [&](int rank) {
+    const Config cfg =
+        load_config(testing::repo_path("tests/train/tiny_distributed.yaml"),
+                    rank == 1 ? std::vector<std::string>{"ppo.learning_rate=0.002"} : std::vector<std::string>{});
+    TrainOptions opt;
+    opt.out_dir = out.string();
+    opt.max_iterations = 1;
+    opt.quiet = true;
+    opt.distributed = rank_options(store, rank, 2);
+    try {
+      train_policy(cfg, opt);
+    } catch (const UserError& e) {
+      errors[rank] = e.what();
+    }
+  });
+  EXPECT_NE(errors[0].find("1 of 2 ranks were started with a different run than rank 0"), std::string::npos)
+      << errors[0];
+  EXPECT_NE(errors[1].find("rank 1 was started with a different run than rank 0"), std::string::npos) << errors[1];
+  EXPECT_NE(errors[1].find("(ppo): 'learning_rate: 0.002' here"), std::string::npos) << errors[1];
+  EXPECT_FALSE(fs::exists(out / "log.csv"));  // nothing was trained or written
 }
 
 TEST(Distributed, ARankOutsideTheWorldIsAUserError) {
