@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <fcntl.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
@@ -17,6 +18,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -63,10 +65,18 @@ std::vector<std::string> tandem_argv(const Invocation& inv, const std::vector<st
 }
 
 /// Starts `argv` with `env` (NAME=VALUE) added to this process's environment; returns its pid.
-pid_t spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env) {
+pid_t spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env, const std::string& log = "") {
   const pid_t pid = fork();
   if (pid < 0) throw UserError("cannot fork a child process");
   if (pid == 0) {
+    if (!log.empty()) {  // stdout and stderr to `log`
+      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd < 0 || dup2(fd, 1) < 0 || dup2(fd, 2) < 0) {
+        std::perror(("tandem: " + log).c_str());
+        _exit(2);
+      }
+      close(fd);
+    }
     for (const std::string& e : env) putenv(const_cast<char*>(e.c_str()));
     std::vector<char*> c;
     for (const std::string& a : argv) c.push_back(const_cast<char*>(a.c_str()));
@@ -149,44 +159,73 @@ int run_launch(const Invocation& inv, const LaunchFlags& f) {
 
 struct SweepFlags {
   std::string seeds, out;
+  int parallel = 1;
   std::vector<std::string> args;
 };
 
-int run_sweep(const Invocation& inv, const SweepFlags& f) {
-  if (f.args.empty() || f.args.front() != "train")
-    throw UserError("sweep: give the training command after --, e.g. sweep --seeds 1,2 --out runs/s -- train");
-  if (std::find(f.args.begin(), f.args.end(), "--out") != f.args.end())
-    throw UserError("sweep: --out goes before -- (each seed trains into OUT/seed_N)");
+/// The seeds of --seeds "1,2,3"; a bad item is a UserError naming it.
+std::vector<long> parse_seeds(const std::string& text) {
   std::vector<long> seeds;
-  std::string rest = f.seeds;
+  std::string rest = text;
   while (!rest.empty()) {
     const std::string item = rest.substr(0, rest.find(','));
     rest = rest.find(',') == std::string::npos ? "" : rest.substr(rest.find(',') + 1);
     char* end = nullptr;
     const long s = std::strtol(item.c_str(), &end, 10);
     if (item.empty() || *end != '\0' || s < 0 || s > 2147483647L)
-      throw UserError(fmt::format("sweep: --seeds '{}': '{}' is not a seed in [0, 2^31 - 1]", f.seeds, item));
+      throw UserError(fmt::format("sweep: --seeds '{}': '{}' is not a seed in [0, 2^31 - 1]", text, item));
     seeds.push_back(s);
   }
+  return seeds;
+}
+
+/// Trains one run per seed, at most f.parallel at once (each then logs to OUT/seed_N.log); after a failure no new
+/// seed starts, the running ones finish, and the first failure's exit code is returned.
+int run_sweep(const Invocation& inv, const SweepFlags& f) {
+  if (f.args.empty() || f.args.front() != "train")
+    throw UserError("sweep: give the training command after --, e.g. sweep --seeds 1,2 --out runs/s -- train");
+  if (std::find(f.args.begin(), f.args.end(), "--out") != f.args.end())
+    throw UserError("sweep: --out goes before -- (each seed trains into OUT/seed_N)");
+  const std::vector<long> seeds = parse_seeds(f.seeds);
+  const int slots = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(f.parallel), seeds.size()));
+  if (slots > 1) make_dir(f.out);
   std::signal(SIGINT, forward_signal);
   std::signal(SIGTERM, forward_signal);
-  for (const long seed : seeds) {
-    const std::string dir = (fs::path(f.out) / fmt::format("seed_{}", seed)).string();
-    std::vector<std::string> args = f.args;
-    args.insert(args.end(), {"--out", dir});
-    std::printf("sweep: seed %ld -> %s\n", seed, dir.c_str());
-    std::fflush(stdout);
-    const pid_t pid = spawn(tandem_argv(inv, {fmt::format("seed={}", seed)}, args), {});
-    g_children[0] = pid;
-    g_num_children.store(1);
+  std::vector<long> slot_seed(static_cast<std::size_t>(slots), -1);
+  g_num_children.store(slots);
+  std::size_t next = 0;
+  int running = 0, first_failure = 0;
+  while (true) {
+    for (int k = 0; k < slots && first_failure == 0 && next < seeds.size(); ++k) {
+      if (slot_seed[k] >= 0) continue;
+      const long seed = seeds[next++];
+      const std::string dir = (fs::path(f.out) / fmt::format("seed_{}", seed)).string();
+      const std::string log = slots > 1 ? dir + ".log" : "";
+      std::vector<std::string> args = f.args;
+      args.insert(args.end(), {"--out", dir});
+      std::printf("sweep: seed %ld -> %s%s\n", seed, dir.c_str(), log.empty() ? "" : (" (log " + log + ")").c_str());
+      std::fflush(stdout);
+      g_children[k] = spawn(tandem_argv(inv, {fmt::format("seed={}", seed)}, args), {}, log);
+      slot_seed[k] = seed;
+      ++running;
+    }
+    if (running == 0) break;
     int status = 0;
-    while (waitpid(pid, &status, 0) < 0) {}
-    g_num_children.store(0);
-    if (exit_code(status) != 0) {
-      std::fprintf(stderr, "sweep: seed %ld failed with exit code %d; stopping the sweep\n", seed, exit_code(status));
-      return exit_code(status);
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0) continue;  // interrupted by a forwarded signal
+    const int k = static_cast<int>(std::find(g_children, g_children + slots, pid) - g_children);
+    if (k == slots) continue;
+    g_children[k] = 0;
+    --running;
+    const long seed = std::exchange(slot_seed[k], -1);
+    if (exit_code(status) != 0 && first_failure == 0) {
+      std::fprintf(stderr, "sweep: seed %ld failed with exit code %d; stopping the sweep%s\n", seed, exit_code(status),
+                   running > 0 ? " (the runs still going finish)" : "");
+      first_failure = exit_code(status);
     }
   }
+  g_num_children.store(0);
+  if (first_failure != 0) return first_failure;
   std::string dirs;
   for (const long seed : seeds) dirs += " " + (fs::path(f.out) / fmt::format("seed_{}", seed)).string();
   std::printf("sweep: %zu runs in %s; mean ± std over them: tandem report --runs%s\n", seeds.size(), f.out.c_str(),
@@ -212,11 +251,17 @@ void add_launch_verbs(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
   launch->add_option("args", lf->args, "the verb and its flags, after --")->expected(-1);
   verbs.add(launch, [&inv, lf] { return run_launch(inv, *lf); });
 
-  auto* sweep = app.add_subcommand(
-      "sweep", "train one run per seed, one after another: sweep --seeds 1,2,3 --out runs/S -- train ...");
+  auto* sweep = app.add_subcommand("sweep",
+                                   "train one run per seed, one after another or --parallel N at once: sweep --seeds "
+                                   "1,2,3 --out runs/S -- train ...");
   auto sf = std::make_shared<SweepFlags>();
   sweep->add_option("--seeds", sf->seeds, "comma-separated seeds, each a run OUT/seed_N (--set seed=N)")->required();
   sweep->add_option("--out", sf->out, "directory of the runs")->required();
+  sweep
+      ->add_option("--parallel", sf->parallel,
+                   "seeds trained at once, each logging to OUT/seed_N.log (give each --set num_threads=1 "
+                   "--set ppo.num_threads=1 on a machine of that many cores)")
+      ->check(in_range(1, kMaxChildren));
   sweep->add_option("args", sf->args, "the train verb and its flags, after --")->expected(-1);
   verbs.add(sweep, [&inv, sf] { return run_sweep(inv, *sf); });
 }

@@ -321,8 +321,16 @@ run_tandem(train_distributed_without_env 2 ARGS train --distributed --out "${TMP
 
 # report --runs (issue 15): two one-iteration runs of the tiny config through sweep, then their spread.
 set(tiny --config tests/train/tiny_distributed.yaml)
-run_tandem(sweep_tiny 0 ARGS ${tiny} sweep --seeds 1,2 --out "${TMP}/sw" -- train --iterations 1
-           STDOUT "tandem report --runs ${TMP}/sw/seed_1 ${TMP}/sw/seed_2")
+run_tandem(sweep_tiny 0 ARGS ${tiny} sweep --seeds 1,2 --parallel 2 --out "${TMP}/sw" -- train --iterations 1
+           STDOUT "(log ${TMP}/sw/seed_2.log)" "tandem report --runs ${TMP}/sw/seed_1 ${TMP}/sw/seed_2")
+file(READ "${TMP}/sw/seed_2.log" seed2_log)
+string(FIND "${seed2_log}" "done: 1 iterations" at)
+if(at EQUAL -1)
+  message(SEND_ERROR "[sweep_tiny] ${TMP}/sw/seed_2.log lacks 'done: 1 iterations':\n${seed2_log}")
+  math(EXPR failures "${failures} + 1")
+endif()
+run_tandem(sweep_seed_fails 2 ARGS ${tiny} sweep --seeds 3,4,5 --parallel 2 --out "${TMP}/swf" -- train --iterations 1
+           --method nope STDERR "failed with exit code 2; stopping the sweep")
 run_tandem(report_runs 0 ARGS ${tiny} report --runs "${TMP}/sw/seed_1" "${TMP}/sw/seed_2" --trials 1
            --no-generalization --out "${TMP}/rr" STDOUT "run 2: ${TMP}/sw/seed_2" "SR [%] mean ± std" "| boxes | 1 |"
            "wrote ${TMP}/rr/runs.md")
