@@ -44,6 +44,7 @@ DeployConfig read_deploy(const YamlMap& m) {
   c.watchdog_max_age_s = m.number("watchdog_max_age_s", Bound::left_open(0.0, 10.0));
   c.watchdog_max_map_age_s = m.number("watchdog_max_map_age_s", Bound::left_open(0.0, 10.0));
   c.watchdog_latency_allowance_s = m.number("watchdog_latency_allowance_s", Bound::closed(0.0, 2.0));
+  c.latency_compensation = m.boolean("latency_compensation");
   c.map = read_map(m.map("map"));
   const YamlMap joy = m.map("joystick");
   c.joystick.deadzone = joy.number("deadzone", Bound{0.0, 1.0, false, true});

@@ -42,6 +42,7 @@ struct DeployConfig {
   double watchdog_max_age_s;            ///< a pose or command older than this commands zero velocity [s]
   double watchdog_max_map_age_s;        ///< a robot's map older than this commands zero velocity [s]
   double watchdog_latency_allowance_s;  ///< the inputs' known transport delay, added to both age limits [s]
+  bool latency_compensation;            ///< carry each robot's pose forward to the decision time at its own twist
   DeployMapConfig map;
   DeployJoystickConfig joystick;
   DeploySensingConfig sensing;

@@ -1,6 +1,7 @@
 #include "deploy/object_frame.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.h"
 
@@ -11,6 +12,28 @@ std::array<SE2, 2> paper_odometry_alignment(double L) { return {SE2{0.0, 0.0, 0.
 SE2 compose(const SE2& world_from_odom, const SE2& pose_in_odom) {
   const Vec2 p = world_from_odom.transform(pose_in_odom.position());
   return {p.x(), p.y(), wrap_angle(world_from_odom.yaw + pose_in_odom.yaw)};
+}
+
+RobotEstimate predicted_to(const RobotEstimate& e, double t) {
+  const double dt = std::max(t - e.stamp, 0.0);
+  const double theta = e.twist_in_base.wz * dt;
+  // Displacement in the start base frame: V(theta) v dt with V = [[sin, -(1 - cos)], [1 - cos, sin]] / theta
+  // (-> the identity as theta -> 0; the series below 1e-6 rad keeps it exact to double precision).
+  double a = 1.0, b = 0.0;  // sin(theta) / theta, (1 - cos(theta)) / theta
+  if (std::abs(theta) > 1e-6) {
+    a = std::sin(theta) / theta;
+    b = (1.0 - std::cos(theta)) / theta;
+  } else {
+    a = 1.0 - theta * theta / 6.0;
+    b = theta / 2.0;
+  }
+  const Vec2 v = e.twist_in_base.linear() * dt;
+  const Vec2 d_in_base{a * v.x() - b * v.y(), b * v.x() + a * v.y()};
+  RobotEstimate out = e;
+  const Vec2 p = e.pose_in_odom.transform(d_in_base);
+  out.pose_in_odom = {p.x(), p.y(), wrap_angle(e.pose_in_odom.yaw + theta)};
+  out.stamp = std::max(t, e.stamp);
+  return out;
 }
 
 ObjectState object_state(const std::array<RobotEstimate, 2>& robots, const std::array<SE2, 2>& world_from_odom) {

@@ -41,6 +41,10 @@ struct ObjectState {
 /// y-axis from agent 1 to agent 2 (geometry.h object_frame_from_mounts, the same as the simulator's World).
 ObjectState object_state(const std::array<RobotEstimate, 2>& robots, const std::array<SE2, 2>& world_from_odom);
 
+/// `e` carried forward to time `t` at its own constant body twist (latency compensation): the SE(2) exponential
+/// of twist_in_base over dt = t - e.stamp (dt < 0 is taken as 0), stamped `t`; the twist is kept.
+RobotEstimate predicted_to(const RobotEstimate& e, double t);
+
 /// The object twist by finite difference of two object poses `dt` apart (an alternative to the robots' twists): the
 /// linear part in world, the yaw rate of the wrapped yaw difference.
 Twist2 object_twist_by_difference(const SE2& before, const SE2& after, double dt);

@@ -123,7 +123,10 @@ bool DeployPipeline::observe(double now, float* obs) {
   if (!(a.max_pose_or_command() <= cfg_.deploy.watchdog_max_age_s + allowance &&
         a.max_map() <= cfg_.deploy.watchdog_max_map_age_s + allowance))
     return false;
-  state_ = object_state({*robot_[0], *robot_[1]}, world_from_odom_);
+  // Latency compensation: the poses as they are now, not when they were sensed (the maps are of static ground).
+  state_ = cfg_.deploy.latency_compensation
+               ? object_state({predicted_to(*robot_[0], now), predicted_to(*robot_[1], now)}, world_from_odom_)
+               : object_state({*robot_[0], *robot_[1]}, world_from_odom_);
   ObservationState s;
   s.v_obj_in_obj = state_.v_obj_in_obj;
   s.c_obj = use_joystick_ ? joystick_.c_obj() : waypoints_->update(state_.object);

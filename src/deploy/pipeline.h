@@ -5,7 +5,8 @@
 // layout and writer as CarryEnv (env/observation.h), runs the frozen actor (core/MlpPolicy), clamps, and a watchdog
 // commands zero when a pose or command is older than deploy.watchdog_max_age_s or a map older than
 // deploy.watchdog_max_map_age_s, each plus deploy.watchdog_latency_allowance_s (the inputs' known transport delay;
-// ages are measured from the sensing stamps). Bad input is rejected and counted.
+// ages are measured from the sensing stamps). With deploy.latency_compensation each robot's pose is carried forward
+// to the decision time at its own twist before the object frame is formed. Bad input is rejected and counted.
 #include <array>
 #include <functional>
 #include <optional>

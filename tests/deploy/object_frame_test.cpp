@@ -58,6 +58,38 @@ TEST(ObjectFrame, OdometryFramesAreComposed) {
   EXPECT_NEAR(p.yaw, kPi / 2, 1e-12);
 }
 
+TEST(ObjectFrame, PredictionIntegratesTheBodyTwistExactly) {
+  // Straight ahead: facing +y at (1, 2), 1 m/s forward for 0.5 s -> (1, 2.5).
+  RobotEstimate e{0.0, {1.0, 2.0, kPi / 2}, {1.0, 0.0, 0.0}};
+  RobotEstimate p = predicted_to(e, 0.5);
+  EXPECT_NEAR(p.pose_in_odom.x, 1.0, 1e-12);
+  EXPECT_NEAR(p.pose_in_odom.y, 2.5, 1e-12);
+  EXPECT_NEAR(p.pose_in_odom.yaw, kPi / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(p.stamp, 0.5);
+  EXPECT_DOUBLE_EQ(p.twist_in_base.vx, 1.0);
+  // A quarter circle: 1 m/s forward at pi/2 rad/s for 1 s from the origin, radius R = 2/pi -> (R, R, pi/2).
+  e = {0.0, {0.0, 0.0, 0.0}, {1.0, 0.0, kPi / 2}};
+  p = predicted_to(e, 1.0);
+  EXPECT_NEAR(p.pose_in_odom.x, 2.0 / kPi, 1e-12);
+  EXPECT_NEAR(p.pose_in_odom.y, 2.0 / kPi, 1e-12);
+  EXPECT_NEAR(p.pose_in_odom.yaw, kPi / 2, 1e-12);
+  // Sideways (v_y = 1) on the same turn: V(pi/2) (0, 1) = (-(1 - cos) / theta, sin / theta) = (-2/pi, 2/pi).
+  e.twist_in_base = {0.0, 1.0, kPi / 2};
+  p = predicted_to(e, 1.0);
+  EXPECT_NEAR(p.pose_in_odom.x, -2.0 / kPi, 1e-12);
+  EXPECT_NEAR(p.pose_in_odom.y, 2.0 / kPi, 1e-12);
+  // A turn too small for the closed form (1e-8 rad) agrees with the straight line to 1e-12 m.
+  e.twist_in_base = {1.0, 0.0, 1e-8};
+  p = predicted_to(e, 1.0);
+  EXPECT_NEAR(p.pose_in_odom.x, 1.0, 1e-12);
+  EXPECT_NEAR(p.pose_in_odom.y, 0.5e-8, 1e-12);
+  // An estimate from the future is not moved back.
+  e.stamp = 2.0;
+  p = predicted_to(e, 1.0);
+  EXPECT_DOUBLE_EQ(p.pose_in_odom.x, 0.0);
+  EXPECT_DOUBLE_EQ(p.stamp, 2.0);
+}
+
 TEST(ObjectFrame, FiniteDifferenceTwistWrapsTheYaw) {
   const Twist2 v = object_twist_by_difference({0, 0, kPi - 0.01}, {0.1, -0.05, -kPi + 0.01}, 0.05);
   EXPECT_NEAR(v.vx, 2.0, 1e-12);

@@ -100,6 +100,30 @@ TEST(DeployPipeline, LatencyAllowanceWidensBothAgeLimits) {
   EXPECT_EQ(without.pipe.diagnostics().watchdog_stops, 2);
 }
 
+TEST(DeployPipeline, LatencyCompensationFormsTheObjectFrameAtTheDecisionTime) {
+  // Both robots drive +x at 0.1 m/s, sensed at t = 0; deciding at t = 0.1 the object is 0.01 m further on with
+  // compensation and where it was sensed without.
+  Config cfg = testing::paper_config();
+  ASSERT_TRUE(cfg.deploy.latency_compensation);  // paper.yaml
+  DeployPipeline comp(cfg, paper_odometry_alignment(cfg.system.L));
+  Fixture without;
+  without.cfg.deploy.latency_compensation = false;
+  without.pipe = DeployPipeline(without.cfg, paper_odometry_alignment(cfg.system.L));
+  without.pipe.set_waypoints(0.0, {{0.0, 1.0}, {5.0, 1.0}});
+  without.feed(0.0);
+  ASSERT_FALSE(without.pipe.set_height_map(0.0, std::vector<float>(comp.layout().height_points(), 0.0f)).has_value());
+  comp.set_waypoints(0.0, {{0.0, 1.0}, {5.0, 1.0}});
+  ASSERT_FALSE(comp.set_height_map(0.0, std::vector<float>(comp.layout().height_points(), 0.0f)).has_value());
+  for (int i = 0; i < 2; ++i) ASSERT_FALSE(comp.set_robot(i, {0.0, {0, 0, 0}, {0.1, 0, 0}}).has_value());
+  std::vector<float> obs(comp.layout().dim());
+  ASSERT_TRUE(comp.observe(0.1, obs.data()));
+  ASSERT_TRUE(without.pipe.observe(0.1, obs.data()));
+  EXPECT_NEAR(comp.object_state_now().object.x, 0.01, 1e-12);
+  EXPECT_NEAR(comp.object_state_now().object.y, 1.0, 1e-12);
+  EXPECT_NEAR(without.pipe.object_state_now().object.x, 0.0, 1e-12);
+  EXPECT_NEAR(comp.object_state_now().v_obj_in_obj.vx, 0.1, 1e-12);  // the twist is kept
+}
+
 TEST(DeployPipeline, NothingReceivedMeansStop) {
   const Config cfg = testing::paper_config();
   DeployPipeline pipe(cfg, paper_odometry_alignment(cfg.system.L));

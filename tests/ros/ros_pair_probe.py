@@ -41,7 +41,7 @@ def parse_tf(buff):
         off += ln
         x, y, _, _, _, qz, qw = struct.unpack_from("<7d", buff, off)
         off += 56
-        out.append((sec + 1e-9 * nsec, parent, child, x, y, qz, qw))
+        out.append((float(sec) + 1e-9 * float(nsec), parent, child, x, y, qz, qw))  # as ros::Time::toSec
     return out
 
 
@@ -62,22 +62,24 @@ def main():
                                                                                    "joy")}
     files["tf"].write("recv_s,stamp_s,parent,child,x,y,yaw\n")
     for i in (1, 2):
-        files[f"odom{i}"].write("recv_s,stamp_s,x,y,yaw\n")
+        files[f"odom{i}"].write("recv_s,stamp_s,x,y,yaw,vx,vy,wz\n")
     files["diag"].write("recv_s,command_source,c_obj_x,c_obj_y,latency_allowance_s,rejected_joystick\n")
     files["joy"].write("wall_s,left,forward\n")
     first_tf = []
 
     def on_tf(m):
         for stamp, parent, child, x, y, qz, qw in parse_tf(m._buff):
-            files["tf"].write(f"{time.time():.6f},{stamp:.6f},{parent},{child},{x!r},{y!r},"
+            files["tf"].write(f"{time.time():.6f},{stamp!r},{parent},{child},{x!r},{y!r},"
                               f"{2.0 * math.atan2(qz, qw)!r}\n")
             if not first_tf:
                 first_tf.append(time.time())
 
     def on_odom(i, m):
         p = m.pose.pose
-        files[f"odom{i}"].write(f"{time.time():.6f},{m.header.stamp.to_sec():.6f},{p.position.x!r},"
-                                f"{p.position.y!r},{yaw_of(p.orientation)!r}\n")
+        v = m.twist.twist
+        stamp = float(m.header.stamp.secs) + 1e-9 * float(m.header.stamp.nsecs)  # as ros::Time::toSec
+        files[f"odom{i}"].write(f"{time.time():.6f},{stamp!r},{p.position.x!r},{p.position.y!r},"
+                                f"{yaw_of(p.orientation)!r},{v.linear.x!r},{v.linear.y!r},{v.angular.z!r}\n")
 
     def on_diag(m):
         for s in m.status:

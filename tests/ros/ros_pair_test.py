@@ -64,12 +64,25 @@ def world_from_odom2(out):
     return tuple(float(v) for v in open(path).read().split()) if os.path.exists(path) else None
 
 
+def predicted(o, t):
+    """Odometry o = [stamp, x, y, yaw, vx, vy, wz] carried to time t at its body twist (deploy.latency_compensation:
+    deploy/object_frame.h predicted_to, the SE(2) exponential), as [x, y]."""
+    dt = max(t - o[0], 0.0)
+    th = o[6] * dt
+    a, b = (math.sin(th) / th, (1.0 - math.cos(th)) / th) if abs(th) > 1e-6 else (1.0 - th * th / 6.0, th / 2.0)
+    dx, dy = o[4] * dt, o[5] * dt
+    bx, by = a * dx - b * dy, b * dx + a * dy
+    c, s = math.cos(o[3]), math.sin(o[3])
+    return [o[1] + c * bx - s * by, o[2] + s * bx + c * by]
+
+
 def check_tf(out):
     """A: the world -> object tf at 20 +- 1 Hz, each the midpoint of two odometries the probe saw.
 
     The node publishes r_obj = (r_base1 + w2 * r_base2) / 2 (float64 throughout) from the latest odometry it had
-    taken at the tick, the probe sees the same messages: one of the last three each robot sent up to the tf's stamp
-    (the node may not have taken the newest yet) gives the tf's translation to float64 rounding, < 1e-9 m."""
+    taken at the tick, each pose carried to the tick's time at its own twist (deploy.latency_compensation, on in
+    paper.yaml); the probe sees the same messages: one of the last three each robot sent up to the tf's stamp (the
+    node may not have taken the newest yet), carried the same way, gives the tf's translation to TF_TOLERANCE."""
     tf = [r for r in rows(os.path.join(out, "probe", "tf.csv")) if r["parent"] == "world" and r["child"] == "object"]
     stamps = [float(r["stamp_s"]) for r in tf]
     rate = (len(stamps) - 1) / (stamps[-1] - stamps[0]) if len(stamps) > 1 else 0.0
@@ -82,7 +95,7 @@ def check_tf(out):
     for i in (1, 2):
         kept, last = [], -math.inf
         for r in rows(os.path.join(out, "probe", f"odom{i}.csv")):
-            v = [float(r[k]) for k in ("stamp_s", "x", "y")]
+            v = [float(r[k]) for k in ("stamp_s", "x", "y", "yaw", "vx", "vy", "wz")]
             if all(math.isfinite(x) for x in v) and v[0] >= last:  # what the node takes (it rejects the rest)
                 kept.append(v)
                 last = v[0]
@@ -97,9 +110,11 @@ def check_tf(out):
         judged += 1
         best = math.inf
         for p1 in cands[0]:
+            q1 = predicted(p1, t)
             for p2 in cands[1]:
-                mx = 0.5 * (p1[1] + w[0] + c * p2[1] - s * p2[2])
-                my = 0.5 * (p1[2] + w[1] + s * p2[1] + c * p2[2])
+                q2 = predicted(p2, t)
+                mx = 0.5 * (q1[0] + w[0] + c * q2[0] - s * q2[1])
+                my = 0.5 * (q1[1] + w[1] + s * q2[0] + c * q2[1])
                 best = min(best, math.hypot(mx - x, my - y))
         worst = max(worst, best)
         far += best > TF_TOLERANCE
@@ -122,7 +137,9 @@ def counters(node_log):
 
 failures = []
 JOY_MIN_LEFT = 0.1  # [m] measured: see docs/results.md "ROS 1"
-TF_TOLERANCE = 1e-9  # [m] float64 rounding of a few operations on coordinates of at most ~10 m (~1e-14)
+# [m] float64 rounding of a few operations on coordinates of at most ~10 m (~1e-14), and of the prediction's dt: the
+# node's and the probe's stamps (~1.8e9 s, one ulp 2.4e-7 s) may round one ulp apart, at most 1 m/s -> ~5e-7 m.
+TF_TOLERANCE = 1e-6
 
 
 def check(ok, what):
