@@ -179,6 +179,11 @@ std::vector<long> parse_seeds(const std::string& text) {
   return seeds;
 }
 
+/// The run directory of `seed` in a sweep into `out`.
+std::string seed_dir(const std::string& out, long seed) {
+  return (fs::path(out) / fmt::format("seed_{}", seed)).string();
+}
+
 /// Trains one run per seed, at most f.parallel at once (each then logs to OUT/seed_N.log); after a failure no new
 /// seed starts, the running ones finish, and the first failure's exit code is returned.
 int run_sweep(const Invocation& inv, const SweepFlags& f) {
@@ -199,7 +204,7 @@ int run_sweep(const Invocation& inv, const SweepFlags& f) {
     for (int k = 0; k < slots && first_failure == 0 && next < seeds.size(); ++k) {
       if (slot_seed[k] >= 0) continue;
       const long seed = seeds[next++];
-      const std::string dir = (fs::path(f.out) / fmt::format("seed_{}", seed)).string();
+      const std::string dir = seed_dir(f.out, seed);
       const std::string log = slots > 1 ? dir + ".log" : "";
       std::vector<std::string> args = f.args;
       args.insert(args.end(), {"--out", dir});
@@ -227,7 +232,7 @@ int run_sweep(const Invocation& inv, const SweepFlags& f) {
   g_num_children.store(0);
   if (first_failure != 0) return first_failure;
   std::string dirs;
-  for (const long seed : seeds) dirs += " " + (fs::path(f.out) / fmt::format("seed_{}", seed)).string();
+  for (const long seed : seeds) dirs += " " + seed_dir(f.out, seed);
   std::printf("sweep: %zu runs in %s; mean ± std over them: tandem report --runs%s\n", seeds.size(), f.out.c_str(),
               dirs.c_str());
   return 0;

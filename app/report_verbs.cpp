@@ -58,6 +58,16 @@ struct Job {
 
 std::string scenario_file(const std::string& name) { return resolve_input("configs/scenarios/" + name + ".yaml"); }
 
+/// The scenario of `job`, its bar length overridden (and named "_L<length>") when the job gives one.
+Scenario job_scenario(const Job& job) {
+  Scenario sc = load_scenario(job.file);
+  if (job.bar_length > 0.0) {
+    sc.bar_length = job.bar_length;
+    sc.name += fmt::format("_L{:.1f}", job.bar_length);
+  }
+  return sc;
+}
+
 Job planner_job(const ReportMethods& with, const std::string& file, const char* map, int samples) {
   return Job{file, 0.0, true, "planner", PlannerFlags{samples, map, with.planner_execution}};
 }
@@ -131,11 +141,7 @@ int run_report(const std::string& config_path, const ReportFlags& f, const std::
   const auto t0 = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     const Job& job = jobs[k];
-    Scenario sc = load_scenario(job.file);
-    if (job.bar_length > 0.0) {
-      sc.bar_length = job.bar_length;
-      sc.name += fmt::format("_L{:.1f}", job.bar_length);
-    }
+    const Scenario sc = job_scenario(job);
     if (job.file == scenario_file("boxes") && job.main) boxes = sc;
     EvalResult r;
     if (job.method == "planner") {
@@ -213,21 +219,17 @@ int run_runs_report(const std::string& config_path, const ReportFlags& f, const 
     const auto [ckpt, method] = run_checkpoint(run, f.checkpoint, f.method);
     runs.push_back({run, ckpt, method, {}});
   }
-  std::vector<Job> jobs;
-  for (const Job& j : report_jobs(ReportMethods{"", false, 0, ""}, false, !f.no_generalization))
-    if (j.method == "policy") jobs.push_back(j);
-  const std::size_t total = runs.size() * jobs.size();
+  // Without planners and MAPPO every job is the policy's; each scenario is read once for all runs.
+  std::vector<Scenario> scenarios;
+  for (const Job& job : report_jobs(ReportMethods{"", false, 0, ""}, false, !f.no_generalization))
+    scenarios.push_back(job_scenario(job));
+  const std::size_t total = runs.size() * scenarios.size();
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t done = 0;
   for (RunEvaluation& run : runs) {
     const Config net = policy_config(cfg, run.run);
     const LoadedPolicy policy = load_policy(net, run.method, run.checkpoint, 0.0);
-    for (const Job& job : jobs) {
-      Scenario sc = load_scenario(job.file);
-      if (job.bar_length > 0.0) {
-        sc.bar_length = job.bar_length;
-        sc.name += fmt::format("_L{:.1f}", job.bar_length);
-      }
+    for (const Scenario& sc : scenarios) {
       EvalResult r = evaluate(cfg, sc, policy.fn, run.method, f.trials, f.seed, cfg.num_threads);
       ++done;
       std::printf("[%zu/%zu] %-24s %-18s success %5.1f%%, collision-free %5.1f%%, L_obj %.2f m | ETA %.0f s\n", done,
@@ -238,13 +240,12 @@ int run_runs_report(const std::string& config_path, const ReportFlags& f, const 
       run.results.push_back(std::move(r));
     }
   }
-  write_runs_report(runs, command, f.out);
+  const std::vector<RunsSummaryRow> rows = write_runs_report(runs, command, f.out);
   std::printf("\n");
   for (std::size_t k = 0; k < runs.size(); ++k)
     std::printf("run %zu: %s (%s, %s)\n", k + 1, runs[k].run.c_str(), runs[k].checkpoint.c_str(),
                 runs[k].method.c_str());
-  std::printf("\n%s\nwrote %s/runs.md, runs.csv, runs.json\n", runs_markdown_table(runs, summarize_runs(runs)).c_str(),
-              f.out.c_str());
+  std::printf("\n%s\nwrote %s/runs.md, runs.csv, runs.json\n", runs_markdown_table(runs, rows).c_str(), f.out.c_str());
   return 0;
 }
 

@@ -2,9 +2,13 @@
 // one translation unit of the ROS adapters that includes tandem headers.
 #include "tandem_bridge.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "config/config.h"
 #include "core/error.h"
@@ -32,9 +36,9 @@ std::string resolve(const std::string& path) {
   return fs::exists(in_tree) ? in_tree.string() : path;
 }
 
-/// The config at `path` with its locomotion policy resolved like the CLI's.
-tandem::Config load(const std::string& path) {
-  tandem::Config cfg = tandem::load_config(resolve(path));
+/// The config at `path` with `overrides` (the CLI's --set) and its locomotion policy resolved like the CLI's.
+tandem::Config load(const std::string& path, const std::vector<std::string>& overrides = {}) {
+  tandem::Config cfg = tandem::load_config(resolve(path), overrides);
   cfg.locomotion.policy = resolve(cfg.locomotion.policy);
   return cfg;
 }
@@ -51,13 +55,11 @@ struct Deploy::Impl {
 
 Deploy::Deploy(const std::string& config_path, const std::string& policy_path,
                const std::array<Pose2, 2>& world_from_odom, std::optional<double> latency_allowance_s) {
-  tandem::Config cfg = load(config_path);
-  if (latency_allowance_s) {
-    // The config reader's range for deploy.watchdog_latency_allowance_s.
-    if (!(*latency_allowance_s >= 0.0 && *latency_allowance_s <= 2.0))
-      throw tandem::UserError("the latency allowance " + std::to_string(*latency_allowance_s) + " s is outside [0, 2]");
-    cfg.deploy.watchdog_latency_allowance_s = *latency_allowance_s;
-  }
+  // The allowance goes through the config reader as a --set, so its range check is the reader's.
+  std::vector<std::string> overrides;
+  if (latency_allowance_s)
+    overrides.push_back(fmt::format("deploy.watchdog_latency_allowance_s={}", *latency_allowance_s));
+  const tandem::Config cfg = load(config_path, overrides);
   tandem::MlpPolicy policy = tandem::MlpPolicy::load(resolve(policy_path));
   impl_ = std::make_unique<Impl>(cfg, std::move(policy),
                                  std::array<tandem::SE2, 2>{to_se2(world_from_odom[0]), to_se2(world_from_odom[1])});

@@ -91,7 +91,8 @@ std::string runs_markdown_table(const std::vector<RunEvaluation>& runs, const st
   return md;
 }
 
-void write_runs_report(const std::vector<RunEvaluation>& runs, const std::string& command, const std::string& out_dir) {
+std::vector<RunsSummaryRow> write_runs_report(const std::vector<RunEvaluation>& runs, const std::string& command,
+                                              const std::string& out_dir) {
   const std::vector<RunsSummaryRow> rows = summarize_runs(runs);
   const fs::path dir(out_dir);
   std::error_code ec;
@@ -149,6 +150,7 @@ void write_runs_report(const std::vector<RunEvaluation>& runs, const std::string
                             {"time_to_goal_over_runs", mean_std_json(r.time_to_goal)},
                             {"mean_action_rate_over_runs", mean_std_json(r.action_rate)}});
   write_file_atomic((dir / "runs.json").string(), j.dump(2) + "\n");
+  return rows;
 }
 
 }  // namespace tandem

@@ -35,7 +35,9 @@ std::vector<RunsSummaryRow> summarize_runs(const std::vector<RunEvaluation>& run
 std::string runs_markdown_table(const std::vector<RunEvaluation>& runs, const std::vector<RunsSummaryRow>& rows);
 
 /// Writes out_dir/runs.md, runs.csv (one row per run and scenario, then one "mean" and one "std" row per
-/// scenario) and runs.json (runs, their results without samples, and the summary); creates out_dir.
-void write_runs_report(const std::vector<RunEvaluation>& runs, const std::string& command, const std::string& out_dir);
+/// scenario) and runs.json (runs, their results without samples, and the summary); creates out_dir. Returns the
+/// summary it wrote (summarize_runs).
+std::vector<RunsSummaryRow> write_runs_report(const std::vector<RunEvaluation>& runs, const std::string& command,
+                                              const std::string& out_dir);
 
 }  // namespace tandem
