@@ -18,6 +18,7 @@ PACKAGES=(
   clang-14 libclang-rt-14-dev llvm-14   # scripts/sanitize.sh and scripts/fuzz.sh: ASan, UBSan, libFuzzer, symbolizer
   clang-format-14                       # scripts/format.sh --check (.ci/run)
   ros-core-dev libtf2-ros-dev           # ros/: the ROS 1 node tandem_ros, tandem_ros_sim and the ros_pair test
+  python3-diagnostic-msgs python3-nav-msgs python3-sensor-msgs  # ros_pair's probe (rospy comes with ros-core)
   python3-dev python3-pybind11 python3-numpy python3-pytest  # the Python module tandem (python/) and its python_* tests
   python3-torch                         # examples/python/ppo_torch.py only
   libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri ffmpeg  # tandem render: EGL surfaceless (Mesa), encoder
