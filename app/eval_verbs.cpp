@@ -136,7 +136,7 @@ int run_rollout_verb(const std::string& config_path, const RolloutFlags& f) {
 }
 
 struct EvalFlags {
-  std::string method = "ppo", policy, scenario, json_out, perception;
+  std::string method = "ppo", policy, scenario, json_out, perception, route = "none";
   double latency_ms = -1.0;  ///< --latency-ms; negative: deploy.sensing.latency_s
   int trials = 100;
   double duration = 0.0, bar_length = 0.0;
@@ -158,7 +158,10 @@ int run_eval(const std::string& config_path, const EvalFlags& f) {
   if (!f.perception.empty())
     deploy = DeployEvalOptions{parse_perception(f.perception),
                                f.latency_ms >= 0.0 ? 1e-3 * f.latency_ms : cfg.deploy.sensing.latency_s};
-  EvalResult r = evaluate(cfg, sc, policy.fn, f.method, f.trials, f.seed, cfg.num_threads, deploy);
+  if (deploy && f.route != "none")
+    throw UserError("--route plans over the scenario's map for the env's own observation; not with --perception");
+  EvalResult r = evaluate(cfg, sc, policy.fn, f.method, f.trials, f.seed, cfg.num_threads, deploy,
+                          f.route == "none" ? std::nullopt : std::optional<RouteGuide>(global_route_guide(cfg, sc)));
   r.decisions_per_s = measure_decision_rate(cfg, sc, policy.fn, 2000);
   std::fprintf(human,
                "%s on '%s' (%d trials, %.0f s, L = %.2f m): success %.1f%% [%.1f, %.1f], collision-free success "
@@ -176,6 +179,13 @@ int run_eval(const std::string& config_path, const EvalFlags& f) {
                r.length_object.mean, r.length_object.std);
   std::fprintf(human, "  time to goal %.2f +- %.2f s; control %.0f Hz; %.0f decisions/s on one core; %.1f s wall\n",
                r.time_to_goal.mean, r.time_to_goal.std, r.control_rate_hz, r.decisions_per_s, r.wall_s);
+  std::fprintf(human,
+               "  path efficiency: shortest route %.2f m, SPL %.3f, collision-free SPL %.3f; agents walk %.2fx the "
+               "object's path\n",
+               r.shortest_route_m, r.spl, r.spl_collision_free, r.agent_path_ratio);
+  if (r.route != "none")
+    std::fprintf(human, "  route %s: %ld re-plans (%ld found none), %.1f ms each\n", r.route.c_str(), r.route_plans,
+                 r.route_failures, r.route_plan_ms);
   if (deploy) {
     const DeployStats& d = r.deploy;
     std::fprintf(human,
@@ -237,8 +247,14 @@ void add_eval_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
                    "deploy.sensing.latency_s)")
       ->check(in_range(0, 2000))
       ->needs(perception);
+  eval->add_option("--route", f->route,
+                   "ppo, mappo, scripted: none (the paper's local policy) or global (a route over the scenario's map, "
+                   "re-planned every planner.route.replan_s, gives the policy its waypoints)")
+      ->check(CLI::IsMember({"none", "global"}));
   add_json_option(eval, f->json_out);
   verbs.add(eval, [&inv, f] {
+    if (f->method == "planner" && f->route != "none")
+      throw UserError("--route guides a policy; the planner plans itself");
     if (f->method == "planner" && !f->perception.empty())
       throw UserError("--perception runs a policy through the deploy pipeline; the planner has none");
     if (f->method == "planner")

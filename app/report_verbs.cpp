@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "core/error.h"
 #include "core/io.h"
 #include "env/observation.h"
+#include "report/benchmark_report.h"
 #include "report/report.h"
 #include "report/runs_report.h"
 #include "scenarios/scenario.h"
@@ -108,6 +110,10 @@ std::vector<Job> report_jobs(const ReportMethods& with, bool mappo, bool general
 
 struct ReportFlags {
   std::string method = "ppo", policy, out = "out/report";
+  std::string benchmark;     ///< --benchmark DIR: every scenario of DIR, pooled by class
+  std::string label;         ///< --label: the policy's column name in a benchmark report (default: --method)
+  std::string mappo_config;  ///< --mappo-config: the config the MAPPO checkpoint observes under (default: --config)
+  bool route = false;        ///< --route: a benchmark column of the policy under the global route
   std::vector<std::string> runs;  ///< --runs: training run directories, evaluated one after another
   int checkpoint = 0;             ///< --checkpoint N: each run's model_N.pt instead of latest.pt
   int trials = 100;
@@ -249,6 +255,61 @@ int run_runs_report(const std::string& config_path, const ReportFlags& f, const 
   return 0;
 }
 
+/// `tandem report --benchmark DIR`: the policy (and, with --route, the policy under the global route), MAPPO and the
+/// full-map planner on every scenario of DIR, then benchmark.md/.csv/.json and a figure per class.
+int run_benchmark_report(const std::string& config_path, const ReportFlags& f, const std::string& command) {
+  const Config cfg = load_cli_config(config_path);
+  std::vector<std::string> files;
+  const std::string dir = resolve_input(f.benchmark);
+  if (!fs::is_directory(dir)) throw UserError("report: --benchmark " + f.benchmark + " is not a directory");
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".yaml" && fs::is_regular_file(e.path())) files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw UserError("report: --benchmark " + f.benchmark + " holds no .yaml scenario");
+  std::vector<Scenario> scenarios;
+  for (const std::string& file : files) scenarios.push_back(load_scenario(file));
+  const std::string label = f.label.empty() ? f.method : f.label;
+  const LoadedPolicy policy = load_policy(cfg, f.method, f.policy, 0.0);
+  std::optional<Config> mappo_cfg;
+  LoadedPolicy mappo;
+  if (!f.with.mappo_policy.empty()) {
+    mappo_cfg = f.mappo_config.empty() ? cfg : load_cli_config(f.mappo_config);
+    mappo = load_policy(*mappo_cfg, "mappo", f.with.mappo_policy, 0.0);
+  }
+  const bool planner = !f.no_planners;
+  const std::size_t per = 1 + (f.route ? 1 : 0) + (mappo.fn ? 1 : 0) + (planner ? 1 : 0);
+  const std::size_t total = per * scenarios.size();
+  std::vector<BenchmarkCell> cells;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto add = [&](const Scenario& sc, EvalResult r) {
+    std::printf("[%zu/%zu] %-34s %-22s success %5.1f%%, collision-free %5.1f%%, CF-SPL %.3f | ETA %.0f s\n",
+                cells.size() + 1, total, sc.name.c_str(), r.method.c_str(), 100.0 * r.success_rate,
+                100.0 * r.collision_free_success_rate, r.spl_collision_free,
+                since(t0) / static_cast<double>(cells.size() + 1) * static_cast<double>(total - cells.size() - 1));
+    std::fflush(stdout);
+    cells.push_back({sc.category, std::move(r)});
+  };
+  for (const Scenario& sc : scenarios) {
+    EvalResult r = evaluate(cfg, sc, policy.fn, label, f.trials, f.seed, cfg.num_threads);
+    add(sc, std::move(r));
+    if (f.route) {
+      EvalResult rr = evaluate(cfg, sc, policy.fn, label + "_route", f.trials, f.seed, cfg.num_threads, std::nullopt,
+                               global_route_guide(cfg, sc));
+      add(sc, std::move(rr));
+    }
+    if (mappo.fn) add(sc, evaluate(*mappo_cfg, sc, mappo.fn, "mappo", f.trials, f.seed, cfg.num_threads));
+    if (planner) {
+      const PlannerTrialOptions opt = PlannerFlags{0, "full", f.with.planner_execution}.options();
+      add(sc, evaluate_planner(cfg, sc, opt, f.with.planner_trials, f.seed));
+    }
+  }
+  write_benchmark_report(cells, scenarios, f.route ? label + "_route" : label, cfg.system.base_length,
+                         cfg.system.base_width, command, f.out);
+  std::printf("\n%s\nwrote %s/benchmark.md, benchmark.csv, benchmark.json, figures/\n",
+              read_file((fs::path(f.out) / "benchmark.md").string()).substr(0, 6000).c_str(), f.out.c_str());
+  return 0;
+}
+
 }  // namespace
 
 void add_report_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
@@ -275,7 +336,22 @@ void add_report_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
       ->expected(1, 1000);
   report->add_option("--checkpoint", f->checkpoint, "with --runs: each run's model_N.pt instead of latest.pt")
       ->check(in_range(1, 1000000));
+  report->add_option("--benchmark", f->benchmark,
+                     "a benchmark directory (configs/benchmark_hard): the policy, --mappo and the full-map planner on "
+                     "each scenario, pooled by the scenarios' class: benchmark.md/.csv/.json and figures/");
+  report->add_option("--label", f->label, "with --benchmark: the policy's column name (default: --method)");
+  report
+      ->add_option("--mappo-config", f->mappo_config,
+                   "with --benchmark: the config the --mappo checkpoint observes under (default: --config)")
+      ->transform(input_file());
+  report->add_flag("--route", f->route, "with --benchmark: also the policy under the global route (eval --route)");
   verbs.add(report, [&inv, f] {
+    if (!f->benchmark.empty()) {
+      if (!f->runs.empty()) throw UserError("report: --benchmark and --runs exclude each other");
+      return run_benchmark_report(inv.config, *f, inv.command);
+    }
+    if (!f->label.empty() || !f->mappo_config.empty() || f->route)
+      throw UserError("report: --label, --mappo-config and --route go with --benchmark");
     return f->runs.empty() ? run_report(inv.config, *f, inv.command) : run_runs_report(inv.config, *f, inv.command);
   });
 }

@@ -36,7 +36,7 @@ std::string git_commit() {
 
 struct TrainFlags {
   std::string out;
-  bool resume = false, force = false, distributed = false;
+  bool resume = false, force = false, distributed = false, init_widen = false;
   int iterations = 0;
   std::string method = "ppo", task = "carry", init;
 };
@@ -52,6 +52,8 @@ int run_train(const std::string& config_path, const TrainFlags& f, const std::st
   opt.method = f.method;
   opt.task = f.task;
   opt.init_from = f.init;
+  opt.init_widen = f.init_widen;
+  if (f.init_widen && f.init.empty()) throw UserError("--init-widen needs --init CHECKPOINT");
   opt.stop = &g_stop;
   if (f.distributed) opt.distributed = distributed_options_from_env(cfg.train.distributed_timeout_s);
   const bool lead = !opt.distributed || opt.distributed->rank == 0;  // only rank 0 writes the run directory
@@ -90,6 +92,8 @@ void add_train_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
                   "environment (tandem launch sets them)");
   train->add_option("--init", f->init, "start from this checkpoint (fine-tuning; iterations count from 0)")
       ->transform(input_file());
+  train->add_flag("--init-widen", f->init_widen,
+                  "--init's checkpoint observed no motion channel: widen it (new inputs at zero weight, same actions)");
   verbs.add(train, [&inv, f] { return run_train(inv.config, *f, inv.command); });
 }
 

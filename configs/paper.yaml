@@ -38,6 +38,11 @@ terrain:
     turn_deg: [30.0, 90.0]   # turn angle, either side
     lane_clearance: 1.5  # random boxes keep this far from every lane, m (the system's half length + margin)
     lanes_per_gate: 8    # paths through each gate (both directions), beside the paper's Dijkstra paths
+    chain_prob: 0.0      # chance a gate from chain_first_level on has a second gate behind it (ours; configs/generality.yaml)
+    chain_first_level: 20
+    chain_spacing: [2.5, 3.5]  # gate line to gate line, m
+    chain_offset: [0.5, 1.5]   # the second opening shifted this far along the gate line, either side, m
+    chain_turn_deg: 30.0 # the second gate line turned within +-this of the first
 
 paths:
   n_p: 2000              # free points sampled over the terrain (paper: n_p)
@@ -60,6 +65,9 @@ observation:
     height_outlier_prob: 0.005  # chance a cell reads a random height in [0, H_obs]
     bar_artifact_prob: 0.05     # chance per step that the bar is seen as an obstacle (paper's artefact)
     bar_artifact_height: 0.9    # height the bar artefact reads
+  motion:                # a second map dz = z(t) - z(t - delay_s) from world-fixed maps: moving boxes leave a +/- band (ours; configs/generality.yaml)
+    enabled: false
+    delay_s: 1.0         # at h_res 0.3 m a box at 0.3 m/s moves one cell in 1 s
 
 action:
   v_min: -0.8            # scaled-tanh lower bound, m/s and rad/s (paper: v_min)
@@ -84,6 +92,7 @@ rewards:
   alpha: 10.0            # distance penalty decay (paper: alpha)
   d_s_base: 0.6          # safety radius of each base (paper: d_s_base_i)
   d_s_obj: 0.2           # safety radius of the object frame (paper: d_s_obj)
+  distance_penalty_cap: 1.0e6  # each body's distance penalty saturates here (ours; the paper's term never exceeds exp(alpha d_s) = 403)
   delta: 2.0             # distance threshold (paper: delta)
   beta: 15.0             # stand-in-place decay (paper: beta)
   T_stand: 10            # history length of stand-in-place, in high-level steps (paper: T_stand)
@@ -237,6 +246,18 @@ curriculum:
   init_max_level: 4      # envs start uniformly on levels 0..4 ("low-difficulty paths")
   promote_fraction: 0.5  # more than half the path covered: one level up (paper)
   demote_fraction: 0.25  # less than a quarter covered: one level down (paper)
+  moving_boxes:          # boxes that cross or meet the training paths (ours; off here, on in configs/generality.yaml)
+    first_level: 10      # levels below have none
+    prob: 0.0            # chance an episode from first_level on holds moving boxes
+    max_boxes: 2         # 1..this per such episode (each takes a box slot: below sim.box_slots)
+    speed: [0.1, 0.6]    # top speed at first_level and at the last level (linear in between), m/s; each box draws from [speed[0], top]
+    size: [1.0, 1.5]     # side of a moving box, m
+    head_on_prob: 0.3    # chance a box comes along the path against the system instead of across it
+    head_on_speed_max: 0.35  # a head-on box is seen only H/2 = 2 m ahead of the bar: slower, so that it can be dodged
+    crossing_angle_deg: 30.0  # a crossing box's course within +-this of the path normal
+    path_fraction: [0.3, 0.8] # where along the path the box meets it
+    nominal_speed: 0.5   # the system's speed assumed for the meeting time (jittered x[0.7, 1.3]), m/s
+    start_clearance: 3.0 # a box starts at least this far from the object's start, m
 
 spawn:
   yaw_range_deg: 180.0   # object yaw at the path start, drawn around the first segment's heading
@@ -306,6 +327,15 @@ planner:                 # the sampling-based baseline (paper: "Optimization-bas
   track_k_yaw: 1.5       # low-level execution: object yaw gain, 1/s (ours)
   track_k_psi: 1.5       # low-level execution: relative-yaw gain, 1/s (ours)
   max_duration_s: 300.0  # low-level execution: simulated time limit of a trial, s (ours)
+  route:                 # the global route above the learned policy, `eval --route global` (ours; planner/route.h)
+    cell: 0.25           # xy cell of the (x, y, object yaw) grid, m
+    yaw_bins: 16         # object-yaw bins over a half turn (the footprint repeats after pi): 11.25 deg
+    yaw_weight: 0.5      # cost of turning the bar, m per rad
+    clearance: 0.15      # footprints grown by this, m
+    extent_margin: 4.0   # the grid covers start, waypoints and boxes grown by this, m
+    max_states: 8000000  # grid states at most (cells x yaw bins)
+    replan_s: 1.0        # re-planned from the current configuration every second (the policy runs at 20 Hz)
+    lookahead: 1.5       # the command points at the first route point this far ahead, m
 
 deploy:                  # the paper's hardware pipeline (Sec. V; src/deploy): object frame, maps, 20 Hz loop
   watchdog_max_age_s: 0.15     # a pose or command older than this commands zero velocity, s (ours; paper's delay 0.1 s)

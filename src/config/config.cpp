@@ -48,6 +48,12 @@ void check_across_sections(const Config& c, const YamlMap& root) {
                                                          c.num_envs * c.ppo.num_steps_per_env, c.ppo.num_mini_batches));
   check_rollout(root.map("locomotion_task"), "num_envs", c.locomotion_task.num_envs,
                 c.locomotion_task.ppo.num_steps_per_env);
+  const MovingBoxCurriculum& mv = c.curriculum.moving;
+  if (mv.prob > 0.0 && mv.max_boxes >= c.sim.box_slots)
+    root.map("curriculum")
+        .map("moving_boxes")
+        .fail("max_boxes", fmt::format("must leave the static boxes a slot: below sim.box_slots ({}), got {}",
+                                       c.sim.box_slots, mv.max_boxes));
   const double cells =
       std::ceil(c.observation.H / c.observation.h_res) * std::ceil(c.observation.W / c.observation.h_res);
   if (cells > kMaxHeightMapCells)

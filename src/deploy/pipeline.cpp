@@ -35,7 +35,14 @@ DeployPipeline::DeployPipeline(const Config& cfg, const std::array<SE2, 2>& worl
       map_stamp_{-kNever, -kNever},
       direct_map_stamp_(-kNever),
       joystick_(cfg.deploy.joystick.deadzone),
-      command_stamp_(-kNever) {}
+      command_stamp_(-kNever) {
+  // The motion channel needs the world-fixed maps of motion_delay_s ago; the onboard maps keep no history yet.
+  if (layout_.motion)
+    throw UserError(
+        fmt::format("{}: observation.motion is on, but the deploy pipeline builds no motion channel from "
+                    "its elevation maps; deploy a policy trained without it",
+                    cfg.source));
+}
 
 std::optional<std::string> DeployPipeline::reject(int& counter, std::string reason) {
   ++counter;

@@ -30,7 +30,7 @@ CarryEnv::CarryEnv(const Config& cfg, std::shared_ptr<const EpisodeSource> sourc
   loco_ = make_locomotion_model(cfg);
   decimation_ = cfg.sim.decimation();
   dt_hl_ = decimation_ * cfg.sim.dt;
-  moving_slots_ = static_cast<int>(source_->moving_obstacles().size());
+  moving_slots_ = source_->max_moving_obstacles();
   TANDEM_CHECK(moving_slots_ <= spec.box_slots, "more moving boxes than slots passed validation");
   slot_box_.assign(spec.box_slots, -1);
   obj_history_.assign(cfg.rewards.T_stand + 1, Vec2::Zero());
@@ -54,7 +54,7 @@ std::optional<EpisodeLog> CarryEnv::take_finished_episode() {
 
 std::vector<Box> CarryEnv::moving_boxes_now(double t) const {
   std::vector<Box> out;
-  for (const MovingBox& m : source_->moving_obstacles()) out.push_back(m.at(t));
+  for (const MovingBox& m : episode_.moving) out.push_back(m.at(t));
   return out;
 }
 
@@ -64,6 +64,25 @@ double CarryEnv::min_distance(const Vec2& p, const std::vector<Box>& moving) con
   return d;
 }
 
+void CarryEnv::set_route(std::vector<Vec2> route, double lookahead) {
+  TANDEM_CHECK(lookahead >= 0.0, "a route's lookahead is a distance");
+  route_ = std::move(route);
+  route_lookahead_ = lookahead;
+}
+
+std::optional<Vec2> CarryEnv::route_target() const {
+  if (route_.empty()) return std::nullopt;
+  // Never past the next waypoint: it must be reached within R_wp, not cut. A route point within R_wp of it stands
+  // for it (a grid route may pass a waypoint a cell off).
+  const int n = static_cast<int>(episode_.path.size());
+  const Vec2 next = episode_.path[std::min(next_wp_, n - 1)];
+  for (const Vec2& p : route_) {
+    if ((p - next).norm() <= cfg_.paths.R_wp) return next;
+    if ((p - object_.position()).norm() >= route_lookahead_) return p;
+  }
+  return route_.back();
+}
+
 void CarryEnv::reset(float* obs) {
   start_episode();
   write_observation(obs);
@@ -71,6 +90,7 @@ void CarryEnv::reset(float* obs) {
 
 void CarryEnv::start_episode() {
   episode_ = source_->sample(level_, rng_);
+  route_.clear();
   world_->reset(episode_.start, 0.0, 0.0);
   const LowLevelRandomization& rnd = cfg_.locomotion.randomization;
   latency_steps_ = 0;
@@ -92,8 +112,16 @@ void CarryEnv::start_episode() {
   std::fill(slot_box_.begin(), slot_box_.end(), -1);
   contact_force_ = {};
   bar_force_ = 0.0;
+  TANDEM_CHECK(static_cast<int>(episode_.moving.size()) <= moving_slots_,
+               "an episode holds more moving boxes than slots");
   moving_now_ = moving_boxes_now(0.0);
-  for (int k = 0; k < moving_slots_; ++k) world_->set_box(k, moving_now_[k]);
+  for (int k = 0; k < moving_slots_; ++k) {
+    if (k < static_cast<int>(moving_now_.size())) {
+      world_->set_box(k, moving_now_[k]);
+    } else {
+      world_->clear_box(k);
+    }
+  }
   compute_state();
   stream_obstacles();
   v_obj_in_obj_prev_ = v_obj_in_obj_;
@@ -147,7 +175,8 @@ void CarryEnv::compute_state() {
   }
   const int n = static_cast<int>(episode_.path.size());
   while (next_wp_ < n && (episode_.path[next_wp_] - object_.position()).norm() < cfg_.paths.R_wp) ++next_wp_;
-  const Vec2 to_wp = episode_.path[std::min(next_wp_, n - 1)] - object_.position();
+  const std::optional<Vec2> target = route_target();
+  const Vec2 to_wp = (target ? *target : episode_.path[std::min(next_wp_, n - 1)]) - object_.position();
   if (to_wp.norm() > 1e-9) c_obj_ = rotate(to_wp, -object_.yaw).normalized();
 }
 
@@ -173,7 +202,21 @@ void CarryEnv::write_observation(float* obs) {
   write_observation_state(s, obs);
   float* z = obs + ObsLayout::kHeightMap;
   sample_height_map(layout_, object_, source_->terrain(), moving_now_, z);
+  if (layout_.motion) {
+    // The world-fixed map of delay_s ago at today's points: only the moving boxes differ.
+    float* dz = obs + layout_.motion_offset();
+    const int n = layout_.height_points();
+    if (episode_.moving.empty()) {
+      std::fill(dz, dz + n, 0.0f);
+    } else {
+      z_past_.resize(static_cast<std::size_t>(n));
+      sample_height_map(layout_, object_, source_->terrain(),
+                        moving_boxes_now(std::max(0.0, episode_time() - nc.motion_delay_s)), z_past_.data());
+      motion_map(n, z, z_past_.data(), dz);
+    }
+  }
   augment_height_map(layout_, nc, cfg_.terrain.H_obs, L_, rng_, z);
+  if (layout_.motion) augment_motion_map(layout_, nc, cfg_.terrain.H_obs, rng_, obs + layout_.motion_offset());
 }
 
 StepResult CarryEnv::step(const float* action, float* obs) {
@@ -212,9 +255,9 @@ StepResult CarryEnv::step(const float* action, float* obs) {
   const double t0 = episode_time();
   for (int k = 0; k < decimation_; ++k) {
     if (k > 0) deliver(now + k);
-    if (moving_slots_ > 0) {
+    if (!episode_.moving.empty()) {
       const std::vector<Box> now = moving_boxes_now(t0 + k * cfg_.sim.dt);
-      for (int s = 0; s < moving_slots_; ++s) world_->set_box(s, now[s]);
+      for (std::size_t s = 0; s < now.size(); ++s) world_->set_box(static_cast<int>(s), now[s]);
     }
     loco_->pre_physics_step(*world_, cfg_.sim.dt);
     world_->step();

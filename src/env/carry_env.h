@@ -71,6 +71,14 @@ class CarryEnv {
   void set_level(int level);
   const EpisodeSpec& episode() const { return episode_; }
   int next_waypoint() const { return next_wp_; }
+  /// Guides the policy along `route` (world xy points from near the object on, e.g. a global planner's, through the
+  /// remaining waypoints): the command points at the first route point at least `lookahead` [m] from the object
+  /// (the last point when none is), and never at one past the next waypoint (a route point within R_wp of it stops
+  /// the look-ahead there and the command points at the waypoint itself). The episode's waypoints still decide
+  /// success. An empty route: the waypoints.
+  void set_route(std::vector<Vec2> route, double lookahead);
+  /// The route point the command points at, when a route is set.
+  std::optional<Vec2> route_target() const;
   double episode_time() const { return steps_ * dt_hl_; }
   const World& world() const { return *world_; }
   /// Mutable access for tools and tests that perturb the physics (pushes, injected faults).
@@ -125,6 +133,8 @@ class CarryEnv {
   SE2 object_;
   Vec2 c_obj_{1.0, 0.0};
   std::array<double, 3> d_min_{}, contact_force_{};
+  std::vector<Vec2> route_;  ///< set_route's points (empty: head for the next waypoint)
+  double route_lookahead_ = 0.0;
   std::vector<Vec2> obj_history_;  ///< ring of the last T_stand + 1 object positions
   int history_count_ = 0;
   double bar_force_ = 0.0;
@@ -136,6 +146,7 @@ class CarryEnv {
   int moving_slots_ = 0;
   std::vector<std::pair<double, int>> near_;
   std::vector<Box> moving_now_;
+  std::vector<float> z_past_;  ///< scratch: the height map of motion_delay_s ago (observation.motion)
 
   double return_ = 0.0;
   std::vector<double> term_sums_, last_terms_;

@@ -48,6 +48,10 @@ ObservationConfig read_observation(const YamlMap& m) {
   c.bar_artifact_prob = n.number("bar_artifact_prob", Bound::closed(0.0, 1.0));
   c.bar_artifact_height = n.number("bar_artifact_height", Bound::closed(0.0, 5.0));
   n.finish();
+  const YamlMap mo = m.map("motion");
+  c.motion = mo.boolean("enabled");
+  c.motion_delay_s = mo.number("delay_s", Bound::left_open(0.0, 10.0));
+  mo.finish();
   m.finish();
   return c;
 }
@@ -78,6 +82,7 @@ RewardConfig read_rewards(const YamlMap& m) {
   c.alpha = m.number("alpha", Bound::closed(0.0, 1000.0));
   c.d_s_base = m.number("d_s_base", Bound::closed(0.0, 10.0));
   c.d_s_obj = m.number("d_s_obj", Bound::closed(0.0, 10.0));
+  c.distance_penalty_cap = m.number("distance_penalty_cap", Bound::left_open(0.0, 1e12));
   c.delta = m.number("delta", Bound::left_open(0.0, 100.0));
   c.beta = m.number("beta", Bound::closed(0.0, 1000.0));
   c.T_stand = m.integer("T_stand", Bound::closed(1, 10000));
@@ -105,6 +110,20 @@ CurriculumConfig read_curriculum(const YamlMap& m, int N_C) {
   c.promote_fraction = m.number("promote_fraction", Bound::closed(0.0, 1.0));
   c.demote_fraction = m.number("demote_fraction", Bound::closed(0.0, 1.0));
   require_order(m, "demote_fraction", c.demote_fraction, "promote_fraction", c.promote_fraction);
+  const YamlMap mv = m.map("moving_boxes");
+  MovingBoxCurriculum& b = c.moving;
+  b.first_level = mv.integer("first_level", Bound::closed(0, N_C - 1));
+  b.prob = mv.number("prob", Bound::closed(0.0, 1.0));
+  b.max_boxes = mv.integer("max_boxes", Bound::closed(1, 8));
+  read_range(mv, "speed", b.speed, Bound::closed(0.0, 2.0));
+  read_range(mv, "size", b.size, Bound::closed(0.2, 5.0));
+  b.head_on_prob = mv.number("head_on_prob", Bound::closed(0.0, 1.0));
+  b.head_on_speed_max = mv.number("head_on_speed_max", Bound::closed(0.0, 2.0));
+  b.crossing_angle_deg = mv.number("crossing_angle_deg", Bound::closed(0.0, 80.0));
+  read_range(mv, "path_fraction", b.path_fraction, Bound::closed(0.0, 1.0));
+  b.nominal_speed = mv.number("nominal_speed", Bound::left_open(0.0, 2.0));
+  b.start_clearance = mv.number("start_clearance", Bound::closed(0.0, 20.0));
+  mv.finish();
   m.finish();
   return c;
 }

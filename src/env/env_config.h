@@ -18,6 +18,10 @@ struct ObservationConfig {
   double height_outlier_prob;  ///< chance a cell reads a random height in [0, H_obs]
   double bar_artifact_prob;    ///< chance per step that the bar shows up in the height map
   double bar_artifact_height;  ///< height the bar artefact reads [m]
+  /// Motion channel (ours): a second map dz = z(t) - z(t - motion_delay_s), both sampled at the current object
+  /// frame's points from world-fixed maps, so static obstacles cancel and a moving box leaves a +/- band.
+  bool motion;
+  double motion_delay_s;
 };
 
 /// Action (paper III-D): six base velocities in the object frame, squashed by a scaled tanh.
@@ -40,6 +44,9 @@ struct RewardConfig {
   ObjectDistance d_min_obj;
   double alpha;
   double d_s_base, d_s_obj;
+  /// Each body's distance penalty exp(-alpha (d_min - d_s)) saturates at this: past contact the contact term
+  /// charges instead (ours; the paper's term tops out at exp(alpha d_s) when a box reaches a body's centre).
+  double distance_penalty_cap;
   double delta;
   double beta;
   int T_stand;
@@ -57,11 +64,30 @@ struct TerminationConfig {
   double episode_length_s;
 };
 
+/// Moving boxes on training paths (ours): from `first_level` on, an episode holds 1..max_boxes boxes with
+/// probability `prob`, each timed to cross the path (or come head-on along it) where the system should be
+/// when it gets there at `nominal_speed`; their top speed grows linearly from speed[0] at first_level to
+/// speed[1] at the last level.
+struct MovingBoxCurriculum {
+  int first_level;
+  double prob;
+  int max_boxes;
+  double speed[2];            ///< [m/s]
+  double size[2];             ///< box side range [m]
+  double head_on_prob;        ///< chance a box comes along the path against the system instead of across it
+  double head_on_speed_max;   ///< a head-on box moves at most this fast: the height map sees only H/2 ahead [m/s]
+  double crossing_angle_deg;  ///< a crossing box's course within +-this of the path normal
+  double path_fraction[2];    ///< where on the path (fraction of its length) the box meets it
+  double nominal_speed;       ///< the system's expected speed for the meeting time [m/s]
+  double start_clearance;     ///< a box starts at least this far from the object's start [m]
+};
+
 /// Curriculum rules (paper III-C).
 struct CurriculumConfig {
   int init_max_level;  ///< envs start uniformly on levels [0, init_max_level]
   double promote_fraction;
   double demote_fraction;
+  MovingBoxCurriculum moving;
 };
 
 /// Episode start: the object sits at the path start with a random yaw that keeps the system clear.

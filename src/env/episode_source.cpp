@@ -58,7 +58,7 @@ void BoxIndex::query(const Vec2& p, double radius, std::vector<std::pair<double,
 
 WorldSpec EpisodeSource::world_spec(const Config& cfg) const {
   WorldSpec spec = WorldSpec::from_config(cfg, bar_length());
-  const int boxes = static_cast<int>(terrain().boxes.size() + moving_obstacles().size());
+  const int boxes = static_cast<int>(terrain().boxes.size()) + max_moving_obstacles();
   spec.box_slots = std::min(cfg.sim.box_slots, boxes);
   return spec;
 }
@@ -112,7 +112,66 @@ EpisodeSpec CurriculumSource::sample(int level, std::mt19937& rng) const {
     }
     if (gap >= kSpawnComfortGap) break;
   }
+  if (cfg_.curriculum.moving.prob > 0.0)
+    e.moving = draw_moving_boxes(cfg_.curriculum.moving, cfg_.terrain.H_obs, e.path, e.start, level, num_levels(), rng);
   return e;
+}
+
+std::vector<MovingBox> draw_moving_boxes(const MovingBoxCurriculum& cfg, double H_obs, const std::vector<Vec2>& path,
+                                         const SE2& start, int level, int num_levels, std::mt19937& rng) {
+  std::vector<MovingBox> out;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  if (level < cfg.first_level || path.size() < 2 || unit(rng) >= cfg.prob) return out;
+  double length = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) length += (path[k] - path[k - 1]).norm();
+  if (length <= 0.0) return out;
+  const double f = num_levels - 1 > cfg.first_level
+                       ? static_cast<double>(level - cfg.first_level) / (num_levels - 1 - cfg.first_level)
+                       : 1.0;
+  const double top_speed = cfg.speed[0] + f * (cfg.speed[1] - cfg.speed[0]);
+  const int n = std::uniform_int_distribution<int>(1, cfg.max_boxes)(rng);
+  for (int b = 0; b < n; ++b) {
+    // The meeting point: a fraction of the path's length along it, and the path's direction there.
+    const double s = uniform(cfg.path_fraction[0], cfg.path_fraction[1]) * length;
+    double walked = 0.0;
+    Vec2 meet = path.back(), dir = (path.back() - path[path.size() - 2]).normalized();
+    for (std::size_t k = 1; k < path.size(); ++k) {
+      const double seg = (path[k] - path[k - 1]).norm();
+      if (seg > 0.0 && walked + seg >= s) {
+        dir = (path[k] - path[k - 1]) / seg;
+        meet = path[k - 1] + dir * (s - walked);
+        break;
+      }
+      walked += seg;
+    }
+    double speed = uniform(cfg.speed[0], std::max(cfg.speed[0], top_speed));
+    const double t_meet = s / (cfg.nominal_speed * uniform(0.7, 1.3));
+    MovingBox m;
+    m.size_x = uniform(cfg.size[0], cfg.size[1]);
+    m.size_y = uniform(cfg.size[0], cfg.size[1]);
+    m.height = H_obs;
+    const double yaw = uniform(0.0, std::numbers::pi);
+    Vec2 course;  // unit direction of the box's motion
+    if (unit(rng) < cfg.head_on_prob) {
+      course = -dir;
+      speed = std::min(speed, cfg.head_on_speed_max);
+    } else {
+      const double angle = uniform(-cfg.crossing_angle_deg, cfg.crossing_angle_deg) * std::numbers::pi / 180.0;
+      course = rotate(Vec2(-dir.y(), dir.x()), angle) * (unit(rng) < 0.5 ? -1.0 : 1.0);
+    }
+    // The box reaches the meeting point at t_meet and goes on as far again (at least 2 m), then stands.
+    const double before = speed * t_meet, after = std::max(before, 2.0);
+    const Vec2 from = meet - course * before, to = meet + course * after;
+    if ((from - start.position()).norm() < cfg.start_clearance) continue;
+    if (speed <= 0.0) {
+      m.keyframes = {{0.0, from.x(), from.y(), yaw}};
+    } else {
+      m.keyframes = {{0.0, from.x(), from.y(), yaw}, {(before + after) / speed, to.x(), to.y(), yaw}};
+    }
+    out.push_back(std::move(m));
+  }
+  return out;
 }
 
 std::vector<std::string> scenario_problems(const Config& cfg, const Scenario& sc) {
@@ -152,6 +211,7 @@ EpisodeSpec ScenarioSource::sample(int, std::mt19937& rng) const {
   e.start.x += cfg_.spawn.pos_jitter * u(rng);
   e.start.y += cfg_.spawn.pos_jitter * u(rng);
   e.start.yaw = wrap_angle(e.start.yaw + cfg_.spawn.yaw_jitter_deg * std::numbers::pi / 180.0 * u(rng));
+  e.moving = scenario_.moving_obstacles;
   return e;
 }
 

@@ -20,8 +20,16 @@ struct EpisodeSpec {
   double path_length = 0.0;
   int level = 0;
   double duration_s = 40.0;
-  SE2 start;  ///< object frame at t = 0
+  SE2 start;                      ///< object frame at t = 0
+  std::vector<MovingBox> moving;  ///< boxes that move during the episode (keyframe times from t = 0)
 };
+
+/// Draws the moving boxes of a curriculum episode on `path` (start pose `start`) at `level` of `num_levels`
+/// (MovingBoxCurriculum): none below first_level or with probability 1 - prob, else 1..max_boxes, each a straight
+/// course crossing the path, or along it against the system, timed to meet it at nominal_speed. Deterministic
+/// given `rng`.
+std::vector<MovingBox> draw_moving_boxes(const MovingBoxCurriculum& cfg, double H_obs, const std::vector<Vec2>& path,
+                                         const SE2& start, int level, int num_levels, std::mt19937& rng);
 
 /// A bucket grid over static boxes for "which boxes lie within r of p" queries.
 class BoxIndex {
@@ -51,6 +59,8 @@ class EpisodeSource {
   virtual const BoxIndex& box_index() const = 0;
   /// Obstacles that move with time (scenarios only).
   virtual const std::vector<MovingBox>& moving_obstacles() const { return no_moving_; }
+  /// The most moving boxes an episode of this source holds (each needs a box slot of its own).
+  virtual int max_moving_obstacles() const { return static_cast<int>(moving_obstacles().size()); }
   virtual int num_levels() const { return 1; }
   /// True for the curriculum: levels change with progress and leaving the terrain ends an episode.
   virtual bool uses_curriculum() const { return false; }
@@ -74,6 +84,9 @@ class CurriculumSource final : public EpisodeSource {
   const BoxIndex& box_index() const override { return index_; }
   int num_levels() const override { return curriculum_.levels; }
   bool uses_curriculum() const override { return true; }
+  int max_moving_obstacles() const override {
+    return cfg_.curriculum.moving.prob > 0.0 ? cfg_.curriculum.moving.max_boxes : 0;
+  }
   EpisodeSpec sample(int level, std::mt19937& rng) const override;
   const CurriculumTerrain& curriculum() const { return curriculum_; }
   const PathLibrary& paths() const { return paths_; }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace tandem {
@@ -12,6 +13,7 @@ ObsLayout ObsLayout::from_config(const ObservationConfig& cfg) {
   l.nx = static_cast<int>(std::floor(cfg.H / cfg.h_res + 1e-6)) + 1;
   l.ny = static_cast<int>(std::floor(cfg.W / cfg.h_res + 1e-6)) + 1;
   l.h_res = cfg.h_res;
+  l.motion = cfg.motion;
   return l;
 }
 
@@ -25,6 +27,9 @@ std::vector<std::string> ObsLayout::names() const {
   n.push_back("psi_obj_base2");
   for (int i = 0; i < nx; ++i)
     for (int j = 0; j < ny; ++j) n.push_back(fmt::format("z[{},{}]", i, j));
+  if (motion)
+    for (int i = 0; i < nx; ++i)
+      for (int j = 0; j < ny; ++j) n.push_back(fmt::format("dz[{},{}]", i, j));
   return n;
 }
 
@@ -58,6 +63,9 @@ std::vector<AgentSlice> mappo_agent_slices(const ObsLayout& layout) {
     const int j0 = agent == 0 ? 0 : layout.ny - columns;
     for (int i = 0; i < layout.nx; ++i)
       for (int j = j0; j < j0 + columns; ++j) o.push_back(ObsLayout::kHeightMap + i * layout.ny + j);
+    if (layout.motion)
+      for (int i = 0; i < layout.nx; ++i)
+        for (int j = j0; j < j0 + columns; ++j) o.push_back(layout.motion_offset() + i * layout.ny + j);
     for (int k = 0; k < 3; ++k) agents[agent].action_indices.push_back(3 * agent + k);
   }
   return agents;
@@ -76,6 +84,24 @@ void sample_height_map(const ObsLayout& layout, const SE2& object, const Terrain
         if (b.contains({wx, wy})) h = std::max(h, static_cast<float>(b.height));
       z[i * layout.ny + j] = h;
     }
+  }
+}
+
+void motion_map(int n, const float* z_now, const float* z_past, float* dz) {
+  for (int k = 0; k < n; ++k) dz[k] = z_now[k] - z_past[k];
+}
+
+void augment_motion_map(const ObsLayout& layout, const ObservationConfig& cfg, double H_obs, std::mt19937& rng,
+                        float* dz) {
+  const int n = layout.height_points();
+  if (cfg.noise_height > 0.0) {
+    std::normal_distribution<float> noise(0.0f, static_cast<float>(std::sqrt(2.0) * cfg.noise_height));
+    for (int k = 0; k < n; ++k) dz[k] += noise(rng);
+  }
+  if (cfg.height_outlier_prob > 0.0) {
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    std::geometric_distribution<int> gap(std::min(1.0, 2.0 * cfg.height_outlier_prob));
+    for (int k = gap(rng); k < n; k += 1 + gap(rng)) dz[k] = u(rng) * static_cast<float>(H_obs);
   }
 }
 
@@ -123,9 +149,12 @@ SignedPermutation mirror_observation_map(const ObsLayout& layout) {
   twist(ObsLayout::kBase2Twist, ObsLayout::kBase1Twist);
   set(ObsLayout::kPsi1, ObsLayout::kPsi2, -1.0f);
   set(ObsLayout::kPsi2, ObsLayout::kPsi1, -1.0f);
-  for (int i = 0; i < layout.nx; ++i)
-    for (int j = 0; j < layout.ny; ++j)
-      set(ObsLayout::kHeightMap + i * layout.ny + j, ObsLayout::kHeightMap + i * layout.ny + (layout.ny - 1 - j), 1.0f);
+  const int maps = layout.motion ? 2 : 1;
+  for (int c = 0; c < maps; ++c) {
+    const int at = ObsLayout::kHeightMap + c * layout.height_points();
+    for (int i = 0; i < layout.nx; ++i)
+      for (int j = 0; j < layout.ny; ++j) set(at + i * layout.ny + j, at + i * layout.ny + (layout.ny - 1 - j), 1.0f);
+  }
   return m;
 }
 

@@ -25,6 +25,9 @@ namespace tandem {
 ///   [18]      psi_obj_base2      yaw of base 2 relative to the object frame [rad]
 ///   [19, 19 + nx*ny)  z          heights [m]; point (i, j) at index 19 + i*ny + j lies at object-frame
 ///                                x = (i - (nx-1)/2) h_res, y = (j - (ny-1)/2) h_res
+///   [19 + nx*ny, 19 + 2 nx*ny)   dz, only with observation.motion: z(t) - z(t - delay_s) at the same points,
+///                                both from world-fixed maps (static obstacles cancel; a moving box shows as a
+///                                band of + cells ahead of it and - cells behind)
 struct ObsLayout {
   static constexpr int kObjTwist = 0;
   static constexpr int kCommand = 3;
@@ -39,10 +42,13 @@ struct ObsLayout {
   int nx = 14;  ///< points along object x: floor(H / h_res) + 1
   int ny = 21;  ///< points along object y: floor(W / h_res) + 1
   double h_res = 0.3;
+  bool motion = false;  ///< the dz channel follows the height map
 
   static ObsLayout from_config(const ObservationConfig& cfg);
   int height_points() const { return nx * ny; }
-  int dim() const { return kHeightMap + height_points(); }
+  int dim() const { return kHeightMap + height_points() * (motion ? 2 : 1); }
+  /// First index of the dz channel (valid with `motion`).
+  int motion_offset() const { return kHeightMap + height_points(); }
   /// Object-frame position of height-map point (i, j).
   Vec2 point_in_obj(int i, int j) const { return {(i - 0.5 * (nx - 1)) * h_res, (j - 0.5 * (ny - 1)) * h_res}; }
   /// A name per index, e.g. "v_obj_in_obj.vx", "z[3,7]" (for logs and docs/design.md).
@@ -87,6 +93,14 @@ SignedPermutation mirror_action_map();
 /// Writes the noiseless height map seen from `object`: the static terrain plus the moving boxes.
 void sample_height_map(const ObsLayout& layout, const SE2& object, const Terrain& terrain,
                        const std::vector<Box>& moving, float* z);
+
+/// The motion channel from two noiseless maps at the same points: dz = z_now - z_past.
+void motion_map(int n, const float* z_now, const float* z_past, float* dz);
+
+/// Perception augmentation of the motion channel: the noise of two maps (sqrt 2 x the per-cell std) and their
+/// outliers (twice the rate, either sign).
+void augment_motion_map(const ObsLayout& layout, const ObservationConfig& cfg, double H_obs, std::mt19937& rng,
+                        float* dz);
 
 /// Perception augmentation of the height map (hardware section): per-cell Gaussian noise, rare outliers,
 /// and, with probability bar_artifact_prob, the bar seen as an obstacle along the object's y-axis.

@@ -20,7 +20,7 @@ double distance_from_obstacles(const RewardState& s, const RewardConfig& cfg) {
   const std::array<double, 3> d_s = {cfg.d_s_base, cfg.d_s_base, cfg.d_s_obj};
   double p = 0.0;
   for (int i = 0; i < 3; ++i)
-    if (s.d_min[i] < cfg.delta) p += std::exp(-cfg.alpha * (s.d_min[i] - d_s[i]));
+    if (s.d_min[i] < cfg.delta) p += std::min(std::exp(-cfg.alpha * (s.d_min[i] - d_s[i])), cfg.distance_penalty_cap);
   return p;
 }
 

@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "core/error.h"
 #include "env/vec_env.h"
+#include "planner/route.h"
 
 namespace tandem {
 
@@ -21,17 +23,6 @@ MeanStd mean_std(const std::vector<double>& v) {
   for (double x : v) m.std += (x - m.mean) * (x - m.mean);
   m.std = std::sqrt(m.std / m.n);
   return m;
-}
-
-WilsonInterval wilson_interval(int successes, int trials, double z) {
-  TANDEM_CHECK(successes >= 0 && successes <= trials, "wilson_interval needs 0 <= successes <= trials");
-  if (trials == 0) return {0.0, 1.0};
-  const double n = trials, p = successes / n, z2 = z * z;
-  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
-  const double half = z / (1.0 + z2 / n) * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
-  // At p = 0 (p = 1) the lower (upper) end is 0 (1) up to rounding.
-  return {successes == 0 ? 0.0 : std::max(0.0, centre - half),
-          successes == trials ? 1.0 : std::min(1.0, centre + half)};
 }
 
 ActionSmoothness action_smoothness(const std::vector<RolloutResult>& rollouts, double v_min, double v_max) {
@@ -70,7 +61,8 @@ void measure_actions(const Config& cfg, EvalResult& r) {
 
 /// Success and collision-free success rates with their intervals and the paper's lengths (over successes) of
 /// finished trials.
-EvalResult summarize(const Scenario& scenario, const std::string& method, std::vector<RolloutResult> results) {
+EvalResult summarize(const Scenario& scenario, const std::string& method, std::vector<RolloutResult> results,
+                     double shortest) {
   EvalResult r;
   r.scenario = scenario.name;
   r.method = method;
@@ -95,6 +87,17 @@ EvalResult summarize(const Scenario& scenario, const std::string& method, std::v
   r.length_agent2 = mean_std(l2);
   r.length_object = mean_std(lo);
   r.time_to_goal = mean_std(tg);
+  std::vector<double> spl, spl_cf, ratio;
+  for (const RolloutResult& x : results) {
+    spl.push_back(spl_term(x.success, shortest, x.length_object));
+    spl_cf.push_back(spl_term(x.success && x.collision_free, shortest, x.length_object));
+    if (x.success && x.length_object > 0.0)
+      ratio.push_back((x.length_agent1 + x.length_agent2) / (2.0 * x.length_object));
+  }
+  r.shortest_route_m = shortest;
+  r.spl = mean_spl(spl);
+  r.spl_collision_free = mean_spl(spl_cf);
+  r.agent_path_ratio = ratio.empty() ? std::numeric_limits<double>::quiet_NaN() : mean_std(ratio).mean;
   r.rollouts = std::move(results);
   return r;
 }
@@ -121,7 +124,8 @@ double equivariance_error(const Config& cfg, const BatchPolicy& policy, const st
 }  // namespace
 
 EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPolicy& policy, const std::string& method,
-                    int trials, std::uint64_t seed, int threads, const std::optional<DeployEvalOptions>& deploy) {
+                    int trials, std::uint64_t seed, int threads, const std::optional<DeployEvalOptions>& deploy,
+                    const std::optional<RouteGuide>& route) {
   TANDEM_CHECK(trials >= 1, "evaluate needs at least one trial");
   const auto t0 = std::chrono::steady_clock::now();
   auto source = std::make_shared<const ScenarioSource>(cfg, scenario);
@@ -148,8 +152,28 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
   for (int k = 0; k < trials; ++k) active[k] = k;
   std::vector<float> batch_obs, batch_act, probe_obs;
   long decision = 0;
+  // Route: the simulated time of each trial's last plan, and the plans' counts and wall-clock.
+  std::vector<double> last_plan(static_cast<std::size_t>(trials), -std::numeric_limits<double>::infinity());
+  std::vector<long> plans(static_cast<std::size_t>(trials), 0), failures(plans);
+  std::vector<double> plan_s(static_cast<std::size_t>(trials), 0.0);
   while (!active.empty()) {
     const int n = static_cast<int>(active.size());
+    if (route) {
+      pool.run(n, [&](int b, int e) {
+        for (int j = b; j < e; ++j) {
+          const int k = active[j];
+          CarryEnv& env = *envs[k];
+          if (env.episode_time() - last_plan[k] < route->replan_s - 1e-9) continue;
+          last_plan[k] = env.episode_time();
+          const auto p0 = std::chrono::steady_clock::now();
+          std::vector<Vec2> points = route->plan(env.world().object_pose(), env.next_waypoint());
+          plan_s[k] += std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+          ++plans[k];
+          failures[k] += points.empty();
+          env.set_route(std::move(points), route->lookahead);
+        }
+      });
+    }
     batch_obs.resize(static_cast<std::size_t>(n) * obs_dim);
     batch_act.resize(static_cast<std::size_t>(n) * 6);
     if (deploy) {
@@ -189,19 +213,59 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
     active.swap(still);
   }
 
-  EvalResult r = summarize(scenario, method, std::move(results));
+  EvalResult r = summarize(scenario, method, std::move(results), scenario_shortest_route(cfg, scenario));
   measure_actions(cfg, r);
   r.equivariance_error = equivariance_error(cfg, policy, probe_obs);
   r.duration_s = scenario.duration_s;
   r.bar_length = source->world_spec(cfg).system.L;
   r.control_rate_hz = cfg.sim.hl_rate_hz;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (route) {
+    r.route = route->name;
+    double total_s = 0.0;
+    for (int k = 0; k < trials; ++k) {
+      r.route_plans += plans[k];
+      r.route_failures += failures[k];
+      total_s += plan_s[k];
+    }
+    r.route_plan_ms = r.route_plans > 0 ? 1000.0 * total_s / static_cast<double>(r.route_plans) : 0.0;
+  }
   if (deploy) {
     r.perception = perception_name(deploy->perception);
     r.latency_ms = 1000.0 * deploy->latency_s;
     for (const auto& d : deployed) r.deploy.merge(d->stats());
   }
   return r;
+}
+
+RouteGuide global_route_guide(const Config& cfg, const Scenario& scenario) {
+  const SystemGeometry g =
+      SystemGeometry::from_config(cfg.system, scenario.bar_length.value_or(cfg.system.L), cfg.planner.margin);
+  RouteGuide guide;
+  guide.replan_s = cfg.planner.route.replan_s;
+  guide.lookahead = cfg.planner.route.lookahead;
+  guide.name = "global";
+  // One cost-to-go field over the static map, shared by every trial and re-plan (route_from is const and
+  // thread-safe); none without waypoints, when every plan is empty.
+  std::shared_ptr<const RouteField> field;
+  if (!scenario.waypoints.empty())
+    field = std::make_shared<const RouteField>(scenario.obstacles, g, scenario.start, scenario.waypoints,
+                                               route_options(cfg.planner));
+  guide.plan = [field, n = scenario.waypoints.size()](const SE2& object, int next_waypoint) -> std::vector<Vec2> {
+    // The env's path holds the start at index 0: scenario waypoint k is path index k + 1.
+    const std::size_t first = static_cast<std::size_t>(std::max(next_waypoint, 1) - 1);
+    if (first >= n) return {};
+    const Route r = field->route_from(object, static_cast<int>(first));
+    if (!r.found) return {};
+    return {r.points.begin() + 1, r.points.end()};
+  };
+  return guide;
+}
+
+double scenario_shortest_route(const Config& cfg, const Scenario& scenario) {
+  const SystemGeometry g =
+      SystemGeometry::from_config(cfg.system, scenario.bar_length.value_or(cfg.system.L), cfg.planner.margin);
+  return shortest_route_length(scenario.obstacles, g, scenario.start, scenario.waypoints, route_options(cfg.planner));
 }
 
 std::string planner_method_name(const Config& cfg, const PlannerTrialOptions& opt) {
@@ -223,7 +287,8 @@ EvalResult evaluate_planner(const Config& cfg, const Scenario& scenario, const P
     plan_s += t.plan_wall_s;
     results.push_back(std::move(t.rollout));
   }
-  EvalResult r = summarize(scenario, planner_method_name(cfg, opt), std::move(results));
+  EvalResult r =
+      summarize(scenario, planner_method_name(cfg, opt), std::move(results), scenario_shortest_route(cfg, scenario));
   if (opt.execution == PlanExecution::kLowLevel) measure_actions(cfg, r);  // kinematic trials issue no commands
   r.duration_s = opt.execution == PlanExecution::kLowLevel ? cfg.planner.max_duration_s : 0.0;
   r.bar_length = scenario.bar_length.value_or(cfg.system.L);
@@ -280,10 +345,18 @@ nlohmann::ordered_json eval_result_json(const EvalResult& r) {
   j["path_length"] = {
       {"agent1", ms(r.length_agent1)}, {"agent2", ms(r.length_agent2)}, {"object", ms(r.length_object)}};
   j["time_to_goal_s"] = ms(r.time_to_goal);
+  const auto number = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };  // NaN: null
+  j["path_efficiency"] = {{"shortest_route_m", number(r.shortest_route_m)},
+                          {"spl", number(r.spl)},
+                          {"spl_collision_free", number(r.spl_collision_free)},
+                          {"agent_path_ratio", number(r.agent_path_ratio)}};
   j["end_reasons"] = r.end_reasons;
   j["wall_s"] = r.wall_s;
   j["perception"] = r.perception;
   j["latency_ms"] = r.latency_ms;
+  j["route"] = r.route;
+  if (r.route != "none")
+    j["route_plans"] = {{"plans", r.route_plans}, {"failures", r.route_failures}, {"mean_ms", r.route_plan_ms}};
   if (r.perception != "env") {
     const DeployStats& d = r.deploy;
     const auto mean = [](double sum, long n) { return n > 0 ? sum / static_cast<double>(n) : 0.0; };

@@ -12,6 +12,7 @@
 #include "config/config.h"
 #include "deploy/sim_trial.h"
 #include "env/rollout.h"
+#include "eval/metrics.h"
 #include "planner/trial.h"
 #include "scenarios/scenario.h"
 
@@ -26,15 +27,6 @@ struct MeanStd {
   int n = 0;
 };
 MeanStd mean_std(const std::vector<double>& v);
-
-/// A two-sided confidence interval of a binomial proportion, as fractions in [0, 1].
-struct WilsonInterval {
-  double lo = 0.0, hi = 1.0;
-};
-/// The Wilson score interval of `successes` out of `trials` at normal quantile `z` (1.959964: 95 %):
-/// (p + z^2/2n -+ z sqrt(p(1-p)/n + z^2/4n^2)) / (1 + z^2/n) with p = successes / trials, clamped to [0, 1];
-/// [0, 1] for no trials.
-WilsonInterval wilson_interval(int successes, int trials, double z = 1.959964);
 
 /// Command smoothness of recorded high-level actions (the env's 6 entries per step, clamped to [v_min, v_max]
 /// as the env applies them; samples[0] is the start state and carries no action, so it is skipped).
@@ -78,7 +70,36 @@ struct EvalResult {
   std::string perception = "env";
   double latency_ms = 0.0;  ///< end-to-end input latency of the deploy pipeline
   DeployStats deploy;       ///< deploy pipeline only: estimation and map accuracy, watchdog
+  /// "none", or the RouteGuide's name; with a route, its re-plans over all trials, those that found no route, and
+  /// their mean wall-clock [ms].
+  /// Path efficiency (SPL, Anderson et al. 2018): `shortest_route_m` is the object's shortest collision-free route
+  /// for the whole system's footprint from the scenario's start through its waypoints (planner/route.h over the
+  /// static boxes, once per evaluation; NaN when none); per trial S x shortest / max(object path, shortest), S the
+  /// success (spl) or the collision-free success (spl_collision_free), averaged over all trials.
+  double shortest_route_m = 0.0, spl = 0.0, spl_collision_free = 0.0;
+  /// Mean over successful trials of (agent 1 path + agent 2 path) / (2 x object path): 1 when the robots walk the
+  /// way the object does.
+  double agent_path_ratio = 0.0;
+  std::string route = "none";
+  long route_plans = 0, route_failures = 0;
+  double route_plan_ms = 0.0;
 };
+
+/// `tandem eval --route global`: a route above the policy. Every `replan_s` of simulated time each trial asks `plan`
+/// for a route (world xy points) from its object pose through the waypoints from `next_waypoint` on, and the env
+/// commands the policy along it (CarryEnv::set_route with `lookahead`). `plan` is called from worker threads and
+/// returns an empty route when it finds none (the env then heads for the waypoints).
+struct RouteGuide {
+  std::function<std::vector<Vec2>(const SE2& object, int next_waypoint)> plan;
+  double replan_s = 1.0;
+  double lookahead = 1.5;
+  std::string name = "global";
+};
+
+/// The global route over `scenario`'s static boxes (the map a robot team would hold; moving boxes are left to the
+/// policy): planner/route.h with cfg.planner.route, the footprint grown by cfg.planner.margin, from the object's pose
+/// through the waypoints still ahead, every planner.route.replan_s, the first point (the start) dropped.
+RouteGuide global_route_guide(const Config& cfg, const Scenario& scenario);
 
 /// `tandem eval --perception`: run the trials through the deploy pipeline with this perception and latency.
 struct DeployEvalOptions {
@@ -91,7 +112,12 @@ struct DeployEvalOptions {
 /// action come from its DeployedTrial (seeded seed + k) instead of the env's observation.
 EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPolicy& policy, const std::string& method,
                     int trials, std::uint64_t seed, int threads,
-                    const std::optional<DeployEvalOptions>& deploy = std::nullopt);
+                    const std::optional<DeployEvalOptions>& deploy = std::nullopt,
+                    const std::optional<RouteGuide>& route = std::nullopt);
+
+/// The object's shortest collision-free route through `scenario` (planner/route.h, cfg.planner.route, the system's
+/// footprint grown by cfg.planner.margin, static boxes only): its length [m], NaN when there is none.
+double scenario_shortest_route(const Config& cfg, const Scenario& scenario);
 
 /// Runs `trials` planner trials of `scenario` (trial k: run_planner_trial(..., seed, k)) on one thread; method
 /// is "planner_<map>_<n_samples>" with "_ll" appended for low-level execution.

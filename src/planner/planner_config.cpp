@@ -31,6 +31,16 @@ PlannerConfig read_planner(const YamlMap& m) {
   c.track_k_yaw = m.number("track_k_yaw", Bound::closed(0.0, 100.0));
   c.track_k_psi = m.number("track_k_psi", Bound::closed(0.0, 100.0));
   c.max_duration_s = m.number("max_duration_s", Bound::left_open(0.0, 3600.0));
+  const YamlMap r = m.map("route");
+  c.route.cell = r.number("cell", Bound::closed(0.05, 2.0));
+  c.route.yaw_bins = r.integer("yaw_bins", Bound::closed(1, 180));
+  c.route.yaw_weight = r.number("yaw_weight", Bound::closed(0.0, 100.0));
+  c.route.clearance = r.number("clearance", Bound::closed(0.0, 2.0));
+  c.route.extent_margin = r.number("extent_margin", Bound::closed(0.0, 50.0));
+  c.route.max_states = r.integer("max_states", Bound::closed(1000, 50000000));
+  c.route.replan_s = r.number("replan_s", Bound::left_open(0.0, 60.0));
+  c.route.lookahead = r.number("lookahead", Bound::closed(0.0, 20.0));
+  r.finish();
   m.finish();
   return c;
 }

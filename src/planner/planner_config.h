@@ -30,6 +30,17 @@ struct PlannerConfig {
   double track_k_yaw;       ///< low-level execution: object yaw gain [1/s]
   double track_k_psi;       ///< low-level execution: relative-yaw gain [1/s]
   double max_duration_s;    ///< low-level execution: simulated time limit of a planner trial [s]
+  /// The global route above the learned policy (`eval --route global`, planner/route.h).
+  struct Route {
+    double cell;           ///< xy cell of the configuration grid [m]
+    int yaw_bins;          ///< object-yaw bins over a half turn (the footprint repeats after pi)
+    double yaw_weight;     ///< route cost per radian of object yaw [m/rad]
+    double clearance;      ///< footprints grown by this for the route's collision checks [m]
+    double extent_margin;  ///< the grid covers start, waypoints and boxes grown by this [m]
+    long max_states;       ///< grid states at most (a bigger scene is a UserError)
+    double replan_s;       ///< the route is re-planned from the current configuration this often [s]
+    double lookahead;      ///< the policy's command points at the first route point this far ahead [m]
+  } route;
 };
 
 /// Reads and range-checks the `planner` section; a bad value is a UserError naming file, line and key.

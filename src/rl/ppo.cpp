@@ -7,6 +7,7 @@
 #include "rl/ppo.h"
 
 #include <ATen/CPUGeneratorImpl.h>
+#include <fmt/format.h>
 #include <torch/torch.h>
 
 #include <algorithm>
@@ -351,6 +352,45 @@ int Ppo::load(const std::string& path) {
   m.gen = c.gen;
   m.rollout.clear();
   return c.iteration;
+}
+
+int Ppo::load_widened(const std::string& path, const PolicySpec& stored) {
+  Impl& m = *impl_;
+  if (!m.spec.agents.empty() || !stored.agents.empty())
+    throw UserError("checkpoint '" + path + "': only a centralized policy can be widened to new observations");
+  if (stored.obs_dim >= m.spec.obs_dim || stored.action_dim != m.spec.action_dim)
+    throw UserError(fmt::format("checkpoint '{}': a policy of {} observations cannot be widened to {}", path,
+                                stored.obs_dim, m.spec.obs_dim));
+  Ppo old(m.cfg, stored, 1, 0);
+  const int iteration = old.load(path);
+  const Impl& o = *old.impl_;
+  {
+    torch::NoGradGuard no_grad;
+    std::vector<torch::Tensor> dst = m.parameters();
+    const std::vector<torch::Tensor> src = o.parameters();
+    TANDEM_CHECK(dst.size() == src.size(), "a widened policy has the stored one's parameter list");
+    for (std::size_t k = 0; k < dst.size(); ++k) {
+      if (dst[k].sizes() == src[k].sizes()) {
+        dst[k].copy_(src[k]);
+      } else {
+        TANDEM_CHECK(dst[k].dim() == 2 && src[k].dim() == 2 && dst[k].size(0) == src[k].size(0) &&
+                         dst[k].size(1) == m.spec.obs_dim && src[k].size(1) == stored.obs_dim,
+                     "only the first layers' input columns differ between a widened policy and the stored one");
+        dst[k].zero_();
+        dst[k].narrow(1, 0, stored.obs_dim).copy_(src[k]);
+      }
+    }
+  }
+  std::vector<double> mean = o.normalizer.mean(), var = o.normalizer.var();
+  mean.resize(static_cast<std::size_t>(m.spec.obs_dim), 0.0);
+  var.resize(static_cast<std::size_t>(m.spec.obs_dim), 1.0);
+  m.normalizer.set_state(std::move(mean), std::move(var), o.normalizer.count());
+  m.cfg.action_distribution = o.cfg.action_distribution;
+  m.cfg.value_normalization = o.cfg.value_normalization;
+  m.value_norm = o.value_norm;
+  m.set_lr(o.lr);
+  m.rollout.clear();
+  return iteration;
 }
 
 const PpoConfig& Ppo::config() const { return impl_->cfg; }

@@ -149,6 +149,7 @@ Scenario read_scenario(const YamlMap& m, const std::string& source) {
   s.name = m.text("name");
   if (s.name.find_first_not_of(" \t") == std::string::npos) m.fail("name", "must not be empty");
   s.description = m.text_or("description", "");
+  s.category = m.text_or("class", "");
   s.duration_s = m.number("duration_s", Bound::left_open(0.0, kMaxScenarioDuration));
   if (m.has("bar_length")) s.bar_length = m.number("bar_length", Bound::closed(0.5, 10.0));
 

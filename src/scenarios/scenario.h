@@ -57,6 +57,8 @@ struct Scenario {
   std::optional<RandomObstacles> random_obstacles;  ///< as given in the file (expanded into obstacles)
   std::string source;                               ///< file it was loaded from
   std::string description;                          ///< optional free text from the file (empty when absent)
+  /// Optional `class:` of the file (e.g. "moving", "dead_end"): a benchmark's tables pool its scenarios by it.
+  std::string category;
 };
 
 /// Loads a scenario; every problem is a UserError naming file, line and key.

@@ -1,10 +1,12 @@
 #include "terrain/terrain.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <utility>
 
 #include "core/error.h"
 
@@ -263,59 +265,106 @@ bool box_inside(const Box& b, const Rect& r) {
   return std::all_of(c.begin(), c.end(), [&](const Vec2& p) { return r.contains(p); });
 }
 
-/// A gate in sub-terrain `sub` of gap `gap` (two boxes appended to `boxes`) and its lanes, or nullopt.
-std::optional<Passage> make_gate(const TerrainConfig& cfg, const Rect& sub, const Rect& bounds, double gap, int level,
-                                 std::mt19937_64& rng, std::vector<Box>& boxes) {
+/// The two facing boxes of a gate centred at `c` with its line along angle `theta`, opening `gap`, and the
+/// opening's passage (no lanes yet).
+std::pair<std::array<Box, 2>, Passage> gate_at(const TerrainConfig& cfg, const Vec2& c, double theta, double gap,
+                                               int level, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  const PassageConfig& pc = cfg.passages;
+  const Vec2 t{std::cos(theta), std::sin(theta)};
+  const double la = uniform(pc.wall_length[0], pc.wall_length[1]), lb = uniform(pc.wall_length[0], pc.wall_length[1]);
+  const Vec2 pa = c + t * (0.5 * gap + 0.5 * la), pb = c - t * (0.5 * gap + 0.5 * lb);
+  const Box A{pa.x(), pa.y(), la, uniform(cfg.s_min, cfg.s_max), cfg.H_obs, theta};
+  const Box B{pb.x(), pb.y(), lb, uniform(cfg.s_min, cfg.s_max), cfg.H_obs, theta};
+  Passage p;
+  p.a = c + 0.5 * gap * t;
+  p.b = c - 0.5 * gap * t;
+  p.gap = gap;
+  p.level = level;
+  return {{A, B}, p};
+}
+
+/// A gate in sub-terrain `sub` of gap `gap` (its boxes appended to `boxes`) and its lanes, or nothing. With
+/// probability chain_prob (from chain_first_level on) a second gate of the same gap stands chain_spacing behind
+/// the first, its opening shifted by chain_offset along the line and the line turned within chain_turn_deg; the
+/// lanes then pass both openings (both centres are waypoints) and the second passage holds no lanes of its own.
+std::vector<Passage> make_gate(const TerrainConfig& cfg, const Rect& sub, const Rect& bounds, double gap, int level,
+                               std::mt19937_64& rng, std::vector<Box>& boxes) {
   const PassageConfig& pc = cfg.passages;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  const auto sign = [&]() { return unit(rng) < 0.5 ? -1.0 : 1.0; };
   const Vec2 centre{0.5 * (sub.min_x + sub.max_x), 0.5 * (sub.min_y + sub.max_y)};
+  // No draw without chains, so that the paper's and ours' terrains stay what they were.
+  const bool chain = pc.chain_prob > 0.0 && level >= pc.chain_first_level && unit(rng) < pc.chain_prob;
   for (int attempt = 0; attempt < kGateAttempts; ++attempt) {
-    const Vec2 c =
-        centre + Vec2(uniform(-pc.centre_jitter, pc.centre_jitter), uniform(-pc.centre_jitter, pc.centre_jitter));
+    const Vec2 jitter(uniform(-pc.centre_jitter, pc.centre_jitter), uniform(-pc.centre_jitter, pc.centre_jitter));
     const double theta = uniform(0.0, std::numbers::pi);
-    const Vec2 t{std::cos(theta), std::sin(theta)};
-    const double la = uniform(pc.wall_length[0], pc.wall_length[1]), lb = uniform(pc.wall_length[0], pc.wall_length[1]);
-    const Vec2 pa = c + t * (0.5 * gap + 0.5 * la), pb = c - t * (0.5 * gap + 0.5 * lb);
-    const Box A{pa.x(), pa.y(), la, uniform(cfg.s_min, cfg.s_max), cfg.H_obs, theta};
-    const Box B{pb.x(), pb.y(), lb, uniform(cfg.s_min, cfg.s_max), cfg.H_obs, theta};
-    if (!box_inside(A, sub) || !box_inside(B, sub)) continue;
-    Passage p;
-    p.a = c + 0.5 * gap * t;
-    p.b = c - 0.5 * gap * t;
-    p.gap = gap;
-    p.level = level;
-    const Vec2 n{-t.y(), t.x()};
+    const Vec2 n{-std::sin(theta), std::cos(theta)};
+    // A chain's first gate sits half the spacing back from the centre, so that both fit the sub-terrain.
+    const double spacing = chain ? uniform(pc.chain_spacing[0], pc.chain_spacing[1]) : 0.0;
+    const Vec2 c = centre + jitter - 0.5 * spacing * n;
+    auto [first, p] = gate_at(cfg, c, theta, gap, level, rng);
+    if (!box_inside(first[0], sub) || !box_inside(first[1], sub)) continue;
+    std::vector<Passage> out;
+    std::vector<Box> gate_boxes(first.begin(), first.end());
+    // Gate centres in order along +n, and the lane direction leaving the last one.
+    std::vector<Vec2> centres = {c};
+    Vec2 n_last = n;
+    if (chain) {
+      const double theta2 = theta + sign() * uniform(0.0, pc.chain_turn_deg) * std::numbers::pi / 180.0;
+      const Vec2 t{std::cos(theta), std::sin(theta)};
+      const Vec2 c2 = c + spacing * n + sign() * uniform(pc.chain_offset[0], pc.chain_offset[1]) * t;
+      auto [second, p2] = gate_at(cfg, c2, theta2, gap, level, rng);
+      if (!box_inside(second[0], sub) || !box_inside(second[1], sub)) continue;
+      gate_boxes.insert(gate_boxes.end(), second.begin(), second.end());
+      centres.push_back(c2);
+      n_last = {-std::sin(theta2), std::cos(theta2)};
+      out.push_back(p);
+      out.push_back(p2);
+    } else {
+      out.push_back(p);
+    }
     const Rect inner{bounds.min_x + kLaneMargin, bounds.min_y + kLaneMargin, bounds.max_x - kLaneMargin,
                      bounds.max_y - kLaneMargin};
     const double max_angle = pc.approach_angle_deg * std::numbers::pi / 180.0;
     for (int k = 0; k < pc.lanes_per_gate; ++k) {
-      const double side = k % 2 == 0 ? 1.0 : -1.0;  // both directions through the gate
+      const bool forward = k % 2 == 0;  // both directions through the gate
+      // Entry and exit gate centres and the normals the lane follows there (into and out of the chain).
+      const Vec2 entry = forward ? centres.front() : centres.back();
+      const Vec2 leave = forward ? centres.back() : centres.front();
+      const Vec2 n_in = forward ? n : Vec2(-n_last);
+      const Vec2 n_out = forward ? n_last : Vec2(-n);
       for (int la_try = 0; la_try < kLaneAttempts; ++la_try) {
-        const Vec2 dir = rotate(side * n, uniform(-max_angle, max_angle));
-        const Vec2 across{-dir.y(), dir.x()};
+        const Vec2 dir_in = rotate(n_in, uniform(-max_angle, max_angle));
+        const Vec2 dir_out = chain ? rotate(n_out, uniform(-max_angle, max_angle)) : dir_in;
+        const Vec2 across{-dir_in.y(), dir_in.x()};
         std::vector<Vec2> lane;
-        lane.push_back(c - dir * uniform(pc.approach[0], pc.approach[1]) +
+        lane.push_back(entry - dir_in * uniform(pc.approach[0], pc.approach[1]) +
                        across * uniform(-pc.lateral_offset, pc.lateral_offset));
-        if (unit(rng) < pc.gate_waypoint_prob) lane.push_back(c);
-        const Vec2 exit = c + dir * uniform(pc.exit[0], pc.exit[1]);
+        if (chain) {
+          lane.push_back(entry);
+          lane.push_back(leave);
+        } else if (unit(rng) < pc.gate_waypoint_prob) {
+          lane.push_back(entry);
+        }
+        const Vec2 exit = leave + dir_out * uniform(pc.exit[0], pc.exit[1]);
         lane.push_back(exit);
         if (unit(rng) < pc.turn_prob) {
-          const double turn =
-              uniform(pc.turn_deg[0], pc.turn_deg[1]) * std::numbers::pi / 180.0 * (unit(rng) < 0.5 ? -1.0 : 1.0);
-          lane.push_back(exit + rotate(dir, turn) * uniform(pc.exit[0], pc.exit[1]));
+          const double turn = uniform(pc.turn_deg[0], pc.turn_deg[1]) * std::numbers::pi / 180.0 * sign();
+          lane.push_back(exit + rotate(dir_out, turn) * uniform(pc.exit[0], pc.exit[1]));
         }
         if (std::all_of(lane.begin(), lane.end(), [&](const Vec2& q) { return inner.contains(q); })) {
-          p.lanes.push_back(std::move(lane));
+          out.front().lanes.push_back(std::move(lane));
           break;
         }
       }
     }
-    boxes.push_back(A);
-    boxes.push_back(B);
-    return p;
+    boxes.insert(boxes.end(), gate_boxes.begin(), gate_boxes.end());
+    return out;
   }
-  return std::nullopt;
+  return {};
 }
 
 /// True when `b` comes within `clearance` of a lane of a passage near it (box footprint as its circumcircle).
@@ -355,17 +404,19 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
 
   // Gates first (their lanes must be known before the clutter that keeps off them).
   const PassageConfig& pc = cfg.passages;
-  std::vector<std::vector<int>> gate_of(static_cast<std::size_t>(cfg.N_C), std::vector<int>(cfg.rows, -1));
+  // The gate boxes of each sub-terrain: [first, end) indices into `boxes`.
+  std::vector<std::vector<std::pair<int, int>>> gate_of(static_cast<std::size_t>(cfg.N_C),
+                                                        std::vector<std::pair<int, int>>(cfg.rows, {0, 0}));
   if (cfg.layout == TerrainLayout::kPassages) {
     for (int l = pc.first_level; l < cfg.N_C; ++l) {
       const double f =
           cfg.N_C - 1 > pc.first_level ? static_cast<double>(l - pc.first_level) / (cfg.N_C - 1 - pc.first_level) : 1.0;
       const double gap = pc.gap_max - f * (pc.gap_max - pc.gap_min);
       for (int row = 0; row < cfg.rows; ++row) {
-        auto p = make_gate(cfg, ct.sub_terrain(l, row), bounds, gap, l, rng, boxes);
-        if (!p) continue;
-        gate_of[static_cast<std::size_t>(l)][row] = static_cast<int>(boxes.size()) - 2;
-        ct.passages.push_back(std::move(*p));
+        const int first = static_cast<int>(boxes.size());
+        auto gates = make_gate(cfg, ct.sub_terrain(l, row), bounds, gap, l, rng, boxes);
+        gate_of[static_cast<std::size_t>(l)][row] = {first, static_cast<int>(boxes.size())};
+        for (Passage& p : gates) ct.passages.push_back(std::move(p));
       }
     }
   }
@@ -380,15 +431,19 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
       std::fill(covered.begin(), covered.end(), 0);
       long count = 0;
       // The gate's boxes (any yaw) cover their cells first.
-      if (const int g = gate_of[static_cast<std::size_t>(l)][row]; g >= 0)
+      const auto [g0, g1] = gate_of[static_cast<std::size_t>(l)][row];
+      if (g1 > g0)
         for (int iy = 0; iy < n; ++iy)
           for (int ix = 0; ix < n; ++ix) {
             const Vec2 centre{sub.min_x + (ix + 0.5) * r, sub.min_y + (iy + 0.5) * r};
             unsigned char& cell = covered[static_cast<std::size_t>(iy) * n + ix];
-            if (!cell && (gate_boxes[g].contains(centre) || gate_boxes[g + 1].contains(centre))) {
-              cell = 1;
-              ++count;
-            }
+            if (cell) continue;
+            for (int g = g0; g < g1; ++g)
+              if (gate_boxes[g].contains(centre)) {
+                cell = 1;
+                ++count;
+                break;
+              }
           }
       for (long draw = 0; count < target && draw < max_draws; ++draw) {
         const double sx = side(rng), sy = side(rng);

@@ -27,6 +27,11 @@ PassageConfig read_passages(const YamlMap& m, int N_C) {
   read_range(m, "turn_deg", c.turn_deg, Bound::closed(0.0, 180.0));
   c.lane_clearance = m.number("lane_clearance", Bound::closed(0.0, 10.0));
   c.lanes_per_gate = m.integer("lanes_per_gate", Bound::closed(0, 100));
+  c.chain_prob = m.number("chain_prob", Bound::closed(0.0, 1.0));
+  c.chain_first_level = m.integer("chain_first_level", Bound::closed(0, N_C - 1));
+  read_range(m, "chain_spacing", c.chain_spacing, Bound::closed(1.0, 20.0));
+  read_range(m, "chain_offset", c.chain_offset, Bound::closed(0.0, 10.0));
+  c.chain_turn_deg = m.number("chain_turn_deg", Bound::closed(0.0, 80.0));
   m.finish();
   return c;
 }

@@ -29,6 +29,11 @@ struct PassageConfig {
   double turn_deg[2];         ///< turn angle range (either side) [deg]
   double lane_clearance;      ///< random boxes stay this far from every lane [m]
   int lanes_per_gate;
+  double chain_prob;  ///< chance a gate from chain_first_level on has a second gate behind it
+  int chain_first_level;
+  double chain_spacing[2];  ///< distance between the two gate lines [m]
+  double chain_offset[2];   ///< the second opening's shift along the gate line, either side [m]
+  double chain_turn_deg;    ///< the second gate line turned within +-this of the first [deg]
 };
 
 /// Which terrain the curriculum trains on: the paper's random boxes, or those plus passages (PassageConfig).

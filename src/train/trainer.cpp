@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <unistd.h>
@@ -75,7 +76,8 @@ void check_method(const std::string& method) {
 std::string carry_layout_id(const Config& cfg, const std::string& method) {
   check_method(method);
   const ObsLayout l = ObsLayout::from_config(cfg.observation);
-  return fmt::format("carry-v1:obs{}:hmap{}x{}@{}:act{}{}", l.dim(), l.nx, l.ny, l.h_res, ObsLayout::kActionDim,
+  return fmt::format("carry-v1:obs{}:hmap{}x{}@{}{}:act{}{}", l.dim(), l.nx, l.ny, l.h_res,
+                     l.motion ? fmt::format(":dz{}", cfg.observation.motion_delay_s) : "", ObsLayout::kActionDim,
                      method == "mappo" ? ":mappo" : "");
 }
 
@@ -352,12 +354,16 @@ int load_on_all(Ppo& ppo, const std::string& path, Distributed* comm) {
 /// the log's header on rank 0 (on resume: the rows up to the checkpoint); returns the iteration the run
 /// continues after.
 int start_run(Ppo& ppo, TrainTask& task, const fs::path& out, const TrainOptions& opt,
-              const std::vector<std::string>& term_names, Distributed* comm) {
+              const std::vector<std::string>& term_names, Distributed* comm,
+              const std::optional<PolicySpec>& widen_from) {
   int it0 = 0;
   const int rank = comm ? comm->rank() : 0;
   if (opt.resume) {
     it0 = load_on_all(ppo, (out / kLatest).string(), comm);
     task.load_extra(rank0_file(out / kLevels, comm), static_cast<std::size_t>(rank) * task.num_envs());
+  } else if (!opt.init_from.empty() && widen_from) {
+    if (comm) throw UserError("--init-widen runs alone, not distributed");
+    ppo.load_widened(opt.init_from, *widen_from);
   } else if (!opt.init_from.empty()) {
     load_on_all(ppo, opt.init_from, comm);
   }
@@ -486,7 +492,16 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
   TrainTask& task = *setup.task;
   Ppo ppo(setup.pc, setup.spec, task.num_envs(), cfg.seed);
   const std::vector<std::string> term_names = task.term_names();
-  const int it0 = start_run(ppo, task, out, opt, term_names, comm.get());
+  std::optional<PolicySpec> widen_from;
+  if (opt.init_widen) {
+    if (opt.task != "carry" || opt.method != "ppo" || !cfg.observation.motion)
+      throw UserError("--init-widen widens a centralized carry policy to observation.motion; this run is " + opt.task +
+                      " / " + opt.method + (cfg.observation.motion ? "" : " without the motion channel"));
+    Config without = cfg;
+    without.observation.motion = false;
+    widen_from = carry_policy_spec(without, opt.method);
+  }
+  const int it0 = start_run(ppo, task, out, opt, term_names, comm.get(), widen_from);
   ppo.set_distributed(comm.get());  // rank 0's parameters on every rank
   // The config as resolved (overlays and --set applied), so that the run directory alone reproduces the run.
   if (!opt.resume && lead)

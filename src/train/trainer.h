@@ -49,6 +49,9 @@ struct TrainOptions {
   /// Non-empty: start from this checkpoint's policy, normalisers and optimiser (fine-tuning, e.g. the
   /// reduced-order policy on the full-body world); the run counts its iterations from 0. Not with resume.
   std::string init_from;
+  /// With init_from: the checkpoint was trained without observation.motion and is widened to this config's
+  /// observation (Ppo::load_widened: it starts acting as it did, the motion inputs at zero weight).
+  bool init_widen = false;
   /// Set: this process is one rank of a data-parallel run (rl/distributed.h): the ranks join, rank 0's
   /// parameters (and checkpoint, on resume or init) reach all, every update averages gradients, normaliser
   /// statistics, KL and logged episode figures over the ranks, and only rank 0 writes the run directory. A dead

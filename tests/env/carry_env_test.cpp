@@ -209,6 +209,52 @@ moving_obstacles:
   EXPECT_NEAR(f.env.d_min()[2], 1.0, 0.05);  // object (0, 0) to the box face at x = 1.0
 }
 
+TEST(CarryEnv, ARouteSteersTheCommandButNeverPastTheNextWaypoint) {
+  EnvFixture f(testing::small_config());  // kStraight: waypoints (3, 0), (6, 0); the object at (0, 0), yaw 0
+  EXPECT_FALSE(f.env.route_target());
+  // A detour to the left: the first point at least 1.5 m away is (1, 2) (|(1, 2)| = 2.24; (0.5, 0.5) is closer).
+  f.env.set_route({{0.5, 0.5}, {1.0, 2.0}, {3.0, 0.0}, {6.0, 0.0}}, 1.5);
+  ASSERT_TRUE(f.env.route_target());
+  EXPECT_EQ(*f.env.route_target(), Vec2(1.0, 2.0));
+  f.step({0, 0, 0, 0, 0, 0});
+  // The command in the object frame points at (1, 2) from about the origin.
+  EXPECT_NEAR(f.obs[ObsLayout::kCommand], 1.0 / std::sqrt(5.0), 0.02);
+  EXPECT_NEAR(f.obs[ObsLayout::kCommand + 1], 2.0 / std::sqrt(5.0), 0.02);
+  // A look-ahead beyond the next waypoint stops at it.
+  f.env.set_route({{0.5, 0.0}, {3.0, 0.0}, {6.0, 0.0}}, 5.0);
+  EXPECT_EQ(*f.env.route_target(), Vec2(3.0, 0.0));
+  f.env.set_route({}, 1.5);  // back to the waypoints
+  EXPECT_FALSE(f.env.route_target());
+}
+
+TEST(CarryEnv, TheMotionChannelShowsWhereAMovingBoxArrivedAndWhereItLeft) {
+  const char* moving = R"(
+name: moving
+duration_s: 10
+start: {x: 0.0, y: 0.0, yaw_deg: 0.0}
+waypoints: [[20.0, 0.0]]
+moving_obstacles:
+  - {size_x: 1.0, size_y: 1.0, height: 1.0, keyframes: [{t: 0, x: 1.5, y: -3}, {t: 4, x: 1.5, y: 3}]}
+)";
+  Config cfg = testing::small_config();
+  cfg.observation.motion = true;
+  cfg.observation.motion_delay_s = 1.0;
+  EnvFixture f(cfg, moving);
+  const ObsLayout& l = f.env.layout();
+  ASSERT_TRUE(l.motion);
+  const int ahead = l.motion_offset() + 11 * l.ny + l.ny / 2;  // object-frame point (1.35, 0)
+  const int right = ahead - 5;                                 // (1.35, -1.5)
+  EXPECT_FLOAT_EQ(f.obs[ahead], 0.0f);
+  for (int k = 0; k < 40; ++k) f.step({0, 0, 0, 0, 0, 0});  // t = 2 s: the box at y = 0, at t = 1 s at y = -1.5
+  EXPECT_FLOAT_EQ(f.obs[ahead], 1.0f);
+  EXPECT_FLOAT_EQ(f.obs[right], -1.0f);
+  EXPECT_FLOAT_EQ(f.obs[ObsLayout::kHeightMap + 11 * l.ny + l.ny / 2], 1.0f);  // the height map as without motion
+  // Static obstacles cancel: no box, no motion.
+  EnvFixture still(cfg);
+  for (int k = 0; k < 30; ++k) still.step({0.3f, 0, 0, 0.3f, 0, 0});
+  for (int k = l.motion_offset(); k < l.dim(); ++k) ASSERT_EQ(still.obs[k], 0.0f);
+}
+
 }  // namespace
 }  // namespace tandem
 

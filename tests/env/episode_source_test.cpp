@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numbers>
+
 #include "core/error.h"
 #include "support/test_config.h"
 
@@ -73,6 +78,73 @@ TEST(ScenarioSource, TooManyMovingBoxesForTheSlotsIsAUserError) {
   cfg.sim.box_slots = 0;
   const Scenario dynamic = load_scenario(testing::repo_path("configs/scenarios/dynamic.yaml"));
   EXPECT_THROW(ScenarioSource(cfg, dynamic), UserError);
+}
+
+MovingBoxCurriculum moving_boxes_on() {
+  MovingBoxCurriculum m = testing::paper_config().curriculum.moving;
+  m.prob = 1.0;
+  m.first_level = 2;
+  return m;
+}
+
+TEST(MovingBoxes, NoneBelowTheFirstLevelOrWithoutProbability) {
+  const std::vector<Vec2> path = {{0.0, 0.0}, {10.0, 0.0}};
+  std::mt19937 rng(1);
+  EXPECT_TRUE(draw_moving_boxes(moving_boxes_on(), 1.0, path, SE2{0, 0, 0}, 1, 10, rng).empty());
+  MovingBoxCurriculum off = moving_boxes_on();
+  off.prob = 0.0;
+  EXPECT_TRUE(draw_moving_boxes(off, 1.0, path, SE2{0, 0, 0}, 9, 10, rng).empty());
+}
+
+TEST(MovingBoxes, MeetThePathWhereTheSystemShouldBeAndStartClearOfIt) {
+  const MovingBoxCurriculum cfg = moving_boxes_on();
+  const std::vector<Vec2> path = {{0.0, 0.0}, {6.0, 0.0}, {6.0, 6.0}};
+  std::mt19937 rng(7), again(7);
+  int boxes = 0, head_on = 0;
+  for (int e = 0; e < 200; ++e) {
+    const auto drawn = draw_moving_boxes(cfg, 1.0, path, SE2{0, 0, 0}, 9, 10, rng);
+    const auto same = draw_moving_boxes(cfg, 1.0, path, SE2{0, 0, 0}, 9, 10, again);
+    ASSERT_EQ(drawn.size(), same.size());
+    ASSERT_LE(static_cast<int>(drawn.size()), cfg.max_boxes);
+    for (std::size_t b = 0; b < drawn.size(); ++b) {
+      const MovingBox& m = drawn[b];
+      EXPECT_EQ(m.keyframes.front().x, same[b].keyframes.front().x);
+      ASSERT_EQ(m.keyframes.size(), 2u);
+      ++boxes;
+      const Box start = m.at(0.0);
+      EXPECT_GE(std::hypot(start.x, start.y), cfg.start_clearance);
+      // A straight course at a speed within the level's range (the last level: speed[1]).
+      const Keyframe &a = m.keyframes[0], &c = m.keyframes[1];
+      const double speed = std::hypot(c.x - a.x, c.y - a.y) / (c.t - a.t);
+      EXPECT_GE(speed, cfg.speed[0] - 1e-9);
+      EXPECT_LE(speed, cfg.speed[1] + 1e-9);
+      // It passes through the path: some point of its course lies on one of the two legs.
+      double closest = 1e9;
+      for (int k = 0; k <= 400; ++k) {
+        const Box at = m.at(a.t + (c.t - a.t) * k / 400.0);
+        closest = std::min(closest, std::min(point_segment_distance({at.x, at.y}, path[0], path[1]),
+                                             point_segment_distance({at.x, at.y}, path[1], path[2])));
+      }
+      EXPECT_LT(closest, 0.05);
+      if (std::abs(std::abs(std::atan2(c.y - a.y, c.x - a.x)) - std::numbers::pi) < 1e-6 ||
+          std::abs(std::atan2(c.y - a.y, c.x - a.x) + 0.5 * std::numbers::pi) < 1e-6)
+        ++head_on;  // against the first leg (-x) or the second (-y)
+    }
+  }
+  EXPECT_GT(boxes, 150);
+  EXPECT_GT(head_on, 0);
+}
+
+TEST(CurriculumSource, EpisodesCarryTheirMovingBoxesIntoTheEnvsSlots) {
+  Config cfg = testing::small_config();
+  cfg.curriculum.moving = moving_boxes_on();
+  cfg.curriculum.init_max_level = 5;
+  const auto source = std::make_shared<const CurriculumSource>(cfg, 3);
+  EXPECT_EQ(source->max_moving_obstacles(), cfg.curriculum.moving.max_boxes);
+  std::mt19937 rng(2);
+  int with_boxes = 0;
+  for (int e = 0; e < 30; ++e) with_boxes += source->sample(5, rng).moving.empty() ? 0 : 1;
+  EXPECT_GT(with_boxes, 20);
 }
 
 }  // namespace

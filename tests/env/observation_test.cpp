@@ -176,5 +176,49 @@ TEST(MirrorMaps, AreInvolutionsWithTheDocumentedEntries) {
   EXPECT_EQ(am, (std::array<float, 6>{4, -5, -6, 1, -2, -3}));
 }
 
+TEST(ObsLayout, TheMotionChannelFollowsTheHeightMapAndMirrorsWithIt) {
+  ObservationConfig oc = testing::paper_config().observation;
+  oc.motion = true;
+  const ObsLayout l = ObsLayout::from_config(oc);
+  EXPECT_EQ(l.dim(), 19 + 2 * 14 * 21);
+  EXPECT_EQ(l.motion_offset(), 19 + 14 * 21);
+  const std::vector<std::string> names = l.names();
+  ASSERT_EQ(static_cast<int>(names.size()), l.dim());
+  EXPECT_EQ(names[l.motion_offset() + 21 + 2], "dz[1,2]");
+  const SignedPermutation m = mirror_observation_map(l);
+  // dz point (1, 2) <-> (1, 18), as its height point.
+  EXPECT_EQ(m.index[l.motion_offset() + 21 + 2], l.motion_offset() + 21 + 18);
+  EXPECT_EQ(m.index[ObsLayout::kHeightMap + 21 + 2], ObsLayout::kHeightMap + 21 + 18);
+  // MAPPO: each agent sees its own half of both maps, 9 + 2 x 154 entries.
+  const auto agents = mappo_agent_slices(l);
+  ASSERT_EQ(agents[0].obs_indices.size(), 9u + 2u * 154u);
+  EXPECT_EQ(agents[0].obs_indices[9 + 154], l.motion_offset());
+  EXPECT_EQ(agents[1].obs_indices.back(), l.dim() - 1);
+}
+
+TEST(MotionMap, IsTheDifferenceAndItsNoiseIsTwoMapsWorth) {
+  const float now[3] = {1.0f, 0.0f, 1.0f}, past[3] = {0.0f, 1.0f, 1.0f};
+  float dz[3];
+  motion_map(3, now, past, dz);
+  EXPECT_FLOAT_EQ(dz[0], 1.0f);   // a box arrived
+  EXPECT_FLOAT_EQ(dz[1], -1.0f);  // a box left
+  EXPECT_FLOAT_EQ(dz[2], 0.0f);   // a static box cancels
+  ObservationConfig oc = testing::paper_config().observation;
+  oc.motion = true;
+  oc.height_outlier_prob = 0.0;
+  const ObsLayout l = ObsLayout::from_config(oc);
+  std::vector<float> z(static_cast<std::size_t>(l.height_points()), 0.0f);
+  std::mt19937 rng(3);
+  double sq = 0.0;
+  const int reps = 200;
+  for (int r = 0; r < reps; ++r) {
+    std::fill(z.begin(), z.end(), 0.0f);
+    augment_motion_map(l, oc, 1.0, rng, z.data());
+    for (float v : z) sq += static_cast<double>(v) * v;
+  }
+  const double std_dz = std::sqrt(sq / (reps * l.height_points()));
+  EXPECT_NEAR(std_dz, std::sqrt(2.0) * oc.noise_height, 0.05 * std::sqrt(2.0) * oc.noise_height);
+}
+
 }  // namespace
 }  // namespace tandem

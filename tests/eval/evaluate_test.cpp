@@ -74,39 +74,6 @@ obstacles:
                                    "one_box");
 }
 
-TEST(WilsonInterval, HandComputedOracles) {
-  // z = 1.959964, z^2 = 3.841459. With p = s/n: centre c = (p + z^2/2n) / (1 + z^2/n),
-  // half width h = z / (1 + z^2/n) * sqrt(p(1-p)/n + z^2/4n^2).
-  // 0/10: p = 0, so c = h = (z^2/20) / 1.384146 = 0.138766: [0, z^2/(n+z^2)] = [0, 3.841459/13.841459] = [0, 0.277533].
-  WilsonInterval w = wilson_interval(0, 10);
-  EXPECT_DOUBLE_EQ(w.lo, 0.0);
-  EXPECT_NEAR(w.hi, 0.277533, 1e-6);
-  // 10/10: the mirror image, [n/(n+z^2), 1] = [10/13.841459, 1] = [0.722467, 1].
-  w = wilson_interval(10, 10);
-  EXPECT_NEAR(w.lo, 0.722467, 1e-6);
-  EXPECT_DOUBLE_EQ(w.hi, 1.0);
-  // 5/10: c = 0.5; h = 1.959964/1.384146 * sqrt(0.025 + 0.009604) = 1.416010 * 0.186020 = 0.263407.
-  w = wilson_interval(5, 10);
-  EXPECT_NEAR(w.lo, 0.236593, 1e-6);
-  EXPECT_NEAR(w.hi, 0.763407, 1e-6);
-  // 95/100: 1 + z^2/n = 1.038415; c = (0.95 + 0.019207) / 1.038415 = 0.933353;
-  // h = 1.887455 * sqrt(0.000475 + 0.000096) = 1.887455 * 0.023896 = 0.045103.
-  w = wilson_interval(95, 100);
-  EXPECT_NEAR(w.lo, 0.888250, 1e-6);
-  EXPECT_NEAR(w.hi, 0.978456, 1e-6);
-  // 99/100: c = (0.99 + 0.019207) / 1.038415 = 0.971873; h = 1.887455 * sqrt(0.000099 + 0.000096) = 0.026359:
-  // [0.945514, 0.998233], the report's "99% [94.6, 99.8]".
-  w = wilson_interval(99, 100);
-  EXPECT_NEAR(w.lo, 0.945514, 1e-6);
-  EXPECT_NEAR(w.hi, 0.998233, 1e-6);
-  // No trials: no information.
-  w = wilson_interval(0, 0);
-  EXPECT_DOUBLE_EQ(w.lo, 0.0);
-  EXPECT_DOUBLE_EQ(w.hi, 1.0);
-  // A wider quantile widens the interval.
-  EXPECT_LT(wilson_interval(5, 10, 2.575829).lo, 0.236593);
-}
-
 TEST(ActionSmoothness, ConstantAndAlternatingCommands) {
   // Constant commands: no change between steps, none at a bound (0.79 is 0.01 inside v_max = 0.8).
   const std::array<float, 6> c{0.3f, -0.2f, 0.1f, 0.3f, -0.2f, 0.79f};
@@ -266,6 +233,54 @@ TEST(EvaluatePlanner, TrialsAggregateLikeTheRlMethodsAndTheJsonAddsTheFrequency)
   opt.map = MapMode::kFull;
   opt.execution = PlanExecution::kLowLevel;
   EXPECT_EQ(planner_method_name(cfg, opt), "planner_full_100_ll");
+}
+
+TEST(Evaluate, PathEfficiencyOfAStraightRunOnEmpty) {
+  const Config cfg = testing::paper_config();
+  const Scenario sc = load_scenario(testing::repo_path("configs/scenarios/empty.yaml"));
+  const EvalResult r = evaluate(cfg, sc, scripted(cfg), "scripted", 3, 0, 1);
+  // Empty: the shortest route is the polyline through the waypoints (within the grid's reach of one cell).
+  double straight = 0.0;
+  Vec2 from = sc.start.position();
+  for (const Vec2& w : sc.waypoints) straight += (w - from).norm(), from = w;
+  EXPECT_NEAR(r.shortest_route_m, straight, cfg.planner.route.cell + 1e-9);
+  // Every trial succeeds, so SPL is the mean of shortest / max(path, shortest), within (0, 1].
+  double expected = 0.0;
+  for (const RolloutResult& x : r.rollouts)
+    expected += r.shortest_route_m / std::max(x.length_object, r.shortest_route_m);
+  EXPECT_NEAR(r.spl, expected / 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(r.spl_collision_free, r.spl);
+  EXPECT_GT(r.agent_path_ratio, 0.9);
+  const auto j = nlohmann::json::parse(eval_json(r));
+  EXPECT_NEAR(j["path_efficiency"]["spl"].get<double>(), r.spl, 1e-12);
+  EXPECT_EQ(j["route"], "none");
+}
+
+TEST(Evaluate, AGlobalRouteTakesTheScriptedControllerOutOfADeadEnd) {
+  // A pocket open toward the start: straight at the goal, the controller pushes into its back wall.
+  const char* pocket = R"(
+name: pocket
+duration_s: 60
+start: {x: 0.0, y: 0.0, yaw_deg: 0.0}
+waypoints: [[10.0, 0.0]]
+obstacles:
+  - {x: 5.0, y: 0.0, size_x: 0.6, size_y: 7.0, height: 1.0}
+  - {x: 3.2, y: 3.2, size_x: 4.2, size_y: 0.6, height: 1.0}
+  - {x: 3.2, y: -3.2, size_x: 4.2, size_y: 0.6, height: 1.0}
+)";
+  const Config cfg = testing::paper_config();
+  const Scenario sc = load_scenario_from_string(pocket, "pocket.yaml");
+  const EvalResult local = evaluate(cfg, sc, scripted(cfg), "scripted", 2, 0, 1);
+  EXPECT_DOUBLE_EQ(local.success_rate, 0.0);
+  EXPECT_EQ(local.route, "none");
+  const EvalResult routed =
+      evaluate(cfg, sc, scripted(cfg), "scripted", 2, 0, 1, std::nullopt, global_route_guide(cfg, sc));
+  EXPECT_DOUBLE_EQ(routed.success_rate, 1.0);
+  EXPECT_EQ(routed.route, "global");
+  EXPECT_GT(routed.route_plans, 10);  // re-planned about every second
+  EXPECT_EQ(routed.route_failures, 0);
+  EXPECT_GT(routed.shortest_route_m, 10.0);  // around the pocket
+  EXPECT_GT(routed.spl, 0.5);
 }
 
 }  // namespace

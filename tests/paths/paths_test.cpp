@@ -262,5 +262,40 @@ TEST(NarrowGaps, PassageTerrainGatesFaceEachOtherAndLanesCrossThem) {
   EXPECT_EQ(st.narrow_gap_fraction[0], 0.0);  // no passage below first_level, and no path crosses one
 }
 
+TEST(NarrowGaps, ChainedGatesStandBehindEachOtherAndEveryLanePassesBoth) {
+  TerrainConfig tc = small_terrain();
+  tc.N_C = 8;
+  tc.layout = TerrainLayout::kPassages;
+  tc.passages.first_level = 2;
+  tc.passages.chain_prob = 1.0;
+  tc.passages.chain_first_level = 4;
+  std::mt19937_64 rng(5);
+  const CurriculumTerrain ct = generate_curriculum_terrain(tc, rng);
+  // Levels 2-3 hold one gate per sub-terrain, levels 4-7 two (a chain that found no room falls back to none).
+  int lanes = 0, chained = 0;
+  for (std::size_t k = 0; k < ct.passages.size(); ++k) {
+    const Passage& p = ct.passages[k];
+    if (p.level < tc.passages.chain_first_level || p.lanes.empty()) continue;
+    ++chained;
+    ASSERT_LT(k + 1, ct.passages.size());
+    const Passage& q = ct.passages[k + 1];  // the chain's second gate: no lanes of its own
+    EXPECT_TRUE(q.lanes.empty());
+    const Vec2 c1 = 0.5 * (p.a + p.b), c2 = 0.5 * (q.a + q.b);
+    const double spacing = (c2 - c1).norm();
+    EXPECT_GE(spacing, tc.passages.chain_spacing[0] - 1e-9);
+    EXPECT_LE(spacing, std::hypot(tc.passages.chain_spacing[1], tc.passages.chain_offset[1]) + 1e-9);
+    for (const auto& lane : p.lanes) {
+      ++lanes;
+      // Both centres are waypoints of the lane, and the lane crosses both openings.
+      EXPECT_TRUE(std::find(lane.begin(), lane.end(), c1) != lane.end());
+      EXPECT_TRUE(std::find(lane.begin(), lane.end(), c2) != lane.end());
+      EXPECT_TRUE(std::isfinite(narrowest_crossed_gap(lane, {p})));
+      EXPECT_TRUE(std::isfinite(narrowest_crossed_gap(lane, {q})));
+    }
+  }
+  EXPECT_GE(chained, 4);
+  EXPECT_GT(lanes, 0);
+}
+
 }  // namespace
 }  // namespace tandem

@@ -581,5 +581,41 @@ TEST(PpoSymmetry, NeedsTheTasksMirrorMaps) {
   expect_user_error([&] { Ppo ppo(c, make_spec(2, 2), 4, 1); }, "mirror maps");
 }
 
+TEST(Ppo, AWidenedPolicyActsAsTheStoredOneWhateverTheNewInputsHold) {
+  const PpoConfig c = small_config();
+  Ppo stored(c, make_spec(5, 2, "narrow"), 8, 3);
+  std::mt19937 rng(3);
+  for (int it = 0; it < 2; ++it) run_iteration(stored, rng, zero_reward);  // a trained normaliser and weights
+  const std::string path = temp_file("widen.pt");
+  stored.save(path, 2);
+  Ppo wide(c, make_spec(9, 2, "wide"), 8, 4);
+  EXPECT_EQ(wide.load_widened(path, make_spec(5, 2, "narrow")), 2);
+  const int n = 16;
+  const std::vector<float> narrow_obs = random_vector(static_cast<std::size_t>(n) * 5, rng, 2.0f);
+  std::vector<float> wide_obs;
+  for (int i = 0; i < n; ++i) {
+    wide_obs.insert(wide_obs.end(), narrow_obs.begin() + 5 * i, narrow_obs.begin() + 5 * (i + 1));
+    for (int k = 0; k < 4; ++k) wide_obs.push_back(static_cast<float>(10 * (k + 1)));  // large, and ignored
+  }
+  std::vector<float> a(2 * n), b(2 * n), va(n), vb(n);
+  stored.act_deterministic(narrow_obs.data(), a.data(), n);
+  wide.act_deterministic(wide_obs.data(), b.data(), n);
+  stored.values(narrow_obs.data(), va.data(), n);
+  wide.values(wide_obs.data(), vb.data(), n);
+  for (int k = 0; k < 2 * n; ++k) EXPECT_NEAR(a[k], b[k], 1e-6);
+  for (int k = 0; k < n; ++k) EXPECT_NEAR(va[k], vb[k], 1e-5);
+  // It trains on: the new inputs' weights move off zero.
+  run_iteration(wide, rng, [](const float* act) { return act[0]; });
+  wide.act_deterministic(wide_obs.data(), b.data(), n);
+  double moved = 0.0;
+  for (int k = 0; k < 2 * n; ++k) moved += std::abs(a[k] - b[k]);
+  EXPECT_GT(moved, 0.0);
+  // A narrower target, or a stored spec that is not the checkpoint's, is refused.
+  Ppo narrower(c, make_spec(3, 2, "narrower"), 8, 4);
+  EXPECT_THROW(narrower.load_widened(path, make_spec(5, 2, "narrow")), UserError);
+  EXPECT_THROW(wide.load_widened(path, make_spec(6, 2, "other")), UserError);
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace tandem
