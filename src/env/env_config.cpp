@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/yaml_reader.h"
+#include "terrain/terrain_config.h"
 
 namespace tandem {
 
@@ -112,7 +113,7 @@ CurriculumConfig read_curriculum(const YamlMap& m, int N_C) {
   require_order(m, "demote_fraction", c.demote_fraction, "promote_fraction", c.promote_fraction);
   const YamlMap mv = m.map("moving_boxes");
   MovingBoxCurriculum& b = c.moving;
-  b.first_level = mv.integer("first_level", Bound::closed(0, N_C - 1));
+  b.first_level = mv.integer("first_level", Bound::closed(0, kMaxLevels));  // at or past N_C: never
   b.prob = mv.number("prob", Bound::closed(0.0, 1.0));
   b.max_boxes = mv.integer("max_boxes", Bound::closed(1, 8));
   read_range(mv, "speed", b.speed, Bound::closed(0.0, 2.0));

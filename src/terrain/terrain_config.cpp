@@ -28,7 +28,8 @@ PassageConfig read_passages(const YamlMap& m, int N_C) {
   c.lane_clearance = m.number("lane_clearance", Bound::closed(0.0, 10.0));
   c.lanes_per_gate = m.integer("lanes_per_gate", Bound::closed(0, 100));
   c.chain_prob = m.number("chain_prob", Bound::closed(0.0, 1.0));
-  c.chain_first_level = m.integer("chain_first_level", Bound::closed(0, N_C - 1));
+  // A first level at or past N_C means never (small test curricula keep the paper's file's value).
+  c.chain_first_level = m.integer("chain_first_level", Bound::closed(0, kMaxLevels));
   read_range(m, "chain_spacing", c.chain_spacing, Bound::closed(1.0, 20.0));
   read_range(m, "chain_offset", c.chain_offset, Bound::closed(0.0, 10.0));
   c.chain_turn_deg = m.number("chain_turn_deg", Bound::closed(0.0, 80.0));
@@ -42,7 +43,7 @@ TerrainConfig read_terrain(const YamlMap& m) {
   TerrainConfig c;
   c.layout = m.text("layout", {"random_boxes", "passages"}) == "passages" ? TerrainLayout::kPassages
                                                                           : TerrainLayout::kRandomBoxes;
-  c.N_C = m.integer("N_C", Bound::closed(1, 200));
+  c.N_C = m.integer("N_C", Bound::closed(1, kMaxLevels));
   c.D_max = m.number("D_max", Bound::closed(0.0, 0.6));
   c.H_obs = m.number("H_obs", Bound::closed(0.05, 5.0));
   c.s_min = m.number("s_min", Bound::closed(0.2, 10.0));

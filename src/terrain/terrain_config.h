@@ -6,6 +6,9 @@ namespace tandem {
 
 class YamlMap;
 
+/// The most curriculum levels (terrain.N_C); a first level of a feature at or past N_C switches it off.
+inline constexpr int kMaxLevels = 200;
+
 /// The largest curriculum height grid accepted (about 0.5 GB for the heights and the distance field).
 inline constexpr double kMaxTerrainCells = 3.0e7;
 /// The most boxes the curriculum may ask for (D_max of every sub-terrain covered with the smallest boxes).
