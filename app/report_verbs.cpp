@@ -277,6 +277,7 @@ int run_benchmark_report(const std::string& config_path, const ReportFlags& f, c
     mappo = load_policy(*mappo_cfg, "mappo", f.with.mappo_policy, 0.0);
   }
   const bool planner = !f.no_planners;
+  const PlannerTrialOptions planner_options = PlannerFlags{0, "full", f.with.planner_execution}.options();
   const std::size_t per = 1 + (f.route ? 1 : 0) + (mappo.fn ? 1 : 0) + (planner ? 1 : 0);
   const std::size_t total = per * scenarios.size();
   std::vector<BenchmarkCell> cells;
@@ -298,10 +299,7 @@ int run_benchmark_report(const std::string& config_path, const ReportFlags& f, c
       add(sc, std::move(rr));
     }
     if (mappo.fn) add(sc, evaluate(*mappo_cfg, sc, mappo.fn, "mappo", f.trials, f.seed, cfg.num_threads));
-    if (planner) {
-      const PlannerTrialOptions opt = PlannerFlags{0, "full", f.with.planner_execution}.options();
-      add(sc, evaluate_planner(cfg, sc, opt, f.with.planner_trials, f.seed));
-    }
+    if (planner) add(sc, evaluate_planner(cfg, sc, planner_options, f.with.planner_trials, f.seed));
   }
   write_benchmark_report(cells, scenarios, f.route ? label + "_route" : label, cfg.system.base_length,
                          cfg.system.base_width, command, f.out);

@@ -61,11 +61,11 @@ std::vector<AgentSlice> mappo_agent_slices(const ObsLayout& layout) {
     for (int k = 0; k < 3; ++k) o.push_back(twist + k);
     o.push_back(agent == 0 ? ObsLayout::kPsi1 : ObsLayout::kPsi2);
     const int j0 = agent == 0 ? 0 : layout.ny - columns;
-    for (int i = 0; i < layout.nx; ++i)
-      for (int j = j0; j < j0 + columns; ++j) o.push_back(ObsLayout::kHeightMap + i * layout.ny + j);
-    if (layout.motion)
+    for (int c = 0; c < layout.maps(); ++c) {
+      const int at = ObsLayout::kHeightMap + c * layout.height_points();
       for (int i = 0; i < layout.nx; ++i)
-        for (int j = j0; j < j0 + columns; ++j) o.push_back(layout.motion_offset() + i * layout.ny + j);
+        for (int j = j0; j < j0 + columns; ++j) o.push_back(at + i * layout.ny + j);
+    }
     for (int k = 0; k < 3; ++k) agents[agent].action_indices.push_back(3 * agent + k);
   }
   return agents;
@@ -87,6 +87,18 @@ void sample_height_map(const ObsLayout& layout, const SE2& object, const Terrain
   }
 }
 
+namespace {
+
+/// Calls set(k) for every cell k < n that reads an outlier, each with probability `prob`: the gaps between outliers
+/// are geometric, so one draw per outlier instead of per cell.
+template <typename Set>
+void for_each_outlier(int n, double prob, std::mt19937& rng, Set&& set) {
+  std::geometric_distribution<int> gap(prob);
+  for (int k = gap(rng); k < n; k += 1 + gap(rng)) set(k);
+}
+
+}  // namespace
+
 void motion_map(int n, const float* z_now, const float* z_past, float* dz) {
   for (int k = 0; k < n; ++k) dz[k] = z_now[k] - z_past[k];
 }
@@ -100,8 +112,8 @@ void augment_motion_map(const ObsLayout& layout, const ObservationConfig& cfg, d
   }
   if (cfg.height_outlier_prob > 0.0) {
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-    std::geometric_distribution<int> gap(std::min(1.0, 2.0 * cfg.height_outlier_prob));
-    for (int k = gap(rng); k < n; k += 1 + gap(rng)) dz[k] = u(rng) * static_cast<float>(H_obs);
+    for_each_outlier(n, std::min(1.0, 2.0 * cfg.height_outlier_prob), rng,
+                     [&](int k) { dz[k] = u(rng) * static_cast<float>(H_obs); });
   }
 }
 
@@ -114,9 +126,7 @@ void augment_height_map(const ObsLayout& layout, const ObservationConfig& cfg, d
     for (int k = 0; k < n; ++k) z[k] += noise(rng);
   }
   if (cfg.height_outlier_prob > 0.0) {
-    // Outlier cells: the gaps between them are geometric, so one draw per outlier instead of per cell.
-    std::geometric_distribution<int> gap(cfg.height_outlier_prob);
-    for (int k = gap(rng); k < n; k += 1 + gap(rng)) z[k] = u01(rng) * static_cast<float>(H_obs);
+    for_each_outlier(n, cfg.height_outlier_prob, rng, [&](int k) { z[k] = u01(rng) * static_cast<float>(H_obs); });
   }
   if (u01(rng) < cfg.bar_artifact_prob) {
     // The bar enters the cameras' view: the cells on the object's y-axis between the mounts read high.
@@ -149,8 +159,7 @@ SignedPermutation mirror_observation_map(const ObsLayout& layout) {
   twist(ObsLayout::kBase2Twist, ObsLayout::kBase1Twist);
   set(ObsLayout::kPsi1, ObsLayout::kPsi2, -1.0f);
   set(ObsLayout::kPsi2, ObsLayout::kPsi1, -1.0f);
-  const int maps = layout.motion ? 2 : 1;
-  for (int c = 0; c < maps; ++c) {
+  for (int c = 0; c < layout.maps(); ++c) {
     const int at = ObsLayout::kHeightMap + c * layout.height_points();
     for (int i = 0; i < layout.nx; ++i)
       for (int j = 0; j < layout.ny; ++j) set(at + i * layout.ny + j, at + i * layout.ny + (layout.ny - 1 - j), 1.0f);

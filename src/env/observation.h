@@ -46,7 +46,9 @@ struct ObsLayout {
 
   static ObsLayout from_config(const ObservationConfig& cfg);
   int height_points() const { return nx * ny; }
-  int dim() const { return kHeightMap + height_points() * (motion ? 2 : 1); }
+  /// Maps of height_points() each from kHeightMap on: z, then dz with `motion`.
+  int maps() const { return motion ? 2 : 1; }
+  int dim() const { return kHeightMap + height_points() * maps(); }
   /// First index of the dz channel (valid with `motion`).
   int motion_offset() const { return kHeightMap + height_points(); }
   /// Object-frame position of height-map point (i, j).

@@ -238,9 +238,17 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
   return r;
 }
 
+namespace {
+
+/// The footprint the route planner checks for `scenario`: its bar length, grown by planner.margin.
+SystemGeometry route_geometry(const Config& cfg, const Scenario& scenario) {
+  return SystemGeometry::from_config(cfg.system, scenario.bar_length.value_or(cfg.system.L), cfg.planner.margin);
+}
+
+}  // namespace
+
 RouteGuide global_route_guide(const Config& cfg, const Scenario& scenario) {
-  const SystemGeometry g =
-      SystemGeometry::from_config(cfg.system, scenario.bar_length.value_or(cfg.system.L), cfg.planner.margin);
+  const SystemGeometry g = route_geometry(cfg, scenario);
   RouteGuide guide;
   guide.replan_s = cfg.planner.route.replan_s;
   guide.lookahead = cfg.planner.route.lookahead;
@@ -263,9 +271,8 @@ RouteGuide global_route_guide(const Config& cfg, const Scenario& scenario) {
 }
 
 double scenario_shortest_route(const Config& cfg, const Scenario& scenario) {
-  const SystemGeometry g =
-      SystemGeometry::from_config(cfg.system, scenario.bar_length.value_or(cfg.system.L), cfg.planner.margin);
-  return shortest_route_length(scenario.obstacles, g, scenario.start, scenario.waypoints, route_options(cfg.planner));
+  return shortest_route_length(scenario.obstacles, route_geometry(cfg, scenario), scenario.start, scenario.waypoints,
+                               route_options(cfg.planner));
 }
 
 std::string planner_method_name(const Config& cfg, const PlannerTrialOptions& opt) {
