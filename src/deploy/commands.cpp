@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "env/route_target.h"
 
 namespace tandem {
 
@@ -16,10 +17,14 @@ WaypointCommand::WaypointCommand(std::vector<Vec2> waypoints, double radius)
   TANDEM_CHECK(radius_ > 0.0, "the waypoint radius must be positive");
 }
 
-Vec2 WaypointCommand::update(const SE2& object) {
+Vec2 WaypointCommand::update(const SE2& object) { return update(object, {}, 0.0); }
+
+Vec2 WaypointCommand::update(const SE2& object, const std::vector<Vec2>& route, double lookahead) {
   const int n = static_cast<int>(waypoints_.size());
   while (next_ < n && (waypoints_[next_] - object.position()).norm() < radius_) ++next_;
-  const Vec2 to_wp = waypoints_[std::min(next_, n - 1)] - object.position();
+  const Vec2& wp = waypoints_[std::min(next_, n - 1)];
+  const Vec2 target = route.empty() ? wp : route_lookahead_target(route, wp, object.position(), radius_, lookahead);
+  const Vec2 to_wp = target - object.position();
   if (to_wp.norm() > 1e-9) c_obj_ = rotate(to_wp, -object.yaw).normalized();
   return c_obj_;
 }

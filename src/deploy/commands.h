@@ -18,6 +18,9 @@ class WaypointCommand {
   WaypointCommand(std::vector<Vec2> waypoints, double radius);
   /// Advances past reached waypoints and returns c_obj; when the object sits on the target, the last direction.
   Vec2 update(const SE2& object);
+  /// As update(object), aiming along a global route: at route_lookahead_target(route, next waypoint, object,
+  /// radius, lookahead) (env/route_target.h) when `route` is not empty.
+  Vec2 update(const SE2& object, const std::vector<Vec2>& route, double lookahead);
   /// True when the last waypoint was reached.
   bool done() const { return next_ >= static_cast<int>(waypoints_.size()); }
   int next_waypoint() const { return next_; }

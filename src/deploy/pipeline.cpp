@@ -35,14 +35,7 @@ DeployPipeline::DeployPipeline(const Config& cfg, const std::array<SE2, 2>& worl
       map_stamp_{-kNever, -kNever},
       direct_map_stamp_(-kNever),
       joystick_(cfg.deploy.joystick.deadzone),
-      command_stamp_(-kNever) {
-  // The motion channel needs the world-fixed maps of motion_delay_s ago; the onboard maps keep no history yet.
-  if (layout_.motion)
-    throw UserError(
-        fmt::format("{}: observation.motion is on, but the deploy pipeline builds no motion channel from "
-                    "its elevation maps; deploy a policy trained without it",
-                    cfg.source));
-}
+      command_stamp_(-kNever) {}
 
 std::optional<std::string> DeployPipeline::reject(int& counter, std::string reason) {
   ++counter;
@@ -74,13 +67,21 @@ std::optional<std::string> DeployPipeline::add_scan(int i, double stamp, const s
   maps_[i].integrate(scan);
   map_stamp_[i] = stamp;
   use_direct_map_ = false;
+  if (layout_.motion) {
+    // Keep the maps back to the newest one at least motion_delay_s older than this scan.
+    std::deque<MapSnapshot>& h = map_history_[i];
+    h.push_back({stamp, maps_[i]});
+    const double past = stamp - cfg_.observation.motion_delay_s;
+    while (h.size() >= 2 && h[1].stamp <= past) h.pop_front();
+  }
   return std::nullopt;
 }
 
 std::optional<std::string> DeployPipeline::set_height_map(double stamp, const std::vector<float>& z) {
-  if (static_cast<int>(z.size()) != layout_.height_points())
-    return reject(diag_.rejected_map_size,
-                  fmt::format("height map of {} cells, the layout has {}", z.size(), layout_.height_points()));
+  const int cells = layout_.maps() * layout_.height_points();
+  if (static_cast<int>(z.size()) != cells)
+    return reject(diag_.rejected_map_size, fmt::format("height map of {} cells, the layout has {}{}", z.size(), cells,
+                                                       layout_.motion ? " (z, then the motion channel dz)" : ""));
   if (!std::isfinite(stamp)) return reject(diag_.rejected_non_finite, "height map stamp is not finite");
   for (const float h : z)
     if (!std::isfinite(h)) return reject(diag_.rejected_non_finite, "height map holds a non-finite height");
@@ -94,8 +95,19 @@ std::optional<std::string> DeployPipeline::set_height_map(double stamp, const st
 
 void DeployPipeline::set_waypoints(double stamp, std::vector<Vec2> waypoints) {
   waypoints_.emplace(std::move(waypoints), cfg_.paths.R_wp);
+  route_.clear();
   use_joystick_ = false;
   command_stamp_ = stamp;
+}
+
+std::optional<std::string> DeployPipeline::set_route(std::vector<Vec2> route, double lookahead) {
+  if (!std::isfinite(lookahead) || lookahead < 0.0)
+    return reject(diag_.rejected_non_finite, fmt::format("route lookahead {} is not a distance", lookahead));
+  for (const Vec2& p : route)
+    if (!p.allFinite()) return reject(diag_.rejected_non_finite, "route holds a non-finite point");
+  route_ = std::move(route);
+  route_lookahead_ = lookahead;
+  return std::nullopt;
 }
 
 std::optional<std::string> DeployPipeline::set_joystick(double stamp, double forward, double left) {
@@ -136,7 +148,7 @@ bool DeployPipeline::observe(double now, float* obs) {
                : object_state({*robot_[0], *robot_[1]}, world_from_odom_);
   ObservationState s;
   s.v_obj_in_obj = state_.v_obj_in_obj;
-  s.c_obj = use_joystick_ ? joystick_.c_obj() : waypoints_->update(state_.object);
+  s.c_obj = use_joystick_ ? joystick_.c_obj() : waypoints_->update(state_.object, route_, route_lookahead_);
   c_obj_ = s.c_obj;
   s.last_action = last_action_;
   s.v_base1_in_obj = state_.v_base_in_obj[0];
@@ -153,9 +165,35 @@ bool DeployPipeline::observe(double now, float* obs) {
                                           PlacedMap{&maps_[1], world_from_odom_[1]}};
     unknown_cells_ = merged_submap(layout_, state_.object, placed, cfg_.deploy.map.max_filter_radius,
                                    static_cast<float>(cfg_.deploy.map.unknown_height), z);
+    if (layout_.motion) write_motion_from_maps(z, obs + layout_.motion_offset());
   }
   observed_ = true;
   return true;
+}
+
+void DeployPipeline::write_motion_from_maps(const float* z, float* dz) const {
+  // Each robot's map as it was motion_delay_s before its latest scan (the oldest kept while the history is
+  // shorter), read at the current submap's points: a static box reads the same in both, a moving one shows where
+  // it went. A point neither past map had measured reads no motion.
+  std::array<PlacedMap, 2> past;
+  for (int i = 0; i < 2; ++i) {
+    const std::deque<MapSnapshot>& h = map_history_[i];
+    const double t = map_stamp_[i] - cfg_.observation.motion_delay_s;
+    const ElevationMap* m = &maps_[i];
+    if (!h.empty()) {
+      m = &h.front().map;
+      for (const MapSnapshot& snap : h)
+        if (snap.stamp <= t) m = &snap.map;
+    }
+    past[i] = PlacedMap{m, world_from_odom_[i]};
+  }
+  const int n = layout_.height_points();
+  std::vector<float> z_past(static_cast<std::size_t>(n));
+  merged_submap(layout_, state_.object, past, cfg_.deploy.map.max_filter_radius,
+                std::numeric_limits<float>::quiet_NaN(), z_past.data());
+  for (int k = 0; k < n; ++k)
+    if (std::isnan(z_past[k])) z_past[k] = z[k];
+  motion_map(n, z, z_past.data(), dz);
 }
 
 DeployDecision DeployPipeline::act(double now, const float* raw) {

@@ -6,8 +6,13 @@
 // commands zero when a pose or command is older than deploy.watchdog_max_age_s or a map older than
 // deploy.watchdog_max_map_age_s, each plus deploy.watchdog_latency_allowance_s (the inputs' known transport delay;
 // ages are measured from the sensing stamps). With deploy.latency_compensation each robot's pose is carried forward
-// to the decision time at its own twist before the object frame is formed. Bad input is rejected and counted.
+// to the decision time at its own twist before the object frame is formed. With observation.motion the pipeline
+// also writes the dz channel: from the elevation maps as they were motion_delay_s ago (kept per scan), sampled at
+// the current submap's points, or from the caller's direct map, which then carries dz after z. A route (set_route,
+// re-planned by the caller from the map it holds) steers the command as CarryEnv::set_route does in training and
+// evaluation. Bad input is rejected and counted.
 #include <array>
+#include <deque>
 #include <functional>
 #include <optional>
 #include <string>
@@ -72,10 +77,15 @@ class DeployPipeline {
   /// on its latest pose and takes the scan.
   std::optional<std::string> add_scan(int i, double stamp, const std::vector<HeightSample>& scan);
   /// A ready height map in the layout's order (both robots' sampled submaps already merged, or the simulator's
-  /// privileged one); it replaces the elevation maps until maps are cleared by add_scan.
+  /// privileged one): the layout's maps() blocks of height_points() cells, z and, with the motion channel, dz after
+  /// it. It replaces the elevation maps until maps are cleared by add_scan.
   std::optional<std::string> set_height_map(double stamp, const std::vector<float>& z);
-  /// Waypoints in world (waypoint 0 the start); the command source becomes the list.
+  /// Waypoints in world (waypoint 0 the start); the command source becomes the list (and any route is dropped).
   void set_waypoints(double stamp, std::vector<Vec2> waypoints);
+  /// A route in world through the waypoints still ahead (a global planner's points, the object's position first
+  /// or not): while the waypoint list is the command source, c_obj aims at route_lookahead_target(...). An empty
+  /// route steers straight at the next waypoint again. Non-finite points are rejected.
+  std::optional<std::string> set_route(std::vector<Vec2> route, double lookahead);
   /// The operator's stick (forward, left) in [-1, 1]; the command source becomes the joystick.
   std::optional<std::string> set_joystick(double stamp, double forward, double left);
 
@@ -107,6 +117,14 @@ class DeployPipeline {
  private:
   std::optional<std::string> reject(int& counter, std::string reason);
   InputAges ages(double now) const;
+  /// The dz channel from the elevation maps of motion_delay_s ago at the current object frame.
+  void write_motion_from_maps(const float* z, float* dz) const;
+
+  /// An elevation map as it was after the scan stamped `stamp`.
+  struct MapSnapshot {
+    double stamp;
+    ElevationMap map;
+  };
 
   Config cfg_;
   ObsLayout layout_;
@@ -114,10 +132,13 @@ class DeployPipeline {
   std::array<std::optional<RobotEstimate>, 2> robot_;
   std::array<ElevationMap, 2> maps_;
   std::array<double, 2> map_stamp_;
+  std::array<std::deque<MapSnapshot>, 2> map_history_;  ///< with the motion channel: the last motion_delay_s of scans
   std::vector<float> direct_map_;
   double direct_map_stamp_;
   bool use_direct_map_ = false;
   std::optional<WaypointCommand> waypoints_;
+  std::vector<Vec2> route_;
+  double route_lookahead_ = 0.0;
   JoystickCommand joystick_;
   bool use_joystick_ = false;
   double command_stamp_;

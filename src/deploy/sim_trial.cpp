@@ -45,9 +45,15 @@ DeployedTrial::DeployedTrial(const Config& cfg, std::shared_ptr<const EpisodeSou
   truth_.resize(static_cast<std::size_t>(layout_.height_points()));
 }
 
+std::vector<Box> DeployedTrial::moving_at(double t) const {
+  std::vector<Box> moving;
+  for (const MovingBox& m : source_->moving_obstacles()) moving.push_back(m.at(t));
+  return moving;
+}
+
 std::vector<Box> DeployedTrial::boxes_at(double t) const {
   std::vector<Box> boxes = source_->terrain().boxes;
-  for (const MovingBox& m : source_->moving_obstacles()) boxes.push_back(m.at(t));
+  for (const Box& b : moving_at(t)) boxes.push_back(b);
   return boxes;
 }
 
@@ -58,10 +64,17 @@ DeployedTrial::Snapshot DeployedTrial::sense(const CarryEnv& env) {
   s.true_object = w.object_pose();
   for (int i = 0; i < 2; ++i) s.robots[i] = sensing_.estimate(i, w, s.stamp);
   if (perception_ == Perception::kPrivileged) {
-    std::vector<Box> moving;
-    for (const MovingBox& m : source_->moving_obstacles()) moving.push_back(m.at(s.stamp));
-    s.height_map.emplace(static_cast<std::size_t>(layout_.height_points()));
-    sample_height_map(layout_, s.true_object, source_->terrain(), moving, s.height_map->data());
+    // The simulator's map as CarryEnv writes it: z, and with the motion channel dz against motion_delay_s ago.
+    const int n = layout_.height_points();
+    s.height_map.emplace(static_cast<std::size_t>(layout_.maps() * n));
+    float* z = s.height_map->data();
+    sample_height_map(layout_, s.true_object, source_->terrain(), moving_at(s.stamp), z);
+    if (layout_.motion) {
+      std::vector<float> z_past(static_cast<std::size_t>(n));
+      sample_height_map(layout_, s.true_object, source_->terrain(),
+                        moving_at(std::max(0.0, s.stamp - cfg_.observation.motion_delay_s)), z_past.data());
+      motion_map(n, z, z_past.data(), z + n);
+    }
   } else {
     // The elevation maps update at deploy.map.update_rate_hz (paper: 5 Hz), on the decision grid.
     const long k = static_cast<long>(std::floor(s.stamp * cfg_.deploy.map.update_rate_hz + 1e-6));
@@ -118,16 +131,25 @@ void DeployedTrial::observe(const CarryEnv& env, float* obs) {
     return;
   }
   // The submap against the true height map at the true object frame of the same instant.
-  std::vector<Box> moving;
-  const double stamp = now - latency_s_;
-  for (const MovingBox& m : source_->moving_obstacles()) moving.push_back(m.at(std::max(0.0, stamp)));
-  sample_height_map(layout_, *delivered_true_object_, source_->terrain(), moving, truth_.data());
+  sample_height_map(layout_, *delivered_true_object_, source_->terrain(), moving_at(std::max(0.0, now - latency_s_)),
+                    truth_.data());
   stats_.unknown_cells += pipeline_->last_unknown_cells();
   const float* z = obs + ObsLayout::kHeightMap;
   for (int k = 0; k < layout_.height_points(); ++k) {
     ++stats_.cells;
     stats_.cells_within += std::abs(z[k] - truth_[k]) <= kMapTolerance;
   }
+}
+
+void DeployedTrial::set_route(std::vector<Vec2> route, double lookahead) {
+  TANDEM_CHECK(pipeline_ != nullptr, "DeployedTrial::set_route before reset");
+  const auto why = pipeline_->set_route(std::move(route), lookahead);
+  TANDEM_CHECK(!why, "the route planner gave a bad route: " + why.value_or(""));
+}
+
+int DeployedTrial::next_waypoint() const {
+  TANDEM_CHECK(pipeline_ != nullptr && pipeline_->waypoints() != nullptr, "DeployedTrial::next_waypoint before reset");
+  return pipeline_->waypoints()->next_waypoint();
 }
 
 std::array<float, 6> DeployedTrial::act(const CarryEnv& env, const float* raw) {

@@ -51,6 +51,12 @@ class DeployedTrial {
   void observe(const CarryEnv& env, float* obs);
   /// The action the env applies: the pipeline's clamped object-frame action (zeros when stopped).
   std::array<float, 6> act(const CarryEnv& env, const float* raw);
+  /// Hands a global route to the pipeline (DeployPipeline::set_route).
+  void set_route(std::vector<Vec2> route, double lookahead);
+  /// Where the deployed system believes the object is (its last observation's estimate, world frame), and the
+  /// waypoint its command aims at next: what a route is re-planned from.
+  SE2 estimated_object() const { return pipeline_->object_state_now().object; }
+  int next_waypoint() const;
   const DeployStats& stats() const { return stats_; }
   const DeployPipeline& pipeline() const { return *pipeline_; }
   /// Mutable access for benchmarks that call the pipeline directly.
@@ -65,6 +71,7 @@ class DeployedTrial {
     SE2 true_object;
   };
   std::vector<Box> boxes_at(double t) const;
+  std::vector<Box> moving_at(double t) const;
   Snapshot sense(const CarryEnv& env);
 
   Config cfg_;

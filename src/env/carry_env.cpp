@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "env/curriculum.h"
+#include "env/route_target.h"
 
 namespace tandem {
 
@@ -72,15 +73,10 @@ void CarryEnv::set_route(std::vector<Vec2> route, double lookahead) {
 
 std::optional<Vec2> CarryEnv::route_target() const {
   if (route_.empty()) return std::nullopt;
-  // Never past the next waypoint: it must be reached within R_wp, not cut. A route point within R_wp of it stands
-  // for it (a grid route may pass a waypoint a cell off).
+  // A route point within R_wp of the next waypoint stands for it (a grid route may pass a waypoint a cell off).
   const int n = static_cast<int>(episode_.path.size());
-  const Vec2 next = episode_.path[std::min(next_wp_, n - 1)];
-  for (const Vec2& p : route_) {
-    if ((p - next).norm() <= cfg_.paths.R_wp) return next;
-    if ((p - object_.position()).norm() >= route_lookahead_) return p;
-  }
-  return route_.back();
+  return route_lookahead_target(route_, episode_.path[std::min(next_wp_, n - 1)], object_.position(), cfg_.paths.R_wp,
+                                route_lookahead_);
 }
 
 void CarryEnv::reset(float* obs) {

@@ -181,5 +181,47 @@ TEST(DeployPipeline, JoystickCommandsAndExpires) {
   EXPECT_NEAR(f.pipe.take_age_log().back().command, 0.2, 1e-12);
 }
 
+TEST(DeployPipeline, ARouteSteersTheWaypointCommandButNeverPastTheNextWaypoint) {
+  Fixture f;  // the object at (0, 1), yaw 0; waypoints (0, 1) then (5, 1)
+  std::vector<float> obs(f.pipe.layout().dim());
+  // (0.5, 1.5) is 0.71 m away, (1, 3) 2.24 m: the first at least 1.5 m out.
+  ASSERT_FALSE(f.pipe.set_route({{0.5, 1.5}, {1.0, 3.0}, {5.0, 1.0}}, 1.5).has_value());
+  ASSERT_TRUE(f.pipe.observe(0.05, obs.data()));  // the object carried 5 mm forward by latency compensation
+  EXPECT_NEAR(obs[ObsLayout::kCommand], 1.0 / std::sqrt(5.0), 5e-3);
+  EXPECT_NEAR(obs[ObsLayout::kCommand + 1], 2.0 / std::sqrt(5.0), 5e-3);
+  // A look-ahead beyond the next waypoint stops at it.
+  ASSERT_FALSE(f.pipe.set_route({{2.0, 2.0}, {5.0, 1.0}, {9.0, 1.0}}, 20.0).has_value());
+  ASSERT_TRUE(f.pipe.observe(0.05, obs.data()));
+  EXPECT_NEAR(obs[ObsLayout::kCommand], 1.0, 1e-6);
+  // Bad routes are rejected and leave the last one; new waypoints drop it.
+  EXPECT_TRUE(f.pipe.set_route({{kNaN, 0.0}}, 1.5).has_value());
+  EXPECT_TRUE(f.pipe.set_route({{1.0, 3.0}}, -1.0).has_value());
+  EXPECT_EQ(f.pipe.diagnostics().rejected_non_finite, 2);
+  ASSERT_FALSE(f.pipe.set_route({{1.0, 3.0}, {5.0, 1.0}}, 1.5).has_value());
+  f.pipe.set_waypoints(0.05, {{0.0, 1.0}, {0.0, 6.0}});
+  ASSERT_TRUE(f.pipe.observe(0.05, obs.data()));
+  EXPECT_NEAR(obs[ObsLayout::kCommand + 1], 1.0, 1e-6);
+}
+
+TEST(DeployPipeline, WithTheMotionChannelADirectMapCarriesDzAfterZ) {
+  Config cfg = testing::paper_config();
+  cfg.observation.motion = true;
+  DeployPipeline pipe(cfg, paper_odometry_alignment(cfg.system.L));
+  const int n = pipe.layout().height_points();
+  ASSERT_EQ(pipe.layout().maps(), 2);
+  pipe.set_waypoints(0.0, {{0.0, 1.0}, {5.0, 1.0}});
+  for (int i = 0; i < 2; ++i) ASSERT_FALSE(pipe.set_robot(i, {0.0, {0, 0, 0}, {0.1, 0, 0}}).has_value());
+  const auto z_only = pipe.set_height_map(0.0, std::vector<float>(n, 0.0f));
+  ASSERT_TRUE(z_only.has_value());
+  EXPECT_NE(z_only->find("motion channel"), std::string::npos) << *z_only;
+  std::vector<float> maps(2 * n, 0.0f);
+  maps[n + 7] = 0.5f;
+  ASSERT_FALSE(pipe.set_height_map(0.0, maps).has_value());
+  std::vector<float> obs(pipe.layout().dim());
+  ASSERT_TRUE(pipe.observe(0.05, obs.data()));
+  EXPECT_FLOAT_EQ(obs[pipe.layout().motion_offset() + 7], 0.5f);
+  EXPECT_FLOAT_EQ(obs[pipe.layout().motion_offset() + 6], 0.0f);
+}
+
 }  // namespace
 }  // namespace tandem

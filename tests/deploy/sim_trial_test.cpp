@@ -2,19 +2,22 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "env/episode_source.h"
 #include "scenarios/scenario.h"
+#include "support/scenarios.h"
 #include "support/test_config.h"
 
 namespace tandem {
 namespace {
 
 struct Sim {
-  Sim(const Config& c, const std::string& scenario)
+  Sim(const Config& c, const std::string& scenario) : Sim(c, load_scenario(testing::repo_path(scenario))) {}
+  Sim(const Config& c, const Scenario& scenario)
       : cfg(c),
-        source(std::make_shared<const ScenarioSource>(cfg, load_scenario(testing::repo_path(scenario)))),
+        source(std::make_shared<const ScenarioSource>(cfg, scenario)),
         env(cfg, source, compile_world_model(source->world_spec(cfg)), 0, 3),
         obs(env.obs_dim()) {
     env.set_auto_reset(false);
@@ -104,6 +107,69 @@ TEST(DeployedTrial, OnboardPipelineSeesTheBoxesAndDelaysItsInputs) {
   EXPECT_LT(st.max_position_error, 0.1);
   // The map: 100 ms late, plus up to one 5 Hz period less one 50 ms decision since its scan.
   EXPECT_NEAR(st.max_age, 0.1 + 0.15, 1e-6);
+}
+
+/// The small config with the motion channel (dz against 1 s ago).
+Config motion_config() {
+  Config c = testing::small_config();
+  c.observation.motion = true;
+  c.observation.motion_delay_s = 1.0;
+  return c;
+}
+
+/// The largest |dz| of an observation's motion channel.
+float max_abs_dz(const ObsLayout& l, const float* obs) {
+  float m = 0.0f;
+  for (int k = 0; k < l.height_points(); ++k) m = std::max(m, std::abs(obs[l.motion_offset() + k]));
+  return m;
+}
+
+TEST(DeployedTrial, PrivilegedMotionChannelEqualsTheEnvs) {
+  Sim s(motion_config(), load_scenario_from_string(testing::kCrossingBox, "crossing.yaml"));
+  DeployedTrial trial(s.cfg, s.source, Perception::kPrivileged, 0.0, 5);
+  trial.reset(s.env);
+  std::vector<float> deployed(s.env.obs_dim());
+  float seen = 0.0f;
+  for (int step = 0; step < 60; ++step) {
+    trial.observe(s.env, deployed.data());
+    for (int k = 0; k < s.env.obs_dim(); ++k)
+      ASSERT_NEAR(deployed[k], s.obs[k], 1e-5) << "step " << step << " entry " << k;
+    seen = std::max(seen, max_abs_dz(s.env.layout(), deployed.data()));
+    const std::array<float, 6> still{};
+    s.env.step(trial.act(s.env, still.data()).data(), s.obs.data());
+  }
+  EXPECT_FLOAT_EQ(seen, 1.0f);  // the box's full height where it arrived (or left) within the last second
+}
+
+TEST(DeployedTrial, OnboardMotionChannelIsQuietOnStaticBoxesAndSeesAMovingOne) {
+  // The elevation maps of a second ago, read at the current points: static boxes cancel, the crossing box does not.
+  const auto run = [](const Scenario& sc, float& largest, double& quiet_fraction) {
+    Sim s(motion_config(), sc);
+    DeployedTrial trial(s.cfg, s.source, Perception::kOnboard, 0.1, 5);
+    trial.reset(s.env);
+    std::vector<float> obs(s.env.obs_dim());
+    const ObsLayout& l = s.env.layout();
+    long quiet = 0, cells = 0;
+    largest = 0.0f;
+    for (int step = 0; step < 80; ++step) {
+      trial.observe(s.env, obs.data());
+      for (const float v : obs) ASSERT_TRUE(std::isfinite(v));
+      if (step >= 30) {  // 1.5 s: past maps exist
+        largest = std::max(largest, max_abs_dz(l, obs.data()));
+        for (int k = 0; k < l.height_points(); ++k) quiet += std::abs(obs[l.motion_offset() + k]) < 0.1f;
+        cells += l.height_points();
+      }
+      const std::array<float, 6> raw{0.2f, 0.0f, 0.0f, 0.2f, 0.0f, 0.0f};
+      s.env.step(trial.act(s.env, raw.data()).data(), s.obs.data());
+    }
+    quiet_fraction = static_cast<double>(quiet) / cells;
+  };
+  float largest = 0.0f;
+  double quiet = 0.0;
+  run(load_scenario(testing::repo_path("configs/scenarios/boxes.yaml")), largest, quiet);
+  EXPECT_GT(quiet, 0.97) << "static boxes read as moving";
+  run(load_scenario_from_string(testing::kCrossingBox, "crossing.yaml"), largest, quiet);
+  EXPECT_GT(largest, 0.8f) << "the crossing box was not seen moving";
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "scenarios/scenario.h"
+#include "support/scenarios.h"
 #include "support/test_config.h"
 
 namespace tandem {
@@ -191,18 +192,8 @@ obstacles:
   EXPECT_LT(f.obs[ObsLayout::kHeightMap + 0 * l.ny + l.ny / 2], 0.1f);
 }
 
-/// A 1 m box crossing the object's +x axis at x = 1.5 from y = -3 (t = 0) to y = 3 (t = 4 s), 1.5 m/s.
-const char* kCrossingBox = R"(
-name: moving
-duration_s: 10
-start: {x: 0.0, y: 0.0, yaw_deg: 0.0}
-waypoints: [[20.0, 0.0]]
-moving_obstacles:
-  - {size_x: 1.0, size_y: 1.0, height: 1.0, keyframes: [{t: 0, x: 1.5, y: -3}, {t: 4, x: 1.5, y: 3}]}
-)";
-
 TEST(CarryEnv, MovingObstaclesFollowTheirKeyframes) {
-  EnvFixture f(testing::small_config(), kCrossingBox);
+  EnvFixture f(testing::small_config(), testing::kCrossingBox);
   const ObsLayout& l = f.env.layout();
   const int ahead = ObsLayout::kHeightMap + 11 * l.ny + l.ny / 2;  // object-frame point (1.35, 0)
   EXPECT_FLOAT_EQ(f.obs[ahead], 0.0f);
@@ -233,7 +224,7 @@ TEST(CarryEnv, TheMotionChannelShowsWhereAMovingBoxArrivedAndWhereItLeft) {
   Config cfg = testing::small_config();
   cfg.observation.motion = true;
   cfg.observation.motion_delay_s = 1.0;
-  EnvFixture f(cfg, kCrossingBox);
+  EnvFixture f(cfg, testing::kCrossingBox);
   const ObsLayout& l = f.env.layout();
   ASSERT_TRUE(l.motion);
   const int ahead = l.motion_offset() + 11 * l.ny + l.ny / 2;  // object-frame point (1.35, 0)

@@ -281,6 +281,14 @@ obstacles:
   EXPECT_EQ(routed.route_failures, 0);
   EXPECT_GT(routed.shortest_route_m, 10.0);  // around the pocket
   EXPECT_GT(routed.spl, 0.5);
+  // Through the deploy pipeline (its onboard sensing and 100 ms latency): the route is re-planned from the
+  // pipeline's own object estimate and steers its waypoint command.
+  const EvalResult deployed = evaluate(cfg, sc, scripted(cfg), "scripted", 2, 0, 1,
+                                       DeployEvalOptions{Perception::kOnboard, 0.1}, global_route_guide(cfg, sc));
+  EXPECT_DOUBLE_EQ(deployed.success_rate, 1.0);
+  EXPECT_EQ(deployed.route, "global");
+  EXPECT_GT(deployed.route_plans, 10);
+  EXPECT_EQ(deployed.perception, "onboard");
 }
 
 }  // namespace
