@@ -158,8 +158,6 @@ int run_eval(const std::string& config_path, const EvalFlags& f) {
   if (!f.perception.empty())
     deploy = DeployEvalOptions{parse_perception(f.perception),
                                f.latency_ms >= 0.0 ? 1e-3 * f.latency_ms : cfg.deploy.sensing.latency_s};
-  if (deploy && f.route != "none")
-    throw UserError("--route plans over the scenario's map for the env's own observation; not with --perception");
   EvalResult r = evaluate(cfg, sc, policy.fn, f.method, f.trials, f.seed, cfg.num_threads, deploy,
                           f.route == "none" ? std::nullopt : std::optional<RouteGuide>(global_route_guide(cfg, sc)));
   r.decisions_per_s = measure_decision_rate(cfg, sc, policy.fn, 2000);
@@ -249,7 +247,8 @@ void add_eval_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
       ->needs(perception);
   eval->add_option("--route", f->route,
                    "ppo, mappo, scripted: none (the paper's local policy) or global (a route over the scenario's map, "
-                   "re-planned every planner.route.replan_s, gives the policy its waypoints)")
+                   "re-planned every planner.route.replan_s, gives the policy its waypoints; with --perception from "
+                   "the pipeline's own object estimate)")
       ->check(CLI::IsMember({"none", "global"}));
   add_json_option(eval, f->json_out);
   verbs.add(eval, [&inv, f] {

@@ -166,11 +166,19 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
           if (env.episode_time() - last_plan[k] < route->replan_s - 1e-9) continue;
           last_plan[k] = env.episode_time();
           const auto p0 = std::chrono::steady_clock::now();
-          std::vector<Vec2> points = route->plan(env.world().object_pose(), env.next_waypoint());
+          // Deployed, the route starts where the pipeline estimates the object (the start pose before its first
+          // decision: where the robots were put down) and aims at the pipeline's next waypoint.
+          DeployedTrial* d = deploy ? deployed[k].get() : nullptr;
+          const bool estimated = d && d->pipeline().diagnostics().decisions > 0;
+          std::vector<Vec2> points = route->plan(estimated ? d->estimated_object() : env.world().object_pose(),
+                                                 d ? d->next_waypoint() : env.next_waypoint());
           plan_s[k] += std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
           ++plans[k];
           failures[k] += points.empty();
-          env.set_route(std::move(points), route->lookahead);
+          if (d)
+            d->set_route(std::move(points), route->lookahead);
+          else
+            env.set_route(std::move(points), route->lookahead);
         }
       });
     }
