@@ -119,47 +119,57 @@ target_link_libraries(tandem PRIVATE spdlog::spdlog)
 target_link_libraries(tandem PRIVATE tandem_render)
 target_compile_definitions(tandem PRIVATE TANDEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/env_benchmark.cpp)
-  add_executable(tandem_benchmarks bench/env_benchmark.cpp)
-  target_link_libraries(tandem_benchmarks PRIVATE tandem_env benchmark::benchmark)
-  target_compile_definitions(tandem_benchmarks PRIVATE TANDEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-endif()
+add_executable(tandem_benchmarks bench/env_benchmark.cpp)
+target_link_libraries(tandem_benchmarks PRIVATE tandem_env benchmark::benchmark)
+target_compile_definitions(tandem_benchmarks PRIVATE TANDEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 enable_testing()
 include(GoogleTest)
-# One test binary per module; tests/<module>/<file>_test.cpp mirrors src/<module>/<file>.cpp.
-foreach(module core config terrain paths scenarios sim sysid env deploy viz bench rl planner eval train report render)
-  file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${module}/*_test.cpp)
-  if(test_srcs)
-    add_executable(${module}_tests ${test_srcs})
-    target_link_libraries(${module}_tests PRIVATE tandem_${module} GTest::gtest_main)
-    target_include_directories(${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-    target_compile_definitions(${module}_tests PRIVATE TANDEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-    gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+# A test script CTest runs: a missing one (renamed, deleted) is a configure error, never a test that drops out.
+function(tandem_test_script path)
+  if(NOT EXISTS ${PROJECT_SOURCE_DIR}/${path})
+    message(FATAL_ERROR "${path} is missing: rename or remove its add_test in CMakeLists.txt too")
   endif()
+endfunction()
+# One test binary per module, derived from the tree: tests/<module>/<file>_test.cpp mirrors
+# src/<module>/<file>.cpp, and every folder of tests/ holding *_test.cpp must name a module of src/.
+file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*)
+foreach(dir ${test_dirs})
+  file(GLOB test_srcs CONFIGURE_DEPENDS ${dir}/*_test.cpp)
+  if(NOT IS_DIRECTORY ${dir} OR NOT test_srcs)
+    continue()  # CLI scripts (tests/app), pytest (tests/python, tests/ros), helpers (tests/support)
+  endif()
+  get_filename_component(module ${dir} NAME)
+  if(NOT TARGET tandem_${module})
+    message(FATAL_ERROR "tests/${module}/ holds GoogleTest files but src/${module}/ is no module (tandem_${module})")
+  endif()
+  add_executable(${module}_tests ${test_srcs})
+  target_link_libraries(${module}_tests PRIVATE tandem_${module} GTest::gtest_main)
+  target_include_directories(${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_compile_definitions(${module}_tests PRIVATE TANDEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 endforeach()
 if(TARGET rl_tests)
   target_link_libraries(rl_tests PRIVATE ${TORCH_LIBRARIES})  # tests may use torch as an oracle
 endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/cli_exit_codes.cmake)
+tandem_test_script(tests/app/cli_exit_codes.cmake)
 add_test(NAME cli_exit_codes
          COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/cli_exit_codes.cmake)
-endif()
 # Data-parallel training from the command line: `tandem launch`, and a killed rank stopping the other.
-if(TANDEM_DISTRIBUTED AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/train/distributed_cli.sh)
-add_test(NAME train_distributed_cli
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/train/distributed_cli.sh $<TARGET_FILE:tandem>
-                 ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(train_distributed_cli PROPERTIES TIMEOUT 240)
+if(TANDEM_DISTRIBUTED)
+  tandem_test_script(tests/train/distributed_cli.sh)
+  add_test(NAME train_distributed_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/train/distributed_cli.sh $<TARGET_FILE:tandem>
+                   ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(train_distributed_cli PROPERTIES TIMEOUT 240)
 endif()
 # docs/cli.md keeps every verb's flags in step with the CLI's --help (scripts/cli_docs.sh regenerates it).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/cli_docs.cmake)
+tandem_test_script(tests/app/cli_docs.cmake)
 add_test(NAME cli_docs
          COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/cli_docs.cmake)
 set_tests_properties(cli_docs PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)  # spares tandem's restart
-endif()
 
 # libtorch 1.13's headers are C++20 that GCC takes and clang 14 does not (std::vector of the then incomplete
 # c10::IValue in ATen/core/List.h, pytorch#97689): under clang (scripts/sanitize.sh, fuzz/), torch's users are C++17.
@@ -173,7 +183,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 
 # The Python module and its pytest tests (python/CMakeLists.txt).
-if(TANDEM_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
+if(TANDEM_PYTHON)
   add_subdirectory(python)
 endif()
 

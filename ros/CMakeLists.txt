@@ -66,7 +66,8 @@ target_link_libraries(tandem_ros_replay PRIVATE tandem_deploy)
 # rospy), in-process equality (tandem_ros_replay) and the watchdog. About 40 s of wall time: the simulator runs in
 # real time.
 find_package(Python3 COMPONENTS Interpreter)
-if(Python3_Interpreter_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/tests/ros/ros_pair_test.py)
+if(Python3_Interpreter_FOUND)
+  tandem_test_script(tests/ros/ros_pair_test.py)  # CMakeLists.txt: a missing test script is a configure error
   add_test(NAME ros_pair
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/ros/ros_pair_test.py --bin ${PROJECT_BINARY_DIR}
                    --tandem $<TARGET_FILE:tandem> --src ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/ros_pair)
