@@ -1,4 +1,4 @@
-# ROS 1 adapters of the deployed high level (issue 13, parts 3-4): the node tandem_ros and the simulated robot pair
+# ROS 1 adapters of the deployed high level (paper Sec. V): the node tandem_ros and the simulated robot pair
 # tandem_ros_sim. Debian 12 ships ROS 1 (apt: ros-core-dev libtf2-ros-dev). ROS 1's generated message headers do not
 # compile as C++20 with GCC 12 (std::allocator<void>::rebind), and tandem's headers need C++20, so the ROS
 # translation units are C++17 and see tandem only through tandem_bridge.h (standard types), implemented in C++20.

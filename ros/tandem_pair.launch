@@ -1,6 +1,6 @@
 <!--
   tandem_pair.launch: the simulated robot pair tandem_ros_sim on a scenario and the node tandem_ros next to it, as
-  ros/tandem_ros_pair.sh starts them (issue 13). roslaunch starts its own master when none answers on the port.
+  ros/tandem_ros_pair.sh starts them. roslaunch starts its own master when none answers on the port.
 
     ROS_PACKAGE_PATH=BUILD/ros_package roslaunch -p 11391 ros/tandem_pair.launch policy:=$PWD/X.mlp \
       [scenario:=ABS.yaml] [config:=ABS.yaml] [latency_s:=0.1] [latency_allowance_s:=0.1]

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The deployment table of docs/results.md (issue 13): a policy on Empty / Corridor / Boxes through the env's own
+# The deployment table of docs/results.md (the deploy pipeline): a policy on Empty / Corridor / Boxes through the env's own
 # observation, and through the deploy pipeline with privileged and onboard perception at 0 / 50 / 100 / 200 ms,
 # each with latency compensation on and off; 100 trials of 70 s per cell (seeds 0-99). Writes OUT_DIR/*.json and
 # prints the Markdown table (scripts/deploy_table.py). Usage: scripts/eval_deploy.sh POLICY.pt OUT_DIR [TRIALS]

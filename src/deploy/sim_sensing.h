@@ -1,5 +1,5 @@
 #pragma once
-// Simulated onboard sensing for the deploy pipeline (issue 13, part 2): from the MuJoCo world's state, each robot's
+// Simulated onboard sensing for the deploy pipeline (paper Sec. V, in simulation): from the MuJoCo world's state, each robot's
 // odometry estimate (random-walk drift plus white noise) and its depth cameras' height samples (rays from the camera
 // to a ground grid, limited range, noisy, occluded by the boxes and the other robot), both in its odometry frame.
 #include <array>

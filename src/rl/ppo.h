@@ -2,8 +2,8 @@
 // Proximal Policy Optimization (Schulman et al. 2017) in the shape of rsl_rl: four verbs, `act`,
 // `process_env_step`, `compute_returns`, `update`, over a rollout buffer of num_envs x num_steps_per_env
 // transitions. Task-independent: it sees flat float observations and actions and nothing of the carrying
-// task, so the locomotion policy of a later issue trains with the same code. libtorch stays behind this
-// header (PIMPL): including it does not pull torch/torch.h into the rest of the tree.
+// task, so the full-body robot's locomotion policy (train --task locomotion) trains with the same code. libtorch
+// stays behind this header (PIMPL): including it does not pull torch/torch.h into the rest of the tree.
 // The pieces, in src/rl: ppo.cpp the algorithm's construction and act, process_env_step, compute_returns,
 // ppo_update.cpp update (its loss terms and learning-rate schedule), ppo_impl.h their shared state,
 // ppo_config.{h,cpp} the hyper-parameters and their modes, networks.{h,cpp} the MLP and its init, storage.{h,cpp}

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """ros_pair: tandem_ros against the simulated robot pair tandem_ros_sim over a ROS 1 master on a loopback port
-(ros/tandem_ros_pair.sh), issue 13's assertions:
+(ros/tandem_ros_pair.sh), the assertions of the deployed node:
   A. Empty to the goal, with one bad message of each kind injected at 5 s: the goal reached, commands at 20 +- 1 Hz,
      no NaN command, each bad message rejected and counted once.
      The world -> object tf (recorded by tests/ros/ros_pair_probe.py): at 20 +- 1 Hz, each the midpoint of the two
