@@ -70,6 +70,7 @@ RolloutResult rollout_with(const Config& cfg, std::shared_ptr<const EpisodeSourc
 struct Invocation {
   std::string config = "configs/paper.yaml";  ///< --config
   std::string command;                        ///< the command line as typed, for run records
+  std::string program = "tandem";             ///< argv[0] as typed: the program of the commands launch records
 };
 
 /// The registered verbs: each (sub)command with what it runs when it is the one given.

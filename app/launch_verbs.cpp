@@ -54,17 +54,20 @@ int free_port() {
   return ntohs(a.sin_port);
 }
 
-/// tandem's own command line for `args` under this invocation's --config and --set (and `extra_sets`).
+/// tandem's own command line for `args` under this invocation's --config and --set (and `extra_sets`). Its
+/// argv[0] is the program as the user typed it, so that a child's meta.json records a command one can run again;
+/// spawn executes this very binary (/proc/self/exe) whatever argv[0] says.
 std::vector<std::string> tandem_argv(const Invocation& inv, const std::vector<std::string>& extra_sets,
                                      const std::vector<std::string>& args) {
-  std::vector<std::string> argv = {"/proc/self/exe", "--config", inv.config};
+  std::vector<std::string> argv = {inv.program, "--config", inv.config};
   for (const std::string& kv : config_overrides()) argv.insert(argv.end(), {"--set", kv});
   for (const std::string& kv : extra_sets) argv.insert(argv.end(), {"--set", kv});
   argv.insert(argv.end(), args.begin(), args.end());
   return argv;
 }
 
-/// Starts `argv` with `env` (NAME=VALUE) added to this process's environment; returns its pid.
+/// Starts this binary with `argv` (argv[0] only names it) and `env` (NAME=VALUE) added to this process's
+/// environment; returns its pid.
 pid_t spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env, const std::string& log = "") {
   const pid_t pid = fork();
   if (pid < 0) throw UserError("cannot fork a child process");
@@ -81,7 +84,7 @@ pid_t spawn(const std::vector<std::string>& argv, const std::vector<std::string>
     std::vector<char*> c;
     for (const std::string& a : argv) c.push_back(const_cast<char*>(a.c_str()));
     c.push_back(nullptr);
-    execv(c[0], c.data());
+    execv("/proc/self/exe", c.data());  // this binary, with argv[0] as typed
     std::perror("tandem: exec");
     _exit(127);
   }

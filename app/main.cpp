@@ -3,6 +3,7 @@
 // One app/<group>_verbs.cpp per verb group registers its verbs; main sets up, registers, parses, dispatches.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -46,6 +47,27 @@ bool needs_passive_omp(int argc, char** argv) {
   return false;  // no verb: CLI11 prints the usage
 }
 
+/// The first word of the command line that is neither a global option nor its value: the verb as typed ("" when
+/// there is none).
+std::string typed_verb(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--config" || a == "--set") {
+      ++i;  // its value
+      continue;
+    }
+    if (!a.empty() && a[0] != '-') return a;
+  }
+  return "";
+}
+
+/// The verbs `tandem --help` lists, in its order.
+std::vector<std::string> verb_names(CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) names.push_back(sub->get_name());
+  return names;
+}
+
 /// Every verb, in the order `tandem --help` lists them.
 void add_verbs(CLI::App& app, const cli::Invocation& inv, cli::VerbTable& verbs) {
   cli::add_check_verb(app, inv, verbs);
@@ -82,6 +104,7 @@ int main(int argc, char** argv) {
   app.fallthrough();  // --config may come before or after the verb
   cli::Invocation inv;
   inv.command = command_line(argc, argv);
+  inv.program = argv[0];
   app.add_option("--config", inv.config, "config file (the paper's parameters)")->transform(cli::input_file());
   std::vector<std::string> config_overrides;
   app.add_option("--set", config_overrides,
@@ -93,6 +116,15 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    const std::string verb = typed_verb(argc, argv);
+    const std::vector<std::string> names = verb_names(app);
+    if (!verb.empty() && std::find(names.begin(), names.end(), verb) == names.end()) {
+      std::string list;
+      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+      std::fprintf(stderr, "tandem: error: unknown subcommand '%s'; the verbs are %s (tandem --help)\n", verb.c_str(),
+                   list.c_str());
+      return 2;
+    }
     std::fprintf(stderr, "tandem: error: %s (tandem [VERB] --help lists the flags)\n", e.what());
     return 2;
   }
