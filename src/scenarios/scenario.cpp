@@ -1,13 +1,17 @@
 #include "scenarios/scenario.h"
 
 #include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <numbers>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "core/yaml_reader.h"
@@ -27,6 +31,53 @@ const Bound kYawDeg = Bound::closed(-720.0, 720.0);
 
 double deg_to_rad(double deg) { return deg * std::numbers::pi / 180.0; }
 
+/// Levenshtein distance between two keys.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// Refuses a key of `m` (the mapping `where` of the scenario file, "" at its top) that is not one of `known`,
+/// before any key is read: a misspelt key ("waypoint") is then named as unknown, with the nearest known key,
+/// rather than reported as a missing "waypoints".
+void reject_unknown_keys(const YamlMap& m, const std::string& where, std::initializer_list<const char*> known) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(m.dump());
+  } catch (const YAML::Exception&) {
+    return;  // finish() still refuses what was not read
+  }
+  if (!node.IsMap()) return;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    if (!it->first.IsScalar()) continue;  // finish() names it
+    const std::string key = it->first.Scalar();
+    std::string nearest, list;
+    std::size_t best = 3;  // suggest keys at most two edits away
+    bool found = false;
+    for (const char* k : known) {
+      found = found || key == k;
+      list += (list.empty() ? "" : ", ") + std::string(k);
+      const std::size_t d = edit_distance(key, k);
+      if (d < best) best = d, nearest = k;
+    }
+    if (found) continue;
+    throw UserError(fmt::format("{}:{}: unknown key '{}{}'{}; the keys {} are {}", m.file_of(key), m.line(key),
+                                where.empty() ? "" : where + ".", key,
+                                nearest.empty() ? "" : " (did you mean '" + nearest + "'?)",
+                                where.empty() ? "of a scenario" : "of " + where, list));
+  }
+}
+
 /// Distance from `p` to the footprint of an axis-aligned box centred at (cx, cy) with sides sx, sy.
 double axis_aligned_distance(double cx, double cy, double sx, double sy, const Vec2& p) {
   const double dx = std::max(std::abs(p.x() - cx) - 0.5 * sx, 0.0);
@@ -34,7 +85,8 @@ double axis_aligned_distance(double cx, double cy, double sx, double sy, const V
   return std::hypot(dx, dy);
 }
 
-Box read_box(const YamlMap& m) {
+Box read_box(const YamlMap& m, const std::string& where) {
+  reject_unknown_keys(m, where, {"x", "y", "size_x", "size_y", "height", "yaw_deg"});
   Box b;
   b.x = m.number("x", kCoord);
   b.y = m.number("y", kCoord);
@@ -46,14 +98,17 @@ Box read_box(const YamlMap& m) {
   return b;
 }
 
-MovingBox read_moving_box(const YamlMap& m) {
+MovingBox read_moving_box(const YamlMap& m, const std::string& where) {
+  reject_unknown_keys(m, where, {"size_x", "size_y", "height", "keyframes"});
   MovingBox mb;
   mb.size_x = m.number("size_x", kSide);
   mb.size_y = m.number("size_y", kSide);
   mb.height = m.number("height", kHeight);
   const std::vector<YamlMap> kfs = m.maps("keyframes", kMaxKeyframes);
   if (kfs.empty()) m.fail("keyframes", "must list at least one keyframe");
-  for (const YamlMap& k : kfs) {
+  for (std::size_t j = 0; j < kfs.size(); ++j) {
+    const YamlMap& k = kfs[j];
+    reject_unknown_keys(k, fmt::format("{}.keyframes[{}]", where, j), {"t", "x", "y", "yaw_deg"});
     Keyframe f;
     f.t = k.number("t", Bound::closed(0.0, kMaxScenarioDuration));
     f.x = k.number("x", kCoord);
@@ -78,6 +133,7 @@ MovingBox read_moving_box(const YamlMap& m) {
 }
 
 RandomObstacles read_random(const YamlMap& m) {
+  reject_unknown_keys(m, "random_obstacles", {"density", "seed", "region", "size", "height"});
   RandomObstacles r;
   r.density = m.number("density", Bound::closed(0.0, kMaxRandomDensity));
   r.seed = static_cast<unsigned>(m.integer("seed", Bound::closed(0, 2147483647)));
@@ -144,6 +200,9 @@ std::vector<Box> scatter(const RandomObstacles& spec, const Vec2* start, const s
 }
 
 Scenario read_scenario(const YamlMap& m, const std::string& source) {
+  reject_unknown_keys(m, "",
+                      {"name", "description", "class", "duration_s", "bar_length", "start", "waypoints", "obstacles",
+                       "moving_obstacles", "random_obstacles"});
   Scenario s;
   s.source = source;
   s.name = m.text("name");
@@ -154,6 +213,7 @@ Scenario read_scenario(const YamlMap& m, const std::string& source) {
   if (m.has("bar_length")) s.bar_length = m.number("bar_length", Bound::closed(0.5, 10.0));
 
   const YamlMap st = m.map("start");
+  reject_unknown_keys(st, "start", {"x", "y", "yaw_deg"});
   s.start.x = st.number("x", kCoord);
   s.start.y = st.number("y", kCoord);
   s.start.yaw = deg_to_rad(st.number_or("yaw_deg", 0.0, kYawDeg));
@@ -163,10 +223,11 @@ Scenario read_scenario(const YamlMap& m, const std::string& source) {
   if (s.waypoints.empty()) m.fail("waypoints", "must list at least one waypoint [x, y]");
 
   if (m.has("obstacles"))
-    for (const YamlMap& o : m.maps("obstacles", kMaxScenarioObstacles)) s.obstacles.push_back(read_box(o));
+    for (const YamlMap& o : m.maps("obstacles", kMaxScenarioObstacles))
+      s.obstacles.push_back(read_box(o, fmt::format("obstacles[{}]", s.obstacles.size())));
   if (m.has("moving_obstacles"))
     for (const YamlMap& o : m.maps("moving_obstacles", kMaxMovingObstacles))
-      s.moving_obstacles.push_back(read_moving_box(o));
+      s.moving_obstacles.push_back(read_moving_box(o, fmt::format("moving_obstacles[{}]", s.moving_obstacles.size())));
 
   if (const auto r = m.map_opt("random_obstacles")) {
     s.random_obstacles = read_random(*r);

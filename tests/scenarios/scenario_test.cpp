@@ -182,6 +182,17 @@ TEST(ScenarioErrors, UnknownKeys) {
                {"bad.yaml:5:", "random_obstacles.n"});
 }
 
+TEST(ScenarioErrors, AMisspeltRequiredKeyIsNamedUnknownNotMissing) {
+  // "waypoint" for "waypoints": the file is wrong at the misspelt key, not short of the real one.
+  expect_error("name: bad\nduration_s: 70\nstart: {x: 0, y: 0}\nwaypoint: [[3, 0]]\n",
+               {"bad.yaml:4:", "unknown key 'waypoint' (did you mean 'waypoints'?)"});
+  expect_error("name: bad\nduraton_s: 70\nstart: {x: 0, y: 0}\nwaypoints: [[3, 0]]\n",
+               {"bad.yaml:2:", "unknown key 'duraton_s' (did you mean 'duration_s'?)"});
+  expect_error(kHead + "obstacles:\n  - {x: 1, y: 1, size_xx: 1, size_y: 1, height: 1}\n",
+               {"bad.yaml:6:", "unknown key 'obstacles[0].size_xx' (did you mean 'size_x'?)"});
+  expect_error(kHead + "goall: [3, 0]\n", {"bad.yaml:5:", "unknown key 'goall'", "the keys of a scenario are name"});
+}
+
 TEST(ScenarioErrors, WrongTypes) {
   expect_error("name: bad\nduration_s: abc\nstart: {x: 0, y: 0}\nwaypoints: [[3, 0]]\n",
                {"bad.yaml:2:", "duration_s", "must be a number", "'abc'"});
