@@ -163,10 +163,36 @@ std::vector<LegendEntry> rollout_legend(const Scenario& scenario, const Trajecto
   return legend;
 }
 
+/// The terrain figure's legend: box shades, path colours by level, path starts, level boundaries, passage openings.
+std::vector<LegendEntry> terrain_legend(const CurriculumTerrain& terrain) {
+  const int levels = std::max(terrain.levels, 1);
+  std::vector<LegendEntry> legend{
+      {LegendEntry::Glyph::patch, kBoxLow, "box, lowest"},
+      {LegendEntry::Glyph::patch, kBoxTall, "box, tallest (darker: taller)"},
+      {LegendEntry::Glyph::line, level_colour(0, levels), "path of level 0"},
+  };
+  if (levels > 2)
+    legend.push_back(
+        {LegendEntry::Glyph::line, level_colour(levels / 2, levels), "path of level " + std::to_string(levels / 2)});
+  if (levels > 1)
+    legend.push_back(
+        {LegendEntry::Glyph::line, level_colour(levels - 1, levels), "path of level " + std::to_string(levels - 1)});
+  legend.push_back({LegendEntry::Glyph::dot, kPathStartOutline, "path start"});
+  legend.push_back({LegendEntry::Glyph::line, kLevelSeparator, "level boundary"});
+  if (!terrain.passages.empty())
+    legend.push_back({LegendEntry::Glyph::line, kPassageOpening, "passage opening (the gap)"});
+  return legend;
+}
+
 }  // namespace
 
 FigureLayout terrain_figure_layout(const CurriculumTerrain& terrain) {
-  return fit_layout(terrain.terrain.bounds, kTerrainPlotWidthPx, kTerrainPlotMaxHeightPx, kTerrainMargins);
+  const Vec2 legend = legend_size(terrain_legend(terrain));
+  Margins margins = kTerrainMargins;
+  margins.right += kLegendGapPx + legend.x();  // the legend right of the plot
+  FigureLayout l = fit_layout(terrain.terrain.bounds, kTerrainPlotWidthPx, kTerrainPlotMaxHeightPx, margins);
+  l.height = std::max(l.height, static_cast<int>(std::ceil(margins.top + legend.y() + kLegendGapPx)));
+  return l;
 }
 
 void draw_terrain_figure(const std::string& path, const CurriculumTerrain& terrain, const PathLibrary& paths,
@@ -248,6 +274,7 @@ void draw_terrain_figure(const std::string& path, const CurriculumTerrain& terra
   if (!terrain.passages.empty())
     title += ", " + std::to_string(terrain.passages.size()) + " passages (gap openings in orange)";
   c.title(title, kTerrainTitleV);
+  c.legend(c.plot_right() + kLegendGapPx, c.plot_top(), terrain_legend(terrain));
   c.finish();
 }
 

@@ -124,6 +124,27 @@ TEST_F(FiguresTest, TerrainSvgAndNoPaths) {
   EXPECT_GT(fs::file_size(png), 0u);
 }
 
+TEST_F(FiguresTest, TerrainFigureHasALegendRightOfThePlot) {
+  const CurriculumTerrain ct = tiny_terrain();
+  const std::string png = file("terrain_legend.png");
+  draw_terrain_figure(png, ct, tiny_paths(), 10);
+  const FigureLayout layout = terrain_figure_layout(ct);
+  const double plot_right = layout.to_pixel({ct.terrain.bounds.max_x, 0.0}).x();
+  const double plot_top = layout.to_pixel({0.0, ct.terrain.bounds.max_y}).y();
+  EXPECT_GT(layout.width - plot_right, 150.0);  // room for the legend's labels
+  cairo_surface_t* img = cairo_image_surface_create_from_png(png.c_str());
+  ASSERT_EQ(cairo_surface_status(img), CAIRO_STATUS_SUCCESS);
+  // Ink (frame, glyphs, labels) right of the plot, where nothing else is drawn.
+  int inked = 0;
+  for (int v = static_cast<int>(plot_top); v < static_cast<int>(plot_top) + 100 && v < layout.height; ++v)
+    for (int u = static_cast<int>(plot_right) + 40; u < layout.width - 1; ++u) {
+      const Pixel p = pixel_at(img, {u + 0.5, v + 0.5});
+      inked += p.r + p.g + p.b < 3 * 200;
+    }
+  EXPECT_GT(inked, 200);
+  cairo_surface_destroy(img);
+}
+
 TEST_F(FiguresTest, RolloutPngColours) {
   const Scenario sc = tiny_scenario();
   const Trajectory tr = straight_trajectory();
