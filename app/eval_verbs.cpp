@@ -217,7 +217,13 @@ void add_rollout_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
 }
 
 void add_eval_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
-  auto* eval = app.add_subcommand("eval", "evaluate a policy on a scenario over seeded trials");
+  auto* eval = app.add_subcommand(
+      "eval",
+      "evaluate a policy on a scenario over seeded trials. SR: the goal reached within the scenario's time. "
+      "Collision-free SR: the goal reached and, at no physics step of the trial, a summed contact force above "
+      "rewards.contact_threshold (1 N in configs/paper.yaml) on base 1, base 2 (each with its legs) or the bar from a "
+      "box or the floor (feet on the floor do not count); planners: no footprint overlap with a box along the path "
+      "(docs/evaluation.md)");
   auto f = std::make_shared<EvalFlags>();
   eval->add_option("--method", f->method, "ppo, mappo, scripted or planner")
       ->check(CLI::IsMember({"ppo", "mappo", "scripted", "planner"}));

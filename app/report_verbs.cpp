@@ -31,12 +31,44 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int run_plot(const std::string& run_dir) {
-  const fs::path log = fs::path(run_dir) / "log.csv";
-  for (const char* ext : {"png", "svg"}) {
-    const fs::path out = fs::path(run_dir) / (std::string("learning_curves.") + ext);
-    draw_learning_curves(log.string(), out.string());
-    std::printf("wrote %s\n", out.c_str());
+/// The training logs `tandem plot PATH` draws: PATH itself when it is a file; PATH/log.csv when PATH is a run
+/// directory; else every PATH/*.log.csv (the logs shipped beside the policies in models/), sorted.
+std::vector<fs::path> plot_logs(const fs::path& path) {
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec)) return {path};
+  if (!fs::is_directory(path, ec))
+    throw UserError(
+        fmt::format("plot: '{}' is neither a training log (log.csv, NAME.log.csv) nor a directory holding "
+                    "one (a `tandem train --out` run, or models/)",
+                    path.string()));
+  if (fs::is_regular_file(path / "log.csv", ec)) return {path / "log.csv"};
+  std::vector<fs::path> logs;
+  for (auto it = fs::directory_iterator(path, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() > 8 && name.ends_with(".log.csv") && it->is_regular_file()) logs.push_back(it->path());
+  }
+  if (logs.empty())
+    throw UserError(
+        fmt::format("plot: directory '{}' holds no log.csv and no NAME.log.csv (a `tandem train --out` "
+                    "run holds log.csv, models/ holds one NAME.log.csv per shipped policy)",
+                    path.string()));
+  std::sort(logs.begin(), logs.end());
+  return logs;
+}
+
+/// Draws the learning curves of each log of `path` (plot_logs) as PNG and SVG: learning_curves.{png,svg} for a
+/// run's log.csv, NAME.learning_curves.{png,svg} for NAME.log.csv; into `out_dir`, or beside each log.
+int run_plot(const std::string& path, const std::string& out_dir) {
+  if (!out_dir.empty()) make_dir(out_dir);
+  for (const fs::path& log : plot_logs(path)) {
+    const std::string name = log.filename().string();
+    const std::string stem = name.ends_with(".log.csv") ? name.substr(0, name.size() - 8) + "." : "";
+    const fs::path dir = out_dir.empty() ? log.parent_path() : fs::path(out_dir);
+    for (const char* ext : {"png", "svg"}) {
+      const fs::path out = dir / (stem + "learning_curves." + ext);
+      draw_learning_curves(log.string(), out.string());
+      std::printf("wrote %s\n", out.c_str());
+    }
   }
   return 0;
 }
@@ -355,10 +387,18 @@ void add_report_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
 }
 
 void add_plot_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
-  auto* plot = app.add_subcommand("plot", "draw a training run's learning curves");
+  auto* plot = app.add_subcommand(
+      "plot",
+      "draw a training run's learning curves: tandem plot runs/NAME, or a shipped run's log, e.g. tandem plot "
+      "models/ppo_centralized.log.csv --out out/plots");
   auto run = std::make_shared<std::string>();
-  plot->add_option("run", *run, "run directory holding log.csv")->required();
-  verbs.add(plot, [run] { return run_plot(*run); });
+  auto out = std::make_shared<std::string>();
+  plot->add_option("run", *run,
+                   "a run directory holding log.csv, a log file (log.csv, NAME.log.csv), or a directory of "
+                   "NAME.log.csv files (models/: one figure per log)")
+      ->required();
+  plot->add_option("--out", *out, "directory of the figures (default: beside each log)");
+  verbs.add(plot, [run, out] { return run_plot(*run, *out); });
 }
 
 }  // namespace tandem::cli

@@ -68,9 +68,13 @@ int run_train(const std::string& config_path, const TrainFlags& f, const std::st
     std::fprintf(stderr, "tandem: error: distributed training stopped: %s\n", e.what());
     return 3;
   }
-  if (!rows.empty() && lead)
-    std::printf("done: %d iterations, success %.2f, level %.2f, %.1f min\n", rows.back().iteration,
-                rows.back().success_rate, rows.back().mean_level, rows.back().elapsed_s / 60.0);
+  if (!rows.empty() && lead) {
+    const TrainLogRow& last = rows.back();
+    char success[16] = "--";  // no episode ended in the last iteration
+    if (last.episodes > 0) std::snprintf(success, sizeof success, "%.2f", last.success_rate);
+    std::printf("done: %d iterations, success %s, level %.2f, %.1f min\n", last.iteration, success, last.mean_level,
+                last.elapsed_s / 60.0);
+  }
   return 0;
 }
 
@@ -82,7 +86,13 @@ void add_train_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
   train->add_option("--out", f->out, "run directory, e.g. runs/NAME")->required();
   train->add_flag("--resume", f->resume, "continue from the run's latest checkpoint");
   train->add_flag("--force", f->force, "replace the run already in --out (its log and checkpoints are removed)");
-  train->add_option("--iterations", f->iterations, "override train.max_iterations")->check(in_range(1, 1000000));
+  train
+      ->add_option("--iterations", f->iterations,
+                   "iterations to run (not given, shown as 0: the config's train.max_iterations, 2000 in "
+                   "configs/paper.yaml and ours.yaml). The shipped models/ppo_centralized.pt is iteration 800 of "
+                   "configs/ours.yaml: --iterations 800, 78 min on the project's 2-core machine shared with three "
+                   "other runs and builds (docs/training.md)")
+      ->check(in_range(1, 1000000));
   train->add_option("--method", f->method, "ppo (centralized policy) or mappo (decentralized baseline)")
       ->check(CLI::IsMember({"ppo", "mappo"}));
   train->add_option("--task", f->task, "carry (the high-level policy) or locomotion (the full-body robot's low level)")

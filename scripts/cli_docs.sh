@@ -58,7 +58,7 @@ EOF
       echo 'PPO (or the MAPPO baseline) on the curriculum; `--task locomotion` trains the full-body robot'"'"'s locomotion policy instead (and also writes the frozen `.mlp`). One progress line per iteration, the same appended to `RUN/log.csv`, checkpoints `model_N.pt` and `latest.pt` (with the curriculum levels) every `train.save_interval` iterations and at the end, a clean stop with a checkpoint on Ctrl-C, and `RUN/config.yaml`, the resolved config (overlays and `--set` applied). An existing run in `--out` is refused unless `--resume` continues its curve or `--force` replaces it; `--init CKPT` fine-tunes from a checkpoint. See [design.md](design.md#learning).'
       ;;
     plot)
-      echo 'Draws `learning_curves.png` and `.svg` of a run from its `log.csv`.'
+      echo 'Draws `learning_curves.png` and `.svg` of a run from its `log.csv`; of a shipped log `models/NAME.log.csv`, `NAME.learning_curves.png` and `.svg` (`tandem plot models --out DIR`: every shipped log).'
       ;;
     eval)
       echo 'Seeded trials with the deterministic policy: trial k draws its start jitter (+-0.1 m, +-5 deg) and its sensor and low-level noise from seed + k. Prints success rate, collision-free rate, path lengths over successes, time to goal and decisions per second; `--json` writes them. With `--method planner` the JSON adds `frequency_hz` (plans per second of wall-clock, one core) and `plans`.'

@@ -455,16 +455,24 @@ TrainLogRow iteration_row(int it, const std::vector<TaskEpisode>& episodes, cons
   return r;
 }
 
-/// The progress line of row `r`; `samples` is the iteration's env steps over all envs.
-void print_progress(const TrainLogRow& r, int max_it, int samples) {
+/// The progress line of row `r`; `samples` is the iteration's env steps over all envs. Every figure is labelled;
+/// the episode figures (return, success, episode length, the reward terms' mean episode sums) are over the
+/// episodes that ended this iteration, and "--" when none did (as the log's figures leave them out).
+void print_progress(const TrainLogRow& r, int max_it, int samples, const std::vector<std::string>& term_names) {
+  const bool measured = r.episodes > 0;
   std::string terms;
-  for (double t : r.term_means) terms += fmt::format(" {:+.2f}", t);
-  std::printf(
-      "it %5d/%d | return %7.2f | success %4.2f | level %5.2f | ep %5.1fs | terms%s | kl %.4f lr %.1e std "
-      "%.2f | %6.0f env-steps/s, update %.2fs (%.0f samples/s) | ETA %s\n",
-      r.iteration, max_it, r.mean_return, r.success_rate, r.mean_level, r.mean_episode_length_s, terms.c_str(), r.kl,
+  for (std::size_t k = 0; k < r.term_means.size() && k < term_names.size(); ++k)
+    terms += fmt::format(" {} {:+.2f}", term_names[k], r.term_means[k]);
+  const std::string line = fmt::format(
+      "it {:5d}/{} | episodes {:4d} | return {:>7} | success {:>4} | level {:5.2f} | ep length {:>6} | "
+      "reward terms (episode sums){} | kl {:.4f} lr {:.1e} std {:.2f} | {:6.0f} env-steps/s, update "
+      "{:.2f}s ({:.0f} samples/s) | ETA {}",
+      r.iteration, max_it, r.episodes, measured ? fmt::format("{:.2f}", r.mean_return) : "--",
+      measured ? fmt::format("{:.2f}", r.success_rate) : "--", r.mean_level,
+      measured ? fmt::format("{:.1f}s", r.mean_episode_length_s) : "--", measured ? terms : " --", r.kl,
       r.learning_rate, r.mean_std, r.env_steps_per_s, r.update_s, samples / std::max(r.update_s, 1e-9),
-      eta_text(r.eta_s).c_str());
+      eta_text(r.eta_s));
+  std::printf("%s\n", line.c_str());
   std::fflush(stdout);
 }
 
@@ -539,7 +547,7 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
     r.peak_rss_mib = peak_rss_mib();
     if (lead) append_to_file((out / kLog).string(), csv_row(r));
     rows.push_back(r);
-    if (!quiet) print_progress(r, max_it, all_envs * steps);
+    if (!quiet) print_progress(r, max_it, all_envs * steps, term_names);
     if (it % save_interval == 0 || it == max_it || stopping) {
       const std::vector<double> levels = all_levels(task, comm.get());
       if (lead) save_checkpoint(ppo, task, out, it, levels);

@@ -78,7 +78,9 @@ run_tandem(missing_config 2 ARGS --config "${TMP}/no_such_config.yaml" check)
 run_tandem(unknown_flag 2 ARGS check --no-such-flag)
 run_tandem(unknown_top_flag 2 ARGS --no-such-flag check)
 run_tandem(no_subcommand 2 ARGS)
-run_tandem(unknown_subcommand 2 ARGS frobnicate)
+run_tandem(unknown_subcommand 2 ARGS frobnicate STDERR "unknown subcommand 'frobnicate'" "the verbs are check, world")
+run_tandem(unknown_subcommand_after_config 2 ARGS --config configs/ours.yaml frobnicate
+           STDERR "unknown subcommand 'frobnicate'" "train")
 run_tandem(rollout_without_scenario 2 ARGS rollout)
 run_tandem(bad_flag_value 2 ARGS bench env --envs 0 --steps 2 --memory-envs 0)
 run_tandem(help 0 ARGS --help)
@@ -311,7 +313,7 @@ else()
 endif()
 run_tandem(export_mappo 2 ARGS export --policy models/mappo.pt --out "${TMP}/m.mlp" STDERR "tandem: error")
 
-# Data-parallel training and sweeps (issue 15): bad launches are user errors.
+# Data-parallel training and sweeps: bad launches are user errors.
 run_tandem(launch_no_verb 2 ARGS launch --nproc 2 STDERR "name the verb")
 run_tandem(launch_bad_node_rank 2 ARGS launch --nnodes 2 --node-rank 2 --master-port 29500 -- train --out "${TMP}/l"
            STDERR "--node-rank 2")
@@ -319,7 +321,7 @@ run_tandem(sweep_bad_seed 2 ARGS sweep --seeds 1,x --out "${TMP}/s" -- train STD
 run_tandem(sweep_out_twice 2 ARGS sweep --seeds 1 --out "${TMP}/s" -- train --out "${TMP}/t" STDERR "--out goes")
 run_tandem(train_distributed_without_env 2 ARGS train --distributed --out "${TMP}/d" STDERR "WORLD_SIZE is not set")
 
-# report --runs (issue 15): two one-iteration runs of the tiny config through sweep, then their spread.
+# report --runs: two one-iteration runs of the tiny config through sweep, then their spread.
 set(tiny --config tests/train/tiny_distributed.yaml)
 run_tandem(sweep_tiny 0 ARGS ${tiny} sweep --seeds 1,2 --parallel 2 --out "${TMP}/sw" -- train --iterations 1
            STDOUT "(log ${TMP}/sw/seed_2.log)" "tandem report --runs ${TMP}/sw/seed_1 ${TMP}/sw/seed_2")
@@ -348,6 +350,33 @@ run_tandem(report_runs_other_observation 2 ARGS --set observation.h_res=0.4 repo
 file(WRITE "${TMP}/badmeta/latest.pt" "x")
 file(WRITE "${TMP}/badmeta/meta.json" "{\"method\": 3}")
 run_tandem(report_runs_bad_meta 2 ARGS report --runs "${TMP}/badmeta" STDERR "method must be \"ppo\" or \"mappo\", got 3")
+
+# ---- what a newcomer meets first ---------------------------------------------------------------------------
+# A misspelt scenario key is named as unknown (with the nearest key), not reported as the real key missing.
+file(WRITE "${TMP}/misspelt.yaml" "name: misspelt\nduration_s: 70\nstart: {x: 0, y: 0}\nwaypoint: [[3, 0]]\n")
+run_tandem(scenario_misspelt_key 2 ARGS check "${TMP}/misspelt.yaml"
+           STDERR "misspelt.yaml:4: unknown key 'waypoint' (did you mean 'waypoints'?)")
+# A sweep's runs record a command that runs again: the program as typed, not /proc/self/exe.
+file(READ "${TMP}/sw/seed_1/meta.json" seed1_meta)
+string(FIND "${seed1_meta}" "\"command\": \"${TANDEM} --config" at)
+string(FIND "${seed1_meta}" "/proc/self/exe" proc)
+if(at EQUAL -1 OR NOT proc EQUAL -1)
+  message(SEND_ERROR "[sweep_meta_command] ${TMP}/sw/seed_1/meta.json does not record '${TANDEM} --config ...':\n"
+                     "${seed1_meta}")
+  math(EXPR failures "${failures} + 1")
+endif()
+# The progress line labels its figures and prints "--" for the episode figures until an episode has ended (the
+# tiny run's single iteration ends none).
+if(NOT seed2_log MATCHES "episodes +0 \\| return +-- \\| success +-- \\| level +[0-9.]+ \\| ep length +-- \\| reward terms")
+  message(SEND_ERROR "[train_progress_line] ${TMP}/sw/seed_2.log lacks the labelled line with '--':\n${seed2_log}")
+  math(EXPR failures "${failures} + 1")
+endif()
+# plot draws a shipped run's log (models/NAME.log.csv), or every log of a directory of them.
+run_tandem(plot_model_log 0 ARGS plot models/ppo_centralized.log.csv --out "${TMP}/plots"
+           STDOUT "wrote ${TMP}/plots/ppo_centralized.learning_curves.png")
+run_tandem(plot_models 0 ARGS plot models --out "${TMP}/plots_all"
+           STDOUT "wrote ${TMP}/plots_all/mappo.learning_curves.svg" "wrote ${TMP}/plots_all/ppo_centralized.learning")
+run_tandem(plot_dir_without_logs 2 ARGS plot configs STDERR "holds no log.csv and no NAME.log.csv")
 
 if(failures GREATER 0)
   message(FATAL_ERROR "${failures} tandem command-line check(s) failed")
