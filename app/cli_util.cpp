@@ -25,12 +25,7 @@ std::vector<std::string>& overrides() {
 void set_config_overrides(std::vector<std::string> o) { overrides() = std::move(o); }
 const std::vector<std::string>& config_overrides() { return overrides(); }
 
-std::string resolve_input(const std::string& path) {
-  namespace fs = std::filesystem;
-  if (path.empty() || fs::exists(path) || fs::path(path).is_absolute()) return path;
-  const fs::path in_tree = fs::path(TANDEM_SOURCE_DIR) / path;
-  return fs::exists(in_tree) ? in_tree.string() : path;
-}
+std::string resolve_input(const std::string& path) { return resolve_input_path(path, TANDEM_SOURCE_DIR); }
 
 CLI::Validator input_file() {
   return CLI::Validator(

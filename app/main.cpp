@@ -3,9 +3,12 @@
 // One app/<group>_verbs.cpp per verb group registers its verbs; main sets up, registers, parses, dispatches.
 #include <CLI/CLI.hpp>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -14,6 +17,7 @@
 #include "bench_verbs.h"
 #include "cli_util.h"
 #include "core/error.h"
+#include "core/text.h"
 #include "deploy_verbs.h"
 #include "eval_verbs.h"
 #include "launch_verbs.h"
@@ -86,6 +90,17 @@ void add_verbs(CLI::App& app, const cli::Invocation& inv, cli::VerbTable& verbs)
   cli::add_report_verb(app, inv, verbs);
 }
 
+/// The first argument that is not UTF-8 text, refused: tandem records its command line, paths and names in
+/// UTF-8 JSON, so a byte such as 0xFF in an --out name would fail only after the run had written its files.
+void check_arguments_are_utf8(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (!is_utf8(argv[i]))
+      throw UserError(
+          fmt::format("argument {} ('{}') is not UTF-8 text: tandem records its arguments in UTF-8 "
+                      "JSON (rename the file or directory)",
+                      i, printable(argv[i])));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -130,9 +145,14 @@ int main(int argc, char** argv) {
   }
   cli::set_config_overrides(config_overrides);
   try {
+    check_arguments_are_utf8(argc, argv);
     return verbs.dispatch();
   } catch (const UserError& e) {
-    std::fprintf(stderr, "tandem: error: %s\n", e.what());
+    std::fprintf(stderr, "tandem: error: %s\n", printable(e.what()).c_str());
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path of the user's that the verbs' own checks missed: still the user's input, named by the message.
+    std::fprintf(stderr, "tandem: error: %s\n", printable(e.what()).c_str());
     return 2;
   }
 }

@@ -19,6 +19,7 @@
 #include "planner_verbs.h"
 #include "core/error.h"
 #include "core/io.h"
+#include "core/text.h"
 #include "env/observation.h"
 #include "report/benchmark_report.h"
 #include "report/report.h"
@@ -90,6 +91,18 @@ struct Job {
   PlannerFlags planner{};
 };
 
+/// The .yaml files in directory `dir` (none when it is no directory), sorted; `what` names it in errors.
+std::vector<std::string> yaml_files_in(const std::string& dir, const std::string& what) {
+  std::vector<std::string> files;
+  if (path_kind(dir, what) != PathKind::kDirectory) return files;
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+    if (it->path().extension() == ".yaml") files.push_back(it->path().string());
+  if (ec) throw UserError(fmt::format("{} '{}': cannot list it: {}", what, dir, ec.message()));
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 std::string scenario_file(const std::string& name) { return resolve_input("configs/scenarios/" + name + ".yaml"); }
 
 /// The scenario of `job`, its bar length overridden (and named "_L<length>") when the job gives one.
@@ -131,9 +144,7 @@ std::vector<Job> report_jobs(const ReportMethods& with, bool mappo, bool general
     // The probe scenarios (configs/probe/README.md): never trained or selected on.
     std::vector<std::string> probes;
     const std::string probe_dir = resolve_input("configs/probe");
-    if (fs::is_directory(probe_dir))
-      for (const auto& e : fs::directory_iterator(probe_dir))
-        if (e.path().extension() == ".yaml") probes.push_back(e.path().string());
+    for (const std::string& f : yaml_files_in(probe_dir, "configs/probe")) probes.push_back(f);
     std::sort(probes.begin(), probes.end());
     for (const std::string& f : probes) jobs.push_back({f, 0.0, false, "policy"});
   }
@@ -207,23 +218,24 @@ int run_report(const std::string& config_path, const ReportFlags& f, const std::
 /// (`fallback` when the run has none).
 std::pair<std::string, std::string> run_checkpoint(const std::string& run, int n, const std::string& fallback) {
   const fs::path dir(run);
-  if (!fs::is_directory(dir)) throw UserError(fmt::format("report --runs: '{}' is not a directory", run));
+  if (path_kind(run, "report --runs") != PathKind::kDirectory)
+    throw UserError(fmt::format("report --runs: '{}' is not a directory", run));
   const fs::path ckpt = dir / (n > 0 ? fmt::format("model_{}.pt", n) : std::string("latest.pt"));
-  if (!fs::is_regular_file(ckpt))
+  if (path_kind(ckpt.string(), "report --runs") == PathKind::kMissing)
     throw UserError(
         fmt::format("report --runs: run '{}' has no {} (a `tandem train --out` directory holds "
                     "latest.pt and model_N.pt)",
                     run, ckpt.filename().string()));
   std::string method = fallback;
   const fs::path meta = dir / "meta.json";
-  if (fs::is_regular_file(meta)) {
-    const nlohmann::json j = nlohmann::json::parse(read_file(meta.string()), nullptr, false);
+  if (path_kind(meta.string(), "report --runs") != PathKind::kMissing) {
+    const nlohmann::json j = nlohmann::json::parse(read_user_file(meta.string(), kJsonFile), nullptr, false);
     if (j.is_discarded() || !j.is_object())
       throw UserError(fmt::format("report --runs: {} is not a JSON object", meta.string()));
     if (j.contains("method")) {
       if (!j["method"].is_string() || (j["method"] != "ppo" && j["method"] != "mappo"))
         throw UserError(fmt::format("report --runs: {}: method must be \"ppo\" or \"mappo\", got {}", meta.string(),
-                                    j["method"].dump()));
+                                    json_text(j["method"])));
       method = j["method"].get<std::string>();
     }
   }
@@ -235,7 +247,9 @@ std::pair<std::string, std::string> run_checkpoint(const std::string& run, int n
 /// observation must be the one the run was trained on.
 Config policy_config(const Config& eval_cfg, const std::string& run) {
   const fs::path resolved = fs::path(run) / "config.yaml";
-  if (!fs::is_regular_file(resolved) || read_file(resolved.string()).rfind("# resolved from ", 0) != 0) return eval_cfg;
+  if (path_kind(resolved.string(), "report --runs") == PathKind::kMissing ||
+      read_user_file(resolved.string(), kYamlFile).rfind("# resolved from ", 0) != 0)
+    return eval_cfg;
   const Config net = load_config(resolved.string());
   const int trained = ObsLayout::from_config(net.observation).dim();
   const int evaluated = ObsLayout::from_config(eval_cfg.observation).dim();

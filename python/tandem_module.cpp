@@ -12,6 +12,8 @@
 
 #include "bindings.h"
 #include "core/error.h"
+#include "core/io.h"
+#include "core/text.h"
 #include "env/episode_source.h"
 #include "env/terminations.h"
 #include "env/vec_env.h"
@@ -19,12 +21,7 @@
 
 namespace tandem::python {
 
-std::string resolve_input(const std::string& path) {
-  namespace fs = std::filesystem;
-  if (path.empty() || fs::exists(path) || fs::path(path).is_absolute()) return path;
-  const fs::path in_tree = fs::path(TANDEM_SOURCE_DIR) / path;
-  return fs::exists(in_tree) ? in_tree.string() : path;
-}
+std::string resolve_input(const std::string& path) { return resolve_input_path(path, TANDEM_SOURCE_DIR); }
 
 Config load_python_config(const std::string& path, const std::vector<std::string>& overrides) {
   Config cfg = load_config(resolve_input(path), overrides);
@@ -203,6 +200,21 @@ std::vector<std::string> end_reason_names() {
   return names;
 }
 
+/// The C++ env of the Python object `self`. One whose constructor failed has none (pybind11 would hand a method
+/// uninitialised memory): a ValueError then, for every method and property alike.
+PyVecEnv& env_of(py::handle self) {
+  auto* inst = reinterpret_cast<py::detail::instance*>(self.ptr());
+  const py::detail::value_and_holder vh = inst->get_value_and_holder(py::detail::get_type_info(typeid(PyVecEnv)));
+  if (!vh.holder_constructed()) throw py::value_error("this VecEnv was not constructed (its constructor raised)");
+  return *vh.value_ptr<PyVecEnv>();
+}
+
+/// A binding of `f(PyVecEnv&)` that checks the env exists first (env_of).
+template <class F>
+auto on_env(F f) {
+  return [f](py::handle self) { return f(env_of(self)); };
+}
+
 }  // namespace
 
 void bind_vec_env(py::module_& m) {
@@ -217,23 +229,24 @@ void bind_vec_env(py::module_& m) {
            py::arg("scenario") = py::none(), py::arg("threads") = py::none(),
            py::arg("overrides") = std::vector<std::string>{})
       .def(
-          "reset", [](py::object self) { return self.cast<PyVecEnv&>().reset(self); },
+          "reset", [](py::object self) { return env_of(self).reset(self); },
           "Starts a new episode in every env; returns the observations (num_envs, obs_dim) float32.")
       .def(
-          "step", [](py::object self, py::handle a) { return self.cast<PyVecEnv&>().step(self, a); },
-          py::arg("actions"),
+          "step", [](py::object self, py::handle a) { return env_of(self).step(self, a); }, py::arg("actions"),
           "Steps every env with actions (num_envs, 6) float32; returns obs, reward, terminated, truncated, infos.")
-      .def_property_readonly("observations", [](py::object self) { return self.cast<PyVecEnv&>().observations(self); })
-      .def_property_readonly("levels", [](py::object self) { return self.cast<PyVecEnv&>().levels(self); })
-      .def("set_levels", &PyVecEnv::set_levels, py::arg("levels"), "Sets each env's curriculum level (next episode).")
-      .def_property_readonly("num_envs", &PyVecEnv::num_envs)
-      .def_property_readonly("obs_dim", &PyVecEnv::obs_dim)
-      .def_property_readonly("action_dim", [](const PyVecEnv&) { return VecEnv::action_dim(); })
-      .def_property_readonly("num_threads", [](PyVecEnv& e) { return e.venv().num_threads(); })
-      .def_property_readonly("action_low", [](const PyVecEnv& e) { return e.config().action.v_min; })
-      .def_property_readonly("action_high", [](const PyVecEnv& e) { return e.config().action.v_max; })
-      .def_property_readonly("reward_term_names", &PyVecEnv::reward_term_names)
-      .def_property_readonly("reward_term_weights", &PyVecEnv::reward_term_weights)
+      .def_property_readonly("observations", [](py::object self) { return env_of(self).observations(self); })
+      .def_property_readonly("levels", [](py::object self) { return env_of(self).levels(self); })
+      .def(
+          "set_levels", [](py::handle self, py::handle levels) { env_of(self).set_levels(levels); }, py::arg("levels"),
+          "Sets each env's curriculum level (next episode).")
+      .def_property_readonly("num_envs", on_env([](const PyVecEnv& e) { return e.num_envs(); }))
+      .def_property_readonly("obs_dim", on_env([](const PyVecEnv& e) { return e.obs_dim(); }))
+      .def_property_readonly("action_dim", [](py::handle) { return VecEnv::action_dim(); })
+      .def_property_readonly("num_threads", on_env([](PyVecEnv& e) { return e.venv().num_threads(); }))
+      .def_property_readonly("action_low", on_env([](const PyVecEnv& e) { return e.config().action.v_min; }))
+      .def_property_readonly("action_high", on_env([](const PyVecEnv& e) { return e.config().action.v_max; }))
+      .def_property_readonly("reward_term_names", on_env([](const PyVecEnv& e) { return e.reward_term_names(); }))
+      .def_property_readonly("reward_term_weights", on_env([](const PyVecEnv& e) { return e.reward_term_weights(); }))
       .def_property_readonly_static("end_reason_names", [](py::object) { return end_reason_names(); })
       .def_property_readonly("num_levels", [](const PyVecEnv& e) { return e.source().num_levels(); })
       .def_property_readonly("uses_curriculum", [](const PyVecEnv& e) { return e.source().uses_curriculum(); })

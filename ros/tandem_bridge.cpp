@@ -5,13 +5,13 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "config/config.h"
 #include "core/error.h"
+#include "core/io.h"
 #include "core/mlp.h"
 #include "deploy/pipeline.h"
 #include "deploy/sim_sensing.h"
@@ -29,12 +29,7 @@ Twist2 to_twist(const tandem::Twist2& t) { return Twist2{t.vx, t.vy, t.wz}; }
 std::string reason(const std::optional<std::string>& why) { return why.value_or(std::string()); }
 
 /// A relative input path that does not exist here is read from the source tree (as the CLI's resolve_input).
-std::string resolve(const std::string& path) {
-  namespace fs = std::filesystem;
-  if (path.empty() || fs::exists(path) || fs::path(path).is_absolute()) return path;
-  const fs::path in_tree = fs::path(TANDEM_SOURCE_DIR) / path;
-  return fs::exists(in_tree) ? in_tree.string() : path;
-}
+std::string resolve(const std::string& path) { return tandem::resolve_input_path(path, TANDEM_SOURCE_DIR); }
 
 /// The config at `path` with `overrides` (the CLI's --set) and its locomotion policy resolved like the CLI's.
 tandem::Config load(const std::string& path, const std::vector<std::string>& overrides = {}) {

@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -17,6 +16,7 @@
 
 #include "config/config.h"
 #include "core/error.h"
+#include "core/io.h"
 #include "core/mlp.h"
 #include "deploy/pipeline.h"
 
@@ -27,8 +27,7 @@ using namespace tandem;
 int replay(const std::string& config_path, const std::string& policy_path, const std::string& record, double tol) {
   Config cfg = load_config(config_path);
   const MlpPolicy policy = MlpPolicy::load(policy_path);
-  std::ifstream in(record);
-  if (!in) throw UserError(fmt::format("cannot read {}", record));
+  std::istringstream in(read_user_file(record, kLogFile));
   std::unique_ptr<DeployPipeline> pipe;
   long line_no = 0, compared = 0, mismatches = 0, stopped = 0;
   double max_diff = 0.0;

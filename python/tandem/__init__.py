@@ -65,8 +65,10 @@ class VecEnv(_NativeVecEnv):
     """
 
     def __init__(self, config="configs/paper.yaml", num_envs=8, seed=None, scenario=None, threads=None, overrides=()):
+        self._constructed = False
         super().__init__(config=config, num_envs=num_envs, seed=seed, scenario=scenario, threads=threads,
                          overrides=list(overrides))
+        self._constructed = True
         n, d, a = self.num_envs, self.obs_dim, self.action_dim
         self.single_observation_space = Box(-_np.inf, _np.inf, (d,), _np.float32)
         self.single_action_space = Box(self.action_low, self.action_high, (a,), _np.float32)
@@ -74,5 +76,7 @@ class VecEnv(_NativeVecEnv):
         self.action_space = Box(self.action_low, self.action_high, (n, a), _np.float32)
 
     def __repr__(self):
+        if not getattr(self, "_constructed", False):  # its constructor failed (a traceback still shows it)
+            return "tandem.VecEnv(not constructed)"
         kind = "full-body" if self.full_body else "reduced-order"
         return f"tandem.VecEnv({self.num_envs} {kind} envs, obs {self.obs_dim}, actions {self.action_dim})"

@@ -114,8 +114,13 @@ std::string_view checked_payload(std::string_view bytes, const std::string& path
 /// The bytes of the file at `path`; a file that cannot be read is a UserError.
 std::string read_policy_file(const std::string& path) {
   try {
-    return read_file(path);
+    return read_user_file(path, kMlpFile);
   } catch (const UserError& e) {
+    bool missing = false;  // only a missing file gets the hint, not a FIFO or a link loop
+    try {
+      missing = path_kind(path, "") == PathKind::kMissing;
+    } catch (const UserError&) {}
+    if (!missing) throw;
     throw UserError(fmt::format("{} (train one with `tandem train --task locomotion`)", e.what()));
   }
 }

@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/io.h"
+#include "core/text.h"
 
 namespace tandem {
 
@@ -54,13 +56,7 @@ YAML::Node parse_root(const std::string& text, const std::string& name) {
   return root;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UserError(fmt::format("{}: cannot open file", path));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string read_text(const std::string& path) { return read_user_file(path, kYamlFile); }
 
 std::string join_key(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
@@ -98,6 +94,9 @@ YAML::Node load_with_bases(const std::string& path, int depth, std::string& root
   if (!base_key.IsScalar() || base_key.Scalar().empty())
     throw UserError(fmt::format("{}:{}: base must name a config file", path, base_key.Mark().line + 1));
   const std::filesystem::path base_path = std::filesystem::path(path).parent_path() / base_key.Scalar();
+  if (const std::string problem = user_file_problem(base_path.string(), kYamlFile); !problem.empty())
+    throw UserError(
+        fmt::format("{}:{}: base: cannot read '{}': {}", path, base_key.Mark().line + 1, base_path.string(), problem));
   YAML::Node base = load_with_bases(base_path.string(), depth + 1, root_file, origins);
   merge_into(base, node, "", path, origins);
   return base;
@@ -274,6 +273,7 @@ std::string YamlMap::text(const std::string& key, const std::vector<std::string>
   if (!n) fail(key, "is required but missing");
   if (!n.IsScalar()) fail(key, fmt::format("must be a string, got {}", scalar_text(n)));
   const std::string v = n.Scalar();
+  if (!is_utf8(v)) fail(key, utf8_problem(v));
   if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end())
     fail(key, fmt::format("must be one of [{}], got '{}'", fmt::join(choices, ", "), v));
   return v;

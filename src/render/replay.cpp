@@ -4,11 +4,13 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 
 #include "core/error.h"
 #include "core/io.h"
+#include "core/text.h"
 #include "sim/world.h"
 
 namespace tandem {
@@ -55,6 +57,54 @@ void nlerp_quat(const double* a, const double* b, double s, double* out) {
     for (int k = 0; k < 4; ++k) out[k] /= n;
 }
 
+/// Largest mjData stack a replayed world may ask for, in numbers (8 bytes each): 1 GiB, far above the worlds
+/// tandem records (a few MiB), so that a hand-edited <size nstack> cannot make the renderer's allocation fail.
+constexpr long kMaxReplayStack = 1L << 27;
+
+/// The first attribute of the XML text `xml` that names a file or a directory in MJCF (file, fileup, ...,
+/// meshdir, texturedir, assetdir), or "" when there is none.
+std::string file_attribute(const std::string& xml) {
+  const auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (std::size_t i = 0; i < xml.size();) {
+    if (!word(xml[i]) || (i > 0 && word(xml[i - 1]))) {
+      ++i;
+      continue;
+    }
+    std::size_t end = i;
+    while (end < xml.size() && word(xml[end])) ++end;
+    std::string name = xml.substr(i, end - i);
+    std::size_t next = end;
+    while (next < xml.size() && std::isspace(static_cast<unsigned char>(xml[next]))) ++next;
+    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (next < xml.size() && xml[next] == '=' &&
+        (name.rfind("file", 0) == 0 || name == "meshdir" || name == "texturedir" || name == "assetdir"))
+      return name;
+    i = end;
+  }
+  return "";
+}
+
+/// Checks the world.xml of a replay (read from `path`) as a user's file: it names no other file (tandem's worlds
+/// embed everything; a file attribute could point at a FIFO or a device), compiles, fits the stack bound and has
+/// the replay's qpos size. Any failure is a UserError naming the file.
+void check_replay_world(const Replay& r, const std::string& path) {
+  if (const std::string name = file_attribute(r.world_mjcf); !name.empty())
+    throw UserError(
+        fmt::format("'{}' is not a tandem world: its attribute '{}' names a file (a recorded world "
+                    "embeds everything it needs)",
+                    path, name));
+  std::string error;
+  const auto model = try_compile_mjcf_model(r.world_mjcf, error);
+  while (!error.empty() && std::isspace(static_cast<unsigned char>(error.back()))) error.pop_back();
+  if (!model) throw UserError(fmt::format("'{}' does not compile as MuJoCo XML: {}", path, printable(error)));
+  if (model->nstack > kMaxReplayStack)
+    throw UserError(fmt::format("'{}' asks for a {}-number mjData stack, more than the {} allowed", path, model->nstack,
+                                kMaxReplayStack));
+  if (static_cast<int>(r.samples[0].qpos.size()) != model->nq)
+    throw UserError(fmt::format("the replay's qpos holds {} numbers, its world '{}' model {}", r.samples[0].qpos.size(),
+                                path, model->nq));
+}
+
 }  // namespace
 
 Replay make_replay(const Config& cfg, const EpisodeSource& source, const std::vector<Vec2>& waypoints,
@@ -93,22 +143,28 @@ void write_replay(const std::string& dir, const Replay& replay) {
                   {"world", "world.xml"},    {"bar_height", replay.bar_height}, {"R_wp", replay.R_wp},
                   {"boxes", boxes},          {"waypoints", waypoints},          {"samples", samples}};
   write_file_atomic((fs::path(dir) / "world.xml").string(), replay.world_mjcf);
-  write_file_atomic((fs::path(dir) / "replay.json").string(), j.dump() + "\n");
+  write_file_atomic((fs::path(dir) / "replay.json").string(), json_text(j) + "\n");
 }
 
 Replay read_replay(const std::string& dir) {
+  if (path_kind(dir, "--replay") != PathKind::kDirectory)
+    throw UserError(
+        fmt::format("--replay '{}' is not a directory (record one with `tandem rollout --out {}`)", dir, dir));
   const std::string path = (fs::path(dir) / "replay.json").string();
-  if (!fs::exists(path))
+  if (path_kind(path, "--replay") == PathKind::kMissing)
     throw UserError(fmt::format("'{}' holds no replay.json (record one with `tandem rollout --out {}`)", dir, dir));
+  const std::string text = read_user_file(path, kReplayFile);
   Replay r;
+  std::string world_path;
   try {
-    const json j = json::parse(read_file(path));
+    const json j = json::parse(text);
     if (j.at("format").get<int>() != kReplayFormat)
       throw std::runtime_error(
           fmt::format("format {} is not the supported {}", j.at("format").get<int>(), kReplayFormat));
     r.scenario = j.at("scenario").get<std::string>();
     r.method = j.at("method").get<std::string>();
-    r.world_mjcf = read_file((fs::path(dir) / j.at("world").get<std::string>()).string());
+    world_path = (fs::path(dir) / j.at("world").get<std::string>()).string();
+    r.world_mjcf = read_user_file(world_path, kMjcfFile);
     r.bar_height = j.at("bar_height").get<double>();
     r.R_wp = j.at("R_wp").get<double>();
     r.boxes = boxes_from(j.at("boxes"));
@@ -134,6 +190,7 @@ Replay read_replay(const std::string& dir) {
   } catch (const std::exception& e) {
     throw UserError(fmt::format("'{}' is not a tandem replay: {}", path, e.what()));
   }
+  check_replay_world(r, world_path);
   return r;
 }
 

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <vector>
@@ -14,6 +15,7 @@
 #include <unistd.h>
 
 #include "core/error.h"
+#include "core/io.h"
 #include "render/renderer.h"
 
 namespace tandem {
@@ -109,7 +111,8 @@ std::string check_video_request(const VideoSettings& video, const std::string& o
   if (video.width < 16 || video.height < 16 || video.width > 3840 || video.height > 2160)
     throw UserError(fmt::format("frame size {}x{} is outside 16x16 .. 3840x2160", video.width, video.height));
   const fs::path dir = out_path.parent_path().empty() ? fs::path(".") : out_path.parent_path();
-  if (!fs::is_directory(dir)) throw UserError(fmt::format("--out '{}': no directory '{}'", out, dir.string()));
+  if (path_kind(dir.string(), "--out") != PathKind::kDirectory)
+    throw UserError(fmt::format("--out '{}': no directory '{}'", out, dir.string()));
   return find_video_codec();
 }
 
@@ -149,14 +152,13 @@ RenderStats render_video(const Replay& replay, const RenderConfig& cfg, const Vi
   }
   const double frames_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_frames).count();
   const int status = pclose(pipe);
-  if (write_failed || status != 0 || !fs::exists(tmp)) {
-    std::error_code ec;
+  std::error_code ec;
+  if (write_failed || status != 0 || !fs::exists(tmp, ec)) {
     fs::remove(tmp, ec);
     throw UserError(fmt::format("cannot render '{}': ffmpeg failed (exit status {}{})", out,
                                 WIFEXITED(status) ? WEXITSTATUS(status) : -1,
                                 write_failed ? ", it stopped reading frames" : ""));
   }
-  std::error_code ec;
   fs::rename(tmp, out_path, ec);
   if (ec) throw UserError(fmt::format("cannot write '{}': {}", out, ec.message()));
   RenderStats s;
@@ -165,7 +167,8 @@ RenderStats render_video(const Replay& replay, const RenderConfig& cfg, const Vi
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   s.ms_per_frame = 1e3 * frames_s / frames;
   s.draw_ms_per_frame = 1e3 * draw_s / frames;
-  s.bytes = static_cast<long>(fs::file_size(out_path));
+  const std::uintmax_t bytes = fs::file_size(out_path, ec);
+  s.bytes = ec ? 0L : static_cast<long>(bytes);
   s.codec = codec;
   s.device = renderer.device();
   return s;

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <optional>
 #include <sstream>
 #include <string_view>
@@ -56,10 +55,12 @@ std::string_view checked_archive(std::string_view bytes, const std::string& wher
   throw UserError(where + " was written before payload digests: re-save it (resave_checkpoint in rl/checkpoint.h)");
 }
 
-/// The bytes of the checkpoint file at `path`; a missing or unreadable file is a UserError.
+/// The bytes of the checkpoint file at `path`; a missing file, one that is not a regular file or one too large
+/// is a UserError naming `where`.
 std::string read_checkpoint_file(const std::string& path, const std::string& where) {
-  if (!std::filesystem::is_regular_file(path)) throw UserError(where + " does not exist or is not a file");
-  return read_file(path);
+  if (const std::string problem = user_file_problem(path, kCheckpointFile); !problem.empty())
+    throw UserError("cannot read " + where + ": " + problem);
+  return read_user_file(path, kCheckpointFile);
 }
 
 /// `f()`, with libtorch's (and the standard library's) exceptions turned into UserErrors naming `where`.

@@ -219,7 +219,8 @@ std::string build_world_mjcf(const WorldSpec& spec, const std::vector<Box>& boxe
 }
 
 namespace {
-mjModel* compile_mjcf(const std::string& xml) {
+/// The compiled model of `xml`, or nullptr with MuJoCo's message in `error`.
+mjModel* compile_mjcf(const std::string& xml, std::string& error_text) {
   install_mujoco_handlers();
   std::unique_ptr<mjVFS, MjVfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
@@ -230,14 +231,25 @@ mjModel* compile_mjcf(const std::string& xml) {
   std::memcpy(vfs->filedata[idx], xml.data(), xml.size());
   char error[1024] = {0};
   mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof(error));
-  if (!m) panic(fmt::format("generated MJCF does not compile: {}\n{}", error, xml));
+  if (!m) error_text = error;
   return m;
+}
+
+std::shared_ptr<const mjModel> shared_model(mjModel* m) {
+  return std::shared_ptr<const mjModel>(m, [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
 }
 }  // namespace
 
 std::shared_ptr<const mjModel> compile_mjcf_model(const std::string& xml) {
-  return std::shared_ptr<const mjModel>(compile_mjcf(xml),
-                                        [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
+  std::string error;
+  mjModel* m = compile_mjcf(xml, error);
+  if (!m) panic(fmt::format("generated MJCF does not compile: {}\n{}", error, xml));
+  return shared_model(m);
+}
+
+std::shared_ptr<const mjModel> try_compile_mjcf_model(const std::string& xml, std::string& error) {
+  mjModel* m = compile_mjcf(xml, error);
+  return m ? shared_model(m) : nullptr;
 }
 
 std::shared_ptr<const mjModel> compile_world_model(const WorldSpec& spec) {

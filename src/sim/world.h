@@ -49,6 +49,9 @@ std::shared_ptr<const mjModel> compile_world_model(const WorldSpec& spec);
 
 /// Compiles generated MJCF text into a shared immutable model; a compile error aborts (our MJCF, our bug).
 std::shared_ptr<const mjModel> compile_mjcf_model(const std::string& xml);
+/// Compiles MJCF text from a user's file (a recorded world.xml): the model, or nullptr with MuJoCo's message in
+/// `error` (a user's error, not a bug).
+std::shared_ptr<const mjModel> try_compile_mjcf_model(const std::string& xml, std::string& error);
 
 /// True when `d` holds a non-finite position or velocity, or MuJoCo flagged a bad acceleration, position or
 /// velocity: a numerical blow-up the env resets.

@@ -55,7 +55,9 @@ std::string csv_row(const TrainLogRow& r) {
 
 // Keeps the log rows up to the checkpoint's iteration (a resumed run rewrites what came after it).
 std::string kept_log(const fs::path& path, int checkpoint_iteration) {
-  std::ifstream in(path);
+  std::istringstream in(path_kind(path.string(), "--resume") == PathKind::kMissing
+                            ? std::string()
+                            : read_user_file(path.string(), kLogFile));
   std::string line, out;
   if (!std::getline(in, line)) return "";
   out = line + "\n";
@@ -328,10 +330,8 @@ TaskSetup make_task(const Config& cfg, const TrainOptions& opt, int rank) {
 std::string rank0_file(const fs::path& path, Distributed* comm) {
   std::string bytes;
   if (!comm || comm->rank() == 0) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    bytes = ss.str();
+    if (path_kind(path.string(), "checkpoint") != PathKind::kMissing)
+      bytes = read_user_file(path.string(), kCheckpointFile);
   }
   if (comm) comm->broadcast_bytes(bytes);
   return bytes;
@@ -343,10 +343,13 @@ int load_on_all(Ppo& ppo, const std::string& path, Distributed* comm) {
   if (!comm) return ppo.load(path);
   const std::string bytes = rank0_file(path, comm);
   if (comm->rank() == 0) return ppo.load(path);
-  const fs::path copy = fs::temp_directory_path() / fmt::format("tandem_rank{}_{}.pt", comm->rank(), ::getpid());
+  std::error_code ec;
+  fs::path tmp_dir = fs::temp_directory_path(ec);
+  if (ec) tmp_dir = "/tmp";
+  const fs::path copy = tmp_dir / fmt::format("tandem_rank{}_{}.pt", comm->rank(), ::getpid());
   write_file_atomic(copy.string(), bytes);
   const int it = ppo.load(copy.string());
-  fs::remove(copy);
+  fs::remove(copy, ec);
   return it;
 }
 

@@ -5,12 +5,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <set>
 
 #include "core/error.h"
+#include "core/io.h"
 #include "viz/canvas.h"
 
 namespace tandem {
@@ -368,9 +367,7 @@ const std::vector<std::string>& training_log_fixed_columns() {
 }
 
 TrainingLog read_training_log(const std::string& csv_path) {
-  std::ifstream in(csv_path, std::ios::binary);
-  if (!in) throw UserError(csv_path + ": cannot open training log");
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::string text = read_user_file(csv_path, kLogFile);
   std::vector<std::string> lines;
   for (std::size_t start = 0; start < text.size();) {
     const std::size_t nl = text.find('\n', start);

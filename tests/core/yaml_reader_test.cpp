@@ -407,7 +407,7 @@ TEST(YamlMapErrors, FailAndLine) {
 
 TEST(YamlMapErrors, LoadFile) {
   expect_error("a: 1\n", [](const YamlMap&) { YamlMap::load_file("/nonexistent/dir/x.yaml"); },
-               {"/nonexistent/dir/x.yaml", "cannot open file"});
+               {"/nonexistent/dir/x.yaml", "cannot read", "No such file or directory"});
   const std::filesystem::path p = std::filesystem::temp_directory_path() / "tandem_yaml_reader_test.yaml";
   {
     std::ofstream out(p);
