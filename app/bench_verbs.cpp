@@ -10,6 +10,7 @@
 #include "bench/env_bench.h"
 #include "deploy_verbs.h"
 #include "config/config.h"
+#include "core/text.h"
 #include "env/episode_source.h"
 #include "env/observation.h"
 #include "eval/evaluate.h"
@@ -80,7 +81,7 @@ int run_bench_env(const std::string& config_path, const std::string& scenario_pa
                     {"memory_envs", r.memory_envs},
                     {"peak_rss_mib", r.peak_rss_mib},
                     {"rss_per_env_kib", r.rss_per_env_kib}};
-    emit_json(j.dump(2), json_out);
+    emit_json(json_text(j, 2), json_out);
   }
   return 0;
 }
@@ -110,7 +111,7 @@ int run_bench_policy(const std::string& config_path, const std::string& policy_p
             {"raw_forward_us_b512", t.raw_forward_us_b512},
             {"act_us_b512", t.act_us_b512}};
   j["decision_us_b1"] = decisions > 0.0 ? json(1e6 / decisions) : json(nullptr);  // measured only with --policy
-  emit_json(j.dump(2), json_out);
+  emit_json(json_text(j, 2), json_out);
   return 0;
 }
 

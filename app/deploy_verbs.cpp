@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/text.h"
 #include "deploy/sim_trial.h"
 #include "env/episode_source.h"
 #include "scenarios/scenario.h"
@@ -126,7 +127,7 @@ int run_bench_deploy(const std::string& config_path, const std::string& policy, 
               decision_us, stopped ? " [watchdog stopped: inputs too old]" : "");
   json j = {{"scenario", sc.name},      {"policy_us", policy_us},     {"torch_policy_us", torch_us},
             {"observe_us", observe_us}, {"decision_us", decision_us}, {"watchdog_stopped", stopped}};
-  emit_json(j.dump(2), json_out);
+  emit_json(json_text(j, 2), json_out);
   if (!figure.empty()) draw_deploy_figure(cfg, mlp, sc, cfg.deploy.sensing.latency_s, figure);
   return 0;
 }

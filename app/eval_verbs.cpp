@@ -12,6 +12,7 @@
 #include <string>
 
 #include "config/config.h"
+#include "core/text.h"
 #include "env/episode_source.h"
 #include "env/rollout.h"
 #include "eval/evaluate.h"
@@ -126,7 +127,7 @@ int run_rollout_verb(const std::string& config_path, const RolloutFlags& f) {
   draw_rollout_figure(png.string(), sc, traj, f.snapshot_s, controller);
   draw_rollout_figure(svg.string(), sc, traj, f.snapshot_s, controller);
   const fs::path jp = fs::path(f.out) / "trajectory.json";
-  write_text(jp, trajectory_json(sc, f.method, f.seed, r, wall).dump(1) + "\n");
+  write_text(jp, json_text(trajectory_json(sc, f.method, f.seed, r, wall), 1) + "\n");
   write_replay(f.out, make_replay(cfg, *source, sc.waypoints, r, sc.name, f.method));  // for `tandem render --replay`
 
   print_rollout(sc, f.method, f.seed, r, wall);

@@ -10,6 +10,7 @@
 #include "bench/locomotion_bench.h"
 #include "cli_util.h"
 #include "config/config.h"
+#include "core/text.h"
 #include "sim/locomotion.h"
 #include "viz/curves.h"
 
@@ -102,21 +103,21 @@ int run_bench_locomotion(const std::string& config_path, const std::string& poli
   }
   json steps = json::array();
   for (const StepResponse& s : r.steps) steps.push_back(step_json(s));
-  emit_json(json{{"rms_lin", r.rms_lin},
-                 {"rms_ang", r.rms_ang},
-                 {"stride_rms_lin", r.stride_rms_lin},
-                 {"stride_rms_ang", r.stride_rms_ang},
-                 {"worst_rms_lin", r.worst_rms_lin},
-                 {"worst_rms_ang", r.worst_rms_ang},
-                 {"falls", r.falls},
-                 {"fall_test_s", r.fall_test_s},
-                 {"policy_us", r.policy_us},
-                 {"policy_steps_per_s", r.policy_steps_per_s},
-                 {"bare_mj_steps_per_s", r.bare_mj_steps_per_s},
-                 {"decimation", r.decimation},
-                 {"tracking", tracking},
-                 {"steps", steps}}
-                .dump(2),
+  emit_json(json_text(json{{"rms_lin", r.rms_lin},
+                           {"rms_ang", r.rms_ang},
+                           {"stride_rms_lin", r.stride_rms_lin},
+                           {"stride_rms_ang", r.stride_rms_ang},
+                           {"worst_rms_lin", r.worst_rms_lin},
+                           {"worst_rms_ang", r.worst_rms_ang},
+                           {"falls", r.falls},
+                           {"fall_test_s", r.fall_test_s},
+                           {"policy_us", r.policy_us},
+                           {"policy_steps_per_s", r.policy_steps_per_s},
+                           {"bare_mj_steps_per_s", r.bare_mj_steps_per_s},
+                           {"decimation", r.decimation},
+                           {"tracking", tracking},
+                           {"steps", steps}},
+                      2),
             json_out);
   return 0;
 }
@@ -148,20 +149,20 @@ int run_sysid(const std::string& config_path, const std::string& policy_path, co
       "as YAML for locomotion: (configs/paper.yaml)\n  lag_tau_lin: %.2f\n  lag_tau_ang: %.2f\n  acc_limit_lin: "
       "%.1f\n  acc_limit_ang: %.1f\n  cmd_noise_lin: %.3f\n  cmd_noise_ang: %.3f\n",
       s.lag_tau_lin, s.lag_tau_ang, s.acc_limit_lin, s.acc_limit_ang, s.cmd_noise_lin, s.cmd_noise_ang);
-  emit_json(json{{"lag_tau_lin", s.lag_tau_lin},
-                 {"lag_tau_ang", s.lag_tau_ang},
-                 {"acc_limit_lin", s.acc_limit_lin},
-                 {"acc_limit_ang", s.acc_limit_ang},
-                 {"cmd_noise_lin", s.cmd_noise_lin},
-                 {"cmd_noise_ang", s.cmd_noise_ang},
-                 {"gain_lin", s.gain_lin},
-                 {"gain_ang", s.gain_ang},
-                 {"fit_rms_lin", s.fit_rms_lin},
-                 {"fit_rms_ang", s.fit_rms_ang},
-                 {"stride_std_lin", s.stride_std_lin},
-                 {"stride_std_ang", s.stride_std_ang},
-                 {"smoothing_window", window}}
-                .dump(2),
+  emit_json(json_text(json{{"lag_tau_lin", s.lag_tau_lin},
+                           {"lag_tau_ang", s.lag_tau_ang},
+                           {"acc_limit_lin", s.acc_limit_lin},
+                           {"acc_limit_ang", s.acc_limit_ang},
+                           {"cmd_noise_lin", s.cmd_noise_lin},
+                           {"cmd_noise_ang", s.cmd_noise_ang},
+                           {"gain_lin", s.gain_lin},
+                           {"gain_ang", s.gain_ang},
+                           {"fit_rms_lin", s.fit_rms_lin},
+                           {"fit_rms_ang", s.fit_rms_ang},
+                           {"stride_std_lin", s.stride_std_lin},
+                           {"stride_std_ang", s.stride_std_ang},
+                           {"smoothing_window", window}},
+                      2),
             json_out);
   return 0;
 }

@@ -12,6 +12,7 @@
 #include "cli_util.h"
 #include "core/error.h"
 #include "core/stats.h"
+#include "core/text.h"
 #include "eval/evaluate.h"
 #include "report/report.h"
 #include "viz/figures.h"
@@ -88,7 +89,7 @@ int run_plan(const std::string& config_path, const std::string& scenario_path, c
       {"time_s", r.time_s},
       {"path_length", {{"agent1", r.length_agent1}, {"agent2", r.length_agent2}, {"object", r.length_object}}},
       {"first_roadmap", {{"vertices", t.first_roadmap.vertices.size()}, {"edges", t.first_roadmap.edges.size()}}}};
-  write_text(fmt::format("{}/plan.json", out_dir), j.dump(2) + "\n");
+  write_text(fmt::format("{}/plan.json", out_dir), json_text(j, 2) + "\n");
   std::printf("wrote %s/plan.png, plan.svg, plan.json\n", out_dir.c_str());
   return 0;
 }
@@ -149,7 +150,7 @@ int run_bench_planner(const std::string& config_path, int samples, int repeats, 
                   {"bare_prm_ms", 1e3 * bare_s},
                   {"ratio", ours_s / bare_s},
                   {"plans_with_progress", reached}};
-  emit_json(j.dump(2), json_out);
+  emit_json(json_text(j, 2), json_out);
   return 0;
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "config/config.h"
+#include "core/text.h"
 #include "env/episode_source.h"
 #include "env/rollout.h"
 #include "render/replay.h"
@@ -78,7 +79,7 @@ int run_render(const std::string& config_path, const RenderFlags& f) {
                             {"rollout_wall_s", rollout_wall},
                             {"wall_s", total},
                             {"device", s.device}};
-  emit_json(j.dump(1), f.json_out);
+  emit_json(json_text(j, 1), f.json_out);
   return 0;
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "config/config.h"
+#include "core/text.h"
 #include "rl/distributed.h"
 #include "train/trainer.h"
 
@@ -60,7 +61,7 @@ int run_train(const std::string& config_path, const TrainFlags& f, const std::st
   if (lead) make_dir(f.out);
   const json meta = {{"command", command}, {"commit", git_commit()}, {"config", config_path}, {"resume", f.resume},
                      {"method", f.method}, {"task", f.task},         {"init", f.init}};
-  if (lead) write_text(fs::path(f.out) / (f.resume ? "meta_resume.json" : "meta.json"), meta.dump(2) + "\n");
+  if (lead) write_text(fs::path(f.out) / (f.resume ? "meta_resume.json" : "meta.json"), json_text(meta, 2) + "\n");
   std::vector<TrainLogRow> rows;
   try {
     rows = train_policy(cfg, opt);

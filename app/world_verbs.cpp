@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "config/config.h"
+#include "core/text.h"
 #include "env/episode_source.h"
 #include "scenarios/scenario.h"
 #include "sim/world.h"
@@ -126,7 +127,7 @@ int run_terrain(const std::string& config_path, const std::string& out_dir, int 
   std::printf("wrote %s and %s\n", png.c_str(), svg.c_str());
   if (want_json) {
     const fs::path jp = fs::path(out_dir) / "terrain.json";
-    write_text(jp, terrain_json(cfg, ct, st, build_s, worst, levels).dump(2) + "\n");
+    write_text(jp, json_text(terrain_json(cfg, ct, st, build_s, worst, levels), 2) + "\n");
     std::printf("wrote %s\n", jp.c_str());
   }
   return 0;

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "core/error.h"
+#include "core/text.h"
 #include "env/vec_env.h"
 #include "planner/route.h"
 
@@ -387,6 +388,6 @@ nlohmann::ordered_json eval_result_json(const EvalResult& r) {
   return j;
 }
 
-std::string eval_json(const EvalResult& r) { return eval_result_json(r).dump(2); }
+std::string eval_json(const EvalResult& r) { return json_text(eval_result_json(r), 2); }
 
 }  // namespace tandem

@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/io.h"
+#include "core/text.h"
 #include "report/report.h"
 #include "viz/figures.h"
 
@@ -174,7 +175,7 @@ void write_benchmark_report(const std::vector<BenchmarkCell>& cells, const std::
   write_file_atomic((dir / "benchmark.md").string(), md);
   write_file_atomic((dir / "benchmark.csv").string(), csv);
   write_file_atomic((dir / "benchmark.json").string(),
-                    json{{"command", command}, {"classes", sums}, {"scenarios", per}}.dump(1) + "\n");
+                    json_text(json{{"command", command}, {"classes", sums}, {"scenarios", per}}, 1) + "\n");
 
   // One figure per class: figure_method's first trial on the class's first scenario.
   std::map<std::string, bool> drawn;

@@ -15,6 +15,7 @@
 
 #include "core/error.h"
 #include "core/io.h"
+#include "core/text.h"
 #include "core/yaml_reader.h"
 #include "env/carry_env.h"
 
@@ -489,7 +490,7 @@ void write_report(const ReportInput& in, const PaperResults& paper, const Scenar
   j["figures"] = panels.empty() ? ojson::array()
                                 : ojson::array({std::string(kFigureStem) + ".png", std::string(kFigureStem) + ".svg"});
   write_file_atomic((dir / "report.csv").string(), csv);
-  write_file_atomic((dir / "report.json").string(), j.dump(2) + "\n");
+  write_file_atomic((dir / "report.json").string(), json_text(j, 2) + "\n");
 }
 
 }  // namespace tandem

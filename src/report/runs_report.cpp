@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/io.h"
+#include "core/text.h"
 
 namespace tandem {
 namespace {
@@ -149,7 +150,7 @@ std::vector<RunsSummaryRow> write_runs_report(const std::vector<RunEvaluation>& 
                             {"length_object_over_runs", mean_std_json(r.length_object)},
                             {"time_to_goal_over_runs", mean_std_json(r.time_to_goal)},
                             {"mean_action_rate_over_runs", mean_std_json(r.action_rate)}});
-  write_file_atomic((dir / "runs.json").string(), j.dump(2) + "\n");
+  write_file_atomic((dir / "runs.json").string(), json_text(j, 2) + "\n");
   return rows;
 }
 
