@@ -91,8 +91,8 @@ void add_train_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
       ->add_option("--iterations", f->iterations,
                    "iterations to run (not given, shown as 0: the config's train.max_iterations, 2000 in "
                    "configs/paper.yaml and ours.yaml). The shipped models/ppo_centralized.pt is iteration 800 of "
-                   "configs/ours.yaml: --iterations 800, 78 min on the project's 2-core machine shared with three "
-                   "other runs and builds (docs/training.md)")
+                   "configs/ours.yaml: --iterations 800, 78 min on the project's 2-core machine shared with up to "
+                   "three other runs and builds (docs/training.md)")
       ->check(in_range(1, 1000000));
   train->add_option("--method", f->method, "ppo (centralized policy) or mappo (decentralized baseline)")
       ->check(CLI::IsMember({"ppo", "mappo"}));
