@@ -225,6 +225,7 @@ locomotion_task:         # `tandem train --task locomotion`: one robot, flat gro
     lr_min: 1.0e-5
     lr_max: 1.0e-2
     max_grad_norm: 1.0
+    critic_warmup_iterations: 0
     action_distribution: clipped
     init_noise_std: 0.3  # actions are in [-1, 1]: 0.09 rad of residual, 0.3 Hz of frequency
     min_log_std: -5.0
@@ -290,6 +291,7 @@ ppo:                     # PPO (rsl_rl names; values from rsl_rl / Isaac Lab def
   lr_min: 1.0e-5
   lr_max: 1.0e-2
   max_grad_norm: 1.0
+  critic_warmup_iterations: 0  # the first this many iterations train the critic alone, the actor frozen (ours: fine-tunes)
   action_distribution: clipped  # clipped: Gaussian in action units around the scaled-tanh mean, clipped for the
                          # env (legged_gym); squashed: tanh of a Gaussian (SAC). See docs/design.md.
   init_noise_std: 0.5    # initial std of the Gaussian, m/s and rad/s (pre-squash units if squashed)

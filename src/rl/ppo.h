@@ -95,6 +95,10 @@ class Ppo {
   /// num_learning_epochs x num_mini_batches steps of Adam on the clipped surrogate, the (clipped) value loss
   /// and the entropy bonus, with gradient-norm clipping and the adaptive learning rate; clears the buffer.
   PpoUpdateStats update();
+  /// With `on`, update() trains the critic alone: the loss is the value loss, the actor's and log-std's gradients
+  /// are left undefined (so Adam leaves them, momentum included), and the adaptive learning rate holds (a frozen
+  /// actor's KL is ~0 and would raise it). The trainer sets it for ppo.critic_warmup_iterations.
+  void set_critic_only(bool on);
 
   /// Deterministic actions s(y(o)) for `n` observations, with the normaliser frozen.
   void act_deterministic(const float* obs, float* actions, int n) const;

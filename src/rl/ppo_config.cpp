@@ -87,6 +87,7 @@ PpoConfig read_ppo(const YamlMap& m) {
   c.lr_max = m.number("lr_max", Bound::left_open(0.0, 1.0));
   require_order(m, "lr_min", c.lr_min, "lr_max", c.lr_max);
   c.max_grad_norm = m.number("max_grad_norm", Bound::left_open(0.0, 1000000.0));
+  c.critic_warmup_iterations = m.integer("critic_warmup_iterations", Bound::closed(0, 1000000));
   c.action_distribution = read_mode(m, "action_distribution", kDistributions);
   c.init_noise_std = m.number("init_noise_std", Bound::left_open(0.0, 100.0));
   c.min_log_std = m.number("min_log_std", Bound::closed(-20.0, 5.0));

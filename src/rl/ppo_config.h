@@ -49,6 +49,9 @@ struct PpoConfig {
   double desired_kl;
   double lr_min, lr_max;
   double max_grad_norm;
+  /// The first this many iterations of a run update the critic alone (the actor and its noise frozen, the learning
+  /// rate not adapted): a fine-tune's critic learns the new rewards before its advantages move a trained actor.
+  int critic_warmup_iterations;
   /// kClipped: a ~ N(low + (tanh(mu(o)) + 1)/2 (high - low), sigma) in action units, clipped to the range
   /// for the env (legged_gym's head); kSquashed: u ~ N(mu(o), sigma), a = the same map of u (SAC's head).
   ActionDistribution action_distribution;

@@ -66,6 +66,7 @@ struct Ppo::Impl {
   // Mirror symmetry (cfg.symmetry_augmentation, cfg.mirror_loss_coef > 0): the mirrored observations of the
   // rollout (normalised as obs, in rollout.obs_mirror), and the action map as tensors.
   bool symmetric = false;
+  bool critic_only = false;  ///< set_critic_only: the update trains the critic alone
   std::vector<float> obs_scratch;
   torch::Tensor action_mirror_index, action_mirror_sign;
 

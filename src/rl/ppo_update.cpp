@@ -269,6 +269,15 @@ PpoUpdateStats Ppo::Impl::update_stats(const UpdateSums& s) const {
   return stats;
 }
 
+void Ppo::set_critic_only(bool on) {
+  Impl& m = *impl_;
+  m.critic_only = on;
+  if (!on) return;
+  // Undefined gradients: Adam skips the actor and the log-std (a zero gradient would still move them by momentum).
+  for (auto& p : m.actor->parameters()) p.mutable_grad() = torch::Tensor();
+  m.log_std.mutable_grad() = torch::Tensor();
+}
+
 PpoUpdateStats Ppo::update() {
   Impl& m = *impl_;
   TANDEM_CHECK(m.rollout.returns_ready, "update needs compute_returns first");
@@ -283,13 +292,14 @@ PpoUpdateStats Ppo::update() {
       const Impl::MiniBatch mb = m.mini_batch(r, perm.slice(0, b * r.mini_batch, (b + 1) * r.mini_batch));
       const Impl::PolicyOutput p = m.policy(mb, r);
       double kl = m.policy_kl(p, mb, r);
-      if (!m.comm && m.cfg.schedule == LrSchedule::kAdaptive) m.adapt_learning_rate(kl);
+      if (!m.comm && !m.critic_only && m.cfg.schedule == LrSchedule::kAdaptive) m.adapt_learning_rate(kl);
       const Impl::LossTerms t = m.losses(p, mb, r);
       if (m.cfg.mirror_loss_coef > 0.0) sums.mirror += t.mirror.item<double>();
+      const torch::Tensor loss = m.critic_only ? m.cfg.value_loss_coef * t.value : t.loss;
       if (m.comm)
-        kl = m.distributed_step(t.loss, params, kl);  // the lr adapts there, to the ranks' mean KL
+        kl = m.distributed_step(loss, params, kl);  // the lr adapts there, to the ranks' mean KL
       else
-        m.optimizer_step(t.loss, params);
+        m.optimizer_step(loss, params);
       sums.kl_last_epoch += kl;
       sums.value += t.value.item<double>();
       sums.surrogate += t.surrogate.item<double>();

@@ -535,6 +535,7 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
     const std::vector<TaskEpisode> episodes = collect(ppo, task, steps, actions);
     const double collect_s = since(t_iter);
     const auto t_update = std::chrono::steady_clock::now();
+    ppo.set_critic_only(it < setup.pc.critic_warmup_iterations);
     const PpoUpdateStats st = ppo.update();
     const double update_s = since(t_update);
     ++it;

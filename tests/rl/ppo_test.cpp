@@ -313,6 +313,40 @@ TEST(Ppo, SameSeedSameNumbers) {
   EXPECT_EQ(act_a, act_b);
 }
 
+TEST(Ppo, CriticOnlyUpdatesLeaveTheActorItsNoiseAndTheLearningRate) {
+  PpoConfig c = small_config();
+  c.normalize_observations = false;  // a moving normaliser would change the actor's outputs on its own
+  ASSERT_EQ(c.schedule, LrSchedule::kAdaptive);
+  const PolicySpec s = make_spec(4, 3);
+  Ppo p(c, s, 8, 5);
+  std::mt19937 rng(3);
+  const auto reward = [](const float* x) { return x[0] - x[2]; };
+  // A full update first: the actor's gradients and Adam's moments exist, and would move it on a zero gradient.
+  const PpoUpdateStats first = run_iteration(p, rng, reward);
+  const std::vector<float> probe = random_vector(40, rng);
+  const auto actions = [&] {
+    std::vector<float> a(30);
+    p.act_deterministic(probe.data(), a.data(), 10);
+    return a;
+  };
+  const auto values = [&] {
+    std::vector<float> v(10);
+    p.values(probe.data(), v.data(), 10);
+    return v;
+  };
+  const std::vector<float> a0 = actions(), v0 = values();
+  p.set_critic_only(true);
+  PpoUpdateStats st;
+  for (int it = 0; it < 3; ++it) st = run_iteration(p, rng, reward);
+  EXPECT_EQ(actions(), a0);
+  EXPECT_NE(values(), v0);
+  EXPECT_EQ(st.learning_rate, first.learning_rate);  // a frozen actor's KL is ~0: no x1.5 per mini-batch
+  EXPECT_EQ(st.mean_std, first.mean_std);
+  p.set_critic_only(false);
+  run_iteration(p, rng, reward);
+  EXPECT_NE(actions(), a0);
+}
+
 TEST(Ppo, BadConfigIsAUserError) {
   PpoConfig c = small_config();
   c.schedule = LrSchedule::kAdaptive;

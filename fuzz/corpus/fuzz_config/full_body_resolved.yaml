@@ -128,6 +128,7 @@ locomotion_task:
     lr_min: 1.0e-05
     lr_max: 0.01
     max_grad_norm: 1.0
+    critic_warmup_iterations: 0
     action_distribution: clipped
     init_noise_std: 0.3
     min_log_std: -5.0
@@ -163,6 +164,7 @@ ppo:
   lr_min: 1.0e-05
   lr_max: 0.01
   max_grad_norm: 1.0
+  critic_warmup_iterations: 0
   action_distribution: clipped
   init_noise_std: 0.5
   min_log_std: -5.0
