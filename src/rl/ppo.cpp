@@ -317,6 +317,42 @@ MlpPolicy Ppo::export_actor() const {
   return p;
 }
 
+std::vector<MlpPolicy> Ppo::export_agent_actors() const {
+  const Impl& m = *impl_;
+  if (m.num_agents == 0) throw UserError("export_agent_actors: a centralized actor exports with export_actor");
+  MlpPolicy shared;
+  export_layers(m.actor, shared);
+  const auto local = static_cast<int>(m.local_obs_dim);
+  std::vector<MlpPolicy> out;
+  for (int k = 0; k < m.num_agents; ++k) {
+    const AgentSlice& s = m.spec.agents[k];
+    MlpPolicy p = shared;
+    // The one-hot input of agent k is a constant 1 at column local + k: its weights join the first bias.
+    p.weights[0] = shared.weights[0].leftCols(local);
+    p.biases[0] = shared.biases[0] + shared.weights[0].col(local + k);
+    p.obs_mean = Eigen::VectorXf::Zero(local);
+    p.obs_denom = Eigen::VectorXf::Ones(local);
+    p.obs_clip = m.cfg.normalize_observations ? static_cast<float>(RunningNormalizer::kClip) : 1e30f;
+    if (m.cfg.normalize_observations)
+      for (int i = 0; i < local; ++i) {
+        const int j = s.obs_indices[i];
+        p.obs_mean[i] = static_cast<float>(m.normalizer.mean()[j]);
+        p.obs_denom[i] = static_cast<float>(std::sqrt(m.normalizer.var()[j]) + RunningNormalizer::kEps);
+      }
+    const auto a = static_cast<int>(s.action_indices.size());
+    p.action_low.resize(a);
+    p.action_high.resize(a);
+    for (int i = 0; i < a; ++i) {
+      p.action_low[i] = m.spec.action_low[s.action_indices[i]];
+      p.action_high[i] = m.spec.action_high[s.action_indices[i]];
+    }
+    p.layout_id = m.spec.layout_id;
+    TANDEM_CHECK(p.inconsistency().empty(), "export_agent_actors built an inconsistent policy: " + p.inconsistency());
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
 void Ppo::values(const float* obs, float* out, int n) const {
   Impl& m = *impl_;
   m.frozen_forward([&](const torch::Tensor& x) { return m.critic->forward(x); }, obs, n,

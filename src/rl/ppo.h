@@ -105,6 +105,13 @@ class Ppo {
   /// The deterministic actor as plain weights (normaliser, layers, scaled tanh) for deployment without torch;
   /// MlpPolicy::act equals act_deterministic up to float rounding. Only a centralized actor exports.
   MlpPolicy export_actor() const;
+  /// The decentralized actor as one frozen policy per agent k = spec().agents[k]: it takes the agent's local
+  /// observation (its obs_indices of the raw observation, in order) with the normaliser's entries of those
+  /// indices, holds the shared MLP with the agent's one-hot input folded into the first layer's bias
+  /// (b + W[:, local_dim + k]), and writes the agent's action_indices of the joint action (their range). Running
+  /// each on its slice and scattering the outputs equals act_deterministic up to float rounding. Only a
+  /// decentralized actor exports so.
+  std::vector<MlpPolicy> export_agent_actors() const;
   /// Value estimates for `n` observations, with the normaliser frozen (de-normalised under value normalization).
   void values(const float* obs, float* out, int n) const;
 
