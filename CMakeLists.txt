@@ -78,6 +78,12 @@ tandem_module(sim tandem_terrain mujoco::mujoco)
 tandem_module(env tandem_sim tandem_paths tandem_scenarios Threads::Threads)
 # The deployed high level of paper V (object frame, elevation maps, 20 Hz loop, simulated onboard sensing); torch-free.
 tandem_module(deploy tandem_env)
+# ONNX export of the frozen policies (`tandem export --format onnx`, docs/onnx.md): the ModelProto is written with
+# Debian's ONNX and protobuf libraries (libonnx-dev, libprotobuf-dev), which reach only this module.
+find_package(Protobuf REQUIRED)
+find_package(ONNX REQUIRED)
+tandem_module(export tandem_core)
+target_link_libraries(tandem_export PRIVATE onnx onnx_proto protobuf::libprotobuf)
 tandem_module(viz tandem_paths tandem_scenarios PkgConfig::CAIRO)
 # The reduced-order model's system identification (the fit behind `tandem sysid`); bench measures what it fits.
 tandem_module(sysid tandem_sim)
@@ -116,7 +122,7 @@ file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(tandem ${app_srcs})
 target_link_libraries(tandem PRIVATE tandem_viz tandem_bench tandem_train tandem_eval tandem_report tandem_planner tandem_env nlohmann_json::nlohmann_json)
 target_link_libraries(tandem PRIVATE spdlog::spdlog)
-target_link_libraries(tandem PRIVATE tandem_render)
+target_link_libraries(tandem PRIVATE tandem_render tandem_export)
 target_compile_definitions(tandem PRIVATE TANDEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(tandem_benchmarks bench/env_benchmark.cpp)
@@ -170,6 +176,22 @@ add_test(NAME cli_docs
          COMMAND ${CMAKE_COMMAND} -DTANDEM=$<TARGET_FILE:tandem> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/cli_docs.cmake)
 set_tests_properties(cli_docs PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)  # spares tandem's restart
+# The exported ONNX graphs in ONNX Runtime (tests/export/onnx_runtime.sh): the shipped policies' actions on
+# observations recorded from rollouts (onnx_record) against tandem's; skipped, saying why, without node or
+# onnxruntime-node (TANDEM_ORT_DIR, where scripts/setup.sh installs it).
+tandem_test_script(tests/export/onnx_runtime.sh)
+set(TANDEM_ORT_DIR "/opt/tandem-ort" CACHE PATH "npm prefix holding node_modules/onnxruntime-node (scripts/setup.sh)")
+find_program(TANDEM_NODE node)
+add_executable(onnx_record tests/export/onnx_record.cpp)
+target_link_libraries(onnx_record PRIVATE tandem_train tandem_env nlohmann_json::nlohmann_json)
+add_test(NAME onnx_runtime
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/export/onnx_runtime.sh $<TARGET_FILE:tandem>
+                 $<TARGET_FILE:onnx_record> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/onnx_runtime)
+set(onnx_runtime_env TANDEM_ORT_DIR=${TANDEM_ORT_DIR} TANDEM_NODE=${TANDEM_NODE})
+if(TANDEM_PYTHON)  # docs/onnx.md's example drives the Python module's VecEnv
+  list(APPEND onnx_runtime_env TANDEM_PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/python)
+endif()
+set_tests_properties(onnx_runtime PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT "${onnx_runtime_env}")
 
 # libtorch 1.13's headers are C++20 that GCC takes and clang 14 does not (std::vector of the then incomplete
 # c10::IValue in ATen/core/List.h, pytorch#97689): under clang (scripts/sanitize.sh, fuzz/), torch's users are C++17.

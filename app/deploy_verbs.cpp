@@ -23,16 +23,6 @@ namespace {
 
 using json = nlohmann::json;
 
-int run_export(const std::string& config_path, const std::string& policy, const std::string& out) {
-  const Config cfg = load_cli_config(config_path);
-  const LoadedPolicy p = load_policy(cfg, "ppo", policy, 0.0);
-  const MlpPolicy frozen = p.ppo->export_actor();
-  frozen.save(out);
-  std::printf("wrote %s: %d observations -> %d actions, %zu layers, layout '%s'\n", out.c_str(), frozen.obs_dim(),
-              frozen.action_dim(), frozen.weights.size(), frozen.layout_id.c_str());
-  return 0;
-}
-
 /// Median of `repeats` timings of `fn` [us], each the mean of `inner` calls.
 template <typename Fn>
 double median_us(int repeats, int inner, Fn&& fn) {
@@ -133,17 +123,6 @@ int run_bench_deploy(const std::string& config_path, const std::string& policy, 
 }
 
 }  // namespace
-
-void add_export_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
-  auto* cmd = app.add_subcommand("export", "write a high-level policy's frozen actor (.pt) as a core/MlpPolicy .mlp");
-  struct Flags {
-    std::string policy, out;
-  };
-  auto f = std::make_shared<Flags>();
-  cmd->add_option("--policy", f->policy, "centralized PPO checkpoint (.pt)")->transform(input_file())->required();
-  cmd->add_option("--out", f->out, "output .mlp file")->required();
-  verbs.add(cmd, [&inv, f] { return run_export(inv.config, f->policy, f->out); });
-}
 
 void add_bench_deploy(CLI::App* bench, const Invocation& inv, VerbTable& verbs) {
   auto* cmd = bench->add_subcommand("deploy",

@@ -20,6 +20,7 @@
 #include "core/text.h"
 #include "deploy_verbs.h"
 #include "eval_verbs.h"
+#include "export_verbs.h"
 #include "launch_verbs.h"
 #include "render_verbs.h"
 #include "report_verbs.h"

@@ -378,6 +378,53 @@ run_tandem(plot_models 0 ARGS plot models --out "${TMP}/plots_all"
            STDOUT "wrote ${TMP}/plots_all/mappo.learning_curves.svg" "wrote ${TMP}/plots_all/ppo_centralized.learning")
 run_tandem(plot_dir_without_logs 2 ARGS plot configs STDERR "holds no log.csv and no NAME.log.csv")
 
+# ---- export --format onnx (docs/onnx.md; ONNX Runtime itself checks the graphs in the onnx_runtime test) -------
+set(X "${TMP}/onnx_export")
+function(export_left_nothing name path)
+  if(EXISTS "${path}" OR EXISTS "${path}.tmp")
+    message(SEND_ERROR "[${name}] left ${path} behind")
+    math(EXPR n "${failures} + 1")
+    set(failures ${n} PARENT_SCOPE)
+  endif()
+endfunction()
+file(MAKE_DIRECTORY "${X}")
+run_tandem(export_onnx_ppo 0 ARGS --config configs/ours.yaml export --policy models/ppo_centralized.pt --format onnx
+           --out "${X}/ppo.onnx" STDOUT "centralized PPO policy, 'obs' [batch, 313] -> 'actions' [batch, 6]")
+run_tandem(export_onnx_by_extension 0 ARGS --config configs/ours.yaml export --policy models/mappo.pt
+           --out "${X}/mappo.onnx" STDOUT "decentralized MAPPO policy")
+run_tandem(export_onnx_locomotion_mlp 0 ARGS export --policy models/locomotion.mlp --out "${X}/loco.onnx"
+           STDOUT "locomotion policy, 'obs' [batch, 60] -> 'actions' [batch, 16]")
+run_tandem(export_mlp_still_default 0 ARGS export --policy models/ppo_centralized.pt --out "${X}/ppo.mlp"
+           STDOUT "313 observations -> 6 actions")
+run_tandem(export_unknown_format 2 ARGS export --policy models/ppo_centralized.pt --format tflite
+           --out "${X}/f.onnx" STDERR "--format: tflite not in {mlp,onnx}")
+export_left_nothing(export_unknown_format "${X}/f.onnx")
+run_tandem(export_not_a_policy 2 ARGS export --policy configs/paper.yaml --format onnx --out "${X}/n.onnx"
+           STDERR "not a tandem checkpoint")
+export_left_nothing(export_not_a_policy "${X}/n.onnx")
+file(WRITE "${X}/fake.mlp" "not a policy")
+run_tandem(export_not_a_frozen_policy 2 ARGS export --policy "${X}/fake.mlp" --out "${X}/n2.onnx"
+           STDERR "is not a frozen tandem policy")
+export_left_nothing(export_not_a_frozen_policy "${X}/n2.onnx")
+run_tandem(export_other_layout 2 ARGS --set observation.h_res=0.25 export --policy models/ppo_centralized.pt
+           --format onnx --out "${X}/l.onnx" STDERR "is none of the policies this config exports" "layout_id")
+export_left_nothing(export_other_layout "${X}/l.onnx")
+run_tandem(export_mlp_other_layout 2 ARGS --set observation.h_res=0.25 export --policy "${X}/ppo.mlp"
+           --out "${X}/l2.onnx" STDERR "pass the config it was trained with")
+run_tandem(export_mappo_as_mlp 2 ARGS export --policy models/mappo.pt --format mlp --out "${X}/m.mlp"
+           STDERR "export it with --format onnx")
+export_left_nothing(export_mappo_as_mlp "${X}/m.mlp")
+run_tandem(export_onnx_unwritable 2 ARGS export --policy models/ppo_centralized.pt --format onnx
+           --out "${X}/no_dir/p.onnx" STDERR "cannot write '${X}/no_dir/p.onnx'")
+export_left_nothing(export_onnx_unwritable "${X}/no_dir")
+run_tandem(export_onnx_to_directory 2 ARGS export --policy models/ppo_centralized.pt --format onnx --out "${X}"
+           STDERR "cannot write '${X}'")
+export_left_nothing(export_onnx_to_directory "${X}.tmp")
+if(EXISTS /dev/full)
+  run_tandem(export_onnx_full 2 ARGS export --policy models/ppo_centralized.pt --format onnx --out /dev/full
+             STDERR "cannot write '/dev/full'")
+endif()
+
 if(failures GREATER 0)
   message(FATAL_ERROR "${failures} tandem command-line check(s) failed")
 endif()
