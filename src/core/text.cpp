@@ -72,4 +72,15 @@ std::string utf8_problem(std::string_view s) {
                      at, printable(s));
 }
 
+std::string text_problem(std::string_view s) {
+  if (std::string problem = utf8_problem(s); !problem.empty()) return problem;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F)
+      return fmt::format("must not hold control characters, got U+{:04X} at offset {} in '{}'", c, i,
+                         printable(s.substr(0, i)) + fmt::format("\\x{:02X}", c) + printable(s.substr(i + 1)));
+  }
+  return "";
+}
+
 }  // namespace tandem

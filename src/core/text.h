@@ -16,6 +16,10 @@ inline bool is_utf8(std::string_view s) { return invalid_utf8_at(s) == std::stri
 std::string printable(std::string_view s);
 /// "must be UTF-8 text, got byte 0xE9 at offset 4 in 'caf\xE9'" for a string `s` that is not (where is_utf8 fails).
 std::string utf8_problem(std::string_view s);
+/// What makes `s` unfit as a name or a line of text read from a user ("" when nothing does): not UTF-8
+/// (utf8_problem), or a control character other than tab, line feed and carriage return (a NUL would cut the
+/// text short in every C string it reaches), e.g. "must not hold control characters, got U+0000 at offset 3".
+std::string text_problem(std::string_view s);
 
 /// `j` (an nlohmann::json or ordered_json) as JSON text, indented by `indent` (-1: one line). Text that is not
 /// UTF-8 is written with U+FFFD in place of each bad byte rather than throwing.

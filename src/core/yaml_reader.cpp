@@ -56,7 +56,21 @@ YAML::Node parse_root(const std::string& text, const std::string& name) {
   return root;
 }
 
-std::string read_text(const std::string& path) { return read_user_file(path, kYamlFile); }
+/// The text of the YAML file at `path`; a raw NUL byte in UTF-8 text (which no YAML text holds, and which yaml-cpp
+/// would read as a line break) is refused, naming its line: a binary file given for a config.
+std::string read_text(const std::string& path) {
+  std::string text = read_user_file(path, kYamlFile);
+  // UTF-16 and UTF-32 (YAML allows them, with a byte order mark; yaml-cpp converts them) hold NUL bytes.
+  const bool wide = text.rfind("\xFF\xFE", 0) == 0 || text.rfind("\xFE\xFF", 0) == 0 ||
+                    text.rfind(std::string("\0\0\xFE\xFF", 4), 0) == 0;
+  if (const std::size_t nul = text.find('\0'); !wide && nul != std::string::npos) {
+    const auto line = std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n') + 1;
+    const std::size_t bol = text.rfind('\n', nul);
+    throw UserError(fmt::format("{}:{}: a NUL byte at column {} (YAML text holds none: is this a binary file?)", path,
+                                line, bol == std::string::npos ? nul + 1 : nul - bol));
+  }
+  return text;
+}
 
 std::string join_key(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
@@ -273,7 +287,7 @@ std::string YamlMap::text(const std::string& key, const std::vector<std::string>
   if (!n) fail(key, "is required but missing");
   if (!n.IsScalar()) fail(key, fmt::format("must be a string, got {}", scalar_text(n)));
   const std::string v = n.Scalar();
-  if (!is_utf8(v)) fail(key, utf8_problem(v));
+  if (const std::string problem = text_problem(v); !problem.empty()) fail(key, problem);
   if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end())
     fail(key, fmt::format("must be one of [{}], got '{}'", fmt::join(choices, ", "), v));
   return v;

@@ -209,6 +209,13 @@ Scenario read_scenario(const YamlMap& m, const std::string& source) {
   if (s.name.find_first_not_of(" \t") == std::string::npos) m.fail("name", "must not be empty");
   s.description = m.text_or("description", "");
   s.category = m.text_or("class", "");
+  // The class names a figure file of `report --benchmark` (figures/<class>.png): a plain file name only.
+  if (s.category.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") !=
+          std::string::npos ||
+      s.category == "." || s.category == ".." || s.category.size() > 64)
+    m.fail("class", fmt::format("must be a name of at most 64 letters, digits, '_', '-' or '.' (it names a figure "
+                                "file), got '{}'",
+                                s.category));
   s.duration_s = m.number("duration_s", Bound::left_open(0.0, kMaxScenarioDuration));
   if (m.has("bar_length")) s.bar_length = m.number("bar_length", Bound::closed(0.5, 10.0));
 

@@ -425,6 +425,141 @@ if(EXISTS /dev/full)
              STDERR "cannot write '/dev/full'")
 endif()
 
+# ---- Hostile input, files, paths and text: one check per class (docs/hostile_input.md) -------------------------
+# A user's path is opened only when it is a regular file within its size limit: links that loop, names over 255
+# bytes, FIFOs and devices are refused at once (a FIFO is never opened, so nothing blocks), naming the path.
+# run_tandem_within(<name> <seconds> <expected> ARGS <args...> [STDERR <substring>...]): run_tandem in a time limit.
+function(run_tandem_within name seconds expected)
+  cmake_parse_arguments(PARSE_ARGV 3 RT "" "" "ARGS;STDERR")
+  execute_process(COMMAND "${TANDEM}" ${RT_ARGS} WORKING_DIRECTORY "${SRC}" RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                  ERROR_VARIABLE err TIMEOUT ${seconds})
+  set(ok TRUE)
+  if(NOT "${rc}" STREQUAL "${expected}")
+    message(SEND_ERROR "[${name}] tandem ${RT_ARGS}: exit code '${rc}' within ${seconds} s, expected ${expected}")
+    set(ok FALSE)
+  endif()
+  foreach(part IN LISTS RT_STDERR)
+    string(FIND "${err}" "${part}" pos)
+    if(pos EQUAL -1)
+      message(SEND_ERROR "[${name}] tandem ${RT_ARGS}: stderr lacks '${part}'")
+      set(ok FALSE)
+    endif()
+  endforeach()
+  if(ok)
+    message(STATUS "[${name}] ok (exit ${rc})")
+  else()
+    message(STATUS "[${name}] stdout:\n${out}\n[${name}] stderr:\n${err}")
+    math(EXPR n "${failures} + 1")
+    set(failures ${n} PARENT_SCOPE)
+  endif()
+endfunction()
+# expect_absent(<name> <path>): the failed verb left nothing at <path>.
+function(expect_absent name path)
+  if(EXISTS "${path}" OR IS_SYMLINK "${path}")
+    message(SEND_ERROR "[${name}] left ${path} behind")
+    math(EXPR n "${failures} + 1")
+    set(failures ${n} PARENT_SCOPE)
+  endif()
+endfunction()
+
+set(H "${TMP}/hostile_files")
+file(MAKE_DIRECTORY "${H}")
+set(scenario configs/scenarios/empty.yaml)
+file(CREATE_LINK "loop.yaml" "${H}/loop.yaml" SYMBOLIC)
+file(CREATE_LINK "loop.pt" "${H}/loop.pt" SYMBOLIC)
+file(CREATE_LINK "loop.mlp" "${H}/loop.mlp" SYMBOLIC)
+file(CREATE_LINK "loop" "${H}/loop" SYMBOLIC)
+string(REPEAT "n" 300 long)
+set(long "${H}/${long}")
+execute_process(COMMAND mkfifo "${H}/fifo.yaml" "${H}/fifo.pt" "${H}/fifo.mlp" "${H}/fifo.csv")
+file(CREATE_LINK /dev/zero "${H}/zero.mlp" SYMBOLIC)
+# Symbolic link loops and names over 255 bytes, for every flag that names an input.
+run_tandem_within(path_loop_config 10 2 ARGS --config ${H}/loop.yaml check
+                  STDERR "cannot read '${H}/loop.yaml': is a symbolic link loop")
+run_tandem_within(path_long_config 10 2 ARGS --config ${long}.yaml check STDERR "${long}.yaml" "name is too long")
+run_tandem_within(path_loop_scenario 10 2 ARGS check ${H}/loop.yaml STDERR "'${H}/loop.yaml': is a symbolic link loop")
+run_tandem_within(path_long_scenario 10 2 ARGS check ${long}.yaml STDERR "name is too long")
+run_tandem_within(path_loop_policy 10 2 ARGS eval --policy ${H}/loop.pt --scenario ${scenario} --trials 1
+                  STDERR "cannot read checkpoint '${H}/loop.pt': is a symbolic link loop")
+run_tandem_within(path_long_policy 10 2 ARGS eval --policy ${long}.pt --scenario ${scenario} --trials 1
+                  STDERR "name is too long")
+run_tandem_within(path_loop_runs 10 2 ARGS report --runs ${H}/loop STDERR "report --runs '${H}/loop': is a symbolic link loop")
+run_tandem_within(path_long_runs 10 2 ARGS report --runs ${long} STDERR "name is too long")
+run_tandem_within(path_loop_bench_policy 10 2 ARGS bench locomotion --policy ${H}/loop.mlp
+                  STDERR "'${H}/loop.mlp': is a symbolic link loop")
+run_tandem_within(path_long_bench_policy 10 2 ARGS bench locomotion --policy ${long}.mlp STDERR "name is too long")
+run_tandem_within(path_loop_out 10 2 ARGS rollout --scenario ${scenario} --duration 1 --out ${H}/loop
+                  STDERR "${H}/loop" "Too many levels of symbolic links")
+run_tandem_within(path_long_out 10 2 ARGS train --out ${long} --iterations 1 STDERR "File name too long")
+expect_absent(path_long_out "${long}")
+# Text that is not UTF-8: refused where it is read (a scenario's name, an argument), before anything is written.
+string(ASCII 233 255 latin1)
+file(READ "${SRC}/${scenario}" empty_yaml)
+string(REGEX REPLACE "\nname: [^\n]*" "\nname: \"ab${latin1}\"" latin1_yaml "${empty_yaml}")
+file(WRITE "${H}/latin1_name.yaml" "${latin1_yaml}")
+run_tandem_within(utf8_scenario_name 20 2 ARGS eval --method scripted --scenario ${H}/latin1_name.yaml --trials 1
+                  --duration 1 --json STDERR "latin1_name.yaml:" "name must be UTF-8 text, got byte 0xE9 at offset 2")
+string(REGEX REPLACE "\nname: [^\n]*" "\nname: up\nclass: ../../outside" up_yaml "${empty_yaml}")
+file(WRITE "${H}/class_path.yaml" "${up_yaml}")
+run_tandem_within(scenario_class_is_a_name 10 2 ARGS check ${H}/class_path.yaml
+                  STDERR "class must be a name of at most 64 letters" "'../../outside'")
+string(ASCII 255 ff)
+run_tandem_within(utf8_train_out 20 2 ARGS train --out "${H}/${ff}" --iterations 1
+                  STDERR "is not UTF-8 text" "${H}/\\xFF")
+expect_absent(utf8_train_out "${H}/${ff}")
+run_tandem_within(utf8_render_json 20 2 ARGS render --scenario ${scenario} --seconds 1 --out "${H}/${ff}.mp4" --json
+                  STDERR "is not UTF-8 text")
+expect_absent(utf8_render_json "${H}/${ff}.mp4")
+# train --force over a run whose log.csv is a directory holding a file: refused, naming it.
+file(WRITE "${H}/run/log.csv/keep.txt" "not a run file")
+run_tandem_within(force_log_directory 60 2 ARGS ${tiny} train --out ${H}/run --force --iterations 1
+                  STDERR "${H}/run/log.csv")
+if(NOT EXISTS "${H}/run/log.csv/keep.txt")
+  message(SEND_ERROR "[force_log_directory] removed ${H}/run/log.csv/keep.txt")
+  math(EXPR failures "${failures} + 1")
+endif()
+# A recorded replay whose world.xml is not XML, or names a file: a user's error naming the file.
+file(MAKE_DIRECTORY "${H}/bad_world" "${H}/file_world" "${H}/fifo_replay")
+file(COPY_FILE "${TMP}/replay/replay.json" "${H}/bad_world/replay.json")
+file(COPY_FILE "${TMP}/replay/replay.json" "${H}/file_world/replay.json")
+file(READ "${TMP}/replay/world.xml" world_xml)
+string(SUBSTRING "${world_xml}" 0 400 cut_xml)
+file(WRITE "${H}/bad_world/world.xml" "${cut_xml}")
+string(REPLACE "<compiler " "<include file=\"/dev/zero\"/><compiler " file_xml "${world_xml}")
+file(WRITE "${H}/file_world/world.xml" "${file_xml}")
+run_tandem_within(replay_unterminated_xml 20 2 ARGS render --replay ${H}/bad_world --out ${H}/bad_world/v.mp4
+                  STDERR "'${H}/bad_world/world.xml' does not compile as MuJoCo XML")
+expect_absent(replay_unterminated_xml "${H}/bad_world/v.mp4")
+run_tandem_within(replay_names_a_file 20 2 ARGS render --replay ${H}/file_world --out ${H}/file_world/v.mp4
+                  STDERR "world.xml' is not a tandem world: its attribute 'file' names a file")
+# Unbounded reads: a device or a huge file is refused from its kind or size, before a byte is read.
+file(WRITE "${H}/base_zero.yaml" "base: /dev/zero\n")
+run_tandem_within(base_dev_zero 5 2 ARGS --config ${H}/base_zero.yaml check
+                  STDERR "base_zero.yaml:1: base: cannot read '/dev/zero': is a character device")
+file(WRITE "${H}/huge.yaml" "a: 1\n")
+execute_process(COMMAND truncate -s 50M "${H}/huge.yaml")
+file(WRITE "${H}/base_huge.yaml" "base: huge.yaml\n")
+run_tandem_within(base_50mb 5 2 ARGS --config ${H}/base_huge.yaml check
+                  STDERR "is 52428800 bytes, more than the 4 MiB allowed for a YAML config or scenario")
+run_tandem_within(mlp_dev_zero 5 2 ARGS bench locomotion --policy ${H}/zero.mlp
+                  STDERR "cannot read '${H}/zero.mlp': is a character device, not a regular file")
+# FIFOs: every reader refuses one at once.
+run_tandem_within(fifo_config 10 2 ARGS --config ${H}/fifo.yaml check STDERR "'${H}/fifo.yaml': is a FIFO")
+run_tandem_within(fifo_scenario 10 2 ARGS check ${H}/fifo.yaml STDERR "'${H}/fifo.yaml': is a FIFO")
+file(WRITE "${H}/base_fifo.yaml" "base: fifo.yaml\n")
+run_tandem_within(fifo_base 10 2 ARGS --config ${H}/base_fifo.yaml check STDERR "base: cannot read" "is a FIFO")
+run_tandem_within(fifo_checkpoint 10 2 ARGS eval --policy ${H}/fifo.pt --scenario ${scenario} --trials 1
+                  STDERR "'${H}/fifo.pt': is a FIFO")
+run_tandem_within(fifo_mlp 10 2 ARGS bench locomotion --policy ${H}/fifo.mlp STDERR "'${H}/fifo.mlp': is a FIFO")
+execute_process(COMMAND mkfifo "${H}/fifo_replay/replay.json")
+run_tandem_within(fifo_replay 10 2 ARGS render --replay ${H}/fifo_replay --out ${H}/v.mp4
+                  STDERR "'${H}/fifo_replay/replay.json': is a FIFO")
+run_tandem_within(fifo_log 10 2 ARGS plot ${H}/fifo.csv STDERR "${H}/fifo.csv")
+file(MAKE_DIRECTORY "${H}/fifo_meta")
+file(WRITE "${H}/fifo_meta/latest.pt" "x")
+execute_process(COMMAND mkfifo "${H}/fifo_meta/meta.json")
+run_tandem_within(fifo_run_meta 10 2 ARGS report --runs ${H}/fifo_meta STDERR "'${H}/fifo_meta/meta.json': is a FIFO")
+
 if(failures GREATER 0)
   message(FATAL_ERROR "${failures} tandem command-line check(s) failed")
 endif()

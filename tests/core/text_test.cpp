@@ -39,6 +39,15 @@ TEST(Utf8, PrintableEscapesOnlyTheBadBytes) {
   EXPECT_EQ(utf8_problem("café"), "");
 }
 
+TEST(Utf8, TextProblemAlsoRefusesControlCharacters) {
+  EXPECT_EQ(text_problem("tab\tand\nlines\r\n ± ok"), "");
+  EXPECT_EQ(text_problem(std::string("nul\0x", 5)),
+            "must not hold control characters, got U+0000 at offset 3 in 'nul\\x00x'");
+  EXPECT_NE(text_problem("bell\a").find("U+0007 at offset 4"), std::string::npos);
+  EXPECT_NE(text_problem("del\x7f").find("U+007F"), std::string::npos);
+  EXPECT_EQ(text_problem("caf\xE9"), utf8_problem("caf\xE9"));
+}
+
 TEST(JsonText, BadTextIsReplacedNotThrown) {
   const nlohmann::json j = {{"name", "caf\xE9\xFF"}, {"n", 1}};
   EXPECT_THROW(j.dump(), nlohmann::json::type_error);  // nlohmann's default: type_error.316

@@ -1,6 +1,7 @@
 #include "core/yaml_reader.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <filesystem>
@@ -423,6 +424,57 @@ TEST(YamlMapErrors, LoadFile) {
         << e.what();
   }
   std::filesystem::remove(p);
+}
+
+TEST(YamlMapErrors, TextMustBeUtf8WithoutControlCharacters) {
+  expect_error("name: \"ab\xE9\xFF\"\n", [](const YamlMap& m) { m.text("name"); },
+               {"t.yaml:1:", "name must be UTF-8 text, got byte 0xE9 at offset 2 in 'ab\\xE9\\xFF'"});
+  expect_error("name: \"nul\\0\"\n", [](const YamlMap& m) { m.text("name"); },
+               {"t.yaml:1:", "name must not hold control characters, got U+0000"});
+  expect_error("kind: \"\xC0\xAF\"\n", [](const YamlMap& m) { m.text("kind", {"a", "b"}); }, {"must be UTF-8"});
+  const YamlMap m = YamlMap::from_string("name: \"caf\xC3\xA9 \\t\"\nblock: |\n  two\n  lines\n", "t.yaml");
+  EXPECT_EQ(m.text("name"), "caf\xC3\xA9 \t");
+  EXPECT_EQ(m.text("block"), "two\nlines\n");
+}
+
+TEST(YamlMapErrors, FilesThatAreNotTextOrNotFilesAreNamed) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tandem_yaml_reader_files";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name, std::ios::binary) << text;
+    return (dir / name).string();
+  };
+  const auto error_of = [](const std::string& path) {
+    try {
+      YamlMap::load_file(path);
+    } catch (const UserError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no UserError");
+  };
+  const std::string nul = write("nul.yaml", std::string("a: 1\nb: raw\0x\n", 14));
+  EXPECT_EQ(error_of(nul), nul + ":2: a NUL byte at column 7 (YAML text holds none: is this a binary file?)");
+  const std::string zero = write("zero.yaml", "base: /dev/zero\n");
+  EXPECT_EQ(error_of(zero), zero + ":1: base: cannot read '/dev/zero': is a character device, not a regular file");
+  ASSERT_EQ(::mkfifo((dir / "fifo.yaml").c_str(), 0600), 0);
+  const std::string to_fifo = write("to_fifo.yaml", "base: fifo.yaml\n");
+  EXPECT_NE(error_of(to_fifo).find("base: cannot read '" + (dir / "fifo.yaml").string() + "': is a FIFO"),
+            std::string::npos);
+  EXPECT_NE(error_of((dir / "fifo.yaml").string()).find("is a FIFO (named pipe), not a regular file"),
+            std::string::npos);
+  std::filesystem::create_symlink("loop.yaml", dir / "loop.yaml");
+  EXPECT_NE(error_of((dir / "loop.yaml").string()).find("is a symbolic link loop"), std::string::npos);
+  const std::string bom = write("bom.yaml",
+                                "\xEF\xBB\xBF"
+                                "a: 1\r\nb: x\r\n");
+  EXPECT_EQ(YamlMap::load_file(bom).text("b"), "x");
+  // UTF-16 with its byte order mark holds NUL bytes, and is YAML.
+  const std::string utf16 = write("utf16.yaml", std::string("\xFF\xFE"
+                                                            "b\0:\0 \0x\0\n\0",
+                                                            12));
+  EXPECT_EQ(YamlMap::load_file(utf16).text("b"), "x");
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -1,4 +1,7 @@
 """Bad arguments raise Python exceptions carrying the C++ message; the interpreter survives every one."""
+import pathlib
+import re
+
 import numpy as np
 import pytest
 
@@ -63,3 +66,60 @@ def test_bad_policies_and_evaluations():
     p = tandem.scripted_policy()
     with pytest.raises(ValueError, match=r"obs must have shape \(n, 313\)"):
         p.act(np.zeros((2, 7), np.float32))
+
+
+def test_hostile_paths_raise_at_once(tmp_path):
+    # FIFOs are refused before they are opened (nothing blocks), links that loop and names over 255 bytes are
+    # named, devices are not read: every one a ValueError naming the path, within the test's time.
+    import os
+    import time
+    fifo = tmp_path / "fifo.yaml"
+    os.mkfifo(fifo)
+    loop = tmp_path / "loop.pt"
+    loop.symlink_to("loop.pt")
+    zero = tmp_path / "zero.mlp"
+    zero.symlink_to("/dev/zero")
+    long_name = str(tmp_path / ("n" * 300 + ".yaml"))
+    t0 = time.monotonic()
+    with pytest.raises(ValueError, match="fifo.yaml': is a FIFO"):
+        tandem.load_policy(str(fifo))
+    with pytest.raises(ValueError, match="fifo.yaml': is a FIFO"):
+        tandem.VecEnv(config=MINI, scenario=str(fifo))
+    with pytest.raises(ValueError, match="fifo.yaml': is a FIFO"):
+        tandem.VecEnv(config=str(fifo))
+    with pytest.raises(ValueError, match="loop.pt': is a symbolic link loop"):
+        tandem.load_policy(str(loop))
+    with pytest.raises(ValueError, match="zero.mlp': is a character device"):
+        tandem.load_policy(str(zero))
+    with pytest.raises(ValueError, match="name is too long"):
+        tandem.VecEnv(config=MINI, scenario=long_name)
+    with pytest.raises(ValueError, match="fifo.yaml': is a FIFO"):
+        tandem.evaluate(scenario=str(fifo), policy="scripted", trials=1)
+    assert time.monotonic() - t0 < 10
+
+
+def test_text_that_is_not_utf8_is_named(tmp_path):
+    scenario = tmp_path / "latin1.yaml"
+    text = pathlib.Path(BOXES).read_bytes()
+    scenario.write_bytes(re.sub(rb"\nname: [^\n]*", b'\nname: "ab\xe9\xff"', text, count=1))
+    with pytest.raises(ValueError, match=r"name must be UTF-8 text, got byte 0xE9 at offset 2 in 'ab\\xE9\\xFF'"):
+        tandem.VecEnv(config=MINI, scenario=str(scenario))
+
+
+def test_a_failed_vec_env_is_inert_not_a_crash():
+    # An env whose constructor raised (kept alive by a traceback, a debugger or __new__) has no C++ side:
+    # repr() says so and every method raises instead of reading uninitialised memory.
+    try:
+        tandem.VecEnv(config=MINI, scenario="configs/scenarios/missing.yaml")
+    except ValueError as e:
+        tb = e.__traceback__
+        while tb.tb_next:
+            tb = tb.tb_next
+        env = tb.tb_frame.f_locals.get("self")
+    assert repr(env) == "tandem.VecEnv(not constructed)"
+    bare = tandem.VecEnv.__new__(tandem.VecEnv)
+    assert repr(bare) == "tandem.VecEnv(not constructed)"
+    for attempt in (lambda: bare.num_envs, lambda: bare.reset(), lambda: bare.step(np.zeros((1, 6), np.float32)),
+                    lambda: bare.set_levels([0]), lambda: bare.full_body, lambda: bare.observations):
+        with pytest.raises(ValueError, match="not constructed"):
+            attempt()
