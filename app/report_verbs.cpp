@@ -46,7 +46,9 @@ std::vector<fs::path> plot_logs(const fs::path& path) {
   std::vector<fs::path> logs;
   for (auto it = fs::directory_iterator(path, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
     const std::string name = it->path().filename().string();
-    if (name.size() > 8 && name.ends_with(".log.csv") && it->is_regular_file()) logs.push_back(it->path());
+    std::error_code entry;  // a log whose status cannot be read (a link loop) is kept: its reader names the cause
+    if (name.size() > 8 && name.ends_with(".log.csv") && (it->is_regular_file(entry) || entry))
+      logs.push_back(it->path());
   }
   if (logs.empty())
     throw UserError(

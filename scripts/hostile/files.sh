@@ -310,7 +310,7 @@ run plot_dev_zero 2 "/dev/zero" plot /dev/zero
 : >"$T/empty.log.csv"
 run plot_empty_log 2 "empty training log" plot "$T/empty.log.csv"
 mkdir -p "$T/logloop" && ln -s a.log.csv "$T/logloop/a.log.csv"
-run plot_dir_with_looping_log 2 "a.log.csv" plot "$T/logloop"
+run plot_dir_with_looping_log 2 "'$T/logloop/a.log.csv': is a symbolic link loop" plot "$T/logloop"
 truncate -s 300M "$T/huge.log.csv"
 run plot_300mb_sparse_log 2 "more than the 256 MiB allowed for a log" plot "$T/huge.log.csv"
 run report_runs_file 2 "report --runs: '$PAPER' is not a directory" report --runs "$PAPER"
