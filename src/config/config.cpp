@@ -18,13 +18,18 @@ namespace {
 /// height map, the full-body step. A failure names the key to change.
 void check_across_sections(const Config& c, const YamlMap& root) {
   const double needed = near_field_needed(c.system, c.system.L);
-  if (c.sim.near_field_radius < needed)
-    root.map("sim").fail("near_field_radius",
-                         fmt::format("must cover the system (L/2 + half the base diagonal + {} m = {:.3f} m, with "
-                                     "system.L = {} from {}:{}) so that no box touching it is left out of the "
-                                     "physics, got {}",
-                                     kNearFieldMargin, needed, c.system.L, root.map("system").file_of("L"),
-                                     root.map("system").line("L"), c.sim.near_field_radius));
+  if (c.sim.near_field_radius < needed) {
+    const YamlMap system = root.map("system");
+    const std::string& l_file = system.file_of("L");
+    const bool set = l_file.rfind("--set ", 0) == 0;  // a --set has no line
+    root.map("sim").fail(
+        "near_field_radius",
+        fmt::format("must cover the system (L/2 + half the base diagonal + {} m = {:.3f} m, with "
+                    "system.L = {} from {}) so that no box touching it is left out of the "
+                    "physics, got {}",
+                    kNearFieldMargin, needed, c.system.L, set ? l_file : fmt::format("{}:{}", l_file, system.line("L")),
+                    c.sim.near_field_radius));
+  }
   if (c.system.bar_height < c.quadruped.stand_height + 0.5 * c.quadruped.torso_size[2] + 0.02)
     root.map("quadruped")
         .fail("stand_height", fmt::format("leaves no room for the mount under system.bar_height ({} m), got {}",

@@ -16,12 +16,35 @@
 namespace tandem {
 
 namespace {
+/// "file:line", or the file alone for a --set (its lines are those of the value's text) or without a line.
+std::string located(const std::string& file, int line) {
+  if (line <= 0 || file.rfind("--set ", 0) == 0) return file;
+  return fmt::format("{}:{}", file, line);
+}
+
 std::string scalar_text(const YAML::Node& n) {
   if (n.IsScalar()) return "'" + n.Scalar() + "'";
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a mapping";
   return "nothing";
 }
+/// Why the scalar `n` cannot be read as a value of YAML type `type` ("int", "float" or "bool"), or "" when it
+/// can: a quoted or otherwise tagged scalar is a string, and numbers are decimal (no 0x or 0o prefix, no
+/// leading zero, which YAML 1.1 and yaml-cpp read as octal).
+std::string plain_problem(const YAML::Node& n, const std::string& type) {
+  const std::string& tag = n.Tag();
+  if (tag != "?" && tag != "tag:yaml.org,2002:" + type) {
+    if (tag == "!") return fmt::format("got the quoted string '{}' (a quoted scalar is a string)", n.Scalar());
+    return fmt::format("got '{}' tagged {}", n.Scalar(), tag);
+  }
+  if (type == "bool") return "";
+  const std::string& t = n.Scalar();
+  const std::size_t at = !t.empty() && (t[0] == '+' || t[0] == '-') ? 1 : 0;
+  if (t.size() > at + 1 && t[at] == '0' && std::string("0123456789xXoObB_").find(t[at + 1]) != std::string::npos)
+    return fmt::format("got '{}' (write numbers in decimal: a leading 0 reads as octal, 0x as hex)", t);
+  return "";
+}
+
 }  // namespace
 
 bool Bound::admits(double v) const {
@@ -45,6 +68,33 @@ constexpr std::size_t kMaxListLength = 4096;
 /// Overlays deeper than this are taken for a cycle of `base:` references.
 constexpr int kMaxOverlayDepth = 8;
 
+/// The most nodes a file may hold with its aliases expanded (the largest scenario holds about 10^5): more is an
+/// alias bomb, which every later walk of the tree (merging, dumping the resolved config) would expand.
+constexpr long kMaxExpandedNodes = 2000000;
+
+/// Walks `n` as its aliases expand: refuses a key given twice in one mapping (YAML leaves duplicates to the
+/// application; yaml-cpp would silently read the first) and more than kMaxExpandedNodes nodes.
+void check_tree(const YAML::Node& n, const std::string& name, const std::string& path, long& nodes) {
+  if (++nodes > kMaxExpandedNodes)
+    throw UserError(fmt::format("{}:{}: more than {} YAML nodes with aliases expanded (an alias bomb?)", name,
+                                n.Mark().line + 1, kMaxExpandedNodes));
+  if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) check_tree(n[i], name, fmt::format("{}[{}]", path, i), nodes);
+  } else if (n.IsMap()) {
+    std::set<std::string> seen;
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      if (!it->first.IsScalar())
+        throw UserError(fmt::format("{}:{}: a key of {} is {}, not a name", name, it->first.Mark().line + 1,
+                                    path.empty() ? "the top level" : "'" + path + "'", scalar_text(it->first)));
+      const std::string k = it->first.Scalar();
+      const std::string key = path.empty() ? k : path + "." + k;
+      if (!seen.insert(k).second)
+        throw UserError(fmt::format("{}:{}: duplicate key '{}'", name, it->first.Mark().line + 1, key));
+      check_tree(it->second, name, key, nodes);
+    }
+  }
+}
+
 YAML::Node parse_root(const std::string& text, const std::string& name) {
   YAML::Node root;
   try {
@@ -53,6 +103,8 @@ YAML::Node parse_root(const std::string& text, const std::string& name) {
     throw UserError(fmt::format("{}:{}: YAML syntax error: {}", name, e.mark.line + 1, e.msg));
   }
   if (!root.IsMap()) throw UserError(fmt::format("{}:1: the top level must be a mapping of keys", name));
+  long nodes = 0;
+  check_tree(root, name, "", nodes);
   return root;
 }
 
@@ -116,35 +168,52 @@ YAML::Node load_with_bases(const std::string& path, int depth, std::string& root
   return base;
 }
 
-/// Applies one `dotted.key=value` override to `root`; the key must exist.
+/// Applies one `dotted.key=value` override to `root`: the key must name an existing value (not a whole section)
+/// by its dot-separated names, and may be set once per command line. Every error names the --set.
 void apply_override(YAML::Node root, const std::string& assignment, YamlMap::Origins& origins) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw UserError(fmt::format("--set: expected key=value, got '{}'", assignment));
+    throw UserError(fmt::format("--set: expected KEY=VALUE, got '{}'", assignment));
   const std::string key = assignment.substr(0, eq);
+  std::vector<std::string> parts;
+  for (std::size_t from = 0;;) {
+    const auto dot = key.find('.', from);
+    parts.push_back(key.substr(from, dot == std::string::npos ? std::string::npos : dot - from));
+    if (dot == std::string::npos) break;
+    from = dot + 1;
+  }
+  for (const std::string& p : parts)
+    if (p.empty() || p.find_first_of(" \t\n\r\"'") != std::string::npos)
+      throw UserError(
+          fmt::format("--set {}: KEY must be dot-separated names (e.g. system.L), got '{}'", assignment, key));
+  const std::string source = "--set " + key;
+  if (origins.count(key) && origins.at(key).file == source)
+    throw UserError(fmt::format("--set {}: {} is set twice on the command line (give each key once)", assignment, key));
   YAML::Node value;
   try {
     value = YAML::Load(assignment.substr(eq + 1));
   } catch (const YAML::Exception& e) {
     throw UserError(fmt::format("--set {}: value is not YAML: {}", key, e.msg));
   }
+  long nodes = 0;
+  check_tree(value, source, key, nodes);
   std::vector<YAML::Node> chain{root};
-  std::string part;
-  std::stringstream ss(key);
-  std::vector<std::string> parts;
-  while (std::getline(ss, part, '.')) parts.push_back(part);
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const YAML::Node& cur = chain.back();
     if (!cur.IsMap() || !cur[parts[i]])
       throw UserError(fmt::format("--set: unknown key '{}' (no '{}' there)", key, parts[i]));
     if (i + 1 == parts.size()) {
+      if (cur[parts[i]].IsMap())
+        throw UserError(
+            fmt::format("--set {}: {} is a section, not a value: set its keys one by one (--set {}.KEY=...)",
+                        assignment, key, key));
       YAML::Node parent = chain.back();
       parent[parts[i]] = value;
     } else {
       chain.push_back(cur[parts[i]]);
     }
   }
-  origins[key] = {"--set " + key, 0};
+  origins[key] = {source, 0};
 }
 
 }  // namespace
@@ -210,7 +279,7 @@ int YamlMap::line(const std::string& key) const {
 }
 
 void YamlMap::fail(const std::string& key, const std::string& what) const {
-  throw UserError(fmt::format("{}:{}: {} {}", file_of(key), line(key), full(key), what));
+  throw UserError(fmt::format("{}: {} {}", located(file_of(key), line(key)), full(key), what));
 }
 
 double YamlMap::to_number(const YAML::Node& n, const std::string& key, Bound bound, const std::string& element) const {
@@ -218,11 +287,12 @@ double YamlMap::to_number(const YAML::Node& n, const std::string& key, Bound bou
   const auto bad = [&](const std::string& what) {
     if (element.empty()) fail(key, what);
     const int at = n.Mark().line >= 0 ? n.Mark().line + 1 : line(key);
-    throw UserError(fmt::format("{}:{}: {}{} {}", file_of(key), at, full(key), element, what));
+    throw UserError(fmt::format("{}: {}{} {}", located(file_of(key), at), full(key), element, what));
   };
   if (!std::isfinite(bound.lo) || !std::isfinite(bound.hi) || bound.lo > bound.hi)
     panic(fmt::format("{} is read without a finite physical range ({})", full(key), bound.describe()));
   if (!n.IsScalar()) bad(fmt::format("must be a number, got {}", scalar_text(n)));
+  if (const std::string why = plain_problem(n, "float"); !why.empty()) bad("must be a number, " + why);
   double v = 0.0;
   try {
     v = n.as<double>();
@@ -248,15 +318,18 @@ int YamlMap::integer(const std::string& key, Bound bound) const {
   const YAML::Node n = get(key);
   if (!n) fail(key, "is required but missing");
   if (!n.IsScalar()) fail(key, fmt::format("must be an integer, got {}", scalar_text(n)));
+  if (const std::string why = plain_problem(n, "int"); !why.empty()) fail(key, "must be an integer, " + why);
   long long v = 0;
   try {
     v = n.as<long long>();
   } catch (const YAML::Exception&) {
     fail(key, fmt::format("must be an integer, got {}", scalar_text(n)));
   }
-  if (v > std::numeric_limits<int>::max() || v < std::numeric_limits<int>::min())
-    fail(key, fmt::format("must be an integer in [{}, {}], got {}", std::numeric_limits<int>::min(),
-                          std::numeric_limits<int>::max(), n.Scalar()));
+  constexpr long long kIntMin = std::numeric_limits<int>::min(), kIntMax = std::numeric_limits<int>::max();
+  if (v > kIntMax || v < kIntMin)  // named by the key's own range where that lies within int's
+    fail(key, bound.lo >= kIntMin && bound.hi <= kIntMax
+                  ? fmt::format("{}, got {}", bound.describe(), n.Scalar())
+                  : fmt::format("must be an integer in [{}, {}], got {}", kIntMin, kIntMax, n.Scalar()));
   if (!bound.admits(static_cast<double>(v))) fail(key, fmt::format("{}, got {}", bound.describe(), n.Scalar()));
   return static_cast<int>(v);
 }
@@ -268,14 +341,13 @@ int YamlMap::integer_or(const std::string& key, int fallback, Bound bound) const
 bool YamlMap::boolean(const std::string& key) const {
   const YAML::Node n = get(key);
   if (!n) fail(key, "is required but missing");
-  bool v = false;
   if (!n.IsScalar()) fail(key, fmt::format("must be true or false, got {}", scalar_text(n)));
-  try {
-    v = n.as<bool>();
-  } catch (const YAML::Exception&) {
-    fail(key, fmt::format("must be true or false, got {}", scalar_text(n)));
-  }
-  return v;
+  if (const std::string why = plain_problem(n, "bool"); !why.empty()) fail(key, "must be true or false, " + why);
+  // YAML 1.2's booleans only: yaml-cpp also reads YAML 1.1's yes/no/on/off/y/n, which are strings in YAML 1.2.
+  const std::string& t = n.Scalar();
+  if (t == "true" || t == "True" || t == "TRUE") return true;
+  if (t == "false" || t == "False" || t == "FALSE") return false;
+  fail(key, fmt::format("must be true or false, got {}", scalar_text(n)));
 }
 
 bool YamlMap::boolean_or(const std::string& key, bool fallback) const {
@@ -320,8 +392,8 @@ std::vector<std::vector<double>> YamlMap::number_rows(const std::string& key, st
   for (std::size_t i = 0; i < n.size(); ++i) {
     const YAML::Node r = n[i];
     if (!r.IsSequence() || r.size() != row_size)
-      throw UserError(fmt::format("{}:{}: {}[{}] must be a list of {} numbers, got {}", file_of(key), r.Mark().line + 1,
-                                  full(key), i, row_size, scalar_text(r)));
+      throw UserError(fmt::format("{}: {}[{}] must be a list of {} numbers, got {}",
+                                  located(file_of(key), r.Mark().line + 1), full(key), i, row_size, scalar_text(r)));
     std::vector<double> row;
     for (std::size_t j = 0; j < row_size; ++j)
       row.push_back(to_number(r[j], key, bound, fmt::format("[{}][{}]", i, j)));
@@ -354,7 +426,7 @@ std::vector<YamlMap> YamlMap::maps(const std::string& key, std::size_t max_items
   std::vector<YamlMap> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (!n[i].IsMap())
-      throw UserError(fmt::format("{}:{}: {}[{}] must be a mapping, got {}", file_of(key), n[i].Mark().line + 1,
+      throw UserError(fmt::format("{}: {}[{}] must be a mapping, got {}", located(file_of(key), n[i].Mark().line + 1),
                                   full(key), i, scalar_text(n[i])));
     out.emplace_back(n[i], file_, fmt::format("{}[{}]", full(key), i), origins_);
   }
@@ -366,9 +438,9 @@ void YamlMap::finish() const {
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string k = it->first.Scalar();
     if (!seen.insert(k).second)
-      throw UserError(fmt::format("{}:{}: duplicate key '{}'", file_of(k), it->first.Mark().line + 1, full(k)));
+      throw UserError(fmt::format("{}: duplicate key '{}'", located(file_of(k), it->first.Mark().line + 1), full(k)));
     if (!used_.count(k))
-      throw UserError(fmt::format("{}:{}: unknown key '{}'{}", file_of(k), it->first.Mark().line + 1, full(k),
+      throw UserError(fmt::format("{}: unknown key '{}'{}", located(file_of(k), it->first.Mark().line + 1), full(k),
                                   prefix_.empty() ? "" : " (in " + prefix_ + ")"));
   }
 }

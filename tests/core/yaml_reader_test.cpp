@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -122,12 +123,18 @@ TEST(YamlMap, IntegerRejectsFractionsAndOverflow) {
 }
 
 TEST(YamlMap, Booleans) {
-  const YamlMap m = YamlMap::from_string("a: true\nb: false\nc: yes\nd: off\n", "t.yaml");
+  const YamlMap m = YamlMap::from_string("a: true\nb: false\nc: True\nd: FALSE\n", "t.yaml");
   EXPECT_TRUE(m.boolean("a"));
   EXPECT_FALSE(m.boolean("b"));
   EXPECT_TRUE(m.boolean("c"));
   EXPECT_FALSE(m.boolean("d"));
   EXPECT_NO_THROW(m.finish());
+  // YAML 1.1's yes/no/on/off are strings in YAML 1.2, and a quoted scalar is a string.
+  expect_error("flag: yes\n", [](const YamlMap& m) { m.boolean("flag"); },
+               {"t.yaml:1:", "flag must be true or false", "'yes'"});
+  expect_error("flag: off\n", [](const YamlMap& m) { m.boolean("flag"); }, {"flag must be true or false", "'off'"});
+  expect_error("flag: \"true\"\n", [](const YamlMap& m) { m.boolean("flag"); },
+               {"t.yaml:1:", "flag must be true or false", "quoted string 'true'"});
   expect_error("a: 1\nflag: maybe\n", [](const YamlMap& m) { m.boolean("flag"); },
                {"t.yaml:2:", "flag must be true or false", "'maybe'"});
   expect_error("flag: {x: 1}\n", [](const YamlMap& m) { m.boolean("flag"); },
@@ -403,6 +410,129 @@ TEST(YamlMapErrors, FailAndLine) {
     ADD_FAILURE() << "no UserError";
   } catch (const UserError& e) {
     EXPECT_STREQ(e.what(), "t.yaml:4: b must be odd, got 2");
+  }
+}
+
+TEST(YamlMapErrors, QuotedOrTaggedScalarsAreStrings) {
+  expect_error("a: \"3\"\n", [](const YamlMap& m) { m.number("a", kAny); },
+               {"t.yaml:1:", "a must be a number", "quoted string '3'"});
+  expect_error("a: '7'\n", [](const YamlMap& m) { m.integer("a", kAny); },
+               {"t.yaml:1:", "a must be an integer", "quoted string '7'"});
+  expect_error("a: !!str 5\n", [](const YamlMap& m) { m.number("a", kAny); }, {"a must be a number", "tagged"});
+  expect_error("a: [1, \"2\"]\n", [](const YamlMap& m) { m.numbers("a", 0, kAny); },
+               {"t.yaml:1:", "a[1] must be a number", "quoted"});
+  const YamlMap m = YamlMap::from_string("a: !!float 5\nb: !!int 6\nc: \"5\"\n", "t.yaml");
+  EXPECT_DOUBLE_EQ(m.number("a", kAny), 5.0);
+  EXPECT_EQ(m.integer("b", kAny), 6);
+  EXPECT_EQ(m.text("c"), "5");
+}
+
+TEST(YamlMapErrors, NumbersAreDecimal) {
+  // yaml-cpp reads 010 as 8 for an integer and as 10 for a double, and 0x10 as 16: neither is taken.
+  for (const char* text : {"a: 010\n", "a: 0x10\n", "a: -012\n", "a: 0o17\n", "a: 0b11\n"}) {
+    expect_error(text, [](const YamlMap& m) { m.integer("a", kAny); }, {"t.yaml:1:", "write numbers in decimal"});
+    expect_error(text, [](const YamlMap& m) { m.number("a", kAny); }, {"t.yaml:1:", "a must be a number"});
+  }
+  const YamlMap m = YamlMap::from_string("a: 0\nb: 0.5\nc: -0.25\nd: +3\ne: 1e-3\n", "t.yaml");
+  EXPECT_EQ(m.integer("a", kAny), 0);
+  EXPECT_DOUBLE_EQ(m.number("b", kAny), 0.5);
+  EXPECT_DOUBLE_EQ(m.number("c", kAny), -0.25);
+  EXPECT_EQ(m.integer("d", kAny), 3);
+  EXPECT_DOUBLE_EQ(m.number("e", kAny), 1e-3);
+}
+
+TEST(YamlMapErrors, DuplicateKeysAnywhereAreRefusedWhenParsed) {
+  // Refused at parse time, also in a mapping no reader reads (a list element, an unread section).
+  expect_error("a: 1\nlist:\n  - {x: 1, x: 2}\n", [](const YamlMap&) {}, {"t.yaml:3:", "duplicate key 'list[0].x'"});
+  expect_error("s:\n  t:\n    u: 1\n    u: 2\n", [](const YamlMap&) {}, {"t.yaml:4:", "duplicate key 's.t.u'"});
+  expect_error("a: 1\n[1, 2]: 3\n", [](const YamlMap&) {}, {"t.yaml:2:", "not a name"});
+}
+
+TEST(YamlMapErrors, AliasBombIsRefused) {
+  // Nine levels of nine aliases: 9^9 nodes once expanded, a few hundred bytes of text.
+  std::string text = "a: &a [1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  char prev = 'a';
+  for (char c = 'b'; c <= 'j'; ++c) {
+    text += std::string(1, c) + ": &" + c + " [";
+    for (int k = 0; k < 9; ++k) text += std::string(k ? ", *" : "*") + prev;
+    text += "]\n";
+    prev = c;
+  }
+  expect_error(text, [](const YamlMap&) {}, {"t.yaml:", "aliases expanded", "alias bomb"});
+  // A few aliases are fine.
+  const YamlMap m = YamlMap::from_string("a: &x 2.5\nb: *x\n", "t.yaml");
+  EXPECT_DOUBLE_EQ(m.number("b", kAny), 2.5);
+}
+
+/// A temporary YAML file for load_file's overlays and --set; removed with the fixture.
+class YamlFiles : public testing::Test {
+ protected:
+  std::string write(const std::string& name, const std::string& text) {
+    const std::filesystem::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  std::string error_of_load(const std::string& path, const std::vector<std::string>& sets = {}) {
+    try {
+      const YamlMap m = YamlMap::load_file(path, sets);
+      const YamlMap s = m.map("system");
+      s.number("L", kAny);
+      s.number_or("mass", 1.0, kAny);
+      s.finish();
+      m.finish();
+    } catch (const UserError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "no UserError for " << path;
+    return "";
+  }
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("tandem_yaml_files_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+};
+
+TEST_F(YamlFiles, DuplicateKeysInAnOverlayAreRefused) {
+  write("base.yaml", "system:\n  L: 2.0\n  mass: 3.0\n");
+  const std::string twice_l = write("l.yaml", "base: base.yaml\nsystem:\n  L: 2.5\n  L: 3.0\n");
+  const std::string msg = error_of_load(twice_l);
+  EXPECT_NE(msg.find(twice_l + ":4: duplicate key 'system.L'"), std::string::npos) << msg;
+  const std::string twice_map = write("m.yaml", "base: base.yaml\nsystem:\n  L: 2.5\nsystem:\n  mass: 4\n");
+  const std::string msg2 = error_of_load(twice_map);
+  EXPECT_NE(msg2.find(twice_map + ":4: duplicate key 'system'"), std::string::npos) << msg2;
+}
+
+TEST_F(YamlFiles, SetErrorsNameTheSet) {
+  const std::string base = write("base.yaml", "system:\n  L: 2.0\n  mass: 3.0\n");
+  for (const auto& [set, part] : std::vector<std::pair<std::string, std::string>>{
+           {"system.=3", "--set system.=3: KEY must be dot-separated names"},
+           {".L=3", "--set .L=3: KEY must be dot-separated names"},
+           {"system..L=3", "KEY must be dot-separated names"},
+           {"system=3", "--set system=3: system is a section, not a value"},
+           {"system.L=\"3\"", "--set system.L: system.L must be a number, got the quoted string '3'"},
+           {"system.L=-x", "--set system.L: system.L must be a number"},
+           {"system.nope=1", "--set: unknown key 'system.nope'"},
+           {"=1", "--set: expected KEY=VALUE"},
+       }) {
+    const std::string msg = error_of_load(base, {set});
+    EXPECT_NE(msg.find(part), std::string::npos) << set << ": " << msg;
+    EXPECT_EQ(msg.find("base.yaml"), std::string::npos) << set << " blames the file: " << msg;
+  }
+  const std::string twice = error_of_load(base, {"system.L=3", "system.L=4"});
+  EXPECT_NE(twice.find("--set system.L=4: system.L is set twice"), std::string::npos) << twice;
+  const std::string dup = error_of_load(base, {"system.L={a: 1, a: 2}"});
+  EXPECT_NE(dup.find("duplicate key 'system.L.a'"), std::string::npos) << dup;
+  // One --set per key is applied and named without a line.
+  const YamlMap m = YamlMap::load_file(base, {"system.L=4.5"});
+  EXPECT_DOUBLE_EQ(m.map("system").number("L", kAny), 4.5);
+  try {
+    YamlMap::load_file(base, {"system.L=-4"}).map("system").number("L", Bound::closed(0.5, 10.0));
+    ADD_FAILURE() << "no UserError";
+  } catch (const UserError& e) {
+    EXPECT_EQ(std::string(e.what()), "--set system.L: system.L must be in [0.5, 10], got -4");
   }
 }
 
