@@ -1,5 +1,14 @@
 # tandem: the paper's appendix table (names as printed) plus what the paper leaves out.
 # Units: metres, seconds, radians unless a key says _deg. Every key is required; unknown keys are errors.
+# Reading rules, here, in overlays, scenarios and --set: a key given twice in one mapping is an error; a quoted
+# scalar is a string (`"yes"` and `"3"` are no bool and no number); booleans are true or false; numbers are
+# decimal (a leading 0 or 0x is refused); --set names one value (not a section) and each key once.
+# Lower bounds of the physical quantities: sizes, heights and lengths are bounded below by each key's reader
+# (box sides s_min >= 0.2 m, H_obs >= 0.05 m); durations are at least 1 s (terminations.episode_length_s,
+# locomotion_task.episode_length_s, planner.max_duration_s). Scenario files (src/scenarios/scenario.cpp): box
+# sides >= 0.05 m, box heights >= 0.05 m, duration_s (and `eval`/`rollout --duration`) in [1, 1800] s,
+# coordinates within +-100 m. num_envs (and `eval --trials`) must also fit the memory this machine has
+# available: each env's MuJoCo world (about 1 MiB allocated) and the rollout buffer are counted up front.
 
 system:
   L: 2.0                 # bar length between the two spherical joints (paper: L)
@@ -105,7 +114,7 @@ rewards:
 terminations:
   gamma: 0.7             # base tilt limit (paper: gamma); never fires on the planar reduced-order model
   T_h: 0.15              # base height limit (paper: T_h); never fires on the planar reduced-order model
-  episode_length_s: 40.0 # training episode length (ours; scenarios set their own duration)
+  episode_length_s: 40.0 # training episode length, s, in [1, 3600] (ours; scenarios set their own duration)
 
 sim:
   dt: 0.01               # physics step (ours)
@@ -180,7 +189,7 @@ gait:                    # the foot-trajectory generator under the locomotion po
 
 locomotion_task:         # `tandem train --task locomotion`: one robot, flat ground, random commands
   physics_dt: 0.005      # s (200 Hz physics, 4 steps per policy step)
-  episode_length_s: 20.0
+  episode_length_s: 20.0 # s, in [1, 3600]
   command_resample_s: 1.0  # the high level changes commands at 20 Hz: a 5 s schedule (stage 1, iterations 1-260) left falls under it
   command_max: [1.0, 1.0, 1.0]  # |v_x|, |v_y| m/s, |w_z| rad/s of uniform commands (issue: covers +-0.8)
   zero_command_prob: 0.1 # chance a command is zero (standing)
@@ -312,14 +321,14 @@ planner:                 # the sampling-based baseline (paper: "Optimization-bas
   k_neighbors: 5         # neighbours tried per configuration (paper: 5)
   interpolation_steps: 5 # collision checks inside each roadmap edge (paper: 5)
   max_edge: 1.5          # longest roadmap edge in the configuration metric (ours)
-  max_step: 0.1          # bound on the distance between successive executed configurations (paper; value ours)
+  max_step: 0.1          # bound on the distance between successive executed configurations, in [0.01, 10] (paper; value ours)
   shortcut_iterations: 100  # random shortcuts tried on each roadmap path, checked at max_step (ours; 0: raw path)
   yaw_weight: 0.5        # m per rad of object yaw in the metric (ours)
   psi_weight: 0.25       # m per rad of the relative yaws in the metric (ours)
   psi_max_deg: 60.0      # |relative yaw of a base to the bar| of sampled configurations (ours)
   margin: 0.05           # footprint inflation for collision checks, m (ours)
   goal_samples: 16       # configurations tried at a visible waypoint as goal milestones (ours)
-  plan_timeout_s: 10.0   # a roadmap stops growing after this many seconds, short of n_samples if need be (ours)
+  plan_timeout_s: 10.0   # a plan samples (roadmap 80 %, goal milestones, shortcuts) for at most this many seconds, short of n_samples if need be (ours)
   execute_distance: 1.0  # local map: object travel along a plan before re-planning, m (ours)
   min_progress: 0.05     # a local plan must bring the object this much closer to the waypoint, m (ours)
   max_stuck_plans: 10    # consecutive plans without progress before a trial fails (ours)
@@ -328,7 +337,7 @@ planner:                 # the sampling-based baseline (paper: "Optimization-bas
   track_k_pos: 1.5       # low-level execution: position gain, 1/s (ours)
   track_k_yaw: 1.5       # low-level execution: object yaw gain, 1/s (ours)
   track_k_psi: 1.5       # low-level execution: relative-yaw gain, 1/s (ours)
-  max_duration_s: 300.0  # low-level execution: simulated time limit of a trial, s (ours)
+  max_duration_s: 300.0  # low-level execution: simulated time limit of a trial, s, in [1, 3600] (ours)
   route:                 # the global route above the learned policy, `eval --route global` (ours; planner/route.h)
     cell: 0.25           # xy cell of the (x, y, object yaw) grid, m
     yaw_bins: 16         # object-yaw bins over a half turn (the footprint repeats after pi): 11.25 deg

@@ -126,8 +126,9 @@ py::object run_evaluate(const std::string& scenario_path, const py::object& poli
   check_range("trials", trials, 1, 100000);
   check_range("seed", seed, 0, 2147483647);
   if (threads) check_range("threads", *threads, 1, 256);
-  if (duration && !(*duration > 0.0 && *duration <= kMaxScenarioDuration))
-    throw UserError(fmt::format("duration must be in (0, {}] s, got {}", kMaxScenarioDuration, *duration));
+  if (duration && !(*duration >= kMinScenarioDuration && *duration <= kMaxScenarioDuration))
+    throw UserError(
+        fmt::format("duration must be in [{}, {}] s, got {}", kMinScenarioDuration, kMaxScenarioDuration, *duration));
   const Config cfg = load_python_config(config, overrides);
   Scenario sc = load_scenario(resolve_input(scenario_path));
   if (duration) sc.duration_s = *duration;

@@ -100,7 +100,7 @@ TerminationConfig read_terminations(const YamlMap& m) {
   TerminationConfig c;
   c.gamma = m.number("gamma", Bound{0.0, 3.14159265358979, true, false});
   c.T_h = m.number("T_h", Bound::closed(0.0, 10.0));
-  c.episode_length_s = m.number("episode_length_s", Bound::left_open(0.0, 3600.0));
+  c.episode_length_s = m.number("episode_length_s", Bound::closed(1.0, 3600.0));
   m.finish();
   return c;
 }
@@ -159,7 +159,7 @@ LocomotionTaskConfig read_locomotion_task(const YamlMap& m, double gait_policy_d
   if (std::abs(ratio - std::round(ratio)) > 1e-6 || ratio < 1.0 - 1e-9)
     m.fail("physics_dt", fmt::format("must divide gait.policy_dt ({} s) into a whole number of steps, got {}",
                                      gait_policy_dt, c.physics_dt));
-  c.episode_length_s = m.number("episode_length_s", Bound::left_open(0.0, 3600.0));
+  c.episode_length_s = m.number("episode_length_s", Bound::closed(1.0, 3600.0));
   c.command_resample_s = m.number("command_resample_s", Bound::left_open(0.0, 3600.0));
   read_array(m, "command_max", c.command_max, Bound::closed(0.0, 5.0));
   c.zero_command_prob = m.number("zero_command_prob", Bound::closed(0.0, 1.0));

@@ -178,6 +178,11 @@ std::vector<std::string> scenario_problems(const Config& cfg, const Scenario& sc
   const double L = sc.bar_length.value_or(cfg.system.L);
   std::vector<std::string> problems = scenario_geometry_problems(sc, cfg.system.base_length, cfg.system.base_width, L);
   const double reach = near_field_needed(cfg.system, L);
+  if (sc.bar_length && L <= cfg.system.base_length)  // as system.L: the two robots would overlap
+    problems.push_back(
+        fmt::format("bar_length {} m must exceed system.base_length ({} m, {}) so the robots do not "
+                    "overlap",
+                    L, cfg.system.base_length, cfg.source));
   if (sc.bar_length && reach > cfg.sim.near_field_radius)
     problems.push_back(
         fmt::format("bar_length {} m puts the robots beyond sim.near_field_radius ({} m, {}): boxes "

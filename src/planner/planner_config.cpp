@@ -14,7 +14,7 @@ PlannerConfig read_planner(const YamlMap& m) {
   c.k_neighbors = m.integer("k_neighbors", Bound::closed(1, 1000));
   c.interpolation_steps = m.integer("interpolation_steps", Bound::closed(0, 1000));
   c.max_edge = m.number("max_edge", Bound::left_open(0.0, 100.0));
-  c.max_step = m.number("max_step", Bound::left_open(0.0, 10.0));
+  c.max_step = m.number("max_step", Bound::closed(0.01, 10.0));
   c.shortcut_iterations = m.integer("shortcut_iterations", Bound::closed(0, 100000));
   c.yaw_weight = m.number("yaw_weight", Bound::closed(0.0, 100.0));
   c.psi_weight = m.number("psi_weight", Bound::closed(0.0, 100.0));
@@ -30,7 +30,7 @@ PlannerConfig read_planner(const YamlMap& m) {
   c.track_k_pos = m.number("track_k_pos", Bound::left_open(0.0, 100.0));
   c.track_k_yaw = m.number("track_k_yaw", Bound::closed(0.0, 100.0));
   c.track_k_psi = m.number("track_k_psi", Bound::closed(0.0, 100.0));
-  c.max_duration_s = m.number("max_duration_s", Bound::left_open(0.0, 3600.0));
+  c.max_duration_s = m.number("max_duration_s", Bound::closed(1.0, 3600.0));
   const YamlMap r = m.map("route");
   c.route.cell = r.number("cell", Bound::closed(0.05, 2.0));
   c.route.yaw_bins = r.integer("yaw_bins", Bound::closed(1, 180));

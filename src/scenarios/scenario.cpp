@@ -25,8 +25,8 @@ constexpr double kMaxRandomDensity = 0.6;
 
 /// A coordinate in the scenario's world [m], a box side [m], a box height [m], a yaw in the file [deg].
 const Bound kCoord = Bound::closed(-kScenarioExtent, kScenarioExtent);
-const Bound kSide = Bound::left_open(0.0, 50.0);
-const Bound kHeight = Bound::left_open(0.0, 10.0);
+const Bound kSide = Bound::closed(kMinBoxSide, 50.0);
+const Bound kHeight = Bound::closed(kMinBoxHeight, 10.0);
 const Bound kYawDeg = Bound::closed(-720.0, 720.0);
 
 double deg_to_rad(double deg) { return deg * std::numbers::pi / 180.0; }
@@ -216,7 +216,7 @@ Scenario read_scenario(const YamlMap& m, const std::string& source) {
     m.fail("class", fmt::format("must be a name of at most 64 letters, digits, '_', '-' or '.' (it names a figure "
                                 "file), got '{}'",
                                 s.category));
-  s.duration_s = m.number("duration_s", Bound::left_open(0.0, kMaxScenarioDuration));
+  s.duration_s = m.number("duration_s", Bound::closed(kMinScenarioDuration, kMaxScenarioDuration));
   if (m.has("bar_length")) s.bar_length = m.number("bar_length", Bound::closed(0.5, 10.0));
 
   const YamlMap st = m.map("start");

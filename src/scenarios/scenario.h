@@ -42,6 +42,12 @@ inline constexpr int kMaxMovingObstacles = 64;
 inline constexpr int kMaxKeyframes = 1000;
 inline constexpr int kMaxWaypoints = 1000;
 inline constexpr double kMaxScenarioDuration = 1800.0;
+/// The physical lower bounds of a scenario (configs/paper.yaml states them): a trial lasts at least
+/// kMinScenarioDuration [s] (20 decisions at 20 Hz), and a box is at least kMinBoxSide [m] wide and
+/// kMinBoxHeight [m] high (a finer box falls between the height grid's cells and the physics' tolerances).
+inline constexpr double kMinScenarioDuration = 1.0;
+inline constexpr double kMinBoxSide = 0.05;
+inline constexpr double kMinBoxHeight = 0.05;
 /// The fastest a moving obstacle may move between keyframes [m/s] (the system moves at most ~1 m/s).
 inline constexpr double kMaxObstacleSpeed = 10.0;
 

@@ -206,16 +206,47 @@ TEST(ScenarioErrors, WrongTypes) {
 
 TEST(ScenarioErrors, OutOfRangeValues) {
   expect_error(kHead + "obstacles:\n  - {x: 1, y: 1, size_x: -1, size_y: 1, height: 1}\n",
-               {"bad.yaml:6:", "obstacles[0].size_x", "must be in (0, 50]", "-1"});
+               {"bad.yaml:6:", "obstacles[0].size_x", "must be in [0.05, 50]", "-1"});
   expect_error(kHead + "obstacles:\n  - {x: 1, y: 1, size_x: 1, size_y: 1, height: 0}\n",
                {"bad.yaml:6:", "obstacles[0].height"});
   expect_error("name: bad\nduration_s: 0\nstart: {x: 0, y: 0}\nwaypoints: [[3, 0]]\n",
-               {"bad.yaml:2:", "duration_s", "must be in (0, 1800]"});
+               {"bad.yaml:2:", "duration_s", "must be in [1, 1800]"});
   expect_error(kHead + "bar_length: -2\n", {"bad.yaml:5:", "bar_length", "must be in [0.5, 10]"});
   expect_error("name: ''\nduration_s: 70\nstart: {x: 0, y: 0}\nwaypoints: [[3, 0]]\n",
                {"bad.yaml:1:", "name", "must not be empty"});
   expect_error(kHead + "random_obstacles: {density: 0.7, seed: 1, region: [0, 0, 5, 5], size: [1, 1], height: 1}\n",
                {"bad.yaml:5:", "random_obstacles.density", "[0, 0.6]"});
+}
+
+TEST(ScenarioErrors, PhysicalLowerBounds) {
+  // A box finer than the height grid and the physics' tolerances, and a trial of no decision, mean nothing.
+  expect_error(kHead + "obstacles:\n  - {x: 5, y: 5, size_x: 1e-300, size_y: 1, height: 1}\n",
+               {"bad.yaml:6:", "obstacles[0].size_x must be in [0.05, 50], got 1e-300"});
+  expect_error(kHead + "obstacles:\n  - {x: 5, y: 5, size_x: 1, size_y: 0.01, height: 1}\n",
+               {"obstacles[0].size_y must be in [0.05, 50]"});
+  expect_error(kHead + "obstacles:\n  - {x: 5, y: 5, size_x: 1, size_y: 1, height: 1e-300}\n",
+               {"obstacles[0].height must be in [0.05, 10], got 1e-300"});
+  expect_error(
+      kHead + "moving_obstacles:\n  - {size_x: 0.001, size_y: 1, height: 1, keyframes: [{t: 0, x: 5, y: 5}]}\n",
+      {"moving_obstacles[0].size_x must be in [0.05, 50]"});
+  expect_error(kHead + "random_obstacles: {density: 0.1, seed: 1, region: [2, -5, 10, 5], size: [1, 1], height: 0}\n",
+               {"random_obstacles.height must be in [0.05, 10]"});
+  expect_error("name: bad\nduration_s: 1e-9\nstart: {x: 0, y: 0}\nwaypoints: [[3, 0]]\n",
+               {"bad.yaml:2:", "duration_s must be in [1, 1800], got 1e-9"});
+  const Scenario at_bounds = load_scenario_from_string(
+      "name: b\nduration_s: 1\nstart: {x: 0, y: 0}\nwaypoints: [[3, 0]]\nobstacles:\n"
+      "  - {x: 5, y: 5, size_x: 0.05, size_y: 0.05, height: 0.05}\n",
+      "ok.yaml");
+  EXPECT_DOUBLE_EQ(at_bounds.duration_s, kMinScenarioDuration);
+  EXPECT_DOUBLE_EQ(at_bounds.obstacles.at(0).size_x, kMinBoxSide);
+  EXPECT_DOUBLE_EQ(at_bounds.obstacles.at(0).height, kMinBoxHeight);
+}
+
+TEST(ScenarioErrors, DuplicateKeysAreRefused) {
+  expect_error("name: a\nname: b\nduration_s: 10\nstart: {x: 0, y: 0}\nwaypoints: [[3, 0]]\n",
+               {"bad.yaml:2:", "duplicate key 'name'"});
+  expect_error(kHead + "obstacles:\n  - {x: 5, y: 5, size_x: 1, size_x: 2, size_y: 1, height: 1}\n",
+               {"bad.yaml:6:", "duplicate key 'obstacles[0].size_x'"});
 }
 
 TEST(ScenarioErrors, MissingWaypoints) {

@@ -1,0 +1,318 @@
+# tandem: the paper's appendix table (names as printed) plus what the paper leaves out.
+# Units: metres, seconds, radians unless a key says _deg. Every key is required; unknown keys are errors.
+
+system:
+  L: 2.0                 # bar length between the two spherical joints (paper: L)
+  bar_radius: 0.03       # bar capsule radius (ours)
+  bar_mass: 3.0          # bar mass, kg (ours)
+  bar_height: 0.85       # bar axis above ground; above the bases, below H_obs, so the bar can hit boxes (ours)
+  base_length: 0.9       # robot collision footprint along base x (ANYmal-class, ours)
+  base_width: 0.5        # robot collision footprint along base y (ours)
+  base_height: 0.5       # height of the base centre (ours)
+  base_thickness: 0.3    # vertical size of the base collision box (ours)
+  base_mass: 45.0        # per robot, kg (ANYmal C, public)
+
+terrain:
+  layout: random_boxes   # random_boxes: the paper's terrain; passages: plus gates of facing boxes (below; ours)
+  N_C: 50                # number of curriculum levels (paper: N_C)
+  D_max: 0.1             # occupied area fraction at the hardest level (paper: D_max)
+  H_obs: 1.0             # box height (paper: H_obs)
+  s_min: 1.0             # smallest box side (paper: s_min)
+  s_max: 1.5             # largest box side (paper: s_max)
+  sub_terrain_size: 10.0 # side of one square sub-terrain (ours)
+  rows: 4                # independent sub-terrains per level, stacked along world y (ours)
+  border: 3.0            # obstacle-free margin around the terrain; leaving it ends the episode (ours)
+  grid_resolution: 0.1   # cell size of the height grid and distance field (ours)
+  passages:              # layout passages only (ours): a gate per sub-terrain and paths through it
+    first_level: 5       # levels below are the paper's terrain alone (learn to track in free space first)
+    gap_max: 3.5         # gap between the gate's two facing boxes at first_level, m
+    gap_min: 1.9         # ... at the last level (linear in between): 2.5 m from about level 31 on
+    wall_length: [1.0, 3.0]  # side of each gate box along the gate line, m (across it: [s_min, s_max])
+    approach: [2.0, 4.0] # a lane starts this far before the gap, m
+    exit: [2.0, 4.0]     # and ends this far past it (and the leg after a turn), m
+    approach_angle_deg: 20.0  # lane direction within +-this of the gate normal (gaps at angles)
+    lateral_offset: 0.5  # start offset across the lane, +-m
+    centre_jitter: 1.0   # gate centre within +-this of the sub-terrain centre, m
+    gate_waypoint_prob: 0.5  # chance the gap centre is a waypoint (Boxes has one, Corridor has none)
+    turn_prob: 0.5       # chance a lane turns after the gap
+    turn_deg: [30.0, 90.0]   # turn angle, either side
+    lane_clearance: 1.5  # random boxes keep this far from every lane, m (the system's half length + margin)
+    lanes_per_gate: 8    # paths through each gate (both directions), beside the paper's Dijkstra paths
+
+paths:
+  n_p: 2000              # free points sampled over the terrain (paper: n_p)
+  d_s_wp: 0.75           # clearance of every point and edge from obstacles (paper: d_s,wp)
+  N_P: 1500              # paths kept (paper: N_P)
+  l_min: 5.0             # shortest path kept (paper: l_min)
+  l_max: 12.0            # longest path kept (paper: l_max)
+  R_wp: 0.5              # a waypoint is reached within this radius of the object frame (paper: R_wp)
+  connect_radius: 3.5    # graph edge between free points closer than this; 3.5 gives every level paths (ours)
+  paths_per_source: 4    # Dijkstra targets kept per source node, for variety (ours)
+
+observation:
+  HxW: [4.0, 6.0]        # height-map extent along object x and object y (paper: HxW)
+  h_res: 0.3             # height-map resolution: 14 x 21 points (paper: h_res)
+  noise:                 # augmentation (paper: hardware section; magnitudes ours)
+    lin_vel: 0.05        # std on linear velocities, m/s
+    ang_vel: 0.05        # std on angular velocities, rad/s
+    yaw: 0.02            # std on relative yaws
+    height: 0.02         # std on each height cell
+    height_outlier_prob: 0.005  # chance a cell reads a random height in [0, H_obs]
+    bar_artifact_prob: 0.05     # chance per step that the bar is seen as an obstacle (paper's artefact)
+    bar_artifact_height: 0.9    # height the bar artefact reads
+
+action:
+  v_min: -0.8            # scaled-tanh lower bound, m/s and rad/s (paper: v_min)
+  v_max: 0.8             # scaled-tanh upper bound (paper: v_max)
+
+rewards:
+  # Sign convention: a term's function returns its magnitude; a positive weight pays, a negative one
+  # charges. The paper prints w_1 = -0.5 for "Tracking Command", which it calls a reward: we use +0.5 so
+  # that tracking pays. w_2 stays -0.5: the squared misalignment is charged, which rewards alignment.
+  w_1: 0.5               # tracking_command: c . v_obj_xy / |v_obj_xy|
+  w_2: -0.5              # align_object_to_command: (|atan2(c_y, c_x)| - pi/2)^2
+  w_3: -7.5              # distance_from_obstacles: exp(-alpha (d_min_i - d_s_i)) if d_min_i < delta
+  w_4: -0.2              # internal_forces: exp(|a_2 - a_5| - 1)
+  w_5: -2.5              # undesired_contacts: see contact_mode
+  w_6: -0.1              # stand_in_place: exp(-beta sqrt(Dx^2 + Dy^2)) if Dx < tau and Dy < tau
+  w_7: -0.001            # object_acceleration: |dv_obj/dt|^2
+  w_8: -0.0005           # action_rate: |a_t-1 - a_t|
+  w_9: -0.1              # base_angular_velocity: w_base1_z^2 + w_base2_z^2
+  w_action_rate_sq: 0.0  # action_rate_sq: |a_t-1 - a_t|^2 (ours; configs/ours.yaml)
+  w_action_l2: 0.0       # action_l2: |a_t|^2 (ours; configs/ours.yaml)
+  d_min_obj: centre      # d_min of the object: centre (paper: the object frame) or bar (nearest point of the bar, ours)
+  alpha: 10.0            # distance penalty decay (paper: alpha)
+  d_s_base: 0.6          # safety radius of each base (paper: d_s_base_i)
+  d_s_obj: 0.2           # safety radius of the object frame (paper: d_s_obj)
+  delta: 2.0             # distance threshold (paper: delta)
+  beta: 15.0             # stand-in-place decay (paper: beta)
+  T_stand: 10            # history length of stand-in-place, in high-level steps (paper: T_stand)
+  tau: 0.15              # stand-in-place displacement threshold (paper: tau)
+  contact_threshold: 1.0 # a body is in contact above this force, N (paper)
+  contact_mode: count    # count: bodies in contact, as Isaac Lab's undesired_contacts; force: sum of |F| in N
+  tracking_min_speed: 0.05  # velocity normalised by max(|v|, this) so a standing system earns ~0 (ours)
+  scale_by_dt: true      # each term is multiplied by the 0.05 s high-level step, as Isaac Lab's manager does
+
+terminations:
+  gamma: 0.7             # base tilt limit (paper: gamma); never fires on the planar reduced-order model
+  T_h: 0.15              # base height limit (paper: T_h); never fires on the planar reduced-order model
+  episode_length_s: 1e-9 # training episode length (ours; scenarios set their own duration)
+
+sim:
+  dt: 0.01               # physics step (ours)
+  hl_rate_hz: 20.0       # high-level policy rate (paper: 20 Hz): 5 physics steps per decision
+  box_slots: 8           # box geoms per world, streamed with the obstacles nearest the system; each costs physics time (ours)
+  near_field_radius: 3.0 # obstacles within this of the object get a slot: >= 1.4 m ahead of any part of the system (ours)
+  contact_friction: 0.5  # sliding friction between the system and the boxes (ours)
+
+locomotion:
+  model: reduced_order   # reduced_order: planar bases with velocity tracking; full_body: two legged robots (docs/design.md)
+  policy: models/locomotion.mlp  # full_body: the frozen locomotion actor (`tandem train --task locomotion` writes it)
+  command_filter_tau: 0.3        # full_body: first-order lag of the high level's commands before the locomotion policy, s
+  command_filter_acc_lin: 2.0    # full_body: and their rate limits, m/s^2 (the reduced-order model the policy was trained on)
+  command_filter_acc_ang: 3.0    # rad/s^2
+  lag_tau_lin: 0.07      # first-order lag of the tracked linear command (`tandem sysid` on the full-body robot; was 0.3)
+  lag_tau_ang: 0.01      # first-order lag of the tracked yaw-rate command (sysid; was 0.3)
+  acc_limit_lin: 1.0     # limit on the tracked command's rate of change, m/s^2 (sysid; was 2.0)
+  acc_limit_ang: 1.0     # rad/s^2 (sysid; was 3.0)
+  kv_lin: 1500.0         # velocity-tracking gain, N/(m/s)
+  kv_ang: 150.0          # N m/(rad/s)
+  force_limit: 300.0     # largest planar force a robot applies, N
+  torque_limit: 120.0    # largest yaw torque, N m
+  cmd_noise_lin: 0.021   # std of tracking noise, redrawn every high-level step, m/s (sysid; was 0.03)
+  cmd_noise_ang: 0.023   # rad/s (sysid; was 0.03)
+  randomization:         # per-episode draws of the reduced-order low level (ours; on in configs/ours.yaml)
+    enabled: false
+    lag_tau_lin: [0.05, 0.35]    # s: covers sysid's 0.07 and the first model's 0.3
+    lag_tau_ang: [0.01, 0.35]    # s
+    acc_limit_lin: [0.8, 3.0]    # m/s^2: covers sysid's 1.0 and the first model's 2.0
+    acc_limit_ang: [0.8, 4.0]    # rad/s^2: covers 1.0 and 3.0
+    cmd_noise_scale: [0.5, 2.0]  # times cmd_noise_lin / cmd_noise_ang
+    latency_s: [0.0, 0.1]        # command latency, s (the hardware's 100 ms, paper: hardware setup)
+
+
+quadruped:               # the full-body robot (ours, ANYmal-class; docs/design.md); 47 kg in all
+  stand_height: 0.56     # nominal height of the base origin (the HAA joints), m (knees at ~-0.9 rad)
+  torso_mass: 30.0       # kg
+  torso_size: [0.75, 0.30, 0.20]  # torso box along base x, y, z, m
+  hip_x: 0.30            # HAA joints at (+-hip_x, +-hip_y, 0) in the base frame, m
+  hip_y: 0.12
+  hip_offset: 0.08       # HFE outboard of the HAA, m
+  thigh_length: 0.29     # m (issue: ~0.29)
+  shank_length: 0.33     # m (issue: ~0.33), to the foot centre
+  hip_mass: 2.0          # kg per leg
+  thigh_mass: 1.6
+  shank_mass: 0.5        # foot included
+  link_radius: 0.04      # thigh and shank capsules, m
+  foot_radius: 0.03      # m
+  foot_friction: 1.0     # foot-ground sliding friction (training randomises it, locomotion_task.friction_range)
+  haa_range: 0.7         # |HAA| limit, rad
+  hfe_range: [-1.2, 2.0] # HFE limits, rad (+: thigh swings back)
+  kfe_range: [-2.6, -0.3]  # KFE limits, rad (knees bend backward)
+  armature: 0.05         # reflected rotor inertia, kg m^2
+  joint_damping: 0.5     # passive joint damping, N m s/rad
+  kp: 250.0              # joint PD gains: stiff enough to stand without the policy (sag ~2 cm; 80 collapses)
+  kd: 5.0
+  torque_limit: 80.0     # |tau| per joint, N m
+  mount_mass: 1.0        # the post from the torso to the bar's spherical joint, kg
+  mount_roll_pitch_limit: 0.5  # |roll|, |pitch| of the spherical joint relative to the base, rad (yaw is free)
+  mount_damping: 0.5     # damping of the spherical joint's roll and pitch, N m s/rad
+
+gait:                    # the foot-trajectory generator under the locomotion policy
+  frequency: 2.5         # nominal stride frequency f_0, Hz (open-loop TG: stable trot at 2.5, falls within ~6 s at 1.8)
+  swing_height: 0.08     # apex of the cubic swing-height curve, m
+  phase_offsets: [0.0, 3.14159265358979, 3.14159265358979, 0.0]  # LF, RF, LH, RH: a trot
+  step_gain: 1.0         # step length = gain x commanded foot velocity x stance time (feed-forward, ours)
+  feedback_gain: 0.1     # Raibert foot placement: a swing foot lands gain x (v - v_cmd) further, s
+  feedback_limit: 0.1    # bound of that offset per axis, m
+  residual_scale: 0.3    # joint-position residual per unit action, rad
+  frequency_scale: 1.0   # per-leg frequency offset per unit action, Hz
+  policy_dt: 0.02        # locomotion policy period, s (50 Hz)
+
+locomotion_task:         # `tandem train --task locomotion`: one robot, flat ground, random commands
+  physics_dt: 0.005      # s (200 Hz physics, 4 steps per policy step)
+  episode_length_s: 20.0
+  command_resample_s: 1.0  # the high level changes commands at 20 Hz: a 5 s schedule (stage 1, iterations 1-260) left falls under it
+  command_max: [1.0, 1.0, 1.0]  # |v_x|, |v_y| m/s, |w_z| rad/s of uniform commands (issue: covers +-0.8)
+  zero_command_prob: 0.1 # chance a command is zero (standing)
+  push_interval_s: 8.0   # a random base velocity kick this often
+  push_velocity: 0.5     # largest horizontal kick, m/s
+  pull_force_max: 80.0   # largest horizontal pull at the mount (stands for the bar), redrawn with each command, N (stage 1: 40)
+  payload: 2.5           # mass at the mount: half the bar and the joint, kg
+  friction_range: [0.6, 1.2]  # foot friction drawn per episode
+  noise:                 # additive uniform observation noise half-widths (legged_gym's)
+    lin_vel: 0.1
+    ang_vel: 0.2
+    gravity: 0.05
+    dof_pos: 0.01
+    dof_vel: 1.5
+  rewards:               # legged_gym names; every term x policy_dt
+    tracking_lin_vel: 1.0
+    tracking_ang_vel: 0.5
+    tracking_sigma: 0.25 # exp(-error^2 / sigma)
+    lin_vel_z: -0.5       # (legged_gym: -2; at that scale the penalties out-weighed tracking and the clip at 0 hid it)
+    ang_vel_xy: -0.01
+    orientation: -2.0    # |projected gravity_xy|^2
+    base_height: -10.0   # (h - system.base_height)^2
+    torques: -2.0e-6     # our stiff PD (kp 250) makes larger torques than legged_gym's ANYmal
+    dof_acc: -5.0e-8
+    action_rate: -0.005
+    collision: -1.0      # torso, thigh or shank touching the ground
+    termination: -5.0    # tilt (terminations.gamma) or height (terminations.T_h) or torso contact
+    only_positive_rewards: true  # the other terms' step sum is clipped at 0 (legged_gym): dying early never pays
+  ppo:
+    num_steps_per_env: 24
+    num_learning_epochs: 5
+    num_mini_batches: 4
+    clip_param: 0.2
+    gamma: 0.99
+    lam: 0.95
+    value_loss_coef: 1.0
+    use_clipped_value_loss: true
+    entropy_coef: 0.005
+    learning_rate: 3.0e-4  # fixed: the adaptive schedule sat at lr_min (KL ~0.02 even at 1e-5) and learning stalled
+    schedule: fixed
+    desired_kl: 0.01
+    lr_min: 1.0e-5
+    lr_max: 1.0e-2
+    max_grad_norm: 1.0
+    critic_warmup_iterations: 0
+    action_distribution: clipped
+    init_noise_std: 0.3  # actions are in [-1, 1]: 0.09 rad of residual, 0.3 Hz of frequency
+    min_log_std: -5.0
+    max_log_std: 0.0
+    actor_hidden_dims: [256, 128, 64]
+    critic_hidden_dims: [256, 128, 64]
+    activation: elu
+    normalize_observations: true
+    value_normalization: false
+    value_normalization_beta: 0.99999
+    symmetry_augmentation: false  # the locomotion task has no reflection maps
+    mirror_loss_coef: 0.0
+    num_threads: 2
+  num_envs: 512
+  max_iterations: 1000
+  save_interval: 100
+
+curriculum:
+  init_max_level: 4      # envs start uniformly on levels 0..4 ("low-difficulty paths")
+  promote_fraction: 0.5  # more than half the path covered: one level up (paper)
+  demote_fraction: 0.25  # less than a quarter covered: one level down (paper)
+
+spawn:
+  yaw_range_deg: 180.0   # object yaw at the path start, drawn around the first segment's heading
+  attempts: 16           # spawn yaws tried before taking the one with the most clearance
+  pos_jitter: 0.1        # scenario start position jitter per trial (issue: +-0.1 m)
+  yaw_jitter_deg: 5.0    # scenario start yaw jitter per trial (issue: +-5 deg)
+
+scripted:                # the demo controller of `tandem rollout` (not the paper's policy)
+  speed: 0.5             # object speed toward the next waypoint, m/s
+  k_align: 1.0           # yaw-rate gain turning the bar along the command, 1/s
+  align_bar: true        # turn the bar along the command, as R_a pays for
+  k_psi: 1.0             # gain turning each base back to face object +x, 1/s
+  repulsion_gain: 0.4    # potential-field gain, m^2/s
+  influence_radius: 1.5  # height-map cells closer than this repel, m
+  obstacle_height: 0.3   # a cell above this height is an obstacle, m
+
+ppo:                     # PPO (rsl_rl names; values from rsl_rl / Isaac Lab defaults unless said)
+  num_steps_per_env: 24  # transitions per env per iteration
+  num_learning_epochs: 5
+  num_mini_batches: 4
+  clip_param: 0.2
+  gamma: 0.99
+  lam: 0.95
+  value_loss_coef: 1.0
+  use_clipped_value_loss: true
+  entropy_coef: 0.005    # Isaac Lab rough-terrain value
+  learning_rate: 1.0e-3
+  schedule: adaptive     # KL-driven: /1.5 above 2 desired_kl, x1.5 below desired_kl / 2
+  desired_kl: 0.01
+  lr_min: 1.0e-5
+  lr_max: 1.0e-2
+  max_grad_norm: 1.0
+  critic_warmup_iterations: 0
+  action_distribution: clipped  # clipped: Gaussian in action units around the scaled-tanh mean, clipped for the
+                         # env (legged_gym); squashed: tanh of a Gaussian (SAC). See docs/design.md.
+  init_noise_std: 0.5    # initial std of the Gaussian, m/s and rad/s (pre-squash units if squashed)
+  min_log_std: -5.0      # clamp of the learned log-std (never NaN, never negative std)
+  max_log_std: 0.0       # std <= 1 m/s: wider only saturates the range
+  actor_hidden_dims: [128, 128, 128]   # paper
+  critic_hidden_dims: [128, 128, 128]  # paper
+  activation: elu        # paper
+  normalize_observations: true  # running mean/std, stored in checkpoints
+  value_normalization: false    # MAPPO's ValueNorm of the critic's targets; `train --method mappo` turns it on
+  value_normalization_beta: 0.99999  # ValueNorm's EMA weight per update (MAPPO's default)
+  symmetry_augmentation: false  # mirror every mini-batch about the object's x-axis (agents swap; rsl_rl's symmetry)
+  mirror_loss_coef: 0.0  # weight of |mu(M_o o) - M_a mu(o)|^2 (0: off)
+  num_threads: 2         # torch intra-op threads
+
+planner:                 # the sampling-based baseline (paper: "Optimization-based baseline"), a PRM on OMPL
+  n_samples: 1500        # roadmap configurations (paper: n_samples, 100 and 1500; `--samples` overrides)
+  k_neighbors: 5         # neighbours tried per configuration (paper: 5)
+  interpolation_steps: 5 # collision checks inside each roadmap edge (paper: 5)
+  max_edge: 1.5          # longest roadmap edge in the configuration metric (ours)
+  max_step: 0.1          # bound on the distance between successive executed configurations (paper; value ours)
+  shortcut_iterations: 100  # random shortcuts tried on each roadmap path, checked at max_step (ours; 0: raw path)
+  yaw_weight: 0.5        # m per rad of object yaw in the metric (ours)
+  psi_weight: 0.25       # m per rad of the relative yaws in the metric (ours)
+  psi_max_deg: 60.0      # |relative yaw of a base to the bar| of sampled configurations (ours)
+  margin: 0.05           # footprint inflation for collision checks, m (ours)
+  goal_samples: 16       # configurations tried at a visible waypoint as goal milestones (ours)
+  plan_timeout_s: 10.0   # a roadmap stops growing after this many seconds, short of n_samples if need be (ours)
+  execute_distance: 1.0  # local map: object travel along a plan before re-planning, m (ours)
+  min_progress: 0.05     # a local plan must bring the object this much closer to the waypoint, m (ours)
+  max_stuck_plans: 10    # consecutive plans without progress before a trial fails (ours)
+  max_plans: 300         # plans per trial before it fails; the paper runs without a time limit (ours)
+  track_lookahead: 0.4   # low-level execution: target configuration this far ahead on the path, m (ours)
+  track_k_pos: 1.5       # low-level execution: position gain, 1/s (ours)
+  track_k_yaw: 1.5       # low-level execution: object yaw gain, 1/s (ours)
+  track_k_psi: 1.5       # low-level execution: relative-yaw gain, 1/s (ours)
+  max_duration_s: 300.0  # low-level execution: simulated time limit of a trial, s (ours)
+
+train:
+  max_iterations: 2000   # PPO iterations of num_envs x num_steps_per_env transitions (~50 min here)
+  save_interval: 50      # checkpoint every this many iterations and at the end
+
+seed: 1                  # base seed; env i uses seed + i
+num_envs: 512            # vectorized envs for training and benchmarks
+num_threads: 2           # worker threads stepping the envs (one per core)
