@@ -59,6 +59,37 @@ struct Reader {
   }
 };
 
+/// The first non-finite entry of `v` as " (entry i is nan)", or "" when all are finite.
+template <class M>
+std::string first_non_finite(const M& v) {
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v.data()[i])) return fmt::format(" (entry {} is {})", i, v.data()[i]);
+  return "";
+}
+
+/// What in `p` is not a usable finite value (a NaN or infinite weight, normaliser entry, clip or action bound,
+/// a clip that is not positive, an action range with low above high), or "" when nothing is.
+std::string bad_values(const MlpPolicy& p) {
+  const auto check = [](const auto& v, const std::string& what) {
+    const std::string at = first_non_finite(v);
+    return at.empty() ? std::string() : what + " holds a non-finite value" + at;
+  };
+  for (std::size_t k = 0; k < p.weights.size(); ++k) {
+    if (auto b = check(p.weights[k], fmt::format("layer {}'s weights", k)); !b.empty()) return b;
+    if (auto b = check(p.biases[k], fmt::format("layer {}'s biases", k)); !b.empty()) return b;
+  }
+  if (auto b = check(p.obs_mean, "obs_mean"); !b.empty()) return b;
+  if (auto b = check(p.obs_denom, "obs_denom"); !b.empty()) return b;
+  if (!std::isfinite(p.obs_clip) || p.obs_clip <= 0.0f)
+    return fmt::format("obs_clip must be a finite number > 0, got {}", p.obs_clip);
+  if (auto b = check(p.action_low, "action_low"); !b.empty()) return b;
+  if (auto b = check(p.action_high, "action_high"); !b.empty()) return b;
+  for (Eigen::Index j = 0; j < p.action_low.size(); ++j)
+    if (p.action_low[j] > p.action_high[j])
+      return fmt::format("action {} has low {} above high {}", j, p.action_low[j], p.action_high[j]);
+  return "";
+}
+
 /// The policy in `payload` (magic, version, fields; nothing after the last layer), checked.
 MlpPolicy parse(std::string_view payload, const std::string& path) {
   Reader r{payload, where(path)};
@@ -93,6 +124,8 @@ MlpPolicy parse(std::string_view payload, const std::string& path) {
     throw UserError(fmt::format("{} is corrupt: {} stray bytes after the last layer", r.where, payload.size() - r.pos));
   const std::string bad = p.inconsistency();
   if (!bad.empty()) throw UserError(r.where + ": " + bad);
+  const std::string value = bad_values(p);
+  if (!value.empty()) throw UserError(r.where + ": " + value);
   return p;
 }
 

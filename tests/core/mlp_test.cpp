@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
+#include <utility>
 
 #include "core/digest.h"
 #include "support/files.h"
@@ -134,6 +136,36 @@ TEST_F(MlpFileTest, AnEmptyFieldIsReadWithoutUndefinedBehaviour) {
   const std::string path = write("empty_field.mlp", with_digest_trailer(payload));
   const std::string msg = testing::user_error([&] { MlpPolicy::load(path); });
   EXPECT_NE(msg.find("is truncated at obs_denom"), std::string::npos) << msg;
+}
+
+TEST_F(MlpFileTest, NonFiniteValuesAreRefusedWhenLoaded) {
+  const float nan = std::nanf(""), inf = INFINITY;
+  const auto refused = [&](const std::string& name, const std::function<void(MlpPolicy&)>& spoil,
+                           const std::string& part) {
+    MlpPolicy p = tiny();
+    spoil(p);
+    p.save(file(name));  // saving checks only the shapes
+    const std::string msg = testing::user_error([&] { MlpPolicy::load(file(name)); });
+    EXPECT_NE(msg.find(part), std::string::npos) << name << ": " << msg;
+    EXPECT_NE(msg.find(name), std::string::npos) << msg;
+  };
+  refused(
+      "nan_weight.mlp", [&](MlpPolicy& p) { p.weights[1](0, 1) = nan; }, "layer 1's weights holds a non-finite");
+  refused(
+      "inf_bias.mlp", [&](MlpPolicy& p) { p.biases[0][1] = inf; }, "layer 0's biases holds a non-finite value");
+  refused(
+      "nan_mean.mlp", [&](MlpPolicy& p) { p.obs_mean[0] = nan; }, "obs_mean holds a non-finite value (entry 0");
+  refused(
+      "nan_denom.mlp", [&](MlpPolicy& p) { p.obs_denom[1] = nan; }, "obs_denom holds a non-finite");
+  refused(
+      "nan_clip.mlp", [&](MlpPolicy& p) { p.obs_clip = nan; }, "obs_clip must be a finite number > 0");
+  refused(
+      "zero_clip.mlp", [&](MlpPolicy& p) { p.obs_clip = 0.0f; }, "obs_clip must be a finite number > 0, got 0");
+  refused(
+      "inf_high.mlp", [&](MlpPolicy& p) { p.action_high[0] = inf; }, "action_high holds a non-finite value");
+  refused(
+      "inverted.mlp", [&](MlpPolicy& p) { std::swap(p.action_low[0], p.action_high[0]); },
+      "action 0 has low 4 above high -2");
 }
 
 }  // namespace
