@@ -12,6 +12,7 @@
 #include "config/config.h"
 #include "core/text.h"
 #include "env/episode_source.h"
+#include "env/memory_budget.h"
 #include "env/observation.h"
 #include "eval/evaluate.h"
 #include "locomotion_verbs.h"
@@ -59,6 +60,12 @@ int run_bench_env(const std::string& config_path, const std::string& scenario_pa
     source = std::make_shared<const ScenarioSource>(cfg, sc);
     world = sc.name;
   }
+  // Both env counts are checked against the memory before the first measurement.
+  const std::size_t per_env = carry_envs_bytes(cfg, *source, 1);
+  require_memory(per_env * static_cast<std::size_t>(opt.envs), fmt::format("--envs {}", opt.envs),
+                 fmt::format("{:.0f} KiB per env", per_env / 1024.0));
+  require_memory(per_env * static_cast<std::size_t>(opt.memory_envs), fmt::format("--memory-envs {}", opt.memory_envs),
+                 fmt::format("{:.0f} KiB per env", per_env / 1024.0));
   std::fprintf(stderr,
                "bench env: %s, %d envs x %d steps, bare mj_step, then 1 and 2 worker threads, then %d envs "
                "for memory...\n",
@@ -154,7 +161,9 @@ void add_bench_planner(CLI::App* bench, const Invocation& inv, VerbTable& verbs)
     std::string json_out;
   };
   auto f = std::make_shared<Flags>();
-  cmd->add_option("--samples", f->samples, "roadmap configurations")->check(in_range(1, 1000000));
+  cmd->add_option("--samples", f->samples,
+                  "roadmap configurations (a plan grows its roadmap for at most planner.plan_timeout_s)")
+      ->check(in_range(1, 1000000));
   cmd->add_option("--repeats", f->repeats, "timed plans")->check(in_range(1, 10000));
   add_json_option(cmd, f->json_out);
   verbs.add(cmd, [&inv, f, cmd] {

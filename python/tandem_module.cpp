@@ -15,6 +15,7 @@
 #include "core/io.h"
 #include "core/text.h"
 #include "env/episode_source.h"
+#include "env/memory_budget.h"
 #include "env/terminations.h"
 #include "env/vec_env.h"
 #include "scenarios/scenario.h"
@@ -71,6 +72,9 @@ class PyVecEnv {
       source_ = std::make_shared<const CurriculumSource>(cfg_, cfg_.seed);  // the config's terrain, as training
     }
     if (seed) cfg_.seed = static_cast<std::uint64_t>(*seed);  // env i: rng seed + i
+    const std::size_t env_bytes = carry_envs_bytes(cfg_, *source_, num_envs);
+    require_memory(env_bytes, fmt::format("VecEnv(num_envs={})", num_envs),
+                   fmt::format("{:.0f} KiB per env", env_bytes / 1024.0 / num_envs));
     venv_ = std::make_unique<VecEnv>(cfg_, source_, num_envs, threads.value_or(cfg_.num_threads));
     const std::size_t n = static_cast<std::size_t>(num_envs);
     num_terms_ = static_cast<int>(venv_->env(0).reward_terms().size());

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "env/memory_budget.h"
 #include "sim/world.h"
 
 namespace tandem {
@@ -234,6 +235,8 @@ std::vector<std::unique_ptr<LocomotionEnv>> make_locomotion_envs(const Config& c
   TANDEM_CHECK(num_envs >= 1, "a LocomotionVecEnv needs at least one env");
   const auto prototype = compile_mjcf_model(
       locomotion_task_mjcf(cfg.quadruped, cfg.system, cfg.locomotion_task.physics_dt, cfg.locomotion_task.payload));
+  require_memory(locomotion_env_bytes(prototype.get()) * static_cast<std::size_t>(num_envs),
+                 fmt::format("a batch of {} locomotion envs", num_envs));
   std::vector<std::unique_ptr<LocomotionEnv>> envs;
   for (int i = 0; i < num_envs; ++i) envs.push_back(std::make_unique<LocomotionEnv>(cfg, prototype, i, cfg.seed));
   return envs;

@@ -1,6 +1,9 @@
 #include "env/vec_env.h"
 
+#include <fmt/format.h>
+
 #include "core/error.h"
+#include "env/memory_budget.h"
 #include "sim/world.h"
 
 namespace tandem {
@@ -74,6 +77,8 @@ std::vector<std::unique_ptr<CarryEnv>> make_carry_envs(const Config& cfg,
                                                        int num_envs) {
   TANDEM_CHECK(num_envs >= 1, "a VecEnv needs at least one env");
   const auto prototype = compile_world_model(source->world_spec(cfg));
+  require_memory(carry_env_bytes(cfg, prototype.get()) * static_cast<std::size_t>(num_envs),
+                 fmt::format("a batch of {} carrying envs", num_envs));
   std::vector<std::unique_ptr<CarryEnv>> envs;
   for (int i = 0; i < num_envs; ++i) envs.push_back(std::make_unique<CarryEnv>(cfg, source, prototype, i, cfg.seed));
   return envs;

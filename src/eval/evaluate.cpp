@@ -1,5 +1,6 @@
 #include "eval/evaluate.h"
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/text.h"
+#include "env/memory_budget.h"
 #include "env/vec_env.h"
 #include "planner/route.h"
 
@@ -131,6 +133,13 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
   const auto t0 = std::chrono::steady_clock::now();
   auto source = std::make_shared<const ScenarioSource>(cfg, scenario);
   const auto prototype = compile_world_model(source->world_spec(cfg));
+  // The trials run in lockstep: every env and every recorded rollout is held at once.
+  const double decisions = std::ceil(scenario.duration_s * cfg.sim.hl_rate_hz) + 1.0;
+  const std::size_t per_trial =
+      carry_env_bytes(cfg, prototype.get()) + static_cast<std::size_t>(decisions) * sizeof(RolloutSample);
+  require_memory(per_trial * static_cast<std::size_t>(trials),
+                 fmt::format("{} trials of {:g} s (--trials, duration_s)", trials, scenario.duration_s),
+                 fmt::format("{:.0f} KiB per trial, its env and its recorded rollout", per_trial / 1024.0));
   std::vector<std::unique_ptr<CarryEnv>> envs;
   std::vector<RolloutRecorder> recorders;
   std::vector<std::unique_ptr<DeployedTrial>> deployed;

@@ -68,6 +68,19 @@ def test_bad_policies_and_evaluations():
         p.act(np.zeros((2, 7), np.float32))
 
 
+def test_envs_beyond_the_memory_raise_before_any_is_built():
+    # The memory is counted up front (env/memory_budget.h): 65536 envs need ~60 GiB; the interpreter survives.
+    import os
+    free_kib = int(next(l.split()[1] for l in open("/proc/meminfo") if l.startswith("MemAvailable:")))
+    if free_kib > 50_000_000:
+        pytest.skip("65536 envs may fit this machine")
+    with pytest.raises(ValueError, match=r"VecEnv\(num_envs=65536\) needs about .* GiB"):
+        tandem.VecEnv(config=MINI, num_envs=65536)
+    with pytest.raises(ValueError, match=r"duration must be in \[1, 1800\] s, got 1e-09"):
+        tandem.evaluate(scenario=BOXES, policy="scripted", trials=1, duration=1e-9)
+    assert os.getpid() > 0
+
+
 def test_hostile_paths_raise_at_once(tmp_path):
     # FIFOs are refused before they are opened (nothing blocks), links that loop and names over 255 bytes are
     # named, devices are not read: every one a ValueError naming the path, within the test's time.
