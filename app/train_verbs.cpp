@@ -58,10 +58,10 @@ int run_train(const std::string& config_path, const TrainFlags& f, const std::st
   opt.stop = &g_stop;
   if (f.distributed) opt.distributed = distributed_options_from_env(cfg.train.distributed_timeout_s);
   const bool lead = !opt.distributed || opt.distributed->rank == 0;  // only rank 0 writes the run directory
-  if (lead) make_dir(f.out);
   const json meta = {{"command", command}, {"commit", git_commit()}, {"config", config_path}, {"resume", f.resume},
                      {"method", f.method}, {"task", f.task},         {"init", f.init}};
-  if (lead) write_text(fs::path(f.out) / (f.resume ? "meta_resume.json" : "meta.json"), json_text(meta, 2) + "\n");
+  // Written by train_policy once every check has passed: a refused run leaves --out as it was.
+  opt.start_files.emplace_back(f.resume ? "meta_resume.json" : "meta.json", json_text(meta, 2) + "\n");
   std::vector<TrainLogRow> rows;
   try {
     rows = train_policy(cfg, opt);

@@ -17,6 +17,7 @@
 #include "core/process.h"
 #include "env/observation.h"
 #include "env/locomotion_env.h"
+#include "env/memory_budget.h"
 #include "env/vec_env.h"
 #include "rl/ppo.h"
 #include "train/run_identity.h"
@@ -274,32 +275,93 @@ RunLength run_length(const Config& cfg, const TrainOptions& opt) {
   return len;
 }
 
-/// Readies the run directory `out`: refuses a run already there (unless resume, or force: then its run files
-/// are removed), creates it, and checks what resume and init need.
-void prepare_run_dir(const fs::path& out, const TrainOptions& opt) {
+/// The run files already in `out` (log, checkpoints, config copy, curriculum state); none when it is no directory.
+std::vector<fs::path> run_files_in(const fs::path& out) {
+  std::vector<fs::path> run_files;
   std::error_code ec;
-  if (!opt.resume && fs::is_directory(out)) {
-    std::vector<fs::path> run_files;
-    for (const auto& e : fs::directory_iterator(out)) {
-      const std::string name = e.path().filename().string();
-      if (name == kLog || name == "config.yaml" || name == "curriculum_levels.txt" ||
-          (name.rfind("model_", 0) == 0 && (e.path().extension() == ".pt" || e.path().extension() == ".mlp")) ||
-          name == kLatest || name == "latest.mlp")
-        run_files.push_back(e.path());
+  if (!fs::is_directory(out, ec)) return run_files;
+  for (auto it = fs::directory_iterator(out, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    const fs::path& p = it->path();
+    const std::string name = p.filename().string();
+    if (name == kLog || name == "config.yaml" || name == kLevels ||
+        (name.rfind("model_", 0) == 0 && (p.extension() == ".pt" || p.extension() == ".mlp")) || name == kLatest ||
+        name == "latest.mlp")
+      run_files.push_back(p);
+  }
+  if (ec) throw UserError(fmt::format("cannot list {}: {}", out.string(), ec.message()));
+  return run_files;
+}
+
+/// Creates `out` (after check_run_dir passed): removes the run files a --force replaces, then creates the
+/// directory. Returns the directories it created, outermost first (removed again when the run fails to start).
+std::vector<fs::path> make_run_dir(const fs::path& out, const TrainOptions& opt) {
+  if (opt.force && !opt.resume)
+    for (const fs::path& f : run_files_in(out)) {
+      std::error_code ec;
+      fs::remove(f, ec);
+      if (ec) throw UserError(fmt::format("--force: cannot remove {}: {}", f.string(), ec.message()));
     }
-    if (!run_files.empty() && !opt.force)
-      throw UserError(
-          fmt::format("{} already holds a run ({} files, e.g. {}): pass --resume to continue it or --force "
-                      "to replace it",
-                      out.string(), run_files.size(), run_files.front().filename().string()));
-    for (const fs::path& f : run_files) fs::remove(f);
+  std::vector<fs::path> created;
+  std::error_code ec;
+  for (fs::path p = fs::absolute(out, ec); !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    created.insert(created.begin(), p);
+    if (p == p.parent_path()) break;
   }
   fs::create_directories(out, ec);
   if (ec) throw UserError(fmt::format("cannot create {}: {}", out.string(), ec.message()));
-  if (opt.resume && !opt.init_from.empty()) throw UserError("--resume and --init exclude each other");
-  if (opt.resume && !fs::exists(out / kLatest))
-    throw UserError(fmt::format("--resume: no checkpoint {} to resume from", (out / kLatest).string()));
+  return created;
 }
+
+/// Undoes the start of a run that fails before its first iteration: removes the files it wrote (never those it
+/// found) and the directories it created.
+class RunStart {
+ public:
+  RunStart(fs::path out, std::vector<fs::path> created_dirs) : out_(std::move(out)), dirs_(std::move(created_dirs)) {}
+  RunStart(const RunStart&) = delete;
+  RunStart& operator=(const RunStart&) = delete;
+  ~RunStart() {
+    if (done_) return;
+    std::error_code ec;
+    for (const fs::path& f : files_) fs::remove(f, ec);
+    for (auto it = dirs_.rbegin(); it != dirs_.rend(); ++it) fs::remove(*it, ec);  // only when empty
+  }
+  /// `name` inside the run directory, removed on failure unless it was there before.
+  fs::path file(const std::string& name) {
+    const fs::path p = out_ / name;
+    std::error_code ec;
+    if (!fs::exists(p, ec)) files_.push_back(p);
+    return p;
+  }
+  void done() { done_ = true; }
+
+ private:
+  fs::path out_;
+  std::vector<fs::path> dirs_, files_;
+  bool done_ = false;
+};
+
+}  // namespace
+
+void check_run_dir(const TrainOptions& opt) {
+  const fs::path out(opt.out_dir);
+  if (opt.resume && !opt.init_from.empty()) throw UserError("--resume and --init exclude each other");
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec))
+    throw UserError(fmt::format("--out {} is not a directory", out.string()));
+  if (opt.resume) {
+    if (!fs::is_regular_file(out / kLatest, ec))
+      throw UserError(fmt::format("--resume: no checkpoint {} to resume from", (out / kLatest).string()));
+    return;
+  }
+  const std::vector<fs::path> run_files = run_files_in(out);
+  if (!run_files.empty() && !opt.force)
+    throw UserError(
+        fmt::format("{} already holds a run ({} files, e.g. {}): pass --resume to continue it or --force "
+                    "to replace it",
+                    out.string(), run_files.size(), run_files.front().filename().string()));
+}
+
+namespace {
 
 /// A task to train, with the policy it trains and the learner's hyper-parameters.
 struct TaskSetup {
@@ -309,19 +371,30 @@ struct TaskSetup {
 };
 
 /// The task of `rank`, whose envs seed rank_env_seed(...) + env_id; the curriculum's paths are every rank's.
+/// Its envs and rollout buffer are checked against the memory available before any is built.
 TaskSetup make_task(const Config& cfg, const TrainOptions& opt, int rank) {
   TaskSetup t;
   Config env_cfg = cfg;
+  const auto fits = [&](std::size_t env_bytes, int envs, const std::string& key) {
+    const std::size_t rollout = rollout_buffer_bytes(envs, t.pc.num_steps_per_env, t.spec.obs_dim, t.spec.action_dim);
+    require_memory(env_bytes + rollout, fmt::format("{} = {} envs", key, envs),
+                   fmt::format("{:.0f} KiB per env, {:.1f} MiB of rollout buffer for {} steps",
+                               env_bytes / 1024.0 / envs, rollout / 1048576.0, t.pc.num_steps_per_env));
+  };
   if (opt.task == "locomotion") {
     env_cfg.seed = rank_env_seed(cfg.seed, rank, cfg.locomotion_task.num_envs);
-    t.task = std::make_unique<LocomotionTask>(env_cfg);
     t.spec = locomotion_policy_spec();
     t.pc = cfg.locomotion_task.ppo;
+    fits(locomotion_envs_bytes(cfg, cfg.locomotion_task.num_envs), cfg.locomotion_task.num_envs,
+         "locomotion_task.num_envs");
+    t.task = std::make_unique<LocomotionTask>(env_cfg);
   } else {
     env_cfg.seed = rank_env_seed(cfg.seed, rank, cfg.num_envs);
-    t.task = std::make_unique<CarryTask>(env_cfg, std::make_shared<const CurriculumSource>(cfg, cfg.seed));
     t.spec = carry_policy_spec(cfg, opt.method);
     t.pc = carry_ppo_config(cfg, opt.method);
+    auto source = std::make_shared<const CurriculumSource>(cfg, cfg.seed);
+    fits(carry_envs_bytes(cfg, *source, cfg.num_envs), cfg.num_envs, "num_envs");
+    t.task = std::make_unique<CarryTask>(env_cfg, std::move(source));
   }
   return t;
 }
@@ -353,12 +426,10 @@ int load_on_all(Ppo& ppo, const std::string& path, Distributed* comm) {
   return it;
 }
 
-/// Loads what the run starts from (the latest checkpoint on resume, else --init's, else nothing) and writes
-/// the log's header on rank 0 (on resume: the rows up to the checkpoint); returns the iteration the run
-/// continues after.
-int start_run(Ppo& ppo, TrainTask& task, const fs::path& out, const TrainOptions& opt,
-              const std::vector<std::string>& term_names, Distributed* comm,
-              const std::optional<PolicySpec>& widen_from) {
+/// Loads what the run starts from (the latest checkpoint on resume, else --init's, else nothing), writing
+/// nothing; returns the iteration the run continues after.
+int load_start(Ppo& ppo, TrainTask& task, const fs::path& out, const TrainOptions& opt, Distributed* comm,
+               const std::optional<PolicySpec>& widen_from) {
   int it0 = 0;
   const int rank = comm ? comm->rank() : 0;
   if (opt.resume) {
@@ -370,12 +441,16 @@ int start_run(Ppo& ppo, TrainTask& task, const fs::path& out, const TrainOptions
   } else if (!opt.init_from.empty()) {
     load_on_all(ppo, opt.init_from, comm);
   }
-  if (rank != 0) return it0;
+  return it0;
+}
+
+/// The log's text at the start of a run: its header, or on resume the rows up to the checkpoint.
+std::string start_log(const fs::path& out, const TrainOptions& opt, const std::vector<std::string>& term_names,
+                      int it0) {
   std::string header;
   for (const std::string& c : train_log_columns(term_names)) header += (header.empty() ? "" : ",") + c;
   const std::string kept = opt.resume ? kept_log(out / kLog, it0) : "";
-  write_atomically(out / kLog, kept.empty() ? header + "\n" : kept);
-  return it0;
+  return kept.empty() ? header + "\n" : kept;
 }
 
 /// Every rank's curriculum levels in rank order (one all-reduce; alone: the task's).
@@ -495,7 +570,7 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
   const bool lead = rank == 0;  // writes the run directory and prints
   const bool quiet = opt.quiet || !lead;
   if (comm) check_same_run(*comm, run_identity(cfg, opt.method, opt.task));  // before anything is written
-  if (lead) prepare_run_dir(out, opt);
+  if (lead) check_run_dir(opt);
   if (comm) comm->barrier();
 
   const auto t_start = std::chrono::steady_clock::now();
@@ -512,11 +587,20 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
     without.observation.motion = false;
     widen_from = carry_policy_spec(without, opt.method);
   }
-  const int it0 = start_run(ppo, task, out, opt, term_names, comm.get(), widen_from);
+  const int it0 = load_start(ppo, task, out, opt, comm.get(), widen_from);
   ppo.set_distributed(comm.get());  // rank 0's parameters on every rank
-  // The config as resolved (overlays and --set applied), so that the run directory alone reproduces the run.
-  if (!opt.resume && lead)
-    write_atomically(out / "config.yaml", "# resolved from " + cfg.source + "\n" + cfg.resolved_yaml + "\n");
+  // Every check has passed: only now is the run directory touched (on rank 0), and undone if the run fails to
+  // start.
+  std::optional<RunStart> started;
+  if (lead) {
+    started.emplace(out, make_run_dir(out, opt));
+    for (const auto& [name, text] : opt.start_files) write_atomically(started->file(name), text);
+    const std::string log = start_log(out, opt, term_names, it0);
+    write_atomically(started->file(kLog), log);
+    // The config as resolved (overlays and --set applied), so that the run directory alone reproduces the run.
+    if (!opt.resume)
+      write_atomically(started->file("config.yaml"), "# resolved from " + cfg.source + "\n" + cfg.resolved_yaml + "\n");
+  }
 
   task.reset();
   std::vector<float> actions(static_cast<std::size_t>(task.num_envs()) * setup.spec.action_dim);
@@ -550,6 +634,7 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
     r.eta_s = iter_time_sum / (it - it0) * (max_it - it);
     r.peak_rss_mib = peak_rss_mib();
     if (lead) append_to_file((out / kLog).string(), csv_row(r));
+    if (started) started->done();  // the run has trained: what it wrote stays
     rows.push_back(r);
     if (!quiet) print_progress(r, max_it, all_envs * steps, term_names);
     if (it % save_interval == 0 || it == max_it || stopping) {
@@ -561,6 +646,7 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
       break;
     }
   }
+  if (started) started->done();
   if (opt.final_parameters) *opt.final_parameters = ppo.flat_parameters();
   return rows;
 }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "config/config.h"
@@ -58,7 +59,14 @@ struct TrainOptions {
   /// rank stops the others with a DistributedError within train.distributed_timeout_s.
   std::optional<DistributedOptions> distributed;
   std::vector<float>* final_parameters = nullptr;  ///< tests: receives Ppo::flat_parameters at the end
+  /// Files (name, text) written into out_dir beside the run's own once every check has passed (e.g. meta.json).
+  std::vector<std::pair<std::string, std::string>> start_files;
 };
+
+/// Refuses (UserError) an out_dir that cannot take this run, writing nothing: one that already holds a run
+/// (log.csv or checkpoints) unless resume or force, resume without a checkpoint there, resume with init_from,
+/// a path that is not a directory.
+void check_run_dir(const TrainOptions& opt);
 
 /// The seed of a rank's env 0: a rank's env i seeds seed + rank * num_envs + i (rank 0 has the 1-rank seeds).
 std::uint64_t rank_env_seed(std::uint64_t seed, int rank, int num_envs);
@@ -78,7 +86,9 @@ PolicySpec carry_policy_spec(const Config& cfg, const std::string& method);
 /// default); another method is a UserError.
 PpoConfig carry_ppo_config(const Config& cfg, const std::string& method);
 
-/// Runs training of `opt.task`; returns the rows it logged. Bad options (no checkpoint to resume) are UserErrors.
+/// Runs training of `opt.task`; returns the rows it logged. Bad options (no checkpoint to resume, an --init that
+/// does not load, envs that do not fit the memory) are UserErrors raised before anything is written to out_dir;
+/// a run that fails before its first iteration removes what it wrote there.
 std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt);
 
 /// Column names of log.csv, in order.

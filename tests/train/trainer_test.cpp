@@ -4,8 +4,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "core/error.h"
+#include "env/memory_budget.h"
 #include "support/test_config.h"
 
 namespace fs = std::filesystem;
@@ -96,6 +98,80 @@ TEST(Trainer, ResumeWithoutACheckpointIsAUserError) {
   opt.resume = true;
   opt.quiet = true;
   EXPECT_THROW(train_policy(tiny_config(), opt), UserError);
+}
+
+TEST(Trainer, ARefusedRunWritesNothing) {
+  // A new directory: an --init that does not load leaves no directory, no meta file.
+  TrainOptions opt;
+  opt.out_dir = fresh_dir("refused").string();
+  opt.init_from = (fs::path(opt.out_dir).parent_path() / "tandem_no_such_checkpoint.pt").string();
+  opt.quiet = true;
+  opt.start_files = {{"meta.json", "{}\n"}};
+  EXPECT_THROW(train_policy(tiny_config(), opt), UserError);
+  EXPECT_FALSE(fs::exists(opt.out_dir));
+  // An existing run: a second run is refused before its meta file replaces the run's.
+  fs::create_directories(opt.out_dir);
+  std::ofstream(fs::path(opt.out_dir) / "log.csv") << "iteration\n1\n";
+  std::ofstream(fs::path(opt.out_dir) / "meta.json") << "old\n";
+  opt.init_from.clear();
+  try {
+    train_policy(tiny_config(), opt);
+    ADD_FAILURE() << "a second run into a run directory was accepted";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("already holds a run"), std::string::npos) << e.what();
+  }
+  std::ifstream meta(fs::path(opt.out_dir) / "meta.json");
+  std::string text;
+  std::getline(meta, text);
+  EXPECT_EQ(text, "old");
+  // An existing empty directory stays, empty, when the run is refused.
+  fs::remove_all(opt.out_dir);
+  fs::create_directories(opt.out_dir);
+  opt.init_from = "/nonexistent/x.pt";
+  EXPECT_THROW(train_policy(tiny_config(), opt), UserError);
+  EXPECT_TRUE(fs::is_directory(opt.out_dir));
+  EXPECT_TRUE(fs::is_empty(opt.out_dir));
+  fs::remove_all(opt.out_dir);
+}
+
+TEST(Trainer, CheckRunDir) {
+  TrainOptions opt;
+  opt.out_dir = fresh_dir("check").string();
+  EXPECT_NO_THROW(check_run_dir(opt));  // a new directory
+  opt.resume = true;
+  EXPECT_THROW(check_run_dir(opt), UserError);  // nothing to resume
+  fs::create_directories(opt.out_dir);
+  std::ofstream(fs::path(opt.out_dir) / "latest.pt") << "x";
+  EXPECT_NO_THROW(check_run_dir(opt));
+  opt.init_from = "a.pt";
+  EXPECT_THROW(check_run_dir(opt), UserError);  // resume and init
+  opt.init_from.clear();
+  opt.resume = false;
+  EXPECT_THROW(check_run_dir(opt), UserError);  // a run is there
+  opt.force = true;
+  EXPECT_NO_THROW(check_run_dir(opt));
+  EXPECT_TRUE(fs::exists(fs::path(opt.out_dir) / "latest.pt"));  // checking removes nothing
+  const fs::path file = fs::path(opt.out_dir) / "latest.pt";
+  opt.out_dir = file.string();
+  EXPECT_THROW(check_run_dir(opt), UserError);  // a file, not a directory
+  fs::remove_all(file.parent_path());
+}
+
+TEST(Trainer, EnvsBeyondTheMemoryAreRefusedBeforeAnyIsBuilt) {
+  if (available_memory_bytes() > (std::size_t{128} << 30)) GTEST_SKIP() << "65536 envs may fit this machine";
+  Config c = tiny_config();
+  c.num_envs = 65536;
+  c.ppo.num_steps_per_env = 4;
+  TrainOptions opt;
+  opt.out_dir = fresh_dir("memory").string();
+  opt.quiet = true;
+  try {
+    train_policy(c, opt);
+    ADD_FAILURE() << "65536 envs were accepted";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("num_envs = 65536 envs needs about"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(opt.out_dir));
 }
 
 TEST(Trainer, StopFlagEndsTheRunWithACheckpoint) {
