@@ -73,6 +73,30 @@ void make_dir(const fs::path& dir) {
   if (ec) throw UserError(fmt::format("cannot create directory {}: {}", dir.string(), ec.message()));
 }
 
+OutputScope::OutputScope(const fs::path& dir) : dir_(dir) {
+  std::error_code ec;
+  for (fs::path p = fs::absolute(dir, ec); !ec && !p.empty() && !fs::exists(fs::symlink_status(p, ec));
+       p = p.parent_path()) {
+    created_dirs_.insert(created_dirs_.begin(), p);
+    if (p == p.parent_path()) break;
+  }
+  make_dir(dir);
+}
+
+OutputScope::~OutputScope() {
+  if (committed_) return;
+  std::error_code ec;
+  for (const fs::path& f : created_files_) fs::remove(f, ec);
+  for (auto it = created_dirs_.rbegin(); it != created_dirs_.rend(); ++it) fs::remove(*it, ec);  // when empty
+}
+
+fs::path OutputScope::file(const std::string& name) {
+  const fs::path p = dir_ / name;
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(p, ec))) created_files_.push_back(p);
+  return p;
+}
+
 RolloutResult rollout_with(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const LoadedPolicy& policy,
                            std::uint64_t seed) {
   const auto act = [&](const float* o) {
@@ -128,6 +152,8 @@ CLI::Validator number_check(double lo, double hi, bool lo_open, bool whole, cons
           return "must be a number, got '" + text + "'";
         }
         if (used != text.size()) return "must be a number, got '" + text + "'";
+        // std::stod also reads hexadecimal ("0x10" is 16, "0x1p3" is 8): flags are decimal, as config values.
+        if (text.find_first_of("xX") != std::string::npos) return "must be a decimal number, got '" + text + "'";
         const std::string range = fmt::format("{}{}, {}]", lo_open ? "(" : "[", lo, hi);
         if (!std::isfinite(v)) return "must be a finite number in " + range + ", got " + text;
         if ((lo_open ? v <= lo : v < lo) || v > hi) return "must be in " + range + ", got " + text;

@@ -43,6 +43,26 @@ Config load_cli_config(const std::string& path);
 void write_text(const std::filesystem::path& path, const std::string& text);
 /// Creates `dir` and its parents; a failure is a UserError naming it.
 void make_dir(const std::filesystem::path& dir);
+/// The outputs a verb writes into its output directory, undone when the verb fails: constructed once every check
+/// has passed (it creates the directory), each output named through file() before it is written. Unless commit()
+/// was called, the destructor removes the files it named that were not there before and the directories it
+/// created; it never removes what it found.
+class OutputScope {
+ public:
+  explicit OutputScope(const std::filesystem::path& dir);
+  ~OutputScope();
+  OutputScope(const OutputScope&) = delete;
+  OutputScope& operator=(const OutputScope&) = delete;
+  /// `name` inside the directory, to be written by the caller.
+  std::filesystem::path file(const std::string& name);
+  /// The verb succeeded: keep everything.
+  void commit() { committed_ = true; }
+
+ private:
+  std::filesystem::path dir_;
+  std::vector<std::filesystem::path> created_dirs_, created_files_;
+  bool committed_ = false;
+};
 /// Writes `text` (JSON) where a `--json [FILE]` option asks: nowhere when `out` is empty, to stdout when it is
 /// "-", else to the file (and says so on stdout).
 void emit_json(const std::string& text, const std::string& out);

@@ -104,10 +104,23 @@ struct RolloutFlags {
   std::string method = "scripted", policy;
 };
 
+/// How long the planner may sample, as --samples states it.
+constexpr const char* kPlanBudgetHelp =
+    "a plan samples (roadmap, goal milestones, shortcuts) for at most planner.plan_timeout_s, short of the count if "
+    "need be, and a trial makes at most planner.max_plans plans";
+
+/// The most footprints a rollout figure draws (--snapshot-every is checked against the rollout's duration).
+constexpr double kMaxFootprints = 1000;
+
 int run_rollout_verb(const std::string& config_path, const RolloutFlags& f) {
   const Config cfg = load_cli_config(config_path);
   Scenario sc = load_scenario(f.scenario);
   if (f.duration > 0.0) sc.duration_s = f.duration;
+  if (sc.duration_s / f.snapshot_s > kMaxFootprints)
+    throw UserError(fmt::format(
+        "--snapshot-every {:g} draws {:.3g} footprints over the {:g} s rollout, more than the "
+        "{:g} a figure holds: give at least {:g} s",
+        f.snapshot_s, sc.duration_s / f.snapshot_s, sc.duration_s, kMaxFootprints, sc.duration_s / kMaxFootprints));
   auto source = std::make_shared<const ScenarioSource>(cfg, sc);
   const double L = source->bar_length() > 0.0 ? source->bar_length() : cfg.system.L;
   const LoadedPolicy policy = load_policy(cfg, f.method, f.policy, L);
@@ -115,20 +128,28 @@ int run_rollout_verb(const std::string& config_path, const RolloutFlags& f) {
   const RolloutResult r = rollout_with(cfg, source, policy, f.seed);
   const double wall = since(t0);
 
-  make_dir(f.out);
-  const fs::path csv = fs::path(f.out) / "trajectory.csv";
-  write_text(csv, trajectory_csv(r));
+  // Every output is made in memory first: a failure (an unwritable directory, text that is no JSON) leaves
+  // --out as it was.
+  const std::string csv_text = trajectory_csv(r);
+  const std::string json_out = json_text(trajectory_json(sc, f.method, f.seed, r, wall), 1) + "\n";
+  const Replay replay = make_replay(cfg, *source, sc.waypoints, r, sc.name, f.method);
   const Trajectory traj = rollout_trajectory(cfg, r, L);
-  const fs::path png = fs::path(f.out) / "rollout.png", svg = fs::path(f.out) / "rollout.svg";
   const std::string controller =
       fmt::format("{}{}, seed {}, {}{}", f.method, f.policy.empty() ? "" : " " + fs::path(f.policy).filename().string(),
                   f.seed, r.success ? "goal" : end_reason_name(r.reason),
                   r.success ? (r.collision_free ? ", collision-free" : ", with contact") : "");
+
+  OutputScope out(f.out);
+  const fs::path csv = out.file("trajectory.csv"), jp = out.file("trajectory.json");
+  const fs::path png = out.file("rollout.png"), svg = out.file("rollout.svg");
+  write_text(csv, csv_text);
   draw_rollout_figure(png.string(), sc, traj, f.snapshot_s, controller);
   draw_rollout_figure(svg.string(), sc, traj, f.snapshot_s, controller);
-  const fs::path jp = fs::path(f.out) / "trajectory.json";
-  write_text(jp, json_text(trajectory_json(sc, f.method, f.seed, r, wall), 1) + "\n");
-  write_replay(f.out, make_replay(cfg, *source, sc.waypoints, r, sc.name, f.method));  // for `tandem render --replay`
+  write_text(jp, json_out);
+  out.file("replay.json");
+  out.file("world.xml");
+  write_replay(f.out, replay);  // for `tandem render --replay`
+  out.commit();
 
   print_rollout(sc, f.method, f.seed, r, wall);
   std::printf("wrote %s, %s, %s, %s and replay.json, world.xml (tandem render --replay %s)\n", csv.c_str(), jp.c_str(),
@@ -211,8 +232,11 @@ void add_rollout_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
   rollout->add_option("--out", f->out, "output directory");
   rollout->add_option("--seed", f->seed, "trial seed (start jitter, noise)")->check(seed_range());
   rollout->add_option("--duration", f->duration, "override the scenario's duration [s]")
-      ->check(above(0, kMaxScenarioDuration));
-  rollout->add_option("--snapshot-every", f->snapshot_s, "footprint drawn every this many seconds")
+      ->check(in_range(kMinScenarioDuration, kMaxScenarioDuration));
+  rollout
+      ->add_option(
+          "--snapshot-every", f->snapshot_s,
+          fmt::format("footprint drawn every this many seconds (at most {:g} footprints per rollout)", kMaxFootprints))
       ->check(above(0, 3600));
   verbs.add(rollout, [&inv, f] { return run_rollout_verb(inv.config, *f); });
 }
@@ -228,7 +252,8 @@ void add_eval_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
   auto f = std::make_shared<EvalFlags>();
   eval->add_option("--method", f->method, "ppo, mappo, scripted or planner")
       ->check(CLI::IsMember({"ppo", "mappo", "scripted", "planner"}));
-  eval->add_option("--samples", f->planner.samples, "planner: roadmap configurations (default planner.n_samples)")
+  eval->add_option("--samples", f->planner.samples,
+                   "planner: roadmap configurations (default planner.n_samples); " + std::string(kPlanBudgetHelp))
       ->check(in_range(1, 1000000));
   eval->add_option("--map", f->planner.map, "planner: local (height-map area) or full map knowledge")
       ->check(CLI::IsMember({"local", "full"}));
@@ -239,7 +264,7 @@ void add_eval_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
   f->trials_option = eval->add_option("--trials", f->trials, "trials (planner: 10 unless given, as in the paper)")
                          ->check(in_range(1, 100000));
   eval->add_option("--duration", f->duration, "override the scenario's duration [s]")
-      ->check(above(0, kMaxScenarioDuration));
+      ->check(in_range(kMinScenarioDuration, kMaxScenarioDuration));
   eval->add_option("--bar-length", f->bar_length, "override the bar length [m]")->check(in_range(0.5, 10));
   eval->add_option("--seed", f->seed, "seed of trial 0 (trial k uses seed + k)")->check(seed_range());
   auto* perception =
@@ -279,7 +304,8 @@ void add_plan_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
   };
   auto f = std::make_shared<Flags>();
   plan->add_option("--scenario", f->scenario, "scenario file")->transform(input_file())->required();
-  plan->add_option("--samples", f->planner.samples, "roadmap configurations (default planner.n_samples)")
+  plan->add_option("--samples", f->planner.samples,
+                   "roadmap configurations (default planner.n_samples); " + std::string(kPlanBudgetHelp))
       ->check(in_range(1, 1000000));
   plan->add_option("--map", f->planner.map, "local (height-map area, receding horizon) or full")
       ->check(CLI::IsMember({"local", "full"}));

@@ -69,13 +69,8 @@ int run_plan(const std::string& config_path, const std::string& scenario_path, c
     traj.roadmap_edges.emplace_back(t.first_roadmap.vertices[a].object.position(),
                                     t.first_roadmap.vertices[b].object.position());
   for (const SystemConfiguration& q : t.first_path) traj.planned_path.push_back(q.object.position());
-  make_dir(out_dir);
   const std::string title = fmt::format("{} ({}): {}, {} plans", planner_method_name(cfg, opt),
                                         plan_execution_name(opt.execution), t.end, t.plans);
-  for (const char* ext : {"png", "svg"}) {
-    const std::string path = fmt::format("{}/plan.{}", out_dir, ext);
-    draw_trajectory_comparison(path, sc, {{title, traj}}, 5.0);
-  }
   json j = {
       {"scenario", sc.name},
       {"method", planner_method_name(cfg, opt)},
@@ -89,7 +84,13 @@ int run_plan(const std::string& config_path, const std::string& scenario_path, c
       {"time_s", r.time_s},
       {"path_length", {{"agent1", r.length_agent1}, {"agent2", r.length_agent2}, {"object", r.length_object}}},
       {"first_roadmap", {{"vertices", t.first_roadmap.vertices.size()}, {"edges", t.first_roadmap.edges.size()}}}};
-  write_text(fmt::format("{}/plan.json", out_dir), json_text(j, 2) + "\n");
+  const std::string json_out = json_text(j, 2) + "\n";
+  // Every check has passed and the JSON is made: only now is --out touched, and undone if a write fails.
+  OutputScope out(out_dir);
+  for (const char* ext : {"png", "svg"})
+    draw_trajectory_comparison(out.file(fmt::format("plan.{}", ext)).string(), sc, {{title, traj}}, 5.0);
+  write_text(out.file("plan.json"), json_out);
+  out.commit();
   std::printf("wrote %s/plan.png, plan.svg, plan.json\n", out_dir.c_str());
   return 0;
 }

@@ -358,12 +358,14 @@ void draw_scene(Canvas& c, const Scenario& scenario, const Trajectory& trajector
 
   const auto& samples = trajectory.samples;
   if (!samples.empty()) {
-    double next = samples.front().t;
+    const double t0 = samples.front().t;
+    double next = t0;
     for (std::size_t i = 0; i < samples.size(); ++i) {
       const bool last = i + 1 == samples.size();
       if (snapshot_every_s > 0.0 && samples[i].t >= next - 1e-9) {
         draw_footprint(c, samples[i], trajectory);
-        while (next <= samples[i].t + 1e-9) next += snapshot_every_s;
+        // The first multiple of the period past this sample, in one step (a tiny period would take ~t / period).
+        next = t0 + (std::floor((samples[i].t + 1e-9 - t0) / snapshot_every_s) + 1.0) * snapshot_every_s;
       } else if (i == 0 || last) {
         draw_footprint(c, samples[i], trajectory);
       }

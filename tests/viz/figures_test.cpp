@@ -2,8 +2,10 @@
 
 #include <cairo.h>
 #include <gtest/gtest.h>
+
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -191,6 +193,15 @@ TEST_F(FiguresTest, RolloutSvgAndEmptyTrajectory) {
   const std::string png = file("rollout_empty.png");
   draw_rollout_figure(png, tiny_scenario(), Trajectory{}, 1.0);
   EXPECT_GT(fs::file_size(png), 0u);
+}
+
+TEST_F(FiguresTest, ATinySnapshotPeriodDrawsEverySampleAndEnds) {
+  // The next footprint time is found in one step: a period of 1e-12 s once took ~t / period additions.
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string tiny = file("tiny_period.svg");
+  draw_rollout_figure(tiny, tiny_scenario(), straight_trajectory(), 1e-12);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  EXPECT_NE(read_all(tiny).find("<svg"), std::string::npos);
 }
 
 TEST_F(FiguresTest, UnsupportedExtensionIsUserError) {
