@@ -25,6 +25,11 @@ namespace og = ompl::geometric;
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
+/// The share of planner.plan_timeout_s a roadmap may grow for; goal milestones and shortcuts get the rest.
+constexpr double kGrowthShare = 0.8;
+
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 /// State layout: subspace 0 = object (x, y), 1 = object yaw, 2 = (psi_obj_base1, psi_obj_base2).
@@ -141,10 +146,9 @@ class StepMotionValidator : public ob::MotionValidator {
 class OpenPrm : public og::PRM {
  public:
   explicit OpenPrm(const ob::SpaceInformationPtr& si) : og::PRM(si) {}
-  void grow_to(unsigned long count, double timeout_s) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    growRoadmap(ob::PlannerTerminationCondition(
-        [&] { return milestoneCount() >= count || std::chrono::steady_clock::now() > deadline; }));
+  /// Grows the roadmap until it holds `count` milestones or `deadline` passes.
+  void grow_to(unsigned long count, Clock::time_point deadline) {
+    growRoadmap(ob::PlannerTerminationCondition([&] { return milestoneCount() >= count || Clock::now() > deadline; }));
   }
   Vertex add(const ob::State* s) { return addMilestone(si_->cloneState(s)); }
   bool connected(Vertex a, Vertex b) { return sameComponent(a, b); }
@@ -244,13 +248,13 @@ ob::SpaceInformationPtr plan_space(const PlannerConfig& cfg, const SystemGeometr
 
 /// Goal milestones: configurations at the target (any yaw and relative yaws), when it lies in the region.
 std::vector<og::PRM::Vertex> add_goals(OpenPrm& prm, const ob::SpaceInformationPtr& si, const PlannerConfig& cfg,
-                                       const PlanRequest& req, std::mt19937_64& rng) {
+                                       const PlanRequest& req, std::mt19937_64& rng, Clock::time_point deadline) {
   std::vector<og::PRM::Vertex> goals;
   if (!req.region.contains(req.target)) return goals;
   const double psi_max = cfg.psi_max_deg * kDegToRad;
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   ob::ScopedState<> g(si->getStateSpace());
-  for (int k = 0; k < cfg.goal_samples; ++k) {
+  for (int k = 0; k < cfg.goal_samples && (k == 0 || Clock::now() < deadline); ++k) {
     from_configuration(
         {SE2{req.target.x(), req.target.y(), u(rng) * std::numbers::pi}, u(rng) * psi_max, u(rng) * psi_max}, g.get());
     if (si->isValid(g.get())) goals.push_back(prm.add(g.get()));
@@ -293,7 +297,7 @@ PlanTarget choose_target(OpenPrm& prm, const ob::SpaceInformationPtr& si, const 
 /// Shortcutting, the usual PRM post-processing: a random pair of via configurations two or more apart is
 /// joined straight when every configuration between them at max_step is valid.
 void shortcut(std::vector<const ob::State*>& via, const ob::SpaceInformationPtr& si, const PlannerConfig& cfg,
-              std::mt19937_64& rng) {
+              std::mt19937_64& rng, Clock::time_point deadline) {
   ob::State* work = si->allocState();
   // Every configuration within max_step along the straight line a-b is valid.
   const auto segment_valid = [&](const ob::State* a, const ob::State* b) {
@@ -304,7 +308,7 @@ void shortcut(std::vector<const ob::State*>& via, const ob::SpaceInformationPtr&
     }
     return true;
   };
-  for (int it = 0; it < cfg.shortcut_iterations && via.size() > 2; ++it) {
+  for (int it = 0; it < cfg.shortcut_iterations && via.size() > 2 && Clock::now() < deadline; ++it) {
     std::uniform_int_distribution<std::size_t> pick(0, via.size() - 1);
     std::size_t i = pick(rng), j = pick(rng);
     if (i > j) std::swap(i, j);
@@ -333,14 +337,15 @@ std::vector<SystemConfiguration> densify(const std::vector<const ob::State*>& vi
 /// The roadmap path from `start_v` to `target_v`, shortcut and densified; empty when there is none.
 std::vector<SystemConfiguration> roadmap_path(OpenPrm& prm, const ob::SpaceInformationPtr& si, const PlannerConfig& cfg,
                                               og::PRM::Vertex start_v, og::PRM::Vertex target_v,
-                                              const SystemConfiguration& start, std::mt19937_64& rng) {
+                                              const SystemConfiguration& start, std::mt19937_64& rng,
+                                              Clock::time_point deadline) {
   if (target_v == start_v) return {};
   const ob::PathPtr path = prm.path(start_v, target_v);
   const auto* geometric = path ? path->as<og::PathGeometric>() : nullptr;
   if (!geometric || geometric->getStateCount() < 1) return {};
   std::vector<const ob::State*> via;
   for (std::size_t k = 0; k < geometric->getStateCount(); ++k) via.push_back(geometric->getState(k));
-  shortcut(via, si, cfg, rng);
+  shortcut(via, si, cfg, rng, deadline);
   return densify(via, si, cfg, start);
 }
 
@@ -379,13 +384,19 @@ Plan ConfigurationPlanner::plan(const PlanRequest& req) {
 
   Plan out;
   out.start_valid = si->isValid(start.get());
-  prm.grow_to(static_cast<unsigned long>(m.n_samples), cfg.plan_timeout_s);
+  // One budget for all of a plan's sampling: the roadmap grows for kGrowthShare of it, goal milestones and
+  // shortcuts are drawn until it ends (each at least one try, so a plan always has its goal).
+  const auto deadline =
+      t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(cfg.plan_timeout_s));
+  prm.grow_to(static_cast<unsigned long>(m.n_samples),
+              t0 + std::chrono::duration_cast<Clock::duration>(
+                       std::chrono::duration<double>(kGrowthShare * cfg.plan_timeout_s)));
   const auto start_v = prm.add(start.get());
-  const std::vector<og::PRM::Vertex> goals = add_goals(prm, si, cfg, req, m.rng);
+  const std::vector<og::PRM::Vertex> goals = add_goals(prm, si, cfg, req, m.rng, deadline);
   const PlanTarget target = choose_target(prm, si, start.get(), start_v, goals, req);
 
   const double start_distance = (req.start.object.position() - req.target).norm();
-  out.path = roadmap_path(prm, si, cfg, start_v, target.vertex, req.start, m.rng);
+  out.path = roadmap_path(prm, si, cfg, start_v, target.vertex, req.start, m.rng, deadline);
   out.distance_to_target = out.path.empty() ? start_distance : (out.path.back().object.position() - req.target).norm();
   out.status = plan_status(out, target.reached, start_distance, req, cfg);
 
@@ -407,7 +418,8 @@ double time_bare_prm(const PlannerConfig& cfg, const OrientedRect& region, int n
   a.random();
   b.random();
   const std::unique_ptr<OpenPrm> prm = make_prm(si, a, cfg.k_neighbors);
-  prm->grow_to(static_cast<unsigned long>(n_samples), cfg.plan_timeout_s);
+  prm->grow_to(static_cast<unsigned long>(n_samples),
+               t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(cfg.plan_timeout_s)));
   const auto va = prm->add(a.get()), vb = prm->add(b.get());
   if (prm->connected(va, vb)) prm->path(va, vb);
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -90,6 +90,19 @@ TEST_F(PrmTest, SameSeedSamePlan) {
   }
 }
 
+TEST_F(PrmTest, APlanSamplesWithinItsTimeBudget) {
+  // A million samples cannot be drawn in 0.5 s: the roadmap stops short, goals and shortcuts still come, and the
+  // plan ends within the budget (plus the time one last milestone or shortcut takes).
+  PlannerConfig pc = cfg.planner;
+  pc.plan_timeout_s = 0.5;
+  pc.shortcut_iterations = 100000;
+  ConfigurationPlanner planner(pc, geometry, 1000000, 5);
+  const Plan p = planner.plan(open_request());
+  EXPECT_LT(p.plan_s, pc.plan_timeout_s + 0.5);
+  EXPECT_LT(p.milestones, 1000000);
+  EXPECT_EQ(p.status, PlanStatus::kReachedGoal);
+}
+
 TEST_F(PrmTest, BareOmplReferenceRuns) { EXPECT_GT(time_bare_prm(cfg.planner, open_request().region, 200), 0.0); }
 
 }  // namespace
