@@ -4,16 +4,19 @@
 
 #include <fcntl.h>
 #include <netinet/in.h>
+#include <sched.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -22,6 +25,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "train/trainer.h"
 
 namespace tandem::cli {
 namespace {
@@ -70,7 +74,7 @@ std::vector<std::string> tandem_argv(const Invocation& inv, const std::vector<st
 /// environment; returns its pid.
 pid_t spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env, const std::string& log = "") {
   const pid_t pid = fork();
-  if (pid < 0) throw UserError("cannot fork a child process");
+  if (pid < 0) throw UserError(fmt::format("cannot fork a child process: {}", std::strerror(errno)));
   if (pid == 0) {
     if (!log.empty()) {  // stdout and stderr to `log`
       const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -91,6 +95,31 @@ pid_t spawn(const std::vector<std::string>& argv, const std::vector<std::string>
   return pid;
 }
 
+/// Stops the children `pids` (SIGTERM, then SIGKILL after a second) and reaps them.
+void stop_children(const std::vector<pid_t>& pids) {
+  for (const pid_t p : pids) kill(p, SIGTERM);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<pid_t> left = pids;
+  while (!left.empty()) {
+    std::erase_if(left, [](pid_t p) { return waitpid(p, nullptr, WNOHANG) != 0; });
+    if (left.empty()) break;
+    if (since(t0) > 1.0) {
+      for (const pid_t p : left) kill(p, SIGKILL);
+      for (const pid_t p : left) waitpid(p, nullptr, 0);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  g_num_children.store(0);
+}
+
+/// The cores this process may run on (its CPU affinity; hardware_concurrency when that is unknown).
+int usable_cores() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
 /// A child's exit status as a shell reports it (128 + signal when killed).
 int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status); }
 
@@ -106,6 +135,11 @@ int run_launch(const Invocation& inv, const LaunchFlags& f) {
   if (f.node_rank >= f.nnodes)
     throw UserError(fmt::format("launch: --node-rank {} is not below --nnodes {}", f.node_rank, f.nnodes));
   if (f.nnodes > 1 && f.master_port == 0) throw UserError("launch: --nnodes > 1 needs --master-port");
+  if (f.nproc > usable_cores())
+    throw UserError(
+        fmt::format("launch: --nproc {} is more ranks than the {} cores of this machine (each rank steps "
+                    "its own envs; more ranks than cores only share them)",
+                    f.nproc, usable_cores()));
   const int port = f.master_port > 0 ? f.master_port : free_port();
   std::vector<std::string> args = f.args;
   if (args.front() == "train" && std::find(args.begin(), args.end(), "--distributed") == args.end())
@@ -117,9 +151,16 @@ int run_launch(const Invocation& inv, const LaunchFlags& f) {
   std::vector<pid_t> pids;
   for (int local = 0; local < f.nproc; ++local) {
     const int rank = f.node_rank * f.nproc + local;
-    const pid_t pid = spawn(
-        argv, {fmt::format("RANK={}", rank), fmt::format("LOCAL_RANK={}", local), fmt::format("WORLD_SIZE={}", world),
-               "MASTER_ADDR=" + f.master_addr, fmt::format("MASTER_PORT={}", port)});
+    pid_t pid = -1;
+    try {
+      pid = spawn(
+          argv, {fmt::format("RANK={}", rank), fmt::format("LOCAL_RANK={}", local), fmt::format("WORLD_SIZE={}", world),
+                 "MASTER_ADDR=" + f.master_addr, fmt::format("MASTER_PORT={}", port)});
+    } catch (const UserError& e) {
+      stop_children(pids);  // a run short of a rank cannot train: the started ranks would wait for it
+      throw UserError(fmt::format("launch: rank {} did not start ({}); stopped the {} ranks already started", rank,
+                                  e.what(), pids.size()));
+    }
     pids.push_back(pid);
     g_children[local] = pid;
     g_num_children.store(local + 1);
@@ -166,18 +207,29 @@ struct SweepFlags {
   std::vector<std::string> args;
 };
 
-/// The seeds of --seeds "1,2,3"; a bad item is a UserError naming it.
+/// The most seeds one sweep trains.
+constexpr std::size_t kMaxSweepSeeds = 1000;
+
+/// The seeds of --seeds "1,2,3": at least one, each a whole number in [0, 2^31 - 1] written in decimal, none twice
+/// (two runs of one seed are the same run); a bad item is a UserError naming it.
 std::vector<long> parse_seeds(const std::string& text) {
+  if (text.empty()) throw UserError("sweep: --seeds is empty: give at least one seed, e.g. --seeds 1,2,3");
   std::vector<long> seeds;
-  std::string rest = text;
-  while (!rest.empty()) {
-    const std::string item = rest.substr(0, rest.find(','));
-    rest = rest.find(',') == std::string::npos ? "" : rest.substr(rest.find(',') + 1);
-    char* end = nullptr;
-    const long s = std::strtol(item.c_str(), &end, 10);
-    if (item.empty() || *end != '\0' || s < 0 || s > 2147483647L)
+  for (std::size_t from = 0;;) {
+    const std::size_t comma = text.find(',', from);
+    const std::string item = text.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
+    const bool digits = !item.empty() && item.size() <= 10 && item.find_first_not_of("0123456789") == std::string::npos;
+    const long s = digits ? std::strtol(item.c_str(), nullptr, 10) : -1;
+    if (!digits || s > 2147483647L || (item.size() > 1 && item[0] == '0'))
       throw UserError(fmt::format("sweep: --seeds '{}': '{}' is not a seed in [0, 2^31 - 1]", text, item));
+    if (std::find(seeds.begin(), seeds.end(), s) != seeds.end())
+      throw UserError(
+          fmt::format("sweep: --seeds '{}': seed {} is listed twice (it would train the same run twice)", text, s));
     seeds.push_back(s);
+    if (seeds.size() > kMaxSweepSeeds)
+      throw UserError(fmt::format("sweep: --seeds '{}...': more than {} seeds", text.substr(0, 40), kMaxSweepSeeds));
+    if (comma == std::string::npos) break;
+    from = comma + 1;
   }
   return seeds;
 }
@@ -195,6 +247,17 @@ int run_sweep(const Invocation& inv, const SweepFlags& f) {
   if (std::find(f.args.begin(), f.args.end(), "--out") != f.args.end())
     throw UserError("sweep: --out goes before -- (each seed trains into OUT/seed_N)");
   const std::vector<long> seeds = parse_seeds(f.seeds);
+  for (const std::string& kv : config_overrides())
+    if (kv.rfind("seed=", 0) == 0)
+      throw UserError(fmt::format("sweep: --set {} conflicts with --seeds (each run sets seed=N)", kv));
+  // Every seed's run directory is checked before the first seed starts, so a refusal leaves nothing trained.
+  TrainOptions check;
+  check.resume = std::find(f.args.begin(), f.args.end(), "--resume") != f.args.end();
+  check.force = std::find(f.args.begin(), f.args.end(), "--force") != f.args.end();
+  for (const long seed : seeds) {
+    check.out_dir = seed_dir(f.out, seed);
+    check_run_dir(check);
+  }
   const int slots = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(f.parallel), seeds.size()));
   if (slots > 1) make_dir(f.out);
   std::signal(SIGINT, forward_signal);
@@ -213,7 +276,14 @@ int run_sweep(const Invocation& inv, const SweepFlags& f) {
       args.insert(args.end(), {"--out", dir});
       std::printf("sweep: seed %ld -> %s%s\n", seed, dir.c_str(), log.empty() ? "" : (" (log " + log + ")").c_str());
       std::fflush(stdout);
-      g_children[k] = spawn(tandem_argv(inv, {fmt::format("seed={}", seed)}, args), {}, log);
+      try {
+        g_children[k] = spawn(tandem_argv(inv, {fmt::format("seed={}", seed)}, args), {}, log);
+      } catch (const UserError& e) {
+        std::fprintf(stderr, "sweep: seed %ld did not start: %s; stopping the sweep%s\n", seed, e.what(),
+                     running > 0 ? " (the runs still going finish)" : "");
+        first_failure = 2;
+        continue;
+      }
       slot_seed[k] = seed;
       ++running;
     }

@@ -24,6 +24,7 @@
 #include "report/benchmark_report.h"
 #include "report/report.h"
 #include "report/runs_report.h"
+#include "train/run_identity.h"
 #include "scenarios/scenario.h"
 #include "viz/curves.h"
 
@@ -280,8 +281,46 @@ int run_runs_report(const std::string& config_path, const ReportFlags& f, const 
   const std::size_t total = runs.size() * scenarios.size();
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t done = 0;
-  for (RunEvaluation& run : runs) {
-    const Config net = policy_config(cfg, run.run);
+  // The runs are pooled only when they are one recipe: the same method and the same resolved config but for the
+  // seed (checked before any is evaluated).
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) {
+      std::error_code ec;
+      if (fs::equivalent(runs[i].run, runs[j].run, ec))
+        throw UserError(
+            fmt::format("report --runs: '{}' and '{}' are the same run (each run counts once in the "
+                        "mean ± std)",
+                        runs[j].run, runs[i].run));
+    }
+  std::vector<Config> nets;
+  for (const RunEvaluation& run : runs) nets.push_back(policy_config(cfg, run.run));
+  for (std::size_t k = 1; k < runs.size(); ++k) {
+    const RunEvaluation &a = runs.front(), &b = runs[k];
+    const auto recipe = [&](std::size_t i) {
+      // policy_config falls back to the evaluation config for a run without its own config.yaml.
+      return nets[i].source == cfg.source ? std::string() : recipe_identity(nets[i].resolved_yaml, runs[i].method);
+    };
+    if (a.method != b.method)
+      throw UserError(
+          fmt::format("report --runs: run '{}' was trained with {} and run '{}' with {}: their mean ± std "
+                      "would mix two methods; report each method's runs on their own",
+                      a.run, a.method, b.run, b.method));
+    const std::string ra = recipe(0), rb = recipe(k);
+    if (ra.empty() != rb.empty())
+      throw UserError(
+          fmt::format("report --runs: run '{}' has {} config.yaml and run '{}' {}: their recipes cannot be "
+                      "compared, so they are not pooled",
+                      a.run, ra.empty() ? "no" : "a", b.run, rb.empty() ? "none" : "has one"));
+    const std::string diff = first_difference(rb, ra, "in " + b.run, "in " + a.run);
+    if (!diff.empty())
+      throw UserError(
+          fmt::format("report --runs: runs '{}' and '{}' are different recipes (their config.yaml differ "
+                      "beyond the seed: {}); report each recipe's runs on their own",
+                      a.run, b.run, diff));
+  }
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    RunEvaluation& run = runs[i];
+    const Config& net = nets[i];
     const LoadedPolicy policy = load_policy(net, run.method, run.checkpoint, 0.0);
     for (const Scenario& sc : scenarios) {
       EvalResult r = evaluate(cfg, sc, policy.fn, run.method, f.trials, f.seed, cfg.num_threads);

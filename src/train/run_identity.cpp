@@ -33,13 +33,22 @@ std::string run_identity(const Config& cfg, const std::string& method, const std
   return out;
 }
 
-std::string first_difference(const std::string& ours, const std::string& theirs) {
+std::string recipe_identity(const std::string& resolved_yaml, const std::string& method) {
+  std::string out = "method: " + method + "\n";
+  for (const std::string& line : lines_of(resolved_yaml))
+    if (trimmed_left(line).rfind("num_threads:", 0) != 0 && line.rfind("seed:", 0) != 0) out += line + "\n";
+  return out;
+}
+
+std::string first_difference(const std::string& ours, const std::string& theirs, const std::string& here,
+                             const std::string& there) {
   const std::vector<std::string> a = lines_of(ours), b = lines_of(theirs);
   std::string section = "top level";
   for (std::size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
     const std::string x = i < a.size() ? a[i] : "(end)", y = i < b.size() ? b[i] : "(end)";
     if (x != y)
-      return fmt::format("line {} ({}): '{}' here, '{}' on rank 0", i + 1, section, trimmed_left(x), trimmed_left(y));
+      return fmt::format("line {} ({}): '{}' {}, '{}' {}", i + 1, section, trimmed_left(x), here, trimmed_left(y),
+                         there);
     if (!x.empty() && x[0] != ' ' && x.back() == ':') section = x.substr(0, x.size() - 1);
   }
   return "";

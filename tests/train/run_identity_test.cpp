@@ -39,5 +39,18 @@ TEST(RunIdentity, FirstDifferenceNamesTheLineAndItsSection) {
   EXPECT_EQ(first_difference("a: 1\n", "a: 1\nb: 2\n"), "line 2 (top level): '(end)' here, 'b: 2' on rank 0");
 }
 
+TEST(RecipeIdentity, RunsOfOneSweepAreOneRecipe) {
+  // A sweep's runs differ in the seed alone: one recipe; another method or any other key is another recipe.
+  const std::string one = recipe_identity(tiny({"seed=1"}).resolved_yaml, "ppo");
+  EXPECT_EQ(one, recipe_identity(tiny({"seed=2", "num_threads=1"}).resolved_yaml, "ppo"));
+  EXPECT_EQ(one.rfind("method: ppo\n", 0), 0u);
+  EXPECT_NE(one, recipe_identity(tiny({"seed=1"}).resolved_yaml, "mappo"));
+  const std::string other = recipe_identity(tiny({"seed=1", "rewards.w_3=-1"}).resolved_yaml, "ppo");
+  EXPECT_NE(one, other);
+  EXPECT_NE(first_difference(other, one, "in B", "in A").find("(rewards): 'w_3: -1' in B, 'w_3: -7.5' in A"),
+            std::string::npos)
+      << first_difference(other, one, "in B", "in A");
+}
+
 }  // namespace
 }  // namespace tandem
