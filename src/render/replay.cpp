@@ -147,11 +147,12 @@ void write_replay(const std::string& dir, const Replay& replay) {
 }
 
 Replay read_replay(const std::string& dir) {
-  if (path_kind(dir, "--replay") != PathKind::kDirectory)
+  const PathKind kind = path_kind(dir, "--replay");
+  if (kind == PathKind::kOther)
     throw UserError(
         fmt::format("--replay '{}' is not a directory (record one with `tandem rollout --out {}`)", dir, dir));
   const std::string path = (fs::path(dir) / "replay.json").string();
-  if (path_kind(path, "--replay") == PathKind::kMissing)
+  if (kind == PathKind::kMissing || path_kind(path, "--replay") == PathKind::kMissing)
     throw UserError(fmt::format("'{}' holds no replay.json (record one with `tandem rollout --out {}`)", dir, dir));
   const std::string text = read_user_file(path, kReplayFile);
   Replay r;
