@@ -348,10 +348,9 @@ int run_benchmark_report(const std::string& config_path, const ReportFlags& f, c
   const Config cfg = load_cli_config(config_path);
   std::vector<std::string> files;
   const std::string dir = resolve_input(f.benchmark);
-  if (!fs::is_directory(dir)) throw UserError("report: --benchmark " + f.benchmark + " is not a directory");
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".yaml" && fs::is_regular_file(e.path())) files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
+  if (path_kind(dir, "--benchmark") != PathKind::kDirectory)
+    throw UserError("report: --benchmark " + f.benchmark + " is not a directory");
+  files = yaml_files_in(dir, "--benchmark");
   if (files.empty()) throw UserError("report: --benchmark " + f.benchmark + " holds no .yaml scenario");
   std::vector<Scenario> scenarios;
   for (const std::string& file : files) scenarios.push_back(load_scenario(file));

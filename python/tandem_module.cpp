@@ -252,15 +252,17 @@ void bind_vec_env(py::module_& m) {
       .def_property_readonly("reward_term_names", on_env([](const PyVecEnv& e) { return e.reward_term_names(); }))
       .def_property_readonly("reward_term_weights", on_env([](const PyVecEnv& e) { return e.reward_term_weights(); }))
       .def_property_readonly_static("end_reason_names", [](py::object) { return end_reason_names(); })
-      .def_property_readonly("num_levels", [](const PyVecEnv& e) { return e.source().num_levels(); })
-      .def_property_readonly("uses_curriculum", [](const PyVecEnv& e) { return e.source().uses_curriculum(); })
-      .def_property_readonly("mean_level", [](PyVecEnv& e) { return e.venv().mean_level(); })
-      .def_property_readonly(
-          "full_body", [](const PyVecEnv& e) { return e.config().locomotion.model == LocomotionFidelity::kFullBody; })
-      .def_property_readonly("dt", [](const PyVecEnv& e) { return 1.0 / e.config().sim.hl_rate_hz; })
-      .def_property_readonly("seed", [](const PyVecEnv& e) { return e.config().seed; })
-      .def_property_readonly("invalid_action_resets", [](PyVecEnv& e) { return e.venv().invalid_action_resets(); })
-      .def_property_readonly("diverged_resets", [](PyVecEnv& e) { return e.venv().diverged_resets(); });
+      .def_property_readonly("num_levels", on_env([](const PyVecEnv& e) { return e.source().num_levels(); }))
+      .def_property_readonly("uses_curriculum", on_env([](const PyVecEnv& e) { return e.source().uses_curriculum(); }))
+      .def_property_readonly("mean_level", on_env([](PyVecEnv& e) { return e.venv().mean_level(); }))
+      .def_property_readonly("full_body", on_env([](const PyVecEnv& e) {
+                               return e.config().locomotion.model == LocomotionFidelity::kFullBody;
+                             }))
+      .def_property_readonly("dt", on_env([](const PyVecEnv& e) { return 1.0 / e.config().sim.hl_rate_hz; }))
+      .def_property_readonly("seed", on_env([](const PyVecEnv& e) { return e.config().seed; }))
+      .def_property_readonly("invalid_action_resets",
+                             on_env([](PyVecEnv& e) { return e.venv().invalid_action_resets(); }))
+      .def_property_readonly("diverged_resets", on_env([](PyVecEnv& e) { return e.venv().diverged_resets(); }));
 }
 
 }  // namespace tandem::python
@@ -271,7 +273,9 @@ PYBIND11_MODULE(_tandem, m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const tandem::UserError& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
+      PyErr_SetString(PyExc_ValueError, tandem::printable(e.what()).c_str());
+    } catch (const std::filesystem::filesystem_error& e) {
+      PyErr_SetString(PyExc_OSError, tandem::printable(e.what()).c_str());
     }
   });
   tandem::python::bind_vec_env(m);
