@@ -279,9 +279,9 @@ if(NOT rc EQUAL 2 OR pos EQUAL -1)
   message(SEND_ERROR "[render_no_ffmpeg] exit code '${rc}' (expected 2), stderr: ${err}")
   math(EXPR failures "${failures} + 1")
 endif()
-run_tandem(render_rollout_replay 0 ARGS rollout --scenario configs/scenarios/boxes.yaml --duration 0.5 --out ${TMP}/replay
+run_tandem(render_rollout_replay 0 ARGS rollout --scenario configs/scenarios/boxes.yaml --duration 1 --out ${TMP}/replay
            STDOUT "replay.json")
-run_tandem(render_replay 0 ARGS render --replay ${TMP}/replay --width 64 --height 48 --fps 10 --out ${TMP}/replay/v.mp4
+run_tandem(render_replay 0 ARGS render --replay ${TMP}/replay --width 64 --height 48 --fps 5 --out ${TMP}/replay/v.mp4
            STDOUT "5 frames of 64x48")
 if(NOT EXISTS ${TMP}/replay/v.mp4)
   message(SEND_ERROR "[render_replay] wrote no ${TMP}/replay/v.mp4")
@@ -559,6 +559,105 @@ file(MAKE_DIRECTORY "${H}/fifo_meta")
 file(WRITE "${H}/fifo_meta/latest.pt" "x")
 execute_process(COMMAND mkfifo "${H}/fifo_meta/meta.json")
 run_tandem_within(fifo_run_meta 10 2 ARGS report --runs ${H}/fifo_meta STDERR "'${H}/fifo_meta/meta.json': is a FIFO")
+
+# ---- Hostile input, values, budgets and runs: one check per class (docs/hostile_input.md) ------------------
+# expect_absent(<name> <path>): a refused verb must leave nothing at <path>.
+function(expect_absent name path)
+  if(EXISTS "${path}")
+    message(SEND_ERROR "[${name}] left ${path} behind")
+    math(EXPR n "${failures} + 1")
+    set(failures ${n} PARENT_SCOPE)
+  endif()
+endfunction()
+# Memory asked for up front (only where the request cannot fit: on a machine with 50 GB free it might).
+file(STRINGS /proc/meminfo mem_available REGEX "^MemAvailable:")
+string(REGEX MATCH "[0-9]+" mem_available_kb "${mem_available}")
+if(mem_available_kb AND mem_available_kb LESS 50000000)
+  run_tandem(values_memory_train 2 ARGS --set num_envs=65536 --set ppo.num_steps_per_env=4 train --out ${TMP}/v_mem
+             --iterations 1 STDERR "num_envs = 65536 envs needs about" "GiB this machine has available")
+  expect_absent(values_memory_train ${TMP}/v_mem)
+  run_tandem(values_memory_bench 2 ARGS bench env --memory-envs 65536 --envs 2 --steps 2 STDERR "--memory-envs 65536 needs")
+  run_tandem(values_memory_eval 2 ARGS eval --method scripted --scenario configs/scenarios/boxes.yaml --trials 100000
+             STDERR "100000 trials of 70 s (--trials, duration_s) needs about")
+endif()
+# A loop driven by a user number: bounded up front.
+run_tandem(values_snapshot_every 2 ARGS rollout --scenario configs/scenarios/empty.yaml --snapshot-every 1e-12
+           --out ${TMP}/v_snap STDERR "--snapshot-every 1e-12 draws 7e+13 footprints" "more than the 1000")
+expect_absent(values_snapshot_every ${TMP}/v_snap)
+# A documented maximum of samples finishes within the plan's time budget.
+run_tandem(values_plan_samples 0 ARGS --set planner.plan_timeout_s=0.2 plan --scenario configs/scenarios/empty.yaml
+           --samples 1000000 --out ${TMP}/v_plan STDOUT "planner_local_1000000" "wrote")
+# Duplicate keys, in an overlay as in a base file; --set once per key.
+overlay(v_dup_l "system:\n  L: 2.5\n  L: 3.0")
+run_tandem(values_overlay_duplicate 2 ARGS --config ${TMP}/v_dup_l.yaml check STDERR "v_dup_l.yaml:4: duplicate key 'system.L'")
+overlay(v_dup_map "system:\n  L: 2.5\nsystem:\n  bar_mass: 3")
+run_tandem(values_overlay_duplicate_map 2 ARGS --config ${TMP}/v_dup_map.yaml check STDERR "v_dup_map.yaml:4: duplicate key 'system'")
+run_tandem(values_set_twice 2 ARGS --set system.L=2.5 --set system.L=3 check STDERR "system.L is set twice")
+# Meaningless values.
+scenario(v_tiny_box "waypoints: [[5, 0]]\nobstacles:\n  - {x: 5, y: 5, size_x: 1e-300, size_y: 1, height: 1}")
+run_tandem(values_tiny_box 2 ARGS world --scenario ${TMP}/v_tiny_box.yaml --export ${TMP}/v_tiny.xml
+           STDERR "obstacles[0].size_x must be in [0.05, 50], got 1e-300")
+expect_absent(values_tiny_box ${TMP}/v_tiny.xml)
+scenario(v_flat_box "waypoints: [[5, 0]]\nobstacles:\n  - {x: 5, y: 5, size_x: 1, size_y: 1, height: 1e-300}")
+run_tandem(values_flat_box 2 ARGS check ${TMP}/v_flat_box.yaml STDERR "obstacles[0].height must be in [0.05, 10]")
+file(WRITE "${TMP}/v_short.yaml" "name: short\nduration_s: 1e-9\nstart: {x: 0, y: 0}\nwaypoints: [[3, 0]]\n")
+run_tandem(values_short_scenario 2 ARGS check ${TMP}/v_short.yaml STDERR "v_short.yaml:2: duration_s must be in [1, 1800], got 1e-9")
+run_tandem(values_short_eval 2 ARGS eval --method scripted --scenario configs/scenarios/empty.yaml --duration 1e-9
+           STDERR "--duration: must be in [1, 1800], got 1e-9")
+# An empty argument does not survive a CMake list: through sh.
+execute_process(COMMAND sh -c "\"$0\" sweep --seeds '' --out \"$1\" -- train" "${TANDEM}" "${TMP}/v_sw"
+                WORKING_DIRECTORY "${SRC}" RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET TIMEOUT 60)
+string(FIND "${err}" "--seeds is empty" pos)
+if(NOT rc EQUAL 2 OR pos EQUAL -1)
+  message(SEND_ERROR "[values_sweep_no_seeds] exit code '${rc}' (expected 2), stderr: ${err}")
+  math(EXPR failures "${failures} + 1")
+endif()
+expect_absent(values_sweep_no_seeds ${TMP}/v_sw)
+overlay(v_quoted_bool "observation:\n  motion:\n    enabled: \"yes\"")
+run_tandem(values_quoted_bool 2 ARGS --config ${TMP}/v_quoted_bool.yaml check
+           STDERR "observation.motion.enabled must be true or false, got the quoted string 'yes'")
+overlay(v_octal "seed: 010")
+run_tandem(values_octal 2 ARGS --config ${TMP}/v_octal.yaml check STDERR "seed must be an integer, got '010'")
+# report --runs pools one recipe only: the sweep's two seeds are one, a MAPPO run or another config is not.
+file(COPY "${TMP}/sw/seed_1/" DESTINATION "${TMP}/v_mappo_run")
+file(WRITE "${TMP}/v_mappo_run/meta.json" "{\"method\": \"mappo\"}")
+run_tandem(values_report_two_methods 2 ARGS ${tiny} report --runs "${TMP}/sw/seed_1" "${TMP}/v_mappo_run" --trials 1
+           --out ${TMP}/v_rr STDERR "was trained with ppo" "with mappo")
+file(COPY "${TMP}/sw/seed_2/" DESTINATION "${TMP}/v_other_recipe")
+file(READ "${TMP}/v_other_recipe/config.yaml" other_recipe)
+string(REGEX REPLACE "\n  w_3: [^\n]*" "\n  w_3: -1" other_recipe "${other_recipe}")
+file(WRITE "${TMP}/v_other_recipe/config.yaml" "${other_recipe}")
+run_tandem(values_report_two_recipes 2 ARGS ${tiny} report --runs "${TMP}/sw/seed_1" "${TMP}/v_other_recipe" --trials 1
+           --out ${TMP}/v_rr STDERR "are different recipes" "w_3: -1")
+expect_absent(values_report_two_recipes ${TMP}/v_rr)
+# A run is not touched before its checks pass; a refused verb leaves nothing behind.
+file(WRITE "${TMP}/old_run/meta.json" "{\"method\": \"ppo\", \"mark\": 1}\n")
+run_tandem(values_train_existing_run 2 ARGS train --out "${TMP}/old_run" --method mappo --iterations 1
+           STDERR "already holds a run")
+file(READ "${TMP}/old_run/meta.json" old_meta)
+if(NOT old_meta MATCHES "\"mark\": 1")
+  message(SEND_ERROR "[values_train_existing_run] the refused run replaced ${TMP}/old_run/meta.json")
+  math(EXPR failures "${failures} + 1")
+endif()
+run_tandem(values_train_missing_init 2 ARGS train --out ${TMP}/v_init --init ${TMP}/no_such.pt --iterations 1
+           STDERR "no_such.pt")
+expect_absent(values_train_missing_init ${TMP}/v_init)
+run_tandem(values_train_init_other_method 2 ARGS train --out ${TMP}/v_init2 --init models/mappo.pt --iterations 1
+           STDERR "does not fit this policy")
+expect_absent(values_train_init_other_method ${TMP}/v_init2)
+run_tandem(values_train_resume_new 2 ARGS train --out ${TMP}/v_resume --resume --iterations 1 STDERR "--resume: no checkpoint")
+expect_absent(values_train_resume_new ${TMP}/v_resume)
+run_tandem(values_sweep_duplicate_seed 2 ARGS sweep --seeds 1,1 --out ${TMP}/v_sw11 -- train --iterations 1
+           STDERR "seed 1 is listed twice")
+expect_absent(values_sweep_duplicate_seed ${TMP}/v_sw11)
+run_tandem(values_sweep_existing_seed 2 ARGS ${tiny} sweep --seeds 7,1 --out ${TMP}/sw -- train --iterations 1
+           STDERR "${TMP}/sw/seed_1 already holds a run")
+expect_absent(values_sweep_existing_seed ${TMP}/sw/seed_7)
+run_tandem(values_launch_nproc 2 ARGS launch --nproc 1000 -- train --out ${TMP}/v_launch STDERR "--nproc 1000 is more ranks than")
+expect_absent(values_launch_nproc ${TMP}/v_launch)
+# A --set's errors name the --set.
+run_tandem(values_set_empty_part 2 ARGS --set system.=3 check STDERR "--set system.=3: KEY must be dot-separated names")
+run_tandem(values_set_section 2 ARGS --set system=3 check STDERR "system is a section, not a value")
 
 if(failures GREATER 0)
   message(FATAL_ERROR "${failures} tandem command-line check(s) failed")
