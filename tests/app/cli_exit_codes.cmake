@@ -16,18 +16,22 @@ file(MAKE_DIRECTORY "${TMP}")
 
 set(failures 0)
 
-# run_tandem(<name> <expected exit code> ARGS <args...> [STDERR <substring>...] [STDOUT <substring>...])
+# run_tandem(<name> <expected exit code> [TIMEOUT <s>] ARGS <args...> [STDERR <substring>...] [STDOUT <substring>...])
+# TIMEOUT defaults to 240 s.
 function(run_tandem name expected)
-  cmake_parse_arguments(PARSE_ARGV 2 RT "" "" "ARGS;STDERR;STDOUT")
+  cmake_parse_arguments(PARSE_ARGV 2 RT "" "TIMEOUT" "ARGS;STDERR;STDOUT")
+  if(NOT DEFINED RT_TIMEOUT)
+    set(RT_TIMEOUT 240)
+  endif()
   execute_process(COMMAND "${TANDEM}" ${RT_ARGS}
                   WORKING_DIRECTORY "${SRC}"
                   RESULT_VARIABLE rc
                   OUTPUT_VARIABLE out
                   ERROR_VARIABLE err
-                  TIMEOUT 240)
+                  TIMEOUT ${RT_TIMEOUT})
   set(ok TRUE)
   if(NOT "${rc}" STREQUAL "${expected}")
-    message(SEND_ERROR "[${name}] tandem ${RT_ARGS}: exit code '${rc}', expected ${expected}")
+    message(SEND_ERROR "[${name}] tandem ${RT_ARGS}: exit code '${rc}' within ${RT_TIMEOUT} s, expected ${expected}")
     set(ok FALSE)
   endif()
   foreach(part IN LISTS RT_STDERR)
@@ -435,27 +439,8 @@ endif()
 function(run_tandem_within name seconds expected)
   cmake_parse_arguments(PARSE_ARGV 3 RT "" "" "ARGS;STDERR")
   math(EXPR limit "${seconds} * 6")
-  execute_process(COMMAND "${TANDEM}" ${RT_ARGS} WORKING_DIRECTORY "${SRC}" RESULT_VARIABLE rc OUTPUT_VARIABLE out
-                  ERROR_VARIABLE err TIMEOUT ${limit})
-  set(ok TRUE)
-  if(NOT "${rc}" STREQUAL "${expected}")
-    message(SEND_ERROR "[${name}] tandem ${RT_ARGS}: exit code '${rc}' within ${seconds} s, expected ${expected}")
-    set(ok FALSE)
-  endif()
-  foreach(part IN LISTS RT_STDERR)
-    string(FIND "${err}" "${part}" pos)
-    if(pos EQUAL -1)
-      message(SEND_ERROR "[${name}] tandem ${RT_ARGS}: stderr lacks '${part}'")
-      set(ok FALSE)
-    endif()
-  endforeach()
-  if(ok)
-    message(STATUS "[${name}] ok (exit ${rc})")
-  else()
-    message(STATUS "[${name}] stdout:\n${out}\n[${name}] stderr:\n${err}")
-    math(EXPR n "${failures} + 1")
-    set(failures ${n} PARENT_SCOPE)
-  endif()
+  run_tandem(${name} ${expected} TIMEOUT ${limit} ARGS ${RT_ARGS} STDERR ${RT_STDERR})
+  set(failures ${failures} PARENT_SCOPE)
 endfunction()
 # expect_absent(<name> <path>): the failed verb left nothing at <path>.
 function(expect_absent name path)
@@ -565,14 +550,7 @@ execute_process(COMMAND mkfifo "${H}/fifo_meta/meta.json")
 run_tandem_within(fifo_run_meta 10 2 ARGS report --runs ${H}/fifo_meta STDERR "'${H}/fifo_meta/meta.json': is a FIFO")
 
 # ---- Hostile input, values, budgets and runs: one check per class (docs/hostile_input.md) ------------------
-# expect_absent(<name> <path>): a refused verb must leave nothing at <path>.
-function(expect_absent name path)
-  if(EXISTS "${path}")
-    message(SEND_ERROR "[${name}] left ${path} behind")
-    math(EXPR n "${failures} + 1")
-    set(failures ${n} PARENT_SCOPE)
-  endif()
-endfunction()
+# expect_absent (above): a refused verb must leave nothing at a path.
 # Memory asked for up front (only where the request cannot fit: on a machine with 50 GB free it might).
 file(STRINGS /proc/meminfo mem_available REGEX "^MemAvailable:")
 string(REGEX MATCH "[0-9]+" mem_available_kb "${mem_available}")
