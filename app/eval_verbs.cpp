@@ -107,7 +107,7 @@ struct RolloutFlags {
 /// How long the planner may sample, as --samples states it.
 constexpr const char* kPlanBudgetHelp =
     "a plan samples (roadmap, goal milestones, shortcuts) for at most planner.plan_timeout_s, short of the count if "
-    "need be, and a trial makes at most planner.max_plans plans";
+    "need be, and a trial makes at most planner.max_plans plans within planner.trial_plan_budget_s";
 
 /// The most footprints a rollout figure draws (--snapshot-every is checked against the rollout's duration).
 constexpr double kMaxFootprints = 1000;
@@ -180,8 +180,9 @@ int run_eval(const std::string& config_path, const EvalFlags& f) {
   if (!f.perception.empty())
     deploy = DeployEvalOptions{parse_perception(f.perception),
                                f.latency_ms >= 0.0 ? 1e-3 * f.latency_ms : cfg.deploy.sensing.latency_s};
-  EvalResult r = evaluate(cfg, sc, policy.fn, f.method, f.trials, f.seed, cfg.num_threads, deploy,
-                          f.route == "none" ? std::nullopt : std::optional<RouteGuide>(global_route_guide(cfg, sc)));
+  EvalResult r =
+      evaluate(cfg, sc, policy.fn, f.method, f.trials, f.seed, cfg.num_threads, deploy,
+               f.route == "none" ? std::nullopt : std::optional<RouteGuide>(make_route_guide(f.route, cfg, sc)));
   r.decisions_per_s = measure_decision_rate(cfg, sc, policy.fn, 2000);
   std::fprintf(human,
                "%s on '%s' (%d trials, %.0f s, L = %.2f m): success %.1f%% [%.1f, %.1f], collision-free success "
@@ -278,10 +279,11 @@ void add_eval_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
       ->check(in_range(0, 2000))
       ->needs(perception);
   eval->add_option("--route", f->route,
-                   "ppo, mappo, scripted: none (the paper's local policy) or global (a route over the scenario's map, "
+                   "ppo, mappo, scripted: none (the paper's local policy), global (a route over the scenario's map, "
                    "re-planned every planner.route.replan_s, gives the policy its waypoints; with --perception from "
-                   "the pipeline's own object estimate)")
-      ->check(CLI::IsMember({"none", "global"}));
+                   "the pipeline's own object estimate) or explored (the same over only the boxes the trial's height "
+                   "map has read so far: no map beforehand)")
+      ->check(CLI::IsMember({"none", "global", "explored"}));
   add_json_option(eval, f->json_out);
   verbs.add(eval, [&inv, f] {
     if (f->method == "planner" && f->route != "none")

@@ -160,6 +160,7 @@ struct ReportFlags {
   std::string label;         ///< --label: the policy's column name in a benchmark report (default: --method)
   std::string mappo_config;  ///< --mappo-config: the config the MAPPO checkpoint observes under (default: --config)
   bool route = false;        ///< --route: a benchmark column of the policy under the global route
+  bool explored = false;     ///< --explored-route: a column of the policy under the route over what it has seen
   std::vector<std::string> runs;  ///< --runs: training run directories, evaluated one after another
   int checkpoint = 0;             ///< --checkpoint N: each run's model_N.pt instead of latest.pt
   int trials = 100;
@@ -364,7 +365,7 @@ int run_benchmark_report(const std::string& config_path, const ReportFlags& f, c
   }
   const bool planner = !f.no_planners;
   const PlannerTrialOptions planner_options = PlannerFlags{0, "full", f.with.planner_execution}.options();
-  const std::size_t per = 1 + (f.route ? 1 : 0) + (mappo.fn ? 1 : 0) + (planner ? 1 : 0);
+  const std::size_t per = 1 + (f.route ? 1 : 0) + (f.explored ? 1 : 0) + (mappo.fn ? 1 : 0) + (planner ? 1 : 0);
   const std::size_t total = per * scenarios.size();
   std::vector<BenchmarkCell> cells;
   const auto t0 = std::chrono::steady_clock::now();
@@ -384,6 +385,9 @@ int run_benchmark_report(const std::string& config_path, const ReportFlags& f, c
                                global_route_guide(cfg, sc));
       add(sc, std::move(rr));
     }
+    if (f.explored)
+      add(sc, evaluate(cfg, sc, policy.fn, label + "_explored", f.trials, f.seed, cfg.num_threads, std::nullopt,
+                       explored_route_guide(cfg, sc)));
     if (mappo.fn) add(sc, evaluate(*mappo_cfg, sc, mappo.fn, "mappo", f.trials, f.seed, cfg.num_threads));
     if (planner) add(sc, evaluate_planner(cfg, sc, planner_options, f.with.planner_trials, f.seed));
   }
@@ -429,13 +433,16 @@ void add_report_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
                    "with --benchmark: the config the --mappo checkpoint observes under (default: --config)")
       ->transform(input_file());
   report->add_flag("--route", f->route, "with --benchmark: also the policy under the global route (eval --route)");
+  report->add_flag("--explored-route", f->explored,
+                   "with --benchmark: also the policy under the route over the boxes it has seen (eval --route "
+                   "explored)");
   verbs.add(report, [&inv, f] {
     if (!f->benchmark.empty()) {
       if (!f->runs.empty()) throw UserError("report: --benchmark and --runs exclude each other");
       return run_benchmark_report(inv.config, *f, inv.command);
     }
-    if (!f->label.empty() || !f->mappo_config.empty() || f->route)
-      throw UserError("report: --label, --mappo-config and --route go with --benchmark");
+    if (!f->label.empty() || !f->mappo_config.empty() || f->route || f->explored)
+      throw UserError("report: --label, --mappo-config, --route and --explored-route go with --benchmark");
     return f->runs.empty() ? run_report(inv.config, *f, inv.command) : run_runs_report(inv.config, *f, inv.command);
   });
 }

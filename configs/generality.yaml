@@ -15,6 +15,10 @@ terrain:
 curriculum:
   moving_boxes:
     prob: 0.5            # half the episodes from level 10 on hold 1-2 boxes crossing or meeting the path at 0.1-0.6 m/s
+    free_courses: true   # a box's course keeps course_clearance beside it clear of static boxes: none drives through
+                         # a gate or a wall (the first recipe's did, and the pair learnt that gates are where it is hit)
+    course_clearance: 0.5  # 1.0 m keeps a box in 35 % of episodes, 0.5 m in 60 % (narrowest gates fewest)
+    approach_max: 4.0    # a box waits at most 4 m before the meeting point (a cart leaving a doorway): short courses fit
 
 sim:
   box_slots: 10          # two slots for the moving boxes beside the eight of ours

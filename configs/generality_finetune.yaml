@@ -13,4 +13,4 @@ curriculum:
 ppo:
   entropy_coef: 0.0      # no entropy bonus: the policy starts trained, its noise must not grow (first fine-tune: 0.39 -> 0.69)
   max_log_std: -0.9      # std <= 0.41 m/s, about the starting policy's 0.39
-  critic_warmup_iterations: 50  # the critic learns the new rewards (capped distance term, moving boxes) first
+  critic_warmup_iterations: 20  # the critic learns the new rewards (capped distance term, moving boxes) first

@@ -124,6 +124,10 @@ CurriculumConfig read_curriculum(const YamlMap& m, int N_C) {
   read_range(mv, "path_fraction", b.path_fraction, Bound::closed(0.0, 1.0));
   b.nominal_speed = mv.number("nominal_speed", Bound::left_open(0.0, 2.0));
   b.start_clearance = mv.number("start_clearance", Bound::closed(0.0, 20.0));
+  b.approach_max = mv.number("approach_max", Bound::left_open(0.0, 1000.0));
+  b.free_courses = mv.boolean("free_courses");
+  b.course_clearance = mv.number("course_clearance", Bound::closed(0.0, 10.0));
+  b.course_attempts = mv.integer("course_attempts", Bound::closed(1, 1000));
   mv.finish();
   m.finish();
   return c;

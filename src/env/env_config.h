@@ -80,6 +80,10 @@ struct MovingBoxCurriculum {
   double path_fraction[2];    ///< where on the path (fraction of its length) the box meets it
   double nominal_speed;       ///< the system's expected speed for the meeting time [m/s]
   double start_clearance;     ///< a box starts at least this far from the object's start [m]
+  double approach_max;        ///< a box starts at most this far before the meeting point, waiting there [m]
+  bool free_courses;          ///< a box's whole course keeps course_clearance from the static boxes (redrawn if not)
+  double course_clearance;    ///< free space beside a moving box's footprint along its course [m]
+  int course_attempts;        ///< draws per box before it is left out of the episode
 };
 
 /// Curriculum rules (paper III-C).

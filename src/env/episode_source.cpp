@@ -113,15 +113,71 @@ EpisodeSpec CurriculumSource::sample(int level, std::mt19937& rng) const {
     if (gap >= kSpawnComfortGap) break;
   }
   if (cfg_.curriculum.moving.prob > 0.0)
-    e.moving = draw_moving_boxes(cfg_.curriculum.moving, cfg_.terrain.H_obs, e.path, e.start, level, num_levels(), rng);
+    e.moving = draw_moving_boxes(cfg_.curriculum.moving, cfg_.terrain.H_obs, e.path, e.start, level, num_levels(), rng,
+                                 &curriculum_.terrain.distance);
   return e;
 }
 
-std::vector<MovingBox> draw_moving_boxes(const MovingBoxCurriculum& cfg, double H_obs, const std::vector<Vec2>& path,
-                                         const SE2& start, int level, int num_levels, std::mt19937& rng) {
-  std::vector<MovingBox> out;
+namespace {
+
+/// Spacing of the clearance samples along a moving box's course [m]: a third of the distance field's 0.1 m cells
+/// would be exact; 0.25 m misses at most a corner's few centimetres.
+constexpr double kCourseCheckStep = 0.25;
+
+/// One moving box for a path of `length`: where it meets the path, its course and speed, timed to meet the
+/// system there.
+MovingBox draw_one_moving_box(const MovingBoxCurriculum& cfg, double H_obs, const std::vector<Vec2>& path,
+                              double length, double top_speed, std::mt19937& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  // The meeting point: a fraction of the path's length along it, and the path's direction there.
+  const double s = uniform(cfg.path_fraction[0], cfg.path_fraction[1]) * length;
+  double walked = 0.0;
+  Vec2 meet = path.back(), dir = (path.back() - path[path.size() - 2]).normalized();
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const double seg = (path[k] - path[k - 1]).norm();
+    if (seg > 0.0 && walked + seg >= s) {
+      dir = (path[k] - path[k - 1]) / seg;
+      meet = path[k - 1] + dir * (s - walked);
+      break;
+    }
+    walked += seg;
+  }
+  double speed = uniform(cfg.speed[0], std::max(cfg.speed[0], top_speed));
+  const double t_meet = s / (cfg.nominal_speed * uniform(0.7, 1.3));
+  MovingBox m;
+  m.size_x = uniform(cfg.size[0], cfg.size[1]);
+  m.size_y = uniform(cfg.size[0], cfg.size[1]);
+  m.height = H_obs;
+  const double yaw = uniform(0.0, std::numbers::pi);
+  Vec2 course;  // unit direction of the box's motion
+  if (unit(rng) < cfg.head_on_prob) {
+    course = -dir;
+    speed = std::min(speed, cfg.head_on_speed_max);
+  } else {
+    const double angle = uniform(-cfg.crossing_angle_deg, cfg.crossing_angle_deg) * std::numbers::pi / 180.0;
+    course = rotate(Vec2(-dir.y(), dir.x()), angle) * (unit(rng) < 0.5 ? -1.0 : 1.0);
+  }
+  // The box reaches the meeting point at t_meet from at most approach_max before it (standing there until it must
+  // leave), goes on as far again (at least 2 m), then stands.
+  const double before = std::min(speed * t_meet, cfg.approach_max), after = std::max(before, 2.0);
+  const Vec2 from = meet - course * before, to = meet + course * after;
+  if (speed <= 0.0) {
+    m.keyframes = {{0.0, from.x(), from.y(), yaw}};
+  } else {
+    const double t_leave = t_meet - before / speed;
+    m.keyframes = {{t_leave, from.x(), from.y(), yaw}, {t_leave + (before + after) / speed, to.x(), to.y(), yaw}};
+  }
+  return m;
+}
+
+}  // namespace
+
+std::vector<MovingBox> draw_moving_boxes(const MovingBoxCurriculum& cfg, double H_obs, const std::vector<Vec2>& path,
+                                         const SE2& start, int level, int num_levels, std::mt19937& rng,
+                                         const DistanceField* field) {
+  std::vector<MovingBox> out;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
   if (level < cfg.first_level || path.size() < 2 || unit(rng) >= cfg.prob) return out;
   double length = 0.0;
   for (std::size_t k = 1; k < path.size(); ++k) length += (path[k] - path[k - 1]).norm();
@@ -131,45 +187,20 @@ std::vector<MovingBox> draw_moving_boxes(const MovingBoxCurriculum& cfg, double 
                        : 1.0;
   const double top_speed = cfg.speed[0] + f * (cfg.speed[1] - cfg.speed[0]);
   const int n = std::uniform_int_distribution<int>(1, cfg.max_boxes)(rng);
+  const int attempts = cfg.free_courses && field != nullptr ? cfg.course_attempts : 1;
   for (int b = 0; b < n; ++b) {
-    // The meeting point: a fraction of the path's length along it, and the path's direction there.
-    const double s = uniform(cfg.path_fraction[0], cfg.path_fraction[1]) * length;
-    double walked = 0.0;
-    Vec2 meet = path.back(), dir = (path.back() - path[path.size() - 2]).normalized();
-    for (std::size_t k = 1; k < path.size(); ++k) {
-      const double seg = (path[k] - path[k - 1]).norm();
-      if (seg > 0.0 && walked + seg >= s) {
-        dir = (path[k] - path[k - 1]) / seg;
-        meet = path[k - 1] + dir * (s - walked);
-        break;
-      }
-      walked += seg;
+    for (int attempt = 0; attempt < attempts; ++attempt) {
+      MovingBox m = draw_one_moving_box(cfg, H_obs, path, length, top_speed, rng);
+      const Vec2 from(m.keyframes.front().x, m.keyframes.front().y), to(m.keyframes.back().x, m.keyframes.back().y);
+      if ((from - start.position()).norm() < cfg.start_clearance) continue;
+      // Its footprint's half-diagonal plus course_clearance must stay free all along the course: a box never
+      // drives through a wall, and whoever it meets has room beside its lane to step aside.
+      if (attempts > 1 && segment_clearance(*field, from, to, kCourseCheckStep) <
+                              0.5 * std::hypot(m.size_x, m.size_y) + cfg.course_clearance)
+        continue;
+      out.push_back(std::move(m));
+      break;
     }
-    double speed = uniform(cfg.speed[0], std::max(cfg.speed[0], top_speed));
-    const double t_meet = s / (cfg.nominal_speed * uniform(0.7, 1.3));
-    MovingBox m;
-    m.size_x = uniform(cfg.size[0], cfg.size[1]);
-    m.size_y = uniform(cfg.size[0], cfg.size[1]);
-    m.height = H_obs;
-    const double yaw = uniform(0.0, std::numbers::pi);
-    Vec2 course;  // unit direction of the box's motion
-    if (unit(rng) < cfg.head_on_prob) {
-      course = -dir;
-      speed = std::min(speed, cfg.head_on_speed_max);
-    } else {
-      const double angle = uniform(-cfg.crossing_angle_deg, cfg.crossing_angle_deg) * std::numbers::pi / 180.0;
-      course = rotate(Vec2(-dir.y(), dir.x()), angle) * (unit(rng) < 0.5 ? -1.0 : 1.0);
-    }
-    // The box reaches the meeting point at t_meet and goes on as far again (at least 2 m), then stands.
-    const double before = speed * t_meet, after = std::max(before, 2.0);
-    const Vec2 from = meet - course * before, to = meet + course * after;
-    if ((from - start.position()).norm() < cfg.start_clearance) continue;
-    if (speed <= 0.0) {
-      m.keyframes = {{0.0, from.x(), from.y(), yaw}};
-    } else {
-      m.keyframes = {{0.0, from.x(), from.y(), yaw}, {(before + after) / speed, to.x(), to.y(), yaw}};
-    }
-    out.push_back(std::move(m));
   }
   return out;
 }

@@ -26,10 +26,12 @@ struct EpisodeSpec {
 
 /// Draws the moving boxes of a curriculum episode on `path` (start pose `start`) at `level` of `num_levels`
 /// (MovingBoxCurriculum): none below first_level or with probability 1 - prob, else 1..max_boxes, each a straight
-/// course crossing the path, or along it against the system, timed to meet it at nominal_speed. Deterministic
-/// given `rng`.
+/// course crossing the path, or along it against the system, timed to meet it at nominal_speed. With free_courses
+/// and the static obstacles' `field`, a box whose course comes closer to them than its half-diagonal plus
+/// course_clearance is redrawn (course_attempts in all, then left out). Deterministic given `rng`.
 std::vector<MovingBox> draw_moving_boxes(const MovingBoxCurriculum& cfg, double H_obs, const std::vector<Vec2>& path,
-                                         const SE2& start, int level, int num_levels, std::mt19937& rng);
+                                         const SE2& start, int level, int num_levels, std::mt19937& rng,
+                                         const DistanceField* field = nullptr);
 
 /// A bucket grid over static boxes for "which boxes lie within r of p" queries.
 class BoxIndex {

@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 
 #include "core/error.h"
 #include "core/text.h"
 #include "env/memory_budget.h"
+#include "env/observation.h"
 #include "env/vec_env.h"
 #include "planner/route.h"
 
@@ -166,6 +168,7 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
   std::vector<double> last_plan(static_cast<std::size_t>(trials), -std::numeric_limits<double>::infinity());
   std::vector<long> plans(static_cast<std::size_t>(trials), 0), failures(plans);
   std::vector<double> plan_s(static_cast<std::size_t>(trials), 0.0);
+  if (route && route->begin) route->begin(trials);
   while (!active.empty()) {
     const int n = static_cast<int>(active.size());
     if (route) {
@@ -180,7 +183,7 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
           // decision: where the robots were put down) and aims at the pipeline's next waypoint.
           DeployedTrial* d = deploy ? deployed[k].get() : nullptr;
           const bool estimated = d && d->pipeline().diagnostics().decisions > 0;
-          std::vector<Vec2> points = route->plan(estimated ? d->estimated_object() : env.world().object_pose(),
+          std::vector<Vec2> points = route->plan(k, estimated ? d->estimated_object() : env.world().object_pose(),
                                                  d ? d->next_waypoint() : env.next_waypoint());
           plan_s[k] += std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
           ++plans[k];
@@ -277,7 +280,7 @@ RouteGuide global_route_guide(const Config& cfg, const Scenario& scenario) {
   if (!scenario.waypoints.empty())
     field = std::make_shared<const RouteField>(scenario.obstacles, g, scenario.start, scenario.waypoints,
                                                route_options(cfg.planner));
-  guide.plan = [field, n = scenario.waypoints.size()](const SE2& object, int next_waypoint) -> std::vector<Vec2> {
+  guide.plan = [field, n = scenario.waypoints.size()](int, const SE2& object, int next_waypoint) -> std::vector<Vec2> {
     // The env's path holds the start at index 0: scenario waypoint k is path index k + 1.
     const std::size_t first = static_cast<std::size_t>(std::max(next_waypoint, 1) - 1);
     if (first >= n) return {};
@@ -286,6 +289,51 @@ RouteGuide global_route_guide(const Config& cfg, const Scenario& scenario) {
     return {r.points.begin() + 1, r.points.end()};
   };
   return guide;
+}
+
+RouteGuide explored_route_guide(const Config& cfg, const Scenario& scenario) {
+  RouteGuide guide;
+  guide.replan_s = cfg.planner.route.replan_s;
+  guide.lookahead = cfg.planner.route.lookahead;
+  guide.name = "explored";
+  /// One trial's map: which of the scenario's static boxes its height map has read.
+  struct Known {
+    std::vector<std::uint8_t> seen;
+    std::vector<Box> boxes;
+  };
+  auto known = std::make_shared<std::vector<Known>>();
+  const auto boxes = std::make_shared<const std::vector<Box>>(scenario.obstacles);
+  guide.begin = [known, boxes](int trials) {
+    known->assign(static_cast<std::size_t>(trials), Known{std::vector<std::uint8_t>(boxes->size(), 0), {}});
+  };
+  const ObsLayout layout = ObsLayout::from_config(cfg.observation);
+  // A box farther than this from the object cannot hold a height-map point: half the map's diagonal.
+  const double reach = 0.5 * std::hypot((layout.nx - 1) * layout.h_res, (layout.ny - 1) * layout.h_res);
+  guide.plan = [known, boxes, layout, reach, g = route_geometry(cfg, scenario), o = route_options(cfg.planner),
+                waypoints = scenario.waypoints](int trial, const SE2& object, int next_waypoint) -> std::vector<Vec2> {
+    Known& k = (*known)[static_cast<std::size_t>(trial)];
+    for (std::size_t b = 0; b < boxes->size(); ++b) {
+      const Box& box = (*boxes)[b];
+      if (k.seen[b] || box.distance(object.position()) > reach) continue;
+      for (int i = 0; i < layout.nx && !k.seen[b]; ++i)
+        for (int j = 0; j < layout.ny && !k.seen[b]; ++j)
+          if (box.contains(object.position() + rotate(layout.point_in_obj(i, j), object.yaw))) k.seen[b] = 1;
+      if (k.seen[b]) k.boxes.push_back(box);
+    }
+    // The env's path holds the start at index 0: scenario waypoint k is path index k + 1.
+    const std::size_t first = static_cast<std::size_t>(std::max(next_waypoint, 1) - 1);
+    if (first >= waypoints.size()) return {};
+    const Route r = plan_route(k.boxes, g, object, {waypoints.begin() + static_cast<long>(first), waypoints.end()}, o);
+    if (!r.found) return {};
+    return {r.points.begin() + 1, r.points.end()};
+  };
+  return guide;
+}
+
+RouteGuide make_route_guide(const std::string& name, const Config& cfg, const Scenario& scenario) {
+  if (name == "global") return global_route_guide(cfg, scenario);
+  if (name == "explored") return explored_route_guide(cfg, scenario);
+  throw UserError(fmt::format("route '{}' is not global or explored", name));
 }
 
 double scenario_shortest_route(const Config& cfg, const Scenario& scenario) {

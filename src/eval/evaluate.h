@@ -85,12 +85,14 @@ struct EvalResult {
   double route_plan_ms = 0.0;
 };
 
-/// `tandem eval --route global`: a route above the policy. Every `replan_s` of simulated time each trial asks `plan`
-/// for a route (world xy points) from its object pose through the waypoints from `next_waypoint` on, and the env
-/// commands the policy along it (CarryEnv::set_route with `lookahead`). `plan` is called from worker threads and
-/// returns an empty route when it finds none (the env then heads for the waypoints).
+/// `tandem eval --route global|explored`: a route above the policy. Every `replan_s` of simulated time each trial
+/// asks `plan` for a route (world xy points) from its object pose through the waypoints from `next_waypoint` on,
+/// and the env commands the policy along it (CarryEnv::set_route with `lookahead`). `plan` is called from worker
+/// threads, for one trial at a time (its per-trial state needs no lock), and returns an empty route when it finds
+/// none (the env then heads for the waypoints). `begin`, when set, is called once with the number of trials first.
 struct RouteGuide {
-  std::function<std::vector<Vec2>(const SE2& object, int next_waypoint)> plan;
+  std::function<void(int trials)> begin;
+  std::function<std::vector<Vec2>(int trial, const SE2& object, int next_waypoint)> plan;
   double replan_s = 1.0;
   double lookahead = 1.5;
   std::string name = "global";
@@ -100,6 +102,15 @@ struct RouteGuide {
 /// policy): planner/route.h with cfg.planner.route, the footprint grown by cfg.planner.margin, from the object's pose
 /// through the waypoints still ahead, every planner.route.replan_s, the first point (the start) dropped.
 RouteGuide global_route_guide(const Config& cfg, const Scenario& scenario);
+
+/// The route over what each trial's robots have seen, no map beforehand: a static box joins a trial's map once a
+/// point of the height map (observation.HxW at h_res around the object, as the policy sees it) has fallen inside
+/// it, and stays; the unseen is taken as free. Each re-plan is an A* (plan_route) over the trial's known boxes, so a
+/// dead end is found by walking into it and seeing its walls.
+RouteGuide explored_route_guide(const Config& cfg, const Scenario& scenario);
+
+/// The guide `name` names: "global" or "explored"; UserError for any other name.
+RouteGuide make_route_guide(const std::string& name, const Config& cfg, const Scenario& scenario);
 
 /// `tandem eval --perception`: run the trials through the deploy pipeline with this perception and latency.
 struct DeployEvalOptions {

@@ -26,6 +26,7 @@ PlannerConfig read_planner(const YamlMap& m) {
   c.min_progress = m.number("min_progress", Bound::closed(0.0, 100.0));
   c.max_stuck_plans = m.integer("max_stuck_plans", Bound::closed(1, 10000));
   c.max_plans = m.integer("max_plans", Bound::closed(1, 100000));
+  c.trial_plan_budget_s = m.number("trial_plan_budget_s", Bound::left_open(0.0, 3600.0));
   c.track_lookahead = m.number("track_lookahead", Bound::left_open(0.0, 20.0));
   c.track_k_pos = m.number("track_k_pos", Bound::left_open(0.0, 100.0));
   c.track_k_yaw = m.number("track_k_yaw", Bound::closed(0.0, 100.0));

@@ -107,6 +107,10 @@ PlannerTrial run_kinematic(const Config& cfg, const Scenario& sc, const PlannerT
       out.end = "max_plans";
       break;
     }
+    if (out.plan_wall_s >= cfg.planner.trial_plan_budget_s) {
+      out.end = "plan_budget";
+      break;
+    }
     const Plan plan = plan_once(planner, cfg, opt.map, sc, full, q, ep.path[next], out);
     if (plan.status == PlanStatus::kNoPath) {
       if (++stuck >= cfg.planner.max_stuck_plans) {
@@ -186,6 +190,10 @@ PlannerTrial run_low_level(const Config& cfg, Scenario sc, const PlannerTrialOpt
     if (replan) {
       if (out.plans >= pc.max_plans) {
         out.end = "max_plans";
+        break;
+      }
+      if (out.plan_wall_s >= pc.trial_plan_budget_s) {
+        out.end = "plan_budget";
         break;
       }
       const Plan plan = plan_once(planner, cfg, opt.map, sc, full, q, ep.path[next], out);

@@ -38,8 +38,8 @@ struct PlannerTrial {
   RolloutResult rollout;
   int plans = 0;             ///< plans made
   double plan_wall_s = 0.0;  ///< wall-clock spent planning
-  std::string end;           ///< "goal", "stuck" (no progress max_stuck_plans times), "max_plans", "time_out"
-  Roadmap first_roadmap;     ///< the roadmap of the first plan, for drawing
+  std::string end;  ///< "goal", "stuck" (no progress max_stuck_plans times), "max_plans", "plan_budget", "time_out"
+  Roadmap first_roadmap;                        ///< the roadmap of the first plan, for drawing
   std::vector<SystemConfiguration> first_path;  ///< the first plan's path
 };
 

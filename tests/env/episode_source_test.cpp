@@ -135,6 +135,37 @@ TEST(MovingBoxes, MeetThePathWhereTheSystemShouldBeAndStartClearOfIt) {
   EXPECT_GT(head_on, 0);
 }
 
+TEST(MovingBoxes, FreeCoursesNeverDriveThroughAWallAndKeepRoomBesideTheLane) {
+  // A wall across the path at x = 5, 1 m thick, from y = -20 to 20: a head-on course that meets the path behind
+  // it drives through it, a crossing one that meets the path at 7.6-9.6 m must keep off its face at 5.5.
+  const Terrain terrain = make_terrain({{5.0, 0.0, 1.0, 40.0, 1.0, 0.0}}, Rect{-20.0, -25.0, 30.0, 25.0}, 0.1);
+  MovingBoxCurriculum cfg = moving_boxes_on();
+  cfg.free_courses = true;
+  cfg.course_clearance = 1.0;
+  const std::vector<Vec2> path = {{0.0, 0.0}, {12.0, 0.0}};
+  std::mt19937 rng(11);
+  int boxes = 0, past_the_wall = 0;
+  for (int e = 0; e < 300; ++e)
+    for (const MovingBox& m : draw_moving_boxes(cfg, 1.0, path, SE2{0, 0, 0}, 9, 10, rng, &terrain.distance)) {
+      ++boxes;
+      const Vec2 from(m.keyframes.front().x, m.keyframes.front().y), to(m.keyframes.back().x, m.keyframes.back().y);
+      // Hand oracle: the wall's faces are x = 4.5 and 5.5; a course keeps half a diagonal plus 1 m off it.
+      const double needed = 0.5 * std::hypot(m.size_x, m.size_y) + cfg.course_clearance;
+      for (const Vec2& p : {from, to}) EXPECT_GE(std::abs(p.x() - 5.0) - 0.5, needed - 0.05);
+      EXPECT_EQ(from.x() < 5.0, to.x() < 5.0);  // never from one side of the wall to the other
+      past_the_wall += from.x() > 5.0 ? 1 : 0;
+    }
+  EXPECT_GT(boxes, 100);
+  EXPECT_GT(past_the_wall, 0);  // crossing courses behind the wall are drawn, only far enough from it
+  // Without free courses the same draws drive through the wall.
+  cfg.free_courses = false;
+  int through = 0;
+  for (int e = 0; e < 300; ++e)
+    for (const MovingBox& m : draw_moving_boxes(cfg, 1.0, path, SE2{0, 0, 0}, 9, 10, rng, &terrain.distance))
+      through += (m.keyframes.front().x < 5.0) != (m.keyframes.back().x < 5.0) ? 1 : 0;
+  EXPECT_GT(through, 0);
+}
+
 TEST(CurriculumSource, EpisodesCarryTheirMovingBoxesIntoTheEnvsSlots) {
   Config cfg = testing::small_config();
   cfg.curriculum.moving = moving_boxes_on();
@@ -145,6 +176,21 @@ TEST(CurriculumSource, EpisodesCarryTheirMovingBoxesIntoTheEnvsSlots) {
   int with_boxes = 0;
   for (int e = 0; e < 30; ++e) with_boxes += source->sample(5, rng).moving.empty() ? 0 : 1;
   EXPECT_GT(with_boxes, 20);
+}
+
+TEST(CurriculumSource, TheGeneralityRecipesFreeCoursesKeepMostMovingBoxEpisodes) {
+  // On the real training terrain (configs/generality.yaml), with moving boxes in every episode from first_level:
+  // how many episodes still get at least one box once courses through static boxes are redrawn.
+  Config cfg = load_config(testing::repo_path("configs/generality.yaml"));
+  ASSERT_TRUE(cfg.curriculum.moving.free_courses);
+  cfg.curriculum.moving.prob = 1.0;
+  const CurriculumSource source(cfg, 1);
+  std::mt19937 rng(5);
+  int episodes = 0, with_boxes = 0;
+  for (int level = cfg.curriculum.moving.first_level; level < source.num_levels(); level += 3)
+    for (int e = 0; e < 20; ++e, ++episodes) with_boxes += source.sample(level, rng).moving.empty() ? 0 : 1;
+  // 167 of 280 when written (course_clearance 0.5 m; 97 with 1.0 m): the narrowest gates get the fewest.
+  EXPECT_GT(with_boxes, episodes / 2);
 }
 
 }  // namespace

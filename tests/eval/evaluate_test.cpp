@@ -281,6 +281,15 @@ obstacles:
   EXPECT_EQ(routed.route_failures, 0);
   EXPECT_GT(routed.shortest_route_m, 10.0);  // around the pocket
   EXPECT_GT(routed.spl, 0.5);
+  // Without the map: the route over what the height map has read walks into the pocket until its walls are seen,
+  // then out and around: the goal still, by a longer walk than the global route's.
+  const EvalResult explored =
+      evaluate(cfg, sc, scripted(cfg), "scripted", 2, 0, 1, std::nullopt, explored_route_guide(cfg, sc));
+  EXPECT_DOUBLE_EQ(explored.success_rate, 1.0);
+  EXPECT_EQ(explored.route, "explored");
+  EXPECT_GT(explored.route_plans, 10);
+  EXPECT_GT(explored.length_object.mean, routed.length_object.mean);
+  EXPECT_THROW(make_route_guide("oracle", cfg, sc), UserError);
   // Through the deploy pipeline (its onboard sensing and 100 ms latency): the route is re-planned from the
   // pipeline's own object estimate and steers its waypoint command.
   const EvalResult deployed = evaluate(cfg, sc, scripted(cfg), "scripted", 2, 0, 1,

@@ -45,6 +45,20 @@ TEST(PlannerTrial, KinematicLocalReachesTheGoalOnAnEmptyMap) {
   EXPECT_FALSE(t.first_roadmap.vertices.empty());
 }
 
+TEST(PlannerTrial, NoPlanStartsPastTheTrialsPlanningBudget) {
+  Config cfg = testing::paper_config();
+  cfg.planner.trial_plan_budget_s = 1e-9;  // any first plan takes longer: the trial ends before its second
+  PlannerTrialOptions opt;
+  opt.n_samples = 300;
+  for (const PlanExecution e : {PlanExecution::kKinematic, PlanExecution::kLowLevel}) {
+    opt.execution = e;
+    const PlannerTrial t = run_planner_trial(cfg, straight(""), opt, 0, 0);
+    EXPECT_EQ(t.end, "plan_budget") << plan_execution_name(e);
+    EXPECT_EQ(t.plans, 1) << plan_execution_name(e);
+    EXPECT_FALSE(t.rollout.success) << "a local plan covers 2 m of the 6 m";
+  }
+}
+
 TEST(PlannerTrial, BlockedMapFailsAsStuckWithoutCrashing) {
   Config cfg = testing::paper_config();
   cfg.planner.max_stuck_plans = 3;

@@ -268,6 +268,10 @@ curriculum:
     path_fraction: [0.3, 0.8] # where along the path the box meets it
     nominal_speed: 0.5   # the system's speed assumed for the meeting time (jittered x[0.7, 1.3]), m/s
     start_clearance: 3.0 # a box starts at least this far from the object's start, m
+    approach_max: 1000.0  # a box starts at most this far before the meeting point and waits there until it must leave, m
+    free_courses: false
+    course_clearance: 1.0
+    course_attempts: 10
 
 spawn:
   yaw_range_deg: 180.0   # object yaw at the path start, drawn around the first segment's heading
@@ -333,6 +337,7 @@ planner:                 # the sampling-based baseline (paper: "Optimization-bas
   min_progress: 0.05     # a local plan must bring the object this much closer to the waypoint, m (ours)
   max_stuck_plans: 10    # consecutive plans without progress before a trial fails (ours)
   max_plans: 300         # plans per trial before it fails; the paper runs without a time limit (ours)
+  trial_plan_budget_s: 30.0
   track_lookahead: 0.4   # low-level execution: target configuration this far ahead on the path, m (ours)
   track_k_pos: 1.5       # low-level execution: position gain, 1/s (ours)
   track_k_yaw: 1.5       # low-level execution: object yaw gain, 1/s (ours)

@@ -303,6 +303,7 @@ planner:                 # the sampling-based baseline (paper: "Optimization-bas
   min_progress: 0.05     # a local plan must bring the object this much closer to the waypoint, m (ours)
   max_stuck_plans: 10    # consecutive plans without progress before a trial fails (ours)
   max_plans: 300         # plans per trial before it fails; the paper runs without a time limit (ours)
+  trial_plan_budget_s: 30.0
   track_lookahead: 0.4   # low-level execution: target configuration this far ahead on the path, m (ours)
   track_k_pos: 1.5       # low-level execution: position gain, 1/s (ours)
   track_k_yaw: 1.5       # low-level execution: object yaw gain, 1/s (ours)
