@@ -569,6 +569,14 @@ expect_absent(values_snapshot_every ${TMP}/v_snap)
 # A documented maximum of samples finishes within the plan's time budget.
 run_tandem(values_plan_samples 0 ARGS --set planner.plan_timeout_s=0.2 plan --scenario configs/scenarios/empty.yaml
            --samples 1000000 --out ${TMP}/v_plan STDOUT "planner_local_1000000" "wrote")
+# And a trial stops planning at planner.trial_plan_budget_s.
+run_tandem(values_plan_budget 0 ARGS --set planner.plan_timeout_s=0.2 --set planner.trial_plan_budget_s=0.5 plan
+           --scenario configs/scenarios/boxes.yaml --samples 1000000 --out ${TMP}/v_plan_budget
+           STDOUT "plan_budget after")
+# The route over what the trial has seen; a column of the benchmark report only.
+run_tandem(eval_route_explored 0 ARGS eval --method scripted --scenario configs/scenarios/boxes.yaml --trials 1
+           --route explored STDOUT "route explored:")
+run_tandem(report_explored_route_alone 2 ARGS report --explored-route STDERR "go with --benchmark")
 # Duplicate keys, in an overlay as in a base file; --set once per key.
 overlay(v_dup_l "system:\n  L: 2.5\n  L: 3.0")
 run_tandem(values_overlay_duplicate 2 ARGS --config ${TMP}/v_dup_l.yaml check STDERR "v_dup_l.yaml:4: duplicate key 'system.L'")
