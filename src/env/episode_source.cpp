@@ -187,7 +187,8 @@ std::vector<MovingBox> draw_moving_boxes(const MovingBoxCurriculum& cfg, double 
                        : 1.0;
   const double top_speed = cfg.speed[0] + f * (cfg.speed[1] - cfg.speed[0]);
   const int n = std::uniform_int_distribution<int>(1, cfg.max_boxes)(rng);
-  const int attempts = cfg.free_courses && field != nullptr ? cfg.course_attempts : 1;
+  const bool check_courses = cfg.free_courses && field != nullptr;
+  const int attempts = check_courses ? cfg.course_attempts : 1;
   for (int b = 0; b < n; ++b) {
     for (int attempt = 0; attempt < attempts; ++attempt) {
       MovingBox m = draw_one_moving_box(cfg, H_obs, path, length, top_speed, rng);
@@ -195,8 +196,8 @@ std::vector<MovingBox> draw_moving_boxes(const MovingBoxCurriculum& cfg, double 
       if ((from - start.position()).norm() < cfg.start_clearance) continue;
       // Its footprint's half-diagonal plus course_clearance must stay free all along the course: a box never
       // drives through a wall, and whoever it meets has room beside its lane to step aside.
-      if (attempts > 1 && segment_clearance(*field, from, to, kCourseCheckStep) <
-                              0.5 * std::hypot(m.size_x, m.size_y) + cfg.course_clearance)
+      if (check_courses && segment_clearance(*field, from, to, kCourseCheckStep) <
+                               0.5 * std::hypot(m.size_x, m.size_y) + cfg.course_clearance)
         continue;
       out.push_back(std::move(m));
       break;

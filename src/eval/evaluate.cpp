@@ -266,6 +266,18 @@ SystemGeometry route_geometry(const Config& cfg, const Scenario& scenario) {
   return SystemGeometry::from_config(cfg.system, scenario.bar_length.value_or(cfg.system.L), cfg.planner.margin);
 }
 
+/// The scenario waypoint a route starts toward: the env's path holds the start at index 0, so scenario waypoint
+/// k is path index k + 1.
+std::size_t first_scenario_waypoint(int next_waypoint) {
+  return static_cast<std::size_t>(std::max(next_waypoint, 1) - 1);
+}
+
+/// What a guide hands the env: a found route's points after its first (the object's own pose), else none.
+std::vector<Vec2> points_ahead(const Route& r) {
+  if (!r.found) return {};
+  return {r.points.begin() + 1, r.points.end()};
+}
+
 }  // namespace
 
 RouteGuide global_route_guide(const Config& cfg, const Scenario& scenario) {
@@ -281,12 +293,9 @@ RouteGuide global_route_guide(const Config& cfg, const Scenario& scenario) {
     field = std::make_shared<const RouteField>(scenario.obstacles, g, scenario.start, scenario.waypoints,
                                                route_options(cfg.planner));
   guide.plan = [field, n = scenario.waypoints.size()](int, const SE2& object, int next_waypoint) -> std::vector<Vec2> {
-    // The env's path holds the start at index 0: scenario waypoint k is path index k + 1.
-    const std::size_t first = static_cast<std::size_t>(std::max(next_waypoint, 1) - 1);
+    const std::size_t first = first_scenario_waypoint(next_waypoint);
     if (first >= n) return {};
-    const Route r = field->route_from(object, static_cast<int>(first));
-    if (!r.found) return {};
-    return {r.points.begin() + 1, r.points.end()};
+    return points_ahead(field->route_from(object, static_cast<int>(first)));
   };
   return guide;
 }
@@ -320,12 +329,10 @@ RouteGuide explored_route_guide(const Config& cfg, const Scenario& scenario) {
           if (box.contains(object.position() + rotate(layout.point_in_obj(i, j), object.yaw))) k.seen[b] = 1;
       if (k.seen[b]) k.boxes.push_back(box);
     }
-    // The env's path holds the start at index 0: scenario waypoint k is path index k + 1.
-    const std::size_t first = static_cast<std::size_t>(std::max(next_waypoint, 1) - 1);
+    const std::size_t first = first_scenario_waypoint(next_waypoint);
     if (first >= waypoints.size()) return {};
-    const Route r = plan_route(k.boxes, g, object, {waypoints.begin() + static_cast<long>(first), waypoints.end()}, o);
-    if (!r.found) return {};
-    return {r.points.begin() + 1, r.points.end()};
+    return points_ahead(
+        plan_route(k.boxes, g, object, {waypoints.begin() + static_cast<long>(first), waypoints.end()}, o));
   };
   return guide;
 }

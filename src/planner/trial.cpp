@@ -12,6 +12,13 @@
 namespace tandem {
 namespace {
 
+/// The trial's end when it may plan no more ("max_plans", "plan_budget"), nullptr while it may.
+const char* planning_limit(const PlannerTrial& out, const PlannerConfig& pc) {
+  if (out.plans >= pc.max_plans) return "max_plans";
+  if (out.plan_wall_s >= pc.trial_plan_budget_s) return "plan_budget";
+  return nullptr;
+}
+
 /// The region a plan may use and the obstacles it knows, for the map mode.
 struct Knowledge {
   OrientedRect region;
@@ -103,12 +110,8 @@ PlannerTrial run_kinematic(const Config& cfg, const Scenario& sc, const PlannerT
   out.rollout.samples.push_back(sample_of(q, L, t, next));
   while (next < n && (ep.path[next] - q.object.position()).norm() <= cfg.paths.R_wp) ++next;
   while (next < n) {
-    if (out.plans >= cfg.planner.max_plans) {
-      out.end = "max_plans";
-      break;
-    }
-    if (out.plan_wall_s >= cfg.planner.trial_plan_budget_s) {
-      out.end = "plan_budget";
+    if (const char* limit = planning_limit(out, cfg.planner)) {
+      out.end = limit;
       break;
     }
     const Plan plan = plan_once(planner, cfg, opt.map, sc, full, q, ep.path[next], out);
@@ -188,12 +191,8 @@ PlannerTrial run_low_level(const Config& cfg, Scenario sc, const PlannerTrialOpt
     const bool replan = path.empty() || at + 1 >= path.size() || next != planned_for ||
                         (local && (q.object.position() - planned_from).norm() >= pc.execute_distance);
     if (replan) {
-      if (out.plans >= pc.max_plans) {
-        out.end = "max_plans";
-        break;
-      }
-      if (out.plan_wall_s >= pc.trial_plan_budget_s) {
-        out.end = "plan_budget";
+      if (const char* limit = planning_limit(out, pc)) {
+        out.end = limit;
         break;
       }
       const Plan plan = plan_once(planner, cfg, opt.map, sc, full, q, ep.path[next], out);

@@ -16,14 +16,15 @@ file(MAKE_DIRECTORY "${TMP}")
 
 set(failures 0)
 
-# run_tandem(<name> <expected exit code> [TIMEOUT <s>] ARGS <args...> [STDERR <substring>...] [STDOUT <substring>...])
-# TIMEOUT defaults to 240 s.
+# run_tandem(<name> <expected exit code> [TIMEOUT <s>] [LAUNCHER <cmd...>] ARGS <args...> [STDERR <substring>...]
+#            [STDOUT <substring>...])
+# TIMEOUT defaults to 240 s. LAUNCHER runs before the binary (an env wrapper, or `sh -c SCRIPT` with the binary as $0).
 function(run_tandem name expected)
-  cmake_parse_arguments(PARSE_ARGV 2 RT "" "TIMEOUT" "ARGS;STDERR;STDOUT")
+  cmake_parse_arguments(PARSE_ARGV 2 RT "" "TIMEOUT" "LAUNCHER;ARGS;STDERR;STDOUT")
   if(NOT DEFINED RT_TIMEOUT)
     set(RT_TIMEOUT 240)
   endif()
-  execute_process(COMMAND "${TANDEM}" ${RT_ARGS}
+  execute_process(COMMAND ${RT_LAUNCHER} "${TANDEM}" ${RT_ARGS}
                   WORKING_DIRECTORY "${SRC}"
                   RESULT_VARIABLE rc
                   OUTPUT_VARIABLE out
@@ -275,14 +276,8 @@ run_tandem(render_bad_extension 2 ARGS render --scenario configs/scenarios/empty
 run_tandem(render_no_out_dir 2 ARGS render --scenario configs/scenarios/empty.yaml --out ${TMP}/no/such/v.mp4
            STDERR "no directory")
 run_tandem(render_no_replay 2 ARGS render --replay ${TMP}/no_replay --out ${TMP}/v.mp4 STDERR "holds no replay.json")
-execute_process(COMMAND ${CMAKE_COMMAND} -E env PATH=/nonexistent "${TANDEM}" render --scenario configs/scenarios/empty.yaml
-                        --out ${TMP}/v.mp4
-                WORKING_DIRECTORY "${SRC}" RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET TIMEOUT 60)
-string(FIND "${err}" "ffmpeg is not on PATH" pos)
-if(NOT rc EQUAL 2 OR pos EQUAL -1)
-  message(SEND_ERROR "[render_no_ffmpeg] exit code '${rc}' (expected 2), stderr: ${err}")
-  math(EXPR failures "${failures} + 1")
-endif()
+run_tandem(render_no_ffmpeg 2 LAUNCHER ${CMAKE_COMMAND} -E env PATH=/nonexistent TIMEOUT 60
+           ARGS render --scenario configs/scenarios/empty.yaml --out ${TMP}/v.mp4 STDERR "ffmpeg is not on PATH")
 run_tandem(render_rollout_replay 0 ARGS rollout --scenario configs/scenarios/boxes.yaml --duration 1 --out ${TMP}/replay
            STDOUT "replay.json")
 run_tandem(render_replay 0 ARGS render --replay ${TMP}/replay --width 64 --height 48 --fps 5 --out ${TMP}/replay/v.mp4
@@ -595,13 +590,8 @@ run_tandem(values_short_scenario 2 ARGS check ${TMP}/v_short.yaml STDERR "v_shor
 run_tandem(values_short_eval 2 ARGS eval --method scripted --scenario configs/scenarios/empty.yaml --duration 1e-9
            STDERR "--duration: must be in [1, 1800], got 1e-9")
 # An empty argument does not survive a CMake list: through sh.
-execute_process(COMMAND sh -c "\"$0\" sweep --seeds '' --out \"$1\" -- train" "${TANDEM}" "${TMP}/v_sw"
-                WORKING_DIRECTORY "${SRC}" RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET TIMEOUT 60)
-string(FIND "${err}" "--seeds is empty" pos)
-if(NOT rc EQUAL 2 OR pos EQUAL -1)
-  message(SEND_ERROR "[values_sweep_no_seeds] exit code '${rc}' (expected 2), stderr: ${err}")
-  math(EXPR failures "${failures} + 1")
-endif()
+run_tandem(values_sweep_no_seeds 2 LAUNCHER sh -c "\"$0\" sweep --seeds '' --out \"$1\" -- train" TIMEOUT 60
+           ARGS "${TMP}/v_sw" STDERR "--seeds is empty")
 expect_absent(values_sweep_no_seeds ${TMP}/v_sw)
 overlay(v_quoted_bool "observation:\n  motion:\n    enabled: \"yes\"")
 run_tandem(values_quoted_bool 2 ARGS --config ${TMP}/v_quoted_bool.yaml check

@@ -157,6 +157,11 @@ TEST(MovingBoxes, FreeCoursesNeverDriveThroughAWallAndKeepRoomBesideTheLane) {
     }
   EXPECT_GT(boxes, 100);
   EXPECT_GT(past_the_wall, 0);  // crossing courses behind the wall are drawn, only far enough from it
+  // One draw per box still checks it: a blocked course is left out, not kept.
+  cfg.course_attempts = 1;
+  for (int e = 0; e < 300; ++e)
+    for (const MovingBox& m : draw_moving_boxes(cfg, 1.0, path, SE2{0, 0, 0}, 9, 10, rng, &terrain.distance))
+      EXPECT_EQ(m.keyframes.front().x < 5.0, m.keyframes.back().x < 5.0);
   // Without free courses the same draws drive through the wall.
   cfg.free_courses = false;
   int through = 0;
