@@ -3,10 +3,10 @@
 #   OUT/generality: the shipped generality policy alone and under the global route, MAPPO (paper observation) and the
 #                   full-map planner (kinematic, 1,500 samples, 10 trials);
 #   OUT/ours:       the policy of configs/ours.yaml (no motion channel) alone and under the route.
-# 50 trials per RL cell, seeds 0-49. Usage: scripts/eval_hard.sh [OUT] (default docs/benchmark_hard)
+# 50 trials per RL cell, seeds 0-49. Usage: scripts/eval_hard.sh [OUT] (default results/benchmark_hard)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-out=${1:-docs/benchmark_hard}
+out=${1:-results/benchmark_hard}
 build/tandem --config configs/generality.yaml report --benchmark configs/benchmark_hard --policy models/ppo_generality.pt \
   --label ours_generality --route --mappo models/mappo.pt --mappo-config configs/paper.yaml --trials 50 \
   --planner-trials 10 --out "$out/generality"
