@@ -24,7 +24,36 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-int run_check(const std::string& config_path, const std::vector<std::string>& scenarios) {
+/// A bound's C++ expression as an interval: "Bound::closed(0.0, 10.0)" -> "[0.0, 10.0]"; anything else as is.
+std::string interval_text(const std::string& bound) {
+  const std::pair<const char*, const char*> forms[] = {
+      {"Bound::closed(", "[]"}, {"Bound::left_open(", "(]"}, {"Bound::right_open(", "[)"}, {"Bound::open(", "()"}};
+  for (const auto& [prefix, brackets] : forms)
+    if (bound.rfind(prefix, 0) == 0 && bound.back() == ')')
+      return brackets[0] + bound.substr(std::string(prefix).size(), bound.size() - std::string(prefix).size() - 1) +
+             brackets[1];
+  return bound;
+}
+
+/// `text` with each '|' escaped for a Markdown table cell.
+std::string cell(const std::string& text) {
+  std::string out;
+  for (const char ch : text) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
+  return out;
+}
+
+/// `tandem check --keys`: every key of a config file, one line each, from the section lists of the code.
+int print_keys() {
+  std::printf("| key | kind | range or choices | meaning |\n| --- | --- | --- | --- |\n");
+  for (const auto& [section, keys] : config_keys())
+    for (const ConfigKeyDoc& k : keys)
+      std::printf("| `%s%s` | %s | %s | %s |\n", section.empty() ? "" : (section + ".").c_str(), k.name.c_str(),
+                  k.kind.c_str(), cell(interval_text(k.bound)).c_str(), cell(k.doc).c_str());
+  return 0;
+}
+
+int run_check(const std::string& config_path, const std::vector<std::string>& scenarios, bool keys) {
+  if (keys) return print_keys();
   const Config cfg = load_cli_config(config_path);
   std::printf("%s: ok (L = %.2f m, N_C = %d, %d physics steps per %.0f Hz decision)\n", cfg.source.c_str(),
               cfg.system.L, cfg.terrain.N_C, cfg.sim.decimation(), cfg.sim.hl_rate_hz);
@@ -51,7 +80,9 @@ int run_world(const std::string& config_path, const std::string& scenario_path, 
     start = sc.start;
     bar_length = sc.bar_length.value_or(0.0);
   }
-  write_text(out, export_world_mjcf(WorldSpec::from_config(cfg, bar_length), boxes, start));
+  write_text(out,
+             export_world_mjcf(WorldSpec::from_sections(cfg.system, cfg.sim, cfg.locomotion, cfg.quadruped, bar_length),
+                               boxes, start));
   std::printf("wrote %s (%zu boxes; open with: mujoco-simulate %s, keyframe 'start')\n", out.c_str(), boxes.size(),
               out.c_str());
   return 0;
@@ -139,7 +170,10 @@ void add_check_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
   auto* check = app.add_subcommand("check", "validate a config and scenario files");
   auto scenarios = std::make_shared<std::vector<std::string>>();
   check->add_option("scenarios", *scenarios, "scenario files to validate too")->transform(input_file());
-  verbs.add(check, [&inv, scenarios] { return run_check(inv.config, *scenarios); });
+  auto keys = std::make_shared<bool>(false);
+  check->add_flag("--keys", *keys,
+                  "list every config key with its kind, range and meaning (a Markdown table), and exit");
+  verbs.add(check, [&inv, scenarios, keys] { return run_check(inv.config, *scenarios, *keys); });
 }
 
 void add_world_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {

@@ -40,7 +40,7 @@ overrides one value after all files are read (dotted key, YAML value; repeatable
 EOF
       ;;
     check)
-      echo 'Loads the config and each scenario strictly; a scenario with a box on the start pose of a robot or of the bar, or a waypoint inside a static box, is refused. Prints `FILE: ok` per file.'
+      echo 'Loads the config and each scenario strictly; a scenario with a box on the start pose of a robot or of the bar, or a waypoint inside a static box, is refused. Prints `FILE: ok` per file. `--keys` prints every config key instead, with its kind, range and meaning, from the lists in the section headers (one declaration per key, docs/design.md).'
       ;;
     world)
       echo 'Writes the MJCF of the world (`build_world_mjcf`): with a scenario, its boxes and a keyframe `start`, ready for MuJoCo'"'"'s own viewer (`mujoco-simulate FILE.xml`, Debian package `mujoco-simulate`).'

@@ -2,13 +2,15 @@
 # Mean collision-free success (and success) of a policy over configs/validation/*.yaml, 30 trials each with
 # seeds 2000+ (never the benchmark's seeds or scenarios): the rule that picks which seed's final checkpoint ships.
 # Usage: scripts/validate_policy.sh CHECKPOINT [METHOD] [CONFIG]   (CONFIG: the config the policy observes under,
-# e.g. configs/generality.yaml for a policy with the motion channel; default configs/paper.yaml)
+# e.g. configs/generality.yaml for a policy with the motion channel; default configs/paper.yaml). TANDEM names the
+# binary (default build/tandem).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 policy=$1 method=${2:-ppo} config=${3:-configs/paper.yaml}
+tandem=${TANDEM:-build/tandem}
 cf=0 sr=0 n=0
 for sc in configs/validation/*.yaml; do
-  j=$(build/tandem --config "$config" eval --method "$method" --policy "$policy" --scenario "$sc" --trials 30 --seed 2000 --json 2>/dev/null)
+  j=$("$tandem" --config "$config" eval --method "$method" --policy "$policy" --scenario "$sc" --trials 30 --seed 2000 --json 2>/dev/null)
   cf=$(jq -n "$cf + $(jq .collision_free_success_rate <<<"$j")")
   sr=$(jq -n "$sr + $(jq .success_rate <<<"$j")")
   n=$((n + 1))

@@ -92,8 +92,10 @@ Config read_config(const YamlMap& root) {
   c.render = read_render(root.map("render"));
   c.deploy = read_deploy(root.map("deploy"));
   c.seed = static_cast<std::uint64_t>(root.integer("seed", Bound::closed(0, 2147483647)));
-  c.num_envs = root.integer("num_envs", Bound::closed(1, 65536));
-  c.num_threads = root.integer("num_threads", Bound::closed(1, 256));
+  {
+    const YamlMap& m = root;
+    TANDEM_TOP_KEYS(TANDEM_CONFIG_READ)
+  }
   check_across_sections(c, root);
   root.finish();
   return c;
@@ -107,6 +109,33 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
 
 Config load_config_from_string(const std::string& text, const std::string& name) {
   return read_config(YamlMap::from_string(text, name));
+}
+
+std::vector<std::pair<std::string, std::vector<ConfigKeyDoc>>> config_keys() {
+  std::vector<ConfigKeyDoc> top = {
+      {"integer", "seed", "Bound::closed(0, 2147483647)", "base seed: env i draws from seed + i, networks from seed"},
+      TANDEM_TOP_KEYS(TANDEM_CONFIG_DOC)};
+  return {{"", top},
+          {"system", system_keys()},
+          {"terrain", terrain_keys()},
+          {"paths", path_keys()},
+          {"observation", observation_keys()},
+          {"action", action_keys()},
+          {"rewards", reward_keys()},
+          {"terminations", termination_keys()},
+          {"sim", sim_keys()},
+          {"locomotion", locomotion_keys()},
+          {"quadruped", quadruped_keys()},
+          {"gait", gait_keys()},
+          {"locomotion_task", locomotion_task_keys()},
+          {"curriculum", curriculum_keys()},
+          {"spawn", spawn_keys()},
+          {"scripted", scripted_keys()},
+          {"ppo", ppo_keys()},
+          {"planner", planner_keys()},
+          {"train", train_keys()},
+          {"render", render_keys()},
+          {"deploy", deploy_keys()}};
 }
 
 }  // namespace tandem

@@ -26,6 +26,13 @@ double near_field_needed(const SystemConfig& system, double L);
 /// The largest observed height map (cells of H x W at h_res).
 inline constexpr int kMaxHeightMapCells = 4096;
 
+// clang-format off
+/// The top-level keys but `seed` (read as a 64-bit value) and the sections, one line each (core/config_fields.h).
+#define TANDEM_TOP_KEYS(X) \
+  X(integer, num_envs, Bound::closed(1, 65536), "parallel environments of the carrying task") \
+  X(integer, num_threads, Bound::closed(1, 256), "threads stepping the environments")
+// clang-format on
+
 /// Everything, as loaded from one file.
 struct Config {
   SystemConfig system;
@@ -49,8 +56,7 @@ struct Config {
   RenderConfig render;
   DeployConfig deploy;
   std::uint64_t seed;
-  int num_envs;
-  int num_threads;
+  TANDEM_TOP_KEYS(TANDEM_CONFIG_MEMBER)
   std::string source;         ///< file it was loaded from
   std::string resolved_yaml;  ///< the YAML it was read from, overlays and --set applied (no comments)
 };
@@ -60,5 +66,8 @@ struct Config {
 Config load_config(const std::string& path, const std::vector<std::string>& overrides = {});
 /// The same from YAML text (for tests); `name` stands for the file in messages.
 Config load_config_from_string(const std::string& text, const std::string& name);
+
+/// Every key a config file has, by section ("" for the top level), as the section lists declare them.
+std::vector<std::pair<std::string, std::vector<ConfigKeyDoc>>> config_keys();
 
 }  // namespace tandem

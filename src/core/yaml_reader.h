@@ -10,6 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "core/config_fields.h"
+#include "core/error.h"
+
 namespace tandem {
 
 /// The physical range a number read from YAML must lie in, always finite on both sides (reading a number with
@@ -21,6 +24,10 @@ struct Bound {
   static Bound closed(double lo, double hi) { return {lo, hi, false, false}; }
   /// (lo, hi]: a quantity that must be strictly above lo, e.g. a length or a time constant above 0.
   static Bound left_open(double lo, double hi) { return {lo, hi, true, false}; }
+  /// [lo, hi): strictly below hi, e.g. a fraction that must stay under 1.
+  static Bound right_open(double lo, double hi) { return {lo, hi, false, true}; }
+  /// (lo, hi): strictly inside, e.g. an averaging weight in (0, 1).
+  static Bound open(double lo, double hi) { return {lo, hi, true, true}; }
   bool admits(double v) const;
   std::string interval() const;  ///< "[lo, hi]", "(lo, hi]", ...
   std::string describe() const;  ///< "must be in [lo, hi]"
@@ -106,5 +113,16 @@ void read_array(const YamlMap& m, const std::string& key, double (&out)[N], Boun
 
 /// Reads a [lo, hi] range inside `bound`, lo <= hi.
 void read_range(const YamlMap& m, const std::string& key, double (&out)[2], Bound bound);
+
+/// Reads the enum value that `key` spells, one of `names` (another spelling is a UserError listing them).
+template <class Enum, std::size_t N>
+Enum read_choice(const YamlMap& m, const std::string& key, const ChoiceNames<Enum, N>& names) {
+  std::vector<std::string> spelt;
+  for (const auto& [value, name] : names) spelt.emplace_back(name);
+  const std::string text = m.text(key, spelt);
+  for (const auto& [value, name] : names)
+    if (text == name) return value;
+  panic("read_choice: '" + text + "' passed text() but is none of the choices of " + key);
+}
 
 }  // namespace tandem

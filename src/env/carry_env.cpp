@@ -28,7 +28,7 @@ CarryEnv::CarryEnv(const Config& cfg, std::shared_ptr<const EpisodeSource> sourc
   L_ = spec.system.L;
   world_ = std::make_unique<World>(std::move(prototype), spec);
   TANDEM_CHECK(world_->num_box_slots() == spec.box_slots, "prototype built for another slot count");
-  loco_ = make_locomotion_model(cfg);
+  loco_ = make_locomotion_model(spec, cfg.gait);
   decimation_ = cfg.sim.decimation();
   dt_hl_ = decimation_ * cfg.sim.dt;
   moving_slots_ = source_->max_moving_obstacles();

@@ -1,147 +1,248 @@
 #pragma once
 // Task sections of the config (paper III-C..G): observation, action, rewards, terminations, curriculum, spawn, the scripted controller, and the locomotion task.
-// The struct holds no defaults: configs/paper.yaml does (every key is required), the reader below checks ranges.
+// Each key is declared once, below (core/config_fields.h); configs/paper.yaml holds every value.
+#include <vector>
+
+#include "core/config_fields.h"
 #include "rl/ppo_config.h"
 
 namespace tandem {
 
 class YamlMap;
 
+// clang-format off
+/// The keys of `observation`, one line each (core/config_fields.h).
+#define TANDEM_OBSERVATION_KEYS(X) \
+  X(number, h_res, Bound::closed(0.02, 5.0), "height-map resolution: 14 x 21 points (paper: h_res)")
+
+
+/// The keys of `observation.noise` (kept in ObservationConfig as noise_*).
+#define TANDEM_OBSERVATION_NOISE_KEYS(X) \
+  X(number_at, noise_lin_vel, "lin_vel", Bound::closed(0.0, 5.0), "std of additive noise on linear velocities [m/s]") \
+  X(number_at, noise_ang_vel, "ang_vel", Bound::closed(0.0, 5.0), "... on angular velocities [rad/s]") \
+  X(number_at, noise_yaw, "yaw", Bound::closed(0.0, 3.14159), "... on relative yaws [rad]") \
+  X(number_at, noise_height, "height", Bound::closed(0.0, 5.0), "per-cell height noise std [m]") \
+  X(number_at, height_outlier_prob, "height_outlier_prob", Bound::closed(0.0, 1.0), "chance a cell reads a random height in [0, H_obs]") \
+  X(number_at, bar_artifact_prob, "bar_artifact_prob", Bound::closed(0.0, 1.0), "chance per step that the bar shows up in the height map") \
+  X(number_at, bar_artifact_height, "bar_artifact_height", Bound::closed(0.0, 5.0), "height the bar artefact reads [m]")
+
+/// The keys of `observation.motion`. The motion channel (ours): a second map dz = z(t) - z(t - motion_delay_s),
+/// both sampled at the current object frame's points from world-fixed maps, so static obstacles cancel and a
+/// moving box leaves a +/- band.
+#define TANDEM_OBSERVATION_MOTION_KEYS(X) \
+  X(flag_at, motion, "enabled", "observe the motion channel (doubles the height map's entries)") \
+  X(number_at, motion_delay_s, "delay_s", Bound::left_open(0.0, 10.0), "dz spans this much time [s]")
+// clang-format on
+
 /// Observation (paper III-D) and its noise augmentation.
 struct ObservationConfig {
   double H, W;  ///< height-map extent along object x and object y [m]
-  double h_res;
-  double noise_lin_vel;        ///< std of additive noise on linear velocities [m/s]
-  double noise_ang_vel;        ///< [rad/s]
-  double noise_yaw;            ///< on relative yaws [rad]
-  double noise_height;         ///< per-cell height noise std [m]
-  double height_outlier_prob;  ///< chance a cell reads a random height in [0, H_obs]
-  double bar_artifact_prob;    ///< chance per step that the bar shows up in the height map
-  double bar_artifact_height;  ///< height the bar artefact reads [m]
-  /// Motion channel (ours): a second map dz = z(t) - z(t - motion_delay_s), both sampled at the current object
-  /// frame's points from world-fixed maps, so static obstacles cancel and a moving box leaves a +/- band.
-  bool motion;
-  double motion_delay_s;
+  TANDEM_OBSERVATION_KEYS(TANDEM_CONFIG_MEMBER)
+  TANDEM_OBSERVATION_NOISE_KEYS(TANDEM_CONFIG_MEMBER)
+  TANDEM_OBSERVATION_MOTION_KEYS(TANDEM_CONFIG_MEMBER)
 };
+
+// clang-format off
+/// The keys of `action`, one line each (core/config_fields.h).
+#define TANDEM_ACTION_KEYS(X) \
+  X(number, v_min, Bound::closed(-5.0, 5.0), "scaled-tanh lower bound, m/s and rad/s (paper: v_min)") \
+  X(number, v_max, Bound::closed(-5.0, 5.0), "scaled-tanh upper bound (paper: v_max)")
+// clang-format on
 
 /// Action (paper III-D): six base velocities in the object frame, squashed by a scaled tanh.
 struct ActionConfig {
-  double v_min, v_max;
+  TANDEM_ACTION_KEYS(TANDEM_CONFIG_MEMBER)
 };
 
 /// How undesired_contacts counts: bodies above the threshold (Isaac Lab), or the sum of their forces [N].
 enum class ContactMode { kCount, kForce };
+inline constexpr ChoiceNames<ContactMode, 2> kContactModeNames = {
+    {{ContactMode::kCount, "count"}, {ContactMode::kForce, "force"}}};
 
 /// Where d_min of the object is measured: at the object frame's origin (paper), or the nearest point of the
 /// bar between the two mounts (ours: the bar hits boxes along its length, not at its centre).
 enum class ObjectDistance { kCentre, kBar };
+inline constexpr ChoiceNames<ObjectDistance, 2> kObjectDistanceNames = {
+    {{ObjectDistance::kCentre, "centre"}, {ObjectDistance::kBar, "bar"}}};
+
+// clang-format off
+/// The keys of `rewards`, one line each (core/config_fields.h).
+#define TANDEM_REWARD_KEYS(X) \
+  X(number, w_1, Bound::closed(-10000.0, 10000.0), "the paper's weights, Table I") \
+  X(number, w_2, Bound::closed(-10000.0, 10000.0), "the paper's weights, Table I") \
+  X(number, w_3, Bound::closed(-10000.0, 10000.0), "the paper's weights, Table I") \
+  X(number, w_4, Bound::closed(-10000.0, 10000.0), "the paper's weights, Table I") \
+  X(number, w_5, Bound::closed(-10000.0, 10000.0), "the paper's weights, Table I") \
+  X(number, w_6, Bound::closed(-10000.0, 10000.0), "the paper's weights, Table I") \
+  X(number, w_7, Bound::closed(-10000.0, 10000.0), "the paper's weights, Table I") \
+  X(number, w_8, Bound::closed(-10000.0, 10000.0), "the paper's weights, Table I") \
+  X(number, w_9, Bound::closed(-10000.0, 10000.0), "the paper's weights, Table I") \
+  X(number, w_action_rate_sq, Bound::closed(-10000.0, 10000.0), "ours: |a_t-1 - a_t|^2 (0 in the paper's recipe)") \
+  X(number, w_action_l2, Bound::closed(-10000.0, 10000.0), "ours: |a_t|^2 (0 in the paper's recipe)") \
+  X(number, alpha, Bound::closed(0.0, 1000.0), "distance penalty decay (paper: alpha)") \
+  X(number, d_s_base, Bound::closed(0.0, 10.0), "safety radius of each base (paper: d_s_base_i)") \
+  X(number, d_s_obj, Bound::closed(0.0, 10.0), "safety radius of the object frame (paper: d_s_obj)") \
+  X(number, distance_penalty_cap, Bound::left_open(0.0, 1e12), "each body's distance penalty saturates here (ours; the paper's term never exceeds exp(alpha d_s) = 403)") \
+  X(number, delta, Bound::left_open(0.0, 100.0), "distance threshold (paper: delta)") \
+  X(number, beta, Bound::closed(0.0, 1000.0), "stand-in-place decay (paper: beta)") \
+  X(integer, T_stand, Bound::closed(1, 10000), "history length of stand-in-place, in high-level steps (paper: T_stand)") \
+  X(number, tau, Bound::left_open(0.0, 10.0), "stand-in-place displacement threshold (paper: tau)") \
+  X(number, contact_threshold, Bound::closed(0.0, 100000.0), "|F| above which a body counts as in contact [N]") \
+  X(number, tracking_min_speed, Bound::left_open(0.0, 5.0), "below this speed the velocity is normalised by it [m/s]") \
+  X(flag, scale_by_dt, "multiply every term by the high-level step, as Isaac Lab does") \
+  X(choice, d_min_obj, ObjectDistance, kObjectDistanceNames, "centre: d_min of the object at its frame's origin (paper); bar: along the bar (ours)") \
+  X(choice, contact_mode, ContactMode, kContactModeNames, "count: bodies above contact_threshold (Isaac Lab); force: the sum of their forces [N]")
+// clang-format on
 
 /// Reward terms (paper III-F). Sign convention: positive weights pay, negative weights charge.
 struct RewardConfig {
-  double w_1, w_2, w_3, w_4, w_5, w_6, w_7, w_8, w_9;  ///< the paper's weights, Table I
-  double w_action_rate_sq;                             ///< ours: |a_t-1 - a_t|^2 (0 in the paper's recipe)
-  double w_action_l2;                                  ///< ours: |a_t|^2 (0 in the paper's recipe)
-  ObjectDistance d_min_obj;
-  double alpha;
-  double d_s_base, d_s_obj;
-  /// Each body's distance penalty exp(-alpha (d_min - d_s)) saturates at this: past contact the contact term
-  /// charges instead (ours; the paper's term tops out at exp(alpha d_s) when a box reaches a body's centre).
-  double distance_penalty_cap;
-  double delta;
-  double beta;
-  int T_stand;
-  double tau;
-  double contact_threshold;  ///< |F| above which a body counts as in contact [N]
-  ContactMode contact_mode;
-  double tracking_min_speed;  ///< below this speed the velocity is normalised by it [m/s]
-  bool scale_by_dt;           ///< multiply every term by the high-level step, as Isaac Lab does
+  TANDEM_REWARD_KEYS(TANDEM_CONFIG_MEMBER)
 };
+
+// clang-format off
+/// The keys of `terminations`, one line each (core/config_fields.h).
+#define TANDEM_TERMINATION_KEYS(X) \
+  X(number, gamma, Bound::left_open(0.0, 3.14159265358979), "base tilt limit (paper: gamma); never fires on the planar reduced-order model") \
+  X(number, T_h, Bound::closed(0.0, 10.0), "base height limit (paper: T_h); never fires on the planar reduced-order model") \
+  X(number, episode_length_s, Bound::closed(1.0, 3600.0), "training episode length, s, in [1, 3600] (ours; scenarios set their own duration)")
+// clang-format on
 
 /// Terminations (paper III-G).
 struct TerminationConfig {
-  double gamma;
-  double T_h;
-  double episode_length_s;
+  TANDEM_TERMINATION_KEYS(TANDEM_CONFIG_MEMBER)
 };
+
+// clang-format off
+/// The keys of `curriculum.moving_boxes`, one line each (core/config_fields.h).
+#define TANDEM_MOVING_BOX_CURRICULUM_KEYS(X) \
+  X(integer, first_level, Bound::closed(0, kMaxLevels), "levels below have none") \
+  X(number, prob, Bound::closed(0.0, 1.0), "chance an episode from first_level on holds moving boxes") \
+  X(integer, max_boxes, Bound::closed(1, 8), "1..this per such episode (each takes a box slot: below sim.box_slots)") \
+  X(range, speed, Bound::closed(0.0, 2.0), "[m/s]") \
+  X(range, size, Bound::closed(0.2, 5.0), "box side range [m]") \
+  X(number, head_on_prob, Bound::closed(0.0, 1.0), "chance a box comes along the path against the system instead of across it") \
+  X(number, head_on_speed_max, Bound::closed(0.0, 2.0), "a head-on box moves at most this fast: the height map sees only H/2 ahead [m/s]") \
+  X(number, crossing_angle_deg, Bound::closed(0.0, 80.0), "a crossing box's course within +-this of the path normal") \
+  X(range, path_fraction, Bound::closed(0.0, 1.0), "where on the path (fraction of its length) the box meets it") \
+  X(number, nominal_speed, Bound::left_open(0.0, 2.0), "the system's expected speed for the meeting time [m/s]") \
+  X(number, start_clearance, Bound::closed(0.0, 20.0), "a box starts at least this far from the object's start [m]") \
+  X(number, approach_max, Bound::left_open(0.0, 1000.0), "a box starts at most this far before the meeting point, waiting there [m]") \
+  X(flag, free_courses, "a box's whole course keeps course_clearance from the static boxes (redrawn if not)") \
+  X(number, course_clearance, Bound::closed(0.0, 10.0), "free space beside a moving box's footprint along its course [m]") \
+  X(integer, course_attempts, Bound::closed(1, 1000), "draws per box before it is left out of the episode")
+// clang-format on
 
 /// Moving boxes on training paths (ours): from `first_level` on, an episode holds 1..max_boxes boxes with
 /// probability `prob`, each timed to cross the path (or come head-on along it) where the system should be
 /// when it gets there at `nominal_speed`; their top speed grows linearly from speed[0] at first_level to
 /// speed[1] at the last level.
 struct MovingBoxCurriculum {
-  int first_level;
-  double prob;
-  int max_boxes;
-  double speed[2];            ///< [m/s]
-  double size[2];             ///< box side range [m]
-  double head_on_prob;        ///< chance a box comes along the path against the system instead of across it
-  double head_on_speed_max;   ///< a head-on box moves at most this fast: the height map sees only H/2 ahead [m/s]
-  double crossing_angle_deg;  ///< a crossing box's course within +-this of the path normal
-  double path_fraction[2];    ///< where on the path (fraction of its length) the box meets it
-  double nominal_speed;       ///< the system's expected speed for the meeting time [m/s]
-  double start_clearance;     ///< a box starts at least this far from the object's start [m]
-  double approach_max;        ///< a box starts at most this far before the meeting point, waiting there [m]
-  bool free_courses;          ///< a box's whole course keeps course_clearance from the static boxes (redrawn if not)
-  double course_clearance;    ///< free space beside a moving box's footprint along its course [m]
-  int course_attempts;        ///< draws per box before it is left out of the episode
+  TANDEM_MOVING_BOX_CURRICULUM_KEYS(TANDEM_CONFIG_MEMBER)
 };
+
+// clang-format off
+/// The keys of `curriculum`, one line each (core/config_fields.h).
+#define TANDEM_CURRICULUM_KEYS(X) \
+  X(integer, init_max_level, Bound::closed(0, N_C - 1), "envs start uniformly on levels [0, init_max_level]") \
+  X(number, promote_fraction, Bound::closed(0.0, 1.0), "more than half the path covered: one level up (paper)") \
+  X(number, demote_fraction, Bound::closed(0.0, 1.0), "less than a quarter covered: one level down (paper)")
+// clang-format on
 
 /// Curriculum rules (paper III-C).
 struct CurriculumConfig {
-  int init_max_level;  ///< envs start uniformly on levels [0, init_max_level]
-  double promote_fraction;
-  double demote_fraction;
+  TANDEM_CURRICULUM_KEYS(TANDEM_CONFIG_MEMBER)
   MovingBoxCurriculum moving;
 };
 
+// clang-format off
+/// The keys of `spawn`, one line each (core/config_fields.h).
+#define TANDEM_SPAWN_KEYS(X) \
+  X(number, yaw_range_deg, Bound::closed(0.0, 180.0), "object yaw drawn from +-this around the first path segment") \
+  X(integer, attempts, Bound::closed(1, 10000), "spawn yaws tried before taking the one with the most clearance") \
+  X(number, pos_jitter, Bound::closed(0.0, 5.0), "scenario start jitter [m]") \
+  X(number, yaw_jitter_deg, Bound::closed(0.0, 180.0), "scenario start jitter [deg]")
+// clang-format on
+
 /// Episode start: the object sits at the path start with a random yaw that keeps the system clear.
 struct SpawnConfig {
-  double yaw_range_deg;  ///< object yaw drawn from +-this around the first path segment
-  int attempts;
-  double pos_jitter;      ///< scenario start jitter [m]
-  double yaw_jitter_deg;  ///< scenario start jitter [deg]
+  TANDEM_SPAWN_KEYS(TANDEM_CONFIG_MEMBER)
 };
+
+// clang-format off
+/// The keys of `scripted`, one line each (core/config_fields.h).
+#define TANDEM_SCRIPTED_KEYS(X) \
+  X(number, speed, Bound::left_open(0.0, 5.0), "object speed toward the waypoint [m/s]") \
+  X(number, k_align, Bound::closed(0.0, 100.0), "yaw-rate gain turning the bar along the command [1/s]") \
+  X(flag, align_bar, "turn the bar along the command (what R_a pays for)") \
+  X(number, k_psi, Bound::closed(0.0, 100.0), "gain turning each base back to face object +x [1/s]") \
+  X(number, repulsion_gain, Bound::closed(0.0, 100.0), "potential-field gain [m^2/s]") \
+  X(number, influence_radius, Bound::left_open(0.0, 20.0), "cells closer than this to a base or the object repel it [m]") \
+  X(number, obstacle_height, Bound::left_open(0.0, 5.0), "a height-map cell above this is an obstacle [m]")
+// clang-format on
 
 /// The scripted demo controller (not the paper's policy): command following with potential-field avoidance.
 struct ScriptedConfig {
-  double speed;             ///< object speed toward the waypoint [m/s]
-  double k_align;           ///< yaw-rate gain turning the bar along the command [1/s]
-  bool align_bar;           ///< turn the bar along the command (what R_a pays for)
-  double k_psi;             ///< gain turning each base back to face object +x [1/s]
-  double repulsion_gain;    ///< potential-field gain [m^2/s]
-  double influence_radius;  ///< cells closer than this to a base or the object repel it [m]
-  double obstacle_height;   ///< a height-map cell above this is an obstacle [m]
+  TANDEM_SCRIPTED_KEYS(TANDEM_CONFIG_MEMBER)
 };
+
+// clang-format off
+/// The keys of `locomotion_task.rewards`, one line each (core/config_fields.h).
+#define TANDEM_LOCOMOTION_REWARD_KEYS(X) \
+  X(number, tracking_lin_vel, Bound::closed(-10000.0, 10000.0), "exp(-|v_cmd - v|^2 / 0.25) (legged_gym)") \
+  X(number, tracking_ang_vel, Bound::closed(-10000.0, 10000.0), "exp(-(w_cmd - w)^2 / 0.25) (legged_gym)") \
+  X(number, tracking_sigma, Bound::left_open(0.0, 100.0), "exp(-error^2 / sigma)") \
+  X(number, lin_vel_z, Bound::closed(-10000.0, 10000.0), "(legged_gym: -2; at that scale the penalties out-weighed tracking and the clip at 0 hid it)") \
+  X(number, ang_vel_xy, Bound::closed(-10000.0, 10000.0), "-|w_xy|^2 of the base") \
+  X(number, orientation, Bound::closed(-10000.0, 10000.0), "|projected gravity_xy|^2") \
+  X(number, base_height, Bound::closed(-10000.0, 10000.0), "(h - system.base_height)^2") \
+  X(number, torques, Bound::closed(-10000.0, 10000.0), "our stiff PD (kp 250) makes larger torques than legged_gym's ANYmal") \
+  X(number, dof_acc, Bound::closed(-10000.0, 10000.0), "-|joint acceleration|^2") \
+  X(number, action_rate, Bound::closed(-10000.0, 10000.0), "-|a_t - a_t-1|^2") \
+  X(number, collision, Bound::closed(-10000.0, 10000.0), "torso, thigh or shank touching the ground") \
+  X(number, termination, Bound::closed(-10000.0, 10000.0), "tilt (terminations.gamma) or height (terminations.T_h) or torso contact") \
+  X(flag, only_positive_rewards, "the other terms' step sum is clipped at 0 (legged_gym): dying early never pays")
+// clang-format on
 
 /// Reward weights of the locomotion task (legged_gym names; each term is multiplied by the policy period).
 struct LocomotionRewardConfig {
-  double tracking_lin_vel, tracking_ang_vel, tracking_sigma;
-  double lin_vel_z, ang_vel_xy, orientation, base_height;
-  double torques, dof_acc, action_rate, collision, termination;
+  TANDEM_LOCOMOTION_REWARD_KEYS(TANDEM_CONFIG_MEMBER)
   /// legged_gym's only_positive_rewards: the step's sum of the other terms is clipped at 0 before the termination
   /// term is added, so that ending an episode early never pays.
-  bool only_positive_rewards;
 };
+
+// clang-format off
+/// The keys of `locomotion_task`, one line each (core/config_fields.h).
+#define TANDEM_LOCOMOTION_TASK_KEYS(X) \
+  X(number, physics_dt, Bound::closed(0.0005, 0.02), "[s] (200 Hz)") \
+  X(number, episode_length_s, Bound::closed(1.0, 3600.0), "s, in [1, 3600]") \
+  X(number, command_resample_s, Bound::left_open(0.0, 3600.0), "the high level changes commands at 20 Hz: a 5 s schedule (stage 1, iterations 1-260) left falls under it") \
+  X(array, command_max, 3, Bound::closed(0.0, 5.0), "|v_x|, |v_y| [m/s], |w_z| [rad/s] of sampled commands") \
+  X(number, zero_command_prob, Bound::closed(0.0, 1.0), "chance a resampled command is zero (standing)") \
+  X(number, push_interval_s, Bound::left_open(0.0, 3600.0), "a random base velocity kick this often") \
+  X(number, push_velocity, Bound::closed(0.0, 5.0), "largest horizontal base velocity kick [m/s]") \
+  X(number, pull_force_max, Bound::closed(0.0, 10000.0), "largest horizontal pull at the mount, redrawn with each command [N]") \
+  X(number, payload, Bound::closed(0.0, 100.0), "mass carried at the mount: the bar's share [kg]") \
+  X(array, friction_range, 2, Bound::closed(0.01, 10.0), "foot friction drawn per episode") \
+  X(integer, num_envs, Bound::closed(1, 65536), "parallel envs of the locomotion task") \
+  X(integer, max_iterations, Bound::closed(1, 1000000), "PPO iterations of the locomotion task") \
+  X(integer, save_interval, Bound::closed(1, 1000000), "checkpoint every this many iterations")
+
+/// The keys of `locomotion_task.noise`: observation noise std (kept in LocomotionTaskConfig as noise_*).
+#define TANDEM_LOCOMOTION_TASK_NOISE_KEYS(X) \
+  X(number_at, noise_lin_vel, "lin_vel", Bound::closed(0.0, 5.0), "base linear velocity [m/s]") \
+  X(number_at, noise_ang_vel, "ang_vel", Bound::closed(0.0, 10.0), "base angular velocity [rad/s]") \
+  X(number_at, noise_gravity, "gravity", Bound::closed(0.0, 1.0), "projected gravity") \
+  X(number_at, noise_dof_pos, "dof_pos", Bound::closed(0.0, 1.0), "joint positions [rad]") \
+  X(number_at, noise_dof_vel, "dof_vel", Bound::closed(0.0, 50.0), "joint velocities [rad/s]")
+// clang-format on
 
 /// Training the locomotion policy (`tandem train --task locomotion`): one robot on flat ground with random
 /// commands, pushes, a random constant pull at the mount (the bar), observation noise and its own PPO.
 struct LocomotionTaskConfig {
-  double physics_dt;  ///< [s] (200 Hz)
-  double episode_length_s;
-  double command_resample_s;
-  double command_max[3];     ///< |v_x|, |v_y| [m/s], |w_z| [rad/s] of sampled commands
-  double zero_command_prob;  ///< chance a resampled command is zero (standing)
-  double push_interval_s;
-  double push_velocity;   ///< largest horizontal base velocity kick [m/s]
-  double pull_force_max;  ///< largest horizontal pull at the mount, redrawn with each command [N]
-  double payload;         ///< mass carried at the mount: the bar's share [kg]
-  double friction_range[2];
-  double noise_lin_vel, noise_ang_vel, noise_gravity, noise_dof_pos, noise_dof_vel;  ///< observation noise std
+  TANDEM_LOCOMOTION_TASK_KEYS(TANDEM_CONFIG_MEMBER)
+  TANDEM_LOCOMOTION_TASK_NOISE_KEYS(TANDEM_CONFIG_MEMBER)
   LocomotionRewardConfig rewards;
   PpoConfig ppo;  ///< the task's own learner (actor/critic sizes, noise, rollout)
-  int num_envs;
-  int max_iterations;
-  int save_interval;
 };
 
 /// Reads and range-checks the `observation` section; a bad value is a UserError naming file, line and key.
@@ -160,5 +261,14 @@ SpawnConfig read_spawn(const YamlMap& m);
 ScriptedConfig read_scripted(const YamlMap& m);
 /// Reads and range-checks the `locomotion_task` section; a bad value is a UserError naming file, line and key.
 LocomotionTaskConfig read_locomotion_task(const YamlMap& m, double gait_policy_dt);
+/// The keys of each task section (a nested map's before its own, `noise.lin_vel`), for `tandem check --keys`.
+std::vector<ConfigKeyDoc> observation_keys();
+std::vector<ConfigKeyDoc> action_keys();
+std::vector<ConfigKeyDoc> reward_keys();
+std::vector<ConfigKeyDoc> termination_keys();
+std::vector<ConfigKeyDoc> curriculum_keys();
+std::vector<ConfigKeyDoc> spawn_keys();
+std::vector<ConfigKeyDoc> scripted_keys();
+std::vector<ConfigKeyDoc> locomotion_task_keys();
 
 }  // namespace tandem

@@ -57,7 +57,7 @@ void BoxIndex::query(const Vec2& p, double radius, std::vector<std::pair<double,
 }
 
 WorldSpec EpisodeSource::world_spec(const Config& cfg) const {
-  WorldSpec spec = WorldSpec::from_config(cfg, bar_length());
+  WorldSpec spec = WorldSpec::from_sections(cfg.system, cfg.sim, cfg.locomotion, cfg.quadruped, bar_length());
   const int boxes = static_cast<int>(terrain().boxes.size()) + max_moving_obstacles();
   spec.box_slots = std::min(cfg.sim.box_slots, boxes);
   return spec;

@@ -1,23 +1,35 @@
 #pragma once
 // Paths section of the config (paper III-C): the waypoint graph and the commanded paths.
-// The struct holds no defaults: configs/paper.yaml does (every key is required), the reader below checks ranges.
+// Each key is declared once, below (core/config_fields.h); configs/paper.yaml holds every value.
+#include <vector>
+
+#include "core/config_fields.h"
 
 namespace tandem {
 
 class YamlMap;
 
+// clang-format off
+/// The keys of the `paths` section, one line each (core/config_fields.h).
+#define TANDEM_PATH_KEYS(X)                                                                                     \
+  X(integer, n_p, Bound::closed(2, 100000), "free points sampled over the terrain (paper: n_p)")                \
+  X(number, d_s_wp, Bound::closed(0.0, 10.0), "clearance of every point and edge from obstacles [m] (paper: d_s,wp)") \
+  X(integer, N_P, Bound::closed(1, 100000), "paths kept (paper: N_P)")                                          \
+  X(number, l_min, Bound::closed(0.1, 1000.0), "shortest path kept [m] (paper: l_min)")                         \
+  X(number, l_max, Bound::closed(0.1, 1000.0), "longest path kept [m] (paper: l_max)")                          \
+  X(number, R_wp, Bound::closed(0.01, 10.0), "a waypoint is reached within this radius of the object frame [m] (paper: R_wp)") \
+  X(number, connect_radius, Bound::closed(0.1, 50.0), "free points closer than this are graph neighbours [m]")  \
+  X(integer, paths_per_source, Bound::closed(1, 1000), "Dijkstra targets kept per source node")
+// clang-format on
+
 /// Path commands (paper III-C).
 struct PathConfig {
-  int n_p;
-  double d_s_wp;
-  int N_P;
-  double l_min, l_max;
-  double R_wp;
-  double connect_radius;  ///< free points closer than this are graph neighbours [m]
-  int paths_per_source;   ///< Dijkstra targets kept per source node
+  TANDEM_PATH_KEYS(TANDEM_CONFIG_MEMBER)
 };
 
 /// Reads and range-checks the `paths` section; a bad value is a UserError naming file, line and key.
 PathConfig read_paths(const YamlMap& m);
+/// The `paths` keys, for `tandem check --keys`.
+std::vector<ConfigKeyDoc> path_keys();
 
 }  // namespace tandem

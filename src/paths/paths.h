@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "config/config.h"
+#include "paths/path_config.h"
 #include "core/geometry.h"
 #include "terrain/terrain.h"
 

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "core/agent_slice.h"
-#include "config/config.h"
+#include "rl/ppo_config.h"
 #include "core/mlp.h"
 #include "core/symmetry.h"
 #include "rl/storage.h"  // RolloutScalars, compute_gae

@@ -1,9 +1,11 @@
 #pragma once
 // PPO section of the config (rsl_rl names): the learner and its networks; the locomotion task has its own.
-// The struct holds no defaults: configs/paper.yaml does (every key is required), the reader below checks ranges.
+// Each key is declared once, below (core/config_fields.h); configs/paper.yaml holds every value.
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "core/config_fields.h"
 
 namespace tandem {
 
@@ -15,6 +17,14 @@ enum class LrSchedule { kAdaptive, kFixed };
 enum class ActionDistribution { kClipped, kSquashed };
 /// The nonlinearity between the hidden layers of the actor and the critic.
 enum class Activation { kElu, kRelu, kTanh };
+
+/// The YAML (and checkpoint header) spellings of the modes, in the order error messages list them.
+inline constexpr ChoiceNames<LrSchedule, 2> kLrScheduleNames = {
+    {{LrSchedule::kAdaptive, "adaptive"}, {LrSchedule::kFixed, "fixed"}}};
+inline constexpr ChoiceNames<ActionDistribution, 2> kActionDistributionNames = {
+    {{ActionDistribution::kClipped, "clipped"}, {ActionDistribution::kSquashed, "squashed"}}};
+inline constexpr ChoiceNames<Activation, 3> kActivationNames = {
+    {{Activation::kElu, "elu"}, {Activation::kRelu, "relu"}, {Activation::kTanh, "tanh"}}};
 
 /// The YAML (and checkpoint header) spelling of a mode: "adaptive", "fixed"; "clipped", "squashed"; "elu",
 /// "relu", "tanh".
@@ -33,48 +43,58 @@ inline constexpr int kMaxLayerWidth = 2048;
 /// Rollout storage budget: num_envs x num_steps_per_env transitions per iteration (about 0.4 GB of observations).
 inline constexpr int kMaxRolloutTransitions = 1 << 18;
 
+// clang-format off
+/// The keys of `ppo`, one line each (core/config_fields.h).
+#define TANDEM_PPO_KEYS(X) \
+  X(integer, num_steps_per_env, Bound::closed(1, 10000), "rollout length per env and iteration") \
+  X(integer, num_learning_epochs, Bound::closed(1, 1000), "passes over each rollout") \
+  X(integer, num_mini_batches, Bound::closed(1, 10000), "mini-batches per epoch") \
+  X(number, clip_param, Bound::left_open(0.0, 10.0), "PPO's ratio clip epsilon") \
+  X(number, gamma, Bound::closed(0.0, 1.0), "discount factor") \
+  X(number, lam, Bound::closed(0.0, 1.0), "GAE lambda") \
+  X(number, value_loss_coef, Bound::closed(0.0, 1000.0), "weight of the value loss") \
+  X(flag, use_clipped_value_loss, "clip the value update around the old value, as the ratio") \
+  X(number, entropy_coef, Bound::closed(0.0, 1000.0), "weight of the entropy bonus") \
+  X(number, learning_rate, Bound::left_open(0.0, 1.0), "Adam\'s step size (the adaptive schedule\'s start)") \
+  X(number, desired_kl, Bound::left_open(0.0, 10.0), "target KL of the adaptive schedule") \
+  X(number, lr_min, Bound::left_open(0.0, 1.0), "adaptive schedule's lowest learning rate") \
+  X(number, lr_max, Bound::left_open(0.0, 1.0), "adaptive schedule's highest learning rate") \
+  X(number, max_grad_norm, Bound::left_open(0.0, 1000000.0), "global gradient-norm clip") \
+  X(integer, critic_warmup_iterations, Bound::closed(0, 1000000), "the first this many iterations train the critic alone, the actor frozen") \
+  X(number, init_noise_std, Bound::left_open(0.0, 100.0), "initial std of the Gaussian (action units if clipped, pre-squash if squashed)") \
+  X(number, min_log_std, Bound::closed(-20.0, 5.0), "clamp of the learned log-std") \
+  X(number, max_log_std, Bound::closed(-20.0, 5.0), "clamp of the learned log-std") \
+  X(flag, normalize_observations, "running mean/std normaliser, stored in checkpoints") \
+  X(flag, value_normalization, "MAPPO's ValueNorm of the critic's targets") \
+  X(number, value_normalization_beta, Bound::open(0.0, 1.0), "ValueNorm's EMA weight of the past per update, in (0, 1)") \
+  X(flag, symmetry_augmentation, "the locomotion task has no reflection maps") \
+  X(number, mirror_loss_coef, Bound::closed(0.0, 1000.0), "weight of |mu(M_o o) - M_a mu(o)|^2 (0: off)") \
+  X(integer, num_threads, Bound::closed(1, 256), "torch intra-op threads (set explicitly)") \
+  X(choice, schedule, LrSchedule, kLrScheduleNames, "adaptive: KL-driven within [lr_min, lr_max] (rsl_rl); fixed: learning_rate throughout") \
+  X(choice, action_distribution, ActionDistribution, kActionDistributionNames, "clipped: Gaussian around the scaled-tanh mean, clipped for the env (legged_gym); squashed: tanh of a Gaussian (SAC)") \
+  X(choice, activation, Activation, kActivationNames, "nonlinearity between the hidden layers")
+// clang-format on
+
 /// PPO and network hyper-parameters (rsl_rl names and defaults; the values in use live in the YAML config).
 struct PpoConfig {
-  int num_steps_per_env;  ///< rollout length per env and iteration
-  int num_learning_epochs;
-  int num_mini_batches;
-  double clip_param;
-  double gamma;
-  double lam;
-  double value_loss_coef;
-  bool use_clipped_value_loss;
-  double entropy_coef;
-  double learning_rate;
-  LrSchedule schedule;  ///< YAML "adaptive" (KL-driven) or "fixed"
-  double desired_kl;
-  double lr_min, lr_max;
-  double max_grad_norm;
+  TANDEM_PPO_KEYS(TANDEM_CONFIG_MEMBER)
   /// The first this many iterations of a run update the critic alone (the actor and its noise frozen, the learning
   /// rate not adapted): a fine-tune's critic learns the new rewards before its advantages move a trained actor.
-  int critic_warmup_iterations;
   /// kClipped: a ~ N(low + (tanh(mu(o)) + 1)/2 (high - low), sigma) in action units, clipped to the range
   /// for the env (legged_gym's head); kSquashed: u ~ N(mu(o), sigma), a = the same map of u (SAC's head).
-  ActionDistribution action_distribution;
-  double init_noise_std;            ///< initial std of the Gaussian (action units if clipped, pre-squash if squashed)
-  double min_log_std, max_log_std;  ///< clamp of the learned log-std
   std::vector<int> actor_hidden_dims;
   std::vector<int> critic_hidden_dims;
-  Activation activation;        ///< YAML "elu", "relu" or "tanh"
-  bool normalize_observations;  ///< running mean/std normaliser, stored in checkpoints
   /// MAPPO's ValueNorm: the critic predicts values normalised by a running mean/std of the returns (stored in
   /// checkpoints). `tandem train --method mappo` turns it on whatever this says.
-  bool value_normalization;
-  double value_normalization_beta;  ///< ValueNorm's EMA weight of the past per update, in (0, 1)
   /// Mirror symmetry (Mittal et al. 2024, as rsl_rl): every mini-batch is doubled with its mirror image (the
   /// task's observation and action reflections, PolicySpec::symmetry), and/or a mirror loss
   /// |mu(M_o o) - M_a mu(o)|^2 is added with this coefficient.
-  bool symmetry_augmentation;
-  double mirror_loss_coef;
-  int num_threads;  ///< torch intra-op threads (set explicitly)
 };
 
 /// Reads and range-checks the `ppo` section, the modes' names into their enums; a bad value is a UserError naming
 /// file, line and key.
 PpoConfig read_ppo(const YamlMap& m);
+/// The `ppo` keys, for `tandem check --keys`.
+std::vector<ConfigKeyDoc> ppo_keys();
 
 }  // namespace tandem

@@ -67,11 +67,11 @@ void ReducedOrderModel::pre_physics_step(World& world, double dt) {
   }
 }
 
-FullBodyModel::FullBodyModel(const Config& cfg, std::shared_ptr<const MlpPolicy> policy)
+FullBodyModel::FullBodyModel(const WorldSpec& spec, const GaitConfig& gait, std::shared_ptr<const MlpPolicy> policy)
     : policy_(std::move(policy)),
-      cfg_(cfg.locomotion),
-      gait_{GaitController(cfg.quadruped, cfg.gait), GaitController(cfg.quadruped, cfg.gait)},
-      decimation_(static_cast<int>(std::lround(cfg.gait.policy_dt / cfg.sim.dt))) {
+      cfg_(spec.locomotion),
+      gait_{GaitController(spec.quadruped, gait), GaitController(spec.quadruped, gait)},
+      decimation_(static_cast<int>(std::lround(gait.policy_dt / spec.dt))) {
   TANDEM_CHECK(policy_ != nullptr, "a full-body model needs a locomotion policy");
   TANDEM_CHECK(decimation_ >= 1, "gait.policy_dt below sim.dt passed validation");
 }
@@ -126,11 +126,11 @@ std::shared_ptr<const MlpPolicy> load_locomotion_policy(const std::string& path)
   return p;
 }
 
-std::unique_ptr<LocomotionModel> make_locomotion_model(const Config& cfg) {
-  switch (cfg.locomotion.model) {
-    case LocomotionFidelity::kReducedOrder: return std::make_unique<ReducedOrderModel>(cfg.locomotion);
+std::unique_ptr<LocomotionModel> make_locomotion_model(const WorldSpec& spec, const GaitConfig& gait) {
+  switch (spec.locomotion.model) {
+    case LocomotionFidelity::kReducedOrder: return std::make_unique<ReducedOrderModel>(spec.locomotion);
     case LocomotionFidelity::kFullBody:
-      return std::make_unique<FullBodyModel>(cfg, load_locomotion_policy(cfg.locomotion.policy));
+      return std::make_unique<FullBodyModel>(spec, gait, load_locomotion_policy(spec.locomotion.policy));
   }
   panic("unknown locomotion fidelity");
 }

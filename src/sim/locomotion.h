@@ -6,7 +6,7 @@
 #include <random>
 #include <string>
 
-#include "config/config.h"
+#include "sim/sim_config.h"
 #include "core/geometry.h"
 #include "core/mlp.h"
 #include "sim/quadruped.h"
@@ -69,7 +69,8 @@ class ReducedOrderModel final : public LocomotionModel {
 /// PD controller run at every physics step and write the 24 joint torques.
 class FullBodyModel final : public LocomotionModel {
  public:
-  FullBodyModel(const Config& cfg, std::shared_ptr<const MlpPolicy> policy);
+  /// The world's locomotion, quadruped and physics step, and the gait's timing.
+  FullBodyModel(const WorldSpec& spec, const GaitConfig& gait, std::shared_ptr<const MlpPolicy> policy);
   void reset(World& world) override;
   void set_command(const std::array<Twist2, 2>& cmd_in_base, std::mt19937& rng) override;
   void pre_physics_step(World& world, double dt) override;
@@ -90,8 +91,9 @@ class FullBodyModel final : public LocomotionModel {
 /// for another observation layout, is a UserError.
 std::shared_ptr<const MlpPolicy> load_locomotion_policy(const std::string& path);
 
-/// The model named by `cfg.locomotion.model` (full_body loads cfg.locomotion.policy).
-std::unique_ptr<LocomotionModel> make_locomotion_model(const Config& cfg);
+/// The model named by `spec.locomotion.model` (full_body loads spec.locomotion.policy and runs it every
+/// gait.policy_dt).
+std::unique_ptr<LocomotionModel> make_locomotion_model(const WorldSpec& spec, const GaitConfig& gait);
 
 /// One step of a first-order lag with a rate limit: x moves toward `target` by dt/tau of the gap, by at
 /// most rate_limit * dt. tau == 0 means no lag (only the rate limit).

@@ -14,7 +14,7 @@
 #include <array>
 #include <string>
 
-#include "config/config.h"
+#include "sim/sim_config.h"
 #include "core/geometry.h"
 
 namespace tandem {

@@ -1,104 +1,158 @@
 #pragma once
 // Physics sections of the config: the carried system, the MuJoCo step, the low level (reduced-order or full-body) and the legged robot.
-// The struct holds no defaults: configs/paper.yaml does (every key is required), the reader below checks ranges.
+// Each key is declared once, below (core/config_fields.h); configs/paper.yaml holds every value.
 #include <string>
+#include <vector>
+
+#include "core/config_fields.h"
 
 namespace tandem {
 
 class YamlMap;
 
+// clang-format off
+/// The keys of `system`, one line each (core/config_fields.h).
+#define TANDEM_SYSTEM_KEYS(X) \
+  X(number, L, Bound::closed(0.5, 10.0), "bar length between the two spherical joints [m]") \
+  X(number, bar_radius, Bound::closed(0.005, 0.2), "bar capsule radius [m]") \
+  X(number, bar_mass, Bound::closed(0.1, 100.0), "[kg]") \
+  X(number, bar_height, Bound::closed(0.2, 2.0), "height of the bar axis above ground [m]") \
+  X(number, base_length, Bound::closed(0.2, 2.0), "robot footprint along base x [m]") \
+  X(number, base_width, Bound::closed(0.1, 1.5), "robot footprint along base y [m]") \
+  X(number, base_height, Bound::closed(0.1, 1.5), "height of the base centre above ground [m]") \
+  X(number, base_thickness, Bound::closed(0.05, 1.0), "vertical size of the base collision box [m]") \
+  X(number, base_mass, Bound::closed(1.0, 500.0), "[kg]")
+// clang-format on
+
 /// The carried system: bar length L and the robots' planar footprint and masses.
 struct SystemConfig {
-  double L;               ///< bar length between the two spherical joints [m]
-  double bar_radius;      ///< bar capsule radius [m]
-  double bar_mass;        ///< [kg]
-  double bar_height;      ///< height of the bar axis above ground [m]
-  double base_length;     ///< robot footprint along base x [m]
-  double base_width;      ///< robot footprint along base y [m]
-  double base_height;     ///< height of the base centre above ground [m]
-  double base_thickness;  ///< vertical size of the base collision box [m]
-  double base_mass;       ///< [kg]
+  TANDEM_SYSTEM_KEYS(TANDEM_CONFIG_MEMBER)
 };
+
+// clang-format off
+/// The keys of `sim`, one line each (core/config_fields.h).
+#define TANDEM_SIM_KEYS(X) \
+  X(number, dt, Bound::closed(0.0005, 0.05), "physics step [s]") \
+  X(number, hl_rate_hz, Bound::closed(1.0, 200.0), "high-level policy rate [Hz]") \
+  X(integer, box_slots, Bound::closed(1, 256), "box geoms in each world, filled with the obstacles nearest the system") \
+  X(number, near_field_radius, Bound::left_open(0.0, 50.0), "obstacles within this distance of the object get a slot [m]") \
+  X(number, contact_friction, Bound::closed(0.0, 10.0), "sliding friction between the system and obstacles")
+// clang-format on
 
 /// Simulation: physics step, high-level rate, obstacle slots of the MuJoCo world.
 struct SimConfig {
-  double dt;                 ///< physics step [s]
-  double hl_rate_hz;         ///< high-level policy rate [Hz]
-  int box_slots;             ///< box geoms in each world, filled with the obstacles nearest the system
-  double near_field_radius;  ///< obstacles within this distance of the object get a slot [m]
-  double contact_friction;   ///< sliding friction between the system and obstacles
-  int decimation() const;    ///< physics steps per high-level step
+  TANDEM_SIM_KEYS(TANDEM_CONFIG_MEMBER)
+  int decimation() const;  ///< physics steps per high-level step
 };
+
+// clang-format off
+/// The keys of `quadruped`, one line each (core/config_fields.h).
+#define TANDEM_QUADRUPED_KEYS(X) \
+  X(number, stand_height, Bound::closed(0.1, 2.0), "nominal height of the base origin (HAA joints) above ground [m]") \
+  X(number, torso_mass, Bound::closed(1.0, 500.0), "[kg]") \
+  X(array, torso_size, 3, Bound::closed(0.05, 3.0), "torso box, full sizes along base x, y, z [m]") \
+  X(number, hip_x, Bound::closed(0.01, 1.5), "HAA joint position in the base frame (+-) [m]") \
+  X(number, hip_y, Bound::closed(0.01, 1.0), "HAA joint position in the base frame (+-) [m]") \
+  X(number, hip_offset, Bound::closed(0.0, 0.5), "lateral offset of the HFE from the HAA, outward [m]") \
+  X(number, thigh_length, Bound::closed(0.05, 1.5), "[m]") \
+  X(number, shank_length, Bound::closed(0.05, 1.5), "[m]") \
+  X(number, hip_mass, Bound::closed(0.01, 50.0), "per leg [kg] (the foot is in the shank)") \
+  X(number, thigh_mass, Bound::closed(0.01, 50.0), "per leg [kg] (the foot is in the shank)") \
+  X(number, shank_mass, Bound::closed(0.01, 50.0), "per leg [kg] (the foot is in the shank)") \
+  X(number, link_radius, Bound::closed(0.005, 0.3), "thigh and shank capsule radius [m]") \
+  X(number, foot_radius, Bound::closed(0.005, 0.3), "[m]") \
+  X(number, foot_friction, Bound::closed(0.01, 10.0), "foot-ground sliding friction") \
+  X(number, haa_range, Bound::left_open(0.0, 3.14159), "|HAA| limit [rad]") \
+  X(array, hfe_range, 2, Bound::closed(-3.14159, 3.14159), "HFE limits [rad] (+: thigh back)") \
+  X(array, kfe_range, 2, Bound::closed(-3.14159, 3.14159), "KFE limits [rad] (knees bend backward, always negative)") \
+  X(number, armature, Bound::closed(0.0, 10.0), "reflected rotor inertia per joint [kg m^2]") \
+  X(number, joint_damping, Bound::closed(0.0, 100.0), "passive joint damping [N m s/rad]") \
+  X(number, kp, Bound::left_open(0.0, 100000.0), "PD gains [N m/rad, N m s/rad]") \
+  X(number, kd, Bound::closed(0.0, 10000.0), "PD gains [N m/rad, N m s/rad]") \
+  X(number, torque_limit, Bound::left_open(0.0, 10000.0), "|tau| per joint [N m]") \
+  X(number, mount_mass, Bound::closed(0.01, 50.0), "the post on the torso [kg]") \
+  X(number, mount_roll_pitch_limit, Bound::left_open(0.0, 1.5), "|roll|, |pitch| of the bar's spherical joint relative to the base [rad]") \
+  X(number, mount_damping, Bound::closed(0.0, 100.0), "damping of the spherical joint's roll and pitch [N m s/rad]")
+// clang-format on
 
 /// The full-body robot (ours, ANYmal-class): a box torso, three-joint legs (HAA about base x, HFE and KFE
 /// about the leg's y) with foot spheres, a post on the torso ending in the bar's spherical joint, and the
 /// joint-space PD controller with torque limits that tracks joint position targets.
 struct QuadrupedConfig {
-  double stand_height;                      ///< nominal height of the base origin (HAA joints) above ground [m]
-  double torso_mass;                        ///< [kg]
-  double torso_size[3];                     ///< torso box, full sizes along base x, y, z [m]
-  double hip_x, hip_y;                      ///< HAA joint position in the base frame (+-) [m]
-  double hip_offset;                        ///< lateral offset of the HFE from the HAA, outward [m]
-  double thigh_length, shank_length;        ///< [m]
-  double hip_mass, thigh_mass, shank_mass;  ///< per leg [kg] (the foot is in the shank)
-  double link_radius;                       ///< thigh and shank capsule radius [m]
-  double foot_radius;                       ///< [m]
-  double foot_friction;                     ///< foot-ground sliding friction
-  double haa_range;                         ///< |HAA| limit [rad]
-  double hfe_range[2];                      ///< HFE limits [rad] (+: thigh back)
-  double kfe_range[2];                      ///< KFE limits [rad] (knees bend backward, always negative)
-  double armature;                          ///< reflected rotor inertia per joint [kg m^2]
-  double joint_damping;                     ///< passive joint damping [N m s/rad]
-  double kp, kd;                            ///< PD gains [N m/rad, N m s/rad]
-  double torque_limit;                      ///< |tau| per joint [N m]
-  double mount_mass;                        ///< the post on the torso [kg]
-  double mount_roll_pitch_limit;            ///< |roll|, |pitch| of the bar's spherical joint relative to the base [rad]
-  double mount_damping;                     ///< damping of the spherical joint's roll and pitch [N m s/rad]
+  TANDEM_QUADRUPED_KEYS(TANDEM_CONFIG_MEMBER)
 };
+
+// clang-format off
+/// The keys of `gait`, one line each (core/config_fields.h).
+#define TANDEM_GAIT_KEYS(X) \
+  X(number, frequency, Bound::left_open(0.0, 10.0), "nominal stride frequency f_0 [Hz]") \
+  X(number, swing_height, Bound::closed(0.0, 0.5), "apex of the swing-height curve [m]") \
+  X(array, phase_offsets, 4, Bound::closed(-6.3, 6.3), "LF, RF, LH, RH [rad] (trot)") \
+  X(number, step_gain, Bound::closed(0.0, 5.0), "step length = step_gain * commanded foot velocity * stance time") \
+  X(number, feedback_gain, Bound::closed(0.0, 5.0), "Raibert placement: a swing foot lands this x (v - v_cmd) further [s]") \
+  X(number, feedback_limit, Bound::closed(0.0, 1.0), "bound of that offset per axis [m]") \
+  X(number, residual_scale, Bound::closed(0.0, 3.0), "joint-position residual per unit action [rad]") \
+  X(number, frequency_scale, Bound::closed(0.0, 10.0), "per-leg frequency offset per unit action [Hz]") \
+  X(number, policy_dt, Bound::closed(0.001, 0.2), "locomotion policy period [s] (50 Hz); a whole number of physics steps")
+// clang-format on
 
 /// The foot-trajectory generator of the locomotion policy: a phase per leg advancing at the stride frequency
 /// plus the policy's per-leg offset, trotting offsets, a cubic swing-height curve and a command-driven step.
 struct GaitConfig {
-  double frequency;         ///< nominal stride frequency f_0 [Hz]
-  double swing_height;      ///< apex of the swing-height curve [m]
-  double phase_offsets[4];  ///< LF, RF, LH, RH [rad] (trot)
-  double step_gain;         ///< step length = step_gain * commanded foot velocity * stance time
-  double feedback_gain;     ///< Raibert placement: a swing foot lands this x (v - v_cmd) further [s]
-  double feedback_limit;    ///< bound of that offset per axis [m]
-  double residual_scale;    ///< joint-position residual per unit action [rad]
-  double frequency_scale;   ///< per-leg frequency offset per unit action [Hz]
-  double policy_dt;         ///< locomotion policy period [s] (50 Hz); a whole number of physics steps
+  TANDEM_GAIT_KEYS(TANDEM_CONFIG_MEMBER)
 };
+
+// clang-format off
+/// The keys of `locomotion.randomization`, one line each (core/config_fields.h).
+#define TANDEM_LOW_LEVEL_RANDOMIZATION_KEYS(X) \
+  X(flag, enabled, "draw the low level's lag, limits, noise scale and latency per episode") \
+  X(range, lag_tau_lin, Bound::closed(0.0, 10.0), "[s]") \
+  X(range, lag_tau_ang, Bound::closed(0.0, 10.0), "[s]") \
+  X(range, acc_limit_lin, Bound::left_open(0.0, 100.0), "[m/s^2]") \
+  X(range, acc_limit_ang, Bound::left_open(0.0, 100.0), "[rad/s^2]") \
+  X(range, cmd_noise_scale, Bound::closed(0.0, 10.0), "multiplies cmd_noise_lin and cmd_noise_ang") \
+  X(range, latency_s, Bound::closed(0.0, 1.0), "the command reaches the low level this late [s]")
+// clang-format on
 
 /// Per-episode randomization of the reduced-order low level and a command latency (ours): each episode draws
 /// its lags, rate limits, a scale of the tracking noise and a latency uniformly from these ranges.
 struct LowLevelRandomization {
-  bool enabled;
-  double lag_tau_lin[2], lag_tau_ang[2];      ///< [s]
-  double acc_limit_lin[2], acc_limit_ang[2];  ///< [m/s^2, rad/s^2]
-  double cmd_noise_scale[2];                  ///< multiplies cmd_noise_lin and cmd_noise_ang
-  double latency_s[2];                        ///< the command reaches the low level this late [s]
+  TANDEM_LOW_LEVEL_RANDOMIZATION_KEYS(TANDEM_CONFIG_MEMBER)
 };
 
 /// Which low level moves the bases: planar bases with tracking dynamics, or two simulated legged robots.
 enum class LocomotionFidelity { kReducedOrder, kFullBody };
+inline constexpr ChoiceNames<LocomotionFidelity, 2> kLocomotionFidelityNames = {
+    {{LocomotionFidelity::kReducedOrder, "reduced_order"}, {LocomotionFidelity::kFullBody, "full_body"}}};
 /// The YAML name of a fidelity: "reduced_order" or "full_body".
 const char* to_string(LocomotionFidelity f);
+
+// clang-format off
+/// The keys of `locomotion`, one line each (core/config_fields.h).
+#define TANDEM_LOCOMOTION_KEYS(X) \
+  X(choice, model, LocomotionFidelity, kLocomotionFidelityNames, "reduced_order: planar bases with tracking dynamics; full_body: two legged robots") \
+  X(text, policy, "frozen locomotion actor of the full-body model (.mlp)") \
+  X(number, command_filter_tau, Bound::closed(0.0, 10.0), "full_body: first-order lag of the high level's commands before the locomotion policy, s") \
+  X(number, command_filter_acc_lin, Bound::left_open(0.0, 100.0), "[m/s^2, rad/s^2]") \
+  X(number, command_filter_acc_ang, Bound::left_open(0.0, 100.0), "[m/s^2, rad/s^2]") \
+  X(number, lag_tau_lin, Bound::closed(0.0, 10.0), "first-order command lag [s]") \
+  X(number, lag_tau_ang, Bound::closed(0.0, 10.0), "first-order command lag [s]") \
+  X(number, acc_limit_lin, Bound::left_open(0.0, 100.0), "limit on the tracked command's rate [m/s^2, rad/s^2]") \
+  X(number, acc_limit_ang, Bound::left_open(0.0, 100.0), "limit on the tracked command's rate [m/s^2, rad/s^2]") \
+  X(number, kv_lin, Bound::left_open(0.0, 1000000.0), "velocity-tracking gains [N/(m/s), N m/(rad/s)]") \
+  X(number, kv_ang, Bound::left_open(0.0, 1000000.0), "velocity-tracking gains [N/(m/s), N m/(rad/s)]") \
+  X(number, force_limit, Bound::left_open(0.0, 100000.0), "[N, N m]") \
+  X(number, torque_limit, Bound::left_open(0.0, 100000.0), "[N, N m]") \
+  X(number, cmd_noise_lin, Bound::closed(0.0, 5.0), "std of tracking noise per high-level step") \
+  X(number, cmd_noise_ang, Bound::closed(0.0, 5.0), "std of tracking noise per high-level step")
+// clang-format on
 
 /// The low level (docs/design.md): "reduced_order" (planar bases) or "full_body" (two legged robots
 /// driven by the frozen locomotion policy `policy`).
 struct LocomotionConfig {
-  LocomotionFidelity model;
-  std::string policy;  ///< frozen locomotion actor of the full-body model
   /// Full body: the high level's commands pass this first-order lag [s] and rate limits before the locomotion
   /// policy (0: none); the high level changes commands at 20 Hz, the locomotion policy was trained on smooth ones.
-  double command_filter_tau;
-  double command_filter_acc_lin, command_filter_acc_ang;  ///< [m/s^2, rad/s^2]
-  double lag_tau_lin, lag_tau_ang;                        ///< first-order command lag [s]
-  double acc_limit_lin, acc_limit_ang;                    ///< limit on the tracked command's rate [m/s^2, rad/s^2]
-  double kv_lin, kv_ang;                                  ///< velocity-tracking gains [N/(m/s), N m/(rad/s)]
-  double force_limit, torque_limit;                       ///< [N, N m]
-  double cmd_noise_lin, cmd_noise_ang;                    ///< std of tracking noise per high-level step
+  TANDEM_LOCOMOTION_KEYS(TANDEM_CONFIG_MEMBER)
   LowLevelRandomization randomization;
 };
 
@@ -112,5 +166,12 @@ LocomotionConfig read_locomotion(const YamlMap& m);
 QuadrupedConfig read_quadruped(const YamlMap& m);
 /// Reads and range-checks the `gait` section; a bad value is a UserError naming file, line and key.
 GaitConfig read_gait(const YamlMap& m);
+/// The keys of `system`, `sim`, `locomotion` (`randomization.` before its own), `quadruped` and `gait`, for
+/// `tandem check --keys`.
+std::vector<ConfigKeyDoc> system_keys();
+std::vector<ConfigKeyDoc> sim_keys();
+std::vector<ConfigKeyDoc> locomotion_keys();
+std::vector<ConfigKeyDoc> quadruped_keys();
+std::vector<ConfigKeyDoc> gait_keys();
 
 }  // namespace tandem

@@ -148,15 +148,16 @@ std::string build_full_body_mjcf(const WorldSpec& spec, const std::vector<Box>& 
 
 }  // namespace
 
-WorldSpec WorldSpec::from_config(const Config& cfg, double bar_length) {
+WorldSpec WorldSpec::from_sections(const SystemConfig& system, const SimConfig& sim, const LocomotionConfig& locomotion,
+                                   const QuadrupedConfig& quadruped, double bar_length) {
   WorldSpec s;
-  s.system = cfg.system;
+  s.system = system;
   if (bar_length > 0.0) s.system.L = bar_length;
-  s.locomotion = cfg.locomotion;
-  s.quadruped = cfg.quadruped;
-  s.dt = cfg.sim.dt;
-  s.contact_friction = cfg.sim.contact_friction;
-  s.box_slots = cfg.sim.box_slots;
+  s.locomotion = locomotion;
+  s.quadruped = quadruped;
+  s.dt = sim.dt;
+  s.contact_friction = sim.contact_friction;
+  s.box_slots = sim.box_slots;
   return s;
 }
 

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "config/config.h"
+#include "sim/sim_config.h"
 #include "core/geometry.h"
 #include "sim/quadruped.h"
 #include "terrain/terrain.h"
@@ -32,8 +32,9 @@ struct WorldSpec {
   double dt = 0.01;
   double contact_friction = 0.5;
   int box_slots = 12;
-  /// The spec of a config; `bar_length` (a scenario's) overrides L when positive.
-  static WorldSpec from_config(const Config& cfg, double bar_length = 0.0);
+  /// The spec of a config's sections; `bar_length` (a scenario's) overrides system.L when positive.
+  static WorldSpec from_sections(const SystemConfig& system, const SimConfig& sim, const LocomotionConfig& locomotion,
+                                 const QuadrupedConfig& quadruped, double bar_length = 0.0);
 };
 
 /// The MJCF text of the world. Slot k starts as boxes[k] when given (parked otherwise).

@@ -234,7 +234,7 @@ double narrowest_crossed_gap(const std::vector<Vec2>& polyline, const std::vecto
 
 double CurriculumTerrain::passage_gap(int level) const {
   for (const Passage& p : passages)
-    if (p.level == level) return p.gap;
+    if (p.level == level && !p.elbow) return p.gap;
   return 0.0;
 }
 
@@ -367,6 +367,76 @@ std::vector<Passage> make_gate(const TerrainConfig& cfg, const Rect& sub, const 
   return {};
 }
 
+/// A box of footprint [u0, u1] x [v0, v1] in the frame at `c` with axes `u`, `v` (v = u turned +-90 deg).
+Box box_in_frame(const Vec2& c, const Vec2& u, const Vec2& v, double u0, double u1, double v0, double v1,
+                 double height) {
+  const Vec2 centre = c + u * (0.5 * (u0 + u1)) + v * (0.5 * (v0 + v1));
+  return {centre.x(), centre.y(), u1 - u0, v1 - v0, height, std::atan2(u.y(), u.x())};
+}
+
+/// An L corridor in sub-terrain `sub` (its four walls appended to `boxes`) and its lanes, or nothing. In the
+/// frame of the bend point C, the corridor comes in along u and leaves along v (u turned 90 deg to a random
+/// side); its centre lines are C - u [0, leg_in] and C + v [0, leg_out], half width h. Walls of thickness t:
+/// outer along u at v in [-h - t, -h] up to u = h + t and along v at u in [h, h + t]; inner along u at
+/// v in [h, h + t] up to u = -h and along v at u in [-h - t, -h] from v = h. Lanes start in one leg, have the bend
+/// point as a waypoint (as a corridor's route has its corner) and end in the other leg or past its mouth. The
+/// passage is the bend's diagonal from the inner to the outer corner, of gap 2h.
+std::vector<Passage> make_elbow(const TerrainConfig& cfg, const Rect& sub, const Rect& bounds, int level,
+                                std::mt19937_64& rng, std::vector<Box>& boxes) {
+  const PassageConfig& pc = cfg.passages;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  const Vec2 centre{0.5 * (sub.min_x + sub.max_x), 0.5 * (sub.min_y + sub.max_y)};
+  const Rect inner{bounds.min_x + kLaneMargin, bounds.min_y + kLaneMargin, bounds.max_x - kLaneMargin,
+                   bounds.max_y - kLaneMargin};
+  for (int attempt = 0; attempt < kGateAttempts; ++attempt) {
+    const double h = 0.5 * uniform(pc.elbow_width[0], pc.elbow_width[1]);
+    const double t = uniform(cfg.s_min, cfg.s_max);
+    const double leg_in = uniform(pc.elbow_leg[0], pc.elbow_leg[1]),
+                 leg_out = uniform(pc.elbow_leg[0], pc.elbow_leg[1]);
+    const double theta = uniform(-std::numbers::pi, std::numbers::pi);
+    const Vec2 u{std::cos(theta), std::sin(theta)};
+    const Vec2 v = unit(rng) < 0.5 ? Vec2(-u.y(), u.x()) : Vec2(u.y(), -u.x());
+    // The walls' bounding box [-leg_in, h + t] x [-h - t, leg_out] centred on the sub-terrain, then jittered.
+    const Vec2 jitter(uniform(-pc.centre_jitter, pc.centre_jitter), uniform(-pc.centre_jitter, pc.centre_jitter));
+    const Vec2 c = centre + jitter - u * (0.5 * (h + t - leg_in)) - v * (0.5 * (leg_out - h - t));
+    const std::array<Box, 4> walls = {
+        box_in_frame(c, u, v, -leg_in, h + t, -h - t, -h, cfg.H_obs),  // outer, along the incoming leg
+        box_in_frame(c, u, v, h, h + t, -h, leg_out, cfg.H_obs),       // outer, along the outgoing leg
+        box_in_frame(c, u, v, -leg_in, -h, h, h + t, cfg.H_obs),       // inner, along the incoming leg
+        box_in_frame(c, u, v, -h - t, -h, h + t, leg_out, cfg.H_obs),  // inner, along the outgoing leg
+    };
+    if (!std::all_of(walls.begin(), walls.end(), [&](const Box& b) { return box_inside(b, sub); })) continue;
+    Passage p;
+    p.a = c - u * h + v * h;
+    p.b = c + u * h - v * h;
+    p.gap = 2.0 * h;
+    p.level = level;
+    p.elbow = true;
+    for (int k = 0; k < pc.lanes_per_gate; ++k) {
+      const bool forward = k % 2 == 0;  // both ways round the bend
+      const Vec2 in = forward ? Vec2(-u) : v, out = forward ? v : Vec2(-u);
+      const double len_in = forward ? leg_in : leg_out, len_out = forward ? leg_out : leg_in;
+      for (int la_try = 0; la_try < kLaneAttempts; ++la_try) {
+        // Starts at least elbow_start_min into the leg (the system fits there), ends anywhere from that far
+        // into the other leg to an exit length past its mouth.
+        const double a = uniform(std::min(pc.elbow_start_min, len_in), len_in);
+        const double b = uniform(std::min(pc.elbow_start_min, len_out), len_out + pc.exit[1]);
+        const Vec2 across = rotate(in, 0.5 * std::numbers::pi);
+        std::vector<Vec2> lane = {c + in * a + across * uniform(-pc.elbow_lateral_offset, pc.elbow_lateral_offset), c,
+                                  c + out * b};
+        if (std::all_of(lane.begin(), lane.end(), [&](const Vec2& q) { return inner.contains(q); })) {
+          p.lanes.push_back(std::move(lane));
+          break;
+        }
+      }
+    }
+    boxes.insert(boxes.end(), walls.begin(), walls.end());
+    return {p};
+  }
+  return {};
+}
+
 /// True when `b` comes within `clearance` of a lane of a passage near it (box footprint as its circumcircle).
 bool blocks_a_lane(const Box& b, const std::vector<Passage>& passages, double clearance) {
   const Vec2 c{b.x, b.y};
@@ -414,7 +484,10 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
       const double gap = pc.gap_max - f * (pc.gap_max - pc.gap_min);
       for (int row = 0; row < cfg.rows; ++row) {
         const int first = static_cast<int>(boxes.size());
-        auto gates = make_gate(cfg, ct.sub_terrain(l, row), bounds, gap, l, rng, boxes);
+        // No draw without elbows, so that the terrains of the recipes without them stay what they were.
+        const bool elbow = pc.elbow_prob > 0.0 && l >= pc.elbow_first_level && unit(rng) < pc.elbow_prob;
+        auto gates = elbow ? make_elbow(cfg, ct.sub_terrain(l, row), bounds, l, rng, boxes)
+                           : make_gate(cfg, ct.sub_terrain(l, row), bounds, gap, l, rng, boxes);
         gate_of[static_cast<std::size_t>(l)][row] = {first, static_cast<int>(boxes.size())};
         for (Passage& p : gates) ct.passages.push_back(std::move(p));
       }

@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "config/config.h"
+#include "terrain/terrain_config.h"
 #include "core/geometry.h"
 
 namespace tandem {
@@ -98,11 +98,14 @@ double point_segment_distance(const Vec2& x, const Vec2& p, const Vec2& q);
 bool segments_intersect(const Vec2& p1, const Vec2& p2, const Vec2& q1, const Vec2& q2);
 
 /// A gate of two facing boxes (layout passages): `a`-`b` is its opening between their inner faces, of width
-/// `gap`; `lanes` are polylines through it (start, maybe the gap centre, exit, maybe a turn's end).
+/// `gap`; `lanes` are polylines through it (start, maybe the gap centre, exit, maybe a turn's end). An elbow
+/// (an L corridor) has `a`-`b` from the bend's inner to its outer corner, `gap` its width, and lanes through
+/// the bend point.
 struct Passage {
   Vec2 a = Vec2::Zero(), b = Vec2::Zero();
   double gap = 0.0;
   int level = 0;
+  bool elbow = false;
   std::vector<std::vector<Vec2>> lanes;
 };
 
@@ -119,7 +122,7 @@ struct CurriculumTerrain {
   double border = 0.0;
   std::vector<double> target_occupancy;    ///< D_l = D_max * l / (N_C - 1), per level
   std::vector<double> measured_occupancy;  ///< measured on the height grid, per level (mean over rows)
-  /// The passage gap of `level` [m], 0 when the level has no passage.
+  /// The gap of `level`'s first gate [m] (elbows left out), 0 when the level has none.
   double passage_gap(int level) const;
   /// Curriculum level of the sub-terrain holding a point (clamped to [0, levels-1]).
   int level_at(const Vec2& p) const;

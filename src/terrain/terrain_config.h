@@ -1,6 +1,9 @@
 #pragma once
 // Terrain section of the config (paper III-B): the curriculum of box clutter and our passage gates.
-// The struct holds no defaults: configs/paper.yaml does (every key is required), the reader below checks ranges.
+// Each key is declared once, below (core/config_fields.h); configs/paper.yaml holds every value.
+#include <vector>
+
+#include "core/config_fields.h"
 
 namespace tandem {
 
@@ -17,46 +20,70 @@ inline constexpr double kMaxTerrainBoxes = 1.0e5;
 /// Passage sub-terrains (ours): from `first_level` on, each sub-terrain holds a gate of two facing boxes on a
 /// line of random orientation, its gap narrowing linearly from gap_max to gap_min over the levels, and
 /// `lanes_per_gate` paths through it (start `approach` before the gap, end `exit` past it, sometimes a turn
-/// after); the paper's random boxes fill the rest to the level's occupancy, kept `lane_clearance` off the lanes.
+/// after) or, with `elbow_prob`, an L corridor of four walls whose lanes round its bend; the paper's random boxes fill the rest to the level's occupancy, kept `lane_clearance` off the lanes.
+// clang-format off
+/// The keys of `terrain.passages`, one line each (core/config_fields.h); read with the curriculum's N_C in scope.
+#define TANDEM_PASSAGE_KEYS(X) \
+  X(integer, first_level, Bound::closed(0, N_C - 1), "levels below are the paper's terrain alone (learn to track in free space first)") \
+  X(number, gap_max, Bound::closed(0.5, 20.0), "gap between the gate's two facing boxes at first_level [m]") \
+  X(number, gap_min, Bound::closed(0.5, 20.0), "... at the last level, linear in between [m]") \
+  X(range, wall_length, Bound::closed(0.1, 20.0), "side of a gate box along the gate line [m]") \
+  X(range, approach, Bound::closed(0.1, 20.0), "start distance before the gap [m]") \
+  X(range, exit, Bound::closed(0.1, 20.0), "end distance past the gap, and the turn's leg [m]") \
+  X(number, approach_angle_deg, Bound::closed(0.0, 80.0), "lane direction drawn within +-this of the gate normal [deg]") \
+  X(number, lateral_offset, Bound::closed(0.0, 5.0), "start offset across the lane, +-[m]") \
+  X(number, centre_jitter, Bound::closed(0.0, 10.0), "gate centre within +-this of the sub-terrain centre [m]") \
+  X(number, gate_waypoint_prob, Bound::closed(0.0, 1.0), "chance the gap centre is a waypoint of the lane") \
+  X(number, turn_prob, Bound::closed(0.0, 1.0), "chance a lane turns after the gap") \
+  X(range, turn_deg, Bound::closed(0.0, 180.0), "turn angle range (either side) [deg]") \
+  X(number, lane_clearance, Bound::closed(0.0, 10.0), "random boxes stay this far from every lane [m]") \
+  X(integer, lanes_per_gate, Bound::closed(0, 100), "paths through each gate (both directions), beside the paper's Dijkstra paths") \
+  X(number, chain_prob, Bound::closed(0.0, 1.0), "chance a gate from chain_first_level on has a second gate behind it") \
+  X(integer, chain_first_level, Bound::closed(0, kMaxLevels), "first level of chains (at or past N_C: none)") \
+  X(range, chain_spacing, Bound::closed(1.0, 20.0), "distance between the two gate lines [m]") \
+  X(range, chain_offset, Bound::closed(0.0, 10.0), "the second opening's shift along the gate line, either side [m]") \
+  X(number, chain_turn_deg, Bound::closed(0.0, 80.0), "the second gate line turned within +-this of the first [deg]") \
+  X(number, elbow_prob, Bound::closed(0.0, 1.0), "chance a sub-terrain from elbow_first_level on holds an L corridor instead of a gate") \
+  X(integer, elbow_first_level, Bound::closed(0, kMaxLevels), "first level of elbows (at or past N_C: none)") \
+  X(range, elbow_width, Bound::closed(0.5, 20.0), "corridor width between its walls [m]") \
+  X(range, elbow_leg, Bound::closed(0.5, 20.0), "length of each leg's centre line up to the bend point [m]") \
+  X(number, elbow_start_min, Bound::closed(0.0, 20.0), "a lane starts (and ends) at least this far into a leg from the bend [m]") \
+  X(number, elbow_lateral_offset, Bound::closed(0.0, 5.0), "a lane's start off the leg's centre line, +-[m]")
+// clang-format on
+
 struct PassageConfig {
-  int first_level;
-  double gap_max, gap_min;    ///< gap between the gate's facing boxes [m]
-  double wall_length[2];      ///< side of a gate box along the gate line [m]
-  double approach[2];         ///< start distance before the gap [m]
-  double exit[2];             ///< end distance past the gap, and the turn's leg [m]
-  double approach_angle_deg;  ///< lane direction drawn within +-this of the gate normal
-  double lateral_offset;      ///< start offset across the lane, +-[m]
-  double centre_jitter;       ///< gate centre within +-this of the sub-terrain centre [m]
-  double gate_waypoint_prob;  ///< chance the gap centre is a waypoint of the lane
-  double turn_prob;           ///< chance a lane turns after the gap
-  double turn_deg[2];         ///< turn angle range (either side) [deg]
-  double lane_clearance;      ///< random boxes stay this far from every lane [m]
-  int lanes_per_gate;
-  double chain_prob;  ///< chance a gate from chain_first_level on has a second gate behind it
-  int chain_first_level;
-  double chain_spacing[2];  ///< distance between the two gate lines [m]
-  double chain_offset[2];   ///< the second opening's shift along the gate line, either side [m]
-  double chain_turn_deg;    ///< the second gate line turned within +-this of the first [deg]
+  TANDEM_PASSAGE_KEYS(TANDEM_CONFIG_MEMBER)
 };
 
 /// Which terrain the curriculum trains on: the paper's random boxes, or those plus passages (PassageConfig).
 enum class TerrainLayout { kRandomBoxes, kPassages };
+inline constexpr ChoiceNames<TerrainLayout, 2> kTerrainLayoutNames = {
+    {{TerrainLayout::kRandomBoxes, "random_boxes"}, {TerrainLayout::kPassages, "passages"}}};
+
+// clang-format off
+/// The keys of the `terrain` section but `passages`, one line each (core/config_fields.h).
+#define TANDEM_TERRAIN_KEYS(X) \
+  X(choice, layout, TerrainLayout, kTerrainLayoutNames, "random_boxes: the paper's terrain; passages: plus gates and elbows (ours)") \
+  X(integer, N_C, Bound::closed(1, kMaxLevels), "number of curriculum levels (paper: N_C)") \
+  X(number, D_max, Bound::closed(0.0, 0.6), "occupied area fraction at the hardest level (paper: D_max)") \
+  X(number, H_obs, Bound::closed(0.05, 5.0), "box height [m] (paper: H_obs)") \
+  X(number, s_min, Bound::closed(0.2, 10.0), "smallest box side [m] (paper: s_min)") \
+  X(number, s_max, Bound::closed(0.2, 10.0), "largest box side [m] (paper: s_max)") \
+  X(number, sub_terrain_size, Bound::closed(2.0, 100.0), "side of one square sub-terrain [m]") \
+  X(integer, rows, Bound::closed(1, 50), "sub-terrains per level (independent random draws)") \
+  X(number, border, Bound::closed(0.0, 50.0), "free margin around the whole terrain [m]") \
+  X(number, grid_resolution, Bound::closed(0.02, 1.0), "height grid and distance field cell size [m]")
+// clang-format on
 
 /// Curriculum terrain (paper III-B): N_C levels of box clutter from 0 to D_max.
 struct TerrainConfig {
-  TerrainLayout layout;
+  TANDEM_TERRAIN_KEYS(TANDEM_CONFIG_MEMBER)
   PassageConfig passages;
-  int N_C;
-  double D_max;
-  double H_obs;
-  double s_min, s_max;
-  double sub_terrain_size;  ///< side of one square sub-terrain [m]
-  int rows;                 ///< sub-terrains per level (independent random draws)
-  double border;            ///< free margin around the whole terrain [m]
-  double grid_resolution;   ///< height grid and distance field cell size [m]
 };
 
 /// Reads and range-checks the `terrain` section; a bad value is a UserError naming file, line and key.
 TerrainConfig read_terrain(const YamlMap& m);
+/// The `terrain` keys (`passages.` before the passages'), for `tandem check --keys`.
+std::vector<ConfigKeyDoc> terrain_keys();
 
 }  // namespace tandem

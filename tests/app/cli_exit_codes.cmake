@@ -62,6 +62,9 @@ endfunction()
 run_tandem(check_paper 0 ARGS check STDOUT "configs/paper.yaml: ok")
 run_tandem(check_paper_explicit 0 ARGS --config configs/paper.yaml check)
 run_tandem(check_boxes 0 ARGS check configs/scenarios/boxes.yaml STDOUT "configs/scenarios/boxes.yaml: ok")
+# The key reference from the sections' lists: a key of a nested map, a choice with its spellings, a renamed key.
+run_tandem(check_keys 0 ARGS check --keys STDOUT "| `terrain.passages.elbow_prob` | number | [0.0, 1.0] |"
+           "| `ppo.activation` | choice | elu \\| relu \\| tanh |" "| `observation.noise.lin_vel` | number |")
 
 # ---- a bad config: paper.yaml with R_wp: -1 --------------------------------------------------------------
 file(READ "${SRC}/configs/paper.yaml" paper)

@@ -3,11 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 #include "core/error.h"
 #include "support/files.h"
@@ -372,6 +376,43 @@ TEST(Config, QuadrupedAndGaitValuesAreValidated) {
                {"quadruped.kfe_range", "negative"});
   expect_parts(error_of(with_line("locomotion_task", "physics_dt", "physics_dt: 0.003").text),
                {"locomotion_task.physics_dt", "gait.policy_dt"});
+}
+
+}  // namespace
+}  // namespace tandem
+
+namespace tandem {
+namespace {
+
+/// The dotted paths of every leaf of a YAML mapping (a list is a leaf).
+void leaf_keys(const YAML::Node& node, const std::string& prefix, std::vector<std::string>& out) {
+  for (const auto& kv : node) {
+    const std::string key = prefix + kv.first.as<std::string>();
+    if (kv.second.IsMap())
+      leaf_keys(kv.second, key + ".", out);
+    else
+      out.push_back(key);
+  }
+}
+
+TEST(ConfigKeys, TheCodeListsEveryKeyOfThePaperFileOnce) {
+  std::vector<std::string> in_file;
+  leaf_keys(YAML::LoadFile(kPaperPath), "", in_file);
+  std::vector<std::string> in_code;
+  for (const auto& [section, keys] : config_keys())
+    for (const ConfigKeyDoc& k : keys) {
+      in_code.push_back(section.empty() ? k.name : section + "." + k.name);
+      EXPECT_FALSE(k.doc.empty()) << in_code.back() << " has no meaning in its list";
+    }
+  std::sort(in_file.begin(), in_file.end());
+  std::sort(in_code.begin(), in_code.end());
+  EXPECT_EQ(std::adjacent_find(in_code.begin(), in_code.end()), in_code.end()) << "a key listed twice";
+  std::vector<std::string> only_file, only_code;
+  std::set_difference(in_file.begin(), in_file.end(), in_code.begin(), in_code.end(), std::back_inserter(only_file));
+  std::set_difference(in_code.begin(), in_code.end(), in_file.begin(), in_file.end(), std::back_inserter(only_code));
+  EXPECT_TRUE(only_file.empty()) << "in configs/paper.yaml, not in the code's lists: " << only_file.front();
+  EXPECT_TRUE(only_code.empty()) << "in the code's lists, not in configs/paper.yaml: " << only_code.front();
+  EXPECT_GT(in_code.size(), 300u);
 }
 
 }  // namespace

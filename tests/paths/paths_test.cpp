@@ -297,5 +297,69 @@ TEST(NarrowGaps, ChainedGatesStandBehindEachOtherAndEveryLanePassesBoth) {
   EXPECT_GT(lanes, 0);
 }
 
+TEST(NarrowGaps, ElbowCorridorsBendAtAWaypointBetweenFourWalls) {
+  TerrainConfig tc = small_terrain();
+  tc.N_C = 8;
+  tc.layout = TerrainLayout::kPassages;
+  tc.passages.first_level = 2;
+  tc.passages.elbow_prob = 1.0;
+  tc.passages.elbow_first_level = 5;
+  std::mt19937_64 rng(6);
+  const CurriculumTerrain ct = generate_curriculum_terrain(tc, rng);
+  const PassageConfig& pc = tc.passages;
+  int elbows = 0, lanes = 0;
+  for (const Passage& p : ct.passages) {
+    EXPECT_EQ(p.elbow, p.level >= pc.elbow_first_level) << "level " << p.level;
+    if (!p.elbow) continue;
+    ++elbows;
+    const double h = 0.5 * p.gap;
+    EXPECT_GE(p.gap, pc.elbow_width[0] - 1e-9);
+    EXPECT_LE(p.gap, pc.elbow_width[1] + 1e-9);
+    // a-b is the bend's diagonal: inner corner to outer corner, both on a wall; the bend point between them has
+    // the two outer walls at h and the inner corner at h sqrt(2).
+    EXPECT_NEAR((p.b - p.a).norm(), std::sqrt(2.0) * p.gap, 1e-9);
+    EXPECT_LT(ct.terrain.distance.query(p.a.x(), p.a.y()), 0.15);
+    EXPECT_LT(ct.terrain.distance.query(p.b.x(), p.b.y()), 0.15);
+    const Vec2 c = 0.5 * (p.a + p.b);
+    EXPECT_NEAR(ct.terrain.distance.query(c.x(), c.y()), h, 0.15);
+    for (const auto& lane : p.lanes) {
+      ++lanes;
+      ASSERT_EQ(lane.size(), 3u);
+      EXPECT_LT((lane[1] - c).norm(), 1e-9);  // the bend point is the lane's waypoint
+      const Vec2 in = lane[0] - c, out = lane[2] - c;
+      EXPECT_GE(in.norm(), std::min(pc.elbow_start_min, pc.elbow_leg[0]) - 1e-9);
+      EXPECT_LE(in.norm(), std::hypot(pc.elbow_leg[1], pc.elbow_lateral_offset) + 1e-9);
+      // The legs meet at a right angle: the start is off the outgoing leg's line by at most the lateral offset.
+      EXPECT_LE(std::abs(in.dot(out.normalized())), pc.elbow_lateral_offset + 1e-9);
+      // The start is inside the incoming leg, between its walls.
+      EXPECT_NEAR(ct.terrain.distance.query(lane[0].x(), lane[0].y()), h, pc.elbow_lateral_offset + 0.15);
+    }
+  }
+  EXPECT_GE(elbows, 6);  // levels 5-7, two rows: an elbow that finds no room in its sub-terrain is left out
+  EXPECT_GT(lanes, 0);
+  EXPECT_EQ(ct.passage_gap(7), 0.0);  // the gate gap of a level of elbows alone: none
+  EXPECT_NEAR(ct.passage_gap(2), pc.gap_max, 1e-9);
+  PathStats st;
+  const PathLibrary lib = build_path_library(ct, small_paths(), rng, &st);
+  int bent = 0;  // elbow lanes kept by the library's clearance check
+  for (const Path& path : lib.paths)
+    for (const Passage& p : ct.passages)
+      if (p.elbow && path.waypoints.size() == 3 && (path.waypoints[1] - 0.5 * (p.a + p.b)).norm() < 1e-9) ++bent;
+  EXPECT_GE(bent, lanes / 2);
+}
+
+TEST(NarrowGaps, ElbowsOffLeaveTheTerrainAsItWas) {
+  TerrainConfig off = small_terrain(), far = small_terrain();
+  off.layout = far.layout = TerrainLayout::kPassages;
+  off.passages.first_level = far.passages.first_level = 2;
+  far.passages.elbow_first_level = off.N_C;  // on, but never reached: no draw either
+  off.passages.elbow_prob = 0.0;
+  far.passages.elbow_prob = 1.0;
+  std::mt19937_64 a(9), b(9);
+  const CurriculumTerrain ta = generate_curriculum_terrain(off, a), tb = generate_curriculum_terrain(far, b);
+  ASSERT_EQ(ta.terrain.boxes.size(), tb.terrain.boxes.size());
+  for (std::size_t i = 0; i < ta.terrain.boxes.size(); ++i) EXPECT_EQ(ta.terrain.boxes[i].x, tb.terrain.boxes[i].x);
+}
+
 }  // namespace
 }  // namespace tandem

@@ -13,6 +13,7 @@
 #include "sim/world.h"
 #include "support/files.h"
 #include "support/test_config.h"
+#include "support/test_world.h"
 
 namespace tandem {
 namespace {
@@ -35,7 +36,7 @@ Replay resting_replay(const Config& cfg, int samples) {
   Replay r;
   r.scenario = "test";
   r.method = "none";
-  r.world_mjcf = build_world_mjcf(WorldSpec::from_config(cfg));
+  r.world_mjcf = build_world_mjcf(testing::world_spec(cfg));
   r.bar_height = cfg.system.bar_height;
   r.R_wp = cfg.paths.R_wp;
   r.boxes = {Box{2.5, 0.0, 1.0, 1.0, 1.0, 0.0}};

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "support/test_config.h"
+#include "support/test_world.h"
 
 namespace tandem {
 namespace {
@@ -24,7 +25,7 @@ TEST(ReducedOrderModel, StepResponseHasTheConfiguredLag) {
   cfg.locomotion.cmd_noise_lin = cfg.locomotion.cmd_noise_ang = 0.0;
   cfg.locomotion.lag_tau_lin = cfg.locomotion.lag_tau_ang = 0.3;  // the model under test, not the defaults
   cfg.locomotion.acc_limit_lin = 2.0;
-  const WorldSpec spec = WorldSpec::from_config(cfg);
+  const WorldSpec spec = testing::world_spec(cfg);
   World w(compile_world_model(spec), spec);
   w.reset(SE2{0.0, 0.0, 0.5}, 0.0, 0.0);
   ReducedOrderModel lo(cfg.locomotion);
@@ -51,7 +52,7 @@ TEST(ReducedOrderModel, StepResponseHasTheConfiguredLag) {
 TEST(ReducedOrderModel, NoiseIsSeededAndBounded) {
   Config cfg = testing::paper_config();
   ReducedOrderModel a(cfg.locomotion), b(cfg.locomotion);
-  const WorldSpec spec = WorldSpec::from_config(cfg);
+  const WorldSpec spec = testing::world_spec(cfg);
   World w(compile_world_model(spec), spec);
   std::mt19937 r1(5), r2(5);
   a.set_command({Twist2{0.2, 0.0, 0.0}, Twist2{}}, r1);
@@ -83,9 +84,9 @@ TEST_F(FullBodyModelTest, RunsThePolicyAtItsRateAndWritesTorques) {
   // A policy that always asks for +1 frequency offset on every leg.
   MlpPolicy p = testing::zero_locomotion_policy();
   for (int k = 0; k < 4; ++k) p.biases[0][LocomotionLayout::kFrequency + k] = 10.0f;
-  const WorldSpec spec = WorldSpec::from_config(cfg);
+  const WorldSpec spec = testing::world_spec(cfg);
   World w(compile_world_model(spec), spec);
-  FullBodyModel lo(cfg, std::make_shared<const MlpPolicy>(p));
+  FullBodyModel lo(spec, cfg.gait, std::make_shared<const MlpPolicy>(p));
   lo.reset(w);
   std::mt19937 rng(1);
   lo.set_command({Twist2{0.3, 0.0, 0.1}, Twist2{0.2, 0.0, 0.0}}, rng);
@@ -116,7 +117,7 @@ TEST_F(FullBodyModelTest, PoliciesForAnotherLayoutAreRefused) {
   EXPECT_THROW(load_locomotion_policy(file("other.mlp")), UserError);
   EXPECT_THROW(load_locomotion_policy(file("missing.mlp")), UserError);
   Config cfg = testing::full_body_config(file("missing.mlp"));
-  EXPECT_THROW(make_locomotion_model(cfg), UserError);
+  EXPECT_THROW(make_locomotion_model(testing::world_spec(cfg), cfg.gait), UserError);
 }
 
 }  // namespace

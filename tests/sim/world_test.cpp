@@ -6,11 +6,12 @@
 #include <numbers>
 
 #include "support/test_config.h"
+#include "support/test_world.h"
 
 namespace tandem {
 namespace {
 
-WorldSpec paper_spec() { return WorldSpec::from_config(testing::paper_config()); }
+WorldSpec paper_spec() { return testing::world_spec(testing::paper_config()); }
 
 TEST(WorldMjcf, CompilesWithThePaperDimensions) {
   const WorldSpec spec = paper_spec();
@@ -135,7 +136,7 @@ TEST(World, DivergenceIsDetected) {
 namespace tandem {
 namespace {
 
-WorldSpec full_body_spec() { return WorldSpec::from_config(load_config(testing::repo_path("configs/full_body.yaml"))); }
+WorldSpec full_body_spec() { return testing::world_spec(load_config(testing::repo_path("configs/full_body.yaml"))); }
 
 /// Holds both robots' joints at the nominal stance with the PD controller for `seconds`.
 void hold_stance(World& w, double seconds) {

@@ -52,6 +52,12 @@ terrain:
     chain_spacing: [2.5, 3.5]  # gate line to gate line, m
     chain_offset: [0.5, 1.5]   # the second opening shifted this far along the gate line, either side, m
     chain_turn_deg: 30.0 # the second gate line turned within +-this of the first
+    elbow_prob: 0.0      # chance a sub-terrain from elbow_first_level on holds an L corridor, not a gate (ours)
+    elbow_first_level: 10
+    elbow_width: [2.4, 3.2]  # corridor width between the walls, m
+    elbow_leg: [3.0, 4.5]    # each leg's centre line up to the bend point, m
+    elbow_start_min: 2.0     # a lane starts and ends at least this far into a leg (or past the mouth), m
+    elbow_lateral_offset: 0.2  # a lane's start off the leg's centre line, +-m
 
 paths:
   n_p: 2000              # free points sampled over the terrain (paper: n_p)

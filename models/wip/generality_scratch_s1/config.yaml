@@ -40,6 +40,12 @@ terrain:
     chain_spacing: [2.5, 3.5]
     chain_offset: [0.5, 1.5]
     chain_turn_deg: 30.0
+    elbow_prob: 0.0
+    elbow_first_level: 10
+    elbow_width: [2.4, 3.2]
+    elbow_leg: [3.0, 4.5]
+    elbow_start_min: 2.0
+    elbow_lateral_offset: 0.2
 paths:
   n_p: 2000
   d_s_wp: 0.75
