@@ -1,6 +1,6 @@
 // The Python module's policies (a .pt checkpoint through rl/ppo.h, a frozen .mlp actor through core/mlp.h, the
 // scripted controller), `evaluate` (the dict of `tandem eval --json`, from eval_result_json) and the C++
-// throughput reference of bench/python_env.py.
+// throughput reference of benchmarks/python_env.py.
 #include <fmt/format.h>
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
@@ -172,7 +172,7 @@ py::object run_evaluate(const std::string& scenario_path, const py::object& poli
 }
 
 /// High-level env steps per second of a C++ VecEnv built as tandem.VecEnv builds it, stepped with `actions`
-/// (steps, num_envs, 6) after one warm-up step, with no Python in the loop: bench/python_env.py's reference.
+/// (steps, num_envs, 6) after one warm-up step, with no Python in the loop: benchmarks/python_env.py's reference.
 double cpp_step_rate(const std::string& config, std::optional<std::string> scenario, int num_envs,
                      std::optional<std::int64_t> seed, std::optional<int> threads, const py::handle& actions,
                      const std::vector<std::string>& overrides) {

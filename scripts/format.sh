@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Formats the project's C++ with .clang-format (clang-format-14), or with --check reports every file that
-# differs and exits 1 (run by .ci/run). Only tracked files under src/ app/ tests/ fuzz/ bench/ ros/ python/.
+# differs and exits 1 (run by .ci/run). Only tracked files under src/ app/ tests/ fuzz/ benchmarks/ ros/ python/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fmt=$(command -v clang-format-14 || command -v clang-format || true)

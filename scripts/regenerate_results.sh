@@ -13,12 +13,12 @@ tandem=${TANDEM:-build/tandem}
 
 # name|writes|minutes measured here ("?": not timed in one go)|command (bash, run from the repository root)
 targets=(
-  "cli|docs/cli.md|0.1|scripts/cli_docs.sh"
-  "headline|results/report_ours/|?|$tandem report --policy models/ppo_centralized.pt --mappo models/mappo.pt --trials 100 --out results/report_ours"
+  "cli|docs/cli.md|0.6|scripts/cli_docs.sh"
+  "headline|results/report_ours/|1.0|$tandem report --policy models/ppo_centralized.pt --mappo models/mappo.pt --trials 100 --out results/report_ours"
   "benchmark_hard|results/benchmark_hard/{generality,ours}/|?|scripts/eval_hard.sh results/benchmark_hard"
   "seeds|results/seeds/s{1,2,3}/|?|for s in 1 2 3; do p=models/seeds/ppo_ours_s\$s.pt; [ \$s = 1 ] && p=models/ppo_centralized.pt; scripts/eval_policy.sh \$p results/seeds/s\$s && scripts/validate_policy.sh \$p ppo > results/seeds/s\$s/validation.txt; done"
   "deploy|results/deploy/*.json|?|scripts/eval_deploy.sh models/ppo_centralized.pt results/deploy"
-  "sysid|results/sysid.json|?|$tandem sysid --json results/sysid.json"
+  "sysid|results/sysid.json|0.1|$tandem sysid --json results/sysid.json"
   "bench|results/bench_{env,env_full_body,policy,planner,locomotion}.json|?|$tandem bench env --repeats 5 --json results/bench_env.json \
     && $tandem --config configs/full_body.yaml bench env --repeats 3 --memory-envs 256 --json results/bench_env_full_body.json \
     && $tandem bench policy --policy models/ppo_centralized.pt --json results/bench_policy.json \
