@@ -266,7 +266,8 @@ void add_eval_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
                          ->check(in_range(1, 100000));
   eval->add_option("--duration", f->duration, "override the scenario's duration [s]")
       ->check(in_range(kMinScenarioDuration, kMaxScenarioDuration));
-  eval->add_option("--bar-length", f->bar_length, "override the bar length [m]")->check(in_range(0.5, 10));
+  eval->add_option("--bar-length", f->bar_length, "override the bar length [m]")
+      ->check(in_range(kMinBarLength, kMaxBarLength));
   eval->add_option("--seed", f->seed, "seed of trial 0 (trial k uses seed + k)")->check(seed_range());
   auto* perception =
       eval->add_option("--perception", f->perception,

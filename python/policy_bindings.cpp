@@ -226,8 +226,9 @@ void bind_policies(py::module_& m) {
       "scripted_policy",
       [](const std::string& config, std::optional<double> bar_length, const std::vector<std::string>& overrides) {
         const Config cfg = load_python_config(config, overrides);
-        if (bar_length && !(*bar_length >= 0.5 && *bar_length <= 10.0))
-          throw UserError(fmt::format("bar_length must be in [0.5, 10] m, got {}", *bar_length));
+        if (bar_length && !(*bar_length >= kMinBarLength && *bar_length <= kMaxBarLength))
+          throw UserError(
+              fmt::format("bar_length must be in [{}, {}] m, got {}", kMinBarLength, kMaxBarLength, *bar_length));
         return make_scripted(cfg, bar_length.value_or(cfg.system.L));
       },
       py::arg("config") = "configs/paper.yaml", py::arg("bar_length") = py::none(),

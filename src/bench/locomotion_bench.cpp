@@ -70,17 +70,11 @@ double component(const Twist2& t, const std::string& axis) {
 
 }  // namespace
 
-LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const MlpPolicy> policy,
-                                       const LocomotionBenchOptions& opt) {
-  TANDEM_CHECK(policy != nullptr, "bench_locomotion needs a policy");
-  LocomotionBenchResult r;
-  const LocomotionTaskConfig& t = cfg.locomotion_task;
-  const auto proto = compile_mjcf_model(locomotion_task_mjcf(cfg.quadruped, cfg.system, t.physics_dt, t.payload));
-  Driver drv(cfg, proto, policy, opt.seed);
-  const double dt = cfg.gait.policy_dt;
-  r.decimation = static_cast<int>(std::lround(cfg.gait.policy_dt / t.physics_dt));
+namespace {
 
-  // Steady-state tracking.
+/// Steady-state tracking: each command of the grid held `hold_s`, errors after `settle_s`, raw and stride-averaged.
+void measure_tracking(Driver& drv, const Config& cfg, const LocomotionBenchOptions& opt, LocomotionBenchResult& r) {
+  const double dt = cfg.gait.policy_dt;
   double sum_lin = 0.0, sum_ang = 0.0, stride_lin = 0.0, stride_ang = 0.0;
   long samples = 0;
   for (const Twist2& cmd : locomotion_tracking_commands(opt.command_range)) {
@@ -138,8 +132,10 @@ LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const 
   r.rms_ang = samples > 0 ? std::sqrt(sum_ang / samples) : 0.0;
   r.stride_rms_lin = samples > 0 ? std::sqrt(stride_lin / samples) : 0.0;
   r.stride_rms_ang = samples > 0 ? std::sqrt(stride_ang / samples) : 0.0;
+}
 
-  // Step responses from standing.
+/// Step responses from standing: 0.4 and 0.8 (scaled to command_range) on each axis, every policy step.
+void measure_step_responses(Driver& drv, double dt, const LocomotionBenchOptions& opt, LocomotionBenchResult& r) {
   for (const char* axis : {"v_x", "v_y", "w_z"})
     for (double mag : {0.4 * opt.command_range / 0.8, opt.command_range}) {
       StepResponse sr;
@@ -161,47 +157,65 @@ LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const 
       }
       r.steps.push_back(sr);
     }
+}
 
-  // Falls under random commands.
-  {
-    std::mt19937 rng(opt.seed);
-    std::uniform_real_distribution<double> u(-opt.command_range, opt.command_range);
-    drv.restart({u(rng), u(rng), u(rng)});
-    const int steps = static_cast<int>(std::lround(opt.fall_test_s / dt));
-    const int resample = std::max(1, static_cast<int>(std::lround(opt.command_resample_s / dt)));
-    for (int k = 1; k <= steps; ++k) {
-      const bool fell = drv.step();
-      const bool over = drv.env.take_finished_episode().has_value();  // fell or timed out (20 s episodes)
-      if (fell) ++r.falls;
-      if (over)
-        drv.restart({u(rng), u(rng), u(rng)});
-      else if (k % resample == 0)
-        drv.env.set_fixed_command(Twist2{u(rng), u(rng), u(rng)});
-    }
-    r.fall_test_s = steps * dt;
+/// Falls under random commands, resampled every command_resample_s, over fall_test_s.
+void count_falls(Driver& drv, double dt, const LocomotionBenchOptions& opt, LocomotionBenchResult& r) {
+  std::mt19937 rng(opt.seed);
+  std::uniform_real_distribution<double> u(-opt.command_range, opt.command_range);
+  drv.restart({u(rng), u(rng), u(rng)});
+  const int steps = static_cast<int>(std::lround(opt.fall_test_s / dt));
+  const int resample = std::max(1, static_cast<int>(std::lround(opt.command_resample_s / dt)));
+  for (int k = 1; k <= steps; ++k) {
+    const bool fell = drv.step();
+    const bool over = drv.env.take_finished_episode().has_value();  // fell or timed out (20 s episodes)
+    if (fell) ++r.falls;
+    if (over)
+      drv.restart({u(rng), u(rng), u(rng)});
+    else if (k % resample == 0)
+      drv.env.set_fixed_command(Twist2{u(rng), u(rng), u(rng)});
   }
+  r.fall_test_s = steps * dt;
+}
 
-  // Costs: the policy alone, a whole policy step, and bare mj_step of the same world.
-  {
-    std::vector<double> us;
-    std::array<float, LocomotionLayout::kActionDim> a{};
-    for (int k = 0; k < kTimingRepeats; ++k) {
-      const auto t0 = std::chrono::steady_clock::now();
-      policy->act(drv.obs.data(), a.data());
-      us.push_back(1e6 * seconds_since(t0));
-    }
-    r.policy_us = median(us);
-    drv.restart({0.5, 0.0, 0.0});
-    const int n = 1000;
-    auto t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < n; ++k) drv.step();
-    r.policy_steps_per_s = n / seconds_since(t0);
-    mjData* d = mj_copyData(nullptr, drv.env.model(), drv.env.data());
-    t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < n * r.decimation; ++k) mj_step(drv.env.model(), d);
-    r.bare_mj_steps_per_s = n * r.decimation / seconds_since(t0);
-    mj_deleteData(d);
+/// Costs: the policy alone, a whole policy step, and bare mj_step of the same world.
+void time_costs(Driver& drv, const MlpPolicy& policy, LocomotionBenchResult& r) {
+  std::vector<double> us;
+  std::array<float, LocomotionLayout::kActionDim> a{};
+  for (int k = 0; k < kTimingRepeats; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    policy.act(drv.obs.data(), a.data());
+    us.push_back(1e6 * seconds_since(t0));
   }
+  r.policy_us = median(us);
+  drv.restart({0.5, 0.0, 0.0});
+  const int n = 1000;
+  auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < n; ++k) drv.step();
+  r.policy_steps_per_s = n / seconds_since(t0);
+  mjData* d = mj_copyData(nullptr, drv.env.model(), drv.env.data());
+  t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < n * r.decimation; ++k) mj_step(drv.env.model(), d);
+  r.bare_mj_steps_per_s = n * r.decimation / seconds_since(t0);
+  mj_deleteData(d);
+}
+
+}  // namespace
+
+LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const MlpPolicy> policy,
+                                       const LocomotionBenchOptions& opt) {
+  TANDEM_CHECK(policy != nullptr, "bench_locomotion needs a policy");
+  LocomotionBenchResult r;
+  const LocomotionTaskConfig& t = cfg.locomotion_task;
+  const auto proto = compile_mjcf_model(locomotion_task_mjcf(cfg.quadruped, cfg.system, t.physics_dt, t.payload));
+  Driver drv(cfg, proto, policy, opt.seed);
+  const double dt = cfg.gait.policy_dt;
+  r.decimation = static_cast<int>(std::lround(cfg.gait.policy_dt / t.physics_dt));
+
+  measure_tracking(drv, cfg, opt, r);
+  measure_step_responses(drv, dt, opt, r);
+  count_falls(drv, dt, opt, r);
+  time_costs(drv, *policy, r);
   return r;
 }
 

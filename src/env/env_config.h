@@ -10,6 +10,10 @@ namespace tandem {
 
 class YamlMap;
 
+/// The episode lengths a training config accepts (the carrying and the locomotion task) [s].
+inline constexpr double kMinEpisodeS = 1.0;
+inline constexpr double kMaxEpisodeS = 3600.0;
+
 // clang-format off
 /// The keys of `observation`, one line each (core/config_fields.h).
 #define TANDEM_OBSERVATION_KEYS(X) \
@@ -104,7 +108,7 @@ struct RewardConfig {
 #define TANDEM_TERMINATION_KEYS(X) \
   X(number, gamma, Bound::left_open(0.0, 3.14159265358979), "base tilt limit (paper: gamma); never fires on the planar reduced-order model") \
   X(number, T_h, Bound::closed(0.0, 10.0), "base height limit (paper: T_h); never fires on the planar reduced-order model") \
-  X(number, episode_length_s, Bound::closed(1.0, 3600.0), "training episode length, s, in [1, 3600] (ours; scenarios set their own duration)")
+  X(number, episode_length_s, Bound::closed(kMinEpisodeS, kMaxEpisodeS), "training episode length [s] (ours; scenarios set their own duration)")
 // clang-format on
 
 /// Terminations (paper III-G).
@@ -214,8 +218,8 @@ struct LocomotionRewardConfig {
 /// The keys of `locomotion_task`, one line each (core/config_fields.h).
 #define TANDEM_LOCOMOTION_TASK_KEYS(X) \
   X(number, physics_dt, Bound::closed(0.0005, 0.02), "[s] (200 Hz)") \
-  X(number, episode_length_s, Bound::closed(1.0, 3600.0), "s, in [1, 3600]") \
-  X(number, command_resample_s, Bound::left_open(0.0, 3600.0), "the high level changes commands at 20 Hz: a 5 s schedule (stage 1, iterations 1-260) left falls under it") \
+  X(number, episode_length_s, Bound::closed(kMinEpisodeS, kMaxEpisodeS), "episode length [s]") \
+  X(number, command_resample_s, Bound::left_open(0.0, 3600.0), "a new random command this often [s] (the high level changes commands at 20 Hz)") \
   X(array, command_max, 3, Bound::closed(0.0, 5.0), "|v_x|, |v_y| [m/s], |w_z| [rad/s] of sampled commands") \
   X(number, zero_command_prob, Bound::closed(0.0, 1.0), "chance a resampled command is zero (standing)") \
   X(number, push_interval_s, Bound::left_open(0.0, 3600.0), "a random base velocity kick this often") \

@@ -124,20 +124,19 @@ double segment_clearance(const DistanceField& field, const Vec2& a, const Vec2& 
   return clearance;
 }
 
-PathLibrary build_path_library(const CurriculumTerrain& terrain, const PathConfig& cfg, std::mt19937_64& rng,
-                               PathStats* stats) {
-  TANDEM_CHECK(terrain.levels > 0, "path library needs a curriculum terrain");
-  TANDEM_CHECK(cfg.l_min <= cfg.l_max && cfg.paths_per_source >= 1, "bad path config");
-  const DistanceField& field = terrain.terrain.distance;
-  const double step = kClearanceStepCells * terrain.terrain.height.resolution();
+namespace {
 
-  const std::vector<Vec2> pts = sample_free_points(terrain, cfg, rng);
+/// Files `path` under its level.
+void add_path(PathLibrary& lib, Path path) {
+  lib.by_level[static_cast<std::size_t>(path.level)].push_back(static_cast<int>(lib.paths.size()));
+  lib.paths.push_back(std::move(path));
+}
+
+/// The paper's paths: Dijkstra from the free points in random order, pruned at l_max, keeping up to
+/// paths_per_source targets at least l_min away per source, until the library holds N_P paths.
+void add_dijkstra_paths(const CurriculumTerrain& terrain, const PathConfig& cfg, const std::vector<Vec2>& pts,
+                        const std::vector<std::vector<Edge>>& adj, std::mt19937_64& rng, PathLibrary& lib) {
   const int n = static_cast<int>(pts.size());
-  int edges = 0;
-  const auto adj = connect(pts, field, cfg, step, edges);
-
-  PathLibrary lib;
-  lib.by_level.resize(static_cast<std::size_t>(terrain.levels));
   std::vector<int> sources(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) sources[static_cast<std::size_t>(i)] = i;
   std::shuffle(sources.begin(), sources.end(), rng);
@@ -189,13 +188,16 @@ PathLibrary build_path_library(const CurriculumTerrain& terrain, const PathConfi
       for (std::size_t w = 1; w < path.waypoints.size(); ++w)
         path.length += (path.waypoints[w] - path.waypoints[w - 1]).norm();
       path.level = terrain.level_at(path.waypoints.front());
-      lib.by_level[static_cast<std::size_t>(path.level)].push_back(static_cast<int>(lib.paths.size()));
-      lib.paths.push_back(std::move(path));
+      add_path(lib, std::move(path));
     }
   }
+}
 
-  // Passage lanes: already clear of the random boxes by construction; checked here against every obstacle.
-  int passage_paths = 0;
+/// The passage lanes (layout passages), already clear of the random boxes by construction, checked here against
+/// every obstacle: waypoints d_s_wp clear, segments min(d_s_wp, 0.4 gap). Returns how many were kept.
+int add_passage_lanes(const CurriculumTerrain& terrain, const PathConfig& cfg, double step, PathLibrary& lib) {
+  const DistanceField& field = terrain.terrain.distance;
+  int kept = 0;
   for (const Passage& passage : terrain.passages)
     for (const auto& lane : passage.lanes) {
       bool ok = true;
@@ -209,47 +211,69 @@ PathLibrary build_path_library(const CurriculumTerrain& terrain, const PathConfi
       path.waypoints = lane;
       for (std::size_t w = 1; w < lane.size(); ++w) path.length += (lane[w] - lane[w - 1]).norm();
       path.level = passage.level;
-      lib.by_level[static_cast<std::size_t>(path.level)].push_back(static_cast<int>(lib.paths.size()));
-      lib.paths.push_back(std::move(path));
-      ++passage_paths;
+      add_path(lib, std::move(path));
+      ++kept;
     }
+  return kept;
+}
 
+/// The library's statistics: narrow-gap shares per level and over the upper half, lengths, clearance.
+PathStats path_stats(const CurriculumTerrain& terrain, const PathLibrary& lib, double step) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  PathStats st;
+  st.narrow_gap_fraction.assign(static_cast<std::size_t>(terrain.levels), 0.0);
+  int upper_paths = 0, upper_narrow = 0;
+  for (int l = 0; l < terrain.levels; ++l) {
+    const auto& ids = lib.by_level[static_cast<std::size_t>(l)];
+    int narrow = 0;
+    for (const int id : ids)
+      narrow +=
+          narrowest_crossed_gap(lib.paths[static_cast<std::size_t>(id)].waypoints, terrain.passages) <= kNarrowGap;
+    if (!ids.empty()) st.narrow_gap_fraction[static_cast<std::size_t>(l)] = static_cast<double>(narrow) / ids.size();
+    if (2 * l >= terrain.levels) {
+      upper_paths += static_cast<int>(ids.size());
+      upper_narrow += narrow;
+    }
+  }
+  st.narrow_gap_fraction_upper = upper_paths > 0 ? static_cast<double>(upper_narrow) / upper_paths : 0.0;
+  st.paths = static_cast<int>(lib.paths.size());
+  if (!lib.paths.empty()) {
+    const DistanceField& field = terrain.terrain.distance;
+    st.min_length = kInf;
+    st.min_clearance = kInf;
+    double sum = 0.0;
+    for (const Path& p : lib.paths) {
+      st.min_length = std::min(st.min_length, p.length);
+      st.max_length = std::max(st.max_length, p.length);
+      sum += p.length;
+      for (std::size_t w = 1; w < p.waypoints.size(); ++w)
+        st.min_clearance =
+            std::min(st.min_clearance, segment_clearance(field, p.waypoints[w - 1], p.waypoints[w], step));
+    }
+    st.mean_length = sum / static_cast<double>(lib.paths.size());
+  }
+  return st;
+}
+
+}  // namespace
+
+PathLibrary build_path_library(const CurriculumTerrain& terrain, const PathConfig& cfg, std::mt19937_64& rng,
+                               PathStats* stats) {
+  TANDEM_CHECK(terrain.levels > 0, "path library needs a curriculum terrain");
+  TANDEM_CHECK(cfg.l_min <= cfg.l_max && cfg.paths_per_source >= 1, "bad path config");
+  const double step = kClearanceStepCells * terrain.terrain.height.resolution();
+  const std::vector<Vec2> pts = sample_free_points(terrain, cfg, rng);
+  int edges = 0;
+  const auto adj = connect(pts, terrain.terrain.distance, cfg, step, edges);
+  PathLibrary lib;
+  lib.by_level.resize(static_cast<std::size_t>(terrain.levels));
+  add_dijkstra_paths(terrain, cfg, pts, adj, rng, lib);
+  const int passage_paths = add_passage_lanes(terrain, cfg, step, lib);
   if (stats) {
-    *stats = PathStats{};
+    *stats = path_stats(terrain, lib, step);
     stats->passage_paths = passage_paths;
-    stats->narrow_gap_fraction.assign(static_cast<std::size_t>(terrain.levels), 0.0);
-    int upper_paths = 0, upper_narrow = 0;
-    for (int l = 0; l < terrain.levels; ++l) {
-      const auto& ids = lib.by_level[static_cast<std::size_t>(l)];
-      int narrow = 0;
-      for (const int id : ids)
-        narrow +=
-            narrowest_crossed_gap(lib.paths[static_cast<std::size_t>(id)].waypoints, terrain.passages) <= kNarrowGap;
-      if (!ids.empty())
-        stats->narrow_gap_fraction[static_cast<std::size_t>(l)] = static_cast<double>(narrow) / ids.size();
-      if (2 * l >= terrain.levels) {
-        upper_paths += static_cast<int>(ids.size());
-        upper_narrow += narrow;
-      }
-    }
-    stats->narrow_gap_fraction_upper = upper_paths > 0 ? static_cast<double>(upper_narrow) / upper_paths : 0.0;
-    stats->free_points = n;
+    stats->free_points = static_cast<int>(pts.size());
     stats->edges = edges;
-    stats->paths = static_cast<int>(lib.paths.size());
-    if (!lib.paths.empty()) {
-      stats->min_length = kInf;
-      stats->min_clearance = kInf;
-      double sum = 0.0;
-      for (const Path& p : lib.paths) {
-        stats->min_length = std::min(stats->min_length, p.length);
-        stats->max_length = std::max(stats->max_length, p.length);
-        sum += p.length;
-        for (std::size_t w = 1; w < p.waypoints.size(); ++w)
-          stats->min_clearance =
-              std::min(stats->min_clearance, segment_clearance(field, p.waypoints[w - 1], p.waypoints[w], step));
-      }
-      stats->mean_length = sum / static_cast<double>(lib.paths.size());
-    }
   }
   return lib;
 }

@@ -15,6 +15,7 @@
 
 #include "core/error.h"
 #include "core/yaml_reader.h"
+#include "sim/sim_config.h"
 
 namespace tandem {
 
@@ -217,7 +218,7 @@ Scenario read_scenario(const YamlMap& m, const std::string& source) {
                                 "file), got '{}'",
                                 s.category));
   s.duration_s = m.number("duration_s", Bound::closed(kMinScenarioDuration, kMaxScenarioDuration));
-  if (m.has("bar_length")) s.bar_length = m.number("bar_length", Bound::closed(0.5, 10.0));
+  if (m.has("bar_length")) s.bar_length = m.number("bar_length", Bound::closed(kMinBarLength, kMaxBarLength));
 
   const YamlMap st = m.map("start");
   reject_unknown_keys(st, "start", {"x", "y", "yaw_deg"});

@@ -10,10 +10,14 @@ namespace tandem {
 
 class YamlMap;
 
+/// The bar lengths a config, a scenario, `eval --bar-length` and the Python module accept [m].
+inline constexpr double kMinBarLength = 0.5;
+inline constexpr double kMaxBarLength = 10.0;
+
 // clang-format off
 /// The keys of `system`, one line each (core/config_fields.h).
 #define TANDEM_SYSTEM_KEYS(X) \
-  X(number, L, Bound::closed(0.5, 10.0), "bar length between the two spherical joints [m]") \
+  X(number, L, Bound::closed(kMinBarLength, kMaxBarLength), "bar length between the two spherical joints [m]") \
   X(number, bar_radius, Bound::closed(0.005, 0.2), "bar capsule radius [m]") \
   X(number, bar_mass, Bound::closed(0.1, 100.0), "[kg]") \
   X(number, bar_height, Bound::closed(0.2, 2.0), "height of the bar axis above ground [m]") \

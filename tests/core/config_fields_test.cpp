@@ -14,14 +14,14 @@ enum class Colour { kRed, kBlue };
 constexpr ChoiceNames<Colour, 2> kColourNames = {{{Colour::kRed, "red"}, {Colour::kBlue, "blue"}}};
 
 // One key of every kind, as a section header declares them.
-#define TEST_KEYS(X)                                                  \
-  X(number, mass, Bound::left_open(0.0, 10.0), "a mass [kg]")         \
-  X(integer, count, Bound::closed(1, limit), "at most `limit`")      \
-  X(flag, on, "a switch")                                             \
-  X(text, file, "a path")                                             \
-  X(range, speed, Bound::closed(0.0, 2.0), "[lo, hi] [m/s]")          \
-  X(array, rgb, 3, Bound::closed(0.0, 1.0), "a colour")               \
-  X(choice, colour, Colour, kColourNames, "red or blue")              \
+#define TEST_KEYS(X)                                                       \
+  X(number, mass, Bound::left_open(0.0, 10.0), "a mass [kg]")              \
+  X(integer, count, Bound::closed(1, limit), "at most `limit`")            \
+  X(flag, on, "a switch")                                                  \
+  X(text, file, "a path")                                                  \
+  X(range, speed, Bound::closed(0.0, 2.0), "[lo, hi] [m/s]")               \
+  X(array, rgb, 3, Bound::closed(0.0, 1.0), "a colour")                    \
+  X(choice, colour, Colour, kColourNames, "red or blue")                   \
   X(number_at, noise_yaw, "yaw", Bound::closed(0.0, 1.0), "a renamed key") \
   X(flag_at, motion, "enabled", "a renamed switch")
 
