@@ -170,6 +170,10 @@ if(TANDEM_DISTRIBUTED)
                    ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(train_distributed_cli PROPERTIES TIMEOUT 240)
 endif()
+# results/README.md names everything under results/; scripts/regenerate_results.sh dry-runs every target.
+tandem_test_script(tests/app/results_index.cmake)
+add_test(NAME results_index COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
+                                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/app/results_index.cmake)
 # docs/cli.md keeps every verb's flags in step with the CLI's --help (scripts/cli_docs.sh regenerates it).
 tandem_test_script(tests/app/cli_docs.cmake)
 add_test(NAME cli_docs
