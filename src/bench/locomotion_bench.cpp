@@ -73,8 +73,9 @@ double component(const Twist2& t, const std::string& axis) {
 namespace {
 
 /// Steady-state tracking: each command of the grid held `hold_s`, errors after `settle_s`, raw and stride-averaged.
-void measure_tracking(Driver& drv, const Config& cfg, const LocomotionBenchOptions& opt, LocomotionBenchResult& r) {
-  const double dt = cfg.gait.policy_dt;
+void measure_tracking(Driver& drv, const GaitConfig& gait, const LocomotionBenchOptions& opt,
+                      LocomotionBenchResult& r) {
+  const double dt = gait.policy_dt;
   double sum_lin = 0.0, sum_ang = 0.0, stride_lin = 0.0, stride_ang = 0.0;
   long samples = 0;
   for (const Twist2& cmd : locomotion_tracking_commands(opt.command_range)) {
@@ -103,7 +104,7 @@ void measure_tracking(Driver& drv, const Config& cfg, const LocomotionBenchOptio
       ++n;
     }
     if (n > 0) {
-      const int window = std::max(1, static_cast<int>(std::lround(1.0 / (cfg.gait.frequency * dt))));
+      const int window = std::max(1, static_cast<int>(std::lround(1.0 / (gait.frequency * dt))));
       const auto ax = centred_moving_average(vx, window), ay = centred_moving_average(vy, window),
                  aw = centred_moving_average(wz, window);
       double sl = 0.0, sa = 0.0;
@@ -212,7 +213,7 @@ LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const 
   const double dt = cfg.gait.policy_dt;
   r.decimation = static_cast<int>(std::lround(cfg.gait.policy_dt / t.physics_dt));
 
-  measure_tracking(drv, cfg, opt, r);
+  measure_tracking(drv, cfg.gait, opt, r);
   measure_step_responses(drv, dt, opt, r);
   count_falls(drv, dt, opt, r);
   time_costs(drv, *policy, r);

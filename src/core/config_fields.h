@@ -14,15 +14,34 @@
 // A bound may use what the reader has in scope: an argument, or a key read before it (`c.N_C`). Checks across
 // keys (order, fit, budgets) stay in the reader after the reads. Nested sections are plain members read by hand.
 #include <array>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "core/error.h"
 
 namespace tandem {
 
 /// The YAML spellings of an enum's values, in the order the error message lists them.
 template <class Enum, std::size_t N>
 using ChoiceNames = std::array<std::pair<Enum, const char*>, N>;
+
+/// The YAML spelling of `value` in `names`; a value missing from its table is a programmer's bug and aborts.
+template <class Enum, std::size_t N>
+const char* choice_name(const ChoiceNames<Enum, N>& names, Enum value) {
+  for (const auto& [v, name] : names)
+    if (v == value) return name;
+  panic("no YAML spelling for enum value " + std::to_string(static_cast<int>(value)));
+}
+
+/// The value `names` spells as `spelt`; nullopt for any other spelling.
+template <class Enum, std::size_t N>
+std::optional<Enum> choice_value(const ChoiceNames<Enum, N>& names, const std::string& spelt) {
+  for (const auto& [value, name] : names)
+    if (spelt == name) return value;
+  return std::nullopt;
+}
 
 /// The YAML spellings of `names`, "a | b | c".
 template <class Enum, std::size_t N>

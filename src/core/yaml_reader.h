@@ -120,9 +120,9 @@ Enum read_choice(const YamlMap& m, const std::string& key, const ChoiceNames<Enu
   std::vector<std::string> spelt;
   for (const auto& [value, name] : names) spelt.emplace_back(name);
   const std::string text = m.text(key, spelt);
-  for (const auto& [value, name] : names)
-    if (text == name) return value;
-  panic("read_choice: '" + text + "' passed text() but is none of the choices of " + key);
+  const std::optional<Enum> value = choice_value(names, text);
+  TANDEM_CHECK(value.has_value(), "read_choice: '" + text + "' passed text() but is none of the choices of " + key);
+  return *value;
 }
 
 }  // namespace tandem

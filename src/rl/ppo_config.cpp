@@ -11,20 +11,6 @@ namespace tandem {
 
 namespace {
 
-template <class Mode, std::size_t N>
-const char* name_of(const ChoiceNames<Mode, N>& names, Mode mode) {
-  for (const auto& [value, name] : names)
-    if (value == mode) return name;
-  panic("ppo config: unnamed mode " + std::to_string(static_cast<int>(mode)));
-}
-
-template <class Mode, std::size_t N>
-std::optional<Mode> mode_named(const ChoiceNames<Mode, N>& names, const std::string& spelt) {
-  for (const auto& [value, name] : names)
-    if (spelt == name) return value;
-  return std::nullopt;
-}
-
 std::vector<int> read_dims(const YamlMap& m, const std::string& key) {
   std::vector<int> dims;
   for (double d : m.numbers(key, 0, Bound::closed(1, kMaxLayerWidth))) {
@@ -38,15 +24,15 @@ std::vector<int> read_dims(const YamlMap& m, const std::string& key) {
 
 }  // namespace
 
-const char* to_string(LrSchedule schedule) { return name_of(kLrScheduleNames, schedule); }
-const char* to_string(ActionDistribution distribution) { return name_of(kActionDistributionNames, distribution); }
-const char* to_string(Activation activation) { return name_of(kActivationNames, activation); }
+const char* to_string(LrSchedule schedule) { return choice_name(kLrScheduleNames, schedule); }
+const char* to_string(ActionDistribution distribution) { return choice_name(kActionDistributionNames, distribution); }
+const char* to_string(Activation activation) { return choice_name(kActivationNames, activation); }
 
-std::optional<LrSchedule> parse_lr_schedule(const std::string& name) { return mode_named(kLrScheduleNames, name); }
+std::optional<LrSchedule> parse_lr_schedule(const std::string& name) { return choice_value(kLrScheduleNames, name); }
 std::optional<ActionDistribution> parse_action_distribution(const std::string& name) {
-  return mode_named(kActionDistributionNames, name);
+  return choice_value(kActionDistributionNames, name);
 }
-std::optional<Activation> parse_activation(const std::string& name) { return mode_named(kActivationNames, name); }
+std::optional<Activation> parse_activation(const std::string& name) { return choice_value(kActivationNames, name); }
 
 PpoConfig read_ppo(const YamlMap& m) {
   PpoConfig c;

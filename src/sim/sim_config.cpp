@@ -8,11 +8,7 @@
 
 namespace tandem {
 
-const char* to_string(LocomotionFidelity f) {
-  for (const auto& [value, name] : kLocomotionFidelityNames)
-    if (value == f) return name;
-  panic("unknown locomotion fidelity " + std::to_string(static_cast<int>(f)));
-}
+const char* to_string(LocomotionFidelity f) { return choice_name(kLocomotionFidelityNames, f); }
 
 int SimConfig::decimation() const { return static_cast<int>(std::lround(1.0 / (hl_rate_hz * dt))); }
 

@@ -260,6 +260,13 @@ constexpr int kLaneAttempts = 16;
 /// Lanes keep this far inside the terrain's bounds [m].
 constexpr double kLaneMargin = 1.0;
 
+/// True when every point of `lane` keeps kLaneMargin inside the terrain's `bounds`.
+bool lane_inside(const std::vector<Vec2>& lane, const Rect& bounds) {
+  const Rect inner{bounds.min_x + kLaneMargin, bounds.min_y + kLaneMargin, bounds.max_x - kLaneMargin,
+                   bounds.max_y - kLaneMargin};
+  return std::all_of(lane.begin(), lane.end(), [&](const Vec2& q) { return inner.contains(q); });
+}
+
 bool box_inside(const Box& b, const Rect& r) {
   const auto c = b.corners();
   return std::all_of(c.begin(), c.end(), [&](const Vec2& p) { return r.contains(p); });
@@ -326,8 +333,6 @@ std::vector<Passage> make_gate(const TerrainConfig& cfg, const Rect& sub, const 
     } else {
       out.push_back(p);
     }
-    const Rect inner{bounds.min_x + kLaneMargin, bounds.min_y + kLaneMargin, bounds.max_x - kLaneMargin,
-                     bounds.max_y - kLaneMargin};
     const double max_angle = pc.approach_angle_deg * std::numbers::pi / 180.0;
     for (int k = 0; k < pc.lanes_per_gate; ++k) {
       const bool forward = k % 2 == 0;  // both directions through the gate
@@ -355,7 +360,7 @@ std::vector<Passage> make_gate(const TerrainConfig& cfg, const Rect& sub, const 
           const double turn = uniform(pc.turn_deg[0], pc.turn_deg[1]) * std::numbers::pi / 180.0 * sign();
           lane.push_back(exit + rotate(dir_out, turn) * uniform(pc.exit[0], pc.exit[1]));
         }
-        if (std::all_of(lane.begin(), lane.end(), [&](const Vec2& q) { return inner.contains(q); })) {
+        if (lane_inside(lane, bounds)) {
           out.front().lanes.push_back(std::move(lane));
           break;
         }
@@ -387,8 +392,6 @@ std::vector<Passage> make_elbow(const TerrainConfig& cfg, const Rect& sub, const
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
   const Vec2 centre{0.5 * (sub.min_x + sub.max_x), 0.5 * (sub.min_y + sub.max_y)};
-  const Rect inner{bounds.min_x + kLaneMargin, bounds.min_y + kLaneMargin, bounds.max_x - kLaneMargin,
-                   bounds.max_y - kLaneMargin};
   for (int attempt = 0; attempt < kGateAttempts; ++attempt) {
     const double h = 0.5 * uniform(pc.elbow_width[0], pc.elbow_width[1]);
     const double t = uniform(cfg.s_min, cfg.s_max);
@@ -425,7 +428,7 @@ std::vector<Passage> make_elbow(const TerrainConfig& cfg, const Rect& sub, const
         const Vec2 across = rotate(in, 0.5 * std::numbers::pi);
         std::vector<Vec2> lane = {c + in * a + across * uniform(-pc.elbow_lateral_offset, pc.elbow_lateral_offset), c,
                                   c + out * b};
-        if (std::all_of(lane.begin(), lane.end(), [&](const Vec2& q) { return inner.contains(q); })) {
+        if (lane_inside(lane, bounds)) {
           p.lanes.push_back(std::move(lane));
           break;
         }
