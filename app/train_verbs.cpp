@@ -39,7 +39,7 @@ struct TrainFlags {
   std::string out;
   bool resume = false, force = false, distributed = false, init_widen = false;
   int iterations = 0;
-  std::string method = "ppo", task = "carry", init;
+  std::string method = "ppo", task = "carry", init, teacher, teacher_moving;
 };
 
 int run_train(const std::string& config_path, const TrainFlags& f, const std::string& command) {
@@ -55,11 +55,14 @@ int run_train(const std::string& config_path, const TrainFlags& f, const std::st
   opt.init_from = f.init;
   opt.init_widen = f.init_widen;
   if (f.init_widen && f.init.empty()) throw UserError("--init-widen needs --init CHECKPOINT");
+  opt.teacher = f.teacher;
+  opt.teacher_moving = f.teacher_moving;
   opt.stop = &g_stop;
   if (f.distributed) opt.distributed = distributed_options_from_env(cfg.train.distributed_timeout_s);
   const bool lead = !opt.distributed || opt.distributed->rank == 0;  // only rank 0 writes the run directory
-  const json meta = {{"command", command}, {"commit", git_commit()}, {"config", config_path}, {"resume", f.resume},
-                     {"method", f.method}, {"task", f.task},         {"init", f.init}};
+  const json meta = {{"command", command}, {"commit", git_commit()}, {"config", config_path},
+                     {"resume", f.resume}, {"method", f.method},     {"task", f.task},
+                     {"init", f.init},     {"teacher", f.teacher},   {"teacher_moving", f.teacher_moving}};
   // Written by train_policy once every check has passed: a refused run leaves --out as it was.
   opt.start_files.emplace_back(f.resume ? "meta_resume.json" : "meta.json", json_text(meta, 2) + "\n");
   std::vector<TrainLogRow> rows;
@@ -105,6 +108,16 @@ void add_train_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
       ->transform(input_file());
   train->add_flag("--init-widen", f->init_widen,
                   "--init's checkpoint observed no motion channel: widen it (new inputs at zero weight, same actions)");
+  train
+      ->add_option("--teacher", f->teacher,
+                   "distil: this centralized checkpoint labels the student's transitions (needs ppo.distill_coef > 0; "
+                   "configs/generality_distill.yaml)")
+      ->transform(input_file());
+  train
+      ->add_option("--teacher-moving", f->teacher_moving,
+                   "with --teacher: this checkpoint labels the transitions within train.teacher_moving_radius of a "
+                   "moving box")
+      ->transform(input_file());
   verbs.add(train, [&inv, f] { return run_train(inv.config, *f, inv.command); });
 }
 

@@ -253,6 +253,8 @@ locomotion_task:         # `tandem train --task locomotion`: one robot, flat gro
     value_normalization_beta: 0.99999
     symmetry_augmentation: false  # the locomotion task has no reflection maps
     mirror_loss_coef: 0.0
+    distill_coef: 0.0
+    distill_only: false
     num_threads: 2
   num_envs: 512
   max_iterations: 1000
@@ -324,6 +326,8 @@ ppo:                     # PPO (rsl_rl names; values from rsl_rl / Isaac Lab def
   value_normalization_beta: 0.99999  # ValueNorm's EMA weight per update (MAPPO's default)
   symmetry_augmentation: false  # mirror every mini-batch about the object's x-axis (agents swap; rsl_rl's symmetry)
   mirror_loss_coef: 0.0  # weight of |mu(M_o o) - M_a mu(o)|^2 (0: off)
+  distill_coef: 0.0      # weight of the teachers' action loss (ours: train --teacher; 0: off)
+  distill_only: false    # true: the actor learns from the teachers alone (DAgger), the critic still learns
   num_threads: 2         # torch intra-op threads
 
 planner:                 # the sampling-based baseline (paper: "Optimization-based baseline"), a PRM on OMPL
@@ -390,6 +394,7 @@ train:
   max_iterations: 2000   # PPO iterations of num_envs x num_steps_per_env transitions (~50 min here)
   save_interval: 50      # checkpoint every this many iterations and at the end
   distributed_timeout_s: 30.0  # `train --distributed`: limit of the rendezvous and of every collective (a dead rank), s
+  teacher_moving_radius: 4.0   # `train --teacher-moving`: its teacher labels states with a moving box this near the object, m
 
 render:                  # `tandem render`: MuJoCo's renderer offscreen (EGL), frames piped to ffmpeg (ours)
   width: 640             # default frame width, px (--width)

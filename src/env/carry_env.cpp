@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 
 #include "core/error.h"
@@ -57,6 +58,12 @@ std::vector<Box> CarryEnv::moving_boxes_now(double t) const {
   std::vector<Box> out;
   for (const MovingBox& m : episode_.moving) out.push_back(m.at(t));
   return out;
+}
+
+double CarryEnv::moving_box_distance() const {
+  double d = std::numeric_limits<double>::infinity();
+  for (const Box& b : moving_now_) d = std::min(d, b.distance(object_.position()));
+  return d;
 }
 
 double CarryEnv::min_distance(const Vec2& p, const std::vector<Box>& moving) const {

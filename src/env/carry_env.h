@@ -99,6 +99,9 @@ class CarryEnv {
   /// Distance to the nearest obstacle of base1, base2 and the object at the last step [m] (the object's at its
   /// origin or along the bar, rewards.d_min_obj).
   const std::array<double, 3>& d_min() const { return d_min_; }
+  /// Distance from the object's origin to the nearest moving box's footprint at the last step [m]; infinity when the
+  /// episode has none (what train --teacher-moving picks its teacher by).
+  double moving_box_distance() const;
   /// The command latency of this episode, in physics steps (locomotion.randomization.latency_s).
   int latency_steps() const { return latency_steps_; }
 

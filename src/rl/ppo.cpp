@@ -257,7 +257,22 @@ void Ppo::act(const float* obs, float* actions) {
     clip_actions(u_p, actions, n, m.spec);
   else
     squash_actions(u_p, actions, n, m.spec);
+  std::fill_n(m.rollout.teacher_mask.begin() + static_cast<std::ptrdiff_t>(row), n, std::uint8_t{0});
   m.rollout.awaiting_env_step = true;
+}
+
+void Ppo::set_teacher_actions(const float* teacher_actions, const std::uint8_t* labelled) {
+  Impl& m = *impl_;
+  TANDEM_CHECK(m.rollout.awaiting_env_step, "set_teacher_actions needs a preceding act, before process_env_step");
+  const int n = m.num_envs, a = m.spec.action_dim;
+  const std::size_t row = m.rollout.row();
+  for (int i = 0; i < n; ++i) {
+    if (labelled && !labelled[i]) continue;
+    const float* t = teacher_actions + static_cast<std::size_t>(i) * a;
+    TANDEM_CHECK(all_finite(t, a), "non-finite teacher action passed to Ppo::set_teacher_actions");
+    std::copy(t, t + a, m.rollout.teacher_action.begin() + static_cast<std::ptrdiff_t>((row + i) * a));
+    m.rollout.teacher_mask[row + i] = 1;
+  }
 }
 
 void Ppo::process_env_step(const float* rewards, const std::uint8_t* dones, const std::uint8_t* time_outs) {
@@ -384,7 +399,8 @@ int Ppo::load(const std::string& path) {
   m.cfg.value_normalization_beta = c.value_norm.beta();
   m.value_norm = c.value_norm;
   m.optimizer = std::move(c.optimizer);
-  m.set_lr(c.learning_rate);
+  // The adaptive schedule continues from the stored rate; a fixed one is learning_rate throughout.
+  m.set_lr(m.cfg.schedule == LrSchedule::kFixed ? m.cfg.learning_rate : c.learning_rate);
   m.gen = c.gen;
   m.rollout.clear();
   return c.iteration;
@@ -424,7 +440,7 @@ int Ppo::load_widened(const std::string& path, const PolicySpec& stored) {
   m.cfg.action_distribution = o.cfg.action_distribution;
   m.cfg.value_normalization = o.cfg.value_normalization;
   m.value_norm = o.value_norm;
-  m.set_lr(o.lr);
+  m.set_lr(m.cfg.schedule == LrSchedule::kFixed ? m.cfg.learning_rate : o.lr);
   m.rollout.clear();
   return iteration;
 }

@@ -53,7 +53,8 @@ struct PpoUpdateStats {
   double learning_rate = 0.0;  ///< after the adaptive schedule
   double mean_std = 0.0;       ///< mean Gaussian std (action units if clipped, pre-squash if squashed)
   double clip_fraction = 0.0;
-  double mirror_loss = 0.0;  ///< mean |mu(M_o o) - M_a mu(o)|^2 (0 unless mirror_loss_coef > 0)
+  double mirror_loss = 0.0;   ///< mean |mu(M_o o) - M_a mu(o)|^2 (0 unless mirror_loss_coef > 0)
+  double distill_loss = 0.0;  ///< mean distillation term over the labelled transitions (0 unless distill_coef > 0)
 };
 
 /// The policy and its learner. The actor (centralized, or one shared MLP per agent: PolicySpec::agents) has an
@@ -87,6 +88,12 @@ class Ppo {
   /// episode ran out of time (rsl_rl's convention), so the value does not learn a false terminal.
   /// `time_outs` may be null (no timeouts); an env that timed out should also be flagged done.
   void process_env_step(const float* rewards, const std::uint8_t* dones, const std::uint8_t* time_outs);
+  /// Labels the transitions of the last act() with a teacher's deterministic actions (num_envs x action_dim, in
+  /// action units) where `labelled[i]` is 1 (null: every env), for the distillation term of update() (cfg.distill_coef):
+  ///   L_distill = mean over labelled transitions of sum_k ((s(y_k(o)) - a_teacher_k) / half_range_k)^2,
+  /// s the scaled tanh of the actor head (under symmetry augmentation the mirrored half with the mirrored labels).
+  /// Between act() and process_env_step() only; unlabelled transitions add nothing.
+  void set_teacher_actions(const float* teacher_actions, const std::uint8_t* labelled);
   /// GAE over the full buffer with V(last_obs) as the bootstrap:
   ///   delta_t = r_t + gamma * V(s_{t+1}) * (1 - done_t) - V(s_t)
   ///   A_t     = delta_t + gamma * lambda * (1 - done_t) * A_{t+1},   R_t = A_t + V(s_t);
@@ -120,7 +127,7 @@ class Ppo {
   void save(const std::string& path, int iteration) const;
   /// Loads a checkpoint; a missing, corrupt or incompatible file (other layout_id, sizes or agent structure) is
   /// a UserError naming the difference. Restores the adaptive learning rate and the sampler state too, so
-  /// training resumes where it stopped. The checkpoint's action_distribution (older checkpoints: squashed) and
+  /// training resumes where it stopped (under the fixed schedule the rate is the config's learning_rate). The checkpoint's action_distribution (older checkpoints: squashed) and
   /// value normalization with its statistics (older checkpoints: off) replace the config's. Returns the
   /// iteration stored in it. A rollout in progress is discarded.
   int load(const std::string& path);

@@ -69,6 +69,8 @@ inline constexpr int kMaxRolloutTransitions = 1 << 18;
   X(number, value_normalization_beta, Bound::open(0.0, 1.0), "ValueNorm's EMA weight of the past per update, in (0, 1)") \
   X(flag, symmetry_augmentation, "the locomotion task has no reflection maps") \
   X(number, mirror_loss_coef, Bound::closed(0.0, 1000.0), "weight of |mu(M_o o) - M_a mu(o)|^2 (0: off)") \
+  X(number, distill_coef, Bound::closed(0.0, 1000.0), "weight of the teachers' action loss sum_k ((s(y_k) - a_teacher_k) / half_range_k)^2 (0: off; train --teacher)") \
+  X(flag, distill_only, "the actor learns from the teachers alone (DAgger: no surrogate, no entropy bonus, the learning rate held); the critic still learns") \
   X(integer, num_threads, Bound::closed(1, 256), "torch intra-op threads (set explicitly)") \
   X(choice, schedule, LrSchedule, kLrScheduleNames, "adaptive: KL-driven within [lr_min, lr_max] (rsl_rl); fixed: learning_rate throughout") \
   X(choice, action_distribution, ActionDistribution, kActionDistributionNames, "clipped: Gaussian around the scaled-tanh mean, clipped for the env (legged_gym); squashed: tanh of a Gaussian (SAC)") \

@@ -104,7 +104,7 @@ double Ppo::Impl::distributed_step(const torch::Tensor& loss, const std::vector<
   comm->all_reduce_mean(buf.data(), buf.size());
   set_gradients(params, buf);
   const double mean_kl = buf.back();
-  if (!critic_only && cfg.schedule == LrSchedule::kAdaptive) adapt_learning_rate(mean_kl);
+  if (!critic_only && !cfg.distill_only && cfg.schedule == LrSchedule::kAdaptive) adapt_learning_rate(mean_kl);
   torch::nn::utils::clip_grad_norm_(params, cfg.max_grad_norm);
   optimizer->step();
   torch::NoGradGuard no_grad;

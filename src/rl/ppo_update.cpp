@@ -1,6 +1,7 @@
 // Ppo::update of rl/ppo.h, rsl_rl's PPO update: num_learning_epochs passes over the rollout in num_mini_batches
 // random mini-batches, each one step of Adam on
-//   L = L_surrogate + value_loss_coef L_value - entropy_coef H (+ mirror_loss_coef L_mirror),
+//   L = L_surrogate + value_loss_coef L_value - entropy_coef H (+ mirror_loss_coef L_mirror)
+//       (+ distill_coef L_distill; under distill_only L = value_loss_coef L_value + distill_coef L_distill),
 // with gradient-norm clipping, the learned log-std clamped after the step, and rsl_rl's adaptive learning rate
 // driven by the KL of every mini-batch. On the state of rl/ppo_impl.h.
 #include "rl/ppo.h"
@@ -52,13 +53,14 @@ struct Ppo::Impl::RolloutTensors {
   torch::Tensor sigma_old;           // the sampling std per joint action
   torch::Tensor half_range, centre;  // of the action range, for s(y) = centre + half_range tanh(y)
   torch::Tensor log_jacobian;        // squashed: log |da/du| per stored sample and log-prob group
+  torch::Tensor teacher, labelled;   // distillation: the teachers' actions [batch, a] and 0/1 labels [batch]
 };
 
 /// One mini-batch of the rollout; under symmetry augmentation, its mirror image appended.
 struct Ppo::Impl::MiniBatch {
   torch::Tensor idx;  // the rollout rows
   bool augmented = false;
-  torch::Tensor obs, u, mu_old, adv, v_old, ret, logp_old, log_jacobian;
+  torch::Tensor obs, u, mu_old, adv, v_old, ret, logp_old, log_jacobian, teacher, labelled;
   /// The rows of the original transitions: the first half under augmentation, all otherwise.
   torch::Tensor original(const torch::Tensor& t) const { return augmented ? t.slice(0, 0, idx.size(0)) : t; }
 };
@@ -71,12 +73,12 @@ struct Ppo::Impl::PolicyOutput {
 
 /// One mini-batch's loss terms (with their graphs) and the ratios of its surrogate.
 struct Ppo::Impl::LossTerms {
-  torch::Tensor surrogate, value, entropy, mirror, ratio, loss;
+  torch::Tensor surrogate, value, entropy, mirror, distill, ratio, loss;
 };
 
 /// Sums over the update's mini-batches (the KL over the last epoch's), for PpoUpdateStats.
 struct Ppo::Impl::UpdateSums {
-  double value = 0.0, surrogate = 0.0, entropy = 0.0, clip = 0.0, mirror = 0.0, kl_last_epoch = 0.0;
+  double value = 0.0, surrogate = 0.0, entropy = 0.0, clip = 0.0, mirror = 0.0, distill = 0.0, kl_last_epoch = 0.0;
   int updates = 0;
 };
 
@@ -122,6 +124,10 @@ Ppo::Impl::RolloutTensors Ppo::Impl::rollout_tensors() {
     r.log_jacobian = per_agent_sum(torch::log(r.half_range * (1.0 - t * t) + kSquashJacobianEps));
   }
   if (symmetric) r.obs_mirror = torch::from_blob(rollout.obs_mirror.data(), {batch, d}, torch::kFloat);
+  if (cfg.distill_coef > 0.0) {
+    r.teacher = torch::from_blob(rollout.teacher_action.data(), {batch, a}, torch::kFloat);
+    r.labelled = torch::from_blob(rollout.teacher_mask.data(), {batch}, torch::kUInt8).to(torch::kFloat);
+  }
   return r;
 }
 
@@ -139,6 +145,10 @@ Ppo::Impl::MiniBatch Ppo::Impl::mini_batch(const RolloutTensors& r, const torch:
   mb.ret = r.ret.index_select(0, idx);
   mb.logp_old = r.logp_old.index_select(0, idx);
   if (!clipped()) mb.log_jacobian = r.log_jacobian.index_select(0, idx);
+  if (cfg.distill_coef > 0.0) {
+    mb.teacher = r.teacher.index_select(0, idx);
+    mb.labelled = r.labelled.index_select(0, idx);
+  }
   mb.augmented = cfg.symmetry_augmentation;
   if (!mb.augmented) return mb;
   mb.obs = torch::cat({mb.obs, r.obs_mirror.index_select(0, idx)});
@@ -149,6 +159,10 @@ Ppo::Impl::MiniBatch Ppo::Impl::mini_batch(const RolloutTensors& r, const torch:
   mb.ret = torch::cat({mb.ret, mb.ret});
   mb.logp_old = torch::cat({mb.logp_old, mirror_groups(mb.logp_old)});
   if (!clipped()) mb.log_jacobian = torch::cat({mb.log_jacobian, mirror_groups(mb.log_jacobian)});
+  if (cfg.distill_coef > 0.0) {
+    mb.teacher = torch::cat({mb.teacher, mirror_actions(mb.teacher)});
+    mb.labelled = torch::cat({mb.labelled, mb.labelled});
+  }
   return mb;
 }
 
@@ -223,6 +237,17 @@ torch::Tensor Ppo::Impl::mirror_loss(const PolicyOutput& p, const MiniBatch& mb,
   return (mean_of_mirror - mirror_actions(mean_orig.detach())).square().sum(-1).mean();
 }
 
+/// The distillation term (Ppo::set_teacher_actions): the deterministic action s(y) against the teacher's, in units of
+/// the half range, over the labelled rows only,
+///   L_distill = sum_j m_j sum_k ((s(y_jk) - a_teacher_jk) / half_range_k)^2 / max(sum_j m_j, 1).
+/// Under symmetry augmentation the mirrored rows carry the mirrored labels (the action mirror is a signed
+/// permutation of entries whose ranges are symmetric where it negates).
+torch::Tensor Ppo::Impl::distill_loss(const PolicyOutput& p, const MiniBatch& mb, const RolloutTensors& r) const {
+  const torch::Tensor action = clipped() ? p.mean : r.centre + r.half_range * torch::tanh(p.mean);
+  const torch::Tensor err = ((action - mb.teacher) / r.half_range).square().sum(-1);
+  return (err * mb.labelled).sum() / mb.labelled.sum().clamp_min(1.0);
+}
+
 /// The mini-batch's loss terms and L, in the order their graphs are built.
 Ppo::Impl::LossTerms Ppo::Impl::losses(const PolicyOutput& p, const MiniBatch& mb, const RolloutTensors& r) {
   LossTerms t;
@@ -233,9 +258,14 @@ Ppo::Impl::LossTerms Ppo::Impl::losses(const PolicyOutput& p, const MiniBatch& m
   t.surrogate = surrogate_loss(t.ratio, mb.adv, cfg.clip_param);
   t.value = value_loss(value, mb.v_old, mb.ret, cfg.clip_param, cfg.use_clipped_value_loss);
   t.loss = t.surrogate + cfg.value_loss_coef * t.value - cfg.entropy_coef * t.entropy;
+  if (cfg.distill_only) t.loss = cfg.value_loss_coef * t.value;
   if (cfg.mirror_loss_coef > 0.0) {
     t.mirror = mirror_loss(p, mb, r);
     t.loss = t.loss + cfg.mirror_loss_coef * t.mirror;
+  }
+  if (cfg.distill_coef > 0.0) {
+    t.distill = distill_loss(p, mb, r);
+    t.loss = t.loss + cfg.distill_coef * t.distill;
   }
   return t;
 }
@@ -263,6 +293,7 @@ PpoUpdateStats Ppo::Impl::update_stats(const UpdateSums& s) const {
   stats.learning_rate = lr;
   stats.clip_fraction = s.clip / s.updates;
   stats.mirror_loss = s.mirror / s.updates;
+  stats.distill_loss = s.distill / s.updates;
   double std_sum = 0.0;
   for (float x : clamped_log_std()) std_sum += std::exp(x);
   stats.mean_std = std_sum / spec.action_dim;
@@ -292,9 +323,11 @@ PpoUpdateStats Ppo::update() {
       const Impl::MiniBatch mb = m.mini_batch(r, perm.slice(0, b * r.mini_batch, (b + 1) * r.mini_batch));
       const Impl::PolicyOutput p = m.policy(mb, r);
       double kl = m.policy_kl(p, mb, r);
-      if (!m.comm && !m.critic_only && m.cfg.schedule == LrSchedule::kAdaptive) m.adapt_learning_rate(kl);
+      if (!m.comm && !m.critic_only && !m.cfg.distill_only && m.cfg.schedule == LrSchedule::kAdaptive)
+        m.adapt_learning_rate(kl);
       const Impl::LossTerms t = m.losses(p, mb, r);
       if (m.cfg.mirror_loss_coef > 0.0) sums.mirror += t.mirror.item<double>();
+      if (m.cfg.distill_coef > 0.0) sums.distill += t.distill.item<double>();
       const torch::Tensor loss = m.critic_only ? m.cfg.value_loss_coef * t.value : t.loss;
       if (m.comm)
         kl = m.distributed_step(loss, params, kl);  // the lr adapts there, to the ranks' mean KL
@@ -309,11 +342,11 @@ PpoUpdateStats Ppo::update() {
     }
   }
   if (m.comm) {  // the logged figures: means over the ranks (the KL already is)
-    double s[5] = {sums.value, sums.surrogate, sums.entropy, sums.clip, sums.mirror};
-    m.reduce_sum(s, 5);
+    double s[6] = {sums.value, sums.surrogate, sums.entropy, sums.clip, sums.mirror, sums.distill};
+    m.reduce_sum(s, 6);
     const double w = m.comm->world_size();
     sums.value = s[0] / w, sums.surrogate = s[1] / w, sums.entropy = s[2] / w, sums.clip = s[3] / w,
-    sums.mirror = s[4] / w;
+    sums.mirror = s[4] / w, sums.distill = s[5] / w;
   }
   const PpoUpdateStats stats = m.update_stats(sums);
   m.rollout.clear();

@@ -28,6 +28,8 @@ RolloutStorage::RolloutStorage(int steps, int num_envs, int obs_dim, int action_
   if (mirrored) obs_mirror.resize(n * obs_dim);
   u.resize(n * action_dim);
   mu.resize(n * action_dim);
+  teacher_action.resize(n * action_dim);
+  teacher_mask.resize(n);
   log_prob.resize(n * log_prob_groups);
   for (auto* v : {&value, &value_pred, &reward, &advantage, &ret}) v->resize(n);
   done.resize(n);

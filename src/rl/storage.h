@@ -52,6 +52,10 @@ struct RolloutStorage {
   std::vector<float> reward, advantage, ret;
   std::vector<std::uint8_t> done;
   std::vector<float> sample_log_std;  ///< the clamped log-std the rollout was sampled with (per joint action)
+  /// Distillation (Ppo::set_teacher_actions): a teacher's deterministic action per transition, in action units,
+  /// and 1 where a teacher labelled the transition (0 elsewhere: act() clears its row).
+  std::vector<float> teacher_action;
+  std::vector<std::uint8_t> teacher_mask;
 
   /// steps_per_env x envs: the buffer's capacity in transitions.
   std::size_t transitions() const { return static_cast<std::size_t>(steps_per_env) * envs; }

@@ -14,7 +14,8 @@ class YamlMap;
 #define TANDEM_TRAIN_KEYS(X)                                                                                     \
   X(integer, max_iterations, Bound::closed(1, 1000000), "PPO iterations of num_envs x num_steps_per_env transitions") \
   X(integer, save_interval, Bound::closed(1, 1000000), "checkpoint every this many iterations (and at the end)") \
-  X(number, distributed_timeout_s, Bound::left_open(0.0, 3600.0), "a data-parallel run's limit of the rendezvous and of every collective [s]")
+  X(number, distributed_timeout_s, Bound::left_open(0.0, 3600.0), "a data-parallel run's limit of the rendezvous and of every collective [s]") \
+  X(number, teacher_moving_radius, Bound::left_open(0.0, 100.0), "train --teacher-moving labels the transitions whose object lies within this distance of a moving box [m]")
 // clang-format on
 
 /// The training loop around PPO.

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -21,6 +22,7 @@
 #include "env/vec_env.h"
 #include "rl/ppo.h"
 #include "train/run_identity.h"
+#include "train/teachers.h"
 
 namespace fs = std::filesystem;
 
@@ -47,10 +49,11 @@ std::string csv_row(const TrainLogRow& r) {
   std::string s = fmt::format("{},{:.6g},{:.4g},{:.4g},{:.4g},{}", r.iteration, r.mean_return, r.mean_episode_length_s,
                               r.success_rate, r.mean_level, r.episodes);
   for (double t : r.term_means) s += fmt::format(",{:.6g}", t);
-  s += fmt::format(",{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.1f},{:.3f},{:.3f},{:.1f},{:.1f},{:.1f},{},{}\n",
-                   r.value_loss, r.surrogate_loss, r.entropy, r.kl, r.learning_rate, r.mean_std, r.env_steps_per_s,
-                   r.collect_s, r.update_s, r.elapsed_s, r.eta_s, r.peak_rss_mib, r.invalid_action_resets,
-                   r.diverged_resets);
+  s += fmt::format(
+      ",{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.1f},{:.3f},{:.3f},{:.1f},{:.1f},{:.1f},{},{},{:.6g},{:.4g}\n",
+      r.value_loss, r.surrogate_loss, r.entropy, r.kl, r.learning_rate, r.mean_std, r.env_steps_per_s, r.collect_s,
+      r.update_s, r.elapsed_s, r.eta_s, r.peak_rss_mib, r.invalid_action_resets, r.diverged_resets, r.distill_loss,
+      r.moving_teacher_share);
   return s;
 }
 
@@ -112,9 +115,9 @@ std::vector<std::string> train_log_columns(const std::vector<std::string>& term_
   std::vector<std::string> c = {"iteration",    "mean_return", "mean_episode_length_s",
                                 "success_rate", "mean_level",  "episodes"};
   for (const std::string& t : term_names) c.push_back("term_" + t);
-  for (const char* k :
-       {"value_loss", "surrogate_loss", "entropy", "kl", "learning_rate", "mean_std", "env_steps_per_s", "collect_s",
-        "update_s", "elapsed_s", "eta_s", "peak_rss_mib", "invalid_action_resets", "diverged_resets"})
+  for (const char* k : {"value_loss", "surrogate_loss", "entropy", "kl", "learning_rate", "mean_std", "env_steps_per_s",
+                        "collect_s", "update_s", "elapsed_s", "eta_s", "peak_rss_mib", "invalid_action_resets",
+                        "diverged_resets", "distill_loss", "moving_teacher_share"})
     c.push_back(k);
   return c;
 }
@@ -154,6 +157,10 @@ class TrainTask {
                           const std::vector<double>& all_levels) const = 0;
   /// Restores the levels of this rank's envs: entries first.. of a saved levels file's text.
   virtual void load_extra(const std::string& levels_text, std::size_t first) = 0;
+  /// Each env's distance from its object to the nearest moving box [m] (infinity: none, or a task without them).
+  virtual std::vector<double> moving_box_distances() const {
+    return std::vector<double>(num_envs(), std::numeric_limits<double>::infinity());
+  }
 };
 
 /// The TrainTask verbs every batched env answers the same way.
@@ -191,6 +198,11 @@ class CarryTask final : public BatchedTask<VecEnv> {
   }
   double mean_level() const override { return venv_.mean_level(); }
   int invalid_action_resets() const override { return venv_.invalid_action_resets(); }
+  std::vector<double> moving_box_distances() const override {
+    std::vector<double> d(num_envs());
+    for (int i = 0; i < num_envs(); ++i) d[i] = venv_.env(i).moving_box_distance();
+    return d;
+  }
   std::vector<std::string> term_names() const override {
     std::vector<std::string> n;
     for (const RewardTerm& t : venv_.env(0).reward_terms()) n.push_back(t.name);
@@ -273,6 +285,30 @@ RunLength run_length(const Config& cfg, const TrainOptions& opt) {
                                               : cfg.train.max_iterations;
   len.save_interval = locomotion ? cfg.locomotion_task.save_interval : cfg.train.save_interval;
   return len;
+}
+
+/// Refuses (UserError) a distillation that cannot run: teachers outside the centralized carry task or distributed,
+/// a moving teacher without the default one, and a distill_coef that has no teacher or a teacher no distill_coef.
+void check_distillation(const Config& cfg, const TrainOptions& opt) {
+  const PpoConfig& pc = opt.task == "locomotion" ? cfg.locomotion_task.ppo : cfg.ppo;
+  const std::string key = opt.task == "locomotion" ? "locomotion_task.ppo" : "ppo";
+  if (!opt.teacher_moving.empty() && opt.teacher.empty())
+    throw UserError("--teacher-moving needs --teacher (the teacher of every other transition)");
+  if (pc.distill_only && pc.distill_coef <= 0.0)
+    throw UserError(fmt::format("{}.distill_only needs {}.distill_coef > 0, got {}", key, key, pc.distill_coef));
+  if (opt.teacher.empty()) {
+    if (pc.distill_coef > 0.0)
+      throw UserError(fmt::format("{}.distill_coef = {} needs a teacher: pass --teacher CKPT (or set it to 0)", key,
+                                  pc.distill_coef));
+    return;
+  }
+  if (opt.task != "carry" || opt.method != "ppo")
+    throw UserError("--teacher distils into the centralized carry policy only (--task carry --method ppo), not " +
+                    opt.task + " / " + opt.method);
+  if (opt.distributed) throw UserError("--teacher runs alone, not distributed");
+  if (pc.distill_coef <= 0.0)
+    throw UserError(
+        fmt::format("--teacher needs ppo.distill_coef > 0 (the weight of its term), got {}", pc.distill_coef));
 }
 
 /// The run files already in `out` (log, checkpoints, config copy, curriculum state); none when it is no directory.
@@ -470,11 +506,18 @@ void save_checkpoint(const Ppo& ppo, const TrainTask& task, const fs::path& out,
   task.save_extra(out, ppo, iteration, levels);
 }
 
-/// One iteration's rollouts: `steps` steps of every env, the episodes they finished, the returns computed.
-std::vector<TaskEpisode> collect(Ppo& ppo, TrainTask& task, int steps, std::vector<float>& actions) {
+/// One iteration's rollouts: `steps` steps of every env, the episodes they finished, the returns computed. With
+/// `teachers`, every transition is labelled with its teacher's action (DAgger: the student acts).
+std::vector<TaskEpisode> collect(Ppo& ppo, TrainTask& task, int steps, std::vector<float>& actions,
+                                 Teachers* teachers) {
   std::vector<TaskEpisode> episodes;
+  std::vector<float> labels(teachers ? actions.size() : 0);
   for (int s = 0; s < steps; ++s) {
     ppo.act(task.observations(), actions.data());
+    if (teachers) {
+      teachers->label(task.observations(), ppo.spec().obs_dim, task.moving_box_distances(), labels.data());
+      ppo.set_teacher_actions(labels.data(), nullptr);
+    }
     task.step(actions.data());
     ppo.process_env_step(task.rewards(), task.dones(), task.time_outs());
     for (TaskEpisode& e : task.drain()) episodes.push_back(std::move(e));
@@ -550,7 +593,10 @@ void print_progress(const TrainLogRow& r, int max_it, int samples, const std::ve
       measured ? fmt::format("{:.1f}s", r.mean_episode_length_s) : "--", measured ? terms : " --", r.kl,
       r.learning_rate, r.mean_std, r.env_steps_per_s, r.update_s, samples / std::max(r.update_s, 1e-9),
       eta_text(r.eta_s));
-  std::printf("%s\n", line.c_str());
+  const std::string distill = r.distill_loss > 0.0 ? fmt::format(" | distill {:.4f} (moving teacher {:.0f} %)",
+                                                                 r.distill_loss, 100.0 * r.moving_teacher_share)
+                                                   : "";
+  std::printf("%s%s\n", line.c_str(), distill.c_str());
   std::fflush(stdout);
 }
 
@@ -562,6 +608,7 @@ std::uint64_t rank_env_seed(std::uint64_t seed, int rank, int num_envs) {
 
 std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt) {
   const auto [max_it, save_interval] = run_length(cfg, opt);
+  check_distillation(cfg, opt);
   const fs::path out(opt.out_dir);
   // Distributed: the ranks meet first, so that a rank 0 that refuses the run directory ends every rank's run.
   std::unique_ptr<Distributed> comm;
@@ -588,6 +635,9 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
     widen_from = carry_policy_spec(without, opt.method);
   }
   const int it0 = load_start(ppo, task, out, opt, comm.get(), widen_from);
+  std::unique_ptr<Teachers> teachers;
+  if (!opt.teacher.empty())
+    teachers = std::make_unique<Teachers>(cfg, opt.teacher, opt.teacher_moving, task.num_envs());
   ppo.set_distributed(comm.get());  // rank 0's parameters on every rank
   // Every check has passed: only now is the run directory touched (on rank 0), and undone if the run fails to
   // start.
@@ -616,7 +666,7 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
   int it = it0;
   while (it < max_it) {
     const auto t_iter = std::chrono::steady_clock::now();
-    const std::vector<TaskEpisode> episodes = collect(ppo, task, steps, actions);
+    const std::vector<TaskEpisode> episodes = collect(ppo, task, steps, actions, teachers.get());
     const double collect_s = since(t_iter);
     const auto t_update = std::chrono::steady_clock::now();
     ppo.set_critic_only(it < setup.pc.critic_warmup_iterations);
@@ -628,6 +678,11 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
     TrainLogRow r = iteration_row(it, episodes, st, task, term_names.size(), comm.get(), stopping);
     r.collect_s = collect_s;
     r.update_s = update_s;
+    r.distill_loss = st.distill_loss;
+    if (teachers) {
+      const auto [moving, all] = teachers->take_counts();
+      r.moving_teacher_share = all > 0 ? static_cast<double>(moving) / all : 0.0;
+    }
     r.env_steps_per_s = static_cast<double>(all_envs) * steps / collect_s;
     iter_time_sum += since(t_iter);
     r.elapsed_s = since(t_start);

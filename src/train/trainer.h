@@ -31,6 +31,8 @@ struct TrainLogRow {
   double elapsed_s = 0.0, eta_s = 0.0;
   double peak_rss_mib = 0.0;
   int invalid_action_resets = 0, diverged_resets = 0;
+  double distill_loss = 0.0;          ///< the distillation term (train --teacher), 0 without teachers
+  double moving_teacher_share = 0.0;  ///< share of the transitions the moving teacher labelled (--teacher-moving)
 };
 
 /// What a training run needs beside the config.
@@ -53,6 +55,11 @@ struct TrainOptions {
   /// With init_from: the checkpoint was trained without observation.motion and is widened to this config's
   /// observation (Ppo::load_widened: it starts acting as it did, the motion inputs at zero weight).
   bool init_widen = false;
+  /// Non-empty: distillation (train/teachers.h): this checkpoint's policy labels the student's transitions for
+  /// ppo.distill_coef's term (which must be > 0; and > 0 needs a teacher). Carry task, ppo, not distributed.
+  std::string teacher;
+  /// With teacher: this checkpoint's policy labels the transitions near a moving box (train.teacher_moving_radius).
+  std::string teacher_moving;
   /// Set: this process is one rank of a data-parallel run (rl/distributed.h): the ranks join, rank 0's
   /// parameters (and checkpoint, on resume or init) reach all, every update averages gradients, normaliser
   /// statistics, KL and logged episode figures over the ranks, and only rank 0 writes the run directory. A dead

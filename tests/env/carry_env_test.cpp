@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "scenarios/scenario.h"
@@ -197,9 +198,15 @@ TEST(CarryEnv, MovingObstaclesFollowTheirKeyframes) {
   const ObsLayout& l = f.env.layout();
   const int ahead = ObsLayout::kHeightMap + 11 * l.ny + l.ny / 2;  // object-frame point (1.35, 0)
   EXPECT_FLOAT_EQ(f.obs[ahead], 0.0f);
+  const double far = f.env.moving_box_distance();
+  EXPECT_GT(far, 1.5);
+  EXPECT_TRUE(std::isfinite(far));
   for (int k = 0; k < 40; ++k) f.step({0, 0, 0, 0, 0, 0});  // t = 2 s: the box crosses y = 0
   EXPECT_FLOAT_EQ(f.obs[ahead], 1.0f);
   EXPECT_NEAR(f.env.d_min()[2], 1.0, 0.05);  // object (0, 0) to the box face at x = 1.0
+  EXPECT_NEAR(f.env.moving_box_distance(), 1.0, 0.05);
+  EnvFixture still(testing::small_config());  // no moving box
+  EXPECT_EQ(still.env.moving_box_distance(), std::numeric_limits<double>::infinity());
 }
 
 TEST(CarryEnv, ARouteSteersTheCommandButNeverPastTheNextWaypoint) {

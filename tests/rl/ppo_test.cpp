@@ -653,3 +653,127 @@ TEST(Ppo, AWidenedPolicyActsAsTheStoredOneWhateverTheNewInputsHold) {
 
 }  // namespace
 }  // namespace tandem
+
+namespace tandem {
+namespace {
+
+using namespace tandem::testing;
+
+/// One rollout of random observations whose transitions are labelled by `teacher` (where `labelled`), then the
+/// returns; the caller updates.
+template <typename TeacherFn>
+void labelled_rollout(Ppo& p, std::mt19937& rng, TeacherFn&& teacher, const std::vector<std::uint8_t>* labelled,
+                      std::vector<float>* all_obs = nullptr, std::vector<float>* all_labels = nullptr) {
+  const int n = p.num_envs(), d = p.spec().obs_dim, a = p.spec().action_dim;
+  std::vector<float> actions(static_cast<std::size_t>(n) * a), labels(actions.size()), rewards(n, 0.0f);
+  const std::vector<std::uint8_t> dones(n, 1);
+  for (int s = 0; s < p.config().num_steps_per_env; ++s) {
+    const std::vector<float> obs = random_vector(static_cast<std::size_t>(n) * d, rng);
+    p.act(obs.data(), actions.data());
+    for (int i = 0; i < n; ++i)
+      teacher(&obs[static_cast<std::size_t>(i) * d], &labels[static_cast<std::size_t>(i) * a]);
+    p.set_teacher_actions(labels.data(), labelled ? labelled->data() : nullptr);
+    p.process_env_step(rewards.data(), dones.data(), nullptr);
+    if (all_obs) all_obs->insert(all_obs->end(), obs.begin(), obs.end());
+    if (all_labels) all_labels->insert(all_labels->end(), labels.begin(), labels.end());
+  }
+  const std::vector<float> last = random_vector(static_cast<std::size_t>(n) * d, rng);
+  p.compute_returns(last.data());
+}
+
+PpoConfig distill_config() {
+  PpoConfig c = small_config();
+  c.distill_coef = 1.0;
+  c.distill_only = true;
+  c.normalize_observations = false;  // the stored observations are the raw ones: the oracle below recomputes them
+  c.schedule = LrSchedule::kFixed;
+  return c;
+}
+
+TEST(PpoDistill, TheLossIsTheLabelledRowsMeanSquaredErrorInHalfRanges) {
+  PpoConfig c = distill_config();
+  c.learning_rate = 1e-12;  // the update leaves the actor where the oracle evaluates it
+  c.num_mini_batches = 1;
+  c.num_learning_epochs = 1;
+  PolicySpec s = make_spec(3, 2);
+  s.action_low = {-1.0f, 0.0f};
+  s.action_high = {1.0f, 4.0f};  // half ranges 1 and 2
+  Ppo p(c, s, 4, 7);
+  std::mt19937 rng(1);
+  const auto teacher = [](const float* o, float* t) {
+    t[0] = 0.5f * o[0];
+    t[1] = 2.0f + o[1];
+  };
+  std::vector<std::uint8_t> labelled = {1, 0, 1, 1};
+  std::vector<float> obs, labels;
+  labelled_rollout(p, rng, teacher, &labelled, &obs, &labels);
+  const int rows = static_cast<int>(obs.size() / 3);
+  std::vector<float> a(static_cast<std::size_t>(rows) * 2);
+  p.act_deterministic(obs.data(), a.data(), rows);
+  double sum = 0.0;
+  int counted = 0;
+  for (int j = 0; j < rows; ++j) {
+    if (!labelled[j % 4]) continue;
+    const double e0 = (a[2 * j] - labels[2 * j]) / 1.0, e1 = (a[2 * j + 1] - labels[2 * j + 1]) / 2.0;
+    sum += e0 * e0 + e1 * e1;
+    ++counted;
+  }
+  const PpoUpdateStats st = p.update();
+  EXPECT_NEAR(st.distill_loss, sum / counted, 1e-5);
+}
+
+TEST(PpoDistill, DistillOnlyPullsTheActorToTheTeacherAndLeavesTheStd) {
+  PpoConfig c = distill_config();
+  c.learning_rate = 3e-3;
+  c.num_learning_epochs = 5;
+  Ppo p(c, make_spec(4, 2), 16, 3);
+  std::mt19937 rng(2);
+  const auto teacher = [](const float* o, float* t) {
+    t[0] = std::tanh(o[0] - o[1]);
+    t[1] = 0.6f * o[2];
+  };
+  const std::vector<float> probe = random_vector(4 * 50, rng);
+  const auto error = [&] {
+    std::vector<float> a(100), t(100);
+    p.act_deterministic(probe.data(), a.data(), 50);
+    for (int i = 0; i < 50; ++i) teacher(&probe[4 * i], &t[2 * i]);
+    double e = 0.0;
+    for (int k = 0; k < 100; ++k) e += (a[k] - t[k]) * (a[k] - t[k]);
+    return e / 50;
+  };
+  const double before = error();
+  PpoUpdateStats first, last;
+  for (int it = 0; it < 60; ++it) {
+    labelled_rollout(p, rng, teacher, nullptr);
+    last = p.update();
+    if (it == 0) first = last;
+  }
+  EXPECT_LT(error(), 0.1 * before);
+  EXPECT_LT(last.distill_loss, 0.1 * first.distill_loss);
+  EXPECT_EQ(last.mean_std, first.mean_std) << "no term of distill_only reaches the log-std";
+  EXPECT_EQ(last.learning_rate, c.learning_rate);
+}
+
+TEST(PpoDistill, UnlabelledTransitionsTeachNothing) {
+  Ppo p(distill_config(), make_spec(4, 2), 8, 5);
+  std::mt19937 rng(4);
+  const std::vector<float> probe = random_vector(40, rng);
+  std::vector<float> a0(20), a1(20);
+  p.act_deterministic(probe.data(), a0.data(), 10);
+  const std::vector<std::uint8_t> none(8, 0);
+  labelled_rollout(
+      p, rng, [](const float*, float* t) { t[0] = t[1] = 0.9f; }, &none);
+  EXPECT_EQ(p.update().distill_loss, 0.0);
+  p.act_deterministic(probe.data(), a1.data(), 10);
+  EXPECT_EQ(a1, a0);
+}
+
+TEST(PpoDistill, LabelsBelongBetweenActAndTheEnvStep) {
+  Ppo p(distill_config(), make_spec(2, 1), 2, 0);
+  const float label[] = {0.0f, 0.0f};
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_DEATH(p.set_teacher_actions(label, nullptr), "set_teacher_actions needs a preceding act");
+}
+
+}  // namespace
+}  // namespace tandem

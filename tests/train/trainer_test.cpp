@@ -231,6 +231,73 @@ TEST(Trainer, ATinyMappoBudgetLearnsToReachShortGoalsAndResumes) {
   EXPECT_THROW(train_policy(cfg, opt), UserError);
 }
 
+TEST(Trainer, DistillationIsRefusedWithoutItsPartsBeforeAnythingIsWritten) {
+  Config cfg = tiny_config();
+  TrainOptions opt;
+  opt.out_dir = fresh_dir("distill_refused").string();
+  opt.quiet = true;
+  const auto refused = [&](const Config& c, const std::string& words) {
+    try {
+      train_policy(c, opt);
+      ADD_FAILURE() << "accepted; expected: " << words;
+    } catch (const UserError& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(opt.out_dir));
+  };
+  cfg.ppo.distill_coef = 1.0;
+  refused(cfg, "needs a teacher");
+  cfg.ppo.distill_coef = 0.0;
+  cfg.ppo.distill_only = true;
+  refused(cfg, "distill_only needs ppo.distill_coef > 0");
+  cfg.ppo.distill_only = false;
+  opt.teacher = "/nonexistent/teacher.pt";
+  refused(cfg, "needs ppo.distill_coef > 0");
+  opt.teacher.clear();
+  opt.teacher_moving = "/nonexistent/teacher.pt";
+  refused(cfg, "--teacher-moving needs --teacher");
+  cfg.ppo.distill_coef = 1.0;
+  opt.teacher = opt.teacher_moving;
+  opt.teacher_moving.clear();
+  opt.method = "mappo";
+  refused(cfg, "centralized carry policy only");
+  opt.method = "ppo";
+  refused(cfg, "teacher '/nonexistent/teacher.pt'");
+}
+
+TEST(Trainer, ADistilledStudentLearnsItsTeachersActions) {
+  const Config cfg = tiny_config();
+  TrainOptions opt;
+  opt.out_dir = fresh_dir("teacher").string();
+  opt.max_iterations = 10;
+  opt.quiet = true;
+  train_policy(cfg, opt);
+  Config student = cfg;
+  student.seed = cfg.seed + 1;
+  student.ppo.distill_coef = 1.0;
+  student.ppo.distill_only = true;
+  TrainOptions s;
+  s.out_dir = fresh_dir("student").string();
+  s.max_iterations = 12;
+  s.quiet = true;
+  s.teacher = (fs::path(opt.out_dir) / "latest.pt").string();
+  const auto rows = train_policy(student, s);
+  ASSERT_EQ(rows.size(), 12u);
+  EXPECT_GT(rows.front().distill_loss, 0.0);
+  EXPECT_LT(rows.back().distill_loss, 0.3 * rows.front().distill_loss);
+  EXPECT_EQ(rows.back().moving_teacher_share, 0.0) << "no moving teacher given";
+  // A MAPPO checkpoint is no teacher: refused before the run directory is touched.
+  TrainOptions m = opt;
+  m.out_dir = fresh_dir("teacher_mappo").string();
+  m.method = "mappo";
+  m.max_iterations = 1;
+  train_policy(cfg, m);
+  s.out_dir = fresh_dir("student_of_mappo").string();
+  s.teacher = (fs::path(m.out_dir) / "latest.pt").string();
+  EXPECT_THROW(train_policy(student, s), UserError);
+  EXPECT_FALSE(fs::exists(s.out_dir));
+}
+
 }  // namespace
 }  // namespace tandem
 

@@ -1,0 +1,75 @@
+#include "train/teachers.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "core/error.h"
+#include "env/observation.h"
+#include "train/trainer.h"
+
+namespace tandem {
+
+Teacher load_teacher(const Config& cfg, const std::string& path) {
+  // The student's own observation first, then (with the motion channel) the observation without it.
+  std::vector<Config> layouts = {cfg};
+  if (cfg.observation.motion) {
+    layouts.push_back(cfg);
+    layouts.back().observation.motion = false;
+  }
+  std::string reasons;
+  for (const Config& c : layouts) {
+    const PolicySpec spec = carry_policy_spec(c, "ppo");
+    auto policy = std::make_unique<Ppo>(cfg.ppo, spec, 1, cfg.seed);
+    try {
+      policy->load(path);
+    } catch (const UserError& e) {
+      reasons += fmt::format("{}  as {}: {}", reasons.empty() ? "" : "\n", spec.layout_id, e.what());
+      continue;
+    }
+    return {path, std::move(policy), spec.obs_dim};
+  }
+  throw UserError(fmt::format("teacher '{}' is no centralized carry policy of this observation:\n{}", path, reasons));
+}
+
+Teachers::Teachers(const Config& cfg, const std::string& teacher, const std::string& teacher_moving, int num_envs)
+    : moving_radius_(cfg.train.teacher_moving_radius), num_envs_(num_envs) {
+  teachers_.push_back(load_teacher(cfg, teacher));
+  if (!teacher_moving.empty()) teachers_.push_back(load_teacher(cfg, teacher_moving));
+  rows_.reserve(num_envs);
+}
+
+void Teachers::label(const float* obs, int obs_dim, const std::vector<double>& moving_box_distance, float* actions) {
+  TANDEM_CHECK(static_cast<int>(moving_box_distance.size()) == num_envs_, "one moving-box distance per env");
+  const int a = ObsLayout::kActionDim;
+  for (std::size_t k = 0; k < teachers_.size(); ++k) {
+    Teacher& t = teachers_[k];
+    TANDEM_CHECK(t.obs_dim <= obs_dim, "a teacher reads a prefix of the student's observation");
+    rows_.clear();
+    for (int i = 0; i < num_envs_; ++i) {
+      const bool moving = teachers_.size() > 1 && moving_box_distance[i] <= moving_radius_;
+      if (moving == (k == 1)) rows_.push_back(i);
+    }
+    if (rows_.empty()) continue;
+    const int n = static_cast<int>(rows_.size());
+    in_.resize(static_cast<std::size_t>(n) * t.obs_dim);
+    out_.resize(static_cast<std::size_t>(n) * a);
+    for (int r = 0; r < n; ++r)
+      std::copy_n(obs + static_cast<std::size_t>(rows_[r]) * obs_dim, t.obs_dim,
+                  in_.begin() + static_cast<std::ptrdiff_t>(r) * t.obs_dim);
+    t.policy->act_deterministic(in_.data(), out_.data(), n);
+    for (int r = 0; r < n; ++r)
+      std::copy_n(out_.begin() + static_cast<std::ptrdiff_t>(r) * a, a,
+                  actions + static_cast<std::size_t>(rows_[r]) * a);
+    if (k == 1) moving_labels_ += n;
+    labels_ += n;
+  }
+}
+
+std::pair<long, long> Teachers::take_counts() {
+  const std::pair<long, long> c = {moving_labels_, labels_};
+  moving_labels_ = labels_ = 0;
+  return c;
+}
+
+}  // namespace tandem

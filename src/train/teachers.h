@@ -1,0 +1,52 @@
+#pragma once
+// The teachers of a distillation run (`tandem train --teacher`, `--teacher-moving`): frozen centralized policies
+// whose deterministic actions label the student's transitions for ppo.distill_coef's term (DAgger: the student acts,
+// the teachers say what they would have done; Ross et al. 2011). Two teachers split the states by what the
+// simulator knows: the moving teacher labels every transition whose object lies within
+// train.teacher_moving_radius of a moving box, the other teacher the rest (policy distillation of two experts
+// into one network, Rusu et al. 2016).
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "config/config.h"
+#include "rl/ppo.h"
+
+namespace tandem {
+
+/// One frozen teacher: its actor and the length of the observation prefix it reads.
+struct Teacher {
+  std::string path;
+  std::unique_ptr<Ppo> policy;
+  int obs_dim = 0;  ///< the first obs_dim entries of the student's observation (the motion channel comes last)
+};
+
+/// Loads the centralized carry policy at `path` as a teacher for a student of config `cfg`: it observes either the
+/// student's observation or, when cfg.observation.motion is on, the observation without the motion channel (a
+/// prefix of it). Its networks must have the student's sizes (cfg.ppo). A file that loads as neither is a UserError
+/// naming the path and both reasons.
+Teacher load_teacher(const Config& cfg, const std::string& path);
+
+/// The teachers of a run and the rule that picks one per transition.
+class Teachers {
+ public:
+  /// `teacher` labels every transition, unless `teacher_moving` is non-empty: then that one labels those whose
+  /// object lies within cfg.train.teacher_moving_radius of a moving box. `num_envs` fixes the batch.
+  Teachers(const Config& cfg, const std::string& teacher, const std::string& teacher_moving, int num_envs);
+  /// Writes each env's teacher action (num_envs x action_dim) for the observations `obs` (num_envs x obs_dim of
+  /// the student), given each env's distance from its object to the nearest moving box (infinity: none).
+  void label(const float* obs, int obs_dim, const std::vector<double>& moving_box_distance, float* actions);
+  /// Transitions labelled by the moving teacher since the last call, and all labelled (for the log).
+  std::pair<long, long> take_counts();
+
+ private:
+  std::vector<Teacher> teachers_;  // [0] the default teacher, [1] the moving one (optional)
+  double moving_radius_ = 0.0;
+  int num_envs_ = 0;
+  std::vector<int> rows_;
+  std::vector<float> in_, out_;
+  long moving_labels_ = 0, labels_ = 0;
+};
+
+}  // namespace tandem
