@@ -2,7 +2,8 @@
 # The hard benchmark (configs/benchmark_hard/, 27 scenarios in 9 classes) as docs/results.md reports it:
 #   OUT/generality: the shipped generality policy alone and under the global route, MAPPO (paper observation) and the
 #                   full-map planner (kinematic, 1,500 samples, 10 trials);
-#   OUT/ours:       the policy of configs/ours.yaml (no motion channel) alone and under the route.
+#   OUT/ours:       the policy of configs/ours.yaml (no motion channel) alone and under the route;
+#   OUT/distilled:  the shipped distilled policy (configs/generality_distill.yaml) alone and under the route.
 # 50 trials per RL cell, seeds 0-49. Usage: scripts/eval_hard.sh [OUT] (default results/benchmark_hard)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,3 +13,5 @@ build/tandem --config configs/generality.yaml report --benchmark configs/benchma
   --planner-trials 10 --out "$out/generality"
 build/tandem report --benchmark configs/benchmark_hard --policy models/ppo_centralized.pt --label ours_paper_obs --route \
   --no-planners --trials 50 --out "$out/ours"
+build/tandem --config configs/generality.yaml report --benchmark configs/benchmark_hard --policy models/ppo_distilled.pt \
+  --label distilled --route --no-planners --trials 50 --out "$out/distilled"
