@@ -125,7 +125,7 @@ target_link_libraries(tandem PRIVATE spdlog::spdlog)
 target_link_libraries(tandem PRIVATE tandem_render tandem_export)
 target_compile_definitions(tandem PRIVATE TANDEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-add_executable(tandem_benchmarks benchmarks/env_benchmark.cpp)
+add_executable(tandem_benchmarks benchmarks/env_benchmark.cpp benchmarks/relief_benchmark.cpp)
 target_link_libraries(tandem_benchmarks PRIVATE tandem_env benchmark::benchmark)
 target_compile_definitions(tandem_benchmarks PRIVATE TANDEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
