@@ -366,6 +366,11 @@ const std::vector<std::string>& training_log_fixed_columns() {
   return columns;
 }
 
+const std::vector<std::string>& training_log_later_columns() {
+  static const std::vector<std::string> columns = {"distill_loss", "moving_teacher_share"};
+  return columns;
+}
+
 TrainingLog read_training_log(const std::string& csv_path) {
   const std::string text = read_user_file(csv_path, kLogFile);
   std::vector<std::string> lines;
@@ -382,10 +387,12 @@ TrainingLog read_training_log(const std::string& csv_path) {
   log.source = csv_path;
   log.columns = split_csv(lines.front());
   const std::vector<std::string>& fixed = training_log_fixed_columns();
+  const std::vector<std::string>& later = training_log_later_columns();
   std::set<std::string> seen;
   for (const std::string& c : log.columns) {
     if (!seen.insert(c).second) throw UserError(csv_path + ":1: duplicate column '" + c + "'");
-    if (std::find(fixed.begin(), fixed.end(), c) == fixed.end() && !is_term_column(c))
+    if (std::find(fixed.begin(), fixed.end(), c) == fixed.end() &&
+        std::find(later.begin(), later.end(), c) == later.end() && !is_term_column(c))
       throw UserError(csv_path + ":1: unknown column '" + c + "' (not a column of tandem train's log.csv)");
   }
   for (const std::string& c : fixed)

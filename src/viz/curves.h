@@ -18,8 +18,12 @@ struct TrainingLog {
   std::vector<double> values(const std::string& name) const;
 };
 
-/// Column names every log.csv has besides its term_<name> columns (train_log_columns without the terms).
+/// Column names every log.csv has besides its term_<name> columns (train_log_columns without the terms and
+/// without training_log_later_columns).
 const std::vector<std::string>& training_log_fixed_columns();
+/// Columns train_log_columns gained after the first shipped logs (the distillation's distill_loss and
+/// moving_teacher_share): known, read when present, not required of older logs.
+const std::vector<std::string>& training_log_later_columns();
 
 /// Reads a log.csv. A missing file, a header without rows, a duplicated, unknown (neither a fixed column nor
 /// term_<name>) or missing column, a row with the wrong field count or a non-number is a UserError naming the

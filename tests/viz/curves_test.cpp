@@ -77,6 +77,16 @@ TEST_F(CurvesTest, ReadsTheRealHeader) {
   EXPECT_EQ(log.column("no_such_column"), -1);
 }
 
+TEST_F(CurvesTest, ReadsTheDistillationColumnsWhenPresent) {
+  std::string text = real_header() + ",distill_loss,moving_teacher_share\n";
+  for (int it = 1; it <= 5; ++it) text += synthetic_row(it, 5) + ",0.11,0.35\n";
+  const TrainingLog log = read_training_log(write("distilled.csv", text));
+  ASSERT_EQ(log.rows.size(), 5u);
+  EXPECT_EQ(log.values("distill_loss").back(), 0.11);
+  EXPECT_EQ(log.values("moving_teacher_share").front(), 0.35);
+  EXPECT_EQ(read_training_log(synthetic_log(3)).column("distill_loss"), -1) << "older logs have none";
+}
+
 TEST_F(CurvesTest, DrawsPngAndSvg) {
   const std::string csv = synthetic_log(300);
   const std::string png = file("curves.png"), svg = file("curves.svg");
