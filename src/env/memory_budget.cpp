@@ -82,10 +82,11 @@ std::size_t locomotion_envs_bytes(const Config& cfg, int num_envs) {
 }
 
 std::size_t rollout_buffer_bytes(int envs, int steps, int obs_dim, int action_dim) {
-  // Per transition: the observation, its mirror and the update's copy of both; sample, mean and log-std per
-  // action entry; log-probabilities, values, rewards, advantages, returns and the done flag.
+  // Per transition: the observation, its mirror and the update's copy of both; sample, mean, log-std and the
+  // teacher's label (distillation) per action entry; log-probabilities, values, rewards, advantages, returns, the
+  // done flag and the label's mask.
   const std::size_t per_transition =
-      (4 * static_cast<std::size_t>(obs_dim) + 3 * static_cast<std::size_t>(action_dim) + 8) * sizeof(float);
+      (4 * static_cast<std::size_t>(obs_dim) + 4 * static_cast<std::size_t>(action_dim) + 8) * sizeof(float);
   return per_transition * static_cast<std::size_t>(std::max(envs, 0)) * static_cast<std::size_t>(std::max(steps, 0));
 }
 

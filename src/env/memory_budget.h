@@ -29,7 +29,8 @@ std::size_t locomotion_env_bytes(const mjModel* prototype);
 std::size_t locomotion_envs_bytes(const Config& cfg, int num_envs);
 
 /// Bytes of a PPO rollout of `envs` x `steps` transitions of `obs_dim` observations and `action_dim` actions:
-/// the buffer (observations, their mirror, actions, Gaussian parameters, values, returns) and the update's copy.
+/// the buffer (observations, their mirror, actions, Gaussian parameters, teacher labels, values, returns) and the
+/// update's copy.
 std::size_t rollout_buffer_bytes(int envs, int steps, int obs_dim, int action_dim);
 
 /// The memory this process may still allocate, bytes: MemAvailable of /proc/meminfo, capped by the cgroup's

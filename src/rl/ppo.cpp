@@ -399,8 +399,7 @@ int Ppo::load(const std::string& path) {
   m.cfg.value_normalization_beta = c.value_norm.beta();
   m.value_norm = c.value_norm;
   m.optimizer = std::move(c.optimizer);
-  // The adaptive schedule continues from the stored rate; a fixed one is learning_rate throughout.
-  m.set_lr(m.cfg.schedule == LrSchedule::kFixed ? m.cfg.learning_rate : c.learning_rate);
+  m.set_lr(m.rate_after_load(c.learning_rate));
   m.gen = c.gen;
   m.rollout.clear();
   return c.iteration;
@@ -440,7 +439,7 @@ int Ppo::load_widened(const std::string& path, const PolicySpec& stored) {
   m.cfg.action_distribution = o.cfg.action_distribution;
   m.cfg.value_normalization = o.cfg.value_normalization;
   m.value_norm = o.value_norm;
-  m.set_lr(m.cfg.schedule == LrSchedule::kFixed ? m.cfg.learning_rate : o.lr);
+  m.set_lr(m.rate_after_load(o.lr));
   m.rollout.clear();
   return iteration;
 }

@@ -107,6 +107,11 @@ struct Ppo::Impl {
   void optimizer_step(const torch::Tensor& loss, const std::vector<torch::Tensor>& params);
   PpoUpdateStats update_stats(const UpdateSums& sums) const;
 
+  /// The learning rate after loading a checkpoint that stored `stored`: the adaptive schedule continues from it, a
+  /// fixed one is cfg.learning_rate throughout.
+  double rate_after_load(double stored) const {
+    return cfg.schedule == LrSchedule::kFixed ? cfg.learning_rate : stored;
+  }
   /// Whether the actions are clipped (cfg.action_distribution), not squashed.
   bool clipped() const { return cfg.action_distribution == ActionDistribution::kClipped; }
   torch::Tensor mirror_actions(const torch::Tensor& a) const {
