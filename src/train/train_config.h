@@ -1,6 +1,8 @@
 #pragma once
 // Train section of the config: the loop around PPO.
 // Each key is declared once, below (core/config_fields.h); configs/paper.yaml holds every value.
+#include <array>
+#include <cstddef>
 #include <vector>
 
 #include "core/config_fields.h"
@@ -17,6 +19,30 @@ class YamlMap;
   X(number, distributed_timeout_s, Bound::left_open(0.0, 3600.0), "a data-parallel run's limit of the rendezvous and of every collective [s]") \
   X(number, teacher_moving_radius, Bound::left_open(0.0, 100.0), "train --teacher-moving labels the transitions whose object lies within this distance of a moving box [m]")
 // clang-format on
+
+/// log.csv's columns before the reward terms' term_<name> columns, in order (tandem train writes them, tandem plot
+/// reads them).
+inline constexpr std::array<const char*, 6> kTrainLogHeadColumns = {
+    "iteration", "mean_return", "mean_episode_length_s", "success_rate", "mean_level", "episodes"};
+/// log.csv's columns after the reward terms, in order. The last kTrainLogLaterColumns came after the first shipped
+/// logs (the distillation's), so a reader does not require them.
+inline constexpr std::array<const char*, 16> kTrainLogTailColumns = {"value_loss",
+                                                                     "surrogate_loss",
+                                                                     "entropy",
+                                                                     "kl",
+                                                                     "learning_rate",
+                                                                     "mean_std",
+                                                                     "env_steps_per_s",
+                                                                     "collect_s",
+                                                                     "update_s",
+                                                                     "elapsed_s",
+                                                                     "eta_s",
+                                                                     "peak_rss_mib",
+                                                                     "invalid_action_resets",
+                                                                     "diverged_resets",
+                                                                     "distill_loss",
+                                                                     "moving_teacher_share"};
+inline constexpr std::size_t kTrainLogLaterColumns = 2;
 
 /// The training loop around PPO.
 struct TrainConfig {

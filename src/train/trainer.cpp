@@ -112,13 +112,9 @@ PpoConfig carry_ppo_config(const Config& cfg, const std::string& method) {
 }
 
 std::vector<std::string> train_log_columns(const std::vector<std::string>& term_names) {
-  std::vector<std::string> c = {"iteration",    "mean_return", "mean_episode_length_s",
-                                "success_rate", "mean_level",  "episodes"};
+  std::vector<std::string> c(kTrainLogHeadColumns.begin(), kTrainLogHeadColumns.end());
   for (const std::string& t : term_names) c.push_back("term_" + t);
-  for (const char* k : {"value_loss", "surrogate_loss", "entropy", "kl", "learning_rate", "mean_std", "env_steps_per_s",
-                        "collect_s", "update_s", "elapsed_s", "eta_s", "peak_rss_mib", "invalid_action_resets",
-                        "diverged_resets", "distill_loss", "moving_teacher_share"})
-    c.push_back(k);
+  c.insert(c.end(), kTrainLogTailColumns.begin(), kTrainLogTailColumns.end());
   return c;
 }
 

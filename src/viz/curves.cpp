@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/io.h"
+#include "train/train_config.h"
 #include "viz/canvas.h"
 
 namespace tandem {
@@ -343,31 +344,17 @@ std::vector<double> TrainingLog::values(const std::string& name) const {
 }
 
 const std::vector<std::string>& training_log_fixed_columns() {
-  static const std::vector<std::string> columns{"iteration",
-                                                "mean_return",
-                                                "mean_episode_length_s",
-                                                "success_rate",
-                                                "mean_level",
-                                                "episodes",
-                                                "value_loss",
-                                                "surrogate_loss",
-                                                "entropy",
-                                                "kl",
-                                                "learning_rate",
-                                                "mean_std",
-                                                "env_steps_per_s",
-                                                "collect_s",
-                                                "update_s",
-                                                "elapsed_s",
-                                                "eta_s",
-                                                "peak_rss_mib",
-                                                "invalid_action_resets",
-                                                "diverged_resets"};
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> c(kTrainLogHeadColumns.begin(), kTrainLogHeadColumns.end());
+    c.insert(c.end(), kTrainLogTailColumns.begin(), kTrainLogTailColumns.end() - kTrainLogLaterColumns);
+    return c;
+  }();
   return columns;
 }
 
 const std::vector<std::string>& training_log_later_columns() {
-  static const std::vector<std::string> columns = {"distill_loss", "moving_teacher_share"};
+  static const std::vector<std::string> columns(kTrainLogTailColumns.end() - kTrainLogLaterColumns,
+                                                kTrainLogTailColumns.end());
   return columns;
 }
 
