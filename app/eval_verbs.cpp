@@ -202,8 +202,8 @@ int run_eval(const std::string& config_path, const EvalFlags& f) {
                r.time_to_goal.mean, r.time_to_goal.std, r.control_rate_hz, r.decisions_per_s, r.wall_s);
   std::fprintf(human,
                "  path efficiency: shortest route %.2f m, SPL %.3f, collision-free SPL %.3f; agents walk %.2fx the "
-               "object's path\n",
-               r.shortest_route_m, r.spl, r.spl_collision_free, r.agent_path_ratio);
+               "object's path, their bases turn %.2f rad/s\n",
+               r.shortest_route_m, r.spl, r.spl_collision_free, r.agent_path_ratio, r.base_turn_rate);
   if (r.route != "none")
     std::fprintf(human, "  route %s: %ld re-plans (%ld found none), %.1f ms each\n", r.route.c_str(), r.route_plans,
                  r.route_failures, r.route_plan_ms);

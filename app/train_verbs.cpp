@@ -110,7 +110,8 @@ void add_train_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
                   "--init's checkpoint observed no motion channel: widen it (new inputs at zero weight, same actions)");
   train
       ->add_option("--teacher", f->teacher,
-                   "distil: this centralized checkpoint labels the student's transitions (needs ppo.distill_coef > 0; "
+                   "distil: this centralized checkpoint labels the transitions of the student (--method ppo or mappo; "
+                   "needs ppo.distill_coef > 0; "
                    "configs/generality_distill.yaml)")
       ->transform(input_file());
   train

@@ -103,6 +103,7 @@ rewards:
   w_9: -0.1              # base_angular_velocity: w_base1_z^2 + w_base2_z^2
   w_action_rate_sq: 0.0  # action_rate_sq: |a_t-1 - a_t|^2 (ours; configs/ours.yaml)
   w_action_l2: 0.0       # action_l2: |a_t|^2 (ours; configs/ours.yaml)
+  w_walk: 0.0            # agent_walk: max(0, (|v_base1| + |v_base2|) / 2 - |v_obj|) (ours; configs/walk.yaml)
   d_min_obj: centre      # d_min of the object: centre (paper: the object frame) or bar (nearest point of the bar, ours)
   alpha: 10.0            # distance penalty decay (paper: alpha)
   d_s_base: 0.6          # safety radius of each base (paper: d_s_base_i)
@@ -395,6 +396,8 @@ train:
   save_interval: 50      # checkpoint every this many iterations and at the end
   distributed_timeout_s: 30.0  # `train --distributed`: limit of the rendezvous and of every collective (a dead rank), s
   teacher_moving_radius: 4.0   # `train --teacher-moving`: its teacher labels states with a moving box this near the object, m
+  teacher_near_obstacles_only: false  # `train --teacher`: true labels only the states near an obstacle (configs/walk.yaml)
+  teacher_obstacle_radius: 2.5 # with teacher_near_obstacles_only: a body of the system within this of an obstacle, m
 
 render:                  # `tandem render`: MuJoCo's renderer offscreen (EGL), frames piped to ffmpeg (ours)
   width: 640             # default frame width, px (--width)

@@ -83,6 +83,7 @@ inline constexpr ChoiceNames<ObjectDistance, 2> kObjectDistanceNames = {
   X(number, w_9, Bound::closed(-10000.0, 10000.0), "the paper's weights, Table I") \
   X(number, w_action_rate_sq, Bound::closed(-10000.0, 10000.0), "ours: |a_t-1 - a_t|^2 (0 in the paper's recipe)") \
   X(number, w_action_l2, Bound::closed(-10000.0, 10000.0), "ours: |a_t|^2 (0 in the paper's recipe)") \
+  X(number, w_walk, Bound::closed(-10000.0, 10000.0), "ours: the bases' mean speed above the object's [m/s] (0 in the paper's recipe)") \
   X(number, alpha, Bound::closed(0.0, 1000.0), "distance penalty decay (paper: alpha)") \
   X(number, d_s_base, Bound::closed(0.0, 10.0), "safety radius of each base (paper: d_s_base_i)") \
   X(number, d_s_obj, Bound::closed(0.0, 10.0), "safety radius of the object frame (paper: d_s_obj)") \

@@ -66,6 +66,11 @@ double action_l2(const RewardState& s, const RewardConfig&) {
   return sq;
 }
 
+double agent_walk(const RewardState& s, const RewardConfig&) {
+  const double v_obj = std::hypot(s.v_obj_in_obj.vx, s.v_obj_in_obj.vy);
+  return std::max(0.0, 0.5 * (s.speed_base1 + s.speed_base2) - v_obj);
+}
+
 double base_angular_velocity(const RewardState& s, const RewardConfig&) {
   return s.w_base1_z * s.w_base1_z + s.w_base2_z * s.w_base2_z;
 }
@@ -83,6 +88,7 @@ std::vector<RewardTerm> make_reward_terms(const RewardConfig& c) {
       {"base_angular_velocity", "w_9", c.w_9, &base_angular_velocity},
       {"action_rate_sq", "w_action_rate_sq", c.w_action_rate_sq, &action_rate_sq},
       {"action_l2", "w_action_l2", c.w_action_l2, &action_l2},
+      {"agent_walk", "w_walk", c.w_walk, &agent_walk},
   };
 }
 

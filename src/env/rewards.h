@@ -13,17 +13,18 @@ namespace tandem {
 
 /// Everything the reward terms read at one high-level step.
 struct RewardState {
-  Vec2 c_obj{1.0, 0.0};                     ///< command: unit direction to the next waypoint, object frame
-  Twist2 v_obj_in_obj;                      ///< object twist now
-  Twist2 v_obj_in_obj_prev;                 ///< object twist one high-level step earlier
-  double dt_hl = 0.05;                      ///< high-level step [s]
-  std::array<double, 3> d_min{};            ///< distance to the nearest obstacle of base1, base2, object [m]
-  std::array<double, 6> action{};           ///< a^t: (vx, vy, wz) of base 1 then base 2, object frame
-  std::array<double, 6> last_action{};      ///< a^{t-1}
-  std::array<double, 3> contact_force{};    ///< per body (base1, base2, bar) [N]
-  bool stand_history_full = false;          ///< T_stand increments recorded
-  double stand_dx = 0.0, stand_dy = 0.0;    ///< accumulated |increments| of the object along x, y [m]
-  double w_base1_z = 0.0, w_base2_z = 0.0;  ///< base yaw rates [rad/s]
+  Vec2 c_obj{1.0, 0.0};                         ///< command: unit direction to the next waypoint, object frame
+  Twist2 v_obj_in_obj;                          ///< object twist now
+  Twist2 v_obj_in_obj_prev;                     ///< object twist one high-level step earlier
+  double dt_hl = 0.05;                          ///< high-level step [s]
+  std::array<double, 3> d_min{};                ///< distance to the nearest obstacle of base1, base2, object [m]
+  std::array<double, 6> action{};               ///< a^t: (vx, vy, wz) of base 1 then base 2, object frame
+  std::array<double, 6> last_action{};          ///< a^{t-1}
+  std::array<double, 3> contact_force{};        ///< per body (base1, base2, bar) [N]
+  bool stand_history_full = false;              ///< T_stand increments recorded
+  double stand_dx = 0.0, stand_dy = 0.0;        ///< accumulated |increments| of the object along x, y [m]
+  double w_base1_z = 0.0, w_base2_z = 0.0;      ///< base yaw rates [rad/s]
+  double speed_base1 = 0.0, speed_base2 = 0.0;  ///< |v_xy| of each base [m/s]
 };
 
 /// R_t = c . v_obj_xy / max(|v_obj_xy|, tracking_min_speed)  (w_1).
@@ -47,6 +48,9 @@ double base_angular_velocity(const RewardState& s, const RewardConfig& cfg);
 /// Ours: the squared action rate |a_t-1 - a_t|^2 (smooth commands), and |a_t|^2 (commands off the bounds).
 double action_rate_sq(const RewardState& s, const RewardConfig& cfg);
 double action_l2(const RewardState& s, const RewardConfig& cfg);
+/// Ours: P_walk = max(0, (|v_base1_xy| + |v_base2_xy|) / 2 - |v_obj_xy|): the robots walking more than the object
+/// (turning the bar in place, swinging it), the rate of the agents' path over the object's path.
+double agent_walk(const RewardState& s, const RewardConfig& cfg);
 
 /// One row of the reward table.
 struct RewardTerm {

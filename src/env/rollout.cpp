@@ -1,6 +1,7 @@
 #include "env/rollout.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tandem {
 
@@ -42,11 +43,14 @@ RolloutResult RolloutRecorder::finish(const CarryEnv& env, const EpisodeLog& log
 
 void measure_path_lengths(RolloutResult& r) {
   r.length_agent1 = r.length_agent2 = r.length_object = 0.0;
+  r.turn_agent1 = r.turn_agent2 = 0.0;
   for (std::size_t k = 1; k < r.samples.size(); ++k) {
     const RolloutSample &a = r.samples[k - 1], &b = r.samples[k];
     r.length_agent1 += (b.base1.position() - a.base1.position()).norm();
     r.length_agent2 += (b.base2.position() - a.base2.position()).norm();
     r.length_object += (b.object.position() - a.object.position()).norm();
+    r.turn_agent1 += std::abs(wrap_angle(b.base1.yaw - a.base1.yaw));
+    r.turn_agent2 += std::abs(wrap_angle(b.base2.yaw - a.base2.yaw));
   }
 }
 

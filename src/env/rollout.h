@@ -38,12 +38,14 @@ struct RolloutResult {
   bool collision_free = false;  ///< success with no system-obstacle contact above threshold
   double time_s = 0.0;
   double length_agent1 = 0.0, length_agent2 = 0.0, length_object = 0.0;  ///< travelled path lengths [m]
+  double turn_agent1 = 0.0, turn_agent2 = 0.0;                           ///< the bases' summed |yaw increments| [rad]
   double episode_return = 0.0;
   std::vector<std::string> term_names;
   std::vector<double> term_sums;
 };
 
-/// Sets the rollout's travelled path lengths of agent 1, agent 2 and the object from its samples.
+/// Sets the rollout's travelled path lengths of agent 1, agent 2 and the object, and the angles the two bases
+/// turned (each yaw increment wrapped to (-pi, pi]), from its samples.
 void measure_path_lengths(RolloutResult& r);
 
 /// Records an env's episode step by step and turns it into a RolloutResult.

@@ -92,13 +92,15 @@ EvalResult summarize(const Scenario& scenario, const std::string& method, std::v
   r.length_agent2 = mean_std(l2);
   r.length_object = mean_std(lo);
   r.time_to_goal = mean_std(tg);
-  std::vector<double> spl, spl_cf, ratio;
+  std::vector<double> spl, spl_cf, ratio, turn;
   for (const RolloutResult& x : results) {
     spl.push_back(spl_term(x.success, shortest, x.length_object));
     spl_cf.push_back(spl_term(x.success && x.collision_free, shortest, x.length_object));
     if (x.success && x.length_object > 0.0)
       ratio.push_back((x.length_agent1 + x.length_agent2) / (2.0 * x.length_object));
+    if (x.success && x.time_s > 0.0) turn.push_back((x.turn_agent1 + x.turn_agent2) / (2.0 * x.time_s));
   }
+  r.base_turn_rate = turn.empty() ? std::numeric_limits<double>::quiet_NaN() : mean_std(turn).mean;
   r.shortest_route_m = shortest;
   r.spl = mean_spl(spl);
   r.spl_collision_free = mean_spl(spl_cf);
@@ -429,7 +431,8 @@ nlohmann::ordered_json eval_result_json(const EvalResult& r) {
   j["path_efficiency"] = {{"shortest_route_m", number(r.shortest_route_m)},
                           {"spl", number(r.spl)},
                           {"spl_collision_free", number(r.spl_collision_free)},
-                          {"agent_path_ratio", number(r.agent_path_ratio)}};
+                          {"agent_path_ratio", number(r.agent_path_ratio)},
+                          {"base_turn_rate_rad_s", number(r.base_turn_rate)}};
   j["end_reasons"] = r.end_reasons;
   j["wall_s"] = r.wall_s;
   j["perception"] = r.perception;

@@ -80,6 +80,10 @@ struct EvalResult {
   /// Mean over successful trials of (agent 1 path + agent 2 path) / (2 x object path): 1 when the robots walk the
   /// way the object does.
   double agent_path_ratio = 0.0;
+  /// Mean over successful trials of (agent 1's + agent 2's turned angle) / (2 x time to goal) [rad/s]: how much the
+  /// bases spin under the bar (bases that turn only with the object through the paper's 45 deg waypoint in 27 s:
+  /// 0.79 rad / 27 s = 0.03).
+  double base_turn_rate = 0.0;
   std::string route = "none";
   long route_plans = 0, route_failures = 0;
   double route_plan_ms = 0.0;

@@ -405,13 +405,43 @@ int Ppo::load(const std::string& path) {
   return c.iteration;
 }
 
+namespace {
+
+/// Where each input column of a stored decentralized actor goes in the widened one: an agent's local entries by the
+/// observation entry they read (the widened agent reads those and more), then the agents' one-hots, last in both. A
+/// widened agent that no longer reads a stored entry, or reads it for a different agent than before, is a
+/// UserError. Empty for a centralized actor.
+std::vector<int64_t> widened_actor_columns(const PolicySpec& stored, const PolicySpec& widened) {
+  std::vector<int64_t> columns;
+  if (stored.agents.empty()) return columns;
+  const std::vector<int>& from = stored.agents[0].obs_indices;
+  const std::vector<int>& to = widened.agents[0].obs_indices;
+  for (std::size_t j = 0; j < from.size(); ++j) {
+    const auto col = std::find(to.begin(), to.end(), from[j]) - to.begin();
+    for (std::size_t a = 0; a < stored.agents.size(); ++a)
+      if (col == static_cast<std::ptrdiff_t>(to.size()) ||
+          widened.agents[a].obs_indices[static_cast<std::size_t>(col)] != stored.agents[a].obs_indices[j])
+        throw UserError(
+            fmt::format("agent {} of the stored actor reads observation entry {} at its input {}, and "
+                        "the widened actor does not read it there",
+                        a + 1, stored.agents[a].obs_indices[j], j));
+    columns.push_back(col);
+  }
+  for (std::size_t a = 0; a < stored.agents.size(); ++a) columns.push_back(static_cast<int64_t>(to.size() + a));
+  return columns;
+}
+
+}  // namespace
+
 int Ppo::load_widened(const std::string& path, const PolicySpec& stored) {
   Impl& m = *impl_;
-  if (!m.spec.agents.empty() || !stored.agents.empty())
-    throw UserError("checkpoint '" + path + "': only a centralized policy can be widened to new observations");
+  if (m.spec.agents.size() != stored.agents.size())
+    throw UserError(fmt::format("checkpoint '{}': a policy of {} agents cannot be widened to one of {}", path,
+                                stored.agents.size(), m.spec.agents.size()));
   if (stored.obs_dim >= m.spec.obs_dim || stored.action_dim != m.spec.action_dim)
     throw UserError(fmt::format("checkpoint '{}': a policy of {} observations cannot be widened to {}", path,
                                 stored.obs_dim, m.spec.obs_dim));
+  const std::vector<int64_t> actor_columns = widened_actor_columns(stored, m.spec);
   Ppo old(m.cfg, stored, 1, 0);
   const int iteration = old.load(path);
   const Impl& o = *old.impl_;
@@ -423,11 +453,17 @@ int Ppo::load_widened(const std::string& path, const PolicySpec& stored) {
     for (std::size_t k = 0; k < dst.size(); ++k) {
       if (dst[k].sizes() == src[k].sizes()) {
         dst[k].copy_(src[k]);
-      } else {
-        TANDEM_CHECK(dst[k].dim() == 2 && src[k].dim() == 2 && dst[k].size(0) == src[k].size(0) &&
-                         dst[k].size(1) == m.spec.obs_dim && src[k].size(1) == stored.obs_dim,
-                     "only the first layers' input columns differ between a widened policy and the stored one");
-        dst[k].zero_();
+        continue;
+      }
+      TANDEM_CHECK(dst[k].dim() == 2 && src[k].dim() == 2 && dst[k].size(0) == src[k].size(0),
+                   "only the first layers' input columns differ between a widened policy and the stored one");
+      dst[k].zero_();
+      if (k == 0 && !stored.agents.empty()) {  // parameters()[0]: the shared actor's first weights, columns by entry
+        TANDEM_CHECK(src[k].size(1) == static_cast<int64_t>(actor_columns.size()), "the stored actor's inputs");
+        dst[k].index_copy_(1, vector_tensor(actor_columns, torch::kLong), src[k]);
+      } else {  // a centralized first layer: the stored observation is the new one's prefix
+        TANDEM_CHECK(dst[k].size(1) == m.spec.obs_dim && src[k].size(1) == stored.obs_dim,
+                     "a centralized first layer reads the whole observation");
         dst[k].narrow(1, 0, stored.obs_dim).copy_(src[k]);
       }
     }

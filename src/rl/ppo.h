@@ -131,10 +131,11 @@ class Ppo {
   /// value normalization with its statistics (older checkpoints: off) replace the config's. Returns the
   /// iteration stored in it. A rollout in progress is discarded.
   int load(const std::string& path);
-  /// Loads a checkpoint of a centralized policy that observed only the first `stored.obs_dim` entries of this
-  /// policy's observation (`stored` its spec, e.g. trained without observation.motion): every parameter is
-  /// copied, the first layers' weights of the new entries start at zero (the policy acts exactly as the stored
-  /// one), their normaliser at mean 0 and variance 1, and Adam starts afresh. Returns the stored iteration.
+  /// Loads a checkpoint of a policy that observed only the first `stored.obs_dim` entries of this policy's
+  /// observation (`stored` its spec, e.g. trained without observation.motion; a decentralized actor's agents read
+  /// their stored entries among more): every parameter is copied, the first layers' weights of the new entries
+  /// start at zero (the policy acts exactly as the stored one), their normaliser at mean 0 and variance 1, and
+  /// Adam starts afresh. Returns the stored iteration.
   int load_widened(const std::string& path, const PolicySpec& stored);
 
   /// Makes this learner one rank of a data-parallel run over `comm` (not owned, outlives this; null: alone).

@@ -33,22 +33,30 @@ Teacher load_teacher(const Config& cfg, const std::string& path) {
 }
 
 Teachers::Teachers(const Config& cfg, const std::string& teacher, const std::string& teacher_moving, int num_envs)
-    : moving_radius_(cfg.train.teacher_moving_radius), num_envs_(num_envs) {
+    : moving_radius_(cfg.train.teacher_moving_radius),
+      near_obstacles_only_(cfg.train.teacher_near_obstacles_only),
+      obstacle_radius_(cfg.train.teacher_obstacle_radius),
+      num_envs_(num_envs) {
   teachers_.push_back(load_teacher(cfg, teacher));
   if (!teacher_moving.empty()) teachers_.push_back(load_teacher(cfg, teacher_moving));
   rows_.reserve(num_envs);
 }
 
-void Teachers::label(const float* obs, int obs_dim, const std::vector<double>& moving_box_distance, float* actions) {
+void Teachers::label(const float* obs, int obs_dim, const std::vector<double>& moving_box_distance,
+                     const std::vector<double>& obstacle_distance, float* actions, std::uint8_t* labelled) {
   TANDEM_CHECK(static_cast<int>(moving_box_distance.size()) == num_envs_, "one moving-box distance per env");
+  TANDEM_CHECK(static_cast<int>(obstacle_distance.size()) == num_envs_, "one obstacle distance per env");
   const int a = ObsLayout::kActionDim;
+  for (int i = 0; i < num_envs_; ++i)
+    labelled[i] =
+        !near_obstacles_only_ || obstacle_distance[i] <= obstacle_radius_ || moving_box_distance[i] <= moving_radius_;
   for (std::size_t k = 0; k < teachers_.size(); ++k) {
     Teacher& t = teachers_[k];
     TANDEM_CHECK(t.obs_dim <= obs_dim, "a teacher reads a prefix of the student's observation");
     rows_.clear();
     for (int i = 0; i < num_envs_; ++i) {
       const bool moving = teachers_.size() > 1 && moving_box_distance[i] <= moving_radius_;
-      if (moving == (k == 1)) rows_.push_back(i);
+      if (labelled[i] && moving == (k == 1)) rows_.push_back(i);
     }
     if (rows_.empty()) continue;
     const int n = static_cast<int>(rows_.size());

@@ -5,6 +5,7 @@
 // simulator knows: the moving teacher labels every transition whose object lies within
 // train.teacher_moving_radius of a moving box, the other teacher the rest (policy distillation of two experts
 // into one network, Rusu et al. 2016).
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
@@ -35,14 +36,20 @@ class Teachers {
   /// object lies within cfg.train.teacher_moving_radius of a moving box. `num_envs` fixes the batch.
   Teachers(const Config& cfg, const std::string& teacher, const std::string& teacher_moving, int num_envs);
   /// Writes each env's teacher action (num_envs x action_dim) for the observations `obs` (num_envs x obs_dim of
-  /// the student), given each env's distance from its object to the nearest moving box (infinity: none).
-  void label(const float* obs, int obs_dim, const std::vector<double>& moving_box_distance, float* actions);
+  /// the student), given each env's distance from its object to the nearest moving box (infinity: none) and its
+  /// system's to the nearest obstacle (min of d_min over base1, base2, object), and whether it is labelled
+  /// (`labelled`, num_envs): every env, unless cfg.train.teacher_near_obstacles_only leaves those farther than
+  /// teacher_obstacle_radius (and no nearer a moving box than teacher_moving_radius) to the rewards.
+  void label(const float* obs, int obs_dim, const std::vector<double>& moving_box_distance,
+             const std::vector<double>& obstacle_distance, float* actions, std::uint8_t* labelled);
   /// Transitions labelled by the moving teacher since the last call, and all labelled (for the log).
   std::pair<long, long> take_counts();
 
  private:
   std::vector<Teacher> teachers_;  // [0] the default teacher, [1] the moving one (optional)
   double moving_radius_ = 0.0;
+  bool near_obstacles_only_ = false;
+  double obstacle_radius_ = 0.0;
   int num_envs_ = 0;
   std::vector<int> rows_;
   std::vector<float> in_, out_;

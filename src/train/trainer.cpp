@@ -157,6 +157,10 @@ class TrainTask {
   virtual std::vector<double> moving_box_distances() const {
     return std::vector<double>(num_envs(), std::numeric_limits<double>::infinity());
   }
+  /// Each env's distance from its system to the nearest obstacle, min of d_min over its bodies [m] (infinity: none).
+  virtual std::vector<double> obstacle_distances() const {
+    return std::vector<double>(num_envs(), std::numeric_limits<double>::infinity());
+  }
 };
 
 /// The TrainTask verbs every batched env answers the same way.
@@ -197,6 +201,14 @@ class CarryTask final : public BatchedTask<VecEnv> {
   std::vector<double> moving_box_distances() const override {
     std::vector<double> d(num_envs());
     for (int i = 0; i < num_envs(); ++i) d[i] = venv_.env(i).moving_box_distance();
+    return d;
+  }
+  std::vector<double> obstacle_distances() const override {
+    std::vector<double> d(num_envs());
+    for (int i = 0; i < num_envs(); ++i) {
+      const std::array<double, 3>& d_min = venv_.env(i).d_min();
+      d[i] = *std::min_element(d_min.begin(), d_min.end());
+    }
     return d;
   }
   std::vector<std::string> term_names() const override {
@@ -283,7 +295,8 @@ RunLength run_length(const Config& cfg, const TrainOptions& opt) {
   return len;
 }
 
-/// Refuses (UserError) a distillation that cannot run: teachers outside the centralized carry task or distributed,
+/// Refuses (UserError) a distillation that cannot run: teachers outside the carry task (the student is centralized
+/// or MAPPO's decentralized actor; the teachers are centralized) or distributed,
 /// a moving teacher without the default one, and a distill_coef that has no teacher or a teacher no distill_coef.
 void check_distillation(const Config& cfg, const TrainOptions& opt) {
   const PpoConfig& pc = opt.task == "locomotion" ? cfg.locomotion_task.ppo : cfg.ppo;
@@ -298,9 +311,8 @@ void check_distillation(const Config& cfg, const TrainOptions& opt) {
                                   pc.distill_coef));
     return;
   }
-  if (opt.task != "carry" || opt.method != "ppo")
-    throw UserError("--teacher distils into the centralized carry policy only (--task carry --method ppo), not " +
-                    opt.task + " / " + opt.method);
+  if (opt.task != "carry")
+    throw UserError("--teacher distils into a carry policy only (--task carry), not " + opt.task);
   if (opt.distributed) throw UserError("--teacher runs alone, not distributed");
   if (pc.distill_coef <= 0.0)
     throw UserError(
@@ -508,11 +520,13 @@ std::vector<TaskEpisode> collect(Ppo& ppo, TrainTask& task, int steps, std::vect
                                  Teachers* teachers) {
   std::vector<TaskEpisode> episodes;
   std::vector<float> labels(teachers ? actions.size() : 0);
+  std::vector<std::uint8_t> labelled(teachers ? task.num_envs() : 0);
   for (int s = 0; s < steps; ++s) {
     ppo.act(task.observations(), actions.data());
     if (teachers) {
-      teachers->label(task.observations(), ppo.spec().obs_dim, task.moving_box_distances(), labels.data());
-      ppo.set_teacher_actions(labels.data(), nullptr);
+      teachers->label(task.observations(), ppo.spec().obs_dim, task.moving_box_distances(), task.obstacle_distances(),
+                      labels.data(), labelled.data());
+      ppo.set_teacher_actions(labels.data(), labelled.data());
     }
     task.step(actions.data());
     ppo.process_env_step(task.rewards(), task.dones(), task.time_outs());
@@ -623,9 +637,9 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
   const std::vector<std::string> term_names = task.term_names();
   std::optional<PolicySpec> widen_from;
   if (opt.init_widen) {
-    if (opt.task != "carry" || opt.method != "ppo" || !cfg.observation.motion)
-      throw UserError("--init-widen widens a centralized carry policy to observation.motion; this run is " + opt.task +
-                      " / " + opt.method + (cfg.observation.motion ? "" : " without the motion channel"));
+    if (opt.task != "carry" || !cfg.observation.motion)
+      throw UserError("--init-widen widens a carry policy to observation.motion; this run is " + opt.task + " / " +
+                      opt.method + (cfg.observation.motion ? "" : " without the motion channel"));
     Config without = cfg;
     without.observation.motion = false;
     widen_from = carry_policy_spec(without, opt.method);

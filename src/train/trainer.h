@@ -56,7 +56,8 @@ struct TrainOptions {
   /// observation (Ppo::load_widened: it starts acting as it did, the motion inputs at zero weight).
   bool init_widen = false;
   /// Non-empty: distillation (train/teachers.h): this checkpoint's policy labels the student's transitions for
-  /// ppo.distill_coef's term (which must be > 0; and > 0 needs a teacher). Carry task, ppo, not distributed.
+  /// ppo.distill_coef's term (which must be > 0; and > 0 needs a teacher). Carry task (ppo or mappo: a centralized
+  /// teacher, either student), not distributed.
   std::string teacher;
   /// With teacher: this checkpoint's policy labels the transitions near a moving box (train.teacher_moving_radius).
   std::string teacher_moving;

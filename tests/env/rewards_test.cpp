@@ -101,12 +101,35 @@ TEST_F(RewardsTest, SquaredActionRateAndActionMagnitude) {
   EXPECT_NEAR(action_l2(s, cfg), 0.09 + 0.16 + 0.64 + 0.01, 1e-12);
 }
 
+TEST_F(RewardsTest, AgentWalkIsTheBasesMeanSpeedAboveTheObjects) {
+  // Turning in place: the object still, each base on a circle at 0.5 m/s.
+  s.v_obj_in_obj = {0.0, 0.0, 0.5};
+  s.speed_base1 = 0.5;
+  s.speed_base2 = 0.5;
+  EXPECT_NEAR(agent_walk(s, cfg), 0.5, 1e-12);
+  // Abreast through a turn: the outer base at 0.6, the inner at 0.2, the object |(0.3, 0.4)| = 0.5 -> none.
+  s.v_obj_in_obj = {0.3, 0.4, 0.2};
+  s.speed_base1 = 0.6;
+  s.speed_base2 = 0.2;
+  EXPECT_NEAR(agent_walk(s, cfg), 0.0, 1e-12);
+  // Swinging the bar while walking: (0.7 + 0.9) / 2 - 0.5 = 0.3.
+  s.speed_base1 = 0.7;
+  s.speed_base2 = 0.9;
+  EXPECT_NEAR(agent_walk(s, cfg), 0.3, 1e-12);
+  // Bases slower than the object (their offset from the mounts) is no reward: clipped at 0.
+  s.speed_base1 = 0.1;
+  s.speed_base2 = 0.1;
+  EXPECT_DOUBLE_EQ(agent_walk(s, cfg), 0.0);
+}
+
 TEST_F(RewardsTest, TableHasThePapersNineTermsAndWeightsThenOurs) {
   const auto terms = make_reward_terms(cfg);
-  ASSERT_EQ(terms.size(), 11u);
+  ASSERT_EQ(terms.size(), 12u);
   EXPECT_EQ(terms[9].name, "action_rate_sq");
   EXPECT_EQ(terms[10].name, "action_l2");
-  EXPECT_DOUBLE_EQ(terms[9].weight, 0.0);  // off in the paper's recipe
+  EXPECT_EQ(terms[11].name, "agent_walk");
+  EXPECT_DOUBLE_EQ(terms[11].weight, 0.0);  // off in the paper's recipe
+  EXPECT_DOUBLE_EQ(terms[9].weight, 0.0);   // off in the paper's recipe
   const double w[9] = {0.5, -0.5, -7.5, -0.2, -2.5, -0.1, -0.001, -0.0005, -0.1};
   for (int k = 0; k < 9; ++k) {
     EXPECT_EQ(terms[k].symbol, "w_" + std::to_string(k + 1));

@@ -2,11 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "env/scripted.h"
 #include "support/test_config.h"
 
 namespace tandem {
 namespace {
+
+constexpr double kPi = std::numbers::pi;
 
 RolloutResult scripted_rollout(const std::string& scenario, std::uint64_t seed) {
   const Config cfg = testing::paper_config();
@@ -28,6 +32,26 @@ TEST(Rollout, ScriptedControllerCrossesTheEmptyScenario) {
   EXPECT_EQ(r.samples.front().t, 0.0);
   EXPECT_NEAR(r.samples.back().t, r.time_s, 1e-9);
   EXPECT_EQ(r.term_names.size(), r.term_sums.size());
+}
+
+TEST(Rollout, PathLengthsAndTurnsFromTheSamples) {
+  RolloutResult r;
+  RolloutSample s;
+  s.base1 = {0.0, 1.0, 3.0};  // yaw 3 rad, then -3 rad: a 0.28 rad turn across +-pi, not 6 rad
+  s.base2 = {0.0, -1.0, 0.0};
+  r.samples.push_back(s);
+  s.object = {3.0, 4.0, 0.0};
+  s.base1 = {3.0, 5.0, -3.0};
+  s.base2 = {3.0, 3.0, 0.5};
+  r.samples.push_back(s);
+  s.base2.yaw = -0.25;
+  r.samples.push_back(s);
+  measure_path_lengths(r);
+  EXPECT_NEAR(r.length_object, 5.0, 1e-12);
+  EXPECT_NEAR(r.length_agent1, 5.0, 1e-12);
+  EXPECT_NEAR(r.length_agent2, 5.0, 1e-12);
+  EXPECT_NEAR(r.turn_agent1, 2.0 * kPi - 6.0, 1e-12);
+  EXPECT_NEAR(r.turn_agent2, 0.5 + 0.75, 1e-12);
 }
 
 TEST(Rollout, SameSeedSameTrajectory) {

@@ -615,6 +615,20 @@ TEST(PpoSymmetry, NeedsTheTasksMirrorMaps) {
   expect_user_error([&] { Ppo ppo(c, make_spec(2, 2), 4, 1); }, "mirror maps");
 }
 
+/// Expects `wide` (a widened `stored`) to give `stored`'s deterministic actions and values on the same `n` states,
+/// `wide_obs` holding each state of `narrow_obs` with new entries; returns the stored actions (2 per state).
+std::vector<float> expect_acts_as_stored(Ppo& stored, Ppo& wide, const std::vector<float>& narrow_obs,
+                                         const std::vector<float>& wide_obs, int n) {
+  std::vector<float> a(2 * n), b(2 * n), va(n), vb(n);
+  stored.act_deterministic(narrow_obs.data(), a.data(), n);
+  wide.act_deterministic(wide_obs.data(), b.data(), n);
+  stored.values(narrow_obs.data(), va.data(), n);
+  wide.values(wide_obs.data(), vb.data(), n);
+  for (int k = 0; k < 2 * n; ++k) EXPECT_NEAR(a[k], b[k], 1e-6);
+  for (int k = 0; k < n; ++k) EXPECT_NEAR(va[k], vb[k], 1e-5);
+  return a;
+}
+
 TEST(Ppo, AWidenedPolicyActsAsTheStoredOneWhateverTheNewInputsHold) {
   const PpoConfig c = small_config();
   Ppo stored(c, make_spec(5, 2, "narrow"), 8, 3);
@@ -631,13 +645,8 @@ TEST(Ppo, AWidenedPolicyActsAsTheStoredOneWhateverTheNewInputsHold) {
     wide_obs.insert(wide_obs.end(), narrow_obs.begin() + 5 * i, narrow_obs.begin() + 5 * (i + 1));
     for (int k = 0; k < 4; ++k) wide_obs.push_back(static_cast<float>(10 * (k + 1)));  // large, and ignored
   }
-  std::vector<float> a(2 * n), b(2 * n), va(n), vb(n);
-  stored.act_deterministic(narrow_obs.data(), a.data(), n);
-  wide.act_deterministic(wide_obs.data(), b.data(), n);
-  stored.values(narrow_obs.data(), va.data(), n);
-  wide.values(wide_obs.data(), vb.data(), n);
-  for (int k = 0; k < 2 * n; ++k) EXPECT_NEAR(a[k], b[k], 1e-6);
-  for (int k = 0; k < n; ++k) EXPECT_NEAR(va[k], vb[k], 1e-5);
+  const std::vector<float> a = expect_acts_as_stored(stored, wide, narrow_obs, wide_obs, n);
+  std::vector<float> b(2 * n);
   // It trains on: the new inputs' weights move off zero.
   run_iteration(wide, rng, [](const float* act) { return act[0]; });
   wide.act_deterministic(wide_obs.data(), b.data(), n);
@@ -648,6 +657,39 @@ TEST(Ppo, AWidenedPolicyActsAsTheStoredOneWhateverTheNewInputsHold) {
   Ppo narrower(c, make_spec(3, 2, "narrower"), 8, 4);
   EXPECT_THROW(narrower.load_widened(path, make_spec(5, 2, "narrow")), UserError);
   EXPECT_THROW(wide.load_widened(path, make_spec(6, 2, "other")), UserError);
+  std::filesystem::remove(path);
+}
+
+TEST(Ppo, AWidenedDecentralizedActorReadsItsStoredEntriesAmongTheNewOnes) {
+  const PpoConfig c = small_config();
+  PolicySpec narrow = make_spec(5, 2, "narrow-mappo");
+  narrow.agents = {AgentSlice{{0, 1, 2}, {0}}, AgentSlice{{0, 3, 4}, {1}}};
+  Ppo stored(c, narrow, 8, 3);
+  std::mt19937 rng(5);
+  for (int it = 0; it < 2; ++it) run_iteration(stored, rng, zero_reward);
+  const std::string path = temp_file("widen_mappo.pt");
+  stored.save(path, 2);
+  // Each agent reads one more entry (5 and 6), placed among its old ones, as the motion channel's half-map is.
+  PolicySpec wide_spec = make_spec(7, 2, "wide-mappo");
+  wide_spec.agents = {AgentSlice{{0, 1, 5, 2}, {0}}, AgentSlice{{0, 3, 6, 4}, {1}}};
+  Ppo wide(c, wide_spec, 8, 4);
+  EXPECT_EQ(wide.load_widened(path, narrow), 2);
+  const int n = 16;
+  const std::vector<float> narrow_obs = random_vector(static_cast<std::size_t>(n) * 5, rng, 2.0f);
+  std::vector<float> wide_obs;
+  for (int i = 0; i < n; ++i) {
+    wide_obs.insert(wide_obs.end(), narrow_obs.begin() + 5 * i, narrow_obs.begin() + 5 * (i + 1));
+    wide_obs.push_back(-30.0f);  // large, and ignored
+    wide_obs.push_back(40.0f);
+  }
+  expect_acts_as_stored(stored, wide, narrow_obs, wide_obs, n);
+  // An agent that no longer reads a stored entry (agent 1 without entry 4), and a centralized target, are refused.
+  PolicySpec lost = wide_spec;
+  lost.agents[1].obs_indices = {0, 3, 6, 5};
+  Ppo lost_policy(c, lost, 8, 4);
+  expect_user_error([&] { lost_policy.load_widened(path, narrow); }, "observation entry 4");
+  Ppo centralized(c, make_spec(7, 2, "wide"), 8, 4);
+  expect_user_error([&] { centralized.load_widened(path, narrow); }, "agents");
   std::filesystem::remove(path);
 }
 

@@ -53,7 +53,9 @@ TEST(Teachers, TheMovingTeacherLabelsTheStatesNearAMovingBox) {
   for (float& x : obs) x = u(rng);
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<float> labels(3 * k);
-  teachers.label(obs.data(), d, {inf, 3.9, 4.1}, labels.data());
+  std::vector<std::uint8_t> labelled(3);
+  teachers.label(obs.data(), d, {inf, 3.9, 4.1}, {inf, inf, inf}, labels.data(), labelled.data());
+  EXPECT_EQ(labelled, std::vector<std::uint8_t>({1, 1, 1})) << "every state is labelled by default";
   const auto own = [&](const std::string& path, int row) {
     const Teacher t = load_teacher(cfg, path);
     std::vector<float> out(k);
@@ -67,6 +69,28 @@ TEST(Teachers, TheMovingTeacherLabelsTheStatesNearAMovingBox) {
   EXPECT_NE(own(a, 1), own(b, 1)) << "the teachers differ, so the rows above tell them apart";
   EXPECT_EQ(teachers.take_counts(), std::make_pair(1L, 3L));
   EXPECT_EQ(teachers.take_counts(), std::make_pair(0L, 0L));
+}
+
+TEST(Teachers, NearObstaclesOnlyLeavesTheOpenToTheRewards) {
+  Config cfg = motion_config();
+  cfg.train.teacher_moving_radius = 4.0;
+  cfg.train.teacher_near_obstacles_only = true;
+  cfg.train.teacher_obstacle_radius = 2.5;
+  const std::string a = saved_policy(cfg, 5, "near_default"), b = saved_policy(cfg, 6, "near_moving");
+  Teachers teachers(cfg, a, b, 4);
+  const int d = carry_policy_spec(cfg, "ppo").obs_dim, k = ObsLayout::kActionDim;
+  const std::vector<float> obs(static_cast<std::size_t>(4) * d, 0.5f);
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<float> labels(4 * k, -7.0f);
+  std::vector<std::uint8_t> labelled(4, 9);
+  // An obstacle 2.4 m away (labelled), 2.6 m (not), a moving box 3.9 m away in the open (labelled, by the moving
+  // teacher), nothing near (not).
+  teachers.label(obs.data(), d, {inf, inf, 3.9, inf}, {2.4, 2.6, 8.0, inf}, labels.data(), labelled.data());
+  EXPECT_EQ(labelled, std::vector<std::uint8_t>({1, 0, 1, 0}));
+  EXPECT_NE(labels[0], -7.0f);
+  EXPECT_EQ(labels[k], -7.0f) << "an unlabelled row is left as it was";
+  EXPECT_EQ(labels[3 * k], -7.0f);
+  EXPECT_EQ(teachers.take_counts(), std::make_pair(1L, 2L));
 }
 
 TEST(Teachers, AFileThatIsNoCarryPolicyIsAUserError) {

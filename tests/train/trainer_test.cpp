@@ -259,9 +259,9 @@ TEST(Trainer, DistillationIsRefusedWithoutItsPartsBeforeAnythingIsWritten) {
   cfg.ppo.distill_coef = 1.0;
   opt.teacher = opt.teacher_moving;
   opt.teacher_moving.clear();
-  opt.method = "mappo";
-  refused(cfg, "centralized carry policy only");
-  opt.method = "ppo";
+  opt.task = "locomotion";
+  refused(cfg, "distils into a carry policy only");
+  opt.task = "carry";
   refused(cfg, "teacher '/nonexistent/teacher.pt'");
 }
 
@@ -286,6 +286,13 @@ TEST(Trainer, ADistilledStudentLearnsItsTeachersActions) {
   EXPECT_GT(rows.front().distill_loss, 0.0);
   EXPECT_LT(rows.back().distill_loss, 0.3 * rows.front().distill_loss);
   EXPECT_EQ(rows.back().moving_teacher_share, 0.0) << "no moving teacher given";
+  // MAPPO's decentralized actor learns them too, each agent from its own half of the observation.
+  TrainOptions d = s;
+  d.out_dir = fresh_dir("student_mappo").string();
+  d.method = "mappo";
+  const auto mappo_rows = train_policy(student, d);
+  ASSERT_EQ(mappo_rows.size(), 12u);
+  EXPECT_LT(mappo_rows.back().distill_loss, 0.5 * mappo_rows.front().distill_loss);
   // A MAPPO checkpoint is no teacher: refused before the run directory is touched.
   TrainOptions m = opt;
   m.out_dir = fresh_dir("teacher_mappo").string();
