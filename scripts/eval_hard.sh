@@ -3,7 +3,9 @@
 #   OUT/generality: the shipped generality policy alone and under the global route, MAPPO (paper observation) and the
 #                   full-map planner (kinematic, 1,500 samples, 10 trials);
 #   OUT/ours:       the policy of configs/ours.yaml (no motion channel) alone and under the route;
-#   OUT/distilled:  the shipped distilled policy (configs/generality_distill.yaml) alone and under the route.
+#   OUT/distilled:  the shipped distilled policy (configs/generality_distill.yaml) alone and under the route;
+#   OUT/walk:       the walk fine-tune of it (configs/walk.yaml, models/ppo_walk.pt) alone and under the route;
+#   OUT/mappo_distilled: MAPPO distilled from the same teachers (models/mappo_distilled.pt) alone and under the route.
 # 50 trials per RL cell, seeds 0-49. Usage: scripts/eval_hard.sh [OUT] (default results/benchmark_hard)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,3 +17,7 @@ build/tandem report --benchmark configs/benchmark_hard --policy models/ppo_centr
   --no-planners --trials 50 --out "$out/ours"
 build/tandem --config configs/generality.yaml report --benchmark configs/benchmark_hard --policy models/ppo_distilled.pt \
   --label distilled --route --no-planners --trials 50 --out "$out/distilled"
+build/tandem --config configs/generality.yaml report --benchmark configs/benchmark_hard --policy models/ppo_walk.pt \
+  --label walk_s1 --route --no-planners --trials 50 --out "$out/walk"
+build/tandem --config configs/generality.yaml report --benchmark configs/benchmark_hard --method mappo \
+  --policy models/mappo_distilled.pt --label mappo_distilled --route --no-planners --trials 50 --out "$out/mappo_distilled"
