@@ -298,12 +298,11 @@ StepResult CarryEnv::step(const float* action, float* obs) {
   s.action = action_;
   s.last_action = last_action_;
   s.contact_force = contact_force_;
-  s.w_base1_z = world_->base_twist_in_world(0).wz;
-  s.w_base2_z = world_->base_twist_in_world(1).wz;
-  for (int i = 0; i < 2; ++i) {
-    const Twist2 v = world_->base_twist_in_world(i);
-    (i == 0 ? s.speed_base1 : s.speed_base2) = std::hypot(v.vx, v.vy);
-  }
+  const Twist2 v_base1 = world_->base_twist_in_world(0), v_base2 = world_->base_twist_in_world(1);
+  s.w_base1_z = v_base1.wz;
+  s.w_base2_z = v_base2.wz;
+  s.speed_base1 = std::hypot(v_base1.vx, v_base1.vy);
+  s.speed_base2 = std::hypot(v_base2.vx, v_base2.vy);
   r.reward = evaluate_rewards(terms_, s, cfg_.rewards, last_terms_.data());
   for (std::size_t k = 0; k < terms_.size(); ++k) term_sums_[k] += last_terms_[k];
   return_ += r.reward;

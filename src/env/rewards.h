@@ -49,7 +49,7 @@ double base_angular_velocity(const RewardState& s, const RewardConfig& cfg);
 double action_rate_sq(const RewardState& s, const RewardConfig& cfg);
 double action_l2(const RewardState& s, const RewardConfig& cfg);
 /// Ours: P_walk = max(0, (|v_base1_xy| + |v_base2_xy|) / 2 - |v_obj_xy|): the robots walking more than the object
-/// (turning the bar in place, swinging it), the rate of the agents' path over the object's path.
+/// (turning the bar in place, swinging it): the rate at which the agents' mean path outgrows the object's.
 double agent_walk(const RewardState& s, const RewardConfig& cfg);
 
 /// One row of the reward table.
