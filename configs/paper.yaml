@@ -58,6 +58,9 @@ terrain:
     elbow_leg: [3.0, 4.5]    # each leg's centre line up to the bend point, m
     elbow_start_min: 2.0     # a lane starts and ends at least this far into a leg (or past the mouth), m
     elbow_lateral_offset: 0.2  # a lane's start off the leg's centre line, +-m
+    narrow_prob: 0.0     # chance a gate from narrow_first_level on takes a gap from narrow_gap, not its level's (ours)
+    narrow_first_level: 20
+    narrow_gap: [1.7, 1.9]     # narrower than the pair abreast: it passes in single file, m
 
 paths:
   n_p: 2000              # free points sampled over the terrain (paper: n_p)

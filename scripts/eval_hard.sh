@@ -5,6 +5,8 @@
 #   OUT/ours:       the policy of configs/ours.yaml (no motion channel) alone and under the route;
 #   OUT/distilled:  the shipped distilled policy (configs/generality_distill.yaml) alone and under the route;
 #   OUT/walk:       the walk fine-tune of it (configs/walk.yaml, models/ppo_walk.pt) alone and under the route;
+#   OUT/narrow:     the single-file fine-tune of the walk seeds (configs/narrow.yaml, models/ppo_narrow.pt, seed 3)
+#                   alone and under the route;
 #   OUT/mappo_distilled: MAPPO distilled from the same teachers (models/mappo_distilled.pt) alone and under the route.
 # 50 trials per RL cell, seeds 0-49. Usage: scripts/eval_hard.sh [OUT] (default results/benchmark_hard)
 set -euo pipefail
@@ -19,5 +21,7 @@ build/tandem --config configs/generality.yaml report --benchmark configs/benchma
   --label distilled --route --no-planners --trials 50 --out "$out/distilled"
 build/tandem --config configs/generality.yaml report --benchmark configs/benchmark_hard --policy models/ppo_walk.pt \
   --label walk_s1 --route --no-planners --trials 50 --out "$out/walk"
+build/tandem --config configs/generality.yaml report --benchmark configs/benchmark_hard --policy models/ppo_narrow.pt \
+  --label narrow_s3 --route --no-planners --trials 50 --out "$out/narrow"
 build/tandem --config configs/generality.yaml report --benchmark configs/benchmark_hard --method mappo \
   --policy models/mappo_distilled.pt --label mappo_distilled --route --no-planners --trials 50 --out "$out/mappo_distilled"

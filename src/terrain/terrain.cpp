@@ -234,7 +234,7 @@ double narrowest_crossed_gap(const std::vector<Vec2>& polyline, const std::vecto
 
 double CurriculumTerrain::passage_gap(int level) const {
   for (const Passage& p : passages)
-    if (p.level == level && !p.elbow) return p.gap;
+    if (p.level == level && !p.elbow && !p.narrow) return p.gap;
   return 0.0;
 }
 
@@ -489,10 +489,16 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
         const int first = static_cast<int>(boxes.size());
         // No draw without elbows, so that the terrains of the recipes without them stay what they were.
         const bool elbow = pc.elbow_prob > 0.0 && l >= pc.elbow_first_level && unit(rng) < pc.elbow_prob;
+        // Likewise no draw without narrow gates.
+        const bool narrow = !elbow && pc.narrow_prob > 0.0 && l >= pc.narrow_first_level && unit(rng) < pc.narrow_prob;
+        const double gate_gap = narrow ? pc.narrow_gap[0] + (pc.narrow_gap[1] - pc.narrow_gap[0]) * unit(rng) : gap;
         auto gates = elbow ? make_elbow(cfg, ct.sub_terrain(l, row), bounds, l, rng, boxes)
-                           : make_gate(cfg, ct.sub_terrain(l, row), bounds, gap, l, rng, boxes);
+                           : make_gate(cfg, ct.sub_terrain(l, row), bounds, gate_gap, l, rng, boxes);
         gate_of[static_cast<std::size_t>(l)][row] = {first, static_cast<int>(boxes.size())};
-        for (Passage& p : gates) ct.passages.push_back(std::move(p));
+        for (Passage& p : gates) {
+          p.narrow = narrow;
+          ct.passages.push_back(std::move(p));
+        }
       }
     }
   }

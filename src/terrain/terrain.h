@@ -106,6 +106,7 @@ struct Passage {
   double gap = 0.0;
   int level = 0;
   bool elbow = false;
+  bool narrow = false;  ///< its gap drawn from passages.narrow_gap, not its level's
   std::vector<std::vector<Vec2>> lanes;
 };
 
@@ -122,7 +123,7 @@ struct CurriculumTerrain {
   double border = 0.0;
   std::vector<double> target_occupancy;    ///< D_l = D_max * l / (N_C - 1), per level
   std::vector<double> measured_occupancy;  ///< measured on the height grid, per level (mean over rows)
-  /// The gap of `level`'s first gate [m] (elbows left out), 0 when the level has none.
+  /// The gap of `level`'s first gate [m] (elbows and narrow gates left out), 0 when the level has none.
   double passage_gap(int level) const;
   /// Curriculum level of the sub-terrain holding a point (clamped to [0, levels-1]).
   int level_at(const Vec2& p) const;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/yaml_reader.h"
@@ -44,7 +45,8 @@ TerrainConfig read_terrain(const YamlMap& m) {
                        "more than the {:.3g} allowed; raise s_min or shrink the curriculum",
                        most_boxes, c.D_max, c.N_C, c.rows, c.sub_terrain_size, kMaxTerrainBoxes));
   c.passages = read_passages(m.map("passages"), c.N_C);
-  if (c.passages.centre_jitter + 0.5 * c.passages.gap_max + c.passages.wall_length[1] > c.sub_terrain_size)
+  const double widest_gap = std::max(c.passages.gap_max, c.passages.narrow_gap[1]);
+  if (c.passages.centre_jitter + 0.5 * widest_gap + c.passages.wall_length[1] > c.sub_terrain_size)
     m.map("passages").fail("wall_length", fmt::format("gate does not fit a {} m sub-terrain", c.sub_terrain_size));
   m.finish();
   return c;

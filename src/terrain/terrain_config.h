@@ -20,7 +20,8 @@ inline constexpr double kMaxTerrainBoxes = 1.0e5;
 /// Passage sub-terrains (ours): from `first_level` on, each sub-terrain holds a gate of two facing boxes on a
 /// line of random orientation, its gap narrowing linearly from gap_max to gap_min over the levels, and
 /// `lanes_per_gate` paths through it (start `approach` before the gap, end `exit` past it, sometimes a turn
-/// after) or, with `elbow_prob`, an L corridor of four walls whose lanes round its bend; the paper's random boxes fill the rest to the level's occupancy, kept `lane_clearance` off the lanes.
+/// after) or, with `elbow_prob`, an L corridor of four walls whose lanes round its bend; the paper's random boxes fill the rest to the level's occupancy, kept `lane_clearance` off the lanes. With `narrow_prob` a gate
+/// takes a gap from `narrow_gap` whatever its level: the pair must pass it in single file.
 // clang-format off
 /// The keys of `terrain.passages`, one line each (core/config_fields.h); read with the curriculum's N_C in scope.
 #define TANDEM_PASSAGE_KEYS(X) \
@@ -48,7 +49,10 @@ inline constexpr double kMaxTerrainBoxes = 1.0e5;
   X(range, elbow_width, Bound::closed(0.5, 20.0), "corridor width between its walls [m]") \
   X(range, elbow_leg, Bound::closed(0.5, 20.0), "length of each leg's centre line up to the bend point [m]") \
   X(number, elbow_start_min, Bound::closed(0.0, 20.0), "a lane starts (and ends) at least this far into a leg from the bend [m]") \
-  X(number, elbow_lateral_offset, Bound::closed(0.0, 5.0), "a lane's start off the leg's centre line, +-[m]")
+  X(number, elbow_lateral_offset, Bound::closed(0.0, 5.0), "a lane's start off the leg's centre line, +-[m]") \
+  X(number, narrow_prob, Bound::closed(0.0, 1.0), "chance a gate from narrow_first_level on takes a gap drawn from narrow_gap, not its level's") \
+  X(integer, narrow_first_level, Bound::closed(0, kMaxLevels), "first level of narrow gates (at or past N_C: none)") \
+  X(range, narrow_gap, Bound::closed(0.5, 20.0), "gap of a narrow gate, narrower than the pair abreast: single file [m]")
 // clang-format on
 
 struct PassageConfig {

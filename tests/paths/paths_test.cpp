@@ -297,6 +297,39 @@ TEST(NarrowGaps, ChainedGatesStandBehindEachOtherAndEveryLanePassesBoth) {
   EXPECT_GT(lanes, 0);
 }
 
+TEST(NarrowGaps, NarrowGatesTakeTheirGapFromNarrowGapFromTheirFirstLevelOn) {
+  TerrainConfig tc = small_terrain();
+  tc.N_C = 10;
+  tc.layout = TerrainLayout::kPassages;
+  tc.passages.first_level = 2;
+  tc.passages.narrow_prob = 1.0;
+  tc.passages.narrow_first_level = 6;
+  tc.passages.narrow_gap[0] = 1.7;
+  tc.passages.narrow_gap[1] = 1.9;
+  std::mt19937_64 rng(7);
+  const CurriculumTerrain ct = generate_curriculum_terrain(tc, rng);
+  int narrow = 0;
+  for (const Passage& p : ct.passages) {
+    EXPECT_EQ(p.narrow, p.level >= 6) << "level " << p.level;
+    EXPECT_NEAR((p.b - p.a).norm(), p.gap, 1e-9);
+    if (p.narrow) {
+      ++narrow;
+      EXPECT_GE(p.gap, 1.7 - 1e-9);
+      EXPECT_LE(p.gap, 1.9 + 1e-9);
+    } else {
+      EXPECT_GE(p.gap, tc.passages.gap_min + (tc.passages.gap_max - tc.passages.gap_min) * 4.0 / 7.0 - 1e-9);
+    }
+  }
+  EXPECT_EQ(narrow, 4 * tc.rows);
+  // A level's label is its own gap: level 4's is 2/7 of the way from gap_max to gap_min; level 7 holds only
+  // narrow gates and has none.
+  EXPECT_NEAR(ct.passage_gap(4), tc.passages.gap_max - (tc.passages.gap_max - tc.passages.gap_min) * 2.0 / 7.0, 1e-9);
+  EXPECT_EQ(ct.passage_gap(7), 0.0);
+  tc.passages.narrow_prob = 0.0;
+  std::mt19937_64 rng_off(7);
+  for (const Passage& p : generate_curriculum_terrain(tc, rng_off).passages) EXPECT_FALSE(p.narrow);
+}
+
 TEST(NarrowGaps, ElbowCorridorsBendAtAWaypointBetweenFourWalls) {
   TerrainConfig tc = small_terrain();
   tc.N_C = 8;
