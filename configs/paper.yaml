@@ -32,6 +32,9 @@ terrain:
   rows: 4                # independent sub-terrains per level, stacked along world y (ours)
   border: 3.0            # obstacle-free margin around the terrain; leaving it ends the episode (ours)
   grid_resolution: 0.1   # cell size of the height grid and distance field (ours)
+  dense_prob: 0.0        # chance a sub-terrain from dense_first_level on is filled to an occupancy from dense_D (ours)
+  dense_first_level: 20
+  dense_D: [0.12, 0.15]  # never below the level's own D_l
   passages:              # layout passages only (ours): a gate per sub-terrain and paths through it
     first_level: 5       # levels below are the paper's terrain alone (learn to track in free space first)
     gap_max: 3.5         # gap between the gate's two facing boxes at first_level, m
@@ -61,6 +64,7 @@ terrain:
     narrow_prob: 0.0     # chance a gate from narrow_first_level on takes a gap from narrow_gap, not its level's (ours)
     narrow_first_level: 20
     narrow_gap: [1.7, 1.9]     # narrower than the pair abreast: it passes in single file, m
+    narrow_approach_angle_deg: 20.0  # a narrow gate's lanes within +-this of its normal (approach_angle_deg's 20 deg)
 
 paths:
   n_p: 2000              # free points sampled over the terrain (paper: n_p)
@@ -258,6 +262,8 @@ locomotion_task:         # `tandem train --task locomotion`: one robot, flat gro
     symmetry_augmentation: false  # the locomotion task has no reflection maps
     mirror_loss_coef: 0.0
     distill_coef: 0.0
+    bound_loss_coef: 0.0
+    bound_loss_limit: 2.0
     distill_only: false
     num_threads: 2
   num_envs: 512
@@ -331,6 +337,8 @@ ppo:                     # PPO (rsl_rl names; values from rsl_rl / Isaac Lab def
   symmetry_augmentation: false  # mirror every mini-batch about the object's x-axis (agents swap; rsl_rl's symmetry)
   mirror_loss_coef: 0.0  # weight of |mu(M_o o) - M_a mu(o)|^2 (0: off)
   distill_coef: 0.0      # weight of the teachers' action loss (ours: train --teacher; 0: off)
+  bound_loss_coef: 0.0   # weight of sum_k relu(|y_k| - bound_loss_limit)^2 on the pre-tanh outputs (ours; 0: off)
+  bound_loss_limit: 2.0  # tanh(2) = 0.96: a command up to 0.77 m/s (rad/s) of the 0.8 bound costs nothing
   distill_only: false    # true: the actor learns from the teachers alone (DAgger), the critic still learns
   num_threads: 2         # torch intra-op threads
 

@@ -7,6 +7,8 @@
 #   OUT/walk:       the walk fine-tune of it (configs/walk.yaml, models/ppo_walk.pt) alone and under the route;
 #   OUT/narrow:     the single-file fine-tune of the walk seeds (configs/narrow.yaml, models/ppo_narrow.pt, seed 3)
 #                   alone and under the route;
+#   OUT/dense:      the dense-clutter fine-tune of the single-file seeds (configs/dense.yaml, models/ppo_dense.pt,
+#                   seed 1) alone and under the route;
 #   OUT/mappo_distilled: MAPPO distilled from the same teachers (models/mappo_distilled.pt) alone and under the route.
 # 50 trials per RL cell, seeds 0-49. Usage: scripts/eval_hard.sh [OUT] (default results/benchmark_hard)
 set -euo pipefail
@@ -23,5 +25,7 @@ build/tandem --config configs/generality.yaml report --benchmark configs/benchma
   --label walk_s1 --route --no-planners --trials 50 --out "$out/walk"
 build/tandem --config configs/generality.yaml report --benchmark configs/benchmark_hard --policy models/ppo_narrow.pt \
   --label narrow_s3 --route --no-planners --trials 50 --out "$out/narrow"
+build/tandem --config configs/generality.yaml report --benchmark configs/benchmark_hard --policy models/ppo_dense.pt \
+  --label dense_s1 --route --no-planners --trials 50 --out "$out/dense"
 build/tandem --config configs/generality.yaml report --benchmark configs/benchmark_hard --method mappo \
   --policy models/mappo_distilled.pt --label mappo_distilled --route --no-planners --trials 50 --out "$out/mappo_distilled"

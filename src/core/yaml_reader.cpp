@@ -440,7 +440,7 @@ void YamlMap::finish() const {
     if (!seen.insert(k).second)
       throw UserError(fmt::format("{}: duplicate key '{}'", located(file_of(k), it->first.Mark().line + 1), full(k)));
     if (!used_.count(k))
-      throw UserError(fmt::format("{}: unknown key '{}'{}", located(file_of(k), it->first.Mark().line + 1), full(k),
+      throw UserError(fmt::format("{}: unknown key '{}'{}", located(file_of(k), line(k)), full(k),
                                   prefix_.empty() ? "" : " (in " + prefix_ + ")"));
   }
 }

@@ -55,6 +55,7 @@ struct PpoUpdateStats {
   double clip_fraction = 0.0;
   double mirror_loss = 0.0;   ///< mean |mu(M_o o) - M_a mu(o)|^2 (0 unless mirror_loss_coef > 0)
   double distill_loss = 0.0;  ///< mean distillation term over the labelled transitions (0 unless distill_coef > 0)
+  double bound_loss = 0.0;    ///< mean bound loss on the actor's outputs (0 unless bound_loss_coef > 0)
 };
 
 /// The policy and its learner. The actor (centralized, or one shared MLP per agent: PolicySpec::agents) has an

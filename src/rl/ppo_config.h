@@ -70,6 +70,8 @@ inline constexpr int kMaxRolloutTransitions = 1 << 18;
   X(flag, symmetry_augmentation, "the locomotion task has no reflection maps") \
   X(number, mirror_loss_coef, Bound::closed(0.0, 1000.0), "weight of |mu(M_o o) - M_a mu(o)|^2 (0: off)") \
   X(number, distill_coef, Bound::closed(0.0, 1000.0), "weight of the teachers' action loss sum_k ((s(y_k) - a_teacher_k) / half_range_k)^2 (0: off; train --teacher)") \
+  X(number, bound_loss_coef, Bound::closed(0.0, 1000.0), "weight of the bound loss sum_k relu(|y_k| - bound_loss_limit)^2 on the actor's pre-tanh outputs y (rl_games' bounds loss; 0: off)") \
+  X(number, bound_loss_limit, Bound::closed(0.1, 20.0), "|y| beyond which the bound loss acts: tanh(2) = 0.96 of the half range") \
   X(flag, distill_only, "the actor learns from the teachers alone (DAgger: no surrogate, no entropy bonus, the learning rate held); the critic still learns") \
   X(integer, num_threads, Bound::closed(1, 256), "torch intra-op threads (set explicitly)") \
   X(choice, schedule, LrSchedule, kLrScheduleNames, "adaptive: KL-driven within [lr_min, lr_max] (rsl_rl); fixed: learning_rate throughout") \

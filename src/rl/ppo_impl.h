@@ -103,6 +103,7 @@ struct Ppo::Impl {
                                                                const RolloutTensors& r) const;
   torch::Tensor mirror_loss(const PolicyOutput& p, const MiniBatch& mb, const RolloutTensors& r);
   torch::Tensor distill_loss(const PolicyOutput& p, const MiniBatch& mb, const RolloutTensors& r) const;
+  torch::Tensor bound_loss(const PolicyOutput& p) const;
   LossTerms losses(const PolicyOutput& p, const MiniBatch& mb, const RolloutTensors& r);
   void optimizer_step(const torch::Tensor& loss, const std::vector<torch::Tensor>& params);
   PpoUpdateStats update_stats(const UpdateSums& sums) const;

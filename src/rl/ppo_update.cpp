@@ -1,7 +1,8 @@
 // Ppo::update of rl/ppo.h, rsl_rl's PPO update: num_learning_epochs passes over the rollout in num_mini_batches
 // random mini-batches, each one step of Adam on
 //   L = L_surrogate + value_loss_coef L_value - entropy_coef H (+ mirror_loss_coef L_mirror)
-//       (+ distill_coef L_distill; under distill_only L = value_loss_coef L_value + distill_coef L_distill),
+//       (+ distill_coef L_distill; under distill_only L = value_loss_coef L_value + distill_coef L_distill)
+//       (+ bound_loss_coef L_bound),
 // with gradient-norm clipping, the learned log-std clamped after the step, and rsl_rl's adaptive learning rate
 // driven by the KL of every mini-batch. On the state of rl/ppo_impl.h.
 #include "rl/ppo.h"
@@ -68,17 +69,18 @@ struct Ppo::Impl::MiniBatch {
 /// The current policy on a mini-batch: the Gaussian's mean (s(y) if clipped, y if squashed) and the clamped
 /// log-std and std per joint action.
 struct Ppo::Impl::PolicyOutput {
-  torch::Tensor mean, log_std, sigma;
+  torch::Tensor y, mean, log_std, sigma;  ///< y: the actor's outputs (pre-tanh if clipped, pre-squash if squashed)
 };
 
 /// One mini-batch's loss terms (with their graphs) and the ratios of its surrogate.
 struct Ppo::Impl::LossTerms {
-  torch::Tensor surrogate, value, entropy, mirror, distill, ratio, loss;
+  torch::Tensor surrogate, value, entropy, mirror, distill, bound, ratio, loss;
 };
 
 /// Sums over the update's mini-batches (the KL over the last epoch's), for PpoUpdateStats.
 struct Ppo::Impl::UpdateSums {
-  double value = 0.0, surrogate = 0.0, entropy = 0.0, clip = 0.0, mirror = 0.0, distill = 0.0, kl_last_epoch = 0.0;
+  double value = 0.0, surrogate = 0.0, entropy = 0.0, clip = 0.0, mirror = 0.0, distill = 0.0, bound = 0.0;
+  double kl_last_epoch = 0.0;
   int updates = 0;
 };
 
@@ -174,7 +176,8 @@ torch::Tensor Ppo::Impl::gaussian_mean(const torch::Tensor& y, const RolloutTens
 /// The actor's forward pass on the mini-batch, and its clamped log-std.
 Ppo::Impl::PolicyOutput Ppo::Impl::policy(const MiniBatch& mb, const RolloutTensors& r) {
   PolicyOutput p;
-  p.mean = gaussian_mean(actor_forward(mb.obs), r);
+  p.y = actor_forward(mb.obs);
+  p.mean = gaussian_mean(p.y, r);
   p.log_std = joint_log_std(log_std.clamp(cfg.min_log_std, cfg.max_log_std));
   p.sigma = p.log_std.exp();
   return p;
@@ -267,7 +270,19 @@ Ppo::Impl::LossTerms Ppo::Impl::losses(const PolicyOutput& p, const MiniBatch& m
     t.distill = distill_loss(p, mb, r);
     t.loss = t.loss + cfg.distill_coef * t.distill;
   }
+  if (cfg.bound_loss_coef > 0.0) {
+    t.bound = bound_loss(p);
+    t.loss = t.loss + cfg.bound_loss_coef * t.bound;
+  }
   return t;
+}
+
+/// The bound loss (rl_games' bounds loss): the actor's outputs beyond +-bound_loss_limit, squared,
+///   L_bound = mean_j sum_k max(|y_jk| - bound_loss_limit, 0)^2.
+/// In saturation tanh'(y) ~ 0: no advantage moves the mean there, so a penalty on the action (w_9 on the yaw rate)
+/// cannot bring a saturated command back; this term pulls y back to where it can.
+torch::Tensor Ppo::Impl::bound_loss(const PolicyOutput& p) const {
+  return (p.y.abs() - cfg.bound_loss_limit).clamp_min(0.0).square().sum(-1).mean();
 }
 
 /// One step of Adam on `loss`, the gradient's norm over `params` clipped to max_grad_norm, then the log-std
@@ -294,6 +309,7 @@ PpoUpdateStats Ppo::Impl::update_stats(const UpdateSums& s) const {
   stats.clip_fraction = s.clip / s.updates;
   stats.mirror_loss = s.mirror / s.updates;
   stats.distill_loss = s.distill / s.updates;
+  stats.bound_loss = s.bound / s.updates;
   double std_sum = 0.0;
   for (float x : clamped_log_std()) std_sum += std::exp(x);
   stats.mean_std = std_sum / spec.action_dim;
@@ -328,6 +344,7 @@ PpoUpdateStats Ppo::update() {
       const Impl::LossTerms t = m.losses(p, mb, r);
       if (m.cfg.mirror_loss_coef > 0.0) sums.mirror += t.mirror.item<double>();
       if (m.cfg.distill_coef > 0.0) sums.distill += t.distill.item<double>();
+      if (m.cfg.bound_loss_coef > 0.0) sums.bound += t.bound.item<double>();
       const torch::Tensor loss = m.critic_only ? m.cfg.value_loss_coef * t.value : t.loss;
       if (m.comm)
         kl = m.distributed_step(loss, params, kl);  // the lr adapts there, to the ranks' mean KL
@@ -342,11 +359,11 @@ PpoUpdateStats Ppo::update() {
     }
   }
   if (m.comm) {  // the logged figures: means over the ranks (the KL already is)
-    double s[6] = {sums.value, sums.surrogate, sums.entropy, sums.clip, sums.mirror, sums.distill};
-    m.reduce_sum(s, 6);
+    double s[7] = {sums.value, sums.surrogate, sums.entropy, sums.clip, sums.mirror, sums.distill, sums.bound};
+    m.reduce_sum(s, 7);
     const double w = m.comm->world_size();
     sums.value = s[0] / w, sums.surrogate = s[1] / w, sums.entropy = s[2] / w, sums.clip = s[3] / w,
-    sums.mirror = s[4] / w, sums.distill = s[5] / w;
+    sums.mirror = s[4] / w, sums.distill = s[5] / w, sums.bound = s[6] / w;
   }
   const PpoUpdateStats stats = m.update_stats(sums);
   m.rollout.clear();

@@ -296,8 +296,9 @@ std::pair<std::array<Box, 2>, Passage> gate_at(const TerrainConfig& cfg, const V
 /// probability chain_prob (from chain_first_level on) a second gate of the same gap stands chain_spacing behind
 /// the first, its opening shifted by chain_offset along the line and the line turned within chain_turn_deg; the
 /// lanes then pass both openings (both centres are waypoints) and the second passage holds no lanes of its own.
-std::vector<Passage> make_gate(const TerrainConfig& cfg, const Rect& sub, const Rect& bounds, double gap, int level,
-                               std::mt19937_64& rng, std::vector<Box>& boxes) {
+/// A `narrow` gate's lanes come within narrow_approach_angle_deg of its normal, the others' within approach_angle_deg.
+std::vector<Passage> make_gate(const TerrainConfig& cfg, const Rect& sub, const Rect& bounds, double gap, bool narrow,
+                               int level, std::mt19937_64& rng, std::vector<Box>& boxes) {
   const PassageConfig& pc = cfg.passages;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
@@ -333,7 +334,7 @@ std::vector<Passage> make_gate(const TerrainConfig& cfg, const Rect& sub, const 
     } else {
       out.push_back(p);
     }
-    const double max_angle = pc.approach_angle_deg * std::numbers::pi / 180.0;
+    const double max_angle = (narrow ? pc.narrow_approach_angle_deg : pc.approach_angle_deg) * std::numbers::pi / 180.0;
     for (int k = 0; k < pc.lanes_per_gate; ++k) {
       const bool forward = k % 2 == 0;  // both directions through the gate
       // Entry and exit gate centres and the normals the lane follows there (into and out of the chain).
@@ -493,7 +494,7 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
         const bool narrow = !elbow && pc.narrow_prob > 0.0 && l >= pc.narrow_first_level && unit(rng) < pc.narrow_prob;
         const double gate_gap = narrow ? pc.narrow_gap[0] + (pc.narrow_gap[1] - pc.narrow_gap[0]) * unit(rng) : gap;
         auto gates = elbow ? make_elbow(cfg, ct.sub_terrain(l, row), bounds, l, rng, boxes)
-                           : make_gate(cfg, ct.sub_terrain(l, row), bounds, gate_gap, l, rng, boxes);
+                           : make_gate(cfg, ct.sub_terrain(l, row), bounds, gate_gap, narrow, l, rng, boxes);
         gate_of[static_cast<std::size_t>(l)][row] = {first, static_cast<int>(boxes.size())};
         for (Passage& p : gates) {
           p.narrow = narrow;
@@ -507,9 +508,14 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
   for (int l = 0; l < cfg.N_C; ++l) {
     const double D_l = cfg.N_C == 1 ? cfg.D_max : cfg.D_max * l / (cfg.N_C - 1);
     ct.target_occupancy.push_back(D_l);
-    const double target = D_l * cells;
     for (int row = 0; row < cfg.rows; ++row) {
       const Rect sub = ct.sub_terrain(l, row);
+      // A dense sub-terrain's occupancy is drawn, never below its level's; no draw without them (the paper's
+      // and ours' terrains stay what they were).
+      double D_sub = D_l;
+      if (cfg.dense_prob > 0.0 && l >= cfg.dense_first_level && unit(rng) < cfg.dense_prob)
+        D_sub = std::max(D_l, cfg.dense_D[0] + (cfg.dense_D[1] - cfg.dense_D[0]) * unit(rng));
+      const double target = D_sub * cells;
       std::fill(covered.begin(), covered.end(), 0);
       long count = 0;
       // The gate's boxes (any yaw) cover their cells first.

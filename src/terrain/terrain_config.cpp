@@ -38,12 +38,13 @@ TerrainConfig read_terrain(const YamlMap& m) {
            fmt::format("gives a {:.3g}-cell grid for N_C x rows = {} x {} sub-terrains of {} m, more "
                        "than the {:.3g} cells allowed; coarsen it or shrink the curriculum",
                        cells, c.N_C, c.rows, c.sub_terrain_size, kMaxTerrainCells));
-  const double most_boxes = c.N_C * c.rows * c.sub_terrain_size * c.sub_terrain_size * c.D_max / (c.s_min * c.s_min);
+  const double densest = std::max(c.D_max, c.dense_prob > 0.0 ? c.dense_D[1] : 0.0);
+  const double most_boxes = c.N_C * c.rows * c.sub_terrain_size * c.sub_terrain_size * densest / (c.s_min * c.s_min);
   if (most_boxes > kMaxTerrainBoxes)
     m.fail("s_min",
-           fmt::format("lets the curriculum hold up to {:.3g} boxes (D_max {} of {} x {} sub-terrains of {} m), "
+           fmt::format("lets the curriculum hold up to {:.3g} boxes (occupancy {} of {} x {} sub-terrains of {} m), "
                        "more than the {:.3g} allowed; raise s_min or shrink the curriculum",
-                       most_boxes, c.D_max, c.N_C, c.rows, c.sub_terrain_size, kMaxTerrainBoxes));
+                       most_boxes, densest, c.N_C, c.rows, c.sub_terrain_size, kMaxTerrainBoxes));
   c.passages = read_passages(m.map("passages"), c.N_C);
   const double widest_gap = std::max(c.passages.gap_max, c.passages.narrow_gap[1]);
   if (c.passages.centre_jitter + 0.5 * widest_gap + c.passages.wall_length[1] > c.sub_terrain_size)

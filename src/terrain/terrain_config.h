@@ -52,7 +52,8 @@ inline constexpr double kMaxTerrainBoxes = 1.0e5;
   X(number, elbow_lateral_offset, Bound::closed(0.0, 5.0), "a lane's start off the leg's centre line, +-[m]") \
   X(number, narrow_prob, Bound::closed(0.0, 1.0), "chance a gate from narrow_first_level on takes a gap drawn from narrow_gap, not its level's") \
   X(integer, narrow_first_level, Bound::closed(0, kMaxLevels), "first level of narrow gates (at or past N_C: none)") \
-  X(range, narrow_gap, Bound::closed(0.5, 20.0), "gap of a narrow gate, narrower than the pair abreast: single file [m]")
+  X(range, narrow_gap, Bound::closed(0.5, 20.0), "gap of a narrow gate, narrower than the pair abreast: single file [m]") \
+  X(number, narrow_approach_angle_deg, Bound::closed(0.0, 80.0), "a narrow gate's lanes come within +-this of its normal [deg]")
 // clang-format on
 
 struct PassageConfig {
@@ -76,10 +77,14 @@ inline constexpr ChoiceNames<TerrainLayout, 2> kTerrainLayoutNames = {
   X(number, sub_terrain_size, Bound::closed(2.0, 100.0), "side of one square sub-terrain [m]") \
   X(integer, rows, Bound::closed(1, 50), "sub-terrains per level (independent random draws)") \
   X(number, border, Bound::closed(0.0, 50.0), "free margin around the whole terrain [m]") \
-  X(number, grid_resolution, Bound::closed(0.02, 1.0), "height grid and distance field cell size [m]")
+  X(number, grid_resolution, Bound::closed(0.02, 1.0), "height grid and distance field cell size [m]") \
+  X(number, dense_prob, Bound::closed(0.0, 1.0), "chance a sub-terrain from dense_first_level on is filled to an occupancy drawn from dense_D (ours)") \
+  X(integer, dense_first_level, Bound::closed(0, kMaxLevels), "first level of dense sub-terrains (at or past N_C: none)") \
+  X(range, dense_D, Bound::closed(0.0, 0.6), "occupancy of a dense sub-terrain, never below its level's D_l")
 // clang-format on
 
-/// Curriculum terrain (paper III-B): N_C levels of box clutter from 0 to D_max.
+/// Curriculum terrain (paper III-B): N_C levels of box clutter from 0 to D_max (and, with dense_prob, some
+/// sub-terrains denser than their level: ours).
 struct TerrainConfig {
   TANDEM_TERRAIN_KEYS(TANDEM_CONFIG_MEMBER)
   PassageConfig passages;

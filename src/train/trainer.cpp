@@ -606,7 +606,8 @@ void print_progress(const TrainLogRow& r, int max_it, int samples, const std::ve
   const std::string distill = r.distill_loss > 0.0 ? fmt::format(" | distill {:.4f} (moving teacher {:.0f} %)",
                                                                  r.distill_loss, 100.0 * r.moving_teacher_share)
                                                    : "";
-  std::printf("%s%s\n", line.c_str(), distill.c_str());
+  const std::string bound = r.bound_loss > 0.0 ? fmt::format(" | bound {:.4f}", r.bound_loss) : "";
+  std::printf("%s%s%s\n", line.c_str(), distill.c_str(), bound.c_str());
   std::fflush(stdout);
 }
 
@@ -689,6 +690,7 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
     r.collect_s = collect_s;
     r.update_s = update_s;
     r.distill_loss = st.distill_loss;
+    r.bound_loss = st.bound_loss;
     if (teachers) {
       const auto [moving, all] = teachers->take_counts();
       r.moving_teacher_share = all > 0 ? static_cast<double>(moving) / all : 0.0;

@@ -33,6 +33,7 @@ struct TrainLogRow {
   int invalid_action_resets = 0, diverged_resets = 0;
   double distill_loss = 0.0;          ///< the distillation term (train --teacher), 0 without teachers
   double moving_teacher_share = 0.0;  ///< share of the transitions the moving teacher labelled (--teacher-moving)
+  double bound_loss = 0.0;            ///< the bound loss (ppo.bound_loss_coef > 0), printed, not in log.csv
 };
 
 /// What a training run needs beside the config.

@@ -348,6 +348,15 @@ TEST_F(ConfigOverlay, ErrorsNameTheFileTheValueCameFrom) {
   // Errors in values the overlay did not touch name the base file.
   { std::ofstream(base) << with_line("paths", "R_wp", "R_wp: -1").text; }
   expect_parts(error_of_file(over), {base + ":", "paths.R_wp", "must be in [0.01, 10]"});
+  // A key this build does not know, in the base and set again by the overlay: named at the overlay's line (the
+  // file and the line of one place, not the overlay's name with the base's line).
+  const Edited extra = with_line("rewards", "w_3", "w_3: -7.5\n  w_33: 0.0");
+  { std::ofstream(base) << extra.text; }
+  { std::ofstream(over) << "base: base.yaml\nrewards:\n  w_33: 1.0\n"; }
+  expect_parts(error_of_file(over), {over + ":3:", "unknown key 'rewards.w_33'"});
+  // Only in the base: named at the base's line.
+  { std::ofstream(over) << "base: base.yaml\nrewards:\n  w_3: -1.0\n"; }
+  expect_parts(error_of_file(over), {base + ":" + std::to_string(extra.line + 1) + ":", "unknown key 'rewards.w_33'"});
 }
 
 TEST(Config, SetOverridesAKeyAndRejectsUnknownOnes) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <limits>
 #include <set>
@@ -321,6 +322,27 @@ TEST(NarrowGaps, NarrowGatesTakeTheirGapFromNarrowGapFromTheirFirstLevelOn) {
     }
   }
   EXPECT_EQ(narrow, 4 * tc.rows);
+  // Their lanes come at up to narrow_approach_angle_deg to the normal (plus the start's lateral offset, at most
+  // atan(lateral_offset / approach[0]) more); the wider gates' within approach_angle_deg.
+  const auto widest_approach = [](const CurriculumTerrain& t, bool narrow_gates) {
+    double widest = 0.0;
+    for (const Passage& p : t.passages) {
+      if (p.narrow != narrow_gates) continue;
+      const Vec2 along = (p.a - p.b).normalized(), centre = 0.5 * (p.a + p.b);
+      for (const auto& lane : p.lanes) {
+        const Vec2 d = (centre - lane.front()).normalized();
+        widest = std::max(widest, std::acos(std::min(1.0, std::abs(d.x() * along.y() - d.y() * along.x()))));
+      }
+    }
+    return widest * 180.0 / std::numbers::pi;
+  };
+  const double slack = std::atan(tc.passages.lateral_offset / tc.passages.approach[0]) * 180.0 / std::numbers::pi;
+  tc.passages.narrow_approach_angle_deg = 60.0;
+  std::mt19937_64 rng_wide(7);
+  const CurriculumTerrain wide = generate_curriculum_terrain(tc, rng_wide);
+  EXPECT_GT(widest_approach(wide, true), tc.passages.approach_angle_deg + slack);
+  EXPECT_LE(widest_approach(wide, true), 60.0 + slack + 1e-9);
+  EXPECT_LE(widest_approach(wide, false), tc.passages.approach_angle_deg + slack + 1e-9);
   // A level's label is its own gap: level 4's is 2/7 of the way from gap_max to gap_min; level 7 holds only
   // narrow gates and has none.
   EXPECT_NEAR(ct.passage_gap(4), tc.passages.gap_max - (tc.passages.gap_max - tc.passages.gap_min) * 2.0 / 7.0, 1e-9);

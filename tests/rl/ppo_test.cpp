@@ -819,3 +819,98 @@ TEST(PpoDistill, LabelsBelongBetweenActAndTheEnvStep) {
 
 }  // namespace
 }  // namespace tandem
+
+namespace tandem {
+namespace {
+
+using namespace tandem::testing;
+
+/// The actor's pre-tanh outputs y on `obs` (n rows): atanh of the deterministic actions on the range [-1, 1].
+std::vector<double> pre_tanh_outputs(const Ppo& p, const std::vector<float>& obs, int n) {
+  std::vector<float> a(static_cast<std::size_t>(n) * p.spec().action_dim);
+  p.act_deterministic(obs.data(), a.data(), n);
+  std::vector<double> y(a.size());
+  for (std::size_t k = 0; k < a.size(); ++k) y[k] = std::atanh(static_cast<double>(a[k]));
+  return y;
+}
+
+/// sum over entries of max(|y| - limit, 0)^2, over `rows`.
+double bound_oracle(const std::vector<double>& y, double limit, int rows) {
+  double sum = 0.0;
+  for (double v : y) sum += std::pow(std::max(std::abs(v) - limit, 0.0), 2);
+  return sum / rows;
+}
+
+/// A policy trained to push its first action entry to the top of its range (reward a[0]), saved to `path`.
+void train_saturating(const PpoConfig& c, const std::string& path, int iterations) {
+  Ppo p(c, make_spec(3, 2), 16, 5);
+  std::mt19937 rng(7);
+  for (int it = 0; it < iterations; ++it) run_iteration(p, rng, [](const float* a) { return a[0]; });
+  p.save(path, iterations);
+}
+
+PpoConfig bound_config() {
+  PpoConfig c = small_config();
+  c.normalize_observations = false;  // the oracle feeds the raw observations
+  c.learning_rate = 3e-3;
+  c.schedule = LrSchedule::kFixed;
+  return c;
+}
+
+TEST(PpoBoundLoss, IsTheMeanSquaredExcessOfThePreTanhOutputsOverTheLimit) {
+  PpoConfig c = bound_config();
+  const std::string path = temp_file("bound_oracle.pt");
+  train_saturating(c, path, 30);
+  c.bound_loss_coef = 1.0;
+  c.bound_loss_limit = 0.5;
+  c.learning_rate = 1e-12;  // the update leaves the actor where the oracle evaluates it
+  c.num_learning_epochs = 1;
+  c.num_mini_batches = 1;
+  Ppo p(c, make_spec(3, 2), 16, 5);
+  p.load(path);
+  std::mt19937 rng(3);
+  const int n = p.num_envs(), d = p.spec().obs_dim;
+  std::vector<float> all_obs, actions(static_cast<std::size_t>(n) * 2), rewards(n, 0.0f);
+  const std::vector<std::uint8_t> dones(n, 1);
+  for (int s = 0; s < c.num_steps_per_env; ++s) {
+    const std::vector<float> obs = random_vector(static_cast<std::size_t>(n) * d, rng);
+    p.act(obs.data(), actions.data());
+    p.process_env_step(rewards.data(), dones.data(), nullptr);
+    all_obs.insert(all_obs.end(), obs.begin(), obs.end());
+  }
+  const std::vector<float> last = random_vector(static_cast<std::size_t>(n) * d, rng);
+  p.compute_returns(last.data());
+  const int rows = n * c.num_steps_per_env;
+  const double expected = bound_oracle(pre_tanh_outputs(p, all_obs, rows), c.bound_loss_limit, rows);
+  ASSERT_GT(expected, 0.0) << "the trained actor should exceed the limit";
+  EXPECT_NEAR(p.update().bound_loss, expected, 1e-3 * expected + 1e-6);
+  std::remove(path.c_str());
+}
+
+TEST(PpoBoundLoss, HoldsTheOutputsNearTheLimitWhereTheRewardDrivesThemIntoSaturation) {
+  PpoConfig c = bound_config();
+  const std::string plain = temp_file("bound_plain.pt"), bounded = temp_file("bound_bounded.pt");
+  train_saturating(c, plain, 80);
+  c.bound_loss_coef = 10.0;
+  c.bound_loss_limit = 1.0;
+  train_saturating(c, bounded, 80);
+  std::mt19937 rng(6);
+  const std::vector<float> probe = random_vector(3 * 100, rng);
+  const auto mean_y0 = [&](const std::string& path, const PpoConfig& cfg) {
+    Ppo p(cfg, make_spec(3, 2), 16, 5);
+    p.load(path);
+    const std::vector<double> y = pre_tanh_outputs(p, probe, 100);
+    double sum = 0.0;
+    for (int i = 0; i < 100; ++i) sum += y[2 * i];
+    return sum / 100;
+  };
+  const double y_plain = mean_y0(plain, bound_config()), y_bounded = mean_y0(bounded, c);
+  EXPECT_GT(y_plain, 1.5) << "the reward alone drives a[0] into saturation";
+  EXPECT_LT(y_bounded, 1.3) << "the bound loss holds it near the limit, 1.0";
+  EXPECT_GT(y_bounded, 0.5) << "and leaves the reward its direction";
+  std::remove(plain.c_str());
+  std::remove(bounded.c_str());
+}
+
+}  // namespace
+}  // namespace tandem

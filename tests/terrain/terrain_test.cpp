@@ -218,6 +218,31 @@ TEST(CurriculumTerrain, OccupancyPerLevelNearTarget) {
   }
 }
 
+TEST(CurriculumTerrain, DenseSubTerrainsFillToTheirDrawnOccupancyFromTheirFirstLevelOn) {
+  TerrainConfig cfg = small_config();
+  cfg.dense_prob = 1.0;
+  cfg.dense_first_level = 3;
+  cfg.dense_D[0] = 0.2;
+  cfg.dense_D[1] = 0.25;
+  const double S = cfg.sub_terrain_size;
+  const double tol = cfg.s_max * cfg.s_max / (S * S) + cfg.grid_resolution * S / (S * S);
+  std::mt19937_64 rng(3);
+  const CurriculumTerrain ct = generate_curriculum_terrain(cfg, rng);
+  for (int l = 0; l < ct.levels; ++l) {
+    // The level's nominal D_l stays its target; its sub-terrains are filled denser from level 3 on.
+    EXPECT_NEAR(ct.target_occupancy[l], cfg.D_max * l / 5.0, 1e-12);
+    for (int row = 0; row < ct.rows; ++row) {
+      const double occ = ct.terrain.height.occupancy(ct.sub_terrain(l, row));
+      if (l < cfg.dense_first_level) {
+        EXPECT_NEAR(occ, ct.target_occupancy[l], tol) << "level " << l;
+      } else {
+        EXPECT_GE(occ, 0.2 - tol) << "level " << l;
+        EXPECT_LE(occ, 0.25 + tol) << "level " << l;
+      }
+    }
+  }
+}
+
 TEST(CurriculumTerrain, SingleLevelUsesDmax) {
   TerrainConfig cfg = small_config();
   cfg.N_C = 1;
