@@ -5,7 +5,8 @@
 # loss on the actor's pre-tanh outputs (ppo.bound_loss_coef) and the ten-times w_9, and fine-tunes each narrow seed:
 #   tandem --config configs/turn.yaml train --out runs/NAME --init models/ppo_narrow.pt \
 #     --teacher models/ppo_centralized.pt --teacher-moving models/ppo_generality.pt --iterations 100
-# Evaluate with --config configs/generality.yaml (the same observation).
+# Evaluate with --config configs/generality.yaml (the same observation). Measured (docs/results.md): no yaw command
+# above 0.78 any more, but the bases still turn 0.56-0.66 rad/s (6-8 % less); an experiment, not a shipped recipe.
 base: narrow.yaml
 
 rewards:
