@@ -34,6 +34,15 @@ TerrainConfig small_terrain() {
   return c;
 }
 
+/// small_terrain() with `levels` levels of the passage layout, gates from level 2 on.
+TerrainConfig passage_terrain(int levels) {
+  TerrainConfig c = small_terrain();
+  c.N_C = levels;
+  c.layout = TerrainLayout::kPassages;
+  c.passages.first_level = 2;
+  return c;
+}
+
 PathConfig small_paths() {
   PathConfig c = testing::paper_config().paths;
   c.n_p = 400;  // 60 m x 20 m of sub-terrains: ~6 neighbours per point within connect_radius
@@ -230,10 +239,7 @@ TEST(NarrowGaps, CrossingsOfHandBuiltPassages) {
 }
 
 TEST(NarrowGaps, PassageTerrainGatesFaceEachOtherAndLanesCrossThem) {
-  TerrainConfig tc = small_terrain();
-  tc.N_C = 12;
-  tc.layout = TerrainLayout::kPassages;
-  tc.passages.first_level = 2;
+  TerrainConfig tc = passage_terrain(12);
   std::mt19937_64 rng(4);
   const CurriculumTerrain ct = generate_curriculum_terrain(tc, rng);
   ASSERT_EQ(ct.passages.size(), static_cast<std::size_t>((tc.N_C - tc.passages.first_level) * tc.rows));
@@ -264,10 +270,7 @@ TEST(NarrowGaps, PassageTerrainGatesFaceEachOtherAndLanesCrossThem) {
 }
 
 TEST(NarrowGaps, ChainedGatesStandBehindEachOtherAndEveryLanePassesBoth) {
-  TerrainConfig tc = small_terrain();
-  tc.N_C = 8;
-  tc.layout = TerrainLayout::kPassages;
-  tc.passages.first_level = 2;
+  TerrainConfig tc = passage_terrain(8);
   tc.passages.chain_prob = 1.0;
   tc.passages.chain_first_level = 4;
   std::mt19937_64 rng(5);
@@ -299,10 +302,7 @@ TEST(NarrowGaps, ChainedGatesStandBehindEachOtherAndEveryLanePassesBoth) {
 }
 
 TEST(NarrowGaps, NarrowGatesTakeTheirGapFromNarrowGapFromTheirFirstLevelOn) {
-  TerrainConfig tc = small_terrain();
-  tc.N_C = 10;
-  tc.layout = TerrainLayout::kPassages;
-  tc.passages.first_level = 2;
+  TerrainConfig tc = passage_terrain(10);
   tc.passages.narrow_prob = 1.0;
   tc.passages.narrow_first_level = 6;
   tc.passages.narrow_gap[0] = 1.7;
@@ -353,10 +353,7 @@ TEST(NarrowGaps, NarrowGatesTakeTheirGapFromNarrowGapFromTheirFirstLevelOn) {
 }
 
 TEST(NarrowGaps, ElbowCorridorsBendAtAWaypointBetweenFourWalls) {
-  TerrainConfig tc = small_terrain();
-  tc.N_C = 8;
-  tc.layout = TerrainLayout::kPassages;
-  tc.passages.first_level = 2;
+  TerrainConfig tc = passage_terrain(8);
   tc.passages.elbow_prob = 1.0;
   tc.passages.elbow_first_level = 5;
   std::mt19937_64 rng(6);
