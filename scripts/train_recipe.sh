@@ -2,8 +2,9 @@
 # One seed of the generality recipe after its teachers, in one run: the distillation of the two teachers
 # (configs/generality_distill.yaml, 200 iterations from the generality seed), the walk fine-tune (configs/walk.yaml,
 # 150), the single-file fine-tune (configs/narrow.yaml, 100) and the dense-clutter fine-tune (configs/dense.yaml,
-# 100), each from the last one's final checkpoint, with the timings of each stage. The teachers (models/ppo_centralized.pt, models/ppo_generality.pt) and the generality
-# seed it starts from are inputs, trained before (docs/training.md).
+# 100), each from the last one's final checkpoint, with the timings of each stage. The teachers
+# (models/ppo_centralized.pt, models/ppo_generality.pt) and the generality seed it starts from are inputs, trained
+# before (docs/training.md).
 # Usage: scripts/train_recipe.sh SEED OUT [INIT]   (INIT: the generality seed; default models/ppo_generality.pt)
 # TANDEM names the binary (default build/tandem). Each stage uses the configs' 2 threads: run it alone.
 set -euo pipefail

@@ -474,6 +474,7 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
 
   std::uniform_real_distribution<double> side(cfg.s_min, cfg.s_max);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
   std::vector<Box> boxes;
 
   // Gates first (their lanes must be known before the clutter that keeps off them).
@@ -492,7 +493,7 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
         const bool elbow = pc.elbow_prob > 0.0 && l >= pc.elbow_first_level && unit(rng) < pc.elbow_prob;
         // Likewise no draw without narrow gates.
         const bool narrow = !elbow && pc.narrow_prob > 0.0 && l >= pc.narrow_first_level && unit(rng) < pc.narrow_prob;
-        const double gate_gap = narrow ? pc.narrow_gap[0] + (pc.narrow_gap[1] - pc.narrow_gap[0]) * unit(rng) : gap;
+        const double gate_gap = narrow ? uniform(pc.narrow_gap[0], pc.narrow_gap[1]) : gap;
         auto gates = elbow ? make_elbow(cfg, ct.sub_terrain(l, row), bounds, l, rng, boxes)
                            : make_gate(cfg, ct.sub_terrain(l, row), bounds, gate_gap, narrow, l, rng, boxes);
         gate_of[static_cast<std::size_t>(l)][row] = {first, static_cast<int>(boxes.size())};
@@ -514,7 +515,7 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
       // and ours' terrains stay what they were).
       double D_sub = D_l;
       if (cfg.dense_prob > 0.0 && l >= cfg.dense_first_level && unit(rng) < cfg.dense_prob)
-        D_sub = std::max(D_l, cfg.dense_D[0] + (cfg.dense_D[1] - cfg.dense_D[0]) * unit(rng));
+        D_sub = std::max(D_l, uniform(cfg.dense_D[0], cfg.dense_D[1]));
       const double target = D_sub * cells;
       std::fill(covered.begin(), covered.end(), 0);
       long count = 0;
