@@ -175,7 +175,8 @@ void add_bench_locomotion(CLI::App* bench, const Invocation& inv, VerbTable& ver
   auto* cmd = bench->add_subcommand("locomotion", "the full-body robot's velocity tracking, falls and step responses");
   struct Flags {
     std::string policy, json_out, figure;
-    double fall_s = 1000.0;
+    double fall_s = 1000.0, relief_s = 1000.0, speed = 0.5;
+    bool relief = false;
   };
   auto f = std::make_shared<Flags>();
   cmd->add_option("--policy", f->policy, "frozen locomotion policy (.mlp; default locomotion.policy)")
@@ -183,8 +184,16 @@ void add_bench_locomotion(CLI::App* bench, const Invocation& inv, VerbTable& ver
   cmd->add_option("--fall-seconds", f->fall_s, "simulated seconds of random commands for the fall count")
       ->check(in_range(0, 3600));
   cmd->add_option("--figure", f->figure, "step-response figure (.svg or .png)");
+  cmd->add_flag("--relief", f->relief,
+                "instead: walk forward on relief tiles (flat, 20 deg slope, 15 cm stairs up and down) and count falls");
+  cmd->add_option("--relief-seconds", f->relief_s, "with --relief: simulated seconds of walking per tile")
+      ->check(in_range(1, 36000));
+  cmd->add_option("--speed", f->speed, "with --relief: the forward command [m/s]")->check(in_range(0.05, 2.0));
   add_json_option(cmd, f->json_out);
-  verbs.add(cmd, [&inv, f] { return run_bench_locomotion(inv.config, f->policy, f->fall_s, f->figure, f->json_out); });
+  verbs.add(cmd, [&inv, f] {
+    if (f->relief) return run_bench_locomotion_relief(inv.config, f->policy, f->speed, f->relief_s, f->json_out);
+    return run_bench_locomotion(inv.config, f->policy, f->fall_s, f->figure, f->json_out);
+  });
 }
 
 }  // namespace

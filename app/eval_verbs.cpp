@@ -204,6 +204,9 @@ int run_eval(const std::string& config_path, const EvalFlags& f) {
                "  path efficiency: shortest route %.2f m, SPL %.3f, collision-free SPL %.3f; agents walk %.2fx the "
                "object's path, their bases turn %.2f rad/s\n",
                r.shortest_route_m, r.spl, r.spl_collision_free, r.agent_path_ratio, r.base_turn_rate);
+  if (r.falls > 0 || cfg.locomotion.model == LocomotionFidelity::kFullBody)
+    std::fprintf(human, "  falls: %d in %.0f simulated seconds (%.2f per 1,000 s)\n", r.falls, r.simulated_s,
+                 r.simulated_s > 0.0 ? 1000.0 * r.falls / r.simulated_s : 0.0);
   if (r.route != "none")
     std::fprintf(human, "  route %s: %ld re-plans (%ld found none), %.1f ms each\n", r.route.c_str(), r.route_plans,
                  r.route_failures, r.route_plan_ms);

@@ -122,6 +122,43 @@ int run_bench_locomotion(const std::string& config_path, const std::string& poli
   return 0;
 }
 
+int run_bench_locomotion_relief(const std::string& config_path, const std::string& policy_path, double speed,
+                                double seconds, const std::string& json_out) {
+  const Config cfg = load_cli_config(config_path);
+  const std::string path = policy_path.empty() ? cfg.locomotion.policy : policy_path;
+  const auto policy = load_locomotion_policy(path);
+  const std::vector<ReliefCase> cases = locomotion_relief_cases(cfg);
+  constexpr double kReliefSettleS = 1.0;  // from standing to the held speed
+  constexpr unsigned kReliefSeed = 11;
+  std::fprintf(stderr, "bench locomotion --relief: %zu tiles, %.0f s of walking each at %.2f m/s...\n", cases.size(),
+               seconds, speed);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<ReliefTracking> r =
+      bench_locomotion_relief(cfg, policy, cases, speed, seconds, kReliefSettleS, kReliefSeed);
+  std::printf("%-18s %9s %6s %6s %15s %10s %9s %9s %12s\n", "tile", "walked s", "runs", "falls", "stride rms m/s",
+              "rms m/s", "speed", "climb m", "steps/s");
+  json rows = json::array();
+  for (const ReliefTracking& c : r) {
+    std::printf("%-18s %9.0f %6d %6d %15.3f %10.3f %9.3f %9.2f %12.0f\n", c.name.c_str(), c.walked_s, c.episodes,
+                c.falls, c.stride_rms_lin, c.rms_lin, c.mean_speed, c.mean_climb, c.policy_steps_per_s);
+    rows.push_back({{"tile", c.name},
+                    {"walked_s", c.walked_s},
+                    {"episodes", c.episodes},
+                    {"falls", c.falls},
+                    {"stride_rms_lin", c.stride_rms_lin},
+                    {"rms_lin", c.rms_lin},
+                    {"mean_speed", c.mean_speed},
+                    {"mean_climb", c.mean_climb},
+                    {"policy_steps_per_s", c.policy_steps_per_s}});
+  }
+  std::printf(
+      "targets: stride rms <= 0.12 m/s on the 20 deg slope and the 15 cm stairs, 0 falls; steps/s on relief "
+      ">= 0.8x flat's  [%.0f s, %s]\n",
+      since(t0), path.c_str());
+  emit_json(json_text(json{{"policy", path}, {"speed", speed}, {"seconds", seconds}, {"cases", rows}}, 2), json_out);
+  return 0;
+}
+
 int run_sysid(const std::string& config_path, const std::string& policy_path, const std::string& json_out) {
   const Config cfg = load_cli_config(config_path);
   const auto policy = load_locomotion_policy(policy_path.empty() ? cfg.locomotion.policy : policy_path);

@@ -1,5 +1,6 @@
 #include "world_verbs.h"
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -62,8 +63,9 @@ int run_check(const std::string& config_path, const std::vector<std::string>& sc
     const auto problems = scenario_problems(cfg, sc);
     for (const std::string& p : problems) std::fprintf(stderr, "tandem: error: %s: %s\n", s.c_str(), p.c_str());
     if (!problems.empty()) return 2;
-    std::printf("%s: ok (%s, %zu waypoints, %zu boxes, %zu moving)\n", s.c_str(), sc.name.c_str(), sc.waypoints.size(),
-                sc.obstacles.size(), sc.moving_obstacles.size());
+    const std::string relief = sc.relief.empty() ? "" : fmt::format(", {} relief slabs", sc.relief.size());
+    std::printf("%s: ok (%s, %zu waypoints, %zu boxes, %zu moving%s)\n", s.c_str(), sc.name.c_str(),
+                sc.waypoints.size(), sc.obstacles.size(), sc.moving_obstacles.size(), relief.c_str());
   }
   return 0;
 }
@@ -71,19 +73,25 @@ int run_check(const std::string& config_path, const std::vector<std::string>& sc
 int run_world(const std::string& config_path, const std::string& scenario_path, const std::string& out) {
   const Config cfg = load_cli_config(config_path);
   std::vector<Box> boxes;
+  std::vector<Slab> relief;
   SE2 start;
   double bar_length = 0.0;
   if (!scenario_path.empty()) {
     const Scenario sc = load_scenario(scenario_path);
     boxes = sc.obstacles;
     for (const MovingBox& m : sc.moving_obstacles) boxes.push_back(m.at(0.0));
+    relief = sc.relief;
     start = sc.start;
     bar_length = sc.bar_length.value_or(0.0);
   }
-  write_text(out,
-             export_world_mjcf(WorldSpec::from_sections(cfg.system, cfg.sim, cfg.locomotion, cfg.quadruped, bar_length),
-                               boxes, start));
-  std::printf("wrote %s (%zu boxes; open with: mujoco-simulate %s, keyframe 'start')\n", out.c_str(), boxes.size(),
+  WorldSpec spec = WorldSpec::from_sections(cfg.system, cfg.sim, cfg.locomotion, cfg.quadruped, bar_length);
+  spec.relief = relief;
+  write_text(out, export_world_mjcf(spec, boxes, start));
+  std::printf("wrote %s (%zu boxes, %zu relief slabs%s; open with: mujoco-simulate %s, keyframe 'start')\n",
+              out.c_str(), boxes.size(), relief.size(),
+              relief.empty() || spec.locomotion.model == LocomotionFidelity::kFullBody
+                  ? ""
+                  : ", left out of the planar reduced-order world",
               out.c_str());
   return 0;
 }

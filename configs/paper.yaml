@@ -35,6 +35,18 @@ terrain:
   dense_prob: 0.0        # chance a sub-terrain from dense_first_level on is filled to an occupancy from dense_D (ours)
   dense_first_level: 20
   dense_D: [0.12, 0.15]  # never below the level's own D_l
+  relief:                # patches of traversable relief the high level walks over (ours; configs/relief_carry.yaml)
+    prob: 0.0            # chance a sub-terrain from first_level on holds one (0: none, the paper's terrain)
+    first_level: 5
+    max_step: 0.2        # a relief edge higher than this between neighbouring cells is a cliff: an obstacle, m
+    mound_prob: 0.5      # a patch is a mound of stairs on all four sides, else a ramp ridge (cliffs on its sides)
+    rise: [0.05, 0.18]   # a mound's step height, m
+    run: [0.25, 0.35]    # its tread depth, m
+    steps: [2.0, 5.0]    # its steps per side (drawn, rounded)
+    slope_deg: [5.0, 25.0]  # a ridge's ramps, deg
+    top: [0.2, 0.6]      # a ridge's platform height, m
+    width: [3.0, 5.0]    # a ridge's width, m
+    platform: [1.0, 2.5] # a mound's top side and a ridge's platform length, m
   passages:              # layout passages only (ours): a gate per sub-terrain and paths through it
     first_level: 5       # levels below are the paper's terrain alone (learn to track in free space first)
     gap_max: 3.5         # gap between the gate's two facing boxes at first_level, m
@@ -232,6 +244,21 @@ locomotion_task:         # `tandem train --task locomotion`: one robot, flat gro
     collision: -1.0      # torso, thigh or shank touching the ground
     termination: -5.0    # tilt (terminations.gamma) or height (terminations.T_h) or torso contact
     only_positive_rewards: true  # the other terms' step sum is clipped at 0 (legged_gym): dying early never pays
+  relief:                # a terrain curriculum of relief tiles after legged_gym's (ours; configs/relief.yaml)
+    enabled: false       # the paper's robots walk on flat ground
+    levels: 10           # level l sets each range below at l / (levels - 1) between its ends
+    init_level_max: 3    # an env starts at a level in [0, 3]
+    tile_size: 8.0       # an episode's square tile, m; nearing its edge ends the episode as a time-out
+    slope_deg: [5.0, 25.0]     # slope tiles: a bowl rising outward, deg
+    stair_rise: [0.05, 0.18]   # stairs tiles: step height, m
+    stair_run: [0.25, 0.35]    # tread depth, drawn per tile, m
+    stair_steps: 8       # treads from the centre outward (stairs up: a pit; stairs down: a mound)
+    rough_height: [0.02, 0.08] # rough tiles: highest block, m
+    rough_blocks: 24     # flat blocks on a rough tile
+    rough_block_size: 0.8  # their largest side, m
+    type_weights: [0.1, 0.15, 0.25, 0.25, 0.25]  # flat, rough, slope, stairs up, stairs down
+    promote_tracking: 0.5  # no fall and a mean raw tracking_lin_vel term >= this: a level up
+    demote_tracking: 0.25  # a fall or a mean below this: a level down
   ppo:
     num_steps_per_env: 24
     num_learning_epochs: 5

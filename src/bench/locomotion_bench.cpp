@@ -220,4 +220,83 @@ LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const 
   return r;
 }
 
+std::vector<ReliefCase> locomotion_relief_cases(const Config& cfg) {
+  ReliefTileParams p;
+  p.tile_size = cfg.locomotion_task.relief.tile_size;
+  p.stair_steps = 8;
+  p.stair_run = 0.3;
+  p.stair_rise = 0.15;
+  p.slope_deg = 20.0;
+  return {{"flat", {ReliefTileType::kFlat, p}},
+          {"slope_20deg", {ReliefTileType::kSlope, p}},
+          {"stairs_up_15cm", {ReliefTileType::kStairsUp, p}},
+          {"stairs_down_15cm", {ReliefTileType::kStairsDown, p}}};
+}
+
+std::vector<ReliefTracking> bench_locomotion_relief(const Config& cfg, std::shared_ptr<const MlpPolicy> policy,
+                                                    const std::vector<ReliefCase>& cases, double speed, double seconds,
+                                                    double settle_s, unsigned seed) {
+  TANDEM_CHECK(policy != nullptr, "bench_locomotion_relief needs a policy");
+  const LocomotionTaskConfig& t = cfg.locomotion_task;
+  std::size_t slots = 0;
+  for (const ReliefCase& c : cases) {
+    std::mt19937 rng(seed);
+    slots = std::max(slots, relief_tile(c.tile.type, c.tile.params, rng).size());
+  }
+  const auto proto = compile_mjcf_model(
+      locomotion_task_mjcf(cfg.quadruped, cfg.system, t.physics_dt, t.payload, static_cast<int>(slots)));
+  const double dt = cfg.gait.policy_dt;
+  const int settle = static_cast<int>(std::lround(settle_s / dt));
+  const int window = std::max(1, static_cast<int>(std::lround(1.0 / (cfg.gait.frequency * dt))));
+  std::vector<ReliefTracking> out;
+  for (const ReliefCase& c : cases) {
+    Driver drv(cfg, proto, policy, seed);
+    drv.env.set_fixed_tile(c.tile);
+    ReliefTracking rt;
+    rt.name = c.name;
+    double sum_stride = 0.0, sum_raw = 0.0, sum_speed = 0.0, climb = 0.0;
+    long n = 0, policy_steps = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    while (rt.walked_s < seconds) {
+      drv.restart({speed, 0.0, 0.0});
+      const double ground0 = drv.env.ground_height();
+      double largest = 0.0;
+      std::vector<double> vx, vy;
+      bool fell = false, done = false;
+      int k = 0;
+      for (; !done; ++k) {
+        policy->act(drv.obs.data(), drv.action.data());
+        const StepResult r = drv.env.step(drv.action.data(), drv.obs.data());
+        fell = r.terminated;
+        done = r.done();
+        if (done) break;
+        largest = std::max(largest, std::abs(drv.env.ground_height() - ground0));
+        if (k < settle) continue;
+        const RobotState s = drv.env.robot_state();
+        vx.push_back(s.v_base_in_base.x());
+        vy.push_back(s.v_base_in_base.y());
+      }
+      const auto ax = centred_moving_average(vx, window), ay = centred_moving_average(vy, window);
+      for (std::size_t j = 0; j < vx.size(); ++j) {
+        sum_stride += std::pow(ax[j] - speed, 2) + ay[j] * ay[j];
+        sum_raw += std::pow(vx[j] - speed, 2) + vy[j] * vy[j];
+        sum_speed += vx[j];
+      }
+      n += static_cast<long>(vx.size());
+      policy_steps += k + 1;
+      rt.walked_s += k * dt;
+      rt.falls += fell ? 1 : 0;
+      ++rt.episodes;
+      climb += largest;
+    }
+    rt.stride_rms_lin = n > 0 ? std::sqrt(sum_stride / n) : 0.0;
+    rt.rms_lin = n > 0 ? std::sqrt(sum_raw / n) : 0.0;
+    rt.mean_speed = n > 0 ? sum_speed / n : 0.0;
+    rt.mean_climb = rt.episodes > 0 ? climb / rt.episodes : 0.0;
+    rt.policy_steps_per_s = policy_steps / seconds_since(t0);
+    out.push_back(rt);
+  }
+  return out;
+}
+
 }  // namespace tandem

@@ -1,6 +1,7 @@
 #pragma once
 // `tandem bench locomotion` and `tandem sysid`: the frozen locomotion policy on one full-body robot on flat
-// ground (the locomotion task's world, no pushes or pulls), measured against its commands.
+// ground (the locomotion task's world, no pushes or pulls), measured against its commands; with --relief, on
+// relief tiles (terrain/relief.h) walking forward at a held speed.
 //  * tracking: each command of a set is held for hold_s; the steady-state error is the RMS over the last
 //    hold_s - settle_s seconds of |v_xy - v_cmd| [m/s] and |w_z - w_cmd| [rad/s], in the base frame;
 //  * falls: fall_test_s simulated seconds of random commands (uniform in +-command_range, redrawn every
@@ -16,6 +17,7 @@
 #include "config/config.h"
 #include "core/geometry.h"
 #include "core/mlp.h"
+#include "env/locomotion_env.h"
 #include "sysid/sysid.h"
 
 namespace tandem {
@@ -54,6 +56,34 @@ struct LocomotionBenchResult {
   double bare_mj_steps_per_s = 0.0;  ///< bare mj_step of the same world, one thread
   int decimation = 0;                ///< physics steps per policy step
 };
+
+/// One case of `tandem bench locomotion --relief`: a relief tile every episode runs on.
+struct ReliefCase {
+  std::string name;
+  FixedReliefTile tile;
+};
+/// The cases: flat ground, a 20 deg slope (a bowl, walked up from its centre), 15 cm stairs up (a pit) and
+/// down (a mound), 30 cm treads, eight steps.
+std::vector<ReliefCase> locomotion_relief_cases(const Config& cfg);
+
+/// What one relief case measured: the robot walks `speed` forward from the tile's centre in a random heading until
+/// it nears the tile's edge, falls, or the locomotion task's episode length passes; episodes repeat until `seconds`
+/// of walking are simulated.
+struct ReliefTracking {
+  std::string name;
+  int episodes = 0, falls = 0;
+  double walked_s = 0.0;
+  double stride_rms_lin = 0.0;      ///< RMS of |stride-averaged v_xy - v_cmd| after settle_s [m/s]
+  double rms_lin = 0.0;             ///< the same of every sample [m/s]
+  double mean_climb = 0.0;          ///< mean over episodes of the largest change of ground height under the hips [m]
+  double mean_speed = 0.0;          ///< mean forward base velocity after settle_s [m/s]
+  double policy_steps_per_s = 0.0;  ///< policy steps (physics, policy and PD included) per second, one thread
+};
+
+/// Runs every case of `cases` with `policy` under `cfg` (seeded `seed`); `seconds` of walking each.
+std::vector<ReliefTracking> bench_locomotion_relief(const Config& cfg, std::shared_ptr<const MlpPolicy> policy,
+                                                    const std::vector<ReliefCase>& cases, double speed, double seconds,
+                                                    double settle_s, unsigned seed);
 
 /// The held commands of the tracking measurement: +-r and +-r/2 on each axis alone, standing, and four
 /// combined commands.

@@ -40,6 +40,21 @@ void read_locomotion_task_noise(const YamlMap& m, LocomotionTaskConfig& c) {
   m.finish();
 }
 
+LocomotionReliefConfig read_locomotion_relief(const YamlMap& m) {
+  LocomotionReliefConfig c;
+  TANDEM_LOCOMOTION_RELIEF_KEYS(TANDEM_CONFIG_READ)
+  if (c.init_level_max >= c.levels)
+    m.fail("init_level_max", fmt::format("must be < levels ({}), got {}", c.levels, c.init_level_max));
+  double weights = 0.0;
+  for (double w : c.type_weights) weights += w;
+  if (weights <= 0.0) m.fail("type_weights", "must hold at least one positive weight");
+  if (c.demote_tracking > c.promote_tracking)
+    m.fail("demote_tracking",
+           fmt::format("must be <= promote_tracking ({}), got {}", c.promote_tracking, c.demote_tracking));
+  m.finish();
+  return c;
+}
+
 }  // namespace
 
 ObservationConfig read_observation(const YamlMap& m) {
@@ -111,6 +126,7 @@ LocomotionTaskConfig read_locomotion_task(const YamlMap& m, double gait_policy_d
   require_order(m, "friction_range[0]", c.friction_range[0], "friction_range", c.friction_range[1]);
   read_locomotion_task_noise(m.map("noise"), c);
   c.rewards = read_locomotion_rewards(m.map("rewards"));
+  c.relief = read_locomotion_relief(m.map("relief"));
   c.ppo = read_ppo(m.map("ppo"));
   m.finish();
   return c;
@@ -138,6 +154,7 @@ std::vector<ConfigKeyDoc> locomotion_task_keys() {
   std::vector<ConfigKeyDoc> keys = {TANDEM_LOCOMOTION_TASK_KEYS(TANDEM_CONFIG_DOC)};
   append_keys(keys, "noise.", {TANDEM_LOCOMOTION_TASK_NOISE_KEYS(TANDEM_CONFIG_DOC)});
   append_keys(keys, "rewards.", {TANDEM_LOCOMOTION_REWARD_KEYS(TANDEM_CONFIG_DOC)});
+  append_keys(keys, "relief.", {TANDEM_LOCOMOTION_RELIEF_KEYS(TANDEM_CONFIG_DOC)});
   append_keys(keys, "ppo.", ppo_keys());
   return keys;
 }

@@ -239,7 +239,29 @@ struct LocomotionRewardConfig {
   X(number_at, noise_gravity, "gravity", Bound::closed(0.0, 1.0), "projected gravity") \
   X(number_at, noise_dof_pos, "dof_pos", Bound::closed(0.0, 1.0), "joint positions [rad]") \
   X(number_at, noise_dof_vel, "dof_vel", Bound::closed(0.0, 50.0), "joint velocities [rad/s]")
+
+/// The keys of `locomotion_task.relief`: the terrain curriculum of relief tiles (terrain/relief.h), after legged_gym's.
+#define TANDEM_LOCOMOTION_RELIEF_KEYS(X) \
+  X(flag, enabled, "train on relief tiles, not on flat ground alone (the paper's recipe: false)") \
+  X(integer, levels, Bound::closed(2, 1000), "difficulty levels; level l sets each ranged value at l / (levels - 1) between its ends") \
+  X(integer, init_level_max, Bound::closed(0, 1000), "an env starts at a level drawn uniformly in [0, this]") \
+  X(number, tile_size, Bound::closed(4.0, 50.0), "side of the square tile an episode runs on; nearing its edge ends the episode as a time-out [m]") \
+  X(range, slope_deg, Bound::closed(0.0, 40.0), "slope tiles (a bowl): slope at the first and the last level [deg]") \
+  X(range, stair_rise, Bound::closed(0.0, 0.3), "stairs tiles: step height at the first and the last level [m]") \
+  X(range, stair_run, Bound::closed(0.15, 1.0), "stairs tiles: tread depth, drawn per tile [m]") \
+  X(integer, stair_steps, Bound::closed(1, 20), "stairs tiles: treads from the centre outward") \
+  X(range, rough_height, Bound::closed(0.0, 0.3), "rough tiles: highest block at the first and the last level [m]") \
+  X(integer, rough_blocks, Bound::closed(1, 200), "rough tiles: flat blocks scattered on the tile") \
+  X(number, rough_block_size, Bound::closed(0.2, 4.0), "rough tiles: largest block side [m]") \
+  X(array, type_weights, 5, Bound::closed(0.0, 1000.0), "relative chance of a flat, rough, slope, stairs-up and stairs-down tile") \
+  X(number, promote_tracking, Bound::closed(0.0, 1.0), "an episode without a fall whose mean raw tracking_lin_vel term reaches this moves its env a level up") \
+  X(number, demote_tracking, Bound::closed(0.0, 1.0), "a fall, or a mean below this, moves it a level down")
 // clang-format on
+
+/// The relief curriculum of the locomotion task (`locomotion_task.relief`).
+struct LocomotionReliefConfig {
+  TANDEM_LOCOMOTION_RELIEF_KEYS(TANDEM_CONFIG_MEMBER)
+};
 
 /// Training the locomotion policy (`tandem train --task locomotion`): one robot on flat ground with random
 /// commands, pushes, a random constant pull at the mount (the bar), observation noise and its own PPO.
@@ -247,6 +269,7 @@ struct LocomotionTaskConfig {
   TANDEM_LOCOMOTION_TASK_KEYS(TANDEM_CONFIG_MEMBER)
   TANDEM_LOCOMOTION_TASK_NOISE_KEYS(TANDEM_CONFIG_MEMBER)
   LocomotionRewardConfig rewards;
+  LocomotionReliefConfig relief;
   PpoConfig ppo;  ///< the task's own learner (actor/critic sizes, noise, rollout)
 };
 

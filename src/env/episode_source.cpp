@@ -60,6 +60,7 @@ WorldSpec EpisodeSource::world_spec(const Config& cfg) const {
   WorldSpec spec = WorldSpec::from_sections(cfg.system, cfg.sim, cfg.locomotion, cfg.quadruped, bar_length());
   const int boxes = static_cast<int>(terrain().boxes.size()) + max_moving_obstacles();
   spec.box_slots = std::min(cfg.sim.box_slots, boxes);
+  spec.relief = terrain().relief;
   return spec;
 }
 
@@ -233,7 +234,7 @@ ScenarioSource::ScenarioSource(const Config& cfg, Scenario scenario) : cfg_(cfg)
                                 problems.size() > 1 ? fmt::format(" (and {} more)", problems.size() - 1) : ""));
   // The margin keeps the height map and distance field defined wherever the system can be at the edges.
   const double margin = 0.5 * std::hypot(cfg.observation.H, cfg.observation.W) + cfg.system.L;
-  terrain_ = scenario_terrain(scenario_, cfg.terrain.grid_resolution, margin);
+  terrain_ = scenario_terrain(scenario_, cfg.terrain.grid_resolution, margin, cfg.terrain.relief.max_step);
   index_ = BoxIndex(terrain_.boxes, cfg.terrain.s_max);
 }
 

@@ -27,7 +27,30 @@ enum Term {
   kNumTerms
 };
 constexpr double kSpawnClearance = 0.02;  // the robot is dropped from this far above its nominal height [m]
+constexpr double kTileEdgeMargin = 1.0;   // a relief episode ends (a time-out) this near its tile's edge [m]
+constexpr double kParkDistance = 1.0e4;   // an unused relief slot waits this far away, below the floor [m]
+constexpr double kParkDepth = -10.0;
 }  // namespace
+
+int locomotion_relief_slots(const LocomotionReliefConfig& r) {
+  if (!r.enabled) return 0;
+  return std::max({4, 4 * r.stair_steps, r.rough_blocks});  // slope: 4 ramps; stairs up: 4 blocks a ring
+}
+
+ReliefTileParams relief_tile_params(const LocomotionReliefConfig& r, int level, std::mt19937& rng) {
+  const double f = std::clamp(static_cast<double>(level) / (r.levels - 1), 0.0, 1.0);
+  const auto at = [f](const double* range) { return range[0] + f * (range[1] - range[0]); };
+  ReliefTileParams p;
+  p.tile_size = r.tile_size;
+  p.slope_deg = at(r.slope_deg);
+  p.stair_rise = at(r.stair_rise);
+  p.stair_run = std::uniform_real_distribution<double>(r.stair_run[0], r.stair_run[1])(rng);
+  p.stair_steps = r.stair_steps;
+  p.rough_height = at(r.rough_height);
+  p.rough_blocks = r.rough_blocks;
+  p.rough_block_size = r.rough_block_size;
+  return p;
+}
 
 const std::vector<std::string>& locomotion_term_names() {
   static const std::vector<std::string> names = {"tracking_lin_vel", "tracking_ang_vel", "lin_vel_z",  "ang_vel_xy",
@@ -59,7 +82,70 @@ LocomotionEnv::LocomotionEnv(const Config& cfg, std::shared_ptr<const mjModel> p
   decimation_ = static_cast<int>(std::lround(cfg.gait.policy_dt / cfg.locomotion_task.physics_dt));
   policy_dt_ = decimation_ * cfg.locomotion_task.physics_dt;
   term_sums_.assign(kNumTerms, 0.0);
+  env_geom_.assign(m_->ngeom, 0);
+  env_geom_[mj_name2id(m_, mjOBJ_GEOM, "floor")] = 1;
+  for (int k = 0;; ++k) {
+    const std::string name = fmt::format("relief{}", k);
+    const int g = mj_name2id(m_, mjOBJ_GEOM, name.c_str()), b = mj_name2id(m_, mjOBJ_BODY, name.c_str());
+    if (g < 0 || b < 0) break;
+    slot_geom_.push_back(g);
+    slot_mocap_.push_back(m_->body_mocapid[b]);
+    env_geom_[g] = 1;
+  }
+  const LocomotionReliefConfig& relief = cfg.locomotion_task.relief;
+  TANDEM_CHECK(static_cast<int>(slot_geom_.size()) >= locomotion_relief_slots(relief),
+               "prototype built with too few relief slots");
+  if (relief.enabled) level_ = std::uniform_int_distribution<int>(0, relief.init_level_max)(rng_);
   start_episode();
+}
+
+void LocomotionEnv::set_level(int level) { level_ = std::clamp(level, 0, cfg_.locomotion_task.relief.levels - 1); }
+
+double LocomotionEnv::ground_height() const {
+  if (slabs_.empty()) return 0.0;
+  const mjtNum* p = d_->xpos + 3 * robot_.base_body;
+  const mjtNum* R = d_->xmat + 9 * robot_.base_body;
+  double h = 0.0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const double hx = leg_front_sign(leg) * cfg_.quadruped.hip_x, hy = leg_side_sign(leg) * cfg_.quadruped.hip_y;
+    h += relief_height(slabs_, p[0] + R[0] * hx + R[1] * hy, p[1] + R[3] * hx + R[4] * hy) / kNumLegs;
+  }
+  return h;
+}
+
+void LocomotionEnv::place_tile() {
+  const LocomotionReliefConfig& r = cfg_.locomotion_task.relief;
+  slabs_.clear();
+  if (fixed_tile_) {
+    tile_ = fixed_tile_->type;
+    slabs_ = relief_tile(tile_, fixed_tile_->params, rng_);
+  } else if (r.enabled) {
+    std::discrete_distribution<int> type(std::begin(r.type_weights), std::end(r.type_weights));
+    tile_ = static_cast<ReliefTileType>(type(rng_));
+    slabs_ = relief_tile(tile_, relief_tile_params(r, level_, rng_), rng_);
+  } else {
+    tile_ = ReliefTileType::kFlat;
+  }
+  TANDEM_CHECK(slabs_.size() <= slot_geom_.size(), "a relief tile holds more slabs than the world has slots");
+  for (std::size_t k = 0; k < slot_geom_.size(); ++k) {
+    mjtNum* pos = d_->mocap_pos + 3 * slot_mocap_[k];
+    mjtNum* quat = d_->mocap_quat + 4 * slot_mocap_[k];
+    if (k >= slabs_.size()) {
+      pos[0] = -kParkDistance - 10.0 * static_cast<double>(k);
+      pos[1] = 0.0;
+      pos[2] = kParkDepth;
+      continue;
+    }
+    const Slab& sl = slabs_[k];
+    const int g = slot_geom_[k];
+    for (int a = 0; a < 3; ++a) {
+      m_->geom_size[3 * g + a] = sl.half[a];
+      pos[a] = sl.centre[a];
+    }
+    m_->geom_rbound[g] = sl.half.norm();
+    const Eigen::Vector4d q = sl.quaternion();
+    for (int a = 0; a < 4; ++a) quat[a] = q[a];
+  }
 }
 
 LocomotionEnv::~LocomotionEnv() {
@@ -99,7 +185,9 @@ void LocomotionEnv::start_episode() {
   const double mu = std::uniform_real_distribution<double>(t.friction_range[0], t.friction_range[1])(rng_);
   for (int leg = 0; leg < kNumLegs; ++leg) m_->geom_friction[3 * robot_.foot_geom[leg]] = mu;
   const double yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng_);
-  place_robot(d_, robot_, 0.0, 0.0, cfg_.quadruped.stand_height + kSpawnClearance, yaw, gait_.nominal());
+  if (!slot_geom_.empty()) place_tile();
+  place_robot(d_, robot_, 0.0, 0.0, relief_height(slabs_, 0.0, 0.0) + cfg_.quadruped.stand_height + kSpawnClearance,
+              yaw, gait_.nominal());
   mj_forward(m_, d_);
   gait_.reset();
   steps_ = 0;
@@ -109,6 +197,7 @@ void LocomotionEnv::start_episode() {
   last_action_ = {};
   last_qd_ = {};
   return_ = 0.0;
+  tracking_sum_ = 0.0;
   std::fill(term_sums_.begin(), term_sums_.end(), 0.0);
 }
 
@@ -155,7 +244,7 @@ StepResult LocomotionEnv::step(const float* action, float* obs) {
   }
   for (int c = 0; c < d_->ncon; ++c) {
     const mjContact& con = d_->contact[c];
-    const int g = m_->geom_bodyid[con.geom1] == 0 ? con.geom2 : con.geom1;  // the robot's geom
+    const int g = env_geom_[con.geom1] ? con.geom2 : con.geom1;  // the robot's geom
     if (g == robot_.torso_geom) torso_contact = true;
     if (std::find(robot_.foot_geom.begin(), robot_.foot_geom.end(), g) == robot_.foot_geom.end()) ++collisions;
   }
@@ -184,7 +273,8 @@ StepResult LocomotionEnv::step(const float* action, float* obs) {
   raw[kLinVelZ] = s.v_base_in_base.z() * s.v_base_in_base.z();
   raw[kAngVelXY] = s.w_base_in_base.head<2>().squaredNorm();
   raw[kOrientation] = s.gravity_in_base.head<2>().squaredNorm();
-  raw[kBaseHeight] = std::pow(s.height - cfg_.quadruped.stand_height, 2);
+  const double height = s.height - ground_height();  // above the ground under the hips
+  raw[kBaseHeight] = std::pow(height - cfg_.quadruped.stand_height, 2);
   raw[kTorques] = torque_sq;
   for (int j = 0; j < kNumJoints; ++j) {
     raw[kDofAcc] += std::pow((s.qd[j] - last_qd_[j]) / policy_dt_, 2);
@@ -195,7 +285,8 @@ StepResult LocomotionEnv::step(const float* action, float* obs) {
   raw[kCollision] = collisions;
   const bool fell = torso_contact ||
                     std::acos(std::clamp(-s.gravity_in_base.z(), -1.0, 1.0)) > cfg_.terminations.gamma ||
-                    s.height < cfg_.terminations.T_h;
+                    height < cfg_.terminations.T_h;
+  tracking_sum_ += raw[kTrackLin];
   raw[kTermination] = fell ? 1.0 : 0.0;
   for (int k = 0; k < kNumTerms; ++k) {
     const double term = weights_[k] * raw[k] * policy_dt_;
@@ -209,7 +300,11 @@ StepResult LocomotionEnv::step(const float* action, float* obs) {
   last_qd_ = s.qd;
   if (time >= next_command_s_ - 1e-9) sample_command();
 
-  if (fell || time >= t.episode_length_s - 1e-9) {
+  const mjtNum* base = d_->xpos + 3 * robot_.base_body;
+  const double tile_half = 0.5 * (fixed_tile_ ? fixed_tile_->params.tile_size : t.relief.tile_size);
+  const bool off_tile =
+      (fixed_tile_ || t.relief.enabled) && std::max(std::abs(base[0]), std::abs(base[1])) > tile_half - kTileEdgeMargin;
+  if (fell || off_tile || time >= t.episode_length_s - 1e-9) {
     finish(fell, obs, r);
   } else {
     observe(obs);
@@ -223,7 +318,17 @@ void LocomotionEnv::finish(bool fell, float* obs, StepResult& r) {
   e.length_s = episode_time();
   e.fell = fell;
   e.term_sums = term_sums_;
+  e.level = level_;
+  e.tile = tile_;
+  e.mean_tracking = steps_ > 0 ? tracking_sum_ / steps_ : 0.0;
   finished_ = e;
+  const LocomotionReliefConfig& relief = cfg_.locomotion_task.relief;
+  if (relief.enabled && !fixed_tile_) {  // legged_gym's game: up on success, down on failure, solved: anywhere
+    if (fell || e.mean_tracking < relief.demote_tracking)
+      level_ = std::max(0, level_ - 1);
+    else if (e.mean_tracking >= relief.promote_tracking)
+      level_ = level_ + 1 < relief.levels ? level_ + 1 : std::uniform_int_distribution<int>(0, relief.levels - 1)(rng_);
+  }
   r.terminated = fell;
   r.time_out = !fell;
   if (auto_reset_) start_episode();
@@ -233,8 +338,9 @@ void LocomotionEnv::finish(bool fell, float* obs, StepResult& r) {
 namespace {
 std::vector<std::unique_ptr<LocomotionEnv>> make_locomotion_envs(const Config& cfg, int num_envs) {
   TANDEM_CHECK(num_envs >= 1, "a LocomotionVecEnv needs at least one env");
+  const LocomotionTaskConfig& t = cfg.locomotion_task;
   const auto prototype = compile_mjcf_model(
-      locomotion_task_mjcf(cfg.quadruped, cfg.system, cfg.locomotion_task.physics_dt, cfg.locomotion_task.payload));
+      locomotion_task_mjcf(cfg.quadruped, cfg.system, t.physics_dt, t.payload, locomotion_relief_slots(t.relief)));
   require_memory(locomotion_env_bytes(prototype.get()) * static_cast<std::size_t>(num_envs),
                  fmt::format("a batch of {} locomotion envs", num_envs));
   std::vector<std::unique_ptr<LocomotionEnv>> envs;

@@ -1,7 +1,8 @@
 #pragma once
-// The locomotion task (`tandem train --task locomotion`): one full-body robot on flat ground with random
-// planar commands in its base frame, pushes, a random constant pull at the mount (the bar's), a payload, random
-// foot friction and observation noise. The policy acts at gait.policy_dt through the GaitController (TG + PD);
+// The locomotion task (`tandem train --task locomotion`): one full-body robot on flat ground, or with
+// locomotion_task.relief on a relief tile of its env's curriculum level (legged_gym's terrain curriculum: flat,
+// rough, slope, stairs up, stairs down), with random planar commands in its base frame, pushes, a random constant
+// pull at the mount (the bar's), a payload, random foot friction and observation noise. The policy acts at gait.policy_dt through the GaitController (TG + PD);
 // rewards are legged_gym's named terms, each weighted in `locomotion_task.rewards` and multiplied by the policy
 // period, with per-term episode sums in the log.
 #include <mujoco/mujoco.h>
@@ -17,6 +18,7 @@
 #include "config/config.h"
 #include "env/vec_env.h"
 #include "sim/quadruped.h"
+#include "terrain/relief.h"
 
 namespace tandem {
 
@@ -31,7 +33,21 @@ struct LocomotionEpisode {
   double length_s = 0.0;
   bool fell = false;              ///< ended by tilt, height or torso contact (not by time)
   std::vector<double> term_sums;  ///< weighted, per term
+  int level = 0;                  ///< relief curriculum level it ran at (0 on flat ground)
+  ReliefTileType tile = ReliefTileType::kFlat;
+  double mean_tracking = 0.0;  ///< mean raw tracking_lin_vel term over its steps
 };
+
+/// A relief tile a benchmark holds instead of the curriculum's draws.
+struct FixedReliefTile {
+  ReliefTileType type = ReliefTileType::kFlat;
+  ReliefTileParams params;
+};
+
+/// The relief mocap slots the locomotion task's world needs: the most slabs any tile of `r` holds (0 when off).
+int locomotion_relief_slots(const LocomotionReliefConfig& r);
+/// The tile parameters of curriculum `level` (each ranged value at level / (levels - 1); the tread depth drawn).
+ReliefTileParams relief_tile_params(const LocomotionReliefConfig& r, int level, std::mt19937& rng);
 
 /// One robot, its controller and its episode.
 class LocomotionEnv {
@@ -52,6 +68,15 @@ class LocomotionEnv {
   void set_disturbances(bool on) { disturbances_ = on; }
   /// Off: a finished episode stays finished until reset() (benchmarks count falls themselves).
   void set_auto_reset(bool on) { auto_reset_ = on; }
+  /// Holds this relief tile from the next episode on, whatever the curriculum (benchmarks); nullopt: the curriculum.
+  void set_fixed_tile(std::optional<FixedReliefTile> tile) { fixed_tile_ = std::move(tile); }
+  /// The relief curriculum level of this env, and setting it (a resumed run's levels).
+  int level() const { return level_; }
+  void set_level(int level);
+  /// The slabs of the episode's tile (empty on flat ground).
+  const std::vector<Slab>& relief() const { return slabs_; }
+  /// The ground's height under the robot: the mean of the relief's height below its four hips [m].
+  double ground_height() const;
   std::optional<LocomotionEpisode> take_finished_episode();
   RobotState robot_state() const { return read_robot_state(m_, d_, robot_); }
   const GaitController& controller() const { return gait_; }
@@ -66,6 +91,7 @@ class LocomotionEnv {
   void sample_command();
   void observe(float* obs);
   void finish(bool fell, float* obs, StepResult& r);
+  void place_tile();
 
   Config cfg_;
   std::shared_ptr<const mjModel> prototype_;
@@ -80,6 +106,13 @@ class LocomotionEnv {
   std::vector<double> weights_, term_sums_;
   bool disturbances_ = true, auto_reset_ = true;
   std::optional<Twist2> fixed_command_;
+  std::optional<FixedReliefTile> fixed_tile_;
+  std::vector<int> slot_geom_, slot_mocap_;  // relief slots
+  std::vector<char> env_geom_;               // per geom: the floor or a relief slot
+  std::vector<Slab> slabs_;
+  int level_ = 0;
+  ReliefTileType tile_ = ReliefTileType::kFlat;
+  double tracking_sum_ = 0.0;  // raw tracking_lin_vel terms of this episode
 
   int steps_ = 0;
   double next_command_s_ = 0.0, next_push_s_ = 0.0;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "env/locomotion_env.h"
 #include "env/observation.h"
 #include "sim/quadruped.h"
 #include "sim/world.h"
@@ -76,8 +77,9 @@ std::size_t carry_envs_bytes(const Config& cfg, const EpisodeSource& source, int
 std::size_t locomotion_env_bytes(const mjModel* prototype) { return mujoco_world_bytes(prototype) + kEnvFixedBytes; }
 
 std::size_t locomotion_envs_bytes(const Config& cfg, int num_envs) {
+  const LocomotionTaskConfig& t = cfg.locomotion_task;
   const auto prototype = compile_mjcf_model(
-      locomotion_task_mjcf(cfg.quadruped, cfg.system, cfg.locomotion_task.physics_dt, cfg.locomotion_task.payload));
+      locomotion_task_mjcf(cfg.quadruped, cfg.system, t.physics_dt, t.payload, locomotion_relief_slots(t.relief)));
   return locomotion_env_bytes(prototype.get()) * static_cast<std::size_t>(std::max(num_envs, 0));
 }
 

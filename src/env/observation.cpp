@@ -74,6 +74,7 @@ std::vector<AgentSlice> mappo_agent_slices(const ObsLayout& layout) {
 void sample_height_map(const ObsLayout& layout, const SE2& object, const Terrain& terrain,
                        const std::vector<Box>& moving, float* z) {
   const double c = std::cos(object.yaw), s = std::sin(object.yaw);
+  const float ground = terrain.ground.sample(object.x, object.y);
   for (int i = 0; i < layout.nx; ++i) {
     for (int j = 0; j < layout.ny; ++j) {
       const Vec2 p = layout.point_in_obj(i, j);
@@ -82,7 +83,7 @@ void sample_height_map(const ObsLayout& layout, const SE2& object, const Terrain
       float h = terrain.height.sample(wx, wy);
       for (const Box& b : moving)
         if (b.contains({wx, wy})) h = std::max(h, static_cast<float>(b.height));
-      z[i * layout.ny + j] = h;
+      z[i * layout.ny + j] = h - ground;
     }
   }
 }

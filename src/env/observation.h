@@ -92,7 +92,8 @@ SignedPermutation mirror_observation_map(const ObsLayout& layout);
 /// yaw rate flip).
 SignedPermutation mirror_action_map();
 
-/// Writes the noiseless height map seen from `object`: the static terrain plus the moving boxes.
+/// Writes the noiseless height map seen from `object`: the static terrain plus the moving boxes, relative to the
+/// relief's height under the object (legged_gym's scan relative to the base; on flat ground the heights as they are).
 void sample_height_map(const ObsLayout& layout, const SE2& object, const Terrain& terrain,
                        const std::vector<Box>& moving, float* z);
 

@@ -76,6 +76,8 @@ EvalResult summarize(const Scenario& scenario, const std::string& method, std::v
   int successes = 0, clean = 0;
   for (const RolloutResult& x : results) {
     r.end_reasons.push_back(end_reason_name(x.reason));
+    r.falls += x.reason == EndReason::kTilt || x.reason == EndReason::kHeight ? 1 : 0;
+    r.simulated_s += x.time_s;
     if (!x.success) continue;
     ++successes;
     clean += x.collision_free;
@@ -434,6 +436,8 @@ nlohmann::ordered_json eval_result_json(const EvalResult& r) {
                           {"agent_path_ratio", number(r.agent_path_ratio)},
                           {"base_turn_rate_rad_s", number(r.base_turn_rate)}};
   j["end_reasons"] = r.end_reasons;
+  j["falls"] = r.falls;
+  j["simulated_s"] = r.simulated_s;
   j["wall_s"] = r.wall_s;
   j["perception"] = r.perception;
   j["latency_ms"] = r.latency_ms;

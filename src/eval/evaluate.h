@@ -84,6 +84,10 @@ struct EvalResult {
   /// bases spin under the bar (bases that turn only with the object through the paper's 45 deg waypoint in 27 s:
   /// 0.79 rad / 27 s = 0.03).
   double base_turn_rate = 0.0;
+  /// Falls: trials that ended with a base tilted past terminations.gamma or below terminations.T_h above the ground
+  /// beneath it (the full-body robots; the planar model never falls), and the simulated seconds all trials ran.
+  int falls = 0;
+  double simulated_s = 0.0;
   std::string route = "none";
   long route_plans = 0, route_failures = 0;
   double route_plan_ms = 0.0;

@@ -200,10 +200,70 @@ std::vector<Box> scatter(const RandomObstacles& spec, const Vec2* start, const s
   return boxes;
 }
 
+/// Walkable heights [m], a relief element's length and width [m], a step's rise [m] and run [m].
+const Bound kReliefHeight = Bound::closed(0.0, 5.0);
+const Bound kReliefLength = Bound::closed(0.1, 50.0);
+const Bound kStepRise = Bound::closed(-0.5, 0.5);
+const Bound kStepRun = Bound::closed(0.1, 2.0);
+/// Steepest ramp a scenario may hold [deg] (the robots' own limit is far below).
+constexpr double kMaxRampSlopeDeg = 45.0;
+constexpr int kMaxFlightSteps = 100;
+/// Relief lower than this under a robot's footprint at the start counts as the floor [m].
+constexpr double kStartReliefTolerance = 1e-3;
+
+/// One element of `relief:` (`type: ramp | stairs | landing`), appended to `out` as its slabs.
+void read_relief(const YamlMap& m, const std::string& where, std::vector<Slab>& out) {
+  const std::string type = m.text("type", {"ramp", "stairs", "landing"});
+  if (type == "ramp") {
+    reject_unknown_keys(m, where, {"type", "x", "y", "yaw_deg", "length", "width", "from", "to"});
+    RampSpec r;
+    r.x = m.number("x", kCoord);
+    r.y = m.number("y", kCoord);
+    r.yaw = deg_to_rad(m.number_or("yaw_deg", 0.0, kYawDeg));
+    r.length = m.number("length", kReliefLength);
+    r.width = m.number("width", kReliefLength);
+    r.from = m.number_or("from", 0.0, kReliefHeight);
+    r.to = m.number("to", kReliefHeight);
+    const double slope = std::atan2(std::abs(r.to - r.from), r.length) * 180.0 / std::numbers::pi;
+    if (slope > kMaxRampSlopeDeg)
+      m.fail("to", fmt::format("makes a slope of {:.1f} deg from {} over {} m, steeper than {} deg", slope, r.from,
+                               r.length, kMaxRampSlopeDeg));
+    out.push_back(ramp_slab(r));
+  } else if (type == "stairs") {
+    reject_unknown_keys(m, where, {"type", "x", "y", "yaw_deg", "width", "steps", "rise", "run", "from"});
+    StairsSpec st;
+    st.x = m.number("x", kCoord);
+    st.y = m.number("y", kCoord);
+    st.yaw = deg_to_rad(m.number_or("yaw_deg", 0.0, kYawDeg));
+    st.width = m.number("width", kReliefLength);
+    st.steps = m.integer("steps", Bound::closed(1, kMaxFlightSteps));
+    st.rise = m.number("rise", kStepRise);
+    st.run = m.number("run", kStepRun);
+    st.from = m.number_or("from", 0.0, kReliefHeight);
+    if (st.rise == 0.0) m.fail("rise", "must not be 0 (a flat tread is a landing)");
+    const double last = st.from + st.steps * st.rise;
+    if (last < -1e-9 || last > kReliefHeight.hi)
+      m.fail("steps", fmt::format("put the last tread at from + steps x rise = {} + {} x {} = {:.3f} m, outside {}",
+                                  st.from, st.steps, st.rise, last, kReliefHeight.interval()));
+    for (const Slab& s : stairs_slabs(st)) out.push_back(s);
+  } else {
+    reject_unknown_keys(m, where, {"type", "x", "y", "yaw_deg", "size_x", "size_y", "height"});
+    LandingSpec l;
+    l.x = m.number("x", kCoord);
+    l.y = m.number("y", kCoord);
+    l.yaw = deg_to_rad(m.number_or("yaw_deg", 0.0, kYawDeg));
+    l.size_x = m.number("size_x", kReliefLength);
+    l.size_y = m.number("size_y", kReliefLength);
+    l.height = m.number("height", Bound::left_open(0.0, kReliefHeight.hi));
+    out.push_back(landing_slab(l));
+  }
+  m.finish();
+}
+
 Scenario read_scenario(const YamlMap& m, const std::string& source) {
   reject_unknown_keys(m, "",
                       {"name", "description", "class", "duration_s", "bar_length", "start", "waypoints", "obstacles",
-                       "moving_obstacles", "random_obstacles"});
+                       "moving_obstacles", "random_obstacles", "relief"});
   Scenario s;
   s.source = source;
   s.name = m.text("name");
@@ -236,6 +296,17 @@ Scenario read_scenario(const YamlMap& m, const std::string& source) {
   if (m.has("moving_obstacles"))
     for (const YamlMap& o : m.maps("moving_obstacles", kMaxMovingObstacles))
       s.moving_obstacles.push_back(read_moving_box(o, fmt::format("moving_obstacles[{}]", s.moving_obstacles.size())));
+
+  if (m.has("relief")) {
+    const std::vector<YamlMap> elements = m.maps("relief", kMaxReliefSlabs);
+    for (std::size_t k = 0; k < elements.size(); ++k) {
+      read_relief(elements[k], fmt::format("relief[{}]", k), s.relief);
+      if (s.relief.size() > static_cast<std::size_t>(kMaxReliefSlabs))
+        elements[k].fail("type", fmt::format("brings the relief to {} slabs (treads, ramps, landings), more than the "
+                                             "{} a scenario may hold",
+                                             s.relief.size(), kMaxReliefSlabs));
+    }
+  }
 
   if (const auto r = m.map_opt("random_obstacles")) {
     s.random_obstacles = read_random(*r);
@@ -295,7 +366,7 @@ std::vector<Box> expand_random_obstacles(const RandomObstacles& spec, const Vec2
   return scatter(spec, &start, waypoints);
 }
 
-Terrain scenario_terrain(const Scenario& scenario, double resolution, double margin) {
+Terrain scenario_terrain(const Scenario& scenario, double resolution, double margin, double relief_max_step) {
   TANDEM_CHECK(resolution > 0.0, "terrain resolution must be positive");
   TANDEM_CHECK(margin >= 0.0, "terrain margin must be non-negative");
   const double inf = std::numeric_limits<double>::infinity();
@@ -313,11 +384,16 @@ Terrain scenario_terrain(const Scenario& scenario, double resolution, double mar
   for (const MovingBox& mb : scenario.moving_obstacles)
     for (const Keyframe& k : mb.keyframes)
       for (const Vec2& c : Box{k.x, k.y, mb.size_x, mb.size_y, mb.height, k.yaw}.corners()) grow(c);
+  for (const Slab& sl : scenario.relief) {
+    const double rr = sl.footprint_radius();
+    grow({sl.centre.x() - rr, sl.centre.y() - rr});
+    grow({sl.centre.x() + rr, sl.centre.y() + rr});
+  }
   r.min_x -= margin;
   r.min_y -= margin;
   r.max_x += margin;
   r.max_y += margin;
-  return make_terrain(scenario.obstacles, r, resolution);
+  return make_terrain(scenario.obstacles, r, resolution, scenario.relief, relief_max_step);
 }
 
 namespace {
@@ -362,6 +438,19 @@ std::vector<std::string> scenario_geometry_problems(const Scenario& sc, double b
             fmt::format("{} (at {:.2f}, {:.2f}) overlaps the bar at the start pose", name, box.x, box.y));
         break;
       }
+  }
+  for (int i = 0; i < 2; ++i) {
+    const Vec2 p = centre + y_axis * (i == 0 ? -0.5 * L : 0.5 * L);
+    bool on_relief = relief_height(sc.relief, p.x(), p.y()) > kStartReliefTolerance;
+    for (double u : {-0.5, 0.5})
+      for (double v : {-0.5, 0.5}) {
+        const Vec2 c = p + rotate({u * base_length, v * base_width}, sc.start.yaw);
+        on_relief = on_relief || relief_height(sc.relief, c.x(), c.y()) > kStartReliefTolerance;
+      }
+    if (on_relief)
+      problems.push_back(
+          fmt::format("robot {} at the start pose ({:.2f}, {:.2f}) stands on relief: a trial starts on the floor",
+                      i + 1, p.x(), p.y()));
   }
   for (std::size_t w = 0; w < sc.waypoints.size(); ++w)
     for (std::size_t k = 0; k < sc.obstacles.size(); ++k)

@@ -42,6 +42,8 @@ inline constexpr int kMaxMovingObstacles = 64;
 inline constexpr int kMaxKeyframes = 1000;
 inline constexpr int kMaxWaypoints = 1000;
 inline constexpr double kMaxScenarioDuration = 1800.0;
+/// At most this many slabs of relief (a tread, a ramp or a landing each) in a scenario.
+inline constexpr int kMaxReliefSlabs = 500;
 /// The physical lower bounds of a scenario (configs/paper.yaml states them): a trial lasts at least
 /// kMinScenarioDuration [s] (20 decisions at 20 Hz), and a box is at least kMinBoxSide [m] wide and
 /// kMinBoxHeight [m] high (a finer box falls between the height grid's cells and the physics' tolerances).
@@ -61,6 +63,7 @@ struct Scenario {
   std::vector<Box> obstacles;        ///< static boxes (random ones already expanded)
   std::vector<MovingBox> moving_obstacles;
   std::optional<RandomObstacles> random_obstacles;  ///< as given in the file (expanded into obstacles)
+  std::vector<Slab> relief;                         ///< ramps, stairs and landings (walked on, not avoided)
   std::string source;                               ///< file it was loaded from
   std::string description;                          ///< optional free text from the file (empty when absent)
   /// Optional `class:` of the file (e.g. "moving", "dead_end"): a benchmark's tables pool its scenarios by it.
@@ -95,8 +98,8 @@ inline constexpr int kRandomMaxDraws = 1000;
 std::vector<std::string> scenario_geometry_problems(const Scenario& scenario, double base_length, double base_width,
                                                     double L);
 
-/// The static terrain of a scenario: its boxes over the bounding rectangle of start, waypoints and boxes
-/// grown by `margin`.
-Terrain scenario_terrain(const Scenario& scenario, double resolution, double margin);
+/// The static terrain of a scenario: its boxes and relief over the bounding rectangle of start, waypoints, boxes
+/// and relief grown by `margin`; relief edges higher than `relief_max_step` are obstacles (cliffs).
+Terrain scenario_terrain(const Scenario& scenario, double resolution, double margin, double relief_max_step);
 
 }  // namespace tandem

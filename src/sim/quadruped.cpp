@@ -153,10 +153,13 @@ std::string quadruped_actuators_mjcf(const QuadrupedConfig& cfg, const std::stri
   return x;
 }
 
-std::string locomotion_task_mjcf(const QuadrupedConfig& cfg, const SystemConfig& sys, double dt, double payload) {
+std::string locomotion_task_mjcf(const QuadrupedConfig& cfg, const SystemConfig& sys, double dt, double payload,
+                                 int relief_slots) {
   std::string x = "<mujoco model=\"tandem_locomotion_task\">\n<compiler angle=\"radian\"/>\n";
   x += fmt::format("<option timestep=\"{}\" integrator=\"Euler\" cone=\"pyramidal\" gravity=\"0 0 -9.81\"/>\n", dt);
-  x += "<size njmax=\"120\" nconmax=\"30\" nstack=\"50000\"/>\n<worldbody>\n";
+  // Relief adds the contacts of feet and shanks on edges: twice the rows of flat ground.
+  x += relief_slots > 0 ? "<size njmax=\"240\" nconmax=\"60\" nstack=\"90000\"/>\n<worldbody>\n"
+                        : "<size njmax=\"120\" nconmax=\"30\" nstack=\"50000\"/>\n<worldbody>\n";
   x += "<light pos=\"0 0 10\" dir=\"0 0 -1\" directional=\"true\"/>\n";
   x += fmt::format(
       "<geom name=\"floor\" type=\"plane\" size=\"0 0 1\" contype=\"{}\" conaffinity=\"{}\" rgba=\".8 .8 .8 1\"/>\n",
@@ -169,6 +172,11 @@ std::string locomotion_task_mjcf(const QuadrupedConfig& cfg, const SystemConfig&
                                        : std::string();
   x += quadruped_body_mjcf(cfg, sys, "r1_", "base1", fmt::format("0 0 {}", cfg.stand_height),
                            "<freejoint name=\"base1_free\"/>", payload_body, kRobotContype, kRobotConaffinity);
+  for (int k = 0; k < relief_slots; ++k)  // parked far below the floor until an episode places them
+    x += fmt::format(
+        "<body name=\"relief{0}\" mocap=\"true\" pos=\"{1} 0 -10\"><geom name=\"relief{0}\" type=\"box\" "
+        "size=\"0.5 0.5 0.5\" contype=\"{2}\" conaffinity=\"{3}\" rgba=\".6 .6 .7 1\"/></body>\n",
+        k, -1.0e4 - 10.0 * k, kEnvironmentContype, kEnvironmentConaffinity);
   x += "</worldbody>\n<actuator>\n" + quadruped_actuators_mjcf(cfg, "r1_") + "</actuator>\n</mujoco>\n";
   return x;
 }

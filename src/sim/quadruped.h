@@ -60,8 +60,10 @@ inline constexpr int kRobotContype = 1, kRobotConaffinity = 2;
 inline constexpr int kEnvironmentContype = 2, kEnvironmentConaffinity = 1;
 
 /// MJCF of the locomotion task's world: a floor and one robot "r1_" on a free joint with `payload` kg at the
-/// mount (standing for the bar), physics step `dt`.
-std::string locomotion_task_mjcf(const QuadrupedConfig& cfg, const SystemConfig& sys, double dt, double payload);
+/// mount (standing for the bar), physics step `dt`, and `relief_slots` mocap box bodies "relief0".. (parked) that an
+/// episode turns into its relief tile.
+std::string locomotion_task_mjcf(const QuadrupedConfig& cfg, const SystemConfig& sys, double dt, double payload,
+                                 int relief_slots = 0);
 
 /// Where one robot lives in a compiled model.
 struct RobotIndex {

@@ -86,6 +86,21 @@ std::string box_slots_mjcf(const WorldSpec& spec, const std::vector<Box>& boxes)
   return x;
 }
 
+// The relief of the full-body world: static box geoms "relief0".. of the world body, environment contacts.
+std::string relief_mjcf(const WorldSpec& spec) {
+  std::string x;
+  for (std::size_t k = 0; k < spec.relief.size(); ++k) {
+    const Slab& s = spec.relief[k];
+    const Eigen::Vector4d q = s.quaternion();
+    x += fmt::format(
+        "    <geom name=\"relief{}\" type=\"box\" pos=\"{} {} {}\" quat=\"{} {} {} {}\" size=\"{} {} {}\" "
+        "contype=\"{}\" conaffinity=\"{}\" rgba=\".62 .64 .7 1\"/>\n",  // the floor's friction
+        k, s.centre.x(), s.centre.y(), s.centre.z(), q[0], q[1], q[2], q[3], s.half.x(), s.half.y(), s.half.z(),
+        kEnvironmentContype, kEnvironmentConaffinity);
+  }
+  return x;
+}
+
 // Full body: sizes of mjData for two robots (48 dofs) touching a few boxes.
 constexpr int kFullBodyMaxContacts = 60;
 constexpr int kFullBodyMaxConstraintRows = 320;
@@ -141,6 +156,7 @@ std::string build_full_body_mjcf(const WorldSpec& spec, const std::vector<Box>& 
   x += quadruped_body_mjcf(q, sys, "r1_", "base1", fmt::format("0 {} {}", -0.5 * L, q.stand_height),
                            "<freejoint name=\"base1_free\"/>", chain1, kRobotContype, kRobotConaffinity);
   x += box_slots_mjcf(spec, boxes);
+  x += relief_mjcf(spec);
   x += "</worldbody>\n<actuator>\n" + quadruped_actuators_mjcf(q, "r1_") + quadruped_actuators_mjcf(q, "r2_") +
        "</actuator>\n</mujoco>\n";
   return x;
@@ -297,7 +313,14 @@ World::World(std::shared_ptr<const mjModel> prototype, const WorldSpec& spec)
   qpos_bar_ = m_->jnt_qposadr[mj_name2id(m_, mjOBJ_JOINT, "bar_yaw")];
   geom_system_body_.assign(m_->ngeom, -1);
   geom_foot_.assign(m_->ngeom, 0);
-  geom_floor_ = mj_name2id(m_, mjOBJ_GEOM, "floor");
+  geom_ground_.assign(m_->ngeom, 0);
+  geom_ground_[mj_name2id(m_, mjOBJ_GEOM, "floor")] = 1;
+  if (full_body_)
+    for (std::size_t k = 0; k < spec_.relief.size(); ++k) {
+      const int g = mj_name2id(m_, mjOBJ_GEOM, fmt::format("relief{}", k).c_str());
+      TANDEM_CHECK(g >= 0, "missing relief geom " + std::to_string(k));
+      geom_ground_[g] = 1;
+    }
   if (full_body_) {
     for (int i = 0; i < 2; ++i) {
       const std::string prefix = fmt::format("r{}_", i + 1);
@@ -450,8 +473,8 @@ std::array<double, kNumSystemBodies> World::contact_forces() const {
     const mjContact& con = d_->contact[c];
     const int b1 = geom_system_body_[con.geom1], b2 = geom_system_body_[con.geom2];
     if ((b1 >= 0) == (b2 >= 0)) continue;  // only system-versus-environment contacts
-    if ((con.geom1 == geom_floor_ && geom_foot_[con.geom2]) || (con.geom2 == geom_floor_ && geom_foot_[con.geom1]))
-      continue;  // a foot on the ground is walking, not a contact
+    if ((geom_ground_[con.geom1] && geom_foot_[con.geom2]) || (geom_ground_[con.geom2] && geom_foot_[con.geom1]))
+      continue;  // a foot on the ground or the relief is walking, not a contact
     mjtNum f6[6];
     mj_contactForce(m_, d_, c, f6);
     const double n = std::sqrt(f6[0] * f6[0] + f6[1] * f6[1] + f6[2] * f6[2]);
@@ -477,7 +500,12 @@ long mujoco_warning_count() { return g_mujoco_warnings.load(std::memory_order_re
 
 double World::base_tilt(int i) const { return std::acos(std::clamp(d_->xmat[9 * body_base_[i] + 8], -1.0, 1.0)); }
 
-double World::base_height(int i) const { return d_->xpos[3 * body_base_[i] + 2]; }
+double World::base_height(int i) const {
+  const mjtNum* p = d_->xpos + 3 * body_base_[i];
+  return p[2] - ground_height(p[0], p[1]);
+}
+
+double World::ground_height(double x, double y) const { return full_body_ ? relief_height(spec_.relief, x, y) : 0.0; }
 
 bool state_diverged(const mjModel* m, const mjData* d) {
   if (d->warning[mjWARN_BADQACC].number > 0 || d->warning[mjWARN_BADQPOS].number > 0 ||

@@ -32,6 +32,9 @@ struct WorldSpec {
   double dt = 0.01;
   double contact_friction = 0.5;
   int box_slots = 12;
+  /// Traversable relief (terrain/relief.h): static geoms of the full-body world, which its robots walk on; the
+  /// planar reduced-order world holds none (its bases keep their height, relief reaches it only through sysid).
+  std::vector<Slab> relief;
   /// The spec of a config's sections; `bar_length` (a scenario's) overrides system.L when positive.
   static WorldSpec from_sections(const SystemConfig& system, const SimConfig& sim, const LocomotionConfig& locomotion,
                                  const QuadrupedConfig& quadruped, double bar_length = 0.0);
@@ -111,8 +114,10 @@ class World {
   double bar_constraint_force() const;
   /// Angle [rad] between base i's z-axis and the world's vertical (0 on the planar model).
   double base_tilt(int i) const;
-  /// Height [m] of base i's centre above the ground.
+  /// Height [m] of base i's centre above the ground beneath it (the floor or the relief).
   double base_height(int i) const;
+  /// The ground's height at a world point: the floor (0) or the relief of the full-body world [m].
+  double ground_height(double x, double y) const;
   /// True when the state holds a non-finite number or MuJoCo flagged a bad acceleration.
   bool diverged() const;
   /// Times MuJoCo ran out of contact or constraint rows since the last reset (contacts were dropped).
@@ -137,7 +142,7 @@ class World {
   std::vector<int> slot_geoms_, slot_mocap_;
   std::vector<int> geom_system_body_;  // per geom: SystemBody or -1
   std::vector<char> geom_foot_;        // per geom: a robot's foot (its floor contacts are not undesired)
-  int geom_floor_ = -1;
+  std::vector<char> geom_ground_;      // per geom: the floor or a relief geom (what feet walk on)
   int eq_close_ = -1;
   // Full body.
   bool full_body_ = false;

@@ -207,6 +207,21 @@ Terrain make_terrain(std::vector<Box> boxes, const Rect& bounds, double resoluti
   return t;
 }
 
+Terrain make_terrain(std::vector<Box> boxes, const Rect& bounds, double resolution, std::vector<Slab> relief,
+                     double relief_max_step) {
+  Terrain t = make_terrain(std::move(boxes), bounds, resolution);
+  if (relief.empty()) return t;
+  t.relief = std::move(relief);
+  t.ground = HeightGrid(bounds, resolution);
+  rasterize_relief(t.relief, t.ground);
+  HeightGrid obstacles = t.height;  // the boxes, plus the relief's cliffs
+  mark_cliffs(t.ground, relief_max_step, obstacles);
+  t.distance = DistanceField(obstacles);
+  for (int iy = 0; iy < t.height.ny(); ++iy)
+    for (int ix = 0; ix < t.height.nx(); ++ix) t.height.set(ix, iy, std::max(t.height.at(ix, iy), t.ground.at(ix, iy)));
+  return t;
+}
+
 double point_segment_distance(const Vec2& x, const Vec2& p, const Vec2& q) {
   const Vec2 d = q - p;
   const double len2 = d.squaredNorm();
@@ -454,6 +469,65 @@ bool blocks_a_lane(const Box& b, const std::vector<Passage>& passages, double cl
 
 }  // namespace
 
+namespace {
+
+/// Attempts at placing a relief patch clear of its sub-terrain's gate before the sub-terrain goes without one.
+constexpr int kReliefPatchAttempts = 20;
+/// Margin [m] between a relief patch's bounding circle and its sub-terrain's edge or a gate box.
+constexpr double kReliefPatchMargin = 0.5;
+
+struct ReliefPatch {
+  std::vector<Slab> slabs;
+  Vec2 centre = Vec2::Zero();
+  double radius = 0.0;  ///< of a circle holding its footprint
+};
+
+/// A stair mound or a ramp ridge inside `sub`, its bounding circle clear of `gates`; nullopt when none fits.
+std::optional<ReliefPatch> make_relief_patch(const TerrainReliefConfig& rc, const Rect& sub,
+                                             const std::vector<Box>& gates, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  const double room = 0.5 * std::min(sub.width(), sub.height()) - kReliefPatchMargin;
+  ReliefPatch p;
+  const double yaw = uniform(-std::numbers::pi, std::numbers::pi);
+  const double platform = uniform(rc.platform[0], rc.platform[1]);
+  const bool mound = unit(rng) < rc.mound_prob;
+  int steps = 0;
+  double rise = 0.0, run = 0.0, slope = 0.0, top = 0.0, width = 0.0, ramp = 0.0;
+  if (mound) {
+    steps = std::max(1, static_cast<int>(std::lround(uniform(rc.steps[0], rc.steps[1]))));
+    rise = uniform(rc.rise[0], rc.rise[1]);
+    run = uniform(rc.run[0], rc.run[1]);
+    while (steps > 1 && std::sqrt(2.0) * (0.5 * platform + steps * run) > room) --steps;
+    p.radius = std::sqrt(2.0) * (0.5 * platform + steps * run);
+  } else {
+    slope = uniform(rc.slope_deg[0], rc.slope_deg[1]) * std::numbers::pi / 180.0;
+    top = uniform(rc.top[0], rc.top[1]);
+    width = uniform(rc.width[0], rc.width[1]);
+    ramp = top / std::tan(slope);
+    const double half_length = std::sqrt(std::max(0.0, room * room - 0.25 * width * width));
+    if (0.5 * platform + ramp > half_length) {  // too long for the sub-terrain: a lower top at the same slope
+      ramp = std::max(0.0, half_length - 0.5 * platform);
+      top = ramp * std::tan(slope);
+    }
+    p.radius = std::hypot(0.5 * platform + ramp, 0.5 * width);
+  }
+  if (p.radius > room || (!mound && ramp <= 0.0)) return std::nullopt;
+  for (int a = 0; a < kReliefPatchAttempts; ++a) {
+    const Vec2 c(uniform(sub.min_x + kReliefPatchMargin + p.radius, sub.max_x - kReliefPatchMargin - p.radius),
+                 uniform(sub.min_y + kReliefPatchMargin + p.radius, sub.max_y - kReliefPatchMargin - p.radius));
+    bool clear = true;
+    for (const Box& g : gates) clear = clear && g.distance(c) > p.radius + kReliefPatchMargin;
+    if (!clear) continue;
+    p.centre = c;
+    p.slabs = mound ? stair_mound(c, yaw, platform, steps, rise, run) : ramp_ridge(c, yaw, ramp, platform, width, top);
+    return p;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt19937_64& rng) {
   TANDEM_CHECK(cfg.N_C >= 1 && cfg.rows >= 1, "need at least one level and one row");
   TANDEM_CHECK(cfg.s_min > 0.0 && cfg.s_min <= cfg.s_max && cfg.s_max <= cfg.sub_terrain_size,
@@ -506,6 +580,23 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
   }
   const std::vector<Box> gate_boxes = boxes;
 
+  // Relief patches next (the clutter keeps off them); no draw without them (the other recipes' terrains stay).
+  std::vector<Slab> relief;
+  std::vector<std::vector<std::pair<Vec2, double>>> patch_of(static_cast<std::size_t>(cfg.N_C),
+                                                             std::vector<std::pair<Vec2, double>>(cfg.rows));
+  const TerrainReliefConfig& rc = cfg.relief;
+  if (rc.prob > 0.0)
+    for (int l = rc.first_level; l < cfg.N_C; ++l)
+      for (int row = 0; row < cfg.rows; ++row) {
+        if (unit(rng) >= rc.prob) continue;
+        const auto [g0, g1] = gate_of[static_cast<std::size_t>(l)][row];
+        std::vector<Box> gates(gate_boxes.begin() + g0, gate_boxes.begin() + g1);
+        if (auto patch = make_relief_patch(rc, ct.sub_terrain(l, row), gates, rng)) {
+          patch_of[static_cast<std::size_t>(l)][row] = {patch->centre, patch->radius};
+          relief.insert(relief.end(), patch->slabs.begin(), patch->slabs.end());
+        }
+      }
+
   for (int l = 0; l < cfg.N_C; ++l) {
     const double D_l = cfg.N_C == 1 ? cfg.D_max : cfg.D_max * l / (cfg.N_C - 1);
     ct.target_occupancy.push_back(D_l);
@@ -539,6 +630,9 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
         const double lx = 0.5 * sx + unit(rng) * (S - sx), ly = 0.5 * sy + unit(rng) * (S - sy);
         const Box box{sub.min_x + lx, sub.min_y + ly, sx, sy, cfg.H_obs, 0.0};
         if (!ct.passages.empty() && blocks_a_lane(box, ct.passages, pc.lane_clearance)) continue;
+        if (const auto& [pc_centre, pc_radius] = patch_of[static_cast<std::size_t>(l)][row];
+            pc_radius > 0.0 && (Vec2(box.x, box.y) - pc_centre).norm() < pc_radius + 0.5 * std::hypot(sx, sy))
+          continue;  // off the relief patch
         int ix0, ix1, iy0, iy1;
         centre_range(lx - 0.5 * sx, lx + 0.5 * sx, 0.0, r, n, ix0, ix1);
         centre_range(ly - 0.5 * sy, ly + 0.5 * sy, 0.0, r, n, iy0, iy1);
@@ -555,7 +649,7 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
     }
   }
 
-  ct.terrain = make_terrain(std::move(boxes), bounds, r);
+  ct.terrain = make_terrain(std::move(boxes), bounds, r, std::move(relief), rc.max_step);
   for (int l = 0; l < cfg.N_C; ++l) {
     double sum = 0.0;
     for (int row = 0; row < cfg.rows; ++row) sum += ct.terrain.height.occupancy(ct.sub_terrain(l, row));

@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "terrain/relief.h"
 #include "terrain/terrain_config.h"
 #include "core/geometry.h"
 
@@ -44,6 +45,7 @@ class HeightGrid {
   /// Height at a world point (nearest cell); 0 outside the grid.
   float sample(double x, double y) const;
   float at(int ix, int iy) const { return h_[static_cast<std::size_t>(iy) * nx_ + ix]; }
+  void set(int ix, int iy, float h) { h_[static_cast<std::size_t>(iy) * nx_ + ix] = h; }
   int nx() const { return nx_; }
   int ny() const { return ny_; }
   double resolution() const { return res_; }
@@ -81,16 +83,23 @@ class DistanceField {
   std::vector<float> d_;
 };
 
-/// Static obstacles with their height grid and distance field, over `bounds`.
+/// Static obstacles and traversable relief with their height grid (boxes and relief: what the height map reads),
+/// the relief's own grid (`ground`, empty without relief) and the distance field of the obstacles (boxes and the
+/// relief's cliffs; stairs and ramps are walked on, not avoided), over `bounds`.
 struct Terrain {
   std::vector<Box> boxes;
+  std::vector<Slab> relief;
   Rect bounds;
   HeightGrid height;
+  HeightGrid ground;
   DistanceField distance;
 };
 
-/// Builds the grid and field for `boxes` over `bounds` at `resolution`.
+/// Builds the grids and field for `boxes` over `bounds` at `resolution`.
 Terrain make_terrain(std::vector<Box> boxes, const Rect& bounds, double resolution);
+/// The same with `relief`, whose edges higher than `relief_max_step` between neighbouring cells are obstacles.
+Terrain make_terrain(std::vector<Box> boxes, const Rect& bounds, double resolution, std::vector<Slab> relief,
+                     double relief_max_step);
 
 /// Distance from x to the segment p-q.
 double point_segment_distance(const Vec2& x, const Vec2& p, const Vec2& q);

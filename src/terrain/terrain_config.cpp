@@ -24,6 +24,13 @@ PassageConfig read_passages(const YamlMap& m, int N_C) {
 
 }  // namespace
 
+TerrainReliefConfig read_terrain_relief(const YamlMap& m) {
+  TerrainReliefConfig c;
+  TANDEM_TERRAIN_RELIEF_KEYS(TANDEM_CONFIG_READ)
+  m.finish();
+  return c;
+}
+
 TerrainConfig read_terrain(const YamlMap& m) {
   TerrainConfig c;
   TANDEM_TERRAIN_KEYS(TANDEM_CONFIG_READ)
@@ -46,6 +53,7 @@ TerrainConfig read_terrain(const YamlMap& m) {
                        "more than the {:.3g} allowed; raise s_min or shrink the curriculum",
                        most_boxes, densest, c.N_C, c.rows, c.sub_terrain_size, kMaxTerrainBoxes));
   c.passages = read_passages(m.map("passages"), c.N_C);
+  c.relief = read_terrain_relief(m.map("relief"));
   const double widest_gap = std::max(c.passages.gap_max, c.passages.narrow_gap[1]);
   if (c.passages.centre_jitter + 0.5 * widest_gap + c.passages.wall_length[1] > c.sub_terrain_size)
     m.map("passages").fail("wall_length", fmt::format("gate does not fit a {} m sub-terrain", c.sub_terrain_size));
@@ -56,6 +64,7 @@ TerrainConfig read_terrain(const YamlMap& m) {
 std::vector<ConfigKeyDoc> terrain_keys() {
   std::vector<ConfigKeyDoc> keys = {TANDEM_TERRAIN_KEYS(TANDEM_CONFIG_DOC)};
   append_keys(keys, "passages.", {TANDEM_PASSAGE_KEYS(TANDEM_CONFIG_DOC)});
+  append_keys(keys, "relief.", {TANDEM_TERRAIN_RELIEF_KEYS(TANDEM_CONFIG_DOC)});
   return keys;
 }
 

@@ -60,6 +60,27 @@ struct PassageConfig {
   TANDEM_PASSAGE_KEYS(TANDEM_CONFIG_MEMBER)
 };
 
+// clang-format off
+/// The keys of `terrain.relief`: patches of traversable relief in the curriculum (ours; terrain/relief.h).
+#define TANDEM_TERRAIN_RELIEF_KEYS(X) \
+  X(number, prob, Bound::closed(0.0, 1.0), "chance a sub-terrain from first_level on holds a relief patch (0: none, the paper's terrain)") \
+  X(integer, first_level, Bound::closed(0, kMaxLevels), "first level of relief patches") \
+  X(number, max_step, Bound::left_open(0.0, 5.0), "a relief edge higher than this between neighbouring cells is a cliff, an obstacle of the distance field (curriculum and scenarios) [m]") \
+  X(number, mound_prob, Bound::closed(0.0, 1.0), "chance a patch is a mound of stairs on all four sides (else a ramp ridge)") \
+  X(range, rise, Bound::closed(0.01, 0.5), "a mound's step height [m]") \
+  X(range, run, Bound::closed(0.1, 2.0), "a mound's tread depth [m]") \
+  X(range, steps, Bound::closed(1.0, 20.0), "a mound's steps per side (drawn, rounded)") \
+  X(range, slope_deg, Bound::closed(1.0, 45.0), "a ridge's ramps [deg]") \
+  X(range, top, Bound::closed(0.05, 3.0), "a ridge's platform height [m]") \
+  X(range, width, Bound::closed(0.5, 50.0), "a ridge's width across its ramps [m]") \
+  X(range, platform, Bound::closed(0.2, 50.0), "the side of a mound's top and the length of a ridge's platform [m]")
+// clang-format on
+
+/// Relief patches of the curriculum terrain: stair mounds and ramp ridges the high level walks over (ours).
+struct TerrainReliefConfig {
+  TANDEM_TERRAIN_RELIEF_KEYS(TANDEM_CONFIG_MEMBER)
+};
+
 /// Which terrain the curriculum trains on: the paper's random boxes, or those plus passages (PassageConfig).
 enum class TerrainLayout { kRandomBoxes, kPassages };
 inline constexpr ChoiceNames<TerrainLayout, 2> kTerrainLayoutNames = {
@@ -88,6 +109,7 @@ inline constexpr ChoiceNames<TerrainLayout, 2> kTerrainLayoutNames = {
 struct TerrainConfig {
   TANDEM_TERRAIN_KEYS(TANDEM_CONFIG_MEMBER)
   PassageConfig passages;
+  TerrainReliefConfig relief;
 };
 
 /// Reads and range-checks the `terrain` section; a bad value is a UserError naming file, line and key.

@@ -249,16 +249,34 @@ class LocomotionTask final : public BatchedTask<LocomotionVecEnv> {
       out.push_back({e.episode_return, e.length_s, !e.fell, e.term_sums});
     return out;
   }
-  double mean_level() const override { return 0.0; }
+  /// The mean relief curriculum level (0 on flat ground).
+  double mean_level() const override {
+    double s = 0.0;
+    for (int i = 0; i < venv_.num_envs(); ++i) s += venv_.env(i).level();
+    return s / venv_.num_envs();
+  }
   int invalid_action_resets() const override { return 0; }
   std::vector<std::string> term_names() const override { return locomotion_term_names(); }
-  std::vector<double> levels() const override { return {}; }
-  void save_extra(const fs::path& out, const Ppo& ppo, int iteration, const std::vector<double>&) const override {
+  std::vector<double> levels() const override {
+    std::vector<double> v;
+    for (int i = 0; i < venv_.num_envs(); ++i) v.push_back(venv_.env(i).level());
+    return v;
+  }
+  void save_extra(const fs::path& out, const Ppo& ppo, int iteration,
+                  const std::vector<double>& all_levels) const override {
     const MlpPolicy frozen = ppo.export_actor();
     frozen.save((out / fmt::format("model_{}.mlp", iteration)).string());
     frozen.save((out / "latest.mlp").string());
+    std::string levels;
+    for (double l : all_levels) levels += fmt::format("{}\n", static_cast<int>(l));
+    write_atomically(out / kLevels, levels);
   }
-  void load_extra(const std::string&, std::size_t) override {}
+  void load_extra(const std::string& levels_text, std::size_t first) override {
+    std::istringstream lv(levels_text);
+    int l = 0;
+    for (std::size_t k = 0; k < first && (lv >> l); ++k) {}
+    for (int i = 0; i < venv_.num_envs() && (lv >> l); ++i) venv_.env(i).set_level(l);
+  }
 };
 
 }  // namespace

@@ -96,6 +96,16 @@ std::vector<Vec2> box_corners(const Box& box) {
   return {c.begin(), c.end()};
 }
 
+std::vector<Vec2> slab_corners(const Slab& slab) {
+  const Eigen::Matrix3d R = slab.rotation();
+  std::vector<Vec2> out;
+  for (const auto& [u, v] : {std::pair{1.0, 1.0}, {-1.0, 1.0}, {-1.0, -1.0}, {1.0, -1.0}}) {
+    const Eigen::Vector3d p = slab.centre + R * Eigen::Vector3d(u * slab.half.x(), v * slab.half.y(), slab.half.z());
+    out.emplace_back(p.x(), p.y());
+  }
+  return out;
+}
+
 Canvas::Canvas(const std::string& path, const FigureLayout& layout) : path_(path), layout_(layout) {
   const std::string ext = lower_extension(path);
   if (ext == ".png") {

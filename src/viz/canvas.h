@@ -36,6 +36,8 @@ FigureLayout fit_layout(const Rect& world, double max_plot_width, double max_plo
 
 /// The four corners of a box footprint in world, counter-clockwise.
 std::vector<Vec2> box_corners(const Box& box);
+/// The corners of a relief slab's top face seen from above, in world xy.
+std::vector<Vec2> slab_corners(const Slab& slab);
 
 /// Horizontal and vertical anchoring of a text at its point.
 enum class HAlign { left, centre, right };

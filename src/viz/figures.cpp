@@ -58,6 +58,9 @@ constexpr double kComparisonPlotTotalPx = 2200.0;  ///< plot width shared by the
 constexpr double kComparisonMinPanelPx = 420.0;    ///< narrowest plot width of one comparison panel
 constexpr Rgb kStaticBoxFill = rgb_hex(0x9e9e9e);
 constexpr Rgb kStaticBoxEdge = rgb_hex(0x5a5a5a);
+constexpr Rgb kReliefLow = rgb_hex(0xd6e4f0);   ///< relief at the floor
+constexpr Rgb kReliefHigh = rgb_hex(0x4a7db3);  ///< relief at its highest (or 1 m)
+constexpr double kReliefEdgePx = 0.5;
 constexpr Rgb kMovingBox = rgb_hex(0x555555);
 constexpr double kMovingBoxPx = 1.6;
 constexpr double kKeyframeLabelSize = 11.0;
@@ -155,6 +158,7 @@ std::vector<LegendEntry> rollout_legend(const Scenario& scenario, const Trajecto
   };
   if (!scenario.moving_obstacles.empty())
     legend.push_back({LegendEntry::Glyph::dashed_outline, kMovingBox, "moving obstacle (first/last)"});
+  if (!scenario.relief.empty()) legend.push_back({LegendEntry::Glyph::patch, kReliefHigh, "relief (darker: higher)"});
   if (!trajectory.samples.empty()) legend.push_back({LegendEntry::Glyph::line, kBar, "bar and bases (snapshots)"});
   if (!trajectory.roadmap_vertices.empty())
     legend.push_back({LegendEntry::Glyph::dot, kRoadmap, "roadmap (object position)"});
@@ -178,6 +182,8 @@ std::vector<LegendEntry> terrain_legend(const CurriculumTerrain& terrain) {
     legend.push_back(
         {LegendEntry::Glyph::line, level_colour(levels - 1, levels), "path of level " + std::to_string(levels - 1)});
   legend.push_back({LegendEntry::Glyph::dot, kPathStartOutline, "path start"});
+  if (!terrain.terrain.relief.empty())
+    legend.push_back({LegendEntry::Glyph::patch, kReliefHigh, "relief patch (darker: higher)"});
   legend.push_back({LegendEntry::Glyph::line, kLevelSeparator, "level boundary"});
   if (!terrain.passages.empty())
     legend.push_back({LegendEntry::Glyph::line, kPassageOpening, "passage opening (the gap)"});
@@ -195,6 +201,26 @@ FigureLayout terrain_figure_layout(const CurriculumTerrain& terrain) {
   return l;
 }
 
+namespace {
+
+/// Relief slabs lowest first, shaded by their top's height up to the highest (at least 1 m).
+void draw_relief(Canvas& c, const std::vector<Slab>& relief) {
+  double top = 1.0;
+  std::vector<std::pair<double, const Slab*>> order;
+  for (const Slab& s : relief) {
+    const double h = relief_height({s}, s.centre.x(), s.centre.y());
+    top = std::max(top, h);
+    order.emplace_back(h, &s);
+  }
+  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [h, s] : order) {
+    const Rgb shade = mix(kReliefLow, kReliefHigh, h / top);
+    c.polygon(slab_corners(*s), shade, 1.0, kReliefHigh, kReliefEdgePx);
+  }
+}
+
+}  // namespace
+
 void draw_terrain_figure(const std::string& path, const CurriculumTerrain& terrain, const PathLibrary& paths,
                          int max_paths) {
   const FigureLayout layout = terrain_figure_layout(terrain);
@@ -206,6 +232,7 @@ void draw_terrain_figure(const std::string& path, const CurriculumTerrain& terra
   double h_max = 0.0;
   for (const Box& b : terrain.terrain.boxes) h_max = std::max(h_max, b.height);
   c.clip_to_plot(true);
+  draw_relief(c, terrain.terrain.relief);
   for (const Box& b : terrain.terrain.boxes) {
     const Rgb shade = mix(kBoxLow, kBoxTall, h_max > 0.0 ? b.height / h_max : 1.0);
     c.polygon(box_corners(b), shade, 1.0, shade, 0.0);
@@ -324,6 +351,7 @@ FigureLayout comparison_layout(const Rect& world, int n, const Vec2& legend, dou
 /// canvas's current plot area.
 void draw_scene(Canvas& c, const Scenario& scenario, const Trajectory& trajectory, double snapshot_every_s) {
   c.clip_to_plot(true);
+  draw_relief(c, scenario.relief);
   for (const Box& b : scenario.obstacles) c.polygon(box_corners(b), kStaticBoxFill, 1.0, kStaticBoxEdge, 1.0);
   for (const MovingBox& m : scenario.moving_obstacles) {
     if (m.keyframes.empty()) continue;

@@ -81,5 +81,78 @@ TEST(LocomotionEnv, RandomActionsAreFiniteAndBounded) {
   EXPECT_EQ(venv.diverged_resets(), 0);
 }
 
+Config relief_config() {
+  Config c = testing::paper_config();
+  c.locomotion_task.relief.enabled = true;
+  return c;
+}
+
+std::shared_ptr<const mjModel> relief_model(const Config& c) {
+  const LocomotionTaskConfig& t = c.locomotion_task;
+  return compile_mjcf_model(
+      locomotion_task_mjcf(c.quadruped, c.system, t.physics_dt, t.payload, locomotion_relief_slots(t.relief)));
+}
+
+TEST(LocomotionRelief, TileParametersRunFromTheFirstToTheLastLevel) {
+  const LocomotionReliefConfig& r = relief_config().locomotion_task.relief;
+  std::mt19937 rng(3);
+  const ReliefTileParams first = relief_tile_params(r, 0, rng), last = relief_tile_params(r, r.levels - 1, rng);
+  EXPECT_DOUBLE_EQ(first.slope_deg, r.slope_deg[0]);
+  EXPECT_DOUBLE_EQ(last.slope_deg, r.slope_deg[1]);
+  EXPECT_DOUBLE_EQ(first.stair_rise, r.stair_rise[0]);
+  EXPECT_DOUBLE_EQ(last.stair_rise, r.stair_rise[1]);
+  EXPECT_DOUBLE_EQ(
+      relief_tile_params(r, (r.levels - 1) / 3, rng).rough_height,
+      r.rough_height[0] + ((r.levels - 1) / 3) / double(r.levels - 1) * (r.rough_height[1] - r.rough_height[0]));
+  EXPECT_GE(first.stair_run, r.stair_run[0]);
+  EXPECT_LE(first.stair_run, r.stair_run[1]);
+  EXPECT_EQ(locomotion_relief_slots(r), std::max(4 * r.stair_steps, r.rough_blocks));
+  EXPECT_EQ(locomotion_relief_slots(testing::paper_config().locomotion_task.relief), 0) << "flat: no slots";
+}
+
+TEST(LocomotionRelief, AFixedMoundStartsTheRobotOnItsTop) {
+  const Config c = relief_config();
+  LocomotionEnv env(c, relief_model(c), 0, 9);
+  FixedReliefTile tile;
+  tile.type = ReliefTileType::kStairsDown;
+  tile.params.stair_rise = 0.1;
+  tile.params.stair_steps = 4;
+  env.set_fixed_tile(tile);
+  std::vector<float> obs(LocomotionLayout::kObsDim);
+  env.reset(obs.data());
+  ASSERT_EQ(env.relief().size(), 4u);
+  EXPECT_NEAR(env.ground_height(), 0.4, 1e-9) << "the top of four 10 cm steps";
+  EXPECT_NEAR(env.robot_state().height - env.ground_height(), c.quadruped.stand_height, 0.03);
+  // Standing still with zero actions for a second, the robot stays on the mound and does not fall.
+  env.set_fixed_command(Twist2{});
+  env.set_disturbances(false);
+  const std::vector<float> zero(LocomotionLayout::kActionDim, 0.0f);
+  for (int k = 0; k < 50; ++k) EXPECT_FALSE(env.step(zero.data(), obs.data()).terminated) << k;
+  EXPECT_NEAR(env.robot_state().height - env.ground_height(), c.quadruped.stand_height, 0.05);
+}
+
+TEST(LocomotionRelief, TheCurriculumDemotesAfterAFallAndClampsItsLevels) {
+  Config c = relief_config();
+  c.locomotion_task.relief.init_level_max = 0;
+  LocomotionEnv env(c, relief_model(c), 0, 4);
+  EXPECT_EQ(env.level(), 0);
+  env.set_level(5);
+  EXPECT_EQ(env.level(), 5);
+  env.set_level(1000);
+  EXPECT_EQ(env.level(), c.locomotion_task.relief.levels - 1);
+  env.set_level(3);
+  // Full residuals on every joint throw the robot over: a fall, and a level down.
+  std::vector<float> obs(LocomotionLayout::kObsDim);
+  env.reset(obs.data());
+  const std::vector<float> wild(LocomotionLayout::kActionDim, 1.0f);
+  bool fell = false;
+  for (int k = 0; k < 500 && !fell; ++k) fell = env.step(wild.data(), obs.data()).terminated;
+  ASSERT_TRUE(fell);
+  const auto episode = env.take_finished_episode();
+  ASSERT_TRUE(episode.has_value());
+  EXPECT_EQ(episode->level, 3);
+  EXPECT_EQ(env.level(), 2);
+}
+
 }  // namespace
 }  // namespace tandem

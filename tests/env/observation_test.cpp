@@ -50,6 +50,26 @@ TEST(HeightMap, SeesABoxAheadAndTurnsWithTheObject) {
   EXPECT_FLOAT_EQ(at({-1.35, 0.0}), 0.7f);
 }
 
+TEST(HeightMap, ReadsReliefRelativeToTheGroundUnderTheObject) {
+  const ObsLayout l = ObsLayout::from_config(testing::paper_config().observation);
+  // A 0.3 m landing under the object's first metre ahead and a box beyond it.
+  const Terrain t = make_terrain({Box{2.5, 0.0, 0.6, 0.6, 1.0, 0.0}}, Rect{-5, -5, 5, 5}, 0.1,
+                                 {landing_slab({0.5, 0.0, 0.0, 2.0, 6.0, 0.3})}, 0.2);
+  std::vector<float> z(l.height_points());
+  auto at = [&](const Vec2& p_obj) {
+    const int i = static_cast<int>(std::lround(p_obj.x() / l.h_res + 0.5 * (l.nx - 1)));
+    const int j = static_cast<int>(std::lround(p_obj.y() / l.h_res + 0.5 * (l.ny - 1)));
+    return z[i * l.ny + j];
+  };
+  sample_height_map(l, SE2{-1.0, 0, 0}, t, {}, z.data());  // on the floor: heights as they are
+  EXPECT_FLOAT_EQ(at({1.35, 0.0}), 0.3f);
+  EXPECT_FLOAT_EQ(at({-1.35, 0.0}), 0.0f);
+  sample_height_map(l, SE2{0.5, 0, 0}, t, {}, z.data());  // on the landing: it reads 0, the floor below -0.3
+  EXPECT_FLOAT_EQ(at({0.0, 0.0}), 0.0f);
+  EXPECT_FLOAT_EQ(at({-1.65, 0.0}), -0.3f);
+  EXPECT_FLOAT_EQ(at({1.95, 0.0}), 0.7f);  // the box 1 m high on the floor, seen from 0.3 m up
+}
+
 TEST(HeightMap, AugmentationIsOffWhenItsKnobsAreZeroAndShowsTheBarWhenCertain) {
   ObservationConfig cfg = testing::paper_config().observation;
   const ObsLayout l = ObsLayout::from_config(cfg);

@@ -412,7 +412,7 @@ TEST(ScenarioTerrain, BoundsContainEverything) {
   const double margin = 1.0;
   for (const char* file : {"boxes.yaml", "dynamic.yaml", "random.yaml", "empty.yaml"}) {
     const Scenario s = load_scenario((kScenarioDir / file).string());
-    const Terrain t = scenario_terrain(s, 0.1, margin);
+    const Terrain t = scenario_terrain(s, 0.1, margin, 0.2);
     EXPECT_EQ(t.boxes.size(), s.obstacles.size()) << file;
     Rect inner = t.bounds;
     inner.min_x += margin - 1e-9;
@@ -435,7 +435,7 @@ TEST(ScenarioTerrain, RotatedBoxCornersAreInside) {
   Scenario s;
   s.waypoints = {{1.0, 0.0}};
   s.obstacles = {Box{5.0, 0.0, 4.0, 0.2, 1.0, std::numbers::pi / 2}};
-  const Terrain t = scenario_terrain(s, 0.1, 0.0);
+  const Terrain t = scenario_terrain(s, 0.1, 0.0, 0.2);
   EXPECT_NEAR(t.bounds.max_y, 2.0, 1e-9);
   EXPECT_NEAR(t.bounds.min_y, -2.0, 1e-9);
   EXPECT_NEAR(t.bounds.max_x, 5.1, 1e-9);
@@ -476,6 +476,56 @@ obstacles:
   - {x: 0.0, y: 1.8, size_x: 0.5, size_y: 0.5, height: 1.0}
 )";
   EXPECT_TRUE(scenario_geometry_problems(load_scenario_from_string(fine, "fine.yaml"), 0.9, 0.5, 2.0).empty());
+}
+
+TEST(Scenario, ReliefElementsExpandIntoSlabs) {
+  const Scenario s = load_scenario_from_string(kHead + R"(relief:
+  - {type: ramp, x: 3.0, y: 0.0, length: 2.0, width: 4.0, to: 0.5}
+  - {type: landing, x: 6.0, y: 0.0, size_x: 4.0, size_y: 4.0, height: 0.5}
+  - {type: stairs, x: 8.0, y: 0.0, yaw_deg: 0, width: 4.0, steps: 5, rise: -0.1, run: 0.3, from: 0.5}
+)",
+                                               "relief.yaml");
+  ASSERT_EQ(s.relief.size(), 1u + 1u + 4u);  // the last tread is the floor
+  EXPECT_NEAR(relief_height(s.relief, 3.8, 1.0), 0.2, 1e-9);
+  EXPECT_NEAR(relief_height(s.relief, 6.5, -1.5), 0.5, 1e-12);
+  EXPECT_NEAR(relief_height(s.relief, 8.15, 0.0), 0.4, 1e-12);
+  EXPECT_NEAR(relief_height(s.relief, 9.45, 0.0), 0.0, 1e-12);
+}
+
+TEST(Scenario, BadReliefIsAUserErrorNamingTheElement) {
+  expect_error(kHead + "relief:\n  - {type: pyramid, x: 1, y: 1}\n", {"bad.yaml:6:", "relief[0].type", "pyramid"});
+  expect_error(kHead + "relief:\n  - {type: ramp, x: 1, y: 1, length: 0.5, width: 2, to: 0.6}\n",
+               {"relief[0].to", "slope of 50.2 deg", "steeper than 45"});
+  expect_error(kHead + "relief:\n  - {type: stairs, x: 1, y: 1, width: 2, steps: 4, rise: 0, run: 0.3}\n",
+               {"relief[0].rise", "must not be 0"});
+  expect_error(kHead + "relief:\n  - {type: stairs, x: 1, y: 1, width: 2, steps: 4, rise: -0.2, run: 0.3, from: 0.5}\n",
+               {"relief[0].steps", "0.5 + 4 x -0.2 = -0.300"});
+  expect_error(kHead + "relief:\n  - {type: landing, x: 1, y: 1, size_x: 2, size_y: 2, heigth: 0.3}\n",
+               {"unknown key 'relief[0].heigth'", "did you mean 'height'"});
+}
+
+TEST(Scenario, AStartOnReliefIsAGeometryProblem) {
+  const Scenario s = load_scenario_from_string(
+      kHead + "relief:\n  - {type: landing, x: 0.0, y: 1.0, size_x: 1.0, size_y: 1.0, height: 0.2}\n", "on.yaml");
+  const auto problems = scenario_geometry_problems(s, 0.9, 0.5, 2.0);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("robot 2 at the start pose (0.00, 1.00) stands on relief"), std::string::npos)
+      << problems[0];
+}
+
+TEST(ScenarioTerrain, StairsAreWalkedOnAndTheirCliffsAreObstacles) {
+  // Four steps of 12 cm up along +x, 2 m wide (y in [-1, 1]): the risers are steps, the flight's sides cliffs.
+  const Scenario s = load_scenario_from_string(
+      kHead + "relief:\n  - {type: stairs, x: 1.0, y: 0.0, width: 2.0, steps: 4, rise: 0.12, run: 0.5}\n",
+      "stairs.yaml");
+  const Terrain t = scenario_terrain(s, 0.1, 2.0, 0.2);
+  EXPECT_FLOAT_EQ(t.height.sample(1.25, 0.0), 0.12f);
+  EXPECT_FLOAT_EQ(t.ground.sample(2.75, 0.5), 0.48f);
+  EXPECT_GT(t.distance.query(1.75, 0.0), 0.8) << "the middle of the flight is a metre from its cliffs";
+  EXPECT_LT(t.distance.query(2.75, 0.95), 0.1) << "the side of the 48 cm tread is a cliff";
+  EXPECT_GT(t.distance.query(1.25, 0.95), 0.05) << "the 12 cm tread's side is a step, not a cliff";
+  const Terrain lower = scenario_terrain(s, 0.1, 2.0, 0.1);
+  EXPECT_LT(lower.distance.query(1.5, 0.0), 0.1) << "with max_step 0.1 m every riser is a cliff";
 }
 
 }  // namespace

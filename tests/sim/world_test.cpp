@@ -202,6 +202,32 @@ TEST(FullBodyWorld, BothRobotsStandStillUnderPdAtTheNominalPose) {
   EXPECT_LT(w.bar_constraint_force(), 100.0);
 }
 
+TEST(FullBodyWorld, ReliefIsGroundTheFeetWalkOn) {
+  WorldSpec spec = full_body_spec();
+  spec.relief = stairs_slabs({0.0, -3.0, 0.0, 3.0, 0.3, 0.12, 0.0, 3});  // three steps ahead of robot 1, along +x
+  spec.relief.push_back(landing_slab({0.0, 3.0, 0.0, 2.0, 2.0, 0.2}));
+  const auto m = compile_world_model(spec);
+  EXPECT_GE(mj_name2id(m.get(), mjOBJ_GEOM, "relief3"), 0);
+  World w(m, spec);
+  EXPECT_NEAR(w.ground_height(0.75, -3.0), 0.36, 1e-12);
+  EXPECT_NEAR(w.ground_height(0.0, 3.5), 0.2, 1e-12);
+  // The bar lies along y from (0, -1) to (0, 1); robot 2 stands at (0, 1) beside nothing, robot 1 at (0, -1).
+  w.reset(SE2{0.0, 0.0, 0.0}, 0.0, 0.0);
+  hold_stance(w, 1.0);
+  EXPECT_NEAR(w.base_height(0), spec.quadruped.stand_height, 0.05);
+  const auto f = w.contact_forces();
+  EXPECT_EQ(f[kBase1] + f[kBase2] + f[kBar], 0.0);
+  // Robot 2's base is over the floor, 2 m from the landing: its height is above the floor.
+  const double z2 = w.data()->xpos[3 * w.robot(1).base_body + 2];
+  EXPECT_NEAR(w.base_height(1), z2, 1e-12);
+  // The planar reduced-order world holds no relief geoms (its bases do not climb) and reads the floor everywhere.
+  WorldSpec planar = paper_spec();
+  planar.relief = spec.relief;
+  World p(compile_world_model(planar), planar);
+  EXPECT_LT(mj_name2id(p.model(), mjOBJ_GEOM, "relief0"), 0);
+  EXPECT_EQ(p.ground_height(0.75, -3.0), 0.0);
+}
+
 TEST(FullBodyWorld, TheSphericalJointsLimitRollAndPitch) {
   const WorldSpec spec = full_body_spec();
   World w(compile_world_model(spec), spec);

@@ -273,5 +273,37 @@ TEST(CurriculumTerrain, DeterministicGivenTheSeed) {
   EXPECT_FALSE(same);
 }
 
+TEST(CurriculumTerrain, ReliefPatchesKeepTheBoxesOffAndOnlyTheirCliffsAreObstacles) {
+  TerrainConfig cfg = small_config();
+  std::mt19937_64 flat_rng(5);
+  EXPECT_TRUE(generate_curriculum_terrain(cfg, flat_rng).terrain.relief.empty()) << "prob 0: no relief";
+  cfg.relief.prob = 1.0;
+  cfg.relief.first_level = 0;
+  std::mt19937_64 rng(5);
+  const CurriculumTerrain ct = generate_curriculum_terrain(cfg, rng);
+  const Terrain& t = ct.terrain;
+  ASSERT_FALSE(t.relief.empty());
+  int patches = 0;
+  for (int l = 0; l < ct.levels; ++l)
+    for (int row = 0; row < ct.rows; ++row) {
+      const Rect sub = ct.sub_terrain(l, row);
+      bool any = false;
+      for (double x = sub.min_x + 0.05; x < sub.max_x && !any; x += 0.1)
+        for (double y = sub.min_y + 0.05; y < sub.max_y && !any; y += 0.1) any = t.ground.sample(x, y) > 0.0f;
+      patches += any ? 1 : 0;
+    }
+  EXPECT_GE(patches, ct.levels * ct.rows * 3 / 4) << "nearly every sub-terrain holds a patch";
+  for (const Box& b : t.boxes) EXPECT_EQ(t.ground.sample(b.x, b.y), 0.0f) << "box at " << b.x << ", " << b.y;
+  // Where relief meets relief at most max_step apart (a riser, a ramp) the distance field sees no obstacle.
+  int walkable = 0;
+  for (const Slab& s : t.relief) {
+    const double h = t.ground.sample(s.centre.x(), s.centre.y());
+    if (h > cfg.relief.max_step && t.height.sample(s.centre.x(), s.centre.y()) == h &&
+        t.distance.query(s.centre.x(), s.centre.y()) > 0.0)
+      ++walkable;
+  }
+  EXPECT_GT(walkable, 0) << "the top of a patch above max_step is no obstacle";
+}
+
 }  // namespace
 }  // namespace tandem
