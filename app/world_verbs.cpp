@@ -119,7 +119,11 @@ json terrain_json(const Config& cfg, const CurriculumTerrain& ct, const PathStat
             {"passage_paths", st.passage_paths},
             {"narrow_gap_max", kNarrowGap},
             {"narrow_gap_fraction_upper", st.narrow_gap_fraction_upper}}},
-          {"passages", ct.passages.size()}};
+          {"passages", ct.passages.size()},
+          {"relief_patches",
+           {{"mounds", ct.relief_mounds},
+            {"ramp_ridges", ct.relief_ramp_ridges},
+            {"stair_ridges", ct.relief_stair_ridges}}}};
 }
 
 int run_terrain(const std::string& config_path, const std::string& out_dir, int max_paths, bool want_json) {
@@ -163,6 +167,9 @@ int run_terrain(const std::string& config_path, const std::string& out_dir, int 
       "%zu passages, %d passage paths; paths crossing a gap <= %.1f m: %.1f %% over the upper half of the "
       "levels\n",
       ct.passages.size(), st.passage_paths, kNarrowGap, 100.0 * st.narrow_gap_fraction_upper);
+  if (!ct.terrain.relief.empty())
+    std::printf("relief patches: %d stair mounds, %d ramp ridges, %d stair ridges\n", ct.relief_mounds,
+                ct.relief_ramp_ridges, ct.relief_stair_ridges);
   std::printf("wrote %s and %s\n", png.c_str(), svg.c_str());
   if (want_json) {
     const fs::path jp = fs::path(out_dir) / "terrain.json";

@@ -36,15 +36,18 @@ terrain:
   dense_first_level: 20
   dense_D: [0.12, 0.15]  # never below the level's own D_l
   relief:                # patches of traversable relief the high level walks over (ours; configs/relief_carry.yaml)
-    prob: 0.0            # chance a sub-terrain from first_level on holds one (0: none, the paper's terrain)
+    prob: 0.0            # chance a sub-terrain from first_level on holds one beside its gate, where it fits (0: none)
     first_level: 5
     max_step: 0.2        # a relief edge higher than this between neighbouring cells is a cliff: an obstacle, m
-    mound_prob: 0.5      # a patch is a mound of stairs on all four sides, else a ramp ridge (cliffs on its sides)
-    rise: [0.05, 0.18]   # a mound's step height, m
+    mound_prob: 0.5      # a patch is a mound of stairs on all four sides, else a ridge (cliffs on its long sides)
+    flight_prob: 0.0     # a ridge is a stair ridge (risers up, a platform, risers down), else a ramp ridge
+    replace_gate_prob: 0.0  # a sub-terrain holds a patch in place of its gate; a ridge there has lanes along it
+    level_scaled: false  # the ranges of rise, steps, slope_deg, top widen upward with the level, else whole at each
+    rise: [0.05, 0.18]   # a mound's or stair ridge's step height, m
     run: [0.25, 0.35]    # its tread depth, m
-    steps: [2.0, 5.0]    # its steps per side (drawn, rounded)
-    slope_deg: [5.0, 25.0]  # a ridge's ramps, deg
-    top: [0.2, 0.6]      # a ridge's platform height, m
+    steps: [2.0, 5.0]    # a mound's steps per side, a stair ridge's risers each way (drawn, rounded)
+    slope_deg: [5.0, 25.0]  # a ramp ridge's ramps, deg
+    top: [0.2, 0.6]      # a ramp ridge's platform height, m
     width: [3.0, 5.0]    # a ridge's width, m
     platform: [1.0, 2.5] # a mound's top side and a ridge's platform length, m
   passages:              # layout passages only (ours): a gate per sub-terrain and paths through it
@@ -91,6 +94,7 @@ paths:
 observation:
   HxW: [4.0, 6.0]        # height-map extent along object x and object y (paper: HxW)
   h_res: 0.3             # height-map resolution: 14 x 21 points (paper: h_res)
+  relief: true           # the map reads ramps and stairs beside the boxes, relative to the ground under the object (ours)
   noise:                 # augmentation (paper: hardware section; magnitudes ours)
     lin_vel: 0.05        # std on linear velocities, m/s
     ang_vel: 0.05        # std on angular velocities, rad/s

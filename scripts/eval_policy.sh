@@ -16,6 +16,6 @@ mkdir -p "$out"
   --no-generalization --out "$out/full_body"
 # No outside filter: no lag, and rate limits far above anything a 20 Hz command of +-0.8 can ask for.
 "$tandem" --config configs/full_body.yaml --set locomotion.command_filter_tau=0 \
-  --set locomotion.command_filter_acc_lin=1000 --set locomotion.command_filter_acc_ang=1000 \
+  --set locomotion.command_filter_acc_lin=100 --set locomotion.command_filter_acc_ang=100 \
   report --method "$method" --policy "$policy" --trials 100 --no-planners --no-generalization \
   --out "$out/full_body_no_filter"

@@ -5,7 +5,9 @@
 # relief reaches them through the height map only). SR, collision-free SR, falls per 1,000 s, time to goal; one
 # JSON per cell in OUT, the table on stdout. TRIALS trials per cell (default 30), seeds 0 on.
 # Usage: scripts/eval_relief.sh POLICY [LOCOMOTION] [OUT] [TRIALS]
-#   (defaults models/locomotion_relief.mlp, results/relief, 30). TANDEM names the binary (default build/tandem).
+#   (defaults models/locomotion_relief.mlp, results/relief, 30). TANDEM names the binary (default build/tandem);
+#   SETS holds space-separated config overrides for both worlds (e.g. SETS="observation.relief=false": the
+#   ablation whose height map holds the boxes alone).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ $# -lt 1 ]; then
@@ -14,15 +16,17 @@ if [ $# -lt 1 ]; then
 fi
 policy=$1 locomotion=${2:-models/locomotion_relief.mlp} out=${3:-results/relief} trials=${4:-30}
 tandem=${TANDEM:-build/tandem}
+sets=()
+for kv in ${SETS:-}; do sets+=(--set "$kv"); done
 mkdir -p "$out"
 printf '| scenario | SR full body | CF-SR full body | falls / 1,000 s | time to goal [s] | SR reduced order | CF-SR reduced order |\n'
 printf '| --- | --- | --- | --- | --- | --- | --- |\n'
 for sc in configs/relief/*.yaml; do
   name=$(basename "$sc" .yaml)
-  "$tandem" --config configs/full_body_relief.yaml --set locomotion.policy="$locomotion" eval --method ppo \
+  "$tandem" --config configs/full_body_relief.yaml --set locomotion.policy="$locomotion" "${sets[@]}" eval --method ppo \
     --policy "$policy" --scenario "$sc" --trials "$trials" --json "$out/${name}_full_body.json" 2>/dev/null >/dev/null
-  "$tandem" --config configs/generality.yaml eval --method ppo --policy "$policy" --scenario "$sc" --trials "$trials" \
-    --json "$out/${name}_reduced_order.json" 2>/dev/null >/dev/null
+  "$tandem" --config configs/generality.yaml "${sets[@]}" eval --method ppo --policy "$policy" --scenario "$sc" \
+    --trials "$trials" --json "$out/${name}_reduced_order.json" 2>/dev/null >/dev/null
   f="$out/${name}_full_body.json" r="$out/${name}_reduced_order.json"
   printf '| %s | %.0f %% | %.0f %% | %.2f | %s | %.0f %% | %.0f %% |\n' "$name" \
     "$(jq '100 * .success_rate' "$f")" "$(jq '100 * .collision_free_success_rate' "$f")" \

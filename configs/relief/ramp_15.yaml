@@ -1,7 +1,7 @@
 # Relief (issue: the paper's future work): a 15 deg ramp up to a 3 m platform 0.5 m high and a 15 deg ramp down,
 # 4 m wide, between walls 1.5 m high (the platform's edges are cliffs the walls keep the pair from). The pair crosses
 # abreast (2.5 m wide across its bases). Solvable: the full-map planner (`tandem eval --method planner`, kinematic,
-# relief is no obstacle) reaches the goal collision-free in every trial.
+# relief is no obstacle) reaches the goal collision-free in 5 of 5 trials (results/relief/planner/).
 name: relief_ramp_15
 class: relief
 description: "15 deg ramp to a 0.5 m platform and down, 4 m wide, between walls"

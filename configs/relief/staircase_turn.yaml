@@ -1,7 +1,7 @@
 # Relief: a staircase of 2 x 5 steps of 12 cm with a 90 deg turn on its landing. Five steps up along +x (3 m wide),
 # a 4 x 4 m landing at 0.6 m, five steps up along +y (4 m wide) to a top landing at 1.2 m where the goal is; walls
 # 2.2 m high along every open edge. The pair crosses abreast and turns on the landing. Solvable: the full-map planner
-# (kinematic, relief is no obstacle) reaches the goal collision-free in every trial.
+# (kinematic, relief is no obstacle) reaches the goal collision-free in 5 of 5 trials (results/relief/planner/).
 name: relief_staircase_turn
 class: relief
 description: "2 x 5 steps of 12 cm with a 90 deg left turn on a 4 x 4 m landing"

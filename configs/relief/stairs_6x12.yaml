@@ -1,6 +1,6 @@
 # Relief: 6 steps of 12 cm up (30 cm treads), a 2 m landing 0.72 m high and 6 steps down, 4 m wide, between walls
 # 1.7 m high. The pair crosses abreast. Solvable: the full-map planner (kinematic, relief is no obstacle) reaches the
-# goal collision-free in every trial.
+# goal collision-free in 5 of 5 trials (results/relief/planner/).
 name: relief_stairs_6x12
 class: relief
 description: "6 steps of 12 cm up, a 2 m landing, 6 down, 4 m wide, between walls"

@@ -1,7 +1,7 @@
 # Relief: four steps of 12 cm up, a 1.2 m landing and four steps down, 4 m wide, with two boxes 2.5 m apart on the
 # landing: the pair's bases abreast span 2.5 m (L + a base's width), so it crosses in single file, one robot a step
 # above the other. Solvable: the full-map planner (kinematic, relief is no obstacle) reaches the goal collision-free
-# in every trial.
+# in 5 of 5 trials (results/relief/planner/).
 name: relief_stairs_between_boxes
 class: relief
 description: "4 steps of 12 cm up and down between two boxes 2.5 m apart on the landing"

@@ -17,7 +17,8 @@ inline constexpr double kMaxEpisodeS = 3600.0;
 // clang-format off
 /// The keys of `observation`, one line each (core/config_fields.h).
 #define TANDEM_OBSERVATION_KEYS(X) \
-  X(number, h_res, Bound::closed(0.02, 5.0), "height-map resolution: 14 x 21 points (paper: h_res)")
+  X(number, h_res, Bound::closed(0.02, 5.0), "height-map resolution: 14 x 21 points (paper: h_res)") \
+  X(flag, relief, "the height map reads the relief beside the boxes (false: the boxes alone, an ablation that walks the pair over relief it cannot see)")
 
 
 /// The keys of `observation.noise` (kept in ObservationConfig as noise_*).

@@ -14,6 +14,7 @@ ObsLayout ObsLayout::from_config(const ObservationConfig& cfg) {
   l.ny = static_cast<int>(std::floor(cfg.W / cfg.h_res + 1e-6)) + 1;
   l.h_res = cfg.h_res;
   l.motion = cfg.motion;
+  l.relief = cfg.relief;
   return l;
 }
 
@@ -74,13 +75,15 @@ std::vector<AgentSlice> mappo_agent_slices(const ObsLayout& layout) {
 void sample_height_map(const ObsLayout& layout, const SE2& object, const Terrain& terrain,
                        const std::vector<Box>& moving, float* z) {
   const double c = std::cos(object.yaw), s = std::sin(object.yaw);
-  const float ground = terrain.ground.sample(object.x, object.y);
+  const bool relief = layout.relief && !terrain.relief.empty();
+  const float ground = relief ? terrain.ground.sample(object.x, object.y) : 0.0f;
   for (int i = 0; i < layout.nx; ++i) {
     for (int j = 0; j < layout.ny; ++j) {
       const Vec2 p = layout.point_in_obj(i, j);
       const double wx = object.x + c * p.x() - s * p.y();
       const double wy = object.y + s * p.x() + c * p.y();
       float h = terrain.height.sample(wx, wy);
+      if (relief) h = std::max(h, terrain.ground.sample(wx, wy));
       for (const Box& b : moving)
         if (b.contains({wx, wy})) h = std::max(h, static_cast<float>(b.height));
       z[i * layout.ny + j] = h - ground;

@@ -43,6 +43,7 @@ struct ObsLayout {
   int ny = 21;  ///< points along object y: floor(W / h_res) + 1
   double h_res = 0.3;
   bool motion = false;  ///< the dz channel follows the height map
+  bool relief = true;   ///< the map reads the relief (observation.relief), relative to the ground under the object
 
   static ObsLayout from_config(const ObservationConfig& cfg);
   int height_points() const { return nx * ny; }
@@ -92,8 +93,9 @@ SignedPermutation mirror_observation_map(const ObsLayout& layout);
 /// yaw rate flip).
 SignedPermutation mirror_action_map();
 
-/// Writes the noiseless height map seen from `object`: the static terrain plus the moving boxes, relative to the
-/// relief's height under the object (legged_gym's scan relative to the base; on flat ground the heights as they are).
+/// Writes the noiseless height map seen from `object`: the static boxes and, with layout.relief, the relief (the
+/// higher of the two), plus the moving boxes, relative to the relief's height under the object (legged_gym's scan is
+/// relative to the base; on flat ground the heights as they are).
 void sample_height_map(const ObsLayout& layout, const SE2& object, const Terrain& terrain,
                        const std::vector<Box>& moving, float* z);
 

@@ -214,12 +214,16 @@ constexpr double kStartReliefTolerance = 1e-3;
 /// One element of `relief:` (`type: ramp | stairs | landing`), appended to `out` as its slabs.
 void read_relief(const YamlMap& m, const std::string& where, std::vector<Slab>& out) {
   const std::string type = m.text("type", {"ramp", "stairs", "landing"});
-  if (type == "ramp") {
+  if (type == "ramp")
     reject_unknown_keys(m, where, {"type", "x", "y", "yaw_deg", "length", "width", "from", "to"});
-    RampSpec r;
-    r.x = m.number("x", kCoord);
-    r.y = m.number("y", kCoord);
-    r.yaw = deg_to_rad(m.number_or("yaw_deg", 0.0, kYawDeg));
+  else if (type == "stairs")
+    reject_unknown_keys(m, where, {"type", "x", "y", "yaw_deg", "width", "steps", "rise", "run", "from"});
+  else
+    reject_unknown_keys(m, where, {"type", "x", "y", "yaw_deg", "size_x", "size_y", "height"});
+  const double x = m.number("x", kCoord), y = m.number("y", kCoord);
+  const double yaw = deg_to_rad(m.number_or("yaw_deg", 0.0, kYawDeg));
+  if (type == "ramp") {
+    RampSpec r{x, y, yaw};
     r.length = m.number("length", kReliefLength);
     r.width = m.number("width", kReliefLength);
     r.from = m.number_or("from", 0.0, kReliefHeight);
@@ -230,11 +234,7 @@ void read_relief(const YamlMap& m, const std::string& where, std::vector<Slab>& 
                                r.length, kMaxRampSlopeDeg));
     out.push_back(ramp_slab(r));
   } else if (type == "stairs") {
-    reject_unknown_keys(m, where, {"type", "x", "y", "yaw_deg", "width", "steps", "rise", "run", "from"});
-    StairsSpec st;
-    st.x = m.number("x", kCoord);
-    st.y = m.number("y", kCoord);
-    st.yaw = deg_to_rad(m.number_or("yaw_deg", 0.0, kYawDeg));
+    StairsSpec st{x, y, yaw};
     st.width = m.number("width", kReliefLength);
     st.steps = m.integer("steps", Bound::closed(1, kMaxFlightSteps));
     st.rise = m.number("rise", kStepRise);
@@ -247,11 +247,7 @@ void read_relief(const YamlMap& m, const std::string& where, std::vector<Slab>& 
                                   st.from, st.steps, st.rise, last, kReliefHeight.interval()));
     for (const Slab& s : stairs_slabs(st)) out.push_back(s);
   } else {
-    reject_unknown_keys(m, where, {"type", "x", "y", "yaw_deg", "size_x", "size_y", "height"});
-    LandingSpec l;
-    l.x = m.number("x", kCoord);
-    l.y = m.number("y", kCoord);
-    l.yaw = deg_to_rad(m.number_or("yaw_deg", 0.0, kYawDeg));
+    LandingSpec l{x, y, yaw};
     l.size_x = m.number("size_x", kReliefLength);
     l.size_y = m.number("size_y", kReliefLength);
     l.height = m.number("height", Bound::left_open(0.0, kReliefHeight.hi));

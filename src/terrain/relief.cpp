@@ -135,20 +135,31 @@ std::vector<Slab> ramp_ridge(const Vec2& centre, double yaw, double ramp_length,
           ramp_slab({down.x(), down.y(), yaw, ramp_length, width, top, 0.0})};
 }
 
+std::vector<Slab> stair_ridge(const Vec2& centre, double yaw, int steps, double rise, double run, double platform,
+                              double width) {
+  TANDEM_CHECK(steps >= 1 && rise > 0.0, "a stair ridge needs a step and a positive rise");
+  const Vec2 dir(std::cos(yaw), std::sin(yaw));
+  // steps risers each way: steps - 1 treads up to the landing, the landing's edge the last riser, and down alike.
+  const double flight = (steps - 1) * run, top = steps * rise;
+  const Vec2 up = centre - dir * (0.5 * platform + flight), down = centre + dir * (0.5 * platform);
+  std::vector<Slab> out;
+  if (steps > 1) out = stairs_slabs({up.x(), up.y(), yaw, width, run, rise, 0.0, steps - 1});
+  out.push_back(landing_slab({centre.x(), centre.y(), yaw, platform, width, top}));
+  if (steps > 1) {
+    const std::vector<Slab> descent = stairs_slabs({down.x(), down.y(), yaw, width, run, -rise, top, steps - 1});
+    out.insert(out.end(), descent.begin(), descent.end());
+  }
+  return out;
+}
+
 const char* relief_tile_name(ReliefTileType t) {
   switch (t) {
-    case ReliefTileType::kFlat:
-      return "flat";
-    case ReliefTileType::kRough:
-      return "rough";
-    case ReliefTileType::kSlope:
-      return "slope";
-    case ReliefTileType::kStairsUp:
-      return "stairs_up";
-    case ReliefTileType::kStairsDown:
-      return "stairs_down";
-    case ReliefTileType::kNumTypes:
-      break;
+    case ReliefTileType::kFlat: return "flat";
+    case ReliefTileType::kRough: return "rough";
+    case ReliefTileType::kSlope: return "slope";
+    case ReliefTileType::kStairsUp: return "stairs_up";
+    case ReliefTileType::kStairsDown: return "stairs_down";
+    case ReliefTileType::kNumTypes: break;
   }
   panic("relief_tile_name: not a tile type");
 }
@@ -169,8 +180,7 @@ std::vector<Slab> relief_tile(ReliefTileType type, const ReliefTileParams& p, st
   const double half = 0.5 * p.tile_size;
   std::vector<Slab> out;
   switch (type) {
-    case ReliefTileType::kFlat:
-      break;
+    case ReliefTileType::kFlat: break;
     case ReliefTileType::kRough: {
       std::uniform_real_distribution<double> unit(0.0, 1.0);
       const double side_max = std::max(kRoughBlockMin, p.rough_block_size);
@@ -213,8 +223,7 @@ std::vector<Slab> relief_tile(ReliefTileType type, const ReliefTileParams& p, st
       }
       break;
     }
-    case ReliefTileType::kNumTypes:
-      panic("relief_tile: not a tile type");
+    case ReliefTileType::kNumTypes: panic("relief_tile: not a tile type");
   }
   return out;
 }

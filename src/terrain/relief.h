@@ -79,6 +79,10 @@ std::vector<Slab> stair_mound(const Vec2& centre, double yaw, double top_side, i
 /// ramp down, `width` across (its long sides are cliffs).
 std::vector<Slab> ramp_ridge(const Vec2& centre, double yaw, double ramp_length, double platform, double width,
                              double top);
+/// A stair ridge along `yaw`: `steps` risers of `rise` (treads `run` deep) up to a `platform` long landing
+/// `steps x rise` high and as many down, `width` across (its long sides are cliffs where a tread is high enough).
+std::vector<Slab> stair_ridge(const Vec2& centre, double yaw, int steps, double rise, double run, double platform,
+                              double width);
 
 /// One square tile of the locomotion task's relief curriculum (legged_gym's terrain types), centred at the origin.
 enum class ReliefTileType : int { kFlat = 0, kRough, kSlope, kStairsUp, kStairsDown, kNumTypes };
@@ -87,14 +91,14 @@ const char* relief_tile_name(ReliefTileType t);
 
 /// What a tile of a given difficulty holds, drawn by `relief_tile`.
 struct ReliefTileParams {
-  double tile_size = 8.0;          ///< side of the square tile [m]
-  double slope_deg = 0.0;          ///< slope tiles: a bowl of four planes at this slope
-  double stair_rise = 0.1;         ///< stairs: step height [m]
-  double stair_run = 0.3;          ///< stairs: tread depth [m]
-  int stair_steps = 8;             ///< stairs: treads from the centre outward
-  double rough_height = 0.03;      ///< rough: blocks up to this high [m]
-  int rough_blocks = 24;           ///< rough: this many flat blocks
-  double rough_block_size = 0.6;   ///< rough: block sides up to this [m]
+  double tile_size = 8.0;         ///< side of the square tile [m]
+  double slope_deg = 0.0;         ///< slope tiles: a bowl of four planes at this slope
+  double stair_rise = 0.1;        ///< stairs: step height [m]
+  double stair_run = 0.3;         ///< stairs: tread depth [m]
+  int stair_steps = 8;            ///< stairs: treads from the centre outward
+  double rough_height = 0.03;     ///< rough: blocks up to this high [m]
+  int rough_blocks = 24;          ///< rough: this many flat blocks
+  double rough_block_size = 0.6;  ///< rough: block sides up to this [m]
 };
 
 /// The slabs of a tile of `type` centred at the origin, the robot starting at the centre on the floor or the top:

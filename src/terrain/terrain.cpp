@@ -217,8 +217,6 @@ Terrain make_terrain(std::vector<Box> boxes, const Rect& bounds, double resoluti
   HeightGrid obstacles = t.height;  // the boxes, plus the relief's cliffs
   mark_cliffs(t.ground, relief_max_step, obstacles);
   t.distance = DistanceField(obstacles);
-  for (int iy = 0; iy < t.height.ny(); ++iy)
-    for (int ix = 0; ix < t.height.nx(); ++ix) t.height.set(ix, iy, std::max(t.height.at(ix, iy), t.ground.at(ix, iy)));
   return t;
 }
 
@@ -249,7 +247,7 @@ double narrowest_crossed_gap(const std::vector<Vec2>& polyline, const std::vecto
 
 double CurriculumTerrain::passage_gap(int level) const {
   for (const Passage& p : passages)
-    if (p.level == level && !p.elbow && !p.narrow) return p.gap;
+    if (p.level == level && !p.elbow && !p.narrow && !p.relief) return p.gap;
   return 0.0;
 }
 
@@ -479,40 +477,99 @@ constexpr double kReliefPatchMargin = 0.5;
 struct ReliefPatch {
   std::vector<Slab> slabs;
   Vec2 centre = Vec2::Zero();
-  double radius = 0.0;  ///< of a circle holding its footprint
+  double radius = 0.0;                    ///< of a circle holding its footprint
+  Vec2 dir = Vec2::UnitX();               ///< a ridge's axis
+  double half_length = 0.0, width = 0.0;  ///< a ridge's half extent along and its width across (0: a mound)
+  bool flight = false;                    ///< a stair ridge
 };
 
-/// A stair mound or a ramp ridge inside `sub`, its bounding circle clear of `gates`; nullopt when none fits.
-std::optional<ReliefPatch> make_relief_patch(const TerrainReliefConfig& rc, const Rect& sub,
-                                             const std::vector<Box>& gates, std::mt19937_64& rng) {
+/// Lanes along a ridge, both ways (passages.lanes_per_gate): from passages.approach before one foot, through the
+/// platform's centre, to passages.exit past the other, maybe turning after (passages.turn_*), as a gate's lanes.
+Passage ridge_lanes(const PassageConfig& pc, const ReliefPatch& p, int level, const Rect& bounds,
+                    std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  const Vec2 across(-p.dir.y(), p.dir.x());
+  Passage out;
+  out.a = p.centre - p.dir * p.half_length - across * (0.5 * p.width);
+  out.b = p.centre - p.dir * p.half_length + across * (0.5 * p.width);
+  out.gap = p.width;
+  out.level = level;
+  out.relief = true;
+  // Off the centre line by at most a quarter of the width, so that the pair keeps off the ridge's cliffs.
+  const double offset = std::min(pc.lateral_offset, 0.25 * p.width);
+  for (int k = 0; k < pc.lanes_per_gate; ++k) {
+    const Vec2 d = k % 2 == 0 ? p.dir : Vec2(-p.dir);
+    for (int la_try = 0; la_try < kLaneAttempts; ++la_try) {
+      const Vec2 exit = p.centre + d * (p.half_length + uniform(pc.exit[0], pc.exit[1]));
+      std::vector<Vec2> lane = {
+          p.centre - d * (p.half_length + uniform(pc.approach[0], pc.approach[1])) + across * uniform(-offset, offset),
+          p.centre, exit};
+      if (unit(rng) < pc.turn_prob) {
+        const double turn =
+            uniform(pc.turn_deg[0], pc.turn_deg[1]) * std::numbers::pi / 180.0 * (unit(rng) < 0.5 ? -1.0 : 1.0);
+        lane.push_back(exit + rotate(d, turn) * uniform(pc.exit[0], pc.exit[1]));
+      }
+      if (lane_inside(lane, bounds)) {
+        out.lanes.push_back(std::move(lane));
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+/// A stair mound, a ramp ridge or a stair ridge inside `sub`, its bounding circle clear of `gates`, its heights'
+/// ranges scaled by `difficulty` in [0, 1] (the level's place past first_level) when relief.level_scaled; nullopt
+/// when none fits.
+std::optional<ReliefPatch> make_relief_patch(const TerrainReliefConfig& rc, const Rect& sub,
+                                             const std::vector<Box>& gates, double difficulty, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  // The heights' ranges up to `difficulty` of the way from their lower to their upper end (relief.level_scaled).
+  const auto harder = [&](const double(&r)[2]) {
+    return rc.level_scaled ? uniform(r[0], r[0] + difficulty * (r[1] - r[0])) : uniform(r[0], r[1]);
+  };
   const double room = 0.5 * std::min(sub.width(), sub.height()) - kReliefPatchMargin;
   ReliefPatch p;
   const double yaw = uniform(-std::numbers::pi, std::numbers::pi);
   const double platform = uniform(rc.platform[0], rc.platform[1]);
   const bool mound = unit(rng) < rc.mound_prob;
+  // No draw without stair ridges, so that the terrains of the recipes without them stay what they were.
+  const bool flight = !mound && rc.flight_prob > 0.0 && unit(rng) < rc.flight_prob;
+  const auto draw_steps = [&] { return std::max(1, static_cast<int>(std::lround(harder(rc.steps)))); };
   int steps = 0;
-  double rise = 0.0, run = 0.0, slope = 0.0, top = 0.0, width = 0.0, ramp = 0.0;
+  double rise = 0.0, run = 0.0, slope = 0.0, top = 0.0, ramp = 0.0;
   if (mound) {
-    steps = std::max(1, static_cast<int>(std::lround(uniform(rc.steps[0], rc.steps[1]))));
-    rise = uniform(rc.rise[0], rc.rise[1]);
+    steps = draw_steps();
+    rise = harder(rc.rise);
     run = uniform(rc.run[0], rc.run[1]);
     while (steps > 1 && std::sqrt(2.0) * (0.5 * platform + steps * run) > room) --steps;
     p.radius = std::sqrt(2.0) * (0.5 * platform + steps * run);
+  } else if (flight) {
+    steps = draw_steps();
+    rise = harder(rc.rise);
+    run = uniform(rc.run[0], rc.run[1]);
+    p.width = uniform(rc.width[0], rc.width[1]);
+    const double max_half = std::sqrt(std::max(0.0, room * room - 0.25 * p.width * p.width));
+    while (steps > 1 && 0.5 * platform + (steps - 1) * run > max_half) --steps;
+    p.half_length = 0.5 * platform + (steps - 1) * run;
+    p.radius = std::hypot(p.half_length, 0.5 * p.width);
   } else {
-    slope = uniform(rc.slope_deg[0], rc.slope_deg[1]) * std::numbers::pi / 180.0;
-    top = uniform(rc.top[0], rc.top[1]);
-    width = uniform(rc.width[0], rc.width[1]);
+    slope = harder(rc.slope_deg) * std::numbers::pi / 180.0;
+    top = harder(rc.top);
+    p.width = uniform(rc.width[0], rc.width[1]);
     ramp = top / std::tan(slope);
-    const double half_length = std::sqrt(std::max(0.0, room * room - 0.25 * width * width));
-    if (0.5 * platform + ramp > half_length) {  // too long for the sub-terrain: a lower top at the same slope
-      ramp = std::max(0.0, half_length - 0.5 * platform);
+    const double max_half = std::sqrt(std::max(0.0, room * room - 0.25 * p.width * p.width));
+    if (0.5 * platform + ramp > max_half) {  // too long for the sub-terrain: a lower top at the same slope
+      ramp = std::max(0.0, max_half - 0.5 * platform);
       top = ramp * std::tan(slope);
     }
-    p.radius = std::hypot(0.5 * platform + ramp, 0.5 * width);
+    p.half_length = 0.5 * platform + ramp;
+    p.radius = std::hypot(p.half_length, 0.5 * p.width);
   }
-  if (p.radius > room || (!mound && ramp <= 0.0)) return std::nullopt;
+  if (p.radius > room || (!mound && !flight && ramp <= 0.0)) return std::nullopt;
+  p.dir = Vec2(std::cos(yaw), std::sin(yaw));
   for (int a = 0; a < kReliefPatchAttempts; ++a) {
     const Vec2 c(uniform(sub.min_x + kReliefPatchMargin + p.radius, sub.max_x - kReliefPatchMargin - p.radius),
                  uniform(sub.min_y + kReliefPatchMargin + p.radius, sub.max_y - kReliefPatchMargin - p.radius));
@@ -520,7 +577,10 @@ std::optional<ReliefPatch> make_relief_patch(const TerrainReliefConfig& rc, cons
     for (const Box& g : gates) clear = clear && g.distance(c) > p.radius + kReliefPatchMargin;
     if (!clear) continue;
     p.centre = c;
-    p.slabs = mound ? stair_mound(c, yaw, platform, steps, rise, run) : ramp_ridge(c, yaw, ramp, platform, width, top);
+    p.flight = flight;
+    p.slabs = mound    ? stair_mound(c, yaw, platform, steps, rise, run)
+              : flight ? stair_ridge(c, yaw, steps, rise, run, platform, p.width)
+                       : ramp_ridge(c, yaw, ramp, platform, p.width, top);
     return p;
   }
   return std::nullopt;
@@ -556,12 +616,21 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
   // The gate boxes of each sub-terrain: [first, end) indices into `boxes`.
   std::vector<std::vector<std::pair<int, int>>> gate_of(static_cast<std::size_t>(cfg.N_C),
                                                         std::vector<std::pair<int, int>>(cfg.rows, {0, 0}));
+  // Sub-terrains that hold a relief patch in place of a gate (a ridge, with its lanes, is their passage); no draw
+  // without them, so that the terrains of the recipes before them stay what they were.
+  const TerrainReliefConfig& rc = cfg.relief;
+  std::vector<std::vector<char>> in_place_of_gate(static_cast<std::size_t>(cfg.N_C), std::vector<char>(cfg.rows, 0));
+  if (rc.replace_gate_prob > 0.0)
+    for (int l = rc.first_level; l < cfg.N_C; ++l)
+      for (int row = 0; row < cfg.rows; ++row)
+        in_place_of_gate[static_cast<std::size_t>(l)][row] = unit(rng) < rc.replace_gate_prob;
   if (cfg.layout == TerrainLayout::kPassages) {
     for (int l = pc.first_level; l < cfg.N_C; ++l) {
       const double f =
           cfg.N_C - 1 > pc.first_level ? static_cast<double>(l - pc.first_level) / (cfg.N_C - 1 - pc.first_level) : 1.0;
       const double gap = pc.gap_max - f * (pc.gap_max - pc.gap_min);
       for (int row = 0; row < cfg.rows; ++row) {
+        if (in_place_of_gate[static_cast<std::size_t>(l)][row]) continue;
         const int first = static_cast<int>(boxes.size());
         // No draw without elbows, so that the terrains of the recipes without them stay what they were.
         const bool elbow = pc.elbow_prob > 0.0 && l >= pc.elbow_first_level && unit(rng) < pc.elbow_prob;
@@ -584,16 +653,21 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
   std::vector<Slab> relief;
   std::vector<std::vector<std::pair<Vec2, double>>> patch_of(static_cast<std::size_t>(cfg.N_C),
                                                              std::vector<std::pair<Vec2, double>>(cfg.rows));
-  const TerrainReliefConfig& rc = cfg.relief;
-  if (rc.prob > 0.0)
+  if (rc.prob > 0.0 || rc.replace_gate_prob > 0.0)
     for (int l = rc.first_level; l < cfg.N_C; ++l)
       for (int row = 0; row < cfg.rows; ++row) {
-        if (unit(rng) >= rc.prob) continue;
+        const bool in_place = in_place_of_gate[static_cast<std::size_t>(l)][row];
+        if (!in_place && !(rc.prob > 0.0 && unit(rng) < rc.prob)) continue;
         const auto [g0, g1] = gate_of[static_cast<std::size_t>(l)][row];
         std::vector<Box> gates(gate_boxes.begin() + g0, gate_boxes.begin() + g1);
-        if (auto patch = make_relief_patch(rc, ct.sub_terrain(l, row), gates, rng)) {
+        const double difficulty = cfg.N_C - 1 > rc.first_level
+                                      ? static_cast<double>(l - rc.first_level) / (cfg.N_C - 1 - rc.first_level)
+                                      : 1.0;
+        if (auto patch = make_relief_patch(rc, ct.sub_terrain(l, row), gates, difficulty, rng)) {
           patch_of[static_cast<std::size_t>(l)][row] = {patch->centre, patch->radius};
           relief.insert(relief.end(), patch->slabs.begin(), patch->slabs.end());
+          ++(patch->width == 0.0 ? ct.relief_mounds : patch->flight ? ct.relief_stair_ridges : ct.relief_ramp_ridges);
+          if (in_place && patch->width > 0.0) ct.passages.push_back(ridge_lanes(pc, *patch, l, bounds, rng));
         }
       }
 

@@ -83,8 +83,8 @@ class DistanceField {
   std::vector<float> d_;
 };
 
-/// Static obstacles and traversable relief with their height grid (boxes and relief: what the height map reads),
-/// the relief's own grid (`ground`, empty without relief) and the distance field of the obstacles (boxes and the
+/// Static obstacles and traversable relief with the boxes' height grid, the relief's own (`ground`, empty without
+/// relief; the height map reads the higher of the two) and the distance field of the obstacles (boxes and the
 /// relief's cliffs; stairs and ramps are walked on, not avoided), over `bounds`.
 struct Terrain {
   std::vector<Box> boxes;
@@ -116,6 +116,7 @@ struct Passage {
   int level = 0;
   bool elbow = false;
   bool narrow = false;  ///< its gap drawn from passages.narrow_gap, not its level's
+  bool relief = false;  ///< lanes along a relief ridge (a, b across its foot, gap its width), not a gate
   std::vector<std::vector<Vec2>> lanes;
 };
 
@@ -132,7 +133,8 @@ struct CurriculumTerrain {
   double border = 0.0;
   std::vector<double> target_occupancy;    ///< D_l = D_max * l / (N_C - 1), per level
   std::vector<double> measured_occupancy;  ///< measured on the height grid, per level (mean over rows)
-  /// The gap of `level`'s first gate [m] (elbows and narrow gates left out), 0 when the level has none.
+  int relief_mounds = 0, relief_ramp_ridges = 0, relief_stair_ridges = 0;  ///< relief patches placed, by kind
+  /// The gap of `level`'s first gate [m] (elbows, narrow gates and ridges left out), 0 when the level has none.
   double passage_gap(int level) const;
   /// Curriculum level of the sub-terrain holding a point (clamped to [0, levels-1]).
   int level_at(const Vec2& p) const;

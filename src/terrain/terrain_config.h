@@ -66,13 +66,16 @@ struct PassageConfig {
   X(number, prob, Bound::closed(0.0, 1.0), "chance a sub-terrain from first_level on holds a relief patch (0: none, the paper's terrain)") \
   X(integer, first_level, Bound::closed(0, kMaxLevels), "first level of relief patches") \
   X(number, max_step, Bound::left_open(0.0, 5.0), "a relief edge higher than this between neighbouring cells is a cliff, an obstacle of the distance field (curriculum and scenarios) [m]") \
-  X(number, mound_prob, Bound::closed(0.0, 1.0), "chance a patch is a mound of stairs on all four sides (else a ramp ridge)") \
-  X(range, rise, Bound::closed(0.01, 0.5), "a mound's step height [m]") \
-  X(range, run, Bound::closed(0.1, 2.0), "a mound's tread depth [m]") \
-  X(range, steps, Bound::closed(1.0, 20.0), "a mound's steps per side (drawn, rounded)") \
-  X(range, slope_deg, Bound::closed(1.0, 45.0), "a ridge's ramps [deg]") \
-  X(range, top, Bound::closed(0.05, 3.0), "a ridge's platform height [m]") \
-  X(range, width, Bound::closed(0.5, 50.0), "a ridge's width across its ramps [m]") \
+  X(number, mound_prob, Bound::closed(0.0, 1.0), "chance a patch is a mound of stairs on all four sides (else a ridge)") \
+  X(number, flight_prob, Bound::closed(0.0, 1.0), "chance a ridge is a stair ridge (the mound's rise, run and steps) rather than a ramp ridge") \
+  X(number, replace_gate_prob, Bound::closed(0.0, 1.0), "chance a sub-terrain from first_level on holds a relief patch in place of its gate (where the layout has gates); a ridge there has lanes along it over its platform (passages.lanes_per_gate, both ways)") \
+  X(flag, level_scaled, "the upper ends of rise, steps, slope_deg and top grow from their lower ends at first_level to theirs at the last level (legged_gym's terrain difficulty); else drawn whole at every level") \
+  X(range, rise, Bound::closed(0.01, 0.5), "a mound's or stair ridge's step height [m]") \
+  X(range, run, Bound::closed(0.1, 2.0), "a mound's or stair ridge's tread depth [m]") \
+  X(range, steps, Bound::closed(1.0, 20.0), "a mound's steps per side, a stair ridge's risers each way (drawn, rounded)") \
+  X(range, slope_deg, Bound::closed(1.0, 45.0), "a ramp ridge's ramps [deg]") \
+  X(range, top, Bound::closed(0.05, 3.0), "a ramp ridge's platform height [m]") \
+  X(range, width, Bound::closed(0.5, 50.0), "a ridge's width across [m]") \
   X(range, platform, Bound::closed(0.2, 50.0), "the side of a mound's top and the length of a ridge's platform [m]")
 // clang-format on
 

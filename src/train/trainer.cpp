@@ -180,6 +180,27 @@ class BatchedTask : public TrainTask {
  protected:
   template <class... Args>
   explicit BatchedTask(Args&&... args) : venv_(std::forward<Args>(args)...) {}
+  /// Each env's curriculum level, in env order.
+  std::vector<double> env_levels() const {
+    std::vector<double> v;
+    for (int i = 0; i < venv_.num_envs(); ++i) v.push_back(venv_.env(i).level());
+    return v;
+  }
+  /// Writes every rank's levels to the run's levels file, one a line.
+  static void write_levels(const fs::path& out, const std::vector<double>& all_levels) {
+    std::string levels;
+    for (double l : all_levels) levels += fmt::format("{}\n", static_cast<int>(l));
+    write_atomically(out / kLevels, levels);
+  }
+  /// Sets this rank's envs' levels from entries first.. of a levels file's text, those `valid` accepts.
+  template <class Valid>
+  void read_levels(const std::string& levels_text, std::size_t first, Valid valid) {
+    std::istringstream lv(levels_text);
+    int l = 0;
+    for (std::size_t k = 0; k < first && (lv >> l); ++k) {}
+    for (int i = 0; i < venv_.num_envs() && (lv >> l); ++i)
+      if (valid(l)) venv_.env(i).set_level(l);
+  }
   V venv_;
 };
 
@@ -216,22 +237,12 @@ class CarryTask final : public BatchedTask<VecEnv> {
     for (const RewardTerm& t : venv_.env(0).reward_terms()) n.push_back(t.name);
     return n;
   }
-  std::vector<double> levels() const override {
-    std::vector<double> v;
-    for (int i = 0; i < venv_.num_envs(); ++i) v.push_back(venv_.env(i).level());
-    return v;
-  }
+  std::vector<double> levels() const override { return env_levels(); }
   void save_extra(const fs::path& out, const Ppo&, int, const std::vector<double>& all_levels) const override {
-    std::string levels;
-    for (double l : all_levels) levels += fmt::format("{}\n", static_cast<int>(l));
-    write_atomically(out / kLevels, levels);
+    write_levels(out, all_levels);
   }
   void load_extra(const std::string& levels_text, std::size_t first) override {
-    std::istringstream lv(levels_text);
-    int l = 0;
-    for (std::size_t k = 0; k < first && (lv >> l); ++k) {}
-    for (int i = 0; i < venv_.num_envs() && (lv >> l); ++i)
-      if (l >= 0 && l < source_->num_levels()) venv_.env(i).set_level(l);
+    read_levels(levels_text, first, [this](int l) { return l >= 0 && l < source_->num_levels(); });
   }
 
  private:
@@ -257,25 +268,16 @@ class LocomotionTask final : public BatchedTask<LocomotionVecEnv> {
   }
   int invalid_action_resets() const override { return 0; }
   std::vector<std::string> term_names() const override { return locomotion_term_names(); }
-  std::vector<double> levels() const override {
-    std::vector<double> v;
-    for (int i = 0; i < venv_.num_envs(); ++i) v.push_back(venv_.env(i).level());
-    return v;
-  }
+  std::vector<double> levels() const override { return env_levels(); }
   void save_extra(const fs::path& out, const Ppo& ppo, int iteration,
                   const std::vector<double>& all_levels) const override {
     const MlpPolicy frozen = ppo.export_actor();
     frozen.save((out / fmt::format("model_{}.mlp", iteration)).string());
     frozen.save((out / "latest.mlp").string());
-    std::string levels;
-    for (double l : all_levels) levels += fmt::format("{}\n", static_cast<int>(l));
-    write_atomically(out / kLevels, levels);
+    write_levels(out, all_levels);
   }
   void load_extra(const std::string& levels_text, std::size_t first) override {
-    std::istringstream lv(levels_text);
-    int l = 0;
-    for (std::size_t k = 0; k < first && (lv >> l); ++k) {}
-    for (int i = 0; i < venv_.num_envs() && (lv >> l); ++i) venv_.env(i).set_level(l);
+    read_levels(levels_text, first, [](int l) { return l >= 0; });  // set_level clamps to the last level
   }
 };
 

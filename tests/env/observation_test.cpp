@@ -68,6 +68,11 @@ TEST(HeightMap, ReadsReliefRelativeToTheGroundUnderTheObject) {
   EXPECT_FLOAT_EQ(at({0.0, 0.0}), 0.0f);
   EXPECT_FLOAT_EQ(at({-1.65, 0.0}), -0.3f);
   EXPECT_FLOAT_EQ(at({1.95, 0.0}), 0.7f);  // the box 1 m high on the floor, seen from 0.3 m up
+  ObsLayout blind = l;
+  blind.relief = false;  // the boxes alone, as they are
+  sample_height_map(blind, SE2{0.5, 0, 0}, t, {}, z.data());
+  EXPECT_FLOAT_EQ(at({0.0, 0.0}), 0.0f);
+  EXPECT_FLOAT_EQ(at({1.95, 0.0}), 1.0f);
 }
 
 TEST(HeightMap, AugmentationIsOffWhenItsKnobsAreZeroAndShowsTheBarWhenCertain) {

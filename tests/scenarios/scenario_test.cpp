@@ -519,7 +519,8 @@ TEST(ScenarioTerrain, StairsAreWalkedOnAndTheirCliffsAreObstacles) {
       kHead + "relief:\n  - {type: stairs, x: 1.0, y: 0.0, width: 2.0, steps: 4, rise: 0.12, run: 0.5}\n",
       "stairs.yaml");
   const Terrain t = scenario_terrain(s, 0.1, 2.0, 0.2);
-  EXPECT_FLOAT_EQ(t.height.sample(1.25, 0.0), 0.12f);
+  EXPECT_FLOAT_EQ(t.ground.sample(1.25, 0.0), 0.12f);
+  EXPECT_FLOAT_EQ(t.height.sample(1.25, 0.0), 0.0f) << "the boxes' grid holds no relief";
   EXPECT_FLOAT_EQ(t.ground.sample(2.75, 0.5), 0.48f);
   EXPECT_GT(t.distance.query(1.75, 0.0), 0.8) << "the middle of the flight is a metre from its cliffs";
   EXPECT_LT(t.distance.query(2.75, 0.95), 0.1) << "the side of the 48 cm tread is a cliff";

@@ -97,6 +97,33 @@ TEST(Landing, IsASolidBlockTurnedByItsYaw) {
   EXPECT_NEAR(relief_height(slabs, 2.9, 1.0), 0.0, 1e-12);
 }
 
+TEST(Ridge, StairRidgeClimbsAsManyRisersAsItDescends) {
+  // 3 risers of 0.1 each way: treads [-1.1, -0.8] 0.1, [-0.8, -0.5] 0.2, landing [-0.5, 0.5] 0.3, then 0.2, 0.1.
+  const std::vector<Slab> slabs = stair_ridge(Vec2::Zero(), 0.0, 3, 0.1, 0.3, 1.0, 2.0);
+  ASSERT_EQ(slabs.size(), 5u);
+  const double xs[] = {-1.2, -0.95, -0.65, 0.0, 0.65, 0.95, 1.2};
+  const double zs[] = {0.0, 0.1, 0.2, 0.3, 0.2, 0.1, 0.0};
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(relief_height(slabs, xs[i], 0.0), zs[i], 1e-12) << "x = " << xs[i];
+  EXPECT_NEAR(relief_height(slabs, 0.0, 1.05), 0.0, 1e-12);  // beyond its width: the floor
+  // Turned by 90 deg it runs along y.
+  EXPECT_NEAR(relief_height(stair_ridge(Vec2(1.0, 2.0), 0.5 * kPi, 3, 0.1, 0.3, 1.0, 2.0), 1.0, 2.65), 0.2, 1e-12);
+}
+
+TEST(Ridge, OneRiserIsALandingAlone) {
+  const std::vector<Slab> slabs = stair_ridge(Vec2::Zero(), 0.0, 1, 0.15, 0.3, 1.0, 2.0);
+  ASSERT_EQ(slabs.size(), 1u);
+  EXPECT_NEAR(relief_height(slabs, 0.4, 0.0), 0.15, 1e-12);
+  EXPECT_NEAR(relief_height(slabs, 0.6, 0.0), 0.0, 1e-12);
+}
+
+TEST(Ridge, RampRidgeRisesToItsPlatformAndBack) {
+  const std::vector<Slab> slabs = ramp_ridge(Vec2::Zero(), 0.0, 2.0, 1.0, 3.0, 0.4);
+  EXPECT_NEAR(relief_height(slabs, -1.5, 0.0), 0.2, 1e-9);  // half way up the 2 m ramp from x = -2.5
+  EXPECT_NEAR(relief_height(slabs, 0.0, 0.0), 0.4, 1e-9);
+  EXPECT_NEAR(relief_height(slabs, 2.0, 0.0), 0.1, 1e-9);  // three quarters down
+  EXPECT_NEAR(relief_height(slabs, 0.0, 1.6), 0.0, 1e-12);
+}
+
 TEST(Relief, RasterizeRaisesCellsToTheEnvelope) {
   HeightGrid grid(Rect{0.0, -1.0, 2.0, 1.0}, 0.1);
   grid.rasterize({Box{1.75, 0.0, 0.5, 0.5, 1.0, 0.0}});  // a box on the last treads: it stays the higher
@@ -128,11 +155,11 @@ TEST(ReliefTile, StairsUpIsAPitAndStairsDownAMound) {
   std::mt19937 rng(1);
   const std::vector<Slab> pit = relief_tile(ReliefTileType::kStairsUp, p, rng);
   EXPECT_EQ(pit.size(), 20u);
-  EXPECT_NEAR(relief_height(pit, 0.5, 0.5), 0.0, 1e-12);          // the centre's 2 m square
-  EXPECT_NEAR(relief_height(pit, 1.15, 0.0), 0.1, 1e-12);         // ring 1 from 1.0 to 1.3 m
-  EXPECT_NEAR(relief_height(pit, -0.2, -1.45), 0.2, 1e-12);       // ring 2 from 1.3 to 1.6 m
-  EXPECT_NEAR(relief_height(pit, 1.95, 1.95), 0.4, 1e-12);        // ring 4 along both axes
-  EXPECT_NEAR(relief_height(pit, 3.9, 0.0), 0.5, 1e-12);          // the last ring runs to the edge
+  EXPECT_NEAR(relief_height(pit, 0.5, 0.5), 0.0, 1e-12);     // the centre's 2 m square
+  EXPECT_NEAR(relief_height(pit, 1.15, 0.0), 0.1, 1e-12);    // ring 1 from 1.0 to 1.3 m
+  EXPECT_NEAR(relief_height(pit, -0.2, -1.45), 0.2, 1e-12);  // ring 2 from 1.3 to 1.6 m
+  EXPECT_NEAR(relief_height(pit, 1.95, 1.95), 0.4, 1e-12);   // ring 4 along both axes
+  EXPECT_NEAR(relief_height(pit, 3.9, 0.0), 0.5, 1e-12);     // the last ring runs to the edge
   const std::vector<Slab> mound = relief_tile(ReliefTileType::kStairsDown, p, rng);
   EXPECT_EQ(mound.size(), 5u);
   EXPECT_NEAR(relief_height(mound, 0.0, 0.0), 0.5, 1e-12);

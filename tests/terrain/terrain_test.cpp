@@ -298,11 +298,76 @@ TEST(CurriculumTerrain, ReliefPatchesKeepTheBoxesOffAndOnlyTheirCliffsAreObstacl
   int walkable = 0;
   for (const Slab& s : t.relief) {
     const double h = t.ground.sample(s.centre.x(), s.centre.y());
-    if (h > cfg.relief.max_step && t.height.sample(s.centre.x(), s.centre.y()) == h &&
+    if (h > cfg.relief.max_step && t.height.sample(s.centre.x(), s.centre.y()) == 0.0f &&
         t.distance.query(s.centre.x(), s.centre.y()) > 0.0)
       ++walkable;
   }
   EXPECT_GT(walkable, 0) << "the top of a patch above max_step is no obstacle";
+}
+
+TEST(CurriculumTerrain, StairRidgesInPlaceOfGatesHaveLanesUpOverTheirPlatformAndDown) {
+  TerrainConfig cfg = small_config();
+  cfg.layout = TerrainLayout::kPassages;
+  cfg.passages.first_level = 0;
+  cfg.relief.first_level = 0;
+  cfg.relief.mound_prob = 0.0;
+  cfg.relief.flight_prob = 1.0;
+  cfg.relief.replace_gate_prob = 1.0;
+  std::mt19937_64 rng(7);
+  const CurriculumTerrain ct = generate_curriculum_terrain(cfg, rng);
+  int ridges = 0, lanes = 0, on_floor = 0;
+  for (const Passage& p : ct.passages) {
+    if (!p.relief) continue;
+    ++ridges;
+    EXPECT_GE(p.gap, cfg.relief.width[0]);
+    EXPECT_LE(p.gap, cfg.relief.width[1]);
+    for (const auto& lane : p.lanes) {
+      ++lanes;
+      ASSERT_GE(lane.size(), 3u);
+      // Its middle waypoint on the platform, no obstacle; its ends off the ridge (on the floor unless a
+      // neighbouring sub-terrain's patch reaches there).
+      on_floor += ct.terrain.ground.sample(lane.front().x(), lane.front().y()) == 0.0f &&
+                  ct.terrain.ground.sample(lane[2].x(), lane[2].y()) == 0.0f;
+      EXPECT_GE(ct.terrain.ground.sample(lane[1].x(), lane[1].y()), cfg.relief.rise[0] - 1e-6);
+      EXPECT_GT(ct.terrain.distance.query(lane[1].x(), lane[1].y()), 0.0) << "the platform is no obstacle";
+    }
+  }
+  EXPECT_GE(ridges, ct.levels * ct.rows / 2) << "most sub-terrains hold a ridge with lanes";
+  EXPECT_EQ(ct.relief_stair_ridges, ridges);
+  EXPECT_EQ(ct.relief_mounds + ct.relief_ramp_ridges, 0);
+  EXPECT_GE(lanes, ridges * cfg.passages.lanes_per_gate / 2);
+  EXPECT_GE(on_floor, lanes * 3 / 4);
+  for (int l = 0; l < ct.levels; ++l) EXPECT_EQ(ct.passage_gap(l), 0.0) << "a ridge is no gate, and no gate is left";
+  // Without patches in place of the gates every sub-terrain holds a gate and no passage is a ridge.
+  cfg.relief.replace_gate_prob = 0.0;
+  std::mt19937_64 rng2(7);
+  const CurriculumTerrain gated = generate_curriculum_terrain(cfg, rng2);
+  EXPECT_GE(static_cast<int>(gated.passages.size()), ct.levels * ct.rows);
+  for (const Passage& p : gated.passages) EXPECT_FALSE(p.relief);
+}
+
+TEST(CurriculumTerrain, LevelScaledReliefStartsAtTheRangesLowerEnds) {
+  TerrainConfig cfg = small_config();
+  cfg.relief.prob = 1.0;
+  cfg.relief.first_level = 0;
+  cfg.relief.mound_prob = 1.0;
+  cfg.relief.level_scaled = true;
+  std::mt19937_64 rng(3);
+  const CurriculumTerrain ct = generate_curriculum_terrain(cfg, rng);
+  const auto highest = [&](int level) {
+    float top = 0.0f;
+    for (int row = 0; row < ct.rows; ++row) {
+      const Rect sub = ct.sub_terrain(level, row);
+      for (double x = sub.min_x + 0.05; x < sub.max_x; x += 0.1)
+        for (double y = sub.min_y + 0.05; y < sub.max_y; y += 0.1) top = std::max(top, ct.terrain.ground.sample(x, y));
+    }
+    return top;
+  };
+  // Level 0: the fewest steps of the lowest rise; the last level draws from the whole ranges.
+  const double lowest_mound = std::lround(cfg.relief.steps[0]) * cfg.relief.rise[0];
+  EXPECT_GT(highest(0), 0.0f);
+  EXPECT_LE(highest(0), lowest_mound + 1e-6);
+  EXPECT_GT(highest(ct.levels - 1), lowest_mound + 0.05);
 }
 
 }  // namespace
