@@ -94,7 +94,7 @@ paths:
 observation:
   HxW: [4.0, 6.0]        # height-map extent along object x and object y (paper: HxW)
   h_res: 0.3             # height-map resolution: 14 x 21 points (paper: h_res)
-  relief: true           # the map reads ramps and stairs beside the boxes, relative to the ground under the object (ours)
+  relief: cliffs         # relief's cliffs as obstacles, walkable relief as floor (ours; heights: relative heights, none)
   noise:                 # augmentation (paper: hardware section; magnitudes ours)
     lin_vel: 0.05        # std on linear velocities, m/s
     ang_vel: 0.05        # std on angular velocities, rad/s

@@ -16,6 +16,9 @@
 # robots with configs/full_body_relief.yaml.
 base: dense.yaml
 
+observation:
+  relief: heights        # these stages read relief as heights relative to the ground under the object
+
 terrain:
   relief:
     prob: 0.6

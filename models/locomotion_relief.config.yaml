@@ -1,4 +1,4 @@
-# resolved from configs/relief.yaml
+# resolved from configs/relief_low_noise.yaml
 system:
   L: 2.0
   bar_radius: 0.03
@@ -23,6 +23,20 @@ terrain:
   dense_prob: 0.0
   dense_first_level: 20
   dense_D: [0.12, 0.15]
+  relief:
+    prob: 0.0
+    first_level: 5
+    max_step: 0.2
+    mound_prob: 0.5
+    flight_prob: 0.0
+    lane_prob: 0.0
+    rise: [0.05, 0.18]
+    run: [0.25, 0.35]
+    steps: [2.0, 5.0]
+    slope_deg: [5.0, 25.0]
+    top: [0.2, 0.6]
+    width: [3.0, 5.0]
+    platform: [1.0, 2.5]
   passages:
     first_level: 5
     gap_max: 3.5
@@ -65,6 +79,7 @@ paths:
 observation:
   HxW: [4.0, 6.0]
   h_res: 0.3
+  relief: true
   noise:
     lin_vel: 0.05
     ang_vel: 0.05
@@ -209,7 +224,7 @@ locomotion_task:
   relief:
     enabled: true
     levels: 10
-    init_level_max: 3
+    init_level_max: 5
     tile_size: 8.0
     slope_deg: [5.0, 25.0]
     stair_rise: [0.05, 0.18]
@@ -230,7 +245,7 @@ locomotion_task:
     lam: 0.95
     value_loss_coef: 1.0
     use_clipped_value_loss: true
-    entropy_coef: 0.005
+    entropy_coef: 0.001
     learning_rate: 3.0e-4
     schedule: fixed
     desired_kl: 0.01
@@ -241,7 +256,7 @@ locomotion_task:
     action_distribution: clipped
     init_noise_std: 0.3
     min_log_std: -5.0
-    max_log_std: 0.0
+    max_log_std: -0.92
     actor_hidden_dims: [256, 128, 64]
     critic_hidden_dims: [256, 128, 64]
     activation: elu

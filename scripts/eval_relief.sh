@@ -6,7 +6,7 @@
 # JSON per cell in OUT, the table on stdout. TRIALS trials per cell (default 30), seeds 0 on.
 # Usage: scripts/eval_relief.sh POLICY [LOCOMOTION] [OUT] [TRIALS]
 #   (defaults models/locomotion_relief.mlp, results/relief, 30). TANDEM names the binary (default build/tandem);
-#   SETS holds space-separated config overrides for both worlds (e.g. SETS="observation.relief=false": the
+#   SETS holds space-separated config overrides for both worlds (e.g. SETS="observation.relief=none": the
 #   ablation whose height map holds the boxes alone).
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -18,7 +18,7 @@ inline constexpr double kMaxEpisodeS = 3600.0;
 /// The keys of `observation`, one line each (core/config_fields.h).
 #define TANDEM_OBSERVATION_KEYS(X) \
   X(number, h_res, Bound::closed(0.02, 5.0), "height-map resolution: 14 x 21 points (paper: h_res)") \
-  X(flag, relief, "the height map reads the relief beside the boxes (false: the boxes alone, an ablation that walks the pair over relief it cannot see)")
+  X(choice, relief, ReliefView, kReliefViewNames, "what the height map reads of relief: heights (beside the boxes, relative to the ground under the object), cliffs (the relief's cliffs as obstacles, walkable relief as floor: what the distance field sees) or none (the boxes alone, an ablation)")
 
 
 /// The keys of `observation.noise` (kept in ObservationConfig as noise_*).
@@ -38,6 +38,11 @@ inline constexpr double kMaxEpisodeS = 3600.0;
   X(flag_at, motion, "enabled", "observe the motion channel (doubles the height map's entries)") \
   X(number_at, motion_delay_s, "delay_s", Bound::left_open(0.0, 10.0), "dz spans this much time [s]")
 // clang-format on
+
+/// What the height map reads of relief (observation.relief).
+enum class ReliefView { kNone, kHeights, kCliffs };
+inline constexpr ChoiceNames<ReliefView, 3> kReliefViewNames = {
+    {{ReliefView::kNone, "none"}, {ReliefView::kHeights, "heights"}, {ReliefView::kCliffs, "cliffs"}}};
 
 /// Observation (paper III-D) and its noise augmentation.
 struct ObservationConfig {

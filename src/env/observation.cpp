@@ -75,14 +75,18 @@ std::vector<AgentSlice> mappo_agent_slices(const ObsLayout& layout) {
 void sample_height_map(const ObsLayout& layout, const SE2& object, const Terrain& terrain,
                        const std::vector<Box>& moving, float* z) {
   const double c = std::cos(object.yaw), s = std::sin(object.yaw);
-  const bool relief = layout.relief && !terrain.relief.empty();
+  // heights: the higher of boxes and relief, relative to the ground under the object; cliffs: the obstacles the
+  // distance field sees (boxes and cliffs), walkable relief as floor; none: the boxes alone.
+  const bool relief = layout.relief == ReliefView::kHeights && !terrain.relief.empty();
+  const HeightGrid& base =
+      layout.relief == ReliefView::kCliffs && !terrain.relief.empty() ? terrain.obstacles : terrain.height;
   const float ground = relief ? terrain.ground.sample(object.x, object.y) : 0.0f;
   for (int i = 0; i < layout.nx; ++i) {
     for (int j = 0; j < layout.ny; ++j) {
       const Vec2 p = layout.point_in_obj(i, j);
       const double wx = object.x + c * p.x() - s * p.y();
       const double wy = object.y + s * p.x() + c * p.y();
-      float h = terrain.height.sample(wx, wy);
+      float h = base.sample(wx, wy);
       if (relief) h = std::max(h, terrain.ground.sample(wx, wy));
       for (const Box& b : moving)
         if (b.contains({wx, wy})) h = std::max(h, static_cast<float>(b.height));

@@ -42,8 +42,8 @@ struct ObsLayout {
   int nx = 14;  ///< points along object x: floor(H / h_res) + 1
   int ny = 21;  ///< points along object y: floor(W / h_res) + 1
   double h_res = 0.3;
-  bool motion = false;  ///< the dz channel follows the height map
-  bool relief = true;   ///< the map reads the relief (observation.relief), relative to the ground under the object
+  bool motion = false;                       ///< the dz channel follows the height map
+  ReliefView relief = ReliefView::kHeights;  ///< what the map reads of relief (observation.relief)
 
   static ObsLayout from_config(const ObservationConfig& cfg);
   int height_points() const { return nx * ny; }

@@ -214,9 +214,9 @@ Terrain make_terrain(std::vector<Box> boxes, const Rect& bounds, double resoluti
   t.relief = std::move(relief);
   t.ground = HeightGrid(bounds, resolution);
   rasterize_relief(t.relief, t.ground);
-  HeightGrid obstacles = t.height;  // the boxes, plus the relief's cliffs
-  mark_cliffs(t.ground, relief_max_step, obstacles);
-  t.distance = DistanceField(obstacles);
+  t.obstacles = t.height;  // the boxes, plus the relief's cliffs
+  mark_cliffs(t.ground, relief_max_step, t.obstacles);
+  t.distance = DistanceField(t.obstacles);
   return t;
 }
 

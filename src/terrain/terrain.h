@@ -92,6 +92,8 @@ struct Terrain {
   Rect bounds;
   HeightGrid height;
   HeightGrid ground;
+  HeightGrid
+      obstacles;  ///< the boxes and the relief's cliffs (kCliffMarkHeight up), the field's input; empty without relief
   DistanceField distance;
 };
 

@@ -50,8 +50,10 @@ TEST(HeightMap, SeesABoxAheadAndTurnsWithTheObject) {
   EXPECT_FLOAT_EQ(at({-1.35, 0.0}), 0.7f);
 }
 
-TEST(HeightMap, ReadsReliefRelativeToTheGroundUnderTheObject) {
-  const ObsLayout l = ObsLayout::from_config(testing::paper_config().observation);
+TEST(HeightMap, ReadsReliefAsRelativeHeightsAsCliffsOrNotAtAll) {
+  ObsLayout l = ObsLayout::from_config(testing::paper_config().observation);
+  EXPECT_EQ(l.relief, ReliefView::kCliffs) << "configs/paper.yaml's default";
+  l.relief = ReliefView::kHeights;
   // A 0.3 m landing under the object's first metre ahead and a box beyond it.
   const Terrain t = make_terrain({Box{2.5, 0.0, 0.6, 0.6, 1.0, 0.0}}, Rect{-5, -5, 5, 5}, 0.1,
                                  {landing_slab({0.5, 0.0, 0.0, 2.0, 6.0, 0.3})}, 0.2);
@@ -69,10 +71,18 @@ TEST(HeightMap, ReadsReliefRelativeToTheGroundUnderTheObject) {
   EXPECT_FLOAT_EQ(at({-1.65, 0.0}), -0.3f);
   EXPECT_FLOAT_EQ(at({1.95, 0.0}), 0.7f);  // the box 1 m high on the floor, seen from 0.3 m up
   ObsLayout blind = l;
-  blind.relief = false;  // the boxes alone, as they are
+  blind.relief = ReliefView::kNone;  // the boxes alone, as they are
   sample_height_map(blind, SE2{0.5, 0, 0}, t, {}, z.data());
   EXPECT_FLOAT_EQ(at({0.0, 0.0}), 0.0f);
   EXPECT_FLOAT_EQ(at({1.95, 0.0}), 1.0f);
+  // cliffs: the landing's 0.3 m edges (above max_step 0.2) read as obstacles, its top and the floor as floor.
+  ObsLayout cliffs = l;
+  cliffs.relief = ReliefView::kCliffs;
+  sample_height_map(cliffs, SE2{0.5, 0, 0}, t, {}, z.data());
+  EXPECT_FLOAT_EQ(at({0.0, 0.0}), 0.0f);                // on the landing
+  EXPECT_FLOAT_EQ(at({-1.05, 0.0}), kCliffMarkHeight);  // its edge at world x = -0.5: the cell at -0.55
+  EXPECT_FLOAT_EQ(at({-1.35, 0.0}), 0.0f);              // the floor beyond
+  EXPECT_FLOAT_EQ(at({1.95, 0.0}), 1.0f);               // the box as it is
 }
 
 TEST(HeightMap, AugmentationIsOffWhenItsKnobsAreZeroAndShowsTheBarWhenCertain) {
