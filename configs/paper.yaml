@@ -127,6 +127,9 @@ rewards:
   w_action_rate_sq: 0.0  # action_rate_sq: |a_t-1 - a_t|^2 (ours; configs/ours.yaml)
   w_action_l2: 0.0       # action_l2: |a_t|^2 (ours; configs/ours.yaml)
   w_walk: 0.0            # agent_walk: max(0, (|v_base1| + |v_base2|) / 2 - |v_obj|) (ours; configs/walk.yaml)
+  w_relief_sideways: 0.0 # relief_sideways: sum over bases on ground not level of (sideways speed)^2 (ours)
+  relief_level_tol: 0.03 # ground is not level under a base when it spans more than this within relief_probe, m
+  relief_probe: 0.45     # half the base's length: the ground is sampled this far ahead, behind, beside, m
   d_min_obj: centre      # d_min of the object: centre (paper: the object frame) or bar (nearest point of the bar, ours)
   alpha: 10.0            # distance penalty decay (paper: alpha)
   d_s_base: 0.6          # safety radius of each base (paper: d_s_base_i)

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "env/curriculum.h"
 #include "env/route_target.h"
+#include "terrain/relief.h"
 
 namespace tandem {
 
@@ -303,6 +304,14 @@ StepResult CarryEnv::step(const float* action, float* obs) {
   s.w_base2_z = v_base2.wz;
   s.speed_base1 = std::hypot(v_base1.vx, v_base1.vy);
   s.speed_base2 = std::hypot(v_base2.vx, v_base2.vy);
+  if (cfg_.rewards.w_relief_sideways != 0.0 && !source_->terrain().relief.empty())
+    for (int i = 0; i < 2; ++i) {
+      const SE2 pose = world_->base_pose(i);
+      const Twist2 v = i == 0 ? v_base1 : v_base2;
+      s.sideways_speed[i] = -std::sin(pose.yaw) * v.vx + std::cos(pose.yaw) * v.vy;
+      s.on_relief[i] =
+          !ground_level_at(source_->terrain().ground, pose, cfg_.rewards.relief_probe, cfg_.rewards.relief_level_tol);
+    }
   r.reward = evaluate_rewards(terms_, s, cfg_.rewards, last_terms_.data());
   for (std::size_t k = 0; k < terms_.size(); ++k) term_sums_[k] += last_terms_[k];
   return_ += r.reward;

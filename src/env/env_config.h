@@ -90,6 +90,9 @@ inline constexpr ChoiceNames<ObjectDistance, 2> kObjectDistanceNames = {
   X(number, w_action_rate_sq, Bound::closed(-10000.0, 10000.0), "ours: |a_t-1 - a_t|^2 (0 in the paper's recipe)") \
   X(number, w_action_l2, Bound::closed(-10000.0, 10000.0), "ours: |a_t|^2 (0 in the paper's recipe)") \
   X(number, w_walk, Bound::closed(-10000.0, 10000.0), "ours: the bases' mean speed above the object's [m/s] (0 in the paper's recipe)") \
+  X(number, w_relief_sideways, Bound::closed(-10000.0, 10000.0), "ours: each base's squared sideways speed where the ground under it is not level [m^2/s^2] (0 in the paper's recipe)") \
+  X(number, relief_level_tol, Bound::left_open(0.0, 5.0), "ground is not level under a base when its height within relief_probe of the base's centre spans more than this [m]") \
+  X(number, relief_probe, Bound::left_open(0.0, 5.0), "the ground is sampled this far ahead, behind and to each side of a base's centre [m]") \
   X(number, alpha, Bound::closed(0.0, 1000.0), "distance penalty decay (paper: alpha)") \
   X(number, d_s_base, Bound::closed(0.0, 10.0), "safety radius of each base (paper: d_s_base_i)") \
   X(number, d_s_obj, Bound::closed(0.0, 10.0), "safety radius of the object frame (paper: d_s_obj)") \

@@ -71,6 +71,12 @@ double agent_walk(const RewardState& s, const RewardConfig&) {
   return std::max(0.0, 0.5 * (s.speed_base1 + s.speed_base2) - v_obj);
 }
 
+double relief_sideways(const RewardState& s, const RewardConfig&) {
+  double sum = 0.0;
+  for (int i = 0; i < 2; ++i) sum += s.on_relief[i] ? s.sideways_speed[i] * s.sideways_speed[i] : 0.0;
+  return sum;
+}
+
 double base_angular_velocity(const RewardState& s, const RewardConfig&) {
   return s.w_base1_z * s.w_base1_z + s.w_base2_z * s.w_base2_z;
 }
@@ -89,6 +95,7 @@ std::vector<RewardTerm> make_reward_terms(const RewardConfig& c) {
       {"action_rate_sq", "w_action_rate_sq", c.w_action_rate_sq, &action_rate_sq},
       {"action_l2", "w_action_l2", c.w_action_l2, &action_l2},
       {"agent_walk", "w_walk", c.w_walk, &agent_walk},
+      {"relief_sideways", "w_relief_sideways", c.w_relief_sideways, &relief_sideways},
   };
 }
 

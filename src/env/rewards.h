@@ -25,6 +25,8 @@ struct RewardState {
   double stand_dx = 0.0, stand_dy = 0.0;        ///< accumulated |increments| of the object along x, y [m]
   double w_base1_z = 0.0, w_base2_z = 0.0;      ///< base yaw rates [rad/s]
   double speed_base1 = 0.0, speed_base2 = 0.0;  ///< |v_xy| of each base [m/s]
+  std::array<double, 2> sideways_speed{};       ///< each base's velocity along its own y axis [m/s]
+  std::array<bool, 2> on_relief{};              ///< the ground under each base is not level (relief_level_tol)
 };
 
 /// R_t = c . v_obj_xy / max(|v_obj_xy|, tracking_min_speed)  (w_1).
@@ -51,6 +53,9 @@ double action_l2(const RewardState& s, const RewardConfig& cfg);
 /// Ours: P_walk = max(0, (|v_base1_xy| + |v_base2_xy|) / 2 - |v_obj_xy|): the robots walking more than the object
 /// (turning the bar in place, swinging it): the rate at which the agents' mean path outgrows the object's.
 double agent_walk(const RewardState& s, const RewardConfig& cfg);
+/// Ours: P_sideways = sum over the bases whose ground is not level of v_y,base_i^2: stairs and ramps taken sideways,
+/// which the reduced-order bases do as easily as head-on and the legged robots fall on.
+double relief_sideways(const RewardState& s, const RewardConfig& cfg);
 
 /// One row of the reward table.
 struct RewardTerm {

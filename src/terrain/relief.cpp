@@ -1,6 +1,7 @@
 #include "terrain/relief.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 
 #include "core/error.h"
@@ -102,6 +103,18 @@ void rasterize_relief(const std::vector<Slab>& slabs, HeightGrid& grid) {
         if (const auto h = s.top_height(b.min_x + (ix + 0.5) * r, b.min_y + (iy + 0.5) * r))
           if (*h > grid.at(ix, iy)) grid.set(ix, iy, static_cast<float>(*h));
   }
+}
+
+bool ground_level_at(const HeightGrid& ground, const SE2& pose, double probe, double tol) {
+  const Vec2 offsets[] = {{0.0, 0.0}, {probe, 0.0}, {-probe, 0.0}, {0.0, probe}, {0.0, -probe}};
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  for (const Vec2& o : offsets) {
+    const Vec2 p = pose.transform(o);
+    const float h = ground.sample(p.x(), p.y());
+    lo = std::min(lo, h);
+    hi = std::max(hi, h);
+  }
+  return hi - lo <= tol;
 }
 
 void mark_cliffs(const HeightGrid& ground, double max_step, HeightGrid& obstacles) {

@@ -64,6 +64,9 @@ std::vector<Slab> stairs_slabs(const StairsSpec& s);
 /// The block of a landing.
 Slab landing_slab(const LandingSpec& l);
 
+/// True when `ground`'s height at the pose's centre and `probe` ahead, behind and to each side of it (the pose's
+/// axes) spans at most `tol`: a base stands on the floor or a landing, not on stairs or a ramp.
+bool ground_level_at(const HeightGrid& ground, const SE2& pose, double probe, double tol);
 /// Raises every cell of `grid` to the relief's height at its centre where that is higher.
 void rasterize_relief(const std::vector<Slab>& slabs, HeightGrid& grid);
 /// The height a cliff cell is marked with in an obstacle grid at least [m] (above any occupancy threshold).

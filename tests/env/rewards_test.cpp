@@ -101,6 +101,16 @@ TEST_F(RewardsTest, SquaredActionRateAndActionMagnitude) {
   EXPECT_NEAR(action_l2(s, cfg), 0.09 + 0.16 + 0.64 + 0.01, 1e-12);
 }
 
+TEST_F(RewardsTest, ReliefSidewaysChargesSidewaysSpeedOnGroundNotLevelOnly) {
+  RewardState s;
+  s.sideways_speed = {0.5, -0.3};
+  EXPECT_DOUBLE_EQ(relief_sideways(s, cfg), 0.0) << "both on level ground";
+  s.on_relief = {true, false};
+  EXPECT_NEAR(relief_sideways(s, cfg), 0.25, 1e-12);
+  s.on_relief = {true, true};
+  EXPECT_NEAR(relief_sideways(s, cfg), 0.25 + 0.09, 1e-12);
+}
+
 TEST_F(RewardsTest, AgentWalkIsTheBasesMeanSpeedAboveTheObjects) {
   // Turning in place: the object still, each base on a circle at 0.5 m/s.
   s.v_obj_in_obj = {0.0, 0.0, 0.5};
@@ -124,11 +134,13 @@ TEST_F(RewardsTest, AgentWalkIsTheBasesMeanSpeedAboveTheObjects) {
 
 TEST_F(RewardsTest, TableHasThePapersNineTermsAndWeightsThenOurs) {
   const auto terms = make_reward_terms(cfg);
-  ASSERT_EQ(terms.size(), 12u);
+  ASSERT_EQ(terms.size(), 13u);
   EXPECT_EQ(terms[9].name, "action_rate_sq");
   EXPECT_EQ(terms[10].name, "action_l2");
   EXPECT_EQ(terms[11].name, "agent_walk");
+  EXPECT_EQ(terms[12].name, "relief_sideways");
   EXPECT_DOUBLE_EQ(terms[11].weight, 0.0);  // off in the paper's recipe
+  EXPECT_DOUBLE_EQ(terms[12].weight, 0.0);
   EXPECT_DOUBLE_EQ(terms[9].weight, 0.0);   // off in the paper's recipe
   const double w[9] = {0.5, -0.5, -7.5, -0.2, -2.5, -0.1, -0.001, -0.0005, -0.1};
   for (int k = 0; k < 9; ++k) {

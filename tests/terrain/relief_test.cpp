@@ -124,6 +124,18 @@ TEST(Ridge, RampRidgeRisesToItsPlatformAndBack) {
   EXPECT_NEAR(relief_height(slabs, 0.0, 1.6), 0.0, 1e-12);
 }
 
+TEST(Relief, GroundIsLevelOnALandingAndNotOnItsStairs) {
+  HeightGrid ground(Rect{-2.0, -2.0, 4.0, 2.0}, 0.05);
+  rasterize_relief(stairs_slabs({0.0, 0.0, 0.0, 2.0, 0.3, 0.1, 0.0, 3}), ground);  // treads to x = 0.9
+  rasterize_relief({landing_slab({2.0, 0.0, 0.0, 2.2, 2.0, 0.3})}, ground);        // its top x in [0.9, 3.1]
+  EXPECT_TRUE(ground_level_at(ground, SE2{-1.0, 0.0, 0.0}, 0.45, 0.03));           // the floor before the stairs
+  EXPECT_FALSE(ground_level_at(ground, SE2{0.45, 0.0, 0.0}, 0.45, 0.03));          // on the treads
+  EXPECT_TRUE(ground_level_at(ground, SE2{2.0, 0.0, 0.0}, 0.45, 0.03));            // on the landing
+  // Turned across the flight, the probes to its sides straddle the risers: not level.
+  EXPECT_FALSE(ground_level_at(ground, SE2{0.45, 0.0, 0.5 * kPi}, 0.45, 0.03));
+  EXPECT_TRUE(ground_level_at(ground, SE2{0.45, 0.0, 0.0}, 0.45, 0.25)) << "a tolerance above two risers";
+}
+
 TEST(Relief, RasterizeRaisesCellsToTheEnvelope) {
   HeightGrid grid(Rect{0.0, -1.0, 2.0, 1.0}, 0.1);
   grid.rasterize({Box{1.75, 0.0, 0.5, 0.5, 1.0, 0.0}});  // a box on the last treads: it stays the higher
