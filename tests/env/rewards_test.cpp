@@ -141,7 +141,7 @@ TEST_F(RewardsTest, TableHasThePapersNineTermsAndWeightsThenOurs) {
   EXPECT_EQ(terms[12].name, "relief_sideways");
   EXPECT_DOUBLE_EQ(terms[11].weight, 0.0);  // off in the paper's recipe
   EXPECT_DOUBLE_EQ(terms[12].weight, 0.0);
-  EXPECT_DOUBLE_EQ(terms[9].weight, 0.0);   // off in the paper's recipe
+  EXPECT_DOUBLE_EQ(terms[9].weight, 0.0);  // off in the paper's recipe
   const double w[9] = {0.5, -0.5, -7.5, -0.2, -2.5, -0.1, -0.001, -0.0005, -0.1};
   for (int k = 0; k < 9; ++k) {
     EXPECT_EQ(terms[k].symbol, "w_" + std::to_string(k + 1));
