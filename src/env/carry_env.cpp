@@ -308,7 +308,7 @@ StepResult CarryEnv::step(const float* action, float* obs) {
     for (int i = 0; i < 2; ++i) {
       const SE2 pose = world_->base_pose(i);
       const Twist2 v = i == 0 ? v_base1 : v_base2;
-      s.sideways_speed[i] = -std::sin(pose.yaw) * v.vx + std::cos(pose.yaw) * v.vy;
+      s.sideways_speed[i] = rotate(Vec2(v.vx, v.vy), -pose.yaw).y();  // along the base's own y axis
       s.on_relief[i] =
           !ground_level_at(source_->terrain().ground, pose, cfg_.rewards.relief_probe, cfg_.rewards.relief_level_tol);
     }

@@ -1,8 +1,8 @@
 #include "terrain/relief.h"
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
 
 #include "core/error.h"
 #include "terrain/terrain.h"

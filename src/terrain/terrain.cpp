@@ -280,6 +280,23 @@ bool lane_inside(const std::vector<Vec2>& lane, const Rect& bounds) {
   return std::all_of(lane.begin(), lane.end(), [&](const Vec2& q) { return inner.contains(q); });
 }
 
+/// A lane's last leg, as passages.turn_prob draws it: a point passages.exit on from `exit` along `dir` turned by
+/// passages.turn_deg to a random side, appended to `lane`; nothing otherwise.
+void maybe_turn(const PassageConfig& pc, const Vec2& exit, const Vec2& dir, std::mt19937_64& rng,
+                std::vector<Vec2>& lane) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  if (unit(rng) >= pc.turn_prob) return;
+  const double turn_deg = uniform(pc.turn_deg[0], pc.turn_deg[1]);
+  const double side = unit(rng) < 0.5 ? -1.0 : 1.0;
+  lane.push_back(exit + rotate(dir, turn_deg * std::numbers::pi / 180.0 * side) * uniform(pc.exit[0], pc.exit[1]));
+}
+
+/// Where `level` stands between `first` (0) and the last of `levels` levels (1); 1 when no level lies beyond first.
+double level_fraction(int level, int first, int levels) {
+  return levels - 1 > first ? static_cast<double>(level - first) / (levels - 1 - first) : 1.0;
+}
+
 bool box_inside(const Box& b, const Rect& r) {
   const auto c = b.corners();
   return std::all_of(c.begin(), c.end(), [&](const Vec2& p) { return r.contains(p); });
@@ -370,10 +387,7 @@ std::vector<Passage> make_gate(const TerrainConfig& cfg, const Rect& sub, const 
         }
         const Vec2 exit = leave + dir_out * uniform(pc.exit[0], pc.exit[1]);
         lane.push_back(exit);
-        if (unit(rng) < pc.turn_prob) {
-          const double turn = uniform(pc.turn_deg[0], pc.turn_deg[1]) * std::numbers::pi / 180.0 * sign();
-          lane.push_back(exit + rotate(dir_out, turn) * uniform(pc.exit[0], pc.exit[1]));
-        }
+        maybe_turn(pc, exit, dir_out, rng, lane);
         if (lane_inside(lane, bounds)) {
           out.front().lanes.push_back(std::move(lane));
           break;
@@ -479,12 +493,12 @@ struct ReliefPatch {
   Vec2 centre = Vec2::Zero();
   double radius = 0.0;                    ///< of a circle holding its footprint
   Vec2 dir = Vec2::UnitX();               ///< a ridge's axis
-  double half_length = 0.0, width = 0.0;  ///< a ridge's half extent along and its width across (0: a mound)
-  bool flight = false;                    ///< a stair ridge
+  double half_length = 0.0, width = 0.0;  ///< a ridge's half extent along and its width across
+  enum class Kind { kMound, kRampRidge, kStairRidge } kind = Kind::kMound;
 };
 
 /// Lanes along a ridge, both ways (passages.lanes_per_gate): from passages.approach before one foot, through the
-/// platform's centre, to passages.exit past the other, maybe turning after (passages.turn_*), as a gate's lanes.
+/// platform's centre, to passages.exit past the other, maybe turning after (maybe_turn), as a gate's lanes.
 Passage ridge_lanes(const PassageConfig& pc, const ReliefPatch& p, int level, const Rect& bounds,
                     std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -505,11 +519,7 @@ Passage ridge_lanes(const PassageConfig& pc, const ReliefPatch& p, int level, co
       std::vector<Vec2> lane = {
           p.centre - d * (p.half_length + uniform(pc.approach[0], pc.approach[1])) + across * uniform(-offset, offset),
           p.centre, exit};
-      if (unit(rng) < pc.turn_prob) {
-        const double turn =
-            uniform(pc.turn_deg[0], pc.turn_deg[1]) * std::numbers::pi / 180.0 * (unit(rng) < 0.5 ? -1.0 : 1.0);
-        lane.push_back(exit + rotate(d, turn) * uniform(pc.exit[0], pc.exit[1]));
-      }
+      maybe_turn(pc, exit, d, rng, lane);
       if (lane_inside(lane, bounds)) {
         out.lanes.push_back(std::move(lane));
         break;
@@ -577,7 +587,9 @@ std::optional<ReliefPatch> make_relief_patch(const TerrainReliefConfig& rc, cons
     for (const Box& g : gates) clear = clear && g.distance(c) > p.radius + kReliefPatchMargin;
     if (!clear) continue;
     p.centre = c;
-    p.flight = flight;
+    p.kind = mound    ? ReliefPatch::Kind::kMound
+             : flight ? ReliefPatch::Kind::kStairRidge
+                      : ReliefPatch::Kind::kRampRidge;
     p.slabs = mound    ? stair_mound(c, yaw, platform, steps, rise, run)
               : flight ? stair_ridge(c, yaw, steps, rise, run, platform, p.width)
                        : ramp_ridge(c, yaw, ramp, platform, p.width, top);
@@ -626,9 +638,7 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
         in_place_of_gate[static_cast<std::size_t>(l)][row] = unit(rng) < rc.replace_gate_prob;
   if (cfg.layout == TerrainLayout::kPassages) {
     for (int l = pc.first_level; l < cfg.N_C; ++l) {
-      const double f =
-          cfg.N_C - 1 > pc.first_level ? static_cast<double>(l - pc.first_level) / (cfg.N_C - 1 - pc.first_level) : 1.0;
-      const double gap = pc.gap_max - f * (pc.gap_max - pc.gap_min);
+      const double gap = pc.gap_max - level_fraction(l, pc.first_level, cfg.N_C) * (pc.gap_max - pc.gap_min);
       for (int row = 0; row < cfg.rows; ++row) {
         if (in_place_of_gate[static_cast<std::size_t>(l)][row]) continue;
         const int first = static_cast<int>(boxes.size());
@@ -660,14 +670,15 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
         if (!in_place && !(rc.prob > 0.0 && unit(rng) < rc.prob)) continue;
         const auto [g0, g1] = gate_of[static_cast<std::size_t>(l)][row];
         std::vector<Box> gates(gate_boxes.begin() + g0, gate_boxes.begin() + g1);
-        const double difficulty = cfg.N_C - 1 > rc.first_level
-                                      ? static_cast<double>(l - rc.first_level) / (cfg.N_C - 1 - rc.first_level)
-                                      : 1.0;
+        const double difficulty = level_fraction(l, rc.first_level, cfg.N_C);
         if (auto patch = make_relief_patch(rc, ct.sub_terrain(l, row), gates, difficulty, rng)) {
           patch_of[static_cast<std::size_t>(l)][row] = {patch->centre, patch->radius};
           relief.insert(relief.end(), patch->slabs.begin(), patch->slabs.end());
-          ++(patch->width == 0.0 ? ct.relief_mounds : patch->flight ? ct.relief_stair_ridges : ct.relief_ramp_ridges);
-          if (in_place && patch->width > 0.0) ct.passages.push_back(ridge_lanes(pc, *patch, l, bounds, rng));
+          using Kind = ReliefPatch::Kind;
+          ++(patch->kind == Kind::kMound       ? ct.relief_mounds
+             : patch->kind == Kind::kRampRidge ? ct.relief_ramp_ridges
+                                               : ct.relief_stair_ridges);
+          if (in_place && patch->kind != Kind::kMound) ct.passages.push_back(ridge_lanes(pc, *patch, l, bounds, rng));
         }
       }
 
