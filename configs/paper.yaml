@@ -404,6 +404,8 @@ planner:                 # the sampling-based baseline (paper: "Optimization-bas
     yaw_bins: 16         # object-yaw bins over a half turn (the footprint repeats after pi): 11.25 deg
     yaw_weight: 0.5      # cost of turning the bar, m per rad
     clearance: 0.15      # footprints grown by this, m
+    roomy_clearance: 0.45  # states free with footprints grown by this are roomy, m (0: off; hard benchmark, clutter: 77.5 % CF off, 99.0 % on)
+    tight_weight: 2.0    # a move into a state that is not roomy costs 1 + this times its length (0: off)
     extent_margin: 4.0   # the grid covers start, waypoints and boxes grown by this, m
     max_states: 8000000  # grid states at most (cells x yaw bins)
     replan_s: 1.0        # re-planned from the current configuration every second (the policy runs at 20 Hz)

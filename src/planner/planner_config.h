@@ -41,6 +41,8 @@ class YamlMap;
   X(integer, yaw_bins, Bound::closed(1, 180), "object-yaw bins over a half turn (the footprint repeats after pi)") \
   X(number, yaw_weight, Bound::closed(0.0, 100.0), "route cost per radian of object yaw [m/rad]") \
   X(number, clearance, Bound::closed(0.0, 2.0), "footprints grown by this for the route's collision checks [m]") \
+  X(number, roomy_clearance, Bound::closed(0.0, 2.0), "states free with footprints grown by this are roomy; 0 or <= clearance: off [m]") \
+  X(number, tight_weight, Bound::closed(0.0, 100.0), "a move into a state that is not roomy costs 1 + this times its length") \
   X(number, extent_margin, Bound::closed(0.0, 50.0), "the grid covers start, waypoints and boxes grown by this [m]") \
   X(integer, max_states, Bound::closed(1000, 50000000), "grid states at most (a bigger scene is a UserError)") \
   X(number, replan_s, Bound::left_open(0.0, 60.0), "the route is re-planned from the current configuration this often [s]") \

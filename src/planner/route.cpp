@@ -24,6 +24,8 @@ RouteOptions route_options(const PlannerConfig& cfg) {
   o.yaw_bins = cfg.route.yaw_bins;
   o.yaw_weight = cfg.route.yaw_weight;
   o.clearance = cfg.route.clearance;
+  o.roomy_clearance = cfg.route.roomy_clearance;
+  o.tight_weight = cfg.route.tight_weight;
   o.extent_margin = cfg.route.extent_margin;
   o.max_states = cfg.route.max_states;
   return o;
@@ -194,6 +196,10 @@ void check_inputs(const char* who, const SE2& start, const std::vector<Vec2>& wa
     bad(fmt::format("yaw_weight {} must be finite and >= 0", o.yaw_weight));
   if (!(std::isfinite(o.clearance) && o.clearance >= 0.0))
     bad(fmt::format("clearance {} must be finite and >= 0", o.clearance));
+  if (!(std::isfinite(o.roomy_clearance) && o.roomy_clearance >= 0.0))
+    bad(fmt::format("roomy_clearance {} must be finite and >= 0", o.roomy_clearance));
+  if (!(std::isfinite(o.tight_weight) && o.tight_weight >= 0.0))
+    bad(fmt::format("tight_weight {} must be finite and >= 0", o.tight_weight));
   if (!(std::isfinite(o.extent_margin) && o.extent_margin >= 0.0))
     bad(fmt::format("extent_margin {} must be finite and >= 0", o.extent_margin));
   if (o.max_states < 1) bad(fmt::format("max_states {} must be at least 1", o.max_states));
@@ -213,7 +219,7 @@ class RouteGrid {
  public:
   RouteGrid(const std::vector<Box>& boxes, const SystemGeometry& g, const SE2& anchor,
             const std::vector<Vec2>& waypoints, const RouteOptions& o)
-      : o_(o), anchor_(anchor), waypoints_(waypoints), nominal_(g), grown_(g), safe_(g) {
+      : o_(o), anchor_(anchor), waypoints_(waypoints), nominal_(g), grown_(g), safe_(g), roomy_(g) {
     TANDEM_CHECK(g.L > 0.0 && g.base_length > 0.0 && g.base_width > 0.0 && g.margin >= 0.0,
                  "plan_route needs a system geometry with positive sizes");
     grown_.margin = g.margin + o.clearance;
@@ -223,6 +229,8 @@ class RouteGrid {
     // whose two ends are free under the footprint grown by half that is free all along (see move_free).
     const double max_yaw_step = nb_ >= 2 ? dyaw_ : 0.0;
     safe_.margin = grown_.margin + 0.5 * (std::numbers::sqrt2 * o.cell + reach(g, grown_.margin) * max_yaw_step);
+    prefer_roomy_ = o.tight_weight > 0.0 && o.roomy_clearance > o.clearance;
+    roomy_.margin = g.margin + (prefer_roomy_ ? o.roomy_clearance : o.clearance);
     build_grid(boxes);
   }
 
@@ -261,7 +269,7 @@ class RouteGrid {
     n_states_ = static_cast<long>(states);
     flags_.assign(static_cast<std::size_t>(n_states_), 0);
     const Rect area{x0_ - o_.cell, y0_ - o_.cell, x0_ + nx_ * o_.cell, y0_ + ny_ * o_.cell};
-    checker_.emplace(boxes, area, reach(nominal_, safe_.margin));
+    checker_.emplace(boxes, area, reach(nominal_, std::max(safe_.margin, roomy_.margin)));
     // Moves: 8 xy neighbours and staying, each with -1, 0, +1 yaw bins (a yaw step of +-1 is one move when
     // there are two bins, none with one).
     for (int db = -1; db <= 1; ++db) {
@@ -292,7 +300,7 @@ class RouteGrid {
     return state_of(jx, jy, (b + sign * mv.db + nb_) % nb_);
   }
 
-  enum : std::uint8_t { kFreeKnown = 1, kFree = 2, kSafeKnown = 4, kSafe = 8 };
+  enum : std::uint8_t { kFreeKnown = 1, kFree = 2, kSafeKnown = 4, kSafe = 8, kRoomyKnown = 16, kRoomy = 32 };
   /// Free under the grown geometry (cached).
   bool free(int s) {
     std::uint8_t& f = flags_[static_cast<std::size_t>(s)];
@@ -305,6 +313,16 @@ class RouteGrid {
     if (!(f & kSafeKnown)) f |= kSafeKnown | (checker_->collides(pose_of(s), safe_, scratch_) ? 0 : kSafe);
     return f & kSafe;
   }
+  /// Free under the roomy geometry (cached; every state is roomy when the preference is off).
+  bool roomy(int s) {
+    if (!prefer_roomy_) return true;
+    std::uint8_t& f = flags_[static_cast<std::size_t>(s)];
+    if (!(f & kRoomyKnown)) f |= kRoomyKnown | (checker_->collides(pose_of(s), roomy_, scratch_) ? 0 : kRoomy);
+    return f & kRoomy;
+  }
+  bool known_roomy(int s) const { return !prefer_roomy_ || (flags_[static_cast<std::size_t>(s)] & kRoomy); }
+  /// The cost of move `mv` into state t: its length, times 1 + tight_weight when t is not roomy.
+  double move_cost(const Move& mv, bool t_roomy) const { return t_roomy ? mv.cost : mv.cost * (1.0 + o_.tight_weight); }
   /// free(s) and safe(s) once computed: the const reads of a grid whose flags were all filled.
   bool known_free(int s) const { return flags_[static_cast<std::size_t>(s)] & kFree; }
   bool known_safe(int s) const { return flags_[static_cast<std::size_t>(s)] & kSafe; }
@@ -338,6 +356,18 @@ class RouteGrid {
       const double t = static_cast<double>(i) / n;
       const SE2 q{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.yaw + t * (b.yaw - a.yaw)};
       if (!near_safe_state(q) && checker_->collides(q, g, scratch)) return false;
+    }
+    return true;
+  }
+  /// True when every sample of a -> b (ends included) is free for the roomy geometry (always when it is off).
+  bool roomy_segment(const SE2& a, const SE2& b, Scratch& scratch) const {
+    if (!prefer_roomy_) return true;
+    const int n = intervals(a, b);
+    for (int i = 0; i <= n; ++i) {
+      const double t = static_cast<double>(i) / n;
+      if (checker_->collides({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.yaw + t * (b.yaw - a.yaw)}, roomy_,
+                             scratch))
+        return false;
     }
     return true;
   }
@@ -420,6 +450,14 @@ class RouteGrid {
   /// straight segment (and every one before it) is free; then, over the kept poses, the farthest one ahead whose
   /// segment is free, until nothing changes. Fills route's points, yaws, waypoint_index and length.
   void simplify(const std::vector<SE2>& dense, const std::vector<int>& pins, Scratch& scratch, Route& route) const {
+    // tight_before[i]: dense poses before i that are not roomy. A shortcut over an all-roomy stretch stays roomy.
+    std::vector<int> tight_before(dense.size() + 1, 0);
+    for (std::size_t i = 0; i < dense.size(); ++i)
+      tight_before[i + 1] = tight_before[i] + (prefer_roomy_ && checker_->collides(dense[i], roomy_, scratch) ? 1 : 0);
+    const auto shortcut_free = [&](int a, int b) {
+      if (!segment_free(dense[a], dense[b], grown_, true, scratch)) return false;
+      return tight_before[b + 1] - tight_before[a] > 0 || roomy_segment(dense[a], dense[b], scratch);
+    };
     std::vector<int> breaks = pins;
     breaks.push_back(0);
     breaks.push_back(static_cast<int>(dense.size()) - 1);
@@ -431,15 +469,14 @@ class RouteGrid {
       while (leg.back() < breaks[j + 1]) {
         const int i = leg.back();
         int best = i + 1;
-        for (int t = i + 2; t <= breaks[j + 1] && segment_free(dense[i], dense[t], grown_, true, scratch); ++t)
-          best = t;
+        for (int t = i + 2; t <= breaks[j + 1] && shortcut_free(i, t); ++t) best = t;
         leg.push_back(best);
       }
       for (bool changed = true; changed;) {
         changed = false;
         for (std::size_t a = 0; a + 2 < leg.size(); ++a)
           for (std::size_t b = leg.size() - 1; b >= a + 2; --b)
-            if (segment_free(dense[leg[a]], dense[leg[b]], grown_, true, scratch)) {
+            if (shortcut_free(leg[a], leg[b])) {
               leg.erase(leg.begin() + static_cast<std::ptrdiff_t>(a) + 1, leg.begin() + static_cast<std::ptrdiff_t>(b));
               changed = true;
               break;
@@ -476,7 +513,8 @@ class RouteGrid {
   RouteOptions o_;
   SE2 anchor_;
   std::vector<Vec2> waypoints_;
-  SystemGeometry nominal_, grown_, safe_;
+  SystemGeometry nominal_, grown_, safe_, roomy_;
+  bool prefer_roomy_ = false;
   int nb_ = 1;
   double dyaw_ = kPi;
   bool too_big_ = false;
@@ -598,7 +636,7 @@ class RoutePlanner : public RouteGrid {
         const Vec2 p = xy_of(t);
         const int layer = advance(cur.layer, p);
         const std::uint64_t key = static_cast<std::uint64_t>(layer) * n + t;
-        const double g = cur.g + mv.cost;
+        const double g = cur.g + move_cost(mv, roomy(t));
         int k = index.find(key);
         if (k >= 0 && (nodes_[k].closed || g >= nodes_[k].g)) continue;
         if (!edge_free(cur.state, t, mv.db)) continue;
@@ -631,7 +669,10 @@ class RouteField::Impl : public RouteGrid {
       : RouteGrid(boxes, g, anchor, waypoints, o) {
     if (too_big_) return;
     for (int s = 0; s < n_states_; ++s)
-      if (free(s)) safe(s);
+      if (free(s)) {
+        safe(s);
+        roomy(s);
+      }
     const int m = static_cast<int>(waypoints_.size());
     fields_.resize(static_cast<std::size_t>(m));
     for (int k = m - 1; k >= 0; --k) fields_[static_cast<std::size_t>(k)] = cost_to_go(k);
@@ -673,7 +714,7 @@ class RouteField::Impl : public RouteGrid {
         const std::vector<int> turn = turn_to_descent(s, f, steps, scratch);
         TANDEM_CHECK(!turn.empty(), "a state of finite cost-to-go has no descent");
         for (const int t : turn) {
-          cost += o_.yaw_weight * dyaw_;
+          cost += (known_roomy(t) ? 1.0 : 1.0 + o_.tight_weight) * o_.yaw_weight * dyaw_;
           states.push_back(t);
           layers.push_back(leg - first);  // the same cell: no waypoint is passed
         }
@@ -681,7 +722,7 @@ class RouteField::Impl : public RouteGrid {
         continue;
       }
       const int t = neighbour(s, moves_[static_cast<std::size_t>(mv)]);
-      cost += moves_[static_cast<std::size_t>(mv)].cost;
+      cost += move_cost(moves_[static_cast<std::size_t>(mv)], known_roomy(t));
       states.push_back(t);
       leg = advance(leg, xy_of(t));
       layers.push_back(leg - first);
@@ -725,7 +766,7 @@ class RouteField::Impl : public RouteGrid {
       for (const Move& mv : moves_) {
         const int s = neighbour(u, mv, -1);  // s --mv--> u
         if (s < 0 || !known_free(s)) continue;
-        const double c = d + mv.cost;
+        const double c = d + move_cost(mv, known_roomy(u));
         if (c >= dist[static_cast<std::size_t>(s)] || reaches(s, k)) continue;
         if (!move_free(s, u, mv.db, known_safe(s) && known_safe(u), scratch)) continue;  // plan_route's forward check
         dist[static_cast<std::size_t>(s)] = c;
@@ -791,7 +832,7 @@ class RouteField::Impl : public RouteGrid {
       const int t = neighbour(s, moves_[i]);
       if (t < 0) continue;
       const float there = f[static_cast<std::size_t>(t)];
-      if (there < here) steps.push_back({moves_[i].cost + there, static_cast<int>(i)});
+      if (there < here) steps.push_back({move_cost(moves_[i], known_roomy(t)) + there, static_cast<int>(i)});
     }
     std::sort(steps.begin(), steps.end(), [](const Step& a, const Step& b) {
       return a.value < b.value || (a.value == b.value && a.move < b.move);
@@ -859,7 +900,9 @@ Route plan_route(const std::vector<Box>& boxes, const SystemGeometry& g, const S
 
 double shortest_route_length(const std::vector<Box>& boxes, const SystemGeometry& g, const SE2& start,
                              const std::vector<Vec2>& waypoints, const RouteOptions& o) {
-  const Route r = plan_route(boxes, g, start, waypoints, o);
+  RouteOptions shortest = o;
+  shortest.tight_weight = 0.0;
+  const Route r = plan_route(boxes, g, start, waypoints, shortest);
   return r.found ? r.length : std::numeric_limits<double>::quiet_NaN();
 }
 

@@ -19,8 +19,13 @@ struct RouteOptions {
   double cell = 0.25;  ///< xy spacing of the grid [m]; a waypoint is reached when the object is within one cell of it
   /// Object-yaw bins over [0, pi): with psi = 0 the footprint repeats under a half turn (the bases swap places).
   int yaw_bins = 16;
-  double yaw_weight = 0.5;     ///< cost [m] per rad of object yaw change
-  double clearance = 0.15;     ///< every check grows the geometry's margin by this [m]
+  double yaw_weight = 0.5;  ///< cost [m] per rad of object yaw change
+  double clearance = 0.15;  ///< every check grows the geometry's margin by this [m]
+  /// A state free for the geometry grown by this is roomy; a move into a state that is not costs
+  /// 1 + tight_weight times as much, so routes keep this clearance where a detour is cheap and pass tighter where
+  /// they must (a costmap's inflation). Off when tight_weight is 0 or roomy_clearance <= clearance.
+  double roomy_clearance = 0.0;
+  double tight_weight = 0.0;
   double extent_margin = 4.0;  ///< the grid covers the bounding box of start, waypoints and boxes, grown by this [m]
   long max_states = 4000000;   ///< most grid states (x, y, yaw bin) the grid may have and the search may expand
   int start_search_cells = 4;  ///< a start that collides under the clearance looks this many cells out for a free state
@@ -43,17 +48,18 @@ struct Route {
 };
 
 /// A* over the grid (x, y, yaw bin) with 8-connected xy moves, +-1 yaw-bin moves and both combined; cost = xy
-/// step + yaw_weight * yaw change; heuristic: the octile (free 8-connected grid) distance to the current waypoint
+/// step + yaw_weight * yaw change, times 1 + tight_weight into a state that is not roomy; heuristic: the octile (free 8-connected grid) distance to the current waypoint
 /// plus the remaining legs, each less the reach tolerance (admissible, and tighter than the Euclidean). The route
 /// passes `waypoints` in order (each within one cell, any yaw) and ends at the last; every state and move is free
 /// of `boxes` for `g` grown by o.clearance. The polyline is then shortcut (segments sampled every cell / 2 in xy
 /// and half a bin in yaw, yaws interpolated), keeping a point at each waypoint (the waypoint itself where that is
-/// free). found == false (no throw) when no route exists or the budget is exceeded; UserError for no waypoints,
+/// free; a shortcut of a stretch whose poses are all roomy must stay roomy). found == false (no throw) when no route exists or the budget is exceeded; UserError for no waypoints,
 /// non-finite input or options out of range.
 Route plan_route(const std::vector<Box>& boxes, const SystemGeometry& g, const SE2& start,
                  const std::vector<Vec2>& waypoints, const RouteOptions& o = {});
 
-/// The xy length of plan_route's simplified route: the `shortest` of SPL. NaN when there is no route.
+/// The xy length of plan_route's simplified route with no roomy preference (tight_weight 0): the `shortest` of
+/// SPL. NaN when there is no route.
 double shortest_route_length(const std::vector<Box>& boxes, const SystemGeometry& g, const SE2& start,
                              const std::vector<Vec2>& waypoints, const RouteOptions& o = {});
 

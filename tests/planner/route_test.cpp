@@ -181,6 +181,51 @@ TEST(Route, NarrowGapIsPassedWithTheBarTurned) {
   EXPECT_TRUE(in_gap);
 }
 
+TEST(Route, RoomyClearanceIsKeptWhereADetourIsCheapAndGivenUpWhereItIsNot) {
+  // A box 0.2 m beside the footprint of the straight line (0, 0) -> (10, 0): the pair abreast reaches y = 1.25,
+  // the box starts at y = 1.45. Free under the clearance (0.15), not under a roomy clearance of 0.4.
+  const std::vector<Box> box{{5.0, 1.95, 1.0, 1.0, 1.0, 0.0}};
+  RouteOptions plain;
+  RouteOptions roomy = plain;
+  roomy.roomy_clearance = 0.4;
+  roomy.tight_weight = 3.0;
+  const SE2 start{0.0, 0.0, 0.0};
+  const Route straight = plan_route(box, paper_geometry(), start, {{10.0, 0.0}}, plain);
+  const Route wide = plan_route(box, paper_geometry(), start, {{10.0, 0.0}}, roomy);
+  expect_collision_free(wide, box, roomy);
+  EXPECT_NEAR(straight.length, 10.0, 1e-9);
+  EXPECT_GT(wide.length, straight.length);
+  EXPECT_LT(wide.length, straight.length + 0.5) << "a small bend, not a detour";
+  // The simplified route keeps the roomy clearance (sampled every 2 cm; the checks sample every half cell).
+  SystemGeometry kept = paper_geometry();
+  kept.margin = roomy.roomy_clearance - 0.05;
+  for (std::size_t i = 0; i + 1 < wide.points.size(); ++i)
+    for (int k = 0; k <= 100; ++k) {
+      const double t = k / 100.0;
+      const Vec2 p = wide.points[i] + t * (wide.points[i + 1] - wide.points[i]);
+      EXPECT_FALSE(collides({p.x(), p.y(), wide.yaws[i] + t * (wide.yaws[i + 1] - wide.yaws[i])}, kept, box))
+          << "segment " << i << " at t = " << t;
+    }
+  // SPL's shortest ignores the preference.
+  EXPECT_NEAR(shortest_route_length(box, paper_geometry(), start, {{10.0, 0.0}}, roomy), straight.length, 1e-9);
+  // The route field has the A*'s optimum under the same costs.
+  const RouteField field(box, paper_geometry(), start, {{10.0, 0.0}}, roomy);
+  const Route f = field.route_from(start, 0);
+  ASSERT_TRUE(f.found);
+  EXPECT_NEAR(f.cost, wide.cost, 1e-6 * wide.cost);
+
+  // A 1.8 m gap in a long wall: the pair passes single file, 0.5 m wide, never roomy at 0.8 m (2.1 m). Around the
+  // wall is 24 m longer, more than the tight stretch's extra cost: the route still takes the gap.
+  std::vector<Box> wall;
+  add_wall_y(wall, 5.0, -12.9, -0.9);
+  add_wall_y(wall, 5.0, 0.9, 12.9);
+  roomy.roomy_clearance = 0.8;
+  const Route gap = plan_route(wall, paper_geometry(), start, {{10.0, 0.0}}, roomy);
+  expect_collision_free(gap, wall, roomy);
+  EXPECT_LT(gap.length, 10.5);
+  EXPECT_GT(gap.cost, plan_route(wall, paper_geometry(), start, {{10.0, 0.0}}, plain).cost) << "the gap costs more";
+}
+
 TEST(Route, WaypointsArePassedInOrder) {
   // The far waypoint first, then back to the near one: a search to the nearest would stop at (2, 0).
   const RouteOptions o;
