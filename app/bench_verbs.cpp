@@ -175,7 +175,7 @@ void add_bench_locomotion(CLI::App* bench, const Invocation& inv, VerbTable& ver
   auto* cmd = bench->add_subcommand("locomotion", "the full-body robot's velocity tracking, falls and step responses");
   struct Flags {
     std::string policy, json_out, figure;
-    double fall_s = 1000.0, relief_s = 1000.0, speed = 0.5;
+    double fall_s = 1000.0, relief_s = 1000.0, speed = 0.5, angle_deg = 0.0, slope_deg = 20.0, stair_rise = 0.15;
     bool relief = false;
   };
   auto f = std::make_shared<Flags>();
@@ -188,10 +188,18 @@ void add_bench_locomotion(CLI::App* bench, const Invocation& inv, VerbTable& ver
                 "instead: walk forward on relief tiles (flat, 20 deg slope, 15 cm stairs up and down) and count falls");
   cmd->add_option("--relief-seconds", f->relief_s, "with --relief: simulated seconds of walking per tile")
       ->check(in_range(1, 36000));
-  cmd->add_option("--speed", f->speed, "with --relief: the forward command [m/s]")->check(in_range(0.05, 2.0));
+  cmd->add_option("--speed", f->speed, "with --relief: the command's speed [m/s]")->check(in_range(0.05, 2.0));
+  cmd->add_option("--command-angle", f->angle_deg,
+                  "with --relief: the command's angle from base x [deg] (90: sideways)")
+      ->check(in_range(-180, 180));
+  cmd->add_option("--slope-deg", f->slope_deg, "with --relief: the slope tile's slope [deg]")->check(in_range(1, 35));
+  cmd->add_option("--stair-rise", f->stair_rise, "with --relief: the stair tiles' rise [m]")
+      ->check(in_range(0.02, 0.3));
   add_json_option(cmd, f->json_out);
   verbs.add(cmd, [&inv, f] {
-    if (f->relief) return run_bench_locomotion_relief(inv.config, f->policy, f->speed, f->relief_s, f->json_out);
+    if (f->relief)
+      return run_bench_locomotion_relief(
+          inv.config, f->policy, {f->speed, f->relief_s, f->angle_deg, f->slope_deg, f->stair_rise}, f->json_out);
     return run_bench_locomotion(inv.config, f->policy, f->fall_s, f->figure, f->json_out);
   });
 }
@@ -213,12 +221,28 @@ void add_sysid_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
       app.add_subcommand("sysid", "fit the reduced-order model's lag, limits and noise to the full-body robot");
   struct Flags {
     std::string policy, json_out;
+    bool relief = false;
+    ReliefBenchOptions walk{0.5, 300.0, 0.0, 15.0, 0.12, true};
   };
   auto f = std::make_shared<Flags>();
   sysid->add_option("--policy", f->policy, "frozen locomotion policy (.mlp; default locomotion.policy)")
       ->transform(input_file());
+  sysid->add_flag("--relief", f->relief,
+                  "instead: fit locomotion.relief (gains, falls) to head-on and sideways walks on relief tiles");
+  sysid->add_option("--relief-seconds", f->walk.seconds, "with --relief: simulated seconds of each walk")
+      ->check(in_range(1, 36000));
+  sysid->add_option("--speed", f->walk.speed, "with --relief: the command's speed [m/s]")->check(in_range(0.05, 2.0));
+  sysid->add_option("--slope-deg", f->walk.slope_deg, "with --relief: the slope tile's slope [deg]")
+      ->check(in_range(1, 35));
+  sysid->add_option("--stair-rise", f->walk.stair_rise, "with --relief: the stair tiles' rise [m]")
+      ->check(in_range(0.02, 0.3));
+  sysid->add_option("--pulls", f->walk.pulls,
+                    "with --relief: walk under the locomotion task's pushes and mount pulls, the bar's (default true)");
   add_json_option(sysid, f->json_out);
-  verbs.add(sysid, [&inv, f] { return run_sysid(inv.config, f->policy, f->json_out); });
+  verbs.add(sysid, [&inv, f] {
+    if (f->relief) return run_sysid_relief(inv.config, f->policy, f->walk, f->json_out);
+    return run_sysid(inv.config, f->policy, f->json_out);
+  });
 }
 
 }  // namespace tandem::cli

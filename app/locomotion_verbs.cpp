@@ -20,6 +20,9 @@ namespace {
 
 using json = nlohmann::json;
 
+constexpr double kReliefSettleS = 1.0;  // relief walks: from standing to the held speed [s]
+constexpr unsigned kReliefSeed = 11;
+
 json step_json(const StepResponse& s) {
   return {{"axis", s.axis}, {"magnitude", s.magnitude}, {"t", s.t}, {"command", s.command}, {"measured", s.measured}};
 }
@@ -122,19 +125,19 @@ int run_bench_locomotion(const std::string& config_path, const std::string& poli
   return 0;
 }
 
-int run_bench_locomotion_relief(const std::string& config_path, const std::string& policy_path, double speed,
-                                double seconds, const std::string& json_out) {
+int run_bench_locomotion_relief(const std::string& config_path, const std::string& policy_path,
+                                const ReliefBenchOptions& walk, const std::string& json_out) {
   const Config cfg = load_cli_config(config_path);
   const std::string path = policy_path.empty() ? cfg.locomotion.policy : policy_path;
   const auto policy = load_locomotion_policy(path);
-  const std::vector<ReliefCase> cases = locomotion_relief_cases(cfg);
-  constexpr double kReliefSettleS = 1.0;  // from standing to the held speed
-  constexpr unsigned kReliefSeed = 11;
-  std::fprintf(stderr, "bench locomotion --relief: %zu tiles, %.0f s of walking each at %.2f m/s...\n", cases.size(),
-               seconds, speed);
+  const std::vector<ReliefCase> cases = locomotion_relief_cases(cfg, walk.slope_deg, walk.stair_rise);
+  const double speed = walk.speed, seconds = walk.seconds;
+  std::fprintf(stderr, "bench locomotion --relief: %zu tiles, %.0f s of walking each at %.2f m/s, %.0f deg...\n",
+               cases.size(), seconds, speed, walk.command_angle_deg);
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<ReliefTracking> r =
-      bench_locomotion_relief(cfg, policy, cases, speed, seconds, kReliefSettleS, kReliefSeed);
+      bench_locomotion_relief(cfg, policy, cases, speed, seconds, kReliefSettleS, kReliefSeed,
+                              walk.command_angle_deg * M_PI / 180.0, walk.pulls);
   std::printf("%-18s %9s %6s %6s %15s %10s %9s %9s %12s\n", "tile", "walked s", "runs", "falls", "stride rms m/s",
               "rms m/s", "speed", "climb m", "steps/s");
   json rows = json::array();
@@ -155,7 +158,13 @@ int run_bench_locomotion_relief(const std::string& config_path, const std::strin
       "targets: stride rms <= 0.12 m/s on the 20 deg slope and the 15 cm stairs, 0 falls; steps/s on relief "
       ">= 0.8x flat's  [%.0f s, %s]\n",
       since(t0), path.c_str());
-  emit_json(json_text(json{{"policy", path}, {"speed", speed}, {"seconds", seconds}, {"cases", rows}}, 2), json_out);
+  emit_json(json_text(json{{"policy", path},
+                           {"speed", speed},
+                           {"seconds", seconds},
+                           {"command_angle_deg", walk.command_angle_deg},
+                           {"cases", rows}},
+                      2),
+            json_out);
   return 0;
 }
 
@@ -199,6 +208,71 @@ int run_sysid(const std::string& config_path, const std::string& policy_path, co
                            {"stride_std_lin", s.stride_std_lin},
                            {"stride_std_ang", s.stride_std_ang},
                            {"smoothing_window", window}},
+                      2),
+            json_out);
+  return 0;
+}
+
+int run_sysid_relief(const std::string& config_path, const std::string& policy_path, const ReliefBenchOptions& walk,
+                     const std::string& json_out) {
+  const Config cfg = load_cli_config(config_path);
+  const std::string path = policy_path.empty() ? cfg.locomotion.policy : policy_path;
+  const auto policy = load_locomotion_policy(path);
+  const std::vector<ReliefCase> cases = locomotion_relief_cases(cfg, walk.slope_deg, walk.stair_rise);
+  const GroundKind kinds[4] = {GroundKind::kFlat, GroundKind::kSlope, GroundKind::kStairs, GroundKind::kStairs};
+  std::fprintf(stderr, "sysid --relief: %zu tiles x head-on and sideways, %.0f s each at %.2f m/s...\n", cases.size(),
+               walk.seconds, walk.speed);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<ReliefWalk> walks;
+  json rows = json::array();
+  std::printf("%-18s %9s %9s %6s %12s %9s\n", "tile", "heading", "walked s", "falls", "speed m/s", "falls/m");
+  for (const bool sideways : {false, true}) {
+    const std::vector<ReliefTracking> r = bench_locomotion_relief(
+        cfg, policy, cases, walk.speed, walk.seconds, kReliefSettleS, kReliefSeed, sideways ? M_PI_2 : 0.0, walk.pulls);
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      ReliefWalk w;
+      w.kind = kinds[k];
+      w.up = k != 3;
+      w.sideways = sideways;
+      w.speed = walk.speed;
+      w.walked_s = r[k].walked_s;
+      w.mean_speed = r[k].mean_speed;
+      w.falls = r[k].falls;
+      walks.push_back(w);
+      const double per_m = w.falls / (w.speed * std::max(w.walked_s, 1e-9));
+      std::printf("%-18s %9s %9.0f %6d %12.3f %9.4f\n", r[k].name.c_str(), sideways ? "sideways" : "head-on",
+                  w.walked_s, w.falls, w.mean_speed, per_m);
+      rows.push_back({{"tile", r[k].name},
+                      {"sideways", sideways},
+                      {"walked_s", w.walked_s},
+                      {"falls", w.falls},
+                      {"mean_speed", w.mean_speed},
+                      {"falls_per_m", per_m}});
+    }
+  }
+  const LowLevelRelief fit = fit_relief_limits(walks, cfg.locomotion.relief);
+  const auto list = [](const double* v, int n) {
+    std::string s;
+    for (int i = 0; i < n; ++i) s += fmt::format("{}{:.3f}", i ? ", " : "", v[i]);
+    return "[" + s + "]";
+  };
+  std::printf("as YAML for locomotion.relief: (%.0f deg slope, %.0f cm stairs, %s, %.0f s, %s)\n", walk.slope_deg,
+              100.0 * walk.stair_rise, walk.pulls ? "pulled" : "no pulls", since(t0), path.c_str());
+  std::printf("  slope_gain: %s\n  slope_fall_per_m: %s\n  stairs_gain: %s\n  stairs_fall_per_m: %s\n",
+              list(fit.slope_gain, 2).c_str(), list(fit.slope_fall_per_m, 2).c_str(), list(fit.stairs_gain, 4).c_str(),
+              list(fit.stairs_fall_per_m, 4).c_str());
+  const auto arr = [](const double* v, int n) { return std::vector<double>(v, v + n); };
+  emit_json(json_text(json{{"policy", path},
+                           {"speed", walk.speed},
+                           {"seconds", walk.seconds},
+                           {"slope_deg", walk.slope_deg},
+                           {"stair_rise", walk.stair_rise},
+                           {"pulls", walk.pulls},
+                           {"walks", rows},
+                           {"slope_gain", arr(fit.slope_gain, 2)},
+                           {"slope_fall_per_m", arr(fit.slope_fall_per_m, 2)},
+                           {"stairs_gain", arr(fit.stairs_gain, 4)},
+                           {"stairs_fall_per_m", arr(fit.stairs_fall_per_m, 4)}},
                       2),
             json_out);
   return 0;

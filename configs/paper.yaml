@@ -180,6 +180,15 @@ locomotion:
     acc_limit_ang: [0.8, 4.0]    # rad/s^2: covers 1.0 and 3.0
     cmd_noise_scale: [0.5, 2.0]  # times cmd_noise_lin / cmd_noise_ang
     latency_s: [0.0, 0.1]        # command latency, s (the hardware's 100 ms, paper: hardware setup)
+  relief:                # what relief does to the reduced-order bases (ours; fitted by `tandem sysid --relief`, on in configs/relief_limits.yaml)
+    enabled: false
+    probe: 0.35                  # the ground is read along each base axis this far each way, m
+    riser_min: 0.048             # a jump between neighbouring ground cells above this is a riser, m (a 25 deg ramp rises 0.047 a 0.1 m cell)
+    slope_min_deg: 5.0           # riser-free ground steeper than this is a slope, deg
+    slope_gain: [1.0, 1.0]       # speed reached per speed commanded on slopes, [head-on, sideways]
+    slope_fall_per_m: [0.0, 0.0] # falls per metre of commanded travel on slopes, [head-on, sideways]
+    stairs_gain: [1.0, 1.0, 1.0, 1.0]        # on stairs, [up head-on, up sideways, down head-on, down sideways]
+    stairs_fall_per_m: [0.0, 0.0, 0.0, 0.0]  # falls per metre on stairs, the same four
 
 
 quadruped:               # the full-body robot (ours, ANYmal-class; docs/design.md); 47 kg in all

@@ -199,7 +199,7 @@ class PyVecEnv {
 
 std::vector<std::string> end_reason_names() {
   std::vector<std::string> names;
-  for (int r = 0; r <= static_cast<int>(EndReason::kDiverged); ++r)
+  for (int r = 0; r <= static_cast<int>(EndReason::kFall); ++r)
     names.push_back(end_reason_name(static_cast<EndReason>(r)));
   return names;
 }

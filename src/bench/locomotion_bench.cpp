@@ -1,5 +1,7 @@
 #include "bench/locomotion_bench.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -220,23 +222,26 @@ LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const 
   return r;
 }
 
-std::vector<ReliefCase> locomotion_relief_cases(const Config& cfg) {
+std::vector<ReliefCase> locomotion_relief_cases(const Config& cfg, double slope_deg, double stair_rise) {
   ReliefTileParams p;
   p.tile_size = cfg.locomotion_task.relief.tile_size;
   p.stair_steps = 8;
   p.stair_run = 0.3;
-  p.stair_rise = 0.15;
-  p.slope_deg = 20.0;
+  p.stair_rise = stair_rise;
+  p.slope_deg = slope_deg;
+  const long cm = std::lround(100.0 * stair_rise);
   return {{"flat", {ReliefTileType::kFlat, p}},
-          {"slope_20deg", {ReliefTileType::kSlope, p}},
-          {"stairs_up_15cm", {ReliefTileType::kStairsUp, p}},
-          {"stairs_down_15cm", {ReliefTileType::kStairsDown, p}}};
+          {fmt::format("slope_{}deg", std::lround(slope_deg)), {ReliefTileType::kSlope, p}},
+          {fmt::format("stairs_up_{}cm", cm), {ReliefTileType::kStairsUp, p}},
+          {fmt::format("stairs_down_{}cm", cm), {ReliefTileType::kStairsDown, p}}};
 }
 
 std::vector<ReliefTracking> bench_locomotion_relief(const Config& cfg, std::shared_ptr<const MlpPolicy> policy,
                                                     const std::vector<ReliefCase>& cases, double speed, double seconds,
-                                                    double settle_s, unsigned seed) {
+                                                    double settle_s, unsigned seed, double command_angle, bool pulls) {
   TANDEM_CHECK(policy != nullptr, "bench_locomotion_relief needs a policy");
+  const Vec2 along(std::cos(command_angle), std::sin(command_angle));
+  const Vec2 v_cmd = speed * along;
   const LocomotionTaskConfig& t = cfg.locomotion_task;
   std::size_t slots = 0;
   for (const ReliefCase& c : cases) {
@@ -251,6 +256,7 @@ std::vector<ReliefTracking> bench_locomotion_relief(const Config& cfg, std::shar
   std::vector<ReliefTracking> out;
   for (const ReliefCase& c : cases) {
     Driver drv(cfg, proto, policy, seed);
+    drv.env.set_disturbances(pulls);
     drv.env.set_fixed_tile(c.tile);
     ReliefTracking rt;
     rt.name = c.name;
@@ -258,7 +264,7 @@ std::vector<ReliefTracking> bench_locomotion_relief(const Config& cfg, std::shar
     long n = 0, policy_steps = 0;
     const auto t0 = std::chrono::steady_clock::now();
     while (rt.walked_s < seconds) {
-      drv.restart({speed, 0.0, 0.0});
+      drv.restart({v_cmd.x(), v_cmd.y(), 0.0});
       const double ground0 = drv.env.ground_height();
       double largest = 0.0;
       std::vector<double> vx, vy;
@@ -278,9 +284,9 @@ std::vector<ReliefTracking> bench_locomotion_relief(const Config& cfg, std::shar
       }
       const auto ax = centred_moving_average(vx, window), ay = centred_moving_average(vy, window);
       for (std::size_t j = 0; j < vx.size(); ++j) {
-        sum_stride += std::pow(ax[j] - speed, 2) + ay[j] * ay[j];
-        sum_raw += std::pow(vx[j] - speed, 2) + vy[j] * vy[j];
-        sum_speed += vx[j];
+        sum_stride += std::pow(ax[j] - v_cmd.x(), 2) + std::pow(ay[j] - v_cmd.y(), 2);
+        sum_raw += std::pow(vx[j] - v_cmd.x(), 2) + std::pow(vy[j] - v_cmd.y(), 2);
+        sum_speed += along.x() * vx[j] + along.y() * vy[j];
       }
       n += static_cast<long>(vx.size());
       policy_steps += k + 1;

@@ -57,18 +57,28 @@ struct LocomotionBenchResult {
   int decimation = 0;                ///< physics steps per policy step
 };
 
+/// The walk of `tandem bench locomotion --relief` and `tandem sysid --relief`.
+struct ReliefBenchOptions {
+  double speed = 0.5;              ///< the command's speed [m/s]
+  double seconds = 1000.0;         ///< simulated seconds of walking per tile
+  double command_angle_deg = 0.0;  ///< the command's angle from base x (90: sideways) [deg]
+  double slope_deg = 20.0;         ///< the slope tile's slope
+  double stair_rise = 0.15;        ///< the stair tiles' rise [m]
+  bool pulls = false;              ///< under the locomotion task's pushes and mount pulls (the bar's)
+};
+
 /// One case of `tandem bench locomotion --relief`: a relief tile every episode runs on.
 struct ReliefCase {
   std::string name;
   FixedReliefTile tile;
 };
-/// The cases: flat ground, a 20 deg slope (a bowl, walked up from its centre), 15 cm stairs up (a pit) and
-/// down (a mound), 30 cm treads, eight steps.
-std::vector<ReliefCase> locomotion_relief_cases(const Config& cfg);
+/// The cases: flat ground, a `slope_deg` slope (a bowl, walked up from its centre), stairs of `stair_rise`
+/// up (a pit) and down (a mound), 30 cm treads, eight steps (the issue's: 20 deg, 15 cm).
+std::vector<ReliefCase> locomotion_relief_cases(const Config& cfg, double slope_deg = 20.0, double stair_rise = 0.15);
 
-/// What one relief case measured: the robot walks `speed` forward from the tile's centre in a random heading until
-/// it nears the tile's edge, falls, or the locomotion task's episode length passes; episodes repeat until `seconds`
-/// of walking are simulated.
+/// What one relief case measured: the robot walks `speed` from the tile's centre in a random heading, commanded at
+/// `command_angle` from its base x (0: forward, pi/2: sideways to its left), until it nears the tile's edge, falls,
+/// or the locomotion task's episode length passes; episodes repeat until `seconds` of walking are simulated.
 struct ReliefTracking {
   std::string name;
   int episodes = 0, falls = 0;
@@ -76,14 +86,17 @@ struct ReliefTracking {
   double stride_rms_lin = 0.0;      ///< RMS of |stride-averaged v_xy - v_cmd| after settle_s [m/s]
   double rms_lin = 0.0;             ///< the same of every sample [m/s]
   double mean_climb = 0.0;          ///< mean over episodes of the largest change of ground height under the hips [m]
-  double mean_speed = 0.0;          ///< mean forward base velocity after settle_s [m/s]
+  double mean_speed = 0.0;          ///< mean base velocity along the command after settle_s [m/s]
   double policy_steps_per_s = 0.0;  ///< policy steps (physics, policy and PD included) per second, one thread
 };
 
-/// Runs every case of `cases` with `policy` under `cfg` (seeded `seed`); `seconds` of walking each.
+/// Runs every case of `cases` with `policy` under `cfg` (seeded `seed`); `seconds` of walking each, at `speed`
+/// along `command_angle` [rad] from base x; with `pulls`, under the locomotion task's pushes and mount pulls (the
+/// bar's, as in training).
 std::vector<ReliefTracking> bench_locomotion_relief(const Config& cfg, std::shared_ptr<const MlpPolicy> policy,
                                                     const std::vector<ReliefCase>& cases, double speed, double seconds,
-                                                    double settle_s, unsigned seed);
+                                                    double settle_s, unsigned seed, double command_angle = 0.0,
+                                                    bool pulls = false);
 
 /// The held commands of the tracking measurement: +-r and +-r/2 on each axis alone, standing, and four
 /// combined commands.

@@ -104,6 +104,7 @@ void CarryEnv::start_episode() {
     latency_steps_ = static_cast<int>(std::lround(draw.latency_s / cfg_.sim.dt));
   }
   pending_.clear();
+  loco_->set_ground(source_->terrain().relief.empty() ? nullptr : &source_->terrain().ground);
   loco_->reset(*world_);
   steps_ = 0;
   next_wp_ = 1;
@@ -322,6 +323,7 @@ StepResult CarryEnv::step(const float* action, float* obs) {
   ts.goal_reached = next_wp_ >= static_cast<int>(episode_.path.size());
   ts.max_tilt = std::max(world_->base_tilt(0), world_->base_tilt(1));
   ts.min_base_height = std::min(world_->base_height(0), world_->base_height(1));
+  ts.low_level_fell = loco_->fallen();
   ts.leaves_terrain = source_->uses_curriculum() && !source_->terrain().bounds.contains(object_.position());
   ts.episode_time = episode_time();
   ts.duration = episode_.duration_s;

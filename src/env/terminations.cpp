@@ -12,6 +12,7 @@ const char* end_reason_name(EndReason r) {
     case EndReason::kOutOfBounds: return "out_of_bounds";
     case EndReason::kInvalidAction: return "invalid_action";
     case EndReason::kDiverged: return "diverged";
+    case EndReason::kFall: return "fall";
   }
   return "unknown";
 }
@@ -24,6 +25,7 @@ constexpr double kTimeSlack = 1e-9;
 bool goal(const TerminationState& s, const TerminationConfig&) { return s.goal_reached; }
 bool tilt(const TerminationState& s, const TerminationConfig& c) { return s.max_tilt > c.gamma; }
 bool height(const TerminationState& s, const TerminationConfig& c) { return s.min_base_height < c.T_h; }
+bool fall(const TerminationState& s, const TerminationConfig&) { return s.low_level_fell; }
 bool out_of_bounds(const TerminationState& s, const TerminationConfig&) { return s.leaves_terrain; }
 bool time_out(const TerminationState& s, const TerminationConfig&) { return s.episode_time >= s.duration - kTimeSlack; }
 
@@ -34,6 +36,7 @@ const std::vector<TerminationTerm>& termination_terms() {
       {"goal", EndReason::kGoal, false, &goal},
       {"tilt", EndReason::kTilt, false, &tilt},
       {"height", EndReason::kHeight, false, &height},
+      {"fall", EndReason::kFall, false, &fall},
       {"out_of_bounds", EndReason::kOutOfBounds, false, &out_of_bounds},
       {"time_out", EndReason::kTimeOut, true, &time_out},
   };

@@ -8,7 +8,8 @@
 namespace tandem {
 
 /// Why an episode ended.
-enum class EndReason { kNone, kGoal, kTimeOut, kTilt, kHeight, kOutOfBounds, kInvalidAction, kDiverged };
+/// kFall: the reduced-order low level tripped a base on relief (locomotion.relief); the full body falls by tilt or height.
+enum class EndReason { kNone, kGoal, kTimeOut, kTilt, kHeight, kOutOfBounds, kInvalidAction, kDiverged, kFall };
 /// Short lowercase name of a reason ("goal", "time_out", ...).
 const char* end_reason_name(EndReason r);
 
@@ -17,6 +18,7 @@ struct TerminationState {
   bool goal_reached = false;     ///< the last waypoint is within R_wp
   double max_tilt = 0.0;         ///< largest base tilt from the world's z [rad]
   double min_base_height = 1.0;  ///< lowest base height [m]
+  bool low_level_fell = false;   ///< the reduced-order low level tripped a base on relief
   bool leaves_terrain = false;   ///< the object left the curriculum terrain (curriculum only)
   double episode_time = 0.0;     ///< [s]
   double duration = 0.0;         ///< the episode's length [s]
@@ -30,8 +32,8 @@ struct TerminationTerm {
   bool (*fires)(const TerminationState&, const TerminationConfig&);
 };
 
-/// The paper's terminations plus ours, in the order they are checked: goal, tilt (gamma), height (T_h), leaving
-/// the terrain, time out.
+/// The paper's terminations plus ours, in the order they are checked: goal, tilt (gamma), height (T_h), a fall of
+/// the reduced-order low level, leaving the terrain, time out.
 const std::vector<TerminationTerm>& termination_terms();
 
 /// The reason of the first term that fires, or kNone.

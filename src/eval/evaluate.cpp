@@ -76,7 +76,7 @@ EvalResult summarize(const Scenario& scenario, const std::string& method, std::v
   int successes = 0, clean = 0;
   for (const RolloutResult& x : results) {
     r.end_reasons.push_back(end_reason_name(x.reason));
-    r.falls += x.reason == EndReason::kTilt || x.reason == EndReason::kHeight ? 1 : 0;
+    r.falls += x.reason == EndReason::kTilt || x.reason == EndReason::kHeight || x.reason == EndReason::kFall ? 1 : 0;
     r.simulated_s += x.time_s;
     if (!x.success) continue;
     ++successes;

@@ -85,7 +85,8 @@ struct EvalResult {
   /// 0.79 rad / 27 s = 0.03).
   double base_turn_rate = 0.0;
   /// Falls: trials that ended with a base tilted past terminations.gamma or below terminations.T_h above the ground
-  /// beneath it (the full-body robots; the planar model never falls), and the simulated seconds all trials ran.
+  /// beneath it (the full-body robots), or tripped by the reduced order's relief model (locomotion.relief), and the
+  /// simulated seconds all trials ran.
   int falls = 0;
   double simulated_s = 0.0;
   std::string route = "none";

@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "core/error.h"
+#include "terrain/terrain.h"
 
 namespace tandem {
 
@@ -15,6 +16,42 @@ double lag_step(double x, double target, double tau, double rate_limit, double d
   const double gain = tau > 0.0 ? std::min(1.0, dt / tau) : 1.0;
   const double max_delta = rate_limit * dt;
   return x + std::clamp(gain * (target - x), -max_delta, max_delta);
+}
+
+GroundUnderBase ground_under_base(const HeightGrid& ground, const SE2& base, const LowLevelRelief& cfg) {
+  GroundUnderBase g;
+  const double p = cfg.probe;
+  const Vec2 c = base.position(), ax = rotate({1.0, 0.0}, base.yaw), ay = rotate({0.0, 1.0}, base.yaw);
+  const auto h = [&](const Vec2& q) { return static_cast<double>(ground.sample(q.x(), q.y())); };
+  // The gradient in the base frame from the probe's four ends.
+  const double gx = (h(c + p * ax) - h(c - p * ax)) / (2.0 * p), gy = (h(c + p * ay) - h(c - p * ay)) / (2.0 * p);
+  g.grade = std::hypot(gx, gy);
+  if (g.grade <= std::tan(cfg.slope_min_deg * M_PI / 180.0) || g.grade == 0.0) return GroundUnderBase{};
+  g.uphill = (gx * ax + gy * ay) / g.grade;
+  g.sideways = gy * gy / (g.grade * g.grade);
+  const int n = std::max(2, static_cast<int>(std::ceil(2.0 * p / ground.resolution())));
+  double largest = 0.0, sum = 0.0, prev = h(c - p * g.uphill);
+  for (int k = 1; k <= n; ++k) {
+    const double z = h(c + (-p + 2.0 * p * k / n) * g.uphill), jump = std::abs(z - prev);
+    largest = std::max(largest, jump);
+    sum += jump;
+    prev = z;
+  }
+  g.kind = largest > cfg.riser_min && largest > 2.0 * sum / n ? GroundKind::kStairs : GroundKind::kSlope;
+  return g;
+}
+
+ReliefEffect relief_effect(const GroundUnderBase& g, const Vec2& v_world, const LowLevelRelief& cfg) {
+  const auto blend = [&](const double* pair) { return (1.0 - g.sideways) * pair[0] + g.sideways * pair[1]; };
+  switch (g.kind) {
+    case GroundKind::kFlat: return {};
+    case GroundKind::kSlope: return {blend(cfg.slope_gain), blend(cfg.slope_fall_per_m)};
+    case GroundKind::kStairs: {
+      const int at = v_world.dot(g.uphill) >= 0.0 ? 0 : 2;
+      return {blend(cfg.stairs_gain + at), blend(cfg.stairs_fall_per_m + at)};
+    }
+  }
+  panic("relief_effect: unknown ground kind");
 }
 
 LowLevelDraw draw_low_level(const LowLevelRandomization& r, std::mt19937& rng) {
@@ -43,6 +80,11 @@ void ReducedOrderModel::set_parameters(const LowLevelDraw& d) {
 void ReducedOrderModel::reset(World& world) {
   target_ = {};
   tracked_ = {};
+  effect_ = {};
+  ground_stale_ = true;
+  threshold_drawn_ = false;
+  hazard_ = 0.0;
+  fallen_ = false;
   for (int i = 0; i < 2; ++i) world.set_base_velocity_target(i, Vec2::Zero(), 0.0);
 }
 
@@ -54,6 +96,11 @@ void ReducedOrderModel::set_command(const std::array<Twist2, 2>& cmd_in_base, st
     target_[i].vy += cfg_.cmd_noise_lin * n_lin(rng);
     target_[i].wz += cfg_.cmd_noise_ang * n_lin(rng);
   }
+  if (relief_on() && !threshold_drawn_) {
+    fall_threshold_ = std::exponential_distribution<double>(1.0)(rng);
+    threshold_drawn_ = true;
+  }
+  ground_stale_ = true;
 }
 
 void ReducedOrderModel::pre_physics_step(World& world, double dt) {
@@ -62,9 +109,15 @@ void ReducedOrderModel::pre_physics_step(World& world, double dt) {
     c.vx = lag_step(c.vx, target_[i].vx, cfg_.lag_tau_lin, cfg_.acc_limit_lin, dt);
     c.vy = lag_step(c.vy, target_[i].vy, cfg_.lag_tau_lin, cfg_.acc_limit_lin, dt);
     c.wz = lag_step(c.wz, target_[i].wz, cfg_.lag_tau_ang, cfg_.acc_limit_ang, dt);
-    const double yaw = world.base_pose(i).yaw;
-    world.set_base_velocity_target(i, rotate(c.linear(), yaw), c.wz);
+    const SE2 pose = world.base_pose(i);
+    const Vec2 v_world = rotate(c.linear(), pose.yaw);
+    if (relief_on() && ground_stale_)
+      effect_[i] = relief_effect(ground_under_base(*ground_, pose, cfg_.relief), v_world, cfg_.relief);
+    hazard_ += effect_[i].fall_per_m * v_world.norm() * dt;
+    world.set_base_velocity_target(i, effect_[i].gain * v_world, c.wz);
   }
+  ground_stale_ = false;
+  if (threshold_drawn_ && hazard_ > fall_threshold_) fallen_ = true;
 }
 
 FullBodyModel::FullBodyModel(const WorldSpec& spec, const GaitConfig& gait, std::shared_ptr<const MlpPolicy> policy)

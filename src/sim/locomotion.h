@@ -14,6 +14,34 @@
 
 namespace tandem {
 
+class HeightGrid;
+
+/// The ground a base stands on, as the reduced-order relief model reads it (LowLevelRelief).
+enum class GroundKind { kFlat, kSlope, kStairs };
+
+/// The ground under one base (ground_under_base).
+struct GroundUnderBase {
+  GroundKind kind = GroundKind::kFlat;
+  Vec2 uphill = Vec2::Zero();  ///< unit world direction of steepest ascent (zero on flat ground)
+  double grade = 0.0;          ///< rise per run along `uphill`
+  double sideways = 0.0;       ///< sin^2 of the angle between base x and uphill: 0 head-on, 1 sideways
+};
+
+/// Reads `ground` (the relief's heights, nearest cell) at the base's centre and `cfg.probe` along each base axis:
+/// the gradient from the four ends; flat below slope_min_deg; along uphill, cells every grid resolution from
+/// -probe to +probe: stairs when the largest jump exceeds riser_min and twice the mean jump (a ramp's jumps are
+/// even, a flight's are a few risers between level treads), a slope otherwise.
+GroundUnderBase ground_under_base(const HeightGrid& ground, const SE2& base, const LowLevelRelief& cfg);
+
+/// What the ground does to a base walking along world direction `v_world`.
+struct ReliefEffect {
+  double gain = 1.0;        ///< its tracked speed is scaled by this
+  double fall_per_m = 0.0;  ///< its falls per metre of commanded travel
+};
+/// The kind's gain and fall rate, [head-on, sideways] blended by g.sideways; on stairs, up when v_world points
+/// uphill (v . uphill >= 0) and down otherwise. Flat ground: gain 1, no falls.
+ReliefEffect relief_effect(const GroundUnderBase& g, const Vec2& v_world, const LowLevelRelief& cfg);
+
 /// One episode's draw of the low level's parameters (LowLevelRandomization).
 struct LowLevelDraw {
   double lag_tau_lin = 0.0, lag_tau_ang = 0.0;
@@ -40,12 +68,21 @@ class LocomotionModel {
   virtual void pre_physics_step(World& world, double dt) = 0;
   /// The velocity each base is currently asked to track, in its base frame (after lag and noise).
   virtual Twist2 tracked_command(int i) const = 0;
+  /// The relief's heights under the bases (terrain/terrain.h's Terrain::ground, outliving the model), or nullptr
+  /// for flat ground; models whose physics walks the relief itself (the full body) ignore it.
+  virtual void set_ground(const HeightGrid*) {}
+  /// True once the model has tripped a base this episode (the reduced order's relief falls; the full body falls
+  /// through its physics and reports none here).
+  virtual bool fallen() const { return false; }
   virtual std::string name() const = 0;
 };
 
 /// Reduced-order model: the command, plus Gaussian tracking noise redrawn every high-level period, passes a
 /// first-order lag (time constants lag_tau_*) with a rate limit (acc_limit_*); velocity actuators with
-/// force/torque limits then push the planar base toward it, so constraint and contact forces act on it.
+/// force/torque limits then push the planar base toward it, so constraint and contact forces act on it. With
+/// locomotion.relief enabled and a ground set, each base's linear target is scaled by relief_effect's gain (the
+/// ground read once per high-level period) and its hazard (fall_per_m x commanded metres) accumulates against an
+/// Exp(1) draw of the episode: a base falls when the hazard passes it (a Poisson process's first arrival).
 class ReducedOrderModel final : public LocomotionModel {
  public:
   explicit ReducedOrderModel(const LocomotionConfig& cfg) : cfg_(cfg), nominal_(cfg) {}
@@ -55,11 +92,22 @@ class ReducedOrderModel final : public LocomotionModel {
   void pre_physics_step(World& world, double dt) override;
   Twist2 tracked_command(int i) const override { return tracked_[i]; }
   std::string name() const override { return "reduced_order"; }
+  void set_ground(const HeightGrid* ground) override { ground_ = ground; }
+  bool fallen() const override { return fallen_; }
+  /// The relief's effect on base i over the current high-level period (gain 1, no falls without relief).
+  const ReliefEffect& relief_effect_on(int i) const { return effect_[i]; }
 
  private:
+  bool relief_on() const { return ground_ != nullptr && cfg_.relief.enabled; }
   LocomotionConfig cfg_;      // in force this episode
   LocomotionConfig nominal_;  // as configured (the noise scale applies to its cmd_noise_*)
   std::array<Twist2, 2> target_{}, tracked_{};
+  const HeightGrid* ground_ = nullptr;
+  std::array<ReliefEffect, 2> effect_{};
+  bool ground_stale_ = true;      // read the ground at the next physics step (once per command)
+  bool threshold_drawn_ = false;  // this episode's Exp(1) fall threshold is drawn at its first command
+  double fall_threshold_ = 0.0, hazard_ = 0.0;
+  bool fallen_ = false;
 };
 
 /// Full-body model: each robot's command passes a first-order lag with rate limits (locomotion.command_filter_*;

@@ -41,12 +41,20 @@ LowLevelRandomization read_randomization(const YamlMap& m) {
   return c;
 }
 
+LowLevelRelief read_low_level_relief(const YamlMap& m) {
+  LowLevelRelief c;
+  TANDEM_LOW_LEVEL_RELIEF_KEYS(TANDEM_CONFIG_READ)
+  m.finish();
+  return c;
+}
+
 }  // namespace
 
 LocomotionConfig read_locomotion(const YamlMap& m) {
   LocomotionConfig c;
   TANDEM_LOCOMOTION_KEYS(TANDEM_CONFIG_READ)
   c.randomization = read_randomization(m.map("randomization"));
+  c.relief = read_low_level_relief(m.map("relief"));
   m.finish();
   return c;
 }
@@ -78,6 +86,7 @@ std::vector<ConfigKeyDoc> sim_keys() { return {TANDEM_SIM_KEYS(TANDEM_CONFIG_DOC
 std::vector<ConfigKeyDoc> locomotion_keys() {
   std::vector<ConfigKeyDoc> keys = {TANDEM_LOCOMOTION_KEYS(TANDEM_CONFIG_DOC)};
   append_keys(keys, "randomization.", {TANDEM_LOW_LEVEL_RANDOMIZATION_KEYS(TANDEM_CONFIG_DOC)});
+  append_keys(keys, "relief.", {TANDEM_LOW_LEVEL_RELIEF_KEYS(TANDEM_CONFIG_DOC)});
   return keys;
 }
 std::vector<ConfigKeyDoc> quadruped_keys() { return {TANDEM_QUADRUPED_KEYS(TANDEM_CONFIG_DOC)}; }

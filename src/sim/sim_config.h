@@ -124,6 +124,27 @@ struct LowLevelRandomization {
   TANDEM_LOW_LEVEL_RANDOMIZATION_KEYS(TANDEM_CONFIG_MEMBER)
 };
 
+// clang-format off
+/// The keys of `locomotion.relief`, one line each (core/config_fields.h). Pairs are [head-on, sideways], quads
+/// [up head-on, up sideways, down head-on, down sideways]; `tandem sysid --relief` fits them to the full body.
+#define TANDEM_LOW_LEVEL_RELIEF_KEYS(X) \
+  X(flag, enabled, "reduced order: relief slows the bases and trips them, by kind, heading and direction") \
+  X(number, probe, Bound::left_open(0.0, 2.0), "the ground is read along each base axis this far each way [m]") \
+  X(number, riser_min, Bound::left_open(0.0, 1.0), "a jump between neighbouring ground cells above this is a stair riser [m]") \
+  X(number, slope_min_deg, Bound::closed(0.0, 60.0), "riser-free ground steeper than this is a slope [deg]") \
+  X(array, slope_gain, 2, Bound::closed(0.0, 2.0), "speed reached per speed commanded on slopes, [head-on, sideways]") \
+  X(array, slope_fall_per_m, 2, Bound::closed(0.0, 100.0), "falls per metre of commanded travel on slopes, [head-on, sideways]") \
+  X(array, stairs_gain, 4, Bound::closed(0.0, 2.0), "speed reached per speed commanded on stairs, [up head-on, up sideways, down head-on, down sideways]") \
+  X(array, stairs_fall_per_m, 4, Bound::closed(0.0, 100.0), "falls per metre of commanded travel on stairs, the same four")
+// clang-format on
+
+/// What relief does to the reduced-order bases (ours): each base reads the ground under it, as flat, a slope or
+/// stairs, with its uphill direction; its tracked speed is scaled by the kind's gain and it falls at the kind's
+/// rate per metre, each blended between head-on and sideways by sin^2 of the angle between base x and uphill.
+struct LowLevelRelief {
+  TANDEM_LOW_LEVEL_RELIEF_KEYS(TANDEM_CONFIG_MEMBER)
+};
+
 /// Which low level moves the bases: planar bases with tracking dynamics, or two simulated legged robots.
 enum class LocomotionFidelity { kReducedOrder, kFullBody };
 inline constexpr ChoiceNames<LocomotionFidelity, 2> kLocomotionFidelityNames = {
@@ -158,6 +179,7 @@ struct LocomotionConfig {
   /// policy (0: none); the high level changes commands at 20 Hz, the locomotion policy was trained on smooth ones.
   TANDEM_LOCOMOTION_KEYS(TANDEM_CONFIG_MEMBER)
   LowLevelRandomization randomization;
+  LowLevelRelief relief;
 };
 
 /// Reads and range-checks the `system` section; a bad value is a UserError naming file, line and key.
@@ -170,7 +192,7 @@ LocomotionConfig read_locomotion(const YamlMap& m);
 QuadrupedConfig read_quadruped(const YamlMap& m);
 /// Reads and range-checks the `gait` section; a bad value is a UserError naming file, line and key.
 GaitConfig read_gait(const YamlMap& m);
-/// The keys of `system`, `sim`, `locomotion` (`randomization.` before its own), `quadruped` and `gait`, for
+/// The keys of `system`, `sim`, `locomotion` (`randomization.` and `relief.` before their own), `quadruped` and `gait`, for
 /// `tandem check --keys`.
 std::vector<ConfigKeyDoc> system_keys();
 std::vector<ConfigKeyDoc> sim_keys();

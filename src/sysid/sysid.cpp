@@ -1,9 +1,12 @@
 // The reduced-order model's fit of sysid/sysid.h.
 #include "sysid/sysid.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.h"
 #include "sim/locomotion.h"
 
 namespace tandem {
@@ -86,6 +89,33 @@ SysIdResult fit_reduced_order(const std::vector<StepResponse>& raw_steps, double
     (angular ? out.cmd_noise_ang : out.cmd_noise_lin) = noise_n > 0 ? std::sqrt(noise_sq / noise_n) : 0.0;
     (angular ? out.gain_ang : out.gain_lin) = gain;
     (angular ? out.fit_rms_ang : out.fit_rms_lin) = std::sqrt(best);
+  }
+  return out;
+}
+
+LowLevelRelief fit_relief_limits(const std::vector<ReliefWalk>& walks, const LowLevelRelief& base) {
+  LowLevelRelief out = base;
+  double flat[2] = {0.0, 0.0};
+  for (const ReliefWalk& w : walks)
+    if (w.kind == GroundKind::kFlat && w.walked_s > 0.0) flat[w.sideways ? 1 : 0] = w.mean_speed;
+  if (flat[0] <= 0.0 || flat[1] <= 0.0)
+    throw UserError(
+        fmt::format("sysid --relief needs flat walks head-on and sideways with a forward speed, got "
+                    "{:.3f} and {:.3f} m/s",
+                    flat[0], flat[1]));
+  for (const ReliefWalk& w : walks) {
+    if (w.kind == GroundKind::kFlat || w.walked_s <= 0.0) continue;
+    const int h = w.sideways ? 1 : 0;
+    const double gain = std::clamp(w.mean_speed / flat[h], 0.0, 2.0);
+    const double per_m = w.falls / (w.speed * w.walked_s);
+    if (w.kind == GroundKind::kSlope) {
+      out.slope_gain[h] = gain;
+      out.slope_fall_per_m[h] = per_m;
+    } else {
+      const int at = (w.up ? 0 : 2) + h;
+      out.stairs_gain[at] = gain;
+      out.stairs_fall_per_m[at] = per_m;
+    }
   }
   return out;
 }

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/locomotion.h"
+
 namespace tandem {
 
 /// One recorded step response: time, the command and the measured base twist, per policy step.
@@ -32,6 +34,24 @@ struct SysIdResult {
 /// rate limit as the 95th percentile of the averaged acceleration, the noise as the std of the averaged second
 /// half of each response. Samples at t <= 0 (before the step) are left out of the lag and the acceleration.
 SysIdResult fit_reduced_order(const std::vector<StepResponse>& steps, double dt, int window);
+
+/// One walk of `tandem sysid --relief`: the full-body robot at one speed on one tile (bench/locomotion_bench.h's
+/// relief walk), head-on (commanded along base x) or sideways (along base y).
+struct ReliefWalk {
+  GroundKind kind = GroundKind::kFlat;
+  bool up = true;           ///< stairs: a pit walked out of (up) or a mound walked off (down); slopes: climbed
+  bool sideways = false;    ///< commanded along base y
+  double speed = 0.5;       ///< commanded [m/s]
+  double walked_s = 0.0;    ///< simulated seconds of walking
+  double mean_speed = 0.0;  ///< mean base velocity along the command [m/s]
+  int falls = 0;
+};
+
+/// locomotion.relief's gains and fall rates fitted to `walks`, the rest of `base` kept. A kind's gain at a heading
+/// is its mean speed over the flat walk's at the same heading (the reduced order tracks flat ground as commanded),
+/// clamped to [0, 2]; its falls per metre are falls / (speed x walked seconds). Slopes take their climbs for both
+/// directions. A kind or heading without a walk keeps base's value; UserError without flat walks at both headings.
+LowLevelRelief fit_relief_limits(const std::vector<ReliefWalk>& walks, const LowLevelRelief& base);
 
 /// Centred moving average over `window` samples (shorter at the ends).
 std::vector<double> centred_moving_average(const std::vector<double>& x, int window);

@@ -10,7 +10,7 @@ namespace {
 TEST(Terminations, TableOrderAndEachTerm) {
   const TerminationConfig cfg = testing::paper_config().terminations;  // gamma 0.7, T_h 0.15
   const auto& terms = termination_terms();
-  ASSERT_EQ(terms.size(), 5u);
+  ASSERT_EQ(terms.size(), 6u);
   EXPECT_STREQ(terms.front().name, "goal");
   EXPECT_TRUE(terms.back().time_out);
   TerminationState s;
@@ -24,6 +24,10 @@ TEST(Terminations, TableOrderAndEachTerm) {
   s.min_base_height = 0.1;
   EXPECT_EQ(check_terminations(s, cfg), EndReason::kHeight);
   s.min_base_height = 0.5;
+  s.low_level_fell = true;  // the reduced order's relief tripped a base
+  EXPECT_EQ(check_terminations(s, cfg), EndReason::kFall);
+  EXPECT_STREQ(end_reason_name(EndReason::kFall), "fall");
+  s.low_level_fell = false;
   s.leaves_terrain = true;
   EXPECT_EQ(check_terminations(s, cfg), EndReason::kOutOfBounds);
   s.leaves_terrain = false;

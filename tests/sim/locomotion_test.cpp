@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "support/test_config.h"
+#include "terrain/relief.h"
+#include "terrain/terrain.h"
 #include "support/test_world.h"
 
 namespace tandem {
@@ -64,6 +66,125 @@ TEST(ReducedOrderModel, NoiseIsSeededAndBounded) {
   EXPECT_DOUBLE_EQ(a.tracked_command(0).vx, b.tracked_command(0).vx);
   EXPECT_NEAR(a.tracked_command(0).vx, 0.2, 5.0 * cfg.locomotion.cmd_noise_lin);
   EXPECT_NE(a.tracked_command(0).vx, 0.2);
+}
+
+// --- the reduced order on relief (locomotion.relief) -----------------------------------------------------------
+
+LowLevelRelief relief_limits() {
+  LowLevelRelief r = testing::paper_config().locomotion.relief;
+  r.enabled = true;
+  r.slope_gain[0] = 0.9;
+  r.slope_gain[1] = 0.7;
+  r.slope_fall_per_m[0] = 0.0;
+  r.slope_fall_per_m[1] = 0.1;
+  const double gains[4] = {0.6, 0.2, 0.8, 0.4}, falls[4] = {0.01, 0.5, 0.02, 0.3};
+  for (int k = 0; k < 4; ++k) {
+    r.stairs_gain[k] = gains[k];
+    r.stairs_fall_per_m[k] = falls[k];
+  }
+  return r;
+}
+
+TEST(GroundUnderBase, FlatRampAndStairs) {
+  const LowLevelRelief cfg = relief_limits();
+  HeightGrid flat(Rect{-3.0, -3.0, 3.0, 3.0}, 0.1);
+  EXPECT_EQ(ground_under_base(flat, SE2{0.0, 0.0, 0.3}, cfg).kind, GroundKind::kFlat);
+  // A 15 deg ramp climbing along +y; a base facing +x stands across it: uphill along its own y, sideways 1.
+  HeightGrid ramp(Rect{-3.0, -3.0, 3.0, 3.0}, 0.1);
+  rasterize_relief({ramp_slab({0.0, -2.0, M_PI_2, 4.0, 4.0, 0.0, 4.0 * std::tan(15.0 * M_PI / 180.0)})}, ramp);
+  const GroundUnderBase across = ground_under_base(ramp, SE2{0.0, 0.0, 0.0}, cfg);
+  EXPECT_EQ(across.kind, GroundKind::kSlope);
+  EXPECT_NEAR(across.grade, std::tan(15.0 * M_PI / 180.0), 0.03);  // cells quantise the four ends
+  EXPECT_NEAR(across.uphill.y(), 1.0, 1e-9);
+  EXPECT_NEAR(across.sideways, 1.0, 1e-9);
+  const GroundUnderBase head_on = ground_under_base(ramp, SE2{0.0, 0.0, M_PI_2}, cfg);
+  EXPECT_NEAR(head_on.sideways, 0.0, 1e-9);
+  // 12 cm stairs, 30 cm treads, climbing along +x from x = -1.5: risers between level treads.
+  HeightGrid stairs(Rect{-3.0, -3.0, 3.0, 3.0}, 0.1);
+  rasterize_relief(stairs_slabs({-1.5, 0.0, 0.0, 3.0, 0.3, 0.12, 0.0, 8}), stairs);
+  const GroundUnderBase on = ground_under_base(stairs, SE2{0.05, 0.0, M_PI_4}, cfg);
+  EXPECT_EQ(on.kind, GroundKind::kStairs);
+  EXPECT_NEAR(on.uphill.x(), 1.0, 1e-9);
+  EXPECT_NEAR(on.sideways, 0.5, 1e-9) << "base x at 45 deg to uphill: sin^2 = 1/2";
+  // Below slope_min_deg the ground is flat: a 3 deg ramp.
+  HeightGrid gentle(Rect{-3.0, -3.0, 3.0, 3.0}, 0.1);
+  rasterize_relief({ramp_slab({-2.0, 0.0, 0.0, 4.0, 4.0, 0.0, 4.0 * std::tan(3.0 * M_PI / 180.0)})}, gentle);
+  EXPECT_EQ(ground_under_base(gentle, SE2{}, cfg).kind, GroundKind::kFlat);
+}
+
+TEST(ReliefEffect, BlendsHeadOnAndSidewaysAndTellsUpFromDown) {
+  const LowLevelRelief cfg = relief_limits();
+  GroundUnderBase g;
+  g.kind = GroundKind::kStairs;
+  g.uphill = {1.0, 0.0};
+  g.sideways = 0.25;
+  const ReliefEffect up = relief_effect(g, {0.4, 0.1}, cfg);
+  EXPECT_NEAR(up.gain, 0.75 * 0.6 + 0.25 * 0.2, 1e-12);
+  EXPECT_NEAR(up.fall_per_m, 0.75 * 0.01 + 0.25 * 0.5, 1e-12);
+  const ReliefEffect down = relief_effect(g, {-0.4, 0.1}, cfg);
+  EXPECT_NEAR(down.gain, 0.75 * 0.8 + 0.25 * 0.4, 1e-12);
+  EXPECT_NEAR(down.fall_per_m, 0.75 * 0.02 + 0.25 * 0.3, 1e-12);
+  g.kind = GroundKind::kSlope;
+  EXPECT_NEAR(relief_effect(g, {-0.4, 0.0}, cfg).gain, 0.75 * 0.9 + 0.25 * 0.7, 1e-12) << "slopes: one pair";
+  g.kind = GroundKind::kFlat;
+  EXPECT_EQ(relief_effect(g, {0.4, 0.0}, cfg).gain, 1.0);
+  EXPECT_EQ(relief_effect(g, {0.4, 0.0}, cfg).fall_per_m, 0.0);
+}
+
+TEST(ReducedOrderModel, ReliefSlowsTheBasesAndTripsThem) {
+  Config cfg = testing::paper_config();
+  cfg.locomotion.cmd_noise_lin = cfg.locomotion.cmd_noise_ang = 0.0;
+  cfg.locomotion.relief = relief_limits();
+  for (double& f : cfg.locomotion.relief.stairs_fall_per_m) f = 0.0;
+  const WorldSpec spec = testing::world_spec(cfg);
+  // Stairs under both bases, climbing along world +y: the system (object yaw 0, bar along y) walks up head-on
+  // when its bases face +y.
+  HeightGrid stairs(Rect{-6.0, -6.0, 6.0, 6.0}, 0.1);
+  rasterize_relief(stairs_slabs({0.0, -5.0, M_PI_2, 12.0, 0.3, 0.12, 0.0, 30}), stairs);
+  const auto speed_after = [&](const LocomotionConfig& lc, const HeightGrid* ground) {
+    World w(compile_world_model(spec), spec);
+    w.reset(SE2{}, M_PI_2, M_PI_2);
+    ReducedOrderModel lo(lc);
+    lo.set_ground(ground);
+    lo.reset(w);
+    std::mt19937 rng(3);
+    for (int k = 0; k < 200; ++k) {
+      if (k % 5 == 0) lo.set_command({Twist2{0.5, 0.0, 0.0}, Twist2{0.5, 0.0, 0.0}}, rng);
+      lo.pre_physics_step(w, cfg.sim.dt);
+      w.step();
+    }
+    EXPECT_FALSE(lo.fallen());
+    return w.base_twist_in_world(0).linear().norm();
+  };
+  EXPECT_NEAR(speed_after(cfg.locomotion, nullptr), 0.5, 0.01) << "no ground: flat";
+  EXPECT_NEAR(speed_after(cfg.locomotion, &stairs), 0.6 * 0.5, 0.01) << "up head-on: stairs_gain[0]";
+  LocomotionConfig off = cfg.locomotion;
+  off.relief.enabled = false;
+  EXPECT_NEAR(speed_after(off, &stairs), 0.5, 0.01) << "disabled: flat";
+
+  // Falls: 0.5 per metre sideways, the bases walking 0.5 m/s along their own y (up the flight).
+  LocomotionConfig trips = cfg.locomotion;
+  for (double& f : trips.relief.stairs_fall_per_m) f = 0.0;
+  trips.relief.stairs_fall_per_m[1] = 0.5;
+  int fell = 0;
+  for (unsigned seed = 0; seed < 40; ++seed) {
+    World w(compile_world_model(spec), spec);
+    w.reset(SE2{}, 0.0, 0.0);
+    ReducedOrderModel lo(trips);
+    lo.set_ground(&stairs);
+    lo.reset(w);
+    std::mt19937 rng(seed);
+    for (int k = 0; k < 400 && !lo.fallen(); ++k) {
+      if (k % 5 == 0) lo.set_command({Twist2{0.0, 0.5, 0.0}, Twist2{0.0, 0.5, 0.0}}, rng);
+      lo.pre_physics_step(w, cfg.sim.dt);
+      w.step();
+    }
+    fell += lo.fallen() ? 1 : 0;
+  }
+  // Two bases at a hazard of 0.5 per commanded metre each over at most 2 m: P(fall) = 1 - exp(-2) = 0.86 per
+  // episode (a little less: the lag's first steps command less).
+  EXPECT_GT(fell, 26);
+  EXPECT_LT(fell, 40);
 }
 
 }  // namespace

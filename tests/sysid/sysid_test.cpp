@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "sim/locomotion.h"
 
 namespace tandem {
@@ -115,6 +116,42 @@ TEST(SysId, CentredMovingAverageShortensAtTheEnds) {
   ASSERT_EQ(y.size(), want.size());
   for (std::size_t i = 0; i < y.size(); ++i) EXPECT_DOUBLE_EQ(y[i], want[i]) << i;
   EXPECT_EQ(centred_moving_average({1.0, 4.0}, 1), (std::vector<double>{1.0, 4.0}));
+}
+
+TEST(FitReliefLimits, GainsOverFlatAndFallsPerMetre) {
+  const LowLevelRelief base{};
+  std::vector<ReliefWalk> walks;
+  const auto walk = [&](GroundKind kind, bool up, bool sideways, double walked_s, double mean_speed, int falls) {
+    ReliefWalk w;
+    w.kind = kind;
+    w.up = up;
+    w.sideways = sideways;
+    w.speed = 0.5;
+    w.walked_s = walked_s;
+    w.mean_speed = mean_speed;
+    w.falls = falls;
+    walks.push_back(w);
+  };
+  walk(GroundKind::kFlat, true, false, 300.0, 0.48, 0);
+  walk(GroundKind::kFlat, true, true, 300.0, 0.40, 0);
+  walk(GroundKind::kSlope, true, false, 300.0, 0.36, 0);
+  walk(GroundKind::kSlope, true, true, 300.0, 0.30, 3);
+  walk(GroundKind::kStairs, true, false, 200.0, 0.24, 2);
+  walk(GroundKind::kStairs, true, true, 100.0, 0.10, 25);
+  walk(GroundKind::kStairs, false, false, 300.0, 0.60, 0);
+  const LowLevelRelief fit = fit_relief_limits(walks, base);
+  EXPECT_NEAR(fit.slope_gain[0], 0.36 / 0.48, 1e-12);
+  EXPECT_NEAR(fit.slope_gain[1], 0.30 / 0.40, 1e-12);
+  EXPECT_NEAR(fit.slope_fall_per_m[1], 3.0 / (0.5 * 300.0), 1e-12);
+  EXPECT_NEAR(fit.stairs_gain[0], 0.5, 1e-12);
+  EXPECT_NEAR(fit.stairs_fall_per_m[0], 2.0 / 100.0, 1e-12);
+  EXPECT_NEAR(fit.stairs_gain[1], 0.25, 1e-12);
+  EXPECT_NEAR(fit.stairs_fall_per_m[1], 25.0 / 50.0, 1e-12);
+  EXPECT_NEAR(fit.stairs_gain[2], 1.25, 1e-12) << "down may be faster than flat";
+  EXPECT_EQ(fit.stairs_gain[3], base.stairs_gain[3]) << "no walk: kept";
+  EXPECT_EQ(fit.stairs_fall_per_m[3], base.stairs_fall_per_m[3]);
+  walks.erase(walks.begin() + 1);
+  EXPECT_THROW(fit_relief_limits(walks, base), UserError) << "no flat sideways walk to compare with";
 }
 
 }  // namespace
