@@ -175,8 +175,9 @@ void add_bench_locomotion(CLI::App* bench, const Invocation& inv, VerbTable& ver
   auto* cmd = bench->add_subcommand("locomotion", "the full-body robot's velocity tracking, falls and step responses");
   struct Flags {
     std::string policy, json_out, figure;
-    double fall_s = 1000.0, relief_s = 1000.0, speed = 0.5, angle_deg = 0.0, slope_deg = 20.0, stair_rise = 0.15;
+    double fall_s = 1000.0;
     bool relief = false;
+    ReliefBenchOptions walk;
   };
   auto f = std::make_shared<Flags>();
   cmd->add_option("--policy", f->policy, "frozen locomotion policy (.mlp; default locomotion.policy)")
@@ -186,20 +187,19 @@ void add_bench_locomotion(CLI::App* bench, const Invocation& inv, VerbTable& ver
   cmd->add_option("--figure", f->figure, "step-response figure (.svg or .png)");
   cmd->add_flag("--relief", f->relief,
                 "instead: walk forward on relief tiles (flat, 20 deg slope, 15 cm stairs up and down) and count falls");
-  cmd->add_option("--relief-seconds", f->relief_s, "with --relief: simulated seconds of walking per tile")
+  cmd->add_option("--relief-seconds", f->walk.seconds, "with --relief: simulated seconds of walking per tile")
       ->check(in_range(1, 36000));
-  cmd->add_option("--speed", f->speed, "with --relief: the command's speed [m/s]")->check(in_range(0.05, 2.0));
-  cmd->add_option("--command-angle", f->angle_deg,
+  cmd->add_option("--speed", f->walk.speed, "with --relief: the command's speed [m/s]")->check(in_range(0.05, 2.0));
+  cmd->add_option("--command-angle", f->walk.command_angle_deg,
                   "with --relief: the command's angle from base x [deg] (90: sideways)")
       ->check(in_range(-180, 180));
-  cmd->add_option("--slope-deg", f->slope_deg, "with --relief: the slope tile's slope [deg]")->check(in_range(1, 35));
-  cmd->add_option("--stair-rise", f->stair_rise, "with --relief: the stair tiles' rise [m]")
+  cmd->add_option("--slope-deg", f->walk.slope_deg, "with --relief: the slope tile's slope [deg]")
+      ->check(in_range(1, 35));
+  cmd->add_option("--stair-rise", f->walk.stair_rise, "with --relief: the stair tiles' rise [m]")
       ->check(in_range(0.02, 0.3));
   add_json_option(cmd, f->json_out);
   verbs.add(cmd, [&inv, f] {
-    if (f->relief)
-      return run_bench_locomotion_relief(
-          inv.config, f->policy, {f->speed, f->relief_s, f->angle_deg, f->slope_deg, f->stair_rise}, f->json_out);
+    if (f->relief) return run_bench_locomotion_relief(inv.config, f->policy, f->walk, f->json_out);
     return run_bench_locomotion(inv.config, f->policy, f->fall_s, f->figure, f->json_out);
   });
 }
@@ -222,7 +222,7 @@ void add_sysid_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
   struct Flags {
     std::string policy, json_out;
     bool relief = false;
-    ReliefBenchOptions walk{0.5, 300.0, 0.0, 15.0, 0.12, true};
+    ReliefBenchOptions walk{.seconds = 300.0, .slope_deg = 15.0, .stair_rise = 0.12, .pulls = true};
   };
   auto f = std::make_shared<Flags>();
   sysid->add_option("--policy", f->policy, "frozen locomotion policy (.mlp; default locomotion.policy)")

@@ -130,14 +130,12 @@ int run_bench_locomotion_relief(const std::string& config_path, const std::strin
   const Config cfg = load_cli_config(config_path);
   const std::string path = policy_path.empty() ? cfg.locomotion.policy : policy_path;
   const auto policy = load_locomotion_policy(path);
-  const std::vector<ReliefCase> cases = locomotion_relief_cases(cfg, walk.slope_deg, walk.stair_rise);
+  const std::vector<ReliefCase> cases = locomotion_relief_cases(cfg, walk);
   const double speed = walk.speed, seconds = walk.seconds;
   std::fprintf(stderr, "bench locomotion --relief: %zu tiles, %.0f s of walking each at %.2f m/s, %.0f deg...\n",
                cases.size(), seconds, speed, walk.command_angle_deg);
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<ReliefTracking> r =
-      bench_locomotion_relief(cfg, policy, cases, speed, seconds, kReliefSettleS, kReliefSeed,
-                              walk.command_angle_deg * M_PI / 180.0, walk.pulls);
+  const std::vector<ReliefTracking> r = bench_locomotion_relief(cfg, policy, cases, walk, kReliefSettleS, kReliefSeed);
   std::printf("%-18s %9s %6s %6s %15s %10s %9s %9s %12s\n", "tile", "walked s", "runs", "falls", "stride rms m/s",
               "rms m/s", "speed", "climb m", "steps/s");
   json rows = json::array();
@@ -218,8 +216,7 @@ int run_sysid_relief(const std::string& config_path, const std::string& policy_p
   const Config cfg = load_cli_config(config_path);
   const std::string path = policy_path.empty() ? cfg.locomotion.policy : policy_path;
   const auto policy = load_locomotion_policy(path);
-  const std::vector<ReliefCase> cases = locomotion_relief_cases(cfg, walk.slope_deg, walk.stair_rise);
-  const GroundKind kinds[4] = {GroundKind::kFlat, GroundKind::kSlope, GroundKind::kStairs, GroundKind::kStairs};
+  const std::vector<ReliefCase> cases = locomotion_relief_cases(cfg, walk);
   std::fprintf(stderr, "sysid --relief: %zu tiles x head-on and sideways, %.0f s each at %.2f m/s...\n", cases.size(),
                walk.seconds, walk.speed);
   const auto t0 = std::chrono::steady_clock::now();
@@ -227,19 +224,25 @@ int run_sysid_relief(const std::string& config_path, const std::string& policy_p
   json rows = json::array();
   std::printf("%-18s %9s %9s %6s %12s %9s\n", "tile", "heading", "walked s", "falls", "speed m/s", "falls/m");
   for (const bool sideways : {false, true}) {
-    const std::vector<ReliefTracking> r = bench_locomotion_relief(
-        cfg, policy, cases, walk.speed, walk.seconds, kReliefSettleS, kReliefSeed, sideways ? M_PI_2 : 0.0, walk.pulls);
+    ReliefBenchOptions heading = walk;
+    heading.command_angle_deg = sideways ? 90.0 : 0.0;
+    const std::vector<ReliefTracking> r =
+        bench_locomotion_relief(cfg, policy, cases, heading, kReliefSettleS, kReliefSeed);
     for (std::size_t k = 0; k < r.size(); ++k) {
+      const ReliefTileType type = cases[k].tile.type;
       ReliefWalk w;
-      w.kind = kinds[k];
-      w.up = k != 3;
+      TANDEM_CHECK(type != ReliefTileType::kRough, "the relief cases hold no rough tile");
+      w.kind = type == ReliefTileType::kFlat    ? GroundKind::kFlat
+               : type == ReliefTileType::kSlope ? GroundKind::kSlope
+                                                : GroundKind::kStairs;
+      w.up = type != ReliefTileType::kStairsDown;
       w.sideways = sideways;
       w.speed = walk.speed;
       w.walked_s = r[k].walked_s;
       w.mean_speed = r[k].mean_speed;
       w.falls = r[k].falls;
       walks.push_back(w);
-      const double per_m = w.falls / (w.speed * std::max(w.walked_s, 1e-9));
+      const double per_m = w.falls_per_m();
       std::printf("%-18s %9s %9.0f %6d %12.3f %9.4f\n", r[k].name.c_str(), sideways ? "sideways" : "head-on",
                   w.walked_s, w.falls, w.mean_speed, per_m);
       rows.push_back({{"tile", r[k].name},

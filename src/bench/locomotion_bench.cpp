@@ -222,7 +222,8 @@ LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const 
   return r;
 }
 
-std::vector<ReliefCase> locomotion_relief_cases(const Config& cfg, double slope_deg, double stair_rise) {
+std::vector<ReliefCase> locomotion_relief_cases(const Config& cfg, const ReliefBenchOptions& walk) {
+  const double slope_deg = walk.slope_deg, stair_rise = walk.stair_rise;
   ReliefTileParams p;
   p.tile_size = cfg.locomotion_task.relief.tile_size;
   p.stair_steps = 8;
@@ -237,11 +238,12 @@ std::vector<ReliefCase> locomotion_relief_cases(const Config& cfg, double slope_
 }
 
 std::vector<ReliefTracking> bench_locomotion_relief(const Config& cfg, std::shared_ptr<const MlpPolicy> policy,
-                                                    const std::vector<ReliefCase>& cases, double speed, double seconds,
-                                                    double settle_s, unsigned seed, double command_angle, bool pulls) {
+                                                    const std::vector<ReliefCase>& cases,
+                                                    const ReliefBenchOptions& walk, double settle_s, unsigned seed) {
   TANDEM_CHECK(policy != nullptr, "bench_locomotion_relief needs a policy");
-  const Vec2 along(std::cos(command_angle), std::sin(command_angle));
-  const Vec2 v_cmd = speed * along;
+  const double angle = walk.command_angle_deg * M_PI / 180.0;
+  const Vec2 along(std::cos(angle), std::sin(angle));
+  const Vec2 v_cmd = walk.speed * along;
   const LocomotionTaskConfig& t = cfg.locomotion_task;
   std::size_t slots = 0;
   for (const ReliefCase& c : cases) {
@@ -256,14 +258,14 @@ std::vector<ReliefTracking> bench_locomotion_relief(const Config& cfg, std::shar
   std::vector<ReliefTracking> out;
   for (const ReliefCase& c : cases) {
     Driver drv(cfg, proto, policy, seed);
-    drv.env.set_disturbances(pulls);
+    drv.env.set_disturbances(walk.pulls);
     drv.env.set_fixed_tile(c.tile);
     ReliefTracking rt;
     rt.name = c.name;
     double sum_stride = 0.0, sum_raw = 0.0, sum_speed = 0.0, climb = 0.0;
     long n = 0, policy_steps = 0;
     const auto t0 = std::chrono::steady_clock::now();
-    while (rt.walked_s < seconds) {
+    while (rt.walked_s < walk.seconds) {
       drv.restart({v_cmd.x(), v_cmd.y(), 0.0});
       const double ground0 = drv.env.ground_height();
       double largest = 0.0;

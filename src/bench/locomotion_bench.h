@@ -72,13 +72,14 @@ struct ReliefCase {
   std::string name;
   FixedReliefTile tile;
 };
-/// The cases: flat ground, a `slope_deg` slope (a bowl, walked up from its centre), stairs of `stair_rise`
-/// up (a pit) and down (a mound), 30 cm treads, eight steps (the issue's: 20 deg, 15 cm).
-std::vector<ReliefCase> locomotion_relief_cases(const Config& cfg, double slope_deg = 20.0, double stair_rise = 0.15);
+/// The cases: flat ground, a `walk.slope_deg` slope (a bowl, walked up from its centre), stairs of
+/// `walk.stair_rise` up (a pit) and down (a mound), 30 cm treads, eight steps (the defaults: 20 deg, 15 cm).
+std::vector<ReliefCase> locomotion_relief_cases(const Config& cfg, const ReliefBenchOptions& walk = {});
 
-/// What one relief case measured: the robot walks `speed` from the tile's centre in a random heading, commanded at
-/// `command_angle` from its base x (0: forward, pi/2: sideways to its left), until it nears the tile's edge, falls,
-/// or the locomotion task's episode length passes; episodes repeat until `seconds` of walking are simulated.
+/// What one relief case measured: the robot walks `walk.speed` from the tile's centre in a random heading, commanded
+/// at `walk.command_angle_deg` from its base x (0: forward, 90: sideways to its left), until it nears the tile's edge,
+/// falls, or the locomotion task's episode length passes; episodes repeat until `walk.seconds` of walking are
+/// simulated.
 struct ReliefTracking {
   std::string name;
   int episodes = 0, falls = 0;
@@ -90,13 +91,11 @@ struct ReliefTracking {
   double policy_steps_per_s = 0.0;  ///< policy steps (physics, policy and PD included) per second, one thread
 };
 
-/// Runs every case of `cases` with `policy` under `cfg` (seeded `seed`); `seconds` of walking each, at `speed`
-/// along `command_angle` [rad] from base x; with `pulls`, under the locomotion task's pushes and mount pulls (the
-/// bar's, as in training).
+/// Runs every case of `cases` with `policy` under `cfg` (seeded `seed`), walking as `walk` says (its speed, seconds,
+/// command angle and pulls; the tiles are the cases'), measured after `settle_s`.
 std::vector<ReliefTracking> bench_locomotion_relief(const Config& cfg, std::shared_ptr<const MlpPolicy> policy,
-                                                    const std::vector<ReliefCase>& cases, double speed, double seconds,
-                                                    double settle_s, unsigned seed, double command_angle = 0.0,
-                                                    bool pulls = false);
+                                                    const std::vector<ReliefCase>& cases,
+                                                    const ReliefBenchOptions& walk, double settle_s, unsigned seed);
 
 /// The held commands of the tracking measurement: +-r and +-r/2 on each axis alone, standing, and four
 /// combined commands.

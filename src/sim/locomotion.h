@@ -94,8 +94,6 @@ class ReducedOrderModel final : public LocomotionModel {
   std::string name() const override { return "reduced_order"; }
   void set_ground(const HeightGrid* ground) override { ground_ = ground; }
   bool fallen() const override { return fallen_; }
-  /// The relief's effect on base i over the current high-level period (gain 1, no falls without relief).
-  const ReliefEffect& relief_effect_on(int i) const { return effect_[i]; }
 
  private:
   bool relief_on() const { return ground_ != nullptr && cfg_.relief.enabled; }

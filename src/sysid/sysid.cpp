@@ -107,7 +107,7 @@ LowLevelRelief fit_relief_limits(const std::vector<ReliefWalk>& walks, const Low
     if (w.kind == GroundKind::kFlat || w.walked_s <= 0.0) continue;
     const int h = w.sideways ? 1 : 0;
     const double gain = std::clamp(w.mean_speed / flat[h], 0.0, 2.0);
-    const double per_m = w.falls / (w.speed * w.walked_s);
+    const double per_m = w.falls_per_m();
     if (w.kind == GroundKind::kSlope) {
       out.slope_gain[h] = gain;
       out.slope_fall_per_m[h] = per_m;

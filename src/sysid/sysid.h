@@ -45,6 +45,8 @@ struct ReliefWalk {
   double walked_s = 0.0;    ///< simulated seconds of walking
   double mean_speed = 0.0;  ///< mean base velocity along the command [m/s]
   int falls = 0;
+  /// Falls per metre of commanded travel: falls / (speed x walked seconds); 0 before any walking.
+  double falls_per_m() const { return walked_s > 0.0 ? falls / (speed * walked_s) : 0.0; }
 };
 
 /// locomotion.relief's gains and fall rates fitted to `walks`, the rest of `base` kept. A kind's gain at a heading
