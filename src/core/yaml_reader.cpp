@@ -1,11 +1,13 @@
 #include "core/yaml_reader.h"
 
 #include <fmt/format.h>
+#include <yaml-cpp/depthguard.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -72,27 +74,65 @@ constexpr int kMaxOverlayDepth = 8;
 /// alias bomb, which every later walk of the tree (merging, dumping the resolved config) would expand.
 constexpr long kMaxExpandedNodes = 2000000;
 
+/// The deepest nesting of lists and mappings a file may hold with its aliases expanded (the deepest file of
+/// configs/ nests 6 levels): an alias chain (`- &a1 [*a0]`, `- &a2 [*a1]`, ...) nests without bound in few lines,
+/// and every later walk of the tree recurses once per level.
+constexpr int kMaxNesting = 64;
+
+/// The state of one check_tree walk: the file's name, the nodes seen so far and the dotted key path of the node
+/// being walked, grown and cut in place so that a deep tree costs no copy per node.
+struct TreeWalk {
+  const std::string& name;
+  long nodes = 0;
+  std::string path;
+};
+
 /// Walks `n` as its aliases expand: refuses a key given twice in one mapping (YAML leaves duplicates to the
-/// application; yaml-cpp would silently read the first) and more than kMaxExpandedNodes nodes.
-void check_tree(const YAML::Node& n, const std::string& name, const std::string& path, long& nodes) {
-  if (++nodes > kMaxExpandedNodes)
-    throw UserError(fmt::format("{}:{}: more than {} YAML nodes with aliases expanded (an alias bomb?)", name,
+/// application; yaml-cpp would silently read the first), more than kMaxExpandedNodes nodes and nesting deeper
+/// than kMaxNesting.
+void check_tree(const YAML::Node& n, TreeWalk& w, int depth) {
+  if (++w.nodes > kMaxExpandedNodes)
+    throw UserError(fmt::format("{}:{}: more than {} YAML nodes with aliases expanded (an alias bomb?)", w.name,
                                 n.Mark().line + 1, kMaxExpandedNodes));
+  if (!n.IsSequence() && !n.IsMap()) return;
+  if (depth >= kMaxNesting)
+    throw UserError(fmt::format("{}:{}: lists and mappings nested more than {} levels deep with aliases expanded",
+                                w.name, n.Mark().line + 1, kMaxNesting));
+  const std::size_t at = w.path.size();
   if (n.IsSequence()) {
-    for (std::size_t i = 0; i < n.size(); ++i) check_tree(n[i], name, fmt::format("{}[{}]", path, i), nodes);
-  } else if (n.IsMap()) {
-    std::set<std::string> seen;
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      if (!it->first.IsScalar())
-        throw UserError(fmt::format("{}:{}: a key of {} is {}, not a name", name, it->first.Mark().line + 1,
-                                    path.empty() ? "the top level" : "'" + path + "'", scalar_text(it->first)));
-      const std::string k = it->first.Scalar();
-      const std::string key = path.empty() ? k : path + "." + k;
-      if (!seen.insert(k).second)
-        throw UserError(fmt::format("{}:{}: duplicate key '{}'", name, it->first.Mark().line + 1, key));
-      check_tree(it->second, name, key, nodes);
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      fmt::format_to(std::back_inserter(w.path), "[{}]", i);
+      check_tree(n[i], w, depth + 1);
+      w.path.resize(at);
     }
+    return;
   }
+  std::set<std::string> seen;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    if (!it->first.IsScalar())
+      throw UserError(fmt::format("{}:{}: a key of {} is {}, not a name", w.name, it->first.Mark().line + 1,
+                                  at == 0 ? "the top level" : "'" + w.path + "'", scalar_text(it->first)));
+    const std::string& k = it->first.Scalar();
+    if (at > 0) w.path += '.';
+    w.path += k;
+    if (!seen.insert(k).second)
+      throw UserError(fmt::format("{}:{}: duplicate key '{}'", w.name, it->first.Mark().line + 1, w.path));
+    check_tree(it->second, w, depth + 1);
+    w.path.resize(at);
+  }
+}
+
+/// check_tree from the root `n` of the file or --set `name`, whose key path is `path`.
+void check_tree(const YAML::Node& n, const std::string& name, const std::string& path) {
+  TreeWalk w{name, 0, path};
+  check_tree(n, w, 0);
+}
+
+/// The message for a yaml-cpp parse error: its own guard against deep nesting (500 levels) says "bad file".
+std::string parse_problem(const YAML::Exception& e) {
+  if (dynamic_cast<const YAML::DeepRecursion*>(&e) != nullptr)
+    return "lists and mappings nested too deep for the parser";
+  return e.msg;
 }
 
 YAML::Node parse_root(const std::string& text, const std::string& name) {
@@ -100,11 +140,10 @@ YAML::Node parse_root(const std::string& text, const std::string& name) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw UserError(fmt::format("{}:{}: YAML syntax error: {}", name, e.mark.line + 1, e.msg));
+    throw UserError(fmt::format("{}:{}: YAML syntax error: {}", name, e.mark.line + 1, parse_problem(e)));
   }
   if (!root.IsMap()) throw UserError(fmt::format("{}:1: the top level must be a mapping of keys", name));
-  long nodes = 0;
-  check_tree(root, name, "", nodes);
+  check_tree(root, name, "");
   return root;
 }
 
@@ -193,10 +232,9 @@ void apply_override(YAML::Node root, const std::string& assignment, YamlMap::Ori
   try {
     value = YAML::Load(assignment.substr(eq + 1));
   } catch (const YAML::Exception& e) {
-    throw UserError(fmt::format("--set {}: value is not YAML: {}", key, e.msg));
+    throw UserError(fmt::format("--set {}: value is not YAML: {}", key, parse_problem(e)));
   }
-  long nodes = 0;
-  check_tree(value, source, key, nodes);
+  check_tree(value, source, key);
   std::vector<YAML::Node> chain{root};
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const YAML::Node& cur = chain.back();

@@ -1,5 +1,6 @@
 #include "core/yaml_reader.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -462,6 +463,19 @@ TEST(YamlMapErrors, AliasBombIsRefused) {
   // A few aliases are fine.
   const YamlMap m = YamlMap::from_string("a: &x 2.5\nb: *x\n", "t.yaml");
   EXPECT_DOUBLE_EQ(m.number("b", kAny), 2.5);
+}
+
+TEST(YamlMapErrors, DeepNestingIsRefused) {
+  // An alias chain nests one level a line, past the parser's own depth guard: refused at 64 levels, by line.
+  std::string chain = "x:\n  - &a0 [1]\n";
+  for (int i = 1; i < 3000; ++i) chain += fmt::format("  - &a{} [*a{}]\n", i, i - 1);
+  expect_error(chain, [](const YamlMap&) {}, {"t.yaml:", "nested more than 64 levels", "aliases expanded"});
+  // Nested in the text itself, the parser's guard answers (yaml-cpp says only "bad file").
+  const std::string flow = "x: " + std::string(600, '[') + std::string(600, ']') + "\n";
+  expect_error(flow, [](const YamlMap&) {}, {"t.yaml:1:", "nested too deep for the parser"});
+  // 64 levels are read.
+  std::string ok = "x: " + std::string(63, '[') + "1" + std::string(63, ']') + "\n";
+  EXPECT_TRUE(YamlMap::from_string(ok, "t.yaml").has("x"));
 }
 
 /// A temporary YAML file for load_file's overlays and --set; removed with the fixture.
