@@ -96,7 +96,8 @@ Exportable load_exportable(const Config& cfg, const std::string& path) {
     e.action_dim = p.action_dim();
     e.action_low.assign(p.action_low.data(), p.action_low.data() + p.action_low.size());
     e.action_high.assign(p.action_high.data(), p.action_high.data() + p.action_high.size());
-    if (p.layout_id == LocomotionLayout::id()) {
+    const std::string loco_id = LocomotionLayout::id(cfg.quadruped.height_scan);
+    if (p.layout_id == loco_id) {
       e.kind = "locomotion";
     } else if (p.layout_id == carry_layout_id(cfg, "ppo")) {
       e.kind = "ppo";
@@ -106,9 +107,10 @@ Exportable load_exportable(const Config& cfg, const std::string& path) {
       throw UserError(
           fmt::format("frozen policy '{}' is for layout '{}', neither the locomotion layout '{}' nor this "
                       "config's carrying layout '{}' (pass the config it was trained with, --config)",
-                      path, p.layout_id, LocomotionLayout::id(), carry_layout_id(cfg, "ppo")));
+                      path, p.layout_id, loco_id, carry_layout_id(cfg, "ppo")));
     }
-    if (e.obs_dim != (e.kind == "locomotion" ? LocomotionLayout::kObsDim : carry_policy_spec(cfg, "ppo").obs_dim) ||
+    if (e.obs_dim != (e.kind == "locomotion" ? LocomotionLayout::obs_dim(cfg.quadruped.height_scan)
+                                             : carry_policy_spec(cfg, "ppo").obs_dim) ||
         e.action_dim != (e.kind == "locomotion" ? LocomotionLayout::kActionDim : ObsLayout::kActionDim))
       throw UserError(fmt::format("frozen policy '{}' maps {} -> {}, not the sizes of its layout '{}'", path, e.obs_dim,
                                   e.action_dim, p.layout_id));
@@ -120,7 +122,7 @@ Exportable load_exportable(const Config& cfg, const std::string& path) {
     return from_ppo(*p, "ppo");
   if (auto p = try_load(carry_ppo_config(cfg, "mappo"), carry_policy_spec(cfg, "mappo"), path, e_mappo))
     return from_ppo(*p, "mappo");
-  if (auto p = try_load(cfg.locomotion_task.ppo, locomotion_policy_spec(), path, e_loco))
+  if (auto p = try_load(cfg.locomotion_task.ppo, locomotion_policy_spec(cfg.quadruped.height_scan), path, e_loco))
     return from_ppo(*p, "locomotion");
   if (e_ppo == e_mappo && e_ppo == e_loco) throw UserError(e_ppo);  // not a checkpoint at all
   while (!e_ppo.empty() && (e_ppo.back() == ';' || e_ppo.back() == ' ')) e_ppo.pop_back();
@@ -130,7 +132,7 @@ Exportable load_exportable(const Config& cfg, const std::string& path) {
                   path, e_ppo));
 }
 
-std::vector<std::string> locomotion_observation_names() {
+std::vector<std::string> locomotion_observation_names(const HeightScanConfig& scan) {
   std::vector<std::string> n;
   for (const char* a : {"vx", "vy", "wz"}) n.push_back(fmt::format("command.{}", a));
   for (const char* what : {"lin_vel", "ang_vel", "gravity"})
@@ -144,6 +146,7 @@ std::vector<std::string> locomotion_observation_names() {
   for (int leg = 0; leg < kNumLegs; ++leg) n.push_back(fmt::format("last_action.frequency.{}", leg_name(leg)));
   for (int leg = 0; leg < kNumLegs; ++leg)
     for (const char* f : {"cos", "sin"}) n.push_back(fmt::format("phase.{}.{}", leg_name(leg), f));
+  for (int k = 0; k < scan.points(); ++k) n.push_back(fmt::format("height_scan.{}_{}", k / scan.ny, k % scan.ny));
   return n;
 }
 
@@ -197,8 +200,8 @@ OnnxPolicy onnx_policy(const Config& cfg, const Exportable& e, const std::string
   add("activation", e.activation);
   add("hidden_dims", json_line(json(e.hidden)));
   add("obs_dim", std::to_string(e.obs_dim));
-  add("obs_names",
-      json_line(json(locomotion ? locomotion_observation_names() : ObsLayout::from_config(cfg.observation).names())));
+  add("obs_names", json_line(json(locomotion ? locomotion_observation_names(cfg.quadruped.height_scan)
+                                             : ObsLayout::from_config(cfg.observation).names())));
   add("action_dim", std::to_string(e.action_dim));
   add("action_names", json_line(json(locomotion ? locomotion_action_names() : carry_action_names())));
   add("action_low", float_list(e.action_low));

@@ -58,7 +58,8 @@ TrainingLog step_table(const std::vector<StepResponse>& steps) {
 int run_bench_locomotion(const std::string& config_path, const std::string& policy_path, double fall_s,
                          const std::string& figure_out, const std::string& json_out) {
   const Config cfg = load_cli_config(config_path);
-  const auto policy = load_locomotion_policy(policy_path.empty() ? cfg.locomotion.policy : policy_path);
+  const auto policy =
+      load_locomotion_policy(policy_path.empty() ? cfg.locomotion.policy : policy_path, cfg.quadruped.height_scan);
   LocomotionBenchOptions opt;
   opt.fall_test_s = fall_s;
   std::fprintf(stderr, "bench locomotion: %zu held commands, 6 step responses, %.0f s of random commands...\n",
@@ -129,7 +130,7 @@ int run_bench_locomotion_relief(const std::string& config_path, const std::strin
                                 const ReliefBenchOptions& walk, const std::string& json_out) {
   const Config cfg = load_cli_config(config_path);
   const std::string path = policy_path.empty() ? cfg.locomotion.policy : policy_path;
-  const auto policy = load_locomotion_policy(path);
+  const auto policy = load_locomotion_policy(path, cfg.quadruped.height_scan);
   const std::vector<ReliefCase> cases = locomotion_relief_cases(cfg, walk);
   const double speed = walk.speed, seconds = walk.seconds;
   std::fprintf(stderr, "bench locomotion --relief: %zu tiles, %.0f s of walking each at %.2f m/s, %.0f deg...\n",
@@ -168,7 +169,8 @@ int run_bench_locomotion_relief(const std::string& config_path, const std::strin
 
 int run_sysid(const std::string& config_path, const std::string& policy_path, const std::string& json_out) {
   const Config cfg = load_cli_config(config_path);
-  const auto policy = load_locomotion_policy(policy_path.empty() ? cfg.locomotion.policy : policy_path);
+  const auto policy =
+      load_locomotion_policy(policy_path.empty() ? cfg.locomotion.policy : policy_path, cfg.quadruped.height_scan);
   LocomotionBenchOptions opt;
   opt.fall_test_s = 0.0;
   const LocomotionBenchResult r = bench_locomotion(cfg, policy, opt);
@@ -215,7 +217,7 @@ int run_sysid_relief(const std::string& config_path, const std::string& policy_p
                      const std::string& json_out) {
   const Config cfg = load_cli_config(config_path);
   const std::string path = policy_path.empty() ? cfg.locomotion.policy : policy_path;
-  const auto policy = load_locomotion_policy(path);
+  const auto policy = load_locomotion_policy(path, cfg.quadruped.height_scan);
   const std::vector<ReliefCase> cases = locomotion_relief_cases(cfg, walk);
   std::fprintf(stderr, "sysid --relief: %zu tiles x head-on and sideways, %.0f s each at %.2f m/s...\n", cases.size(),
                walk.seconds, walk.speed);

@@ -217,6 +217,14 @@ quadruped:               # the full-body robot (ours, ANYmal-class; docs/design.
   mount_mass: 1.0        # the post from the torso to the bar's spherical joint, kg
   mount_roll_pitch_limit: 0.5  # |roll|, |pitch| of the spherical joint relative to the base, rad (yaw is free)
   mount_damping: 0.5     # damping of the spherical joint's roll and pitch, N m s/rad
+  height_scan:           # the locomotion policy's height scan (ours; off: blind, as every shipped locomotion policy; on in configs/relief_scan.yaml)
+    enabled: false
+    x: [-0.45, 0.75]     # m along the base heading: behind the hind hips to a stride past the front ones (hips at +-0.30)
+    nx: 9                # every 0.15 m: at least two points on each 0.25-0.35 m tread
+    y: [-0.3, 0.3]       # m across: the feet's lines (hips at +-0.20 with the HFE offset)
+    ny: 5                # every 0.15 m
+    clip: 1.0            # each height is clipped to +-1 m,
+    scale: 5.0           # then scaled by 5 (legged_gym's obs_scales.height_measurements): a 12 cm riser reads -0.6
 
 gait:                    # the foot-trajectory generator under the locomotion policy
   frequency: 2.5         # nominal stride frequency f_0, Hz (open-loop TG: stable trot at 2.5, falls within ~6 s at 1.8)
@@ -246,6 +254,7 @@ locomotion_task:         # `tandem train --task locomotion`: one robot, flat gro
     gravity: 0.05
     dof_pos: 0.01
     dof_vel: 1.5
+    height_scan: 0.02    # each reading of quadruped.height_scan, m
   rewards:               # legged_gym names; every term x policy_dt
     tracking_lin_vel: 1.0
     tracking_ang_vel: 0.5

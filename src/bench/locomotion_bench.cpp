@@ -45,7 +45,7 @@ struct Driver {
   }
   std::shared_ptr<const MlpPolicy> policy;
   LocomotionEnv env;
-  std::array<float, LocomotionLayout::kObsDim> obs{};
+  std::vector<float> obs = std::vector<float>(static_cast<std::size_t>(env.obs_dim()));
   std::array<float, LocomotionLayout::kActionDim> action{};
 };
 

@@ -247,7 +247,8 @@ struct LocomotionRewardConfig {
   X(number_at, noise_ang_vel, "ang_vel", Bound::closed(0.0, 10.0), "base angular velocity [rad/s]") \
   X(number_at, noise_gravity, "gravity", Bound::closed(0.0, 1.0), "projected gravity") \
   X(number_at, noise_dof_pos, "dof_pos", Bound::closed(0.0, 1.0), "joint positions [rad]") \
-  X(number_at, noise_dof_vel, "dof_vel", Bound::closed(0.0, 50.0), "joint velocities [rad/s]")
+  X(number_at, noise_dof_vel, "dof_vel", Bound::closed(0.0, 50.0), "joint velocities [rad/s]") \
+  X(number_at, noise_height_scan, "height_scan", Bound::closed(0.0, 1.0), "each reading of quadruped.height_scan [m]")
 
 /// The keys of `locomotion_task.relief`: the terrain curriculum of relief tiles (terrain/relief.h), after legged_gym's.
 #define TANDEM_LOCOMOTION_RELIEF_KEYS(X) \

@@ -209,7 +209,8 @@ void LocomotionEnv::reset(float* obs) {
 void LocomotionEnv::observe(float* obs) {
   using L = LocomotionLayout;
   const LocomotionTaskConfig& t = cfg_.locomotion_task;
-  gait_.observe(robot_state(), obs);
+  const RobotState s = robot_state();
+  gait_.observe(s, obs);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   auto noise = [&](int at, int n, double scale) {
     for (int k = 0; k < n; ++k) obs[at + k] += static_cast<float>(scale * u(rng_));
@@ -219,6 +220,12 @@ void LocomotionEnv::observe(float* obs) {
   noise(L::kGravity, 3, t.noise_gravity);
   noise(L::kJointPos, kNumJoints, t.noise_dof_pos);
   noise(L::kJointVel, kNumJoints, t.noise_dof_vel);
+  const HeightScanConfig& scan = cfg_.quadruped.height_scan;
+  if (scan.enabled) {
+    const mjtNum* p = d_->xpos + 3 * robot_.base_body;
+    height_scan(scan, cfg_.quadruped.stand_height, Eigen::Vector3d(p[0], p[1], p[2]), s.yaw, slabs_, obs + L::kScan);
+    noise(L::kScan, scan.points(), t.noise_height_scan * scan.scale);  // the noise is in metres
+  }
 }
 
 StepResult LocomotionEnv::step(const float* action, float* obs) {

@@ -82,7 +82,8 @@ class LocomotionEnv {
   const GaitController& controller() const { return gait_; }
   double episode_time() const { return steps_ * policy_dt_; }
   int diverged_resets() const { return diverged_resets_; }
-  static constexpr int obs_dim() { return LocomotionLayout::kObsDim; }
+  /// LocomotionLayout::obs_dim of the config's quadruped.height_scan.
+  int obs_dim() const { return LocomotionLayout::obs_dim(cfg_.quadruped.height_scan); }
   const mjModel* model() const { return m_; }
   const mjData* data() const { return d_; }
 

@@ -124,8 +124,12 @@ FullBodyModel::FullBodyModel(const WorldSpec& spec, const GaitConfig& gait, std:
     : policy_(std::move(policy)),
       cfg_(spec.locomotion),
       gait_{GaitController(spec.quadruped, gait), GaitController(spec.quadruped, gait)},
-      decimation_(static_cast<int>(std::lround(gait.policy_dt / spec.dt))) {
+      decimation_(static_cast<int>(std::lround(gait.policy_dt / spec.dt))),
+      scan_(spec.quadruped.height_scan),
+      stand_height_(spec.quadruped.stand_height) {
   TANDEM_CHECK(policy_ != nullptr, "a full-body model needs a locomotion policy");
+  TANDEM_CHECK(policy_->obs_dim() == LocomotionLayout::obs_dim(scan_), "the locomotion policy's layout was checked");
+  obs_.assign(static_cast<std::size_t>(policy_->obs_dim()), 0.0f);
   TANDEM_CHECK(decimation_ >= 1, "gait.policy_dt below sim.dt passed validation");
 }
 
@@ -144,8 +148,8 @@ void FullBodyModel::set_command(const std::array<Twist2, 2>& cmd_in_base, std::m
 void FullBodyModel::pre_physics_step(World& world, double dt) {
   const mjModel* m = world.model();
   mjData* d = world.data();
-  std::array<float, LocomotionLayout::kObsDim> obs{};
   std::array<float, LocomotionLayout::kActionDim> action{};
+  std::vector<float>& obs = obs_;
   for (int i = 0; i < 2; ++i) {
     Twist2& c = filtered_[i];
     c.vx = lag_step(c.vx, target_[i].vx, cfg_.command_filter_tau, cfg_.command_filter_acc_lin, dt);
@@ -156,6 +160,11 @@ void FullBodyModel::pre_physics_step(World& world, double dt) {
     if (step_ % decimation_ == 0) {
       gait_[i].set_command(c);
       gait_[i].observe(s, obs.data());
+      if (scan_.enabled) {
+        const mjtNum* p = d->xpos + 3 * r.base_body;
+        height_scan(scan_, stand_height_, Eigen::Vector3d(p[0], p[1], p[2]), s.yaw, world.spec().relief,
+                    obs.data() + LocomotionLayout::kScan);
+      }
       policy_->act(obs.data(), action.data());
       gait_[i].apply_action(action.data());
     }
@@ -164,17 +173,23 @@ void FullBodyModel::pre_physics_step(World& world, double dt) {
   ++step_;
 }
 
-std::shared_ptr<const MlpPolicy> load_locomotion_policy(const std::string& path) {
+std::shared_ptr<const MlpPolicy> load_locomotion_policy(const std::string& path, const HeightScanConfig& scan) {
   static std::mutex mu;
   static std::map<std::string, std::shared_ptr<const MlpPolicy>> cache;
   std::lock_guard<std::mutex> lock(mu);
   auto it = cache.find(path);
-  if (it != cache.end()) return it->second;
-  auto p = std::make_shared<const MlpPolicy>(MlpPolicy::load(path));
-  if (p->layout_id != LocomotionLayout::id() || p->obs_dim() != LocomotionLayout::kObsDim ||
-      p->action_dim() != LocomotionLayout::kActionDim)
-    throw UserError(fmt::format("{}: a policy for '{}' ({} -> {}), not the locomotion layout '{}'", path, p->layout_id,
-                                p->obs_dim(), p->action_dim(), LocomotionLayout::id()));
+  std::shared_ptr<const MlpPolicy> p =
+      it != cache.end() ? it->second : std::make_shared<const MlpPolicy>(MlpPolicy::load(path));
+  const std::string want = LocomotionLayout::id(scan);
+  if (p->layout_id != want || p->obs_dim() != LocomotionLayout::obs_dim(scan) ||
+      p->action_dim() != LocomotionLayout::kActionDim) {
+    const bool other_scan = p->layout_id.rfind("locomotion-", 0) == 0;
+    throw UserError(fmt::format("{}: a policy for '{}' ({} -> {}), not the locomotion layout '{}'{}", path,
+                                p->layout_id, p->obs_dim(), p->action_dim(), want,
+                                other_scan ? " of this config's quadruped.height_scan (pass the config it was trained "
+                                             "with: a blind policy wants height_scan.enabled false)"
+                                           : ""));
+  }
   cache.emplace(path, p);
   return p;
 }
@@ -183,7 +198,8 @@ std::unique_ptr<LocomotionModel> make_locomotion_model(const WorldSpec& spec, co
   switch (spec.locomotion.model) {
     case LocomotionFidelity::kReducedOrder: return std::make_unique<ReducedOrderModel>(spec.locomotion);
     case LocomotionFidelity::kFullBody:
-      return std::make_unique<FullBodyModel>(spec, gait, load_locomotion_policy(spec.locomotion.policy));
+      return std::make_unique<FullBodyModel>(
+          spec, gait, load_locomotion_policy(spec.locomotion.policy, spec.quadruped.height_scan));
   }
   panic("unknown locomotion fidelity");
 }

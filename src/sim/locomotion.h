@@ -111,7 +111,7 @@ class ReducedOrderModel final : public LocomotionModel {
 /// Full-body model: each robot's command passes a first-order lag with rate limits (locomotion.command_filter_*;
 /// the high level's 20 Hz commands are bang-bang, the locomotion policy was trained on smooth ones); each
 /// robot's frozen locomotion policy (an MlpPolicy of LocomotionLayout) runs every gait.policy_dt on the robot's
-/// state and the filtered command, setting the GaitController's residuals and frequency offsets; the TG and the
+/// state, the filtered command and, with quadruped.height_scan on, the relief's heights around it, setting the GaitController's residuals and frequency offsets; the TG and the
 /// PD controller run at every physics step and write the 24 joint torques.
 class FullBodyModel final : public LocomotionModel {
  public:
@@ -131,11 +131,14 @@ class FullBodyModel final : public LocomotionModel {
   std::array<Twist2, 2> target_{}, filtered_{};  // the high level's command and its filtered value
   int decimation_ = 4;                           // physics steps per policy step
   int step_ = 0;                                 // physics steps since reset
+  HeightScanConfig scan_;                        // the policy's height scan (quadruped.height_scan)
+  double stand_height_ = 0.0;
+  std::vector<float> obs_;  // one robot's policy observation
 };
 
 /// The frozen locomotion policy at `path`, loaded once per process and shared; a missing or bad file, or one
-/// for another observation layout, is a UserError.
-std::shared_ptr<const MlpPolicy> load_locomotion_policy(const std::string& path);
+/// for another observation layout than LocomotionLayout::id(scan), is a UserError.
+std::shared_ptr<const MlpPolicy> load_locomotion_policy(const std::string& path, const HeightScanConfig& scan);
 
 /// The model named by `spec.locomotion.model` (full_body loads spec.locomotion.policy and runs it every
 /// gait.policy_dt).

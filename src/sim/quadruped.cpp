@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "terrain/relief.h"
 
 namespace tandem {
 
@@ -344,6 +345,30 @@ void GaitController::observe(const RobotState& s, float* obs) const {
   for (int k = 0; k < kNumLegs; ++k) {
     obs[L::kPhase + 2 * k] = static_cast<float>(std::cos(phase_[k]));
     obs[L::kPhase + 2 * k + 1] = static_cast<float>(std::sin(phase_[k]));
+  }
+}
+
+std::string LocomotionLayout::id(const HeightScanConfig& scan) {
+  if (!scan.enabled) return id();
+  return fmt::format("locomotion-v2:obs{}:scan{}x{}:x{:g}..{:g}:y{:g}..{:g}:clip{:g}:scale{:g}:act{}", obs_dim(scan),
+                     scan.nx, scan.ny, scan.x[0], scan.x[1], scan.y[0], scan.y[1], scan.clip, scan.scale, kActionDim);
+}
+
+void height_scan(const HeightScanConfig& scan, double stand_height, const Eigen::Vector3d& p, double yaw,
+                 const std::vector<Slab>& relief, float* out) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  // Evenly spaced from the first to the last line (one line sits at the first).
+  auto at = [](const double(&range)[2], int n, int i) {
+    return n > 1 ? range[0] + (range[1] - range[0]) * i / (n - 1) : range[0];
+  };
+  int k = 0;
+  for (int i = 0; i < scan.nx; ++i) {
+    const double x = at(scan.x, scan.nx, i);
+    for (int j = 0; j < scan.ny; ++j) {
+      const double y = at(scan.y, scan.ny, j);
+      const double ground = relief_height(relief, p.x() + c * x - s * y, p.y() + s * x + c * y);
+      out[k++] = static_cast<float>(scan.scale * std::clamp(p.z() - stand_height - ground, -scan.clip, scan.clip));
+    }
   }
 }
 

@@ -13,11 +13,14 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "sim/sim_config.h"
 #include "core/geometry.h"
 
 namespace tandem {
+
+struct Slab;
 
 /// Legs in the order of every per-leg array: left front, right front, left hind, right hind.
 enum Leg : int { kLF = 0, kRF = 1, kLH = 2, kRH = 3, kNumLegs = 4 };
@@ -106,9 +109,22 @@ struct LocomotionLayout {
   static constexpr int kResidual = 0;  ///< action: 12 joint residuals, then 4 frequency offsets, in [-1, 1]
   static constexpr int kFrequency = 12;
   static constexpr int kActionDim = 16;
-  /// Stored in checkpoints and frozen policies.
+  static constexpr int kScan = 60;  ///< with quadruped.height_scan on, its readings follow (x-major)
+  /// Stored in checkpoints and frozen policies: the blind policy's layout.
   static const char* id() { return "locomotion-v1:obs60:act16"; }
+  /// The layout of a policy that reads `scan`: id() when off, else one naming the scan's grid, so that a policy
+  /// is never run with a scan of another shape.
+  static std::string id(const HeightScanConfig& scan);
+  /// Its observation size: kObsDim plus the scan's readings.
+  static int obs_dim(const HeightScanConfig& scan) { return kObsDim + scan.points(); }
 };
+
+/// The height scan of a robot whose base origin is at world `p` with heading `yaw`, over `relief`
+/// (terrain/relief.h's slabs, ground at 0 elsewhere): scan.points() readings into `out`, x-major (the nx lines
+/// from x[0] to x[1], each the ny columns from y[0] to y[1], in the heading frame), each
+/// scan.scale x clip(p_z - stand_height - ground, +-scan.clip).
+void height_scan(const HeightScanConfig& scan, double stand_height, const Eigen::Vector3d& p, double yaw,
+                 const std::vector<Slab>& relief, float* out);
 
 /// The TG and PD controller of one robot. Per policy period: set_command(), apply_action(); per physics step:
 /// advance(dt), then torques().

@@ -48,6 +48,15 @@ LowLevelRelief read_low_level_relief(const YamlMap& m) {
   return c;
 }
 
+HeightScanConfig read_height_scan(const YamlMap& m) {
+  HeightScanConfig c;
+  TANDEM_HEIGHT_SCAN_KEYS(TANDEM_CONFIG_READ)
+  require_order(m, "x[0]", c.x[0], "x", c.x[1]);
+  require_order(m, "y[0]", c.y[0], "y", c.y[1]);
+  m.finish();
+  return c;
+}
+
 }  // namespace
 
 LocomotionConfig read_locomotion(const YamlMap& m) {
@@ -62,6 +71,7 @@ LocomotionConfig read_locomotion(const YamlMap& m) {
 QuadrupedConfig read_quadruped(const YamlMap& m) {
   QuadrupedConfig c;
   TANDEM_QUADRUPED_KEYS(TANDEM_CONFIG_READ)
+  c.height_scan = read_height_scan(m.map("height_scan"));
   require_order(m, "hfe_range[0]", c.hfe_range[0], "hfe_range", c.hfe_range[1]);
   require_order(m, "kfe_range[0]", c.kfe_range[0], "kfe_range", c.kfe_range[1]);
   if (c.kfe_range[1] >= 0.0)
@@ -89,7 +99,11 @@ std::vector<ConfigKeyDoc> locomotion_keys() {
   append_keys(keys, "relief.", {TANDEM_LOW_LEVEL_RELIEF_KEYS(TANDEM_CONFIG_DOC)});
   return keys;
 }
-std::vector<ConfigKeyDoc> quadruped_keys() { return {TANDEM_QUADRUPED_KEYS(TANDEM_CONFIG_DOC)}; }
+std::vector<ConfigKeyDoc> quadruped_keys() {
+  std::vector<ConfigKeyDoc> keys = {TANDEM_QUADRUPED_KEYS(TANDEM_CONFIG_DOC)};
+  append_keys(keys, "height_scan.", {TANDEM_HEIGHT_SCAN_KEYS(TANDEM_CONFIG_DOC)});
+  return keys;
+}
 std::vector<ConfigKeyDoc> gait_keys() { return {TANDEM_GAIT_KEYS(TANDEM_CONFIG_DOC)}; }
 
 }  // namespace tandem

@@ -79,11 +79,33 @@ struct SimConfig {
   X(number, mount_damping, Bound::closed(0.0, 100.0), "damping of the spherical joint's roll and pitch [N m s/rad]")
 // clang-format on
 
+// clang-format off
+/// The keys of `quadruped.height_scan`, one line each (core/config_fields.h).
+#define TANDEM_HEIGHT_SCAN_KEYS(X) \
+  X(flag, enabled, "the locomotion policy reads the ground's height around its base (off: blind)") \
+  X(array, x, 2, Bound::closed(-3.0, 3.0), "first and last scan line along the base heading [m]") \
+  X(integer, nx, Bound::closed(1, 64), "scan lines along the heading, evenly from x[0] to x[1]") \
+  X(array, y, 2, Bound::closed(-3.0, 3.0), "first and last scan column across the heading [m]") \
+  X(integer, ny, Bound::closed(1, 64), "scan columns, evenly from y[0] to y[1]") \
+  X(number, clip, Bound::left_open(0.0, 5.0), "each height is clipped to +-clip [m]") \
+  X(number, scale, Bound::left_open(0.0, 100.0), "then multiplied by this (legged_gym's obs_scales.height_measurements: 5)")
+// clang-format on
+
+/// The locomotion policy's height scan (legged_gym's measured heights, ours): the ground under a grid of points
+/// in the base's heading frame (yaw only), each read as scale x (base height - stand_height - ground), so flat
+/// ground reads about 0 and a step up ahead reads minus scale times its rise.
+struct HeightScanConfig {
+  TANDEM_HEIGHT_SCAN_KEYS(TANDEM_CONFIG_MEMBER)
+  /// The readings it adds to the locomotion observation: nx * ny, or 0 when off.
+  int points() const { return enabled ? nx * ny : 0; }
+};
+
 /// The full-body robot (ours, ANYmal-class): a box torso, three-joint legs (HAA about base x, HFE and KFE
 /// about the leg's y) with foot spheres, a post on the torso ending in the bar's spherical joint, and the
 /// joint-space PD controller with torque limits that tracks joint position targets.
 struct QuadrupedConfig {
   TANDEM_QUADRUPED_KEYS(TANDEM_CONFIG_MEMBER)
+  HeightScanConfig height_scan;
 };
 
 // clang-format off
@@ -192,7 +214,8 @@ LocomotionConfig read_locomotion(const YamlMap& m);
 QuadrupedConfig read_quadruped(const YamlMap& m);
 /// Reads and range-checks the `gait` section; a bad value is a UserError naming file, line and key.
 GaitConfig read_gait(const YamlMap& m);
-/// The keys of `system`, `sim`, `locomotion` (`randomization.` and `relief.` before their own), `quadruped` and `gait`, for
+/// The keys of `system`, `sim`, `locomotion` (`randomization.` and `relief.` before their own), `quadruped`
+/// (`height_scan.` before its own) and `gait`, for
 /// `tandem check --keys`.
 std::vector<ConfigKeyDoc> system_keys();
 std::vector<ConfigKeyDoc> sim_keys();

@@ -283,13 +283,13 @@ class LocomotionTask final : public BatchedTask<LocomotionVecEnv> {
 
 }  // namespace
 
-PolicySpec locomotion_policy_spec() {
+PolicySpec locomotion_policy_spec(const HeightScanConfig& scan) {
   PolicySpec spec;
-  spec.obs_dim = LocomotionLayout::kObsDim;
+  spec.obs_dim = LocomotionLayout::obs_dim(scan);
   spec.action_dim = LocomotionLayout::kActionDim;
   spec.action_low.assign(spec.action_dim, -1.0f);
   spec.action_high.assign(spec.action_dim, 1.0f);
-  spec.layout_id = LocomotionLayout::id();
+  spec.layout_id = LocomotionLayout::id(scan);
   return spec;
 }
 
@@ -447,7 +447,7 @@ TaskSetup make_task(const Config& cfg, const TrainOptions& opt, int rank) {
   };
   if (opt.task == "locomotion") {
     env_cfg.seed = rank_env_seed(cfg.seed, rank, cfg.locomotion_task.num_envs);
-    t.spec = locomotion_policy_spec();
+    t.spec = locomotion_policy_spec(cfg.quadruped.height_scan);
     t.pc = cfg.locomotion_task.ppo;
     fits(locomotion_envs_bytes(cfg, cfg.locomotion_task.num_envs), cfg.locomotion_task.num_envs,
          "locomotion_task.num_envs");
@@ -657,7 +657,14 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
   Ppo ppo(setup.pc, setup.spec, task.num_envs(), cfg.seed);
   const std::vector<std::string> term_names = task.term_names();
   std::optional<PolicySpec> widen_from;
-  if (opt.init_widen) {
+  if (opt.init_widen && opt.task == "locomotion") {
+    if (!cfg.quadruped.height_scan.enabled)
+      throw UserError(
+          "--init-widen widens a blind locomotion policy to quadruped.height_scan; this config's scan is off");
+    HeightScanConfig blind = cfg.quadruped.height_scan;
+    blind.enabled = false;
+    widen_from = locomotion_policy_spec(blind);
+  } else if (opt.init_widen) {
     if (opt.task != "carry" || !cfg.observation.motion)
       throw UserError("--init-widen widens a carry policy to observation.motion; this run is " + opt.task + " / " +
                       opt.method + (cfg.observation.motion ? "" : " without the motion channel"));

@@ -53,8 +53,9 @@ struct TrainOptions {
   /// Non-empty: start from this checkpoint's policy, normalisers and optimiser (fine-tuning, e.g. the
   /// reduced-order policy on the full-body world); the run counts its iterations from 0. Not with resume.
   std::string init_from;
-  /// With init_from: the checkpoint was trained without observation.motion and is widened to this config's
-  /// observation (Ppo::load_widened: it starts acting as it did, the motion inputs at zero weight).
+  /// With init_from: the checkpoint was trained without observation.motion (the locomotion task: without
+  /// quadruped.height_scan) and is widened to this config's observation (Ppo::load_widened: it starts acting as
+  /// it did, the new inputs at zero weight).
   bool init_widen = false;
   /// Non-empty: distillation (train/teachers.h): this checkpoint's policy labels the student's transitions for
   /// ppo.distill_coef's term (which must be > 0; and > 0 needs a teacher). Carry task (ppo or mappo: a centralized
@@ -80,8 +81,9 @@ void check_run_dir(const TrainOptions& opt);
 /// The seed of a rank's env 0: a rank's env i seeds seed + rank * num_envs + i (rank 0 has the 1-rank seeds).
 std::uint64_t rank_env_seed(std::uint64_t seed, int rank, int num_envs);
 
-/// The locomotion policy: LocomotionLayout's observation and action, actions in [-1, 1].
-PolicySpec locomotion_policy_spec();
+/// The locomotion policy: LocomotionLayout's observation with `scan` (quadruped.height_scan) and its action,
+/// actions in [-1, 1].
+PolicySpec locomotion_policy_spec(const HeightScanConfig& scan);
 
 /// The observation-layout id stored in checkpoints; a policy trained for another layout is refused. `method`
 /// "mappo" appends ":mappo" (its actor reads other inputs).

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/world.h"
@@ -39,6 +40,37 @@ TEST(LocomotionEnv, SameSeedSameObservationsOtherSeedOther) {
   }
   EXPECT_EQ(oa, ob);
   EXPECT_NE(oa, oc);
+}
+
+TEST(LocomotionEnv, TheHeightScanFollowsTheProprioceptionWhenOn) {
+  Config c = testing::paper_config();
+  c.quadruped.height_scan.enabled = true;
+  c.locomotion_task.noise_height_scan = 0.0;
+  const HeightScanConfig& scan = c.quadruped.height_scan;
+  LocomotionEnv env(c, task_model(c), 0, 3);
+  ASSERT_EQ(env.obs_dim(), LocomotionLayout::kObsDim + scan.nx * scan.ny);
+  std::vector<float> obs(static_cast<std::size_t>(env.obs_dim()), -9.0f);
+  env.reset(obs.data());
+  const std::vector<float> act(LocomotionLayout::kActionDim, 0.0f);
+  for (int k = 0; k < 10; ++k) env.step(act.data(), obs.data());
+  // Flat ground: every reading is scale x (base height - stand height); RobotState's height is the base's z.
+  const double base_z = env.robot_state().height;
+  for (int k = LocomotionLayout::kScan; k < env.obs_dim(); ++k)
+    EXPECT_NEAR(obs[k], scan.scale * (base_z - c.quadruped.stand_height), 1e-5) << k;
+  // With its noise, the readings scatter by at most scale x noise.
+  c.locomotion_task.noise_height_scan = 0.02;
+  LocomotionEnv noisy(c, task_model(c), 0, 3);
+  std::vector<float> o2(obs.size());
+  noisy.reset(o2.data());
+  for (int k = 0; k < 10; ++k) noisy.step(act.data(), o2.data());
+  double spread = 0.0;
+  const double z2 = noisy.robot_state().height;
+  for (int k = LocomotionLayout::kScan; k < noisy.obs_dim(); ++k) {
+    const double e = o2[k] - scan.scale * (z2 - c.quadruped.stand_height);
+    EXPECT_LE(std::abs(e), scan.scale * 0.02 + 1e-5);
+    spread = std::max(spread, std::abs(e));
+  }
+  EXPECT_GT(spread, 0.02) << "the noise is on";
 }
 
 TEST(LocomotionEnv, ATippedRobotFallsAndPaysTheTerminationTerm) {

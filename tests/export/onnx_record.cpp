@@ -168,7 +168,7 @@ int run(const Args& a) {
       r.sources.push_back(fmt::format("{}: {} observations, {} episodes", sc.name, rows, episodes));
     }
   } else if (a.method == "locomotion") {
-    const PolicySpec spec = locomotion_policy_spec();
+    const PolicySpec spec = locomotion_policy_spec(cfg.quadruped.height_scan);
     ppo = load_ppo(cfg.locomotion_task.ppo, spec, a.policy);
     mlp.actors.push_back(a.mlp.empty() ? ppo->export_actor() : MlpPolicy::load(a.mlp));
     r.obs_dim = spec.obs_dim;
@@ -178,7 +178,7 @@ int run(const Args& a) {
     const LocomotionTaskConfig& t = cfg.locomotion_task;
     const auto proto = compile_mjcf_model(locomotion_task_mjcf(cfg.quadruped, cfg.system, t.physics_dt, t.payload));
     LocomotionEnv env(cfg, proto, 0, 0);  // random commands, pushes and pulls, resets after falls
-    std::vector<float> obs(LocomotionLayout::kObsDim);
+    std::vector<float> obs(static_cast<std::size_t>(env.obs_dim()));
     env.reset(obs.data());
     for (int k = 0; k < a.steps; ++k) {
       record(r, *ppo, mlp, obs.data());

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "support/test_config.h"
@@ -235,10 +236,68 @@ TEST_F(FullBodyModelTest, PoliciesForAnotherLayoutAreRefused) {
   MlpPolicy p = testing::zero_locomotion_policy();
   p.layout_id = "carry-v1:obs313:act6";
   p.save(file("other.mlp"));
-  EXPECT_THROW(load_locomotion_policy(file("other.mlp")), UserError);
-  EXPECT_THROW(load_locomotion_policy(file("missing.mlp")), UserError);
+  EXPECT_THROW(load_locomotion_policy(file("other.mlp"), HeightScanConfig{}), UserError);
+  EXPECT_THROW(load_locomotion_policy(file("missing.mlp"), HeightScanConfig{}), UserError);
   Config cfg = testing::full_body_config(file("missing.mlp"));
   EXPECT_THROW(make_locomotion_model(testing::world_spec(cfg), cfg.gait), UserError);
+}
+
+TEST_F(FullBodyModelTest, APolicyRunsOnlyWithTheHeightScanItWasTrainedWith) {
+  Config cfg = testing::full_body_config(file("blind.mlp"));
+  testing::zero_locomotion_policy().save(file("blind.mlp"));
+  HeightScanConfig scan = cfg.quadruped.height_scan;
+  scan.enabled = true;
+  MlpPolicy seeing = testing::zero_locomotion_policy();
+  const int n = LocomotionLayout::obs_dim(scan);
+  seeing.weights[0] = Eigen::MatrixXf::Zero(LocomotionLayout::kActionDim, n);
+  seeing.obs_mean = Eigen::VectorXf::Zero(n);
+  seeing.obs_denom = Eigen::VectorXf::Ones(n);
+  seeing.layout_id = LocomotionLayout::id(scan);
+  seeing.save(file("seeing.mlp"));
+  // Each policy under the other's config is refused, naming the config's key.
+  try {
+    load_locomotion_policy(file("seeing.mlp"), cfg.quadruped.height_scan);
+    ADD_FAILURE() << "a seeing policy ran blind";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("height_scan"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_locomotion_policy(file("blind.mlp"), scan), UserError);
+  // Under its own, the full-body model feeds it the scan. One point 1.5 m ahead of each base, over a 10 cm slab
+  // ahead of robot 0: a policy whose LF frequency offset is that reading steps slower by about tanh(0.5) there.
+  scan.x[0] = scan.x[1] = 1.5;
+  scan.y[0] = scan.y[1] = 0.0;
+  scan.nx = scan.ny = 1;
+  cfg.quadruped.height_scan = scan;
+  seeing.weights[0] = Eigen::MatrixXf::Zero(LocomotionLayout::kActionDim, LocomotionLayout::kObsDim + 1);
+  seeing.weights[0](LocomotionLayout::kFrequency, LocomotionLayout::kScan) = 1.0f;
+  seeing.obs_mean = Eigen::VectorXf::Zero(LocomotionLayout::kObsDim + 1);
+  seeing.obs_denom = Eigen::VectorXf::Ones(LocomotionLayout::kObsDim + 1);
+  seeing.layout_id = LocomotionLayout::id(scan);
+  WorldSpec spec = testing::world_spec(cfg);
+  {
+    World flat(compile_world_model(spec), spec);
+    const mjtNum* p0 = flat.data()->xpos + 3 * flat.robot(0).base_body;
+    const double yaw = read_robot_state(flat.model(), flat.data(), flat.robot(0)).yaw;
+    Slab ahead;
+    ahead.centre = {p0[0] + 1.5 * std::cos(yaw), p0[1] + 1.5 * std::sin(yaw), 0.05};
+    ahead.half = {0.2, 0.2, 0.05};
+    spec.relief = {ahead};
+  }
+  World w(compile_world_model(spec), spec);
+  FullBodyModel lo(spec, cfg.gait, std::make_shared<const MlpPolicy>(seeing));
+  lo.reset(w);
+  std::mt19937 rng(1);
+  lo.set_command({Twist2{}, Twist2{}}, rng);
+  lo.pre_physics_step(w, cfg.sim.dt);
+  const double base_z = w.data()->xpos[3 * w.robot(0).base_body + 2];
+  const double reading = scan.scale * (base_z - cfg.quadruped.stand_height - 0.1);
+  EXPECT_LT(reading, -0.3);
+  // The frozen actor's output is squashed (tanh) into the action range.
+  EXPECT_NEAR(lo.gait(0).frequencies()[kLF], cfg.gait.frequency + cfg.gait.frequency_scale * std::tanh(reading), 1e-4);
+  const double base_z1 = w.data()->xpos[3 * w.robot(1).base_body + 2];
+  const double reading1 = scan.scale * (base_z1 - cfg.quadruped.stand_height);
+  EXPECT_NEAR(lo.gait(1).frequencies()[kLF], cfg.gait.frequency + cfg.gait.frequency_scale * std::tanh(reading1), 1e-4)
+      << "robot 1 has flat ground ahead";
 }
 
 }  // namespace

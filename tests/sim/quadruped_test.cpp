@@ -1,12 +1,15 @@
 #include "sim/quadruped.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "sim/quadruped.h"
 #include "sim/world.h"
 #include "support/test_config.h"
+#include "terrain/relief.h"
 
 namespace tandem {
 namespace {
@@ -131,6 +134,54 @@ struct Standing {
     }
   }
 };
+
+TEST(HeightScan, ReadsTheGroundAroundTheBaseInItsHeadingFrame) {
+  HeightScanConfig scan = testing::paper_config().quadruped.height_scan;
+  scan.enabled = true;
+  scan.x[0] = -0.45, scan.x[1] = 0.75, scan.nx = 9;  // lines every 0.15 m
+  scan.y[0] = -0.3, scan.y[1] = 0.3, scan.ny = 5;    // columns every 0.15 m
+  scan.clip = 1.0, scan.scale = 5.0;
+  const double stand = 0.56;
+  std::vector<float> out(45);
+  // Flat ground, the base 2 cm above its stand height: every reading 5 x 0.02.
+  height_scan(scan, stand, {3.0, -1.0, stand + 0.02}, 0.7, {}, out.data());
+  for (float v : out) EXPECT_NEAR(v, 0.1, 1e-6);
+  // A 12 cm step whose edge lies at world x = 0.2: heading +x, the lines at x = 0.3 .. 0.75 (5 to 8) read -0.6.
+  Slab step;
+  step.centre = {1.2, 0.0, 0.06};
+  step.half = {1.0, 2.0, 0.06};
+  const std::vector<Slab> relief{step};
+  height_scan(scan, stand, {0.0, 0.0, stand}, 0.0, relief, out.data());
+  for (int i = 0; i < 9; ++i)
+    for (int j = 0; j < 5; ++j) EXPECT_NEAR(out[5 * i + j], i >= 5 ? -0.6 : 0.0, 1e-6) << i << "," << j;
+  // Heading +y: a point (x, y) of the scan lies at world (-y, x), so only the column y = -0.3 (world x = 0.3) is on it.
+  height_scan(scan, stand, {0.0, 0.0, stand}, kPi / 2, relief, out.data());
+  for (int i = 0; i < 9; ++i)
+    for (int j = 0; j < 5; ++j) EXPECT_NEAR(out[5 * i + j], j == 0 ? -0.6 : 0.0, 1e-6) << i << "," << j;
+  // Clipped at +-clip before the scale.
+  height_scan(scan, stand, {0.0, 0.0, stand + 3.0}, 0.0, {}, out.data());
+  for (float v : out) EXPECT_NEAR(v, 5.0, 1e-6);
+  // One line and one column sit at x[0], y[0].
+  scan.nx = scan.ny = 1;
+  height_scan(scan, stand, {-0.1, 0.0, stand}, 0.0, relief, out.data());  // (0.65, -0.3): on the step
+  EXPECT_NEAR(out[0], 0.0, 1e-6);
+  scan.x[0] = 0.45;
+  height_scan(scan, stand, {-0.1, 0.0, stand}, 0.0, relief, out.data());  // world x = 0.35: on it
+  EXPECT_NEAR(out[0], -0.6, 1e-6);
+}
+
+TEST(HeightScan, TheLayoutNamesTheScanItReads) {
+  HeightScanConfig scan = testing::paper_config().quadruped.height_scan;
+  scan.enabled = false;
+  EXPECT_EQ(LocomotionLayout::id(scan), LocomotionLayout::id());
+  EXPECT_EQ(LocomotionLayout::obs_dim(scan), LocomotionLayout::kObsDim);
+  scan.enabled = true;
+  EXPECT_EQ(LocomotionLayout::obs_dim(scan), LocomotionLayout::kObsDim + scan.nx * scan.ny);
+  const std::string on = LocomotionLayout::id(scan);
+  EXPECT_NE(on.find(fmt::format("scan{}x{}", scan.nx, scan.ny)), std::string::npos) << on;
+  scan.y[1] += 0.1;  // another grid of the same size is another layout
+  EXPECT_NE(LocomotionLayout::id(scan), on);
+}
 
 TEST(Quadruped, ModelCompilesWithTheStatedMass) {
   Standing s;

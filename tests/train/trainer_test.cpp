@@ -331,11 +331,11 @@ TEST(Trainer, LocomotionTaskWritesAFrozenPolicyTheFullBodyModelLoads) {
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows.back().term_means.size(), locomotion_term_names().size());
   EXPECT_TRUE(fs::exists(dir / "model_2.pt"));
-  const auto frozen = load_locomotion_policy((dir / "latest.mlp").string());
+  const auto frozen = load_locomotion_policy((dir / "latest.mlp").string(), c.quadruped.height_scan);
   EXPECT_EQ(frozen->obs_dim(), LocomotionLayout::kObsDim);
   EXPECT_EQ(frozen->action_dim(), LocomotionLayout::kActionDim);
   // The frozen actor acts as the checkpoint's deterministic actor.
-  Ppo ppo(c.locomotion_task.ppo, locomotion_policy_spec(), 1, 1);
+  Ppo ppo(c.locomotion_task.ppo, locomotion_policy_spec(c.quadruped.height_scan), 1, 1);
   ppo.load((dir / "latest.pt").string());
   std::vector<float> obs(LocomotionLayout::kObsDim);
   for (int k = 0; k < LocomotionLayout::kObsDim; ++k) obs[k] = 0.1f * static_cast<float>(k % 7) - 0.3f;
@@ -349,6 +349,37 @@ TEST(Trainer, LocomotionTaskWritesAFrozenPolicyTheFullBodyModelLoads) {
   opt.task = "dance";
   EXPECT_THROW(train_policy(c, opt), UserError);
   fs::remove_all(dir);
+}
+
+TEST(Trainer, ABlindLocomotionPolicyWidensToTheHeightScan) {
+  Config c = testing::paper_config();
+  c.locomotion_task.num_envs = 4;
+  c.locomotion_task.ppo.num_steps_per_env = 4;
+  c.num_threads = 1;
+  c.source = "";
+  const fs::path blind_dir = fresh_dir("locomotion_blind"), scan_dir = fresh_dir("locomotion_scan");
+  TrainOptions opt;
+  opt.out_dir = blind_dir.string();
+  opt.task = "locomotion";
+  opt.max_iterations = 1;
+  opt.quiet = true;
+  train_policy(c, opt);
+  // Widening needs the scan on; then the run starts from the blind policy with 45 more inputs.
+  opt.out_dir = scan_dir.string();
+  opt.init_from = (blind_dir / "latest.pt").string();
+  opt.init_widen = true;
+  EXPECT_THROW(train_policy(c, opt), UserError);
+  EXPECT_FALSE(fs::exists(scan_dir));
+  c.quadruped.height_scan.enabled = true;
+  train_policy(c, opt);
+  const auto frozen = load_locomotion_policy((scan_dir / "latest.mlp").string(), c.quadruped.height_scan);
+  EXPECT_EQ(frozen->obs_dim(), LocomotionLayout::obs_dim(c.quadruped.height_scan));
+  // Without --init-widen the blind checkpoint does not fit the seeing policy.
+  fs::remove_all(scan_dir);
+  opt.init_widen = false;
+  EXPECT_THROW(train_policy(c, opt), UserError);
+  fs::remove_all(blind_dir);
+  fs::remove_all(scan_dir);
 }
 
 }  // namespace
