@@ -8,6 +8,10 @@
 #   tandem --config configs/relief_scan.yaml train --task locomotion --out runs/relief_scan \
 #     --init models/ablation/locomotion_relief_swing.pt --init-widen --iterations 1000
 # Run the pair with it under the same config (the policy's layout names its scan: a blind config refuses it).
+# Measured (42.1 min): level 6.6 of 9 at the end, as stage 3; flat stride RMS 0.042 (stage 3: 0.098); 15 cm stairs up
+# 3 falls in 52 runs (11 / 59) at 0.06 m/s (0.12), down 10 / 149 (0 / 202); the pair under models/ppo_dense.pt falls
+# 30-40 % less on every stair scene. Not shipped: models/ablation/locomotion_relief_scan.* (docs/results.md, "Relief,
+# a fourth round").
 base: relief_swing.yaml
 
 quadruped:
