@@ -205,13 +205,15 @@ void time_costs(Driver& drv, const MlpPolicy& policy, LocomotionBenchResult& r) 
 
 }  // namespace
 
-LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const MlpPolicy> policy,
+LocomotionBenchResult bench_locomotion(const Config& relief_cfg, std::shared_ptr<const MlpPolicy> policy,
                                        const LocomotionBenchOptions& opt) {
   TANDEM_CHECK(policy != nullptr, "bench_locomotion needs a policy");
   LocomotionBenchResult r;
+  // Flat ground, whatever the config's relief curriculum (bench_locomotion_relief walks the relief).
+  Config cfg = relief_cfg;
+  cfg.locomotion_task.relief.enabled = false;
   const LocomotionTaskConfig& t = cfg.locomotion_task;
-  const auto proto = compile_mjcf_model(locomotion_task_mjcf(cfg.quadruped, cfg.system, t.physics_dt, t.payload));
-  Driver drv(cfg, proto, policy, opt.seed);
+  Driver drv(cfg, locomotion_task_model(cfg), policy, opt.seed);
   const double dt = cfg.gait.policy_dt;
   r.decimation = static_cast<int>(std::lround(cfg.gait.policy_dt / t.physics_dt));
 

@@ -101,7 +101,8 @@ std::vector<ReliefTracking> bench_locomotion_relief(const Config& cfg, std::shar
 /// combined commands.
 std::vector<Twist2> locomotion_tracking_commands(double r);
 
-/// Runs the benchmark with `policy` under `cfg` (quadruped, gait, locomotion_task).
+/// Runs the benchmark with `policy` under `cfg` (quadruped, gait, locomotion_task), on flat ground whatever its
+/// relief curriculum.
 LocomotionBenchResult bench_locomotion(const Config& cfg, std::shared_ptr<const MlpPolicy> policy,
                                        const LocomotionBenchOptions& opt);
 

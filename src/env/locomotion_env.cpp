@@ -342,12 +342,16 @@ void LocomotionEnv::finish(bool fell, float* obs, StepResult& r) {
   observe(obs);
 }
 
+std::shared_ptr<const mjModel> locomotion_task_model(const Config& cfg) {
+  const LocomotionTaskConfig& t = cfg.locomotion_task;
+  return compile_mjcf_model(
+      locomotion_task_mjcf(cfg.quadruped, cfg.system, t.physics_dt, t.payload, locomotion_relief_slots(t.relief)));
+}
+
 namespace {
 std::vector<std::unique_ptr<LocomotionEnv>> make_locomotion_envs(const Config& cfg, int num_envs) {
   TANDEM_CHECK(num_envs >= 1, "a LocomotionVecEnv needs at least one env");
-  const LocomotionTaskConfig& t = cfg.locomotion_task;
-  const auto prototype = compile_mjcf_model(
-      locomotion_task_mjcf(cfg.quadruped, cfg.system, t.physics_dt, t.payload, locomotion_relief_slots(t.relief)));
+  const auto prototype = locomotion_task_model(cfg);
   require_memory(locomotion_env_bytes(prototype.get()) * static_cast<std::size_t>(num_envs),
                  fmt::format("a batch of {} locomotion envs", num_envs));
   std::vector<std::unique_ptr<LocomotionEnv>> envs;

@@ -46,6 +46,9 @@ struct FixedReliefTile {
 
 /// The relief mocap slots the locomotion task's world needs: the most slabs any tile of `r` holds (0 when off).
 int locomotion_relief_slots(const LocomotionReliefConfig& r);
+/// The locomotion task's MuJoCo prototype for `cfg`: one robot with its payload and the relief slots its curriculum
+/// needs, compiled once and shared by every env of a batch.
+std::shared_ptr<const mjModel> locomotion_task_model(const Config& cfg);
 /// The tile parameters of curriculum `level` (each ranged value at level / (levels - 1); the tread depth drawn).
 ReliefTileParams relief_tile_params(const LocomotionReliefConfig& r, int level, std::mt19937& rng);
 

@@ -77,9 +77,7 @@ std::size_t carry_envs_bytes(const Config& cfg, const EpisodeSource& source, int
 std::size_t locomotion_env_bytes(const mjModel* prototype) { return mujoco_world_bytes(prototype) + kEnvFixedBytes; }
 
 std::size_t locomotion_envs_bytes(const Config& cfg, int num_envs) {
-  const LocomotionTaskConfig& t = cfg.locomotion_task;
-  const auto prototype = compile_mjcf_model(
-      locomotion_task_mjcf(cfg.quadruped, cfg.system, t.physics_dt, t.payload, locomotion_relief_slots(t.relief)));
+  const auto prototype = locomotion_task_model(cfg);
   return locomotion_env_bytes(prototype.get()) * static_cast<std::size_t>(std::max(num_envs, 0));
 }
 

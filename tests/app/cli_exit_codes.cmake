@@ -177,6 +177,12 @@ run_tandem(sysid_missing_policy 2 ARGS sysid --policy "${TMP}/none.mlp" STDERR "
 run_tandem(bench_locomotion_carry_checkpoint 2 ARGS bench locomotion --policy models/ppo_centralized.pt
            STDERR "not a frozen tandem policy")
 run_tandem(bench_locomotion 0 ARGS bench locomotion --fall-seconds 0 --json "${TMP}/loco.json" STDOUT "steady-state RMS")
+# The seeing locomotion policy: its own config benches it on flat ground (that config's relief curriculum once
+# aborted the flat bench), a blind config refuses it by the key that differs.
+run_tandem(bench_locomotion_seeing 0 ARGS --config configs/relief_scan.yaml bench locomotion
+           --policy models/ablation/locomotion_relief_scan.mlp --fall-seconds 0 STDOUT "steady-state RMS")
+run_tandem(bench_locomotion_seeing_blind_config 2 ARGS bench locomotion --policy models/ablation/locomotion_relief_scan.mlp
+           STDERR "quadruped.height_scan")
 run_tandem(eval_full_body 0 ARGS --config configs/full_body.yaml eval --policy models/ppo_centralized.pt
            --scenario configs/scenarios/empty.yaml --trials 1 --duration 5 STDOUT "success")
 

@@ -175,9 +175,8 @@ int run(const Args& a) {
     r.action_dim = spec.action_dim;
     r.low.assign(r.action_dim, -1.0f);  // GaitController::apply_action's clamp
     r.high.assign(r.action_dim, 1.0f);
-    const LocomotionTaskConfig& t = cfg.locomotion_task;
-    const auto proto = compile_mjcf_model(locomotion_task_mjcf(cfg.quadruped, cfg.system, t.physics_dt, t.payload));
-    LocomotionEnv env(cfg, proto, 0, 0);  // random commands, pushes and pulls, resets after falls
+    // Random commands, pushes and pulls, resets after falls; on the config's relief curriculum, if any.
+    LocomotionEnv env(cfg, locomotion_task_model(cfg), 0, 0);
     std::vector<float> obs(static_cast<std::size_t>(env.obs_dim()));
     env.reset(obs.data());
     for (int k = 0; k < a.steps; ++k) {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # CTest onnx_runtime: the shipped policies exported to ONNX (tandem export --format onnx), run in ONNX Runtime
 # (onnxruntime-node, tests/export/onnx_check.js) on observations recorded from rollouts (tests/export/onnx_record:
-# Boxes and Corridor for the carrying policies, the locomotion task for the locomotion policy) and compared with
+# Boxes and Corridor for the carrying policies, the locomotion task for the locomotion policies, blind and with the
+# height scan) and compared with
 # tandem's own actions: max |difference| <= 1e-5. Exits 77 (reported as skipped, with the reason) when node or
 # ONNX Runtime is missing; scripts/setup.sh installs both.
 #   tests/export/onnx_runtime.sh TANDEM ONNX_RECORD SRC OUT_DIR
@@ -29,6 +30,9 @@ export OMP_WAIT_POLICY=PASSIVE
 # The locomotion policy, from its checkpoint and from the frozen actor the full-body model loads.
 "$TANDEM" export --policy models/locomotion.pt --format onnx --out "$OUT/locomotion.onnx"
 "$TANDEM" export --policy models/locomotion.mlp --out "$OUT/locomotion_mlp.onnx"
+# The locomotion policy that reads the height scan (105 inputs), on the relief curriculum's tiles.
+"$TANDEM" --config configs/relief_scan.yaml export --policy models/ablation/locomotion_relief_scan.pt --format onnx \
+  --out "$OUT/locomotion_scan.onnx"
 
 scenarios=(--scenario configs/scenarios/boxes.yaml --scenario configs/scenarios/corridor.yaml)
 "$RECORD" --config configs/ours.yaml --method ppo --policy models/ppo_centralized.pt "${scenarios[@]}" \
@@ -37,9 +41,11 @@ scenarios=(--scenario configs/scenarios/boxes.yaml --scenario configs/scenarios/
   --per-scenario 600 --out "$OUT/mappo.rec"
 "$RECORD" --method locomotion --policy models/locomotion.pt --mlp models/locomotion.mlp --steps 1200 \
   --out "$OUT/locomotion.rec"
+"$RECORD" --config configs/relief_scan.yaml --method locomotion --policy models/ablation/locomotion_relief_scan.pt \
+  --mlp models/ablation/locomotion_relief_scan.mlp --steps 1200 --out "$OUT/locomotion_scan.rec"
 
 status=0
-for pair in ppo:ppo mappo:mappo locomotion:locomotion locomotion_mlp:locomotion; do
+for pair in ppo:ppo mappo:mappo locomotion:locomotion locomotion_mlp:locomotion locomotion_scan:locomotion_scan; do
   model=${pair%%:*} rec=${pair##*:}
   TANDEM_ORT_DIR=$ORT_DIR "$NODE" tests/export/onnx_check.js "$OUT/$model.onnx" "$OUT/$rec.rec" --tol 1e-5 \
     --json "$OUT/$model.check.json" || status=1
