@@ -205,12 +205,12 @@ void time_costs(Driver& drv, const MlpPolicy& policy, LocomotionBenchResult& r) 
 
 }  // namespace
 
-LocomotionBenchResult bench_locomotion(const Config& relief_cfg, std::shared_ptr<const MlpPolicy> policy,
+LocomotionBenchResult bench_locomotion(const Config& given, std::shared_ptr<const MlpPolicy> policy,
                                        const LocomotionBenchOptions& opt) {
   TANDEM_CHECK(policy != nullptr, "bench_locomotion needs a policy");
   LocomotionBenchResult r;
   // Flat ground, whatever the config's relief curriculum (bench_locomotion_relief walks the relief).
-  Config cfg = relief_cfg;
+  Config cfg = given;
   cfg.locomotion_task.relief.enabled = false;
   const LocomotionTaskConfig& t = cfg.locomotion_task;
   Driver drv(cfg, locomotion_task_model(cfg), policy, opt.seed);

@@ -222,8 +222,7 @@ void LocomotionEnv::observe(float* obs) {
   noise(L::kJointVel, kNumJoints, t.noise_dof_vel);
   const HeightScanConfig& scan = cfg_.quadruped.height_scan;
   if (scan.enabled) {
-    const mjtNum* p = d_->xpos + 3 * robot_.base_body;
-    height_scan(scan, cfg_.quadruped.stand_height, Eigen::Vector3d(p[0], p[1], p[2]), s.yaw, slabs_, obs + L::kScan);
+    height_scan(scan, cfg_.quadruped.stand_height, s, slabs_, obs + L::kScan);
     noise(L::kScan, scan.points(), t.noise_height_scan * scan.scale);  // the noise is in metres
   }
 }

@@ -149,7 +149,6 @@ void FullBodyModel::pre_physics_step(World& world, double dt) {
   const mjModel* m = world.model();
   mjData* d = world.data();
   std::array<float, LocomotionLayout::kActionDim> action{};
-  std::vector<float>& obs = obs_;
   for (int i = 0; i < 2; ++i) {
     Twist2& c = filtered_[i];
     c.vx = lag_step(c.vx, target_[i].vx, cfg_.command_filter_tau, cfg_.command_filter_acc_lin, dt);
@@ -159,13 +158,10 @@ void FullBodyModel::pre_physics_step(World& world, double dt) {
     const RobotState s = read_robot_state(m, d, r);
     if (step_ % decimation_ == 0) {
       gait_[i].set_command(c);
-      gait_[i].observe(s, obs.data());
-      if (scan_.enabled) {
-        const mjtNum* p = d->xpos + 3 * r.base_body;
-        height_scan(scan_, stand_height_, Eigen::Vector3d(p[0], p[1], p[2]), s.yaw, world.spec().relief,
-                    obs.data() + LocomotionLayout::kScan);
-      }
-      policy_->act(obs.data(), action.data());
+      gait_[i].observe(s, obs_.data());
+      if (scan_.enabled)
+        height_scan(scan_, stand_height_, s, world.spec().relief, obs_.data() + LocomotionLayout::kScan);
+      policy_->act(obs_.data(), action.data());
       gait_[i].apply_action(action.data());
     }
     gait_[i].drive(s, dt, r, d);

@@ -240,6 +240,7 @@ RobotState read_robot_state(const mjModel* m, const mjData* d, const RobotIndex&
   s.gravity_in_base = {-R[6], -R[7], -R[8]};      // R^T (0, 0, -1)
   s.yaw = std::atan2(R[3], R[0]);
   s.height = d->xpos[3 * idx.base_body + 2];
+  s.xy = {d->xpos[3 * idx.base_body], d->xpos[3 * idx.base_body + 1]};
   for (int j = 0; j < kNumJoints; ++j) {
     s.q[j] = d->qpos[idx.qpos[j]];
     s.qd[j] = d->qvel[idx.dof[j]];
@@ -354,9 +355,9 @@ std::string LocomotionLayout::id(const HeightScanConfig& scan) {
                      scan.nx, scan.ny, scan.x[0], scan.x[1], scan.y[0], scan.y[1], scan.clip, scan.scale, kActionDim);
 }
 
-void height_scan(const HeightScanConfig& scan, double stand_height, const Eigen::Vector3d& p, double yaw,
+void height_scan(const HeightScanConfig& scan, double stand_height, const RobotState& state,
                  const std::vector<Slab>& relief, float* out) {
-  const double c = std::cos(yaw), s = std::sin(yaw);
+  const double c = std::cos(state.yaw), s = std::sin(state.yaw);
   // Evenly spaced from the first to the last line (one line sits at the first).
   auto at = [](const double(&range)[2], int n, int i) {
     return n > 1 ? range[0] + (range[1] - range[0]) * i / (n - 1) : range[0];
@@ -366,8 +367,9 @@ void height_scan(const HeightScanConfig& scan, double stand_height, const Eigen:
     const double x = at(scan.x, scan.nx, i);
     for (int j = 0; j < scan.ny; ++j) {
       const double y = at(scan.y, scan.ny, j);
-      const double ground = relief_height(relief, p.x() + c * x - s * y, p.y() + s * x + c * y);
-      out[k++] = static_cast<float>(scan.scale * std::clamp(p.z() - stand_height - ground, -scan.clip, scan.clip));
+      const double ground = relief_height(relief, state.xy.x() + c * x - s * y, state.xy.y() + s * x + c * y);
+      out[k++] =
+          static_cast<float>(scan.scale * std::clamp(state.height - stand_height - ground, -scan.clip, scan.clip));
     }
   }
 }

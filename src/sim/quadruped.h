@@ -89,8 +89,9 @@ struct RobotState {
   Eigen::Vector3d w_base_in_base = Eigen::Vector3d::Zero();  ///< [rad/s]
   Eigen::Vector3d gravity_in_base{0.0, 0.0, -1.0};           ///< unit gravity direction
   std::array<double, kNumJoints> q{}, qd{};
-  double height = 0.0;  ///< base origin above the ground [m]
-  double yaw = 0.0;     ///< base heading in the world [rad]
+  double height = 0.0;                           ///< base origin above the ground [m]
+  double yaw = 0.0;                              ///< base heading in the world [rad]
+  Eigen::Vector2d xy = Eigen::Vector2d::Zero();  ///< base origin in the world [m]
 };
 /// Reads a robot's state from `d` (positions and velocities of the last mj_forward / mj_step).
 RobotState read_robot_state(const mjModel* m, const mjData* d, const RobotIndex& idx);
@@ -119,11 +120,11 @@ struct LocomotionLayout {
   static int obs_dim(const HeightScanConfig& scan) { return kObsDim + scan.points(); }
 };
 
-/// The height scan of a robot whose base origin is at world `p` with heading `yaw`, over `relief`
+/// The height scan of a robot in state `s` (its base origin at (s.xy, s.height), heading s.yaw) over `relief`
 /// (terrain/relief.h's slabs, ground at 0 elsewhere): scan.points() readings into `out`, x-major (the nx lines
 /// from x[0] to x[1], each the ny columns from y[0] to y[1], in the heading frame), each
-/// scan.scale x clip(p_z - stand_height - ground, +-scan.clip).
-void height_scan(const HeightScanConfig& scan, double stand_height, const Eigen::Vector3d& p, double yaw,
+/// scan.scale x clip(s.height - stand_height - ground, +-scan.clip).
+void height_scan(const HeightScanConfig& scan, double stand_height, const RobotState& s,
                  const std::vector<Slab>& relief, float* out);
 
 /// The TG and PD controller of one robot. Per policy period: set_command(), apply_action(); per physics step:

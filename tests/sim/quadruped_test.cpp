@@ -143,30 +143,38 @@ TEST(HeightScan, ReadsTheGroundAroundTheBaseInItsHeadingFrame) {
   scan.clip = 1.0, scan.scale = 5.0;
   const double stand = 0.56;
   std::vector<float> out(45);
+  // A base at world (x, y, z) heading yaw, as read_robot_state gives it.
+  auto at = [](double x, double y, double z, double yaw) {
+    RobotState st;
+    st.xy = {x, y};
+    st.height = z;
+    st.yaw = yaw;
+    return st;
+  };
   // Flat ground, the base 2 cm above its stand height: every reading 5 x 0.02.
-  height_scan(scan, stand, {3.0, -1.0, stand + 0.02}, 0.7, {}, out.data());
+  height_scan(scan, stand, at(3.0, -1.0, stand + 0.02, 0.7), {}, out.data());
   for (float v : out) EXPECT_NEAR(v, 0.1, 1e-6);
   // A 12 cm step whose edge lies at world x = 0.2: heading +x, the lines at x = 0.3 .. 0.75 (5 to 8) read -0.6.
   Slab step;
   step.centre = {1.2, 0.0, 0.06};
   step.half = {1.0, 2.0, 0.06};
   const std::vector<Slab> relief{step};
-  height_scan(scan, stand, {0.0, 0.0, stand}, 0.0, relief, out.data());
+  height_scan(scan, stand, at(0.0, 0.0, stand, 0.0), relief, out.data());
   for (int i = 0; i < 9; ++i)
     for (int j = 0; j < 5; ++j) EXPECT_NEAR(out[5 * i + j], i >= 5 ? -0.6 : 0.0, 1e-6) << i << "," << j;
   // Heading +y: a point (x, y) of the scan lies at world (-y, x), so only the column y = -0.3 (world x = 0.3) is on it.
-  height_scan(scan, stand, {0.0, 0.0, stand}, kPi / 2, relief, out.data());
+  height_scan(scan, stand, at(0.0, 0.0, stand, kPi / 2), relief, out.data());
   for (int i = 0; i < 9; ++i)
     for (int j = 0; j < 5; ++j) EXPECT_NEAR(out[5 * i + j], j == 0 ? -0.6 : 0.0, 1e-6) << i << "," << j;
   // Clipped at +-clip before the scale.
-  height_scan(scan, stand, {0.0, 0.0, stand + 3.0}, 0.0, {}, out.data());
+  height_scan(scan, stand, at(0.0, 0.0, stand + 3.0, 0.0), {}, out.data());
   for (float v : out) EXPECT_NEAR(v, 5.0, 1e-6);
   // One line and one column sit at x[0], y[0].
   scan.nx = scan.ny = 1;
-  height_scan(scan, stand, {-0.1, 0.0, stand}, 0.0, relief, out.data());  // (0.65, -0.3): on the step
+  height_scan(scan, stand, at(-0.1, 0.0, stand, 0.0), relief, out.data());  // (0.65, -0.3): on the step
   EXPECT_NEAR(out[0], 0.0, 1e-6);
   scan.x[0] = 0.45;
-  height_scan(scan, stand, {-0.1, 0.0, stand}, 0.0, relief, out.data());  // world x = 0.35: on it
+  height_scan(scan, stand, at(-0.1, 0.0, stand, 0.0), relief, out.data());  // world x = 0.35: on it
   EXPECT_NEAR(out[0], -0.6, 1e-6);
 }
 
@@ -204,6 +212,8 @@ TEST(Quadruped, StandsStillUnderPdAtTheNominalPose) {
   EXPECT_LT(st.v_base_in_base.norm(), 0.03);
   EXPECT_LT(std::hypot(s.d->qpos[s.robot.free_qpos], s.d->qpos[s.robot.free_qpos + 1]), 0.1);
   EXPECT_NEAR(st.yaw, 0.3, 0.01);
+  EXPECT_DOUBLE_EQ(st.xy.x(), s.d->xpos[3 * s.robot.base_body]);  // the base origin in the world
+  EXPECT_DOUBLE_EQ(st.xy.y(), s.d->xpos[3 * s.robot.base_body + 1]);
 }
 
 }  // namespace
