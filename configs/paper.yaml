@@ -284,6 +284,10 @@ locomotion_task:         # `tandem train --task locomotion`: one robot, flat gro
     type_weights: [0.1, 0.15, 0.25, 0.25, 0.25]  # flat, rough, slope, stairs up, stairs down
     promote_tracking: 0.5  # no fall and a mean raw tracking_lin_vel term >= this: a level up
     demote_tracking: 0.25  # a fall or a mean below this: a level down
+    heading_command_prob: 0.0  # episodes commanded one world heading out across the tile (configs/relief_heading.yaml)
+    heading_speed: [0.3, 0.8]  # their forward speed, drawn per episode, m/s
+    heading_gain: 1.0    # their yaw-rate command per rad of heading error, 1/s (legged_gym: 0.5)
+    heading_demote_fraction: 0.5  # the tile's edge reached: a level up; a fall or < this x speed x time walked out: down
   ppo:
     num_steps_per_env: 24
     num_learning_epochs: 5

@@ -265,7 +265,11 @@ struct LocomotionRewardConfig {
   X(number, rough_block_size, Bound::closed(0.2, 4.0), "rough tiles: largest block side [m]") \
   X(array, type_weights, 5, Bound::closed(0.0, 1000.0), "relative chance of a flat, rough, slope, stairs-up and stairs-down tile") \
   X(number, promote_tracking, Bound::closed(0.0, 1.0), "an episode without a fall whose mean raw tracking_lin_vel term reaches this moves its env a level up") \
-  X(number, demote_tracking, Bound::closed(0.0, 1.0), "a fall, or a mean below this, moves it a level down")
+  X(number, demote_tracking, Bound::closed(0.0, 1.0), "a fall, or a mean below this, moves it a level down") \
+  X(number, heading_command_prob, Bound::closed(0.0, 1.0), "chance an episode walks one world heading out across its tile (legged_gym's heading commands), not random commands") \
+  X(range, heading_speed, Bound::closed(0.0, 2.0), "a heading episode's forward speed, drawn per episode [m/s]") \
+  X(number, heading_gain, Bound::closed(0.0, 20.0), "its yaw-rate command: this x the heading error, clipped at command_max's w_z [1/s]") \
+  X(number, heading_demote_fraction, Bound::closed(0.0, 1.0), "a heading episode that reaches its tile's edge moves up a level; one that falls, or walks out less than this share of its commanded distance, moves down")
 // clang-format on
 
 /// The relief curriculum of the locomotion task (`locomotion_task.relief`).

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/geometry.h"
 #include "env/memory_budget.h"
 #include "sim/world.h"
 
@@ -50,6 +51,21 @@ ReliefTileParams relief_tile_params(const LocomotionReliefConfig& r, int level, 
   p.rough_blocks = r.rough_blocks;
   p.rough_block_size = r.rough_block_size;
   return p;
+}
+
+int relief_next_level(const LocomotionReliefConfig& r, const LocomotionEpisode& e, std::mt19937& rng) {
+  bool up = false, down = false;
+  if (e.heading) {
+    const double edge = 0.5 * r.tile_size - kTileEdgeMargin;  // where the episode ends as a time-out
+    up = !e.fell && e.distance_out >= edge;
+    down = e.fell || e.distance_out < r.heading_demote_fraction * std::min(edge, e.heading_speed * e.length_s);
+  } else {
+    down = e.fell || e.mean_tracking < r.demote_tracking;
+    up = !down && e.mean_tracking >= r.promote_tracking;
+  }
+  if (down) return std::max(0, e.level - 1);
+  if (!up) return e.level;
+  return e.level + 1 < r.levels ? e.level + 1 : std::uniform_int_distribution<int>(0, r.levels - 1)(rng);
 }
 
 const std::vector<std::string>& locomotion_term_names() {
@@ -168,6 +184,8 @@ void LocomotionEnv::sample_command() {
   const LocomotionTaskConfig& t = cfg_.locomotion_task;
   if (fixed_command_) {
     gait_.set_command(*fixed_command_);
+  } else if (heading_mode_) {
+    update_heading_command(robot_state());
   } else if (std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < t.zero_command_prob) {
     gait_.set_command({});
   } else {
@@ -190,6 +208,15 @@ void LocomotionEnv::start_episode() {
               yaw, gait_.nominal());
   mj_forward(m_, d_);
   gait_.reset();
+  const LocomotionReliefConfig& relief = t.relief;
+  heading_mode_ = false;
+  if (!fixed_command_ && !fixed_tile_ && relief.enabled && relief.heading_command_prob > 0.0) {
+    heading_mode_ = std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < relief.heading_command_prob;
+    if (heading_mode_) {
+      heading_ = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng_);
+      heading_speed_ = std::uniform_real_distribution<double>(relief.heading_speed[0], relief.heading_speed[1])(rng_);
+    }
+  }
   steps_ = 0;
   next_command_s_ = 0.0;
   next_push_s_ = t.push_interval_s;
@@ -199,6 +226,14 @@ void LocomotionEnv::start_episode() {
   return_ = 0.0;
   tracking_sum_ = 0.0;
   std::fill(term_sums_.begin(), term_sums_.end(), 0.0);
+}
+
+void LocomotionEnv::update_heading_command(const RobotState& s) {
+  const LocomotionTaskConfig& t = cfg_.locomotion_task;
+  const double error = wrap_angle(heading_ - s.yaw);
+  const double wz = std::clamp(t.relief.heading_gain * error, -t.command_max[2], t.command_max[2]);
+  gait_.set_command(
+      Twist2{heading_speed_ * std::cos(heading_), heading_speed_ * std::sin(heading_), wz}.expressed_in_rotated(s.yaw));
 }
 
 void LocomotionEnv::reset(float* obs) {
@@ -304,7 +339,10 @@ StepResult LocomotionEnv::step(const float* action, float* obs) {
   return_ += r.reward;
   last_action_ = a;
   last_qd_ = s.qd;
-  if (time >= next_command_s_ - 1e-9) sample_command();
+  if (time >= next_command_s_ - 1e-9)
+    sample_command();
+  else if (heading_mode_)
+    update_heading_command(s);
 
   const mjtNum* base = d_->xpos + 3 * robot_.base_body;
   const double tile_half = 0.5 * (fixed_tile_ ? fixed_tile_->params.tile_size : t.relief.tile_size);
@@ -327,14 +365,12 @@ void LocomotionEnv::finish(bool fell, float* obs, StepResult& r) {
   e.level = level_;
   e.tile = tile_;
   e.mean_tracking = steps_ > 0 ? tracking_sum_ / steps_ : 0.0;
+  e.heading = heading_mode_;
+  e.heading_speed = heading_mode_ ? heading_speed_ : 0.0;
+  e.distance_out = robot_state().xy.norm();
   finished_ = e;
-  const LocomotionReliefConfig& relief = cfg_.locomotion_task.relief;
-  if (relief.enabled && !fixed_tile_) {  // legged_gym's game: up on success, down on failure, solved: anywhere
-    if (fell || e.mean_tracking < relief.demote_tracking)
-      level_ = std::max(0, level_ - 1);
-    else if (e.mean_tracking >= relief.promote_tracking)
-      level_ = level_ + 1 < relief.levels ? level_ + 1 : std::uniform_int_distribution<int>(0, relief.levels - 1)(rng_);
-  }
+  if (cfg_.locomotion_task.relief.enabled && !fixed_tile_)
+    level_ = relief_next_level(cfg_.locomotion_task.relief, e, rng_);
   r.terminated = fell;
   r.time_out = !fell;
   if (auto_reset_) start_episode();

@@ -1,7 +1,8 @@
 #pragma once
 // The locomotion task (`tandem train --task locomotion`): one full-body robot on flat ground, or with
 // locomotion_task.relief on a relief tile of its env's curriculum level (legged_gym's terrain curriculum: flat,
-// rough, slope, stairs up, stairs down), with random planar commands in its base frame, pushes, a random constant
+// rough, slope, stairs up, stairs down), with random planar commands in its base frame (or, with
+// relief.heading_command_prob, one world heading out across the tile, as legged_gym commands), pushes, a random constant
 // pull at the mount (the bar's), a payload, random foot friction and observation noise. The policy acts at gait.policy_dt through the GaitController (TG + PD);
 // rewards are legged_gym's named terms, each weighted in `locomotion_task.rewards` and multiplied by the policy
 // period, with per-term episode sums in the log.
@@ -36,7 +37,15 @@ struct LocomotionEpisode {
   int level = 0;                  ///< relief curriculum level it ran at (0 on flat ground)
   ReliefTileType tile = ReliefTileType::kFlat;
   double mean_tracking = 0.0;  ///< mean raw tracking_lin_vel term over its steps
+  bool heading = false;        ///< walked one world heading (relief.heading_command_prob), not random commands
+  double heading_speed = 0.0;  ///< its commanded speed [m/s]
+  double distance_out = 0.0;   ///< the base's final distance from the tile's centre [m]
 };
+
+/// The relief curriculum's next level after episode `e` (legged_gym's game): up on success, down on failure, and
+/// past the last level anywhere (drawn from `rng`). A heading episode succeeds by reaching its tile's edge and fails by
+/// a fall or by walking out less than heading_demote_fraction of its commanded way; any other by its mean tracking.
+int relief_next_level(const LocomotionReliefConfig& r, const LocomotionEpisode& e, std::mt19937& rng);
 
 /// A relief tile a benchmark holds instead of the curriculum's draws.
 struct FixedReliefTile {
@@ -96,6 +105,8 @@ class LocomotionEnv {
   void observe(float* obs);
   void finish(bool fell, float* obs, StepResult& r);
   void place_tile();
+  /// A heading episode's command for the base's present yaw: heading_speed along the heading, turning to face it.
+  void update_heading_command(const RobotState& s);
 
   Config cfg_;
   std::shared_ptr<const mjModel> prototype_;
@@ -116,7 +127,9 @@ class LocomotionEnv {
   std::vector<Slab> slabs_;
   int level_ = 0;
   ReliefTileType tile_ = ReliefTileType::kFlat;
-  double tracking_sum_ = 0.0;  // raw tracking_lin_vel terms of this episode
+  double tracking_sum_ = 0.0;                   // raw tracking_lin_vel terms of this episode
+  bool heading_mode_ = false;                   // this episode walks one world heading out across its tile
+  double heading_ = 0.0, heading_speed_ = 0.0;  // its heading in the world [rad] and speed [m/s]
 
   int steps_ = 0;
   double next_command_s_ = 0.0, next_push_s_ = 0.0;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "sim/world.h"
 #include "support/test_config.h"
@@ -184,6 +185,79 @@ TEST(LocomotionRelief, TheCurriculumDemotesAfterAFallAndClampsItsLevels) {
   ASSERT_TRUE(episode.has_value());
   EXPECT_EQ(episode->level, 3);
   EXPECT_EQ(env.level(), 2);
+}
+
+TEST(LocomotionRelief, AHeadingEpisodeWalksOneWorldDirectionTurningToFaceIt) {
+  Config c = relief_config();
+  LocomotionReliefConfig& r = c.locomotion_task.relief;
+  r.heading_command_prob = 1.0;
+  r.heading_speed[0] = 0.4;
+  r.heading_speed[1] = 0.6;
+  r.heading_gain = 2.0;
+  LocomotionEnv env(c, relief_model(c), 0, 11);
+  std::vector<float> obs(LocomotionLayout::kObsDim);
+  env.reset(obs.data());
+  const std::vector<float> zero(LocomotionLayout::kActionDim, 0.0f);
+  std::optional<double> heading;
+  for (int k = 0; k < 120; ++k) {  // past two command resamples (command_resample_s 1 s)
+    const RobotState s = env.robot_state();
+    const Twist2& cmd = env.controller().command();
+    const Vec2 v_world = rotate(cmd.linear(), s.yaw);
+    const double speed = v_world.norm(), direction = std::atan2(v_world.y(), v_world.x());
+    EXPECT_GE(speed, 0.4 - 1e-9) << k;
+    EXPECT_LE(speed, 0.6 + 1e-9) << k;
+    if (!heading) heading = direction;
+    EXPECT_NEAR(wrap_angle(direction - *heading), 0.0, 1e-9) << "the heading is the world's, step " << k;
+    EXPECT_NEAR(cmd.wz, std::clamp(2.0 * wrap_angle(*heading - s.yaw), -1.0, 1.0), 1e-9) << k;
+    if (env.step(zero.data(), obs.data()).terminated) break;
+  }
+  // Observations carry the command: the first three entries are the base-frame command.
+  EXPECT_FLOAT_EQ(obs[LocomotionLayout::kCommand + 2], static_cast<float>(env.controller().command().wz));
+}
+
+TEST(LocomotionRelief, HeadingEpisodesMoveUpAtTheEdgeAndDownWhenTheyStall) {
+  LocomotionReliefConfig r = relief_config().locomotion_task.relief;
+  r.levels = 10;
+  r.tile_size = 8.0;  // the episode ends 3 m out (half the tile less the 1 m margin)
+  r.heading_demote_fraction = 0.5;
+  std::mt19937 rng(1);
+  LocomotionEpisode e;
+  e.heading = true;
+  e.level = 4;
+  e.heading_speed = 0.5;
+  e.length_s = 7.0;
+  e.distance_out = 3.0;
+  EXPECT_EQ(relief_next_level(r, e, rng), 5) << "the edge reached";
+  e.fell = true;
+  EXPECT_EQ(relief_next_level(r, e, rng), 3) << "a fall";
+  e.fell = false;
+  e.length_s = 20.0;  // commanded 10 m, capped at the 3 m to the edge: down below 1.5 m
+  e.distance_out = 1.49;
+  EXPECT_EQ(relief_next_level(r, e, rng), 3) << "stalled";
+  e.distance_out = 1.51;
+  EXPECT_EQ(relief_next_level(r, e, rng), 4) << "half way: the level holds";
+  e.length_s = 2.0;  // commanded 1 m: 0.51 m walked in 2 s holds it
+  e.distance_out = 0.51;
+  EXPECT_EQ(relief_next_level(r, e, rng), 4);
+  e.distance_out = 0.49;
+  EXPECT_EQ(relief_next_level(r, e, rng), 3);
+  e.level = 0;
+  EXPECT_EQ(relief_next_level(r, e, rng), 0) << "level 0 is the floor";
+  e.level = 9;
+  e.distance_out = 3.2;
+  const int past = relief_next_level(r, e, rng);
+  EXPECT_GE(past, 0);
+  EXPECT_LT(past, 10) << "solved: anywhere";
+  // A random-command episode keeps the tracking rule, whatever its distance.
+  e = LocomotionEpisode{};
+  e.level = 4;
+  e.distance_out = 3.0;
+  e.mean_tracking = 0.4;  // between demote_tracking 0.25 and promote_tracking 0.5
+  EXPECT_EQ(relief_next_level(r, e, rng), 4);
+  e.mean_tracking = 0.5;
+  EXPECT_EQ(relief_next_level(r, e, rng), 5);
+  e.mean_tracking = 0.2;
+  EXPECT_EQ(relief_next_level(r, e, rng), 3);
 }
 
 }  // namespace
