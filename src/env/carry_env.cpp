@@ -111,11 +111,11 @@ void CarryEnv::start_episode() {
   action_ = {};
   last_action_ = {};
   return_ = 0.0;
-  contact_steps_ = 0;
+  contact_steps_ = obstacle_contact_steps_ = ground_contact_steps_ = 0;
   std::fill(term_sums_.begin(), term_sums_.end(), 0.0);
   std::fill(last_terms_.begin(), last_terms_.end(), 0.0);
   std::fill(slot_box_.begin(), slot_box_.end(), -1);
-  contact_force_ = {};
+  contact_force_ = ground_contact_force_ = obstacle_contact_force_ = {};
   bar_force_ = 0.0;
   TANDEM_CHECK(static_cast<int>(episode_.moving.size()) <= moving_slots_,
                "an episode holds more moving boxes than slots");
@@ -255,7 +255,7 @@ StepResult CarryEnv::step(const float* action, float* obs) {
   deliver(now);
   stream_obstacles();
 
-  contact_force_ = {};
+  contact_force_ = ground_contact_force_ = obstacle_contact_force_ = {};
   bar_force_ = 0.0;
   const double t0 = episode_time();
   for (int k = 0; k < decimation_; ++k) {
@@ -266,8 +266,12 @@ StepResult CarryEnv::step(const float* action, float* obs) {
     }
     loco_->pre_physics_step(*world_, cfg_.sim.dt);
     world_->step();
-    const auto f = world_->contact_forces();
-    for (int b = 0; b < 3; ++b) contact_force_[b] = std::max(contact_force_[b], f[b]);
+    const auto f = world_->contact_forces(), ground = world_->ground_contact_forces();
+    for (int b = 0; b < 3; ++b) {
+      contact_force_[b] = std::max(contact_force_[b], f[b]);
+      ground_contact_force_[b] = std::max(ground_contact_force_[b], ground[b]);
+      obstacle_contact_force_[b] = std::max(obstacle_contact_force_[b], f[b] - ground[b]);
+    }
     if (!world_->full_body()) bar_force_ = std::max(bar_force_, world_->bar_constraint_force());
   }
   if (world_->diverged()) {
@@ -316,8 +320,12 @@ StepResult CarryEnv::step(const float* action, float* obs) {
   r.reward = evaluate_rewards(terms_, s, cfg_.rewards, last_terms_.data());
   for (std::size_t k = 0; k < terms_.size(); ++k) term_sums_[k] += last_terms_[k];
   return_ += r.reward;
-  if (*std::max_element(contact_force_.begin(), contact_force_.end()) > cfg_.rewards.contact_threshold)
-    ++contact_steps_;
+  const auto above = [this](const std::array<double, 3>& f) {
+    return *std::max_element(f.begin(), f.end()) > cfg_.rewards.contact_threshold;
+  };
+  contact_steps_ += above(contact_force_);
+  obstacle_contact_steps_ += above(obstacle_contact_force_);
+  ground_contact_steps_ += above(ground_contact_force_);
 
   TerminationState ts;
   ts.goal_reached = next_wp_ >= static_cast<int>(episode_.path.size());
@@ -347,6 +355,8 @@ void CarryEnv::finish_episode(EndReason reason, float* obs, StepResult& r) {
   log.reason = reason;
   log.term_sums = term_sums_;
   log.contact_steps = contact_steps_;
+  log.obstacle_contact_steps = obstacle_contact_steps_;
+  log.ground_contact_steps = ground_contact_steps_;
   finished_ = log;
   r.time_out = reason == EndReason::kTimeOut;
   r.terminated = !r.time_out;

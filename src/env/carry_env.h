@@ -32,6 +32,9 @@ struct EpisodeLog {
   EndReason reason = EndReason::kNone;
   std::vector<double> term_sums;  ///< one per reward term, in table order
   int contact_steps = 0;          ///< steps with any system-obstacle contact above threshold
+  int obstacle_contact_steps =
+      0;                         ///< of those, steps whose contact above threshold is with an obstacle, not the ground
+  int ground_contact_steps = 0;  ///< steps with a leg, torso or bar on the ground or relief above threshold
 };
 
 /// What one high-level step returns beside the observation.
@@ -96,6 +99,8 @@ class CarryEnv {
   double bar_constraint_force() const { return world_->full_body() ? world_->bar_constraint_force() : bar_force_; }
   /// Contact force on base1, base2, bar during the last step (max over physics steps) [N].
   const std::array<double, 3>& contact_forces() const { return contact_force_; }
+  /// The part of contact_forces() from the ground or relief this step (World::ground_contact_forces).
+  const std::array<double, 3>& ground_contact_forces() const { return ground_contact_force_; }
   /// Distance to the nearest obstacle of base1, base2 and the object at the last step [m] (the object's at its
   /// origin or along the bar, rewards.d_min_obj).
   const std::array<double, 3>& d_min() const { return d_min_; }
@@ -135,7 +140,7 @@ class CarryEnv {
   Twist2 v_obj_in_obj_, v_obj_in_obj_prev_;
   SE2 object_;
   Vec2 c_obj_{1.0, 0.0};
-  std::array<double, 3> d_min_{}, contact_force_{};
+  std::array<double, 3> d_min_{}, contact_force_{}, ground_contact_force_{}, obstacle_contact_force_{};
   std::vector<Vec2> route_;  ///< set_route's points (empty: head for the next waypoint)
   double route_lookahead_ = 0.0;
   std::vector<Vec2> obj_history_;  ///< ring of the last T_stand + 1 object positions
@@ -153,7 +158,7 @@ class CarryEnv {
 
   double return_ = 0.0;
   std::vector<double> term_sums_, last_terms_;
-  int contact_steps_ = 0;
+  int contact_steps_ = 0, obstacle_contact_steps_ = 0, ground_contact_steps_ = 0;
   std::optional<EpisodeLog> finished_;
   int invalid_action_resets_ = 0, diverged_resets_ = 0, slot_overflows_ = 0;
 };

@@ -34,6 +34,8 @@ RolloutResult RolloutRecorder::finish(const CarryEnv& env, const EpisodeLog& log
   out.reason = log.reason;
   out.success = log.success;
   out.collision_free = log.success && log.contact_steps == 0;
+  out.obstacle_free = log.success && log.obstacle_contact_steps == 0;
+  out.ground_contact_steps = log.ground_contact_steps;
   out.time_s = env.episode_time();
   out.episode_return = log.episode_return;
   out.term_sums = log.term_sums;

@@ -34,8 +34,10 @@ struct RolloutSample {
 struct RolloutResult {
   std::vector<RolloutSample> samples;  ///< the first is the start state
   EndReason reason = EndReason::kNone;
-  bool success = false;         ///< the goal was reached within R_wp before the time limit
-  bool collision_free = false;  ///< success with no system-obstacle contact above threshold
+  bool success = false;          ///< the goal was reached within R_wp before the time limit
+  bool collision_free = false;   ///< success with no system-obstacle contact above threshold
+  bool obstacle_free = false;    ///< success with no contact above threshold but the ground's (legs on a riser allowed)
+  int ground_contact_steps = 0;  ///< steps with a leg, torso or bar on the ground or relief above threshold
   double time_s = 0.0;
   double length_agent1 = 0.0, length_agent2 = 0.0, length_object = 0.0;  ///< travelled path lengths [m]
   double turn_agent1 = 0.0, turn_agent2 = 0.0;                           ///< the bases' summed |yaw increments| [rad]

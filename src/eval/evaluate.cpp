@@ -73,14 +73,18 @@ EvalResult summarize(const Scenario& scenario, const std::string& method, std::v
   r.method = method;
   r.trials = static_cast<int>(results.size());
   std::vector<double> l1, l2, lo, tg;
-  int successes = 0, clean = 0;
+  int successes = 0, clean = 0, obstacle_free = 0;
+  long steps = 0, ground_steps = 0;
   for (const RolloutResult& x : results) {
+    steps += std::max<long>(0, static_cast<long>(x.samples.size()) - 1);
+    ground_steps += x.ground_contact_steps;
     r.end_reasons.push_back(end_reason_name(x.reason));
     r.falls += x.reason == EndReason::kTilt || x.reason == EndReason::kHeight || x.reason == EndReason::kFall ? 1 : 0;
     r.simulated_s += x.time_s;
     if (!x.success) continue;
     ++successes;
     clean += x.collision_free;
+    obstacle_free += x.obstacle_free;
     l1.push_back(x.length_agent1);
     l2.push_back(x.length_agent2);
     lo.push_back(x.length_object);
@@ -90,6 +94,9 @@ EvalResult summarize(const Scenario& scenario, const std::string& method, std::v
   r.collision_free_success_rate = static_cast<double>(clean) / r.trials;
   r.success_rate_ci95 = wilson_interval(successes, r.trials);
   r.collision_free_success_rate_ci95 = wilson_interval(clean, r.trials);
+  r.obstacle_free_success_rate = static_cast<double>(obstacle_free) / r.trials;
+  r.obstacle_free_success_rate_ci95 = wilson_interval(obstacle_free, r.trials);
+  r.ground_contact_fraction = steps > 0 ? static_cast<double>(ground_steps) / steps : 0.0;
   r.length_agent1 = mean_std(l1);
   r.length_agent2 = mean_std(l2);
   r.length_object = mean_std(lo);
@@ -438,6 +445,9 @@ nlohmann::ordered_json eval_result_json(const EvalResult& r) {
   j["end_reasons"] = r.end_reasons;
   j["falls"] = r.falls;
   j["simulated_s"] = r.simulated_s;
+  j["obstacle_free_success_rate"] = r.obstacle_free_success_rate;
+  j["obstacle_free_success_rate_ci95"] = ci(r.obstacle_free_success_rate_ci95);
+  j["ground_contact_fraction"] = r.ground_contact_fraction;
   j["wall_s"] = r.wall_s;
   j["perception"] = r.perception;
   j["latency_ms"] = r.latency_ms;

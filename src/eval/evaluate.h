@@ -89,6 +89,12 @@ struct EvalResult {
   /// simulated seconds all trials ran.
   int falls = 0;
   double simulated_s = 0.0;
+  /// Success with no contact above threshold but the ground's, over all trials, with its interval: a leg on a
+  /// riser or a torso on a tread is then not an obstacle contact (collision_free_success_rate counts it); and
+  /// the share of all trials' decisions with a leg, torso or bar on the ground or relief above threshold.
+  double obstacle_free_success_rate = 0.0;
+  WilsonInterval obstacle_free_success_rate_ci95;
+  double ground_contact_fraction = 0.0;
   std::string route = "none";
   long route_plans = 0, route_failures = 0;
   double route_plan_ms = 0.0;

@@ -142,6 +142,7 @@ PlannerTrial run_kinematic(const Config& cfg, const Scenario& sc, const PlannerT
   if (r.success) out.end = "goal";
   r.reason = r.success ? EndReason::kGoal : EndReason::kTimeOut;
   r.collision_free = r.success && !collided;
+  r.obstacle_free = r.collision_free;  // the kinematic plan never touches the ground
   r.time_s = t;
   measure_path_lengths(r);
   return out;

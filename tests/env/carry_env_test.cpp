@@ -319,8 +319,10 @@ class FullBodyEnvTest : public testing::TempDirTest {
     mj_forward(w.model(), d);
     f.step({0, 0, 0, 0, 0, 0});
     const auto log = f.env.take_finished_episode();
+    last_log = log.value_or(EpisodeLog{});
     return log ? log->reason : EndReason::kNone;
   }
+  EpisodeLog last_log;  ///< tip_and_step's finished episode (empty when none finished)
 };
 
 TEST_F(FullBodyEnvTest, StandingSystemRunsWithoutTerminating) {
@@ -343,6 +345,9 @@ TEST_F(FullBodyEnvTest, HeightTerminationFiresOnARobotOnTheGround) {
   cfg.terminations.gamma = 3.0;  // tilt off, so the height is what ends it
   cfg.terminations.T_h = 0.3;    // a robot on its side has its base origin ~0.15-0.2 m over the ground
   EXPECT_EQ(tip_and_step(cfg, 1.5, 0.2), EndReason::kHeight);
+  EXPECT_EQ(last_log.contact_steps, 1) << "the robot lies on the floor";
+  EXPECT_EQ(last_log.ground_contact_steps, 1) << "that contact is the ground's";
+  EXPECT_EQ(last_log.obstacle_contact_steps, 0);
   EXPECT_EQ(tip_and_step(cfg, 0.0, cfg.quadruped.stand_height), EndReason::kNone) << "standing is not low";
 }
 

@@ -149,12 +149,15 @@ TEST(Evaluate, TouchingABoxOnTheWayIsASuccessButNotACollisionFreeOne) {
   EXPECT_GT(peak, cfg.rewards.contact_threshold) << "a base pressed against the box";
   EXPECT_NEAR(touched.success_rate_ci95.lo, 2.0 / (2.0 + 1.959964 * 1.959964), 1e-9);  // s = n: [n/(n+z^2), 1]
   EXPECT_DOUBLE_EQ(touched.collision_free_success_rate_ci95.lo, 0.0);
+  EXPECT_DOUBLE_EQ(touched.obstacle_free_success_rate, 0.0) << "a box is an obstacle, not the ground";
+  EXPECT_DOUBLE_EQ(touched.ground_contact_fraction, 0.0) << "the planar bases never touch the floor";
 
   const EvalResult clear = evaluate(cfg, one_box_scenario(6.0), straight, "straight", 2, 0, 1);
   EXPECT_DOUBLE_EQ(clear.success_rate, 1.0);
   EXPECT_DOUBLE_EQ(clear.collision_free_success_rate, 1.0);
   EXPECT_TRUE(clear.rollouts[0].collision_free);
   EXPECT_DOUBLE_EQ(clear.collision_free_success_rate_ci95.hi, 1.0);
+  EXPECT_DOUBLE_EQ(clear.obstacle_free_success_rate, 1.0);
 }
 
 TEST(MeanStd, PopulationStatistics) {
@@ -182,7 +185,8 @@ TEST(Evaluate, ScriptedControllerOnEmptyAndTheJsonSchema) {
   const auto j = nlohmann::json::parse(eval_json(r));
   for (const char* k : {"scenario", "method", "trials", "duration_s", "success_rate", "success_rate_ci95",
                         "collision_free_success_rate", "collision_free_success_rate_ci95", "control_rate_hz",
-                        "decisions_per_s", "mean_action_rate", "fraction_at_bounds", "path_length", "time_to_goal_s"})
+                        "decisions_per_s", "mean_action_rate", "fraction_at_bounds", "path_length", "time_to_goal_s",
+                        "obstacle_free_success_rate", "obstacle_free_success_rate_ci95", "ground_contact_fraction"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_FALSE(j.contains("collision_free_rate")) << "renamed collision_free_success_rate";
   // 6/6: [6/(6+z^2), 1] = [6/9.841459, 1] = [0.609665, 1].

@@ -110,6 +110,7 @@ TEST(World, ABoxStopsTheSystemAndReportsContact) {
     w.set_base_velocity_target(1, {0.5, 0.0}, 0.0);
     w.step();
     max_force = std::max(max_force, w.contact_forces()[kBase1]);
+    EXPECT_DOUBLE_EQ(w.ground_contact_forces()[kBase1], 0.0) << "a box is an obstacle, not the ground";
   }
   EXPECT_GT(max_force, 1.0);
   EXPECT_LT(w.base_pose(0).x, 1.5 - 0.45 + 0.02) << "no deep penetration";
@@ -200,6 +201,19 @@ TEST(FullBodyWorld, BothRobotsStandStillUnderPdAtTheNominalPose) {
   EXPECT_EQ(f[kBase1] + f[kBase2] + f[kBar], 0.0) << "feet on the floor are not undesired contacts";
   // Robot 2 stands on its own legs: the bar carries a fraction of its 47 kg.
   EXPECT_LT(w.bar_constraint_force(), 100.0);
+}
+
+TEST(FullBodyWorld, LegsInsideTheReliefAreGroundContacts) {
+  WorldSpec spec = full_body_spec();
+  // A 20 cm slab around robot 1's legs: its shanks and thighs stand inside it, robot 2 stands clear.
+  spec.relief = {landing_slab({0.0, -1.0, 0.0, 0.8, 0.5, 0.2})};
+  World w(compile_world_model(spec), spec);
+  w.reset(SE2{0.0, 0.0, 0.0}, 0.0, 0.0);
+  w.step();
+  const auto f = w.contact_forces(), ground = w.ground_contact_forces();
+  EXPECT_GT(f[kBase1], 1.0);
+  EXPECT_DOUBLE_EQ(ground[kBase1], f[kBase1]) << "every contact of robot 1 is with the relief";
+  EXPECT_DOUBLE_EQ(f[kBase2], 0.0);
 }
 
 TEST(FullBodyWorld, ReliefIsGroundTheFeetWalkOn) {
