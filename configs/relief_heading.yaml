@@ -9,6 +9,10 @@
 # the high level's commands in any direction. From the fourth stage:
 #   tandem --config configs/relief_heading.yaml train --task locomotion --out runs/relief_heading \
 #     --init models/ablation/locomotion_relief_scan.pt --iterations 800
+# Measured (52.6 min; iteration 800 is models/ablation/locomotion_relief_heading.*, not shipped): 20 deg slope
+# 0.094 m/s with 0 falls (stage 4: 0.177); 15 cm stairs up 1 fall in 52 runs at 0.12 m/s (3 / 52 at 0.06), down 1 /
+# 142 (10 / 149); 12 cm stairs up at 0.34 m/s (0.16). The legged pair under models/ablation/ppo_relief_limits.pt:
+# 45 % success on 6 x 12 cm with 40 falls per 1,000 s (docs/results.md, "Relief, a fifth round").
 base: relief_scan.yaml
 
 locomotion_task:
