@@ -266,11 +266,11 @@ StepResult CarryEnv::step(const float* action, float* obs) {
     }
     loco_->pre_physics_step(*world_, cfg_.sim.dt);
     world_->step();
-    const auto f = world_->contact_forces(), ground = world_->ground_contact_forces();
+    const World::ContactForces f = world_->contact_forces_by_kind();
     for (int b = 0; b < 3; ++b) {
-      contact_force_[b] = std::max(contact_force_[b], f[b]);
-      ground_contact_force_[b] = std::max(ground_contact_force_[b], ground[b]);
-      obstacle_contact_force_[b] = std::max(obstacle_contact_force_[b], f[b] - ground[b]);
+      contact_force_[b] = std::max(contact_force_[b], f.total[b]);
+      ground_contact_force_[b] = std::max(ground_contact_force_[b], f.ground[b]);
+      obstacle_contact_force_[b] = std::max(obstacle_contact_force_[b], f.total[b] - f.ground[b]);
     }
     if (!world_->full_body()) bar_force_ = std::max(bar_force_, world_->bar_constraint_force());
   }

@@ -30,11 +30,10 @@ struct EpisodeLog {
   double progress = 0.0;  ///< fraction of the path covered
   bool success = false;   ///< the goal waypoint was reached
   EndReason reason = EndReason::kNone;
-  std::vector<double> term_sums;  ///< one per reward term, in table order
-  int contact_steps = 0;          ///< steps with any system-obstacle contact above threshold
-  int obstacle_contact_steps =
-      0;                         ///< of those, steps whose contact above threshold is with an obstacle, not the ground
-  int ground_contact_steps = 0;  ///< steps with a leg, torso or bar on the ground or relief above threshold
+  std::vector<double> term_sums;   ///< one per reward term, in table order
+  int contact_steps = 0;           ///< steps with any system-obstacle contact above threshold
+  int obstacle_contact_steps = 0;  ///< steps with an obstacle's contact above threshold (the ground's left out)
+  int ground_contact_steps = 0;    ///< steps with a leg, torso or bar on the ground or relief above threshold
 };
 
 /// What one high-level step returns beside the observation.
@@ -99,8 +98,6 @@ class CarryEnv {
   double bar_constraint_force() const { return world_->full_body() ? world_->bar_constraint_force() : bar_force_; }
   /// Contact force on base1, base2, bar during the last step (max over physics steps) [N].
   const std::array<double, 3>& contact_forces() const { return contact_force_; }
-  /// The part of contact_forces() from the ground or relief this step (World::ground_contact_forces).
-  const std::array<double, 3>& ground_contact_forces() const { return ground_contact_force_; }
   /// Distance to the nearest obstacle of base1, base2 and the object at the last step [m] (the object's at its
   /// origin or along the bar, rewards.d_min_obj).
   const std::array<double, 3>& d_min() const { return d_min_; }

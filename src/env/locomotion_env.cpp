@@ -31,6 +31,9 @@ constexpr double kSpawnClearance = 0.02;  // the robot is dropped from this far 
 constexpr double kTileEdgeMargin = 1.0;   // a relief episode ends (a time-out) this near its tile's edge [m]
 constexpr double kParkDistance = 1.0e4;   // an unused relief slot waits this far away, below the floor [m]
 constexpr double kParkDepth = -10.0;
+
+/// How far from a tile's centre its episode ends as a time-out, along either axis [m].
+double tile_reach(double tile_size) { return 0.5 * tile_size - kTileEdgeMargin; }
 }  // namespace
 
 int locomotion_relief_slots(const LocomotionReliefConfig& r) {
@@ -56,7 +59,7 @@ ReliefTileParams relief_tile_params(const LocomotionReliefConfig& r, int level, 
 int relief_next_level(const LocomotionReliefConfig& r, const LocomotionEpisode& e, std::mt19937& rng) {
   bool up = false, down = false;
   if (e.heading) {
-    const double edge = 0.5 * r.tile_size - kTileEdgeMargin;  // where the episode ends as a time-out
+    const double edge = tile_reach(r.tile_size);
     up = !e.fell && e.distance_out >= edge;
     down = e.fell || e.distance_out < r.heading_demote_fraction * std::min(edge, e.heading_speed * e.length_s);
   } else {
@@ -344,10 +347,8 @@ StepResult LocomotionEnv::step(const float* action, float* obs) {
   else if (heading_mode_)
     update_heading_command(s);
 
-  const mjtNum* base = d_->xpos + 3 * robot_.base_body;
-  const double tile_half = 0.5 * (fixed_tile_ ? fixed_tile_->params.tile_size : t.relief.tile_size);
-  const bool off_tile =
-      (fixed_tile_ || t.relief.enabled) && std::max(std::abs(base[0]), std::abs(base[1])) > tile_half - kTileEdgeMargin;
+  const double reach = tile_reach(fixed_tile_ ? fixed_tile_->params.tile_size : t.relief.tile_size);
+  const bool off_tile = (fixed_tile_ || t.relief.enabled) && s.xy.cwiseAbs().maxCoeff() > reach;
   if (fell || off_tile || time >= t.episode_length_s - 1e-9) {
     finish(fell, obs, r);
   } else {

@@ -467,20 +467,20 @@ void World::clear_box(int k) {
   p[2] = kParkDepth;
 }
 
-std::array<double, kNumSystemBodies> World::contact_forces(bool ground_only) const {
-  std::array<double, kNumSystemBodies> f{};
+World::ContactForces World::contact_forces_by_kind() const {
+  ContactForces f;
   for (int c = 0; c < d_->ncon; ++c) {
     const mjContact& con = d_->contact[c];
     const int b1 = geom_system_body_[con.geom1], b2 = geom_system_body_[con.geom2];
     if ((b1 >= 0) == (b2 >= 0)) continue;  // only system-versus-environment contacts
-    if (ground_only && !geom_ground_[con.geom1] && !geom_ground_[con.geom2]) continue;
     if ((geom_ground_[con.geom1] && geom_foot_[con.geom2]) || (geom_ground_[con.geom2] && geom_foot_[con.geom1]))
       continue;  // a foot on the ground or the relief is walking, not a contact
     mjtNum f6[6];
     mj_contactForce(m_, d_, c, f6);
     const double n = std::sqrt(f6[0] * f6[0] + f6[1] * f6[1] + f6[2] * f6[2]);
     const int b = b1 >= 0 ? b1 : b2;
-    f[b] += n;
+    f.total[b] += n;
+    if (geom_ground_[con.geom1] || geom_ground_[con.geom2]) f.ground[b] += n;
   }
   return f;
 }

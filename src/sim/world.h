@@ -107,10 +107,14 @@ class World {
   /// Parks slot k far away, out of every contact.
   void clear_box(int k);
 
-  /// Sum of contact force norms [N] on each system body from obstacles or the floor, this physics step.
-  std::array<double, kNumSystemBodies> contact_forces() const { return contact_forces(false); }
-  /// The part of contact_forces() from the ground (the floor or the relief: a shin on a riser, a torso on a tread).
-  std::array<double, kNumSystemBodies> ground_contact_forces() const { return contact_forces(true); }
+  /// Per system body, this physics step: the sum of contact force norms [N] from obstacles or the floor, and the
+  /// part of it from the ground (the floor or the relief: a shin on a riser, a torso on a tread), in one pass.
+  struct ContactForces {
+    std::array<double, kNumSystemBodies> total{}, ground{};
+  };
+  ContactForces contact_forces_by_kind() const;
+  std::array<double, kNumSystemBodies> contact_forces() const { return contact_forces_by_kind().total; }
+  std::array<double, kNumSystemBodies> ground_contact_forces() const { return contact_forces_by_kind().ground; }
   /// Norm of the force [N] the bar's joint at base 2's mount transmits this step (full body: from one extra
   /// mj_rnePostConstraint pass, so call it once per decision, not per physics step).
   double bar_constraint_force() const;
@@ -142,8 +146,6 @@ class World {
   int qpos_bar_ = -1;
   std::array<std::array<int, 3>, 2> actuator_{};
   std::vector<int> slot_geoms_, slot_mocap_;
-  std::array<double, kNumSystemBodies> contact_forces(bool ground_only) const;
-
   std::vector<int> geom_system_body_;  // per geom: SystemBody or -1
   std::vector<char> geom_foot_;        // per geom: a robot's foot (its floor contacts are not undesired)
   std::vector<char> geom_ground_;      // per geom: the floor or a relief geom (what feet walk on)
