@@ -189,6 +189,11 @@ locomotion:
     slope_fall_per_m: [0.0, 0.0] # falls per metre of commanded travel on slopes, [head-on, sideways]
     stairs_gain: [1.0, 1.0, 1.0, 1.0]        # on stairs, [up head-on, up sideways, down head-on, down sideways]
     stairs_fall_per_m: [0.0, 0.0, 0.0, 0.0]  # falls per metre on stairs, the same four
+  governor:              # clips each base's command on relief before the low level, both fidelities (ours; configs/relief_governor.yaml)
+    enabled: false
+    slope_command_max: [1.0, 1.0, 1.0]   # |v_x|, |v_y| m/s, |w_z| rad/s sent to a base on a slope
+    stairs_command_max: [1.0, 1.0, 1.0]  # the same on stairs
+    coupled: false       # both bases get the tighter of their two envelopes (the bar couples them)
 
 
 quadruped:               # the full-body robot (ours, ANYmal-class; docs/design.md); 47 kg in all

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <mutex>
 
@@ -52,6 +53,27 @@ ReliefEffect relief_effect(const GroundUnderBase& g, const Vec2& v_world, const 
     }
   }
   panic("relief_effect: unknown ground kind");
+}
+
+std::array<double, 3> governor_envelope(const GroundUnderBase& g, const ReliefGovernor& cfg) {
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  if (g.kind == GroundKind::kFlat) return {kNone, kNone, kNone};
+  const double* m = g.kind == GroundKind::kSlope ? cfg.slope_command_max : cfg.stairs_command_max;
+  return {m[0], m[1], m[2]};
+}
+
+Twist2 govern_command(const Twist2& cmd, const std::array<double, 3>& e) {
+  return {std::clamp(cmd.vx, -e[0], e[0]), std::clamp(cmd.vy, -e[1], e[1]), std::clamp(cmd.wz, -e[2], e[2])};
+}
+
+void LocomotionModel::govern(const World& world, const LocomotionConfig& cfg, std::array<Twist2, 2>& cmd) const {
+  if (ground_ == nullptr || !cfg.governor.enabled) return;
+  std::array<std::array<double, 3>, 2> e;
+  for (int i = 0; i < 2; ++i)
+    e[i] = governor_envelope(ground_under_base(*ground_, world.base_pose(i), cfg.relief), cfg.governor);
+  if (cfg.governor.coupled)
+    for (int k = 0; k < 3; ++k) e[0][k] = e[1][k] = std::min(e[0][k], e[1][k]);
+  for (int i = 0; i < 2; ++i) cmd[i] = govern_command(cmd[i], e[i]);
 }
 
 LowLevelDraw draw_low_level(const LowLevelRandomization& r, std::mt19937& rng) {
@@ -104,6 +126,7 @@ void ReducedOrderModel::set_command(const std::array<Twist2, 2>& cmd_in_base, st
 }
 
 void ReducedOrderModel::pre_physics_step(World& world, double dt) {
+  if (ground_stale_) govern(world, cfg_, target_);
   for (int i = 0; i < 2; ++i) {
     Twist2& c = tracked_[i];
     c.vx = lag_step(c.vx, target_[i].vx, cfg_.lag_tau_lin, cfg_.acc_limit_lin, dt);
@@ -143,11 +166,14 @@ void FullBodyModel::reset(World& world) {
 
 void FullBodyModel::set_command(const std::array<Twist2, 2>& cmd_in_base, std::mt19937& /*rng*/) {
   target_ = cmd_in_base;
+  governed_ = false;
 }
 
 void FullBodyModel::pre_physics_step(World& world, double dt) {
   const mjModel* m = world.model();
   mjData* d = world.data();
+  if (!governed_) govern(world, cfg_, target_);
+  governed_ = true;
   std::array<float, LocomotionLayout::kActionDim> action{};
   for (int i = 0; i < 2; ++i) {
     Twist2& c = filtered_[i];

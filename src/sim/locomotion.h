@@ -42,6 +42,12 @@ struct ReliefEffect {
 /// uphill (v . uphill >= 0) and down otherwise. Flat ground: gain 1, no falls.
 ReliefEffect relief_effect(const GroundUnderBase& g, const Vec2& v_world, const LowLevelRelief& cfg);
 
+/// The relief governor's envelope [|v_x|, |v_y|, |w_z|] for a base on ground `g`: slope_command_max or
+/// stairs_command_max; flat ground has none (infinite).
+std::array<double, 3> governor_envelope(const GroundUnderBase& g, const ReliefGovernor& cfg);
+/// One base's command `cmd` (its base frame) with each component clipped to +-`envelope`.
+Twist2 govern_command(const Twist2& cmd, const std::array<double, 3>& envelope);
+
 /// One episode's draw of the low level's parameters (LowLevelRandomization).
 struct LowLevelDraw {
   double lag_tau_lin = 0.0, lag_tau_ang = 0.0;
@@ -69,16 +75,22 @@ class LocomotionModel {
   /// The velocity each base is currently asked to track, in its base frame (after lag and noise).
   virtual Twist2 tracked_command(int i) const = 0;
   /// The relief's heights under the bases (terrain/terrain.h's Terrain::ground, outliving the model), or nullptr
-  /// for flat ground; models whose physics walks the relief itself (the full body) ignore it.
-  virtual void set_ground(const HeightGrid*) {}
+  /// for flat ground: the relief governor reads it in both fidelities, the reduced order's relief model too.
+  void set_ground(const HeightGrid* ground) { ground_ = ground; }
   /// True once the model has tripped a base this episode (the reduced order's relief falls; the full body falls
   /// through its physics and reports none here).
   virtual bool fallen() const { return false; }
   virtual std::string name() const = 0;
+
+ protected:
+  /// With locomotion.governor on and a ground set, clips each base's command in `cmd` (base frames) to its
+  /// governor_envelope at its pose in `world`, or, with governor.coupled, to the tighter of the two.
+  void govern(const World& world, const LocomotionConfig& cfg, std::array<Twist2, 2>& cmd) const;
+  const HeightGrid* ground_ = nullptr;  ///< set_ground's heights, or nullptr
 };
 
 /// Reduced-order model: the command, plus Gaussian tracking noise redrawn every high-level period, passes a
-/// first-order lag (time constants lag_tau_*) with a rate limit (acc_limit_*); velocity actuators with
+/// first-order lag (time constants lag_tau_*) with a rate limit (acc_limit_*), after the relief governor; velocity actuators with
 /// force/torque limits then push the planar base toward it, so constraint and contact forces act on it. With
 /// locomotion.relief enabled and a ground set, each base's linear target is scaled by relief_effect's gain (the
 /// ground read once per high-level period) and its hazard (fall_per_m x commanded metres) accumulates against an
@@ -92,7 +104,6 @@ class ReducedOrderModel final : public LocomotionModel {
   void pre_physics_step(World& world, double dt) override;
   Twist2 tracked_command(int i) const override { return tracked_[i]; }
   std::string name() const override { return "reduced_order"; }
-  void set_ground(const HeightGrid* ground) override { ground_ = ground; }
   bool fallen() const override { return fallen_; }
 
  private:
@@ -100,7 +111,6 @@ class ReducedOrderModel final : public LocomotionModel {
   LocomotionConfig cfg_;      // in force this episode
   LocomotionConfig nominal_;  // as configured (the noise scale applies to its cmd_noise_*)
   std::array<Twist2, 2> target_{}, tracked_{};
-  const HeightGrid* ground_ = nullptr;
   std::array<ReliefEffect, 2> effect_{};
   bool ground_stale_ = true;      // read the ground at the next physics step (once per command)
   bool threshold_drawn_ = false;  // this episode's Exp(1) fall threshold is drawn at its first command
@@ -108,7 +118,7 @@ class ReducedOrderModel final : public LocomotionModel {
   bool fallen_ = false;
 };
 
-/// Full-body model: each robot's command passes a first-order lag with rate limits (locomotion.command_filter_*;
+/// Full-body model: each robot's command passes the relief governor (locomotion.governor), then a first-order lag with rate limits (locomotion.command_filter_*;
 /// the high level's 20 Hz commands are bang-bang, the locomotion policy was trained on smooth ones); each
 /// robot's frozen locomotion policy (an MlpPolicy of LocomotionLayout) runs every gait.policy_dt on the robot's
 /// state, the filtered command and, with quadruped.height_scan on, the relief's heights around it, setting the GaitController's residuals and frequency offsets; the TG and the
@@ -129,6 +139,7 @@ class FullBodyModel final : public LocomotionModel {
   LocomotionConfig cfg_;
   std::array<GaitController, 2> gait_;
   std::array<Twist2, 2> target_{}, filtered_{};  // the high level's command and its filtered value
+  bool governed_ = false;                        // target_ has passed the relief governor
   int decimation_ = 4;                           // physics steps per policy step
   int step_ = 0;                                 // physics steps since reset
   HeightScanConfig scan_;                        // the policy's height scan (quadruped.height_scan)

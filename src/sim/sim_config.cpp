@@ -41,6 +41,13 @@ LowLevelRandomization read_randomization(const YamlMap& m) {
   return c;
 }
 
+ReliefGovernor read_relief_governor(const YamlMap& m) {
+  ReliefGovernor c;
+  TANDEM_RELIEF_GOVERNOR_KEYS(TANDEM_CONFIG_READ)
+  m.finish();
+  return c;
+}
+
 LowLevelRelief read_low_level_relief(const YamlMap& m) {
   LowLevelRelief c;
   TANDEM_LOW_LEVEL_RELIEF_KEYS(TANDEM_CONFIG_READ)
@@ -64,6 +71,7 @@ LocomotionConfig read_locomotion(const YamlMap& m) {
   TANDEM_LOCOMOTION_KEYS(TANDEM_CONFIG_READ)
   c.randomization = read_randomization(m.map("randomization"));
   c.relief = read_low_level_relief(m.map("relief"));
+  c.governor = read_relief_governor(m.map("governor"));
   m.finish();
   return c;
 }
@@ -97,6 +105,7 @@ std::vector<ConfigKeyDoc> locomotion_keys() {
   std::vector<ConfigKeyDoc> keys = {TANDEM_LOCOMOTION_KEYS(TANDEM_CONFIG_DOC)};
   append_keys(keys, "randomization.", {TANDEM_LOW_LEVEL_RANDOMIZATION_KEYS(TANDEM_CONFIG_DOC)});
   append_keys(keys, "relief.", {TANDEM_LOW_LEVEL_RELIEF_KEYS(TANDEM_CONFIG_DOC)});
+  append_keys(keys, "governor.", {TANDEM_RELIEF_GOVERNOR_KEYS(TANDEM_CONFIG_DOC)});
   return keys;
 }
 std::vector<ConfigKeyDoc> quadruped_keys() {

@@ -167,6 +167,22 @@ struct LowLevelRelief {
   TANDEM_LOW_LEVEL_RELIEF_KEYS(TANDEM_CONFIG_MEMBER)
 };
 
+// clang-format off
+/// The keys of `locomotion.governor`, one line each (core/config_fields.h). Triples are [|v_x|, |v_y|, |w_z|].
+#define TANDEM_RELIEF_GOVERNOR_KEYS(X) \
+  X(flag, enabled, "both fidelities: clip each base's command to the ground's envelope below before the low level") \
+  X(array, slope_command_max, 3, Bound::closed(0.0, 5.0), "largest |v_x|, |v_y| [m/s], |w_z| [rad/s] a base standing on a slope is sent") \
+  X(array, stairs_command_max, 3, Bound::closed(0.0, 5.0), "the same on stairs") \
+  X(flag, coupled, "both bases get the tighter of their two envelopes: the bar couples them, so the one on flat ground does not push the one on stairs")
+// clang-format on
+
+/// The relief governor (ours): a deterministic stage of the command path, in both fidelities, that clips each
+/// base's command to the envelope its locomotion tolerates on the ground under it (ground_under_base with
+/// `locomotion.relief`'s probe, riser_min and slope_min_deg); flat ground passes unchanged.
+struct ReliefGovernor {
+  TANDEM_RELIEF_GOVERNOR_KEYS(TANDEM_CONFIG_MEMBER)
+};
+
 /// Which low level moves the bases: planar bases with tracking dynamics, or two simulated legged robots.
 enum class LocomotionFidelity { kReducedOrder, kFullBody };
 inline constexpr ChoiceNames<LocomotionFidelity, 2> kLocomotionFidelityNames = {
@@ -202,6 +218,7 @@ struct LocomotionConfig {
   TANDEM_LOCOMOTION_KEYS(TANDEM_CONFIG_MEMBER)
   LowLevelRandomization randomization;
   LowLevelRelief relief;
+  ReliefGovernor governor;
 };
 
 /// Reads and range-checks the `system` section; a bad value is a UserError naming file, line and key.

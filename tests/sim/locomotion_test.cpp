@@ -188,6 +188,100 @@ TEST(ReducedOrderModel, ReliefSlowsTheBasesAndTripsThem) {
   EXPECT_LT(fell, 40);
 }
 
+TEST(GovernCommand, ClipsToTheGroundsEnvelopeAndPassesFlatGround) {
+  ReliefGovernor cfg;
+  cfg.enabled = true;
+  const double slope[3] = {0.8, 0.4, 0.6}, stairs[3] = {0.5, 0.1, 0.2};
+  std::copy(slope, slope + 3, cfg.slope_command_max);
+  std::copy(stairs, stairs + 3, cfg.stairs_command_max);
+  GroundUnderBase g;
+  const auto govern = [&](const Twist2& c, const GroundUnderBase& on) {
+    return govern_command(c, governor_envelope(on, cfg));
+  };
+  const Twist2 cmd{-0.9, 0.3, -0.7};
+  const Twist2 flat = govern(cmd, g);
+  EXPECT_EQ(flat.vx, -0.9);
+  EXPECT_EQ(flat.vy, 0.3);
+  EXPECT_EQ(flat.wz, -0.7);
+  g.kind = GroundKind::kSlope;
+  const Twist2 on_slope = govern(cmd, g);
+  EXPECT_EQ(on_slope.vx, -0.8);
+  EXPECT_EQ(on_slope.vy, 0.3) << "inside the envelope: unchanged";
+  EXPECT_EQ(on_slope.wz, -0.6);
+  g.kind = GroundKind::kStairs;
+  const Twist2 on_stairs = govern(cmd, g);
+  EXPECT_EQ(on_stairs.vx, -0.5);
+  EXPECT_EQ(on_stairs.vy, 0.1);
+  EXPECT_EQ(on_stairs.wz, -0.2);
+}
+
+TEST(ReducedOrderModel, TheGovernorClipsCommandsOnStairsWithoutTheReliefModel) {
+  Config cfg = testing::paper_config();
+  cfg.locomotion.cmd_noise_lin = cfg.locomotion.cmd_noise_ang = 0.0;
+  cfg.locomotion.relief = relief_limits();
+  cfg.locomotion.relief.enabled = false;  // the governor reads the ground on its own
+  cfg.locomotion.governor.enabled = true;
+  const double stairs_max[3] = {0.4, 0.1, 0.2};
+  std::copy(stairs_max, stairs_max + 3, cfg.locomotion.governor.stairs_command_max);
+  const WorldSpec spec = testing::world_spec(cfg);
+  HeightGrid stairs(Rect{-6.0, -6.0, 6.0, 6.0}, 0.1);
+  rasterize_relief(stairs_slabs({0.0, -5.0, M_PI_2, 12.0, 0.3, 0.12, 0.0, 30}), stairs);
+  // The bases face +x on stairs climbing along +y and are sent 0.5 m/s along their own y: sideways, up the flight.
+  const auto speed_after = [&](const LocomotionConfig& lc, const HeightGrid* ground) {
+    World w(compile_world_model(spec), spec);
+    w.reset(SE2{}, 0.0, 0.0);
+    ReducedOrderModel lo(lc);
+    lo.set_ground(ground);
+    lo.reset(w);
+    std::mt19937 rng(3);
+    for (int k = 0; k < 200; ++k) {
+      if (k % 5 == 0) lo.set_command({Twist2{0.0, 0.5, 0.0}, Twist2{0.0, 0.5, 0.0}}, rng);
+      lo.pre_physics_step(w, cfg.sim.dt);
+      w.step();
+    }
+    EXPECT_NEAR(lo.tracked_command(0).vy, ground != nullptr && lc.governor.enabled ? 0.1 : 0.5, 1e-9);
+    return w.base_twist_in_world(0).linear().norm();
+  };
+  EXPECT_NEAR(speed_after(cfg.locomotion, &stairs), 0.1, 0.01) << "stairs_command_max[1]";
+  EXPECT_NEAR(speed_after(cfg.locomotion, nullptr), 0.5, 0.01) << "no ground: nothing to govern";
+  LocomotionConfig off = cfg.locomotion;
+  off.governor.enabled = false;
+  EXPECT_NEAR(speed_after(off, &stairs), 0.5, 0.01) << "disabled";
+}
+
+TEST(ReducedOrderModel, ACoupledGovernorGivesBothBasesTheTighterEnvelope) {
+  Config cfg = testing::paper_config();
+  cfg.locomotion.cmd_noise_lin = cfg.locomotion.cmd_noise_ang = 0.0;
+  cfg.locomotion.relief = relief_limits();
+  cfg.locomotion.governor.enabled = true;
+  const double stairs_max[3] = {0.3, 0.1, 0.2};
+  std::copy(stairs_max, stairs_max + 3, cfg.locomotion.governor.stairs_command_max);
+  const WorldSpec spec = testing::world_spec(cfg);
+  // Stairs climbing along +x from x = 0: of two bases 2 m apart along x, one stands on them, one on the floor.
+  HeightGrid stairs(Rect{-6.0, -6.0, 6.0, 6.0}, 0.1);
+  rasterize_relief(stairs_slabs({-0.2, 0.0, 0.0, 12.0, 0.3, 0.12, 0.0, 20}), stairs);
+  const auto tracked_vx = [&](bool coupled) {
+    LocomotionConfig lc = cfg.locomotion;
+    lc.governor.coupled = coupled;
+    World w(compile_world_model(spec), spec);
+    w.reset(SE2{0.0, 0.0, M_PI_2}, 0.0, 0.0);  // the bar along world x
+    EXPECT_EQ(ground_under_base(stairs, w.base_pose(0), lc.relief).kind == GroundKind::kStairs,
+              ground_under_base(stairs, w.base_pose(1), lc.relief).kind == GroundKind::kFlat);
+    ReducedOrderModel lo(lc);
+    lo.set_ground(&stairs);
+    lo.reset(w);
+    std::mt19937 rng(3);
+    lo.set_command({Twist2{0.5, 0.0, 0.0}, Twist2{0.5, 0.0, 0.0}}, rng);
+    for (int k = 0; k < 200; ++k) lo.pre_physics_step(w, cfg.sim.dt);
+    return std::array<double, 2>{lo.tracked_command(0).vx, lo.tracked_command(1).vx};
+  };
+  const std::array<double, 2> apart = tracked_vx(false), coupled = tracked_vx(true);
+  EXPECT_NEAR(std::min(apart[0], apart[1]), 0.3, 1e-6) << "the base on the stairs";
+  EXPECT_NEAR(std::max(apart[0], apart[1]), 0.5, 1e-6) << "the base on the floor";
+  EXPECT_NEAR(coupled[0], 0.3, 1e-6);
+  EXPECT_NEAR(coupled[1], 0.3, 1e-6);
+}
+
 }  // namespace
 }  // namespace tandem
 
@@ -230,6 +324,33 @@ TEST_F(FullBodyModelTest, RunsThePolicyAtItsRateAndWritesTorques) {
   EXPECT_NEAR(lo.tracked_command(1).vx, 0.2, 0.01);
   for (int j = 0; j < w.model()->nu; ++j) EXPECT_LE(std::abs(w.data()->ctrl[j]), cfg.quadruped.torque_limit + 1e-9);
   EXPECT_FALSE(w.diverged());
+}
+
+TEST_F(FullBodyModelTest, TheGovernorClipsWhatReachesTheLocomotionPolicyOnStairs) {
+  Config cfg = testing::full_body_config("unused");
+  cfg.locomotion.governor.enabled = true;
+  const double stairs_max[3] = {0.2, 0.1, 0.15};
+  std::copy(stairs_max, stairs_max + 3, cfg.locomotion.governor.stairs_command_max);
+  const WorldSpec spec = testing::world_spec(cfg);
+  HeightGrid stairs(Rect{-6.0, -6.0, 6.0, 6.0}, 0.1);
+  rasterize_relief(stairs_slabs({-5.0, 0.0, 0.0, 12.0, 0.3, 0.12, 0.0, 30}), stairs);
+  World w(compile_world_model(spec), spec);
+  FullBodyModel lo(spec, cfg.gait, std::make_shared<const MlpPolicy>(testing::zero_locomotion_policy()));
+  lo.set_ground(&stairs);
+  lo.reset(w);
+  std::mt19937 rng(1);
+  lo.set_command({Twist2{0.6, -0.5, 0.5}, Twist2{0.1, 0.05, -0.1}}, rng);
+  for (int k = 0; k < 1200; ++k) lo.pre_physics_step(w, cfg.sim.dt);  // the filter settles (no physics needed)
+  EXPECT_NEAR(lo.tracked_command(0).vx, 0.2, 1e-6);
+  EXPECT_NEAR(lo.tracked_command(0).vy, -0.1, 1e-6);
+  EXPECT_NEAR(lo.tracked_command(0).wz, 0.15, 1e-6);
+  EXPECT_NEAR(lo.tracked_command(1).vx, 0.1, 1e-6) << "inside the envelope: unchanged";
+  EXPECT_NEAR(lo.tracked_command(1).wz, -0.1, 1e-6);
+  EXPECT_NEAR(lo.gait(0).command().vy, -0.1, 1e-6) << "the policy is sent the governed command";
+  lo.set_ground(nullptr);
+  lo.set_command({Twist2{0.6, -0.5, 0.5}, Twist2{}}, rng);
+  for (int k = 0; k < 1200; ++k) lo.pre_physics_step(w, cfg.sim.dt);
+  EXPECT_NEAR(lo.tracked_command(0).vx, 0.6, 1e-6) << "no ground: flat";
 }
 
 TEST_F(FullBodyModelTest, PoliciesForAnotherLayoutAreRefused) {
