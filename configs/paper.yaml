@@ -194,6 +194,7 @@ locomotion:
     slope_command_max: [1.0, 1.0, 1.0]   # |v_x|, |v_y| m/s, |w_z| rad/s sent to a base on a slope
     stairs_command_max: [1.0, 1.0, 1.0]  # the same on stairs
     coupled: false       # both bases get the tighter of their two envelopes (the bar couples them)
+    align_gain: 0.0      # on stairs w_z = this x the yaw error to the nearer of uphill and downhill, 1/s (0: the high level's w_z)
 
 
 quadruped:               # the full-body robot (ours, ANYmal-class; docs/design.md); 47 kg in all

@@ -62,6 +62,12 @@ std::array<double, 3> governor_envelope(const GroundUnderBase& g, const ReliefGo
   return {m[0], m[1], m[2]};
 }
 
+double stairs_align_rate(const GroundUnderBase& g, double yaw, const ReliefGovernor& cfg) {
+  const double up = std::atan2(g.uphill.y(), g.uphill.x());
+  const double to_up = wrap_angle(up - yaw), to_down = wrap_angle(up + M_PI - yaw);
+  return cfg.align_gain * (std::abs(to_up) <= std::abs(to_down) ? to_up : to_down);
+}
+
 Twist2 govern_command(const Twist2& cmd, const std::array<double, 3>& e) {
   return {std::clamp(cmd.vx, -e[0], e[0]), std::clamp(cmd.vy, -e[1], e[1]), std::clamp(cmd.wz, -e[2], e[2])};
 }
@@ -69,8 +75,13 @@ Twist2 govern_command(const Twist2& cmd, const std::array<double, 3>& e) {
 void LocomotionModel::govern(const World& world, const LocomotionConfig& cfg, std::array<Twist2, 2>& cmd) const {
   if (ground_ == nullptr || !cfg.governor.enabled) return;
   std::array<std::array<double, 3>, 2> e;
-  for (int i = 0; i < 2; ++i)
-    e[i] = governor_envelope(ground_under_base(*ground_, world.base_pose(i), cfg.relief), cfg.governor);
+  for (int i = 0; i < 2; ++i) {
+    const SE2 pose = world.base_pose(i);
+    const GroundUnderBase g = ground_under_base(*ground_, pose, cfg.relief);
+    e[i] = governor_envelope(g, cfg.governor);
+    if (g.kind == GroundKind::kStairs && cfg.governor.align_gain > 0.0)
+      cmd[i].wz = stairs_align_rate(g, pose.yaw, cfg.governor);
+  }
   if (cfg.governor.coupled)
     for (int k = 0; k < 3; ++k) e[0][k] = e[1][k] = std::min(e[0][k], e[1][k]);
   for (int i = 0; i < 2; ++i) cmd[i] = govern_command(cmd[i], e[i]);

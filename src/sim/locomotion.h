@@ -45,6 +45,9 @@ ReliefEffect relief_effect(const GroundUnderBase& g, const Vec2& v_world, const 
 /// The relief governor's envelope [|v_x|, |v_y|, |w_z|] for a base on ground `g`: slope_command_max or
 /// stairs_command_max; flat ground has none (infinite).
 std::array<double, 3> governor_envelope(const GroundUnderBase& g, const ReliefGovernor& cfg);
+/// The governor's yaw rate for a base of heading `yaw` on stairs `g`: align_gain x the signed angle from base x to
+/// the nearer of uphill and downhill, so that the base climbs or descends head-on (the high level's w_z is replaced).
+double stairs_align_rate(const GroundUnderBase& g, double yaw, const ReliefGovernor& cfg);
 /// One base's command `cmd` (its base frame) with each component clipped to +-`envelope`.
 Twist2 govern_command(const Twist2& cmd, const std::array<double, 3>& envelope);
 
@@ -84,7 +87,8 @@ class LocomotionModel {
 
  protected:
   /// With locomotion.governor on and a ground set, clips each base's command in `cmd` (base frames) to its
-  /// governor_envelope at its pose in `world`, or, with governor.coupled, to the tighter of the two.
+  /// governor_envelope at its pose in `world`, or, with governor.coupled, to the tighter of the two; on stairs
+  /// with align_gain > 0 its w_z is first stairs_align_rate.
   void govern(const World& world, const LocomotionConfig& cfg, std::array<Twist2, 2>& cmd) const;
   const HeightGrid* ground_ = nullptr;  ///< set_ground's heights, or nullptr
 };

@@ -173,7 +173,8 @@ struct LowLevelRelief {
   X(flag, enabled, "both fidelities: clip each base's command to the ground's envelope below before the low level") \
   X(array, slope_command_max, 3, Bound::closed(0.0, 5.0), "largest |v_x|, |v_y| [m/s], |w_z| [rad/s] a base standing on a slope is sent") \
   X(array, stairs_command_max, 3, Bound::closed(0.0, 5.0), "the same on stairs") \
-  X(flag, coupled, "both bases get the tighter of their two envelopes: the bar couples them, so the one on flat ground does not push the one on stairs")
+  X(flag, coupled, "both bases get the tighter of their two envelopes: the bar couples them, so the one on flat ground does not push the one on stairs") \
+  X(number, align_gain, Bound::closed(0.0, 20.0), "on stairs a base's w_z is this x its yaw error to the nearer of uphill and downhill, not the high level's (0: off) [1/s]")
 // clang-format on
 
 /// The relief governor (ours): a deterministic stage of the command path, in both fidelities, that clips each

@@ -215,6 +215,21 @@ TEST(GovernCommand, ClipsToTheGroundsEnvelopeAndPassesFlatGround) {
   EXPECT_EQ(on_stairs.wz, -0.2);
 }
 
+TEST(StairsAlignRate, TurnsTheBaseHeadOnUpOrDownWhicheverIsNearer) {
+  ReliefGovernor cfg;
+  cfg.align_gain = 2.0;
+  GroundUnderBase g;
+  g.kind = GroundKind::kStairs;
+  g.uphill = {0.0, 1.0};  // uphill along world +y
+  EXPECT_NEAR(stairs_align_rate(g, M_PI_2, cfg), 0.0, 1e-12) << "facing uphill";
+  EXPECT_NEAR(stairs_align_rate(g, -M_PI_2, cfg), 0.0, 1e-12) << "facing downhill: head-on too";
+  EXPECT_NEAR(stairs_align_rate(g, M_PI_4, cfg), 2.0 * M_PI_4, 1e-12) << "45 deg right of uphill: turn left";
+  EXPECT_NEAR(stairs_align_rate(g, M_PI_2 + 0.3, cfg), -0.6, 1e-12);
+  EXPECT_NEAR(stairs_align_rate(g, -M_PI_2 - 0.2, cfg), 0.4, 1e-12) << "0.2 rad past downhill, across the wrap";
+  EXPECT_NEAR(stairs_align_rate(g, 0.1, cfg), 2.0 * (M_PI_2 - 0.1), 1e-12) << "nearer uphill than downhill";
+  EXPECT_NEAR(stairs_align_rate(g, -0.1, cfg), 2.0 * (-M_PI_2 + 0.1), 1e-12) << "nearer downhill";
+}
+
 TEST(ReducedOrderModel, TheGovernorClipsCommandsOnStairsWithoutTheReliefModel) {
   Config cfg = testing::paper_config();
   cfg.locomotion.cmd_noise_lin = cfg.locomotion.cmd_noise_ang = 0.0;
@@ -347,6 +362,24 @@ TEST_F(FullBodyModelTest, TheGovernorClipsWhatReachesTheLocomotionPolicyOnStairs
   EXPECT_NEAR(lo.tracked_command(1).vx, 0.1, 1e-6) << "inside the envelope: unchanged";
   EXPECT_NEAR(lo.tracked_command(1).wz, -0.1, 1e-6);
   EXPECT_NEAR(lo.gait(0).command().vy, -0.1, 1e-6) << "the policy is sent the governed command";
+  // With align_gain the high level's w_z gives way to the turn toward the flight: on stairs climbing along +y, a
+  // base facing +x turns left, at the envelope's 0.15 rad/s; on this flight (along +x) it is aligned and holds.
+  Config aligned = cfg;
+  aligned.locomotion.governor.align_gain = 1.0;
+  const WorldSpec aligned_spec = testing::world_spec(aligned);
+  HeightGrid across(Rect{-6.0, -6.0, 6.0, 6.0}, 0.1);
+  rasterize_relief(stairs_slabs({0.0, -5.0, M_PI_2, 12.0, 0.3, 0.12, 0.0, 30}), across);
+  const auto settled_wz = [&](const HeightGrid& ground) {
+    FullBodyModel m(aligned_spec, aligned.gait, std::make_shared<const MlpPolicy>(testing::zero_locomotion_policy()));
+    m.set_ground(&ground);
+    m.reset(w);
+    m.set_command({Twist2{0.0, 0.0, -0.1}, Twist2{}}, rng);
+    for (int k = 0; k < 1200; ++k) m.pre_physics_step(w, cfg.sim.dt);
+    return m.tracked_command(0).wz;
+  };
+  ASSERT_NEAR(w.base_pose(0).yaw, 0.0, 1e-6) << "the reset pose faces +x";
+  EXPECT_NEAR(settled_wz(across), 0.15, 1e-6);
+  EXPECT_NEAR(settled_wz(stairs), 0.0, 1e-6);
   lo.set_ground(nullptr);
   lo.set_command({Twist2{0.6, -0.5, 0.5}, Twist2{}}, rng);
   for (int k = 0; k < 1200; ++k) lo.pre_physics_step(w, cfg.sim.dt);
