@@ -72,17 +72,21 @@ Twist2 govern_command(const Twist2& cmd, const std::array<double, 3>& e) {
   return {std::clamp(cmd.vx, -e[0], e[0]), std::clamp(cmd.vy, -e[1], e[1]), std::clamp(cmd.wz, -e[2], e[2])};
 }
 
-void LocomotionModel::govern(const World& world, const LocomotionConfig& cfg, std::array<Twist2, 2>& cmd) const {
-  if (ground_ == nullptr || !cfg.governor.enabled) return;
+std::array<GroundUnderBase, 2> LocomotionModel::ground_under_bases(const World& world,
+                                                                   const LowLevelRelief& cfg) const {
+  TANDEM_CHECK(ground_ != nullptr, "ground_under_bases needs a ground");
+  return {ground_under_base(*ground_, world.base_pose(0), cfg), ground_under_base(*ground_, world.base_pose(1), cfg)};
+}
+
+void LocomotionModel::govern(const World& world, const ReliefGovernor& cfg, const std::array<GroundUnderBase, 2>& g,
+                             std::array<Twist2, 2>& cmd) {
   std::array<std::array<double, 3>, 2> e;
   for (int i = 0; i < 2; ++i) {
-    const SE2 pose = world.base_pose(i);
-    const GroundUnderBase g = ground_under_base(*ground_, pose, cfg.relief);
-    e[i] = governor_envelope(g, cfg.governor);
-    if (g.kind == GroundKind::kStairs && cfg.governor.align_gain > 0.0)
-      cmd[i].wz = stairs_align_rate(g, pose.yaw, cfg.governor);
+    e[i] = governor_envelope(g[i], cfg);
+    if (g[i].kind == GroundKind::kStairs && cfg.align_gain > 0.0)
+      cmd[i].wz = stairs_align_rate(g[i], world.base_pose(i).yaw, cfg);
   }
-  if (cfg.governor.coupled)
+  if (cfg.coupled)
     for (int k = 0; k < 3; ++k) e[0][k] = e[1][k] = std::min(e[0][k], e[1][k]);
   for (int i = 0; i < 2; ++i) cmd[i] = govern_command(cmd[i], e[i]);
 }
@@ -137,7 +141,12 @@ void ReducedOrderModel::set_command(const std::array<Twist2, 2>& cmd_in_base, st
 }
 
 void ReducedOrderModel::pre_physics_step(World& world, double dt) {
-  if (ground_stale_) govern(world, cfg_, target_);
+  // The ground under the bases, read once per command for both the governor and the relief model.
+  std::array<GroundUnderBase, 2> g{};
+  if (ground_stale_ && ground_ != nullptr && (cfg_.relief.enabled || cfg_.governor.enabled)) {
+    g = ground_under_bases(world, cfg_.relief);
+    if (cfg_.governor.enabled) govern(world, cfg_.governor, g, target_);
+  }
   for (int i = 0; i < 2; ++i) {
     Twist2& c = tracked_[i];
     c.vx = lag_step(c.vx, target_[i].vx, cfg_.lag_tau_lin, cfg_.acc_limit_lin, dt);
@@ -145,8 +154,7 @@ void ReducedOrderModel::pre_physics_step(World& world, double dt) {
     c.wz = lag_step(c.wz, target_[i].wz, cfg_.lag_tau_ang, cfg_.acc_limit_ang, dt);
     const SE2 pose = world.base_pose(i);
     const Vec2 v_world = rotate(c.linear(), pose.yaw);
-    if (relief_on() && ground_stale_)
-      effect_[i] = relief_effect(ground_under_base(*ground_, pose, cfg_.relief), v_world, cfg_.relief);
+    if (relief_on() && ground_stale_) effect_[i] = relief_effect(g[i], v_world, cfg_.relief);
     hazard_ += effect_[i].fall_per_m * v_world.norm() * dt;
     world.set_base_velocity_target(i, effect_[i].gain * v_world, c.wz);
   }
@@ -183,7 +191,8 @@ void FullBodyModel::set_command(const std::array<Twist2, 2>& cmd_in_base, std::m
 void FullBodyModel::pre_physics_step(World& world, double dt) {
   const mjModel* m = world.model();
   mjData* d = world.data();
-  if (!governed_) govern(world, cfg_, target_);
+  if (!governed_ && ground_ != nullptr && cfg_.governor.enabled)
+    govern(world, cfg_.governor, ground_under_bases(world, cfg_.relief), target_);
   governed_ = true;
   std::array<float, LocomotionLayout::kActionDim> action{};
   for (int i = 0; i < 2; ++i) {

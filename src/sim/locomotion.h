@@ -86,16 +86,20 @@ class LocomotionModel {
   virtual std::string name() const = 0;
 
  protected:
-  /// With locomotion.governor on and a ground set, clips each base's command in `cmd` (base frames) to its
-  /// governor_envelope at its pose in `world`, or, with governor.coupled, to the tighter of the two; on stairs
-  /// with align_gain > 0 its w_z is first stairs_align_rate.
-  void govern(const World& world, const LocomotionConfig& cfg, std::array<Twist2, 2>& cmd) const;
+  /// The ground under each base at its pose in `world` (ground_under_base); needs set_ground's heights.
+  std::array<GroundUnderBase, 2> ground_under_bases(const World& world, const LowLevelRelief& cfg) const;
+  /// The relief governor (locomotion.governor, on): clips each base's command in `cmd` (base frames) to the
+  /// governor_envelope of the ground `g` under it, or, with cfg.coupled, to the tighter of the two; on stairs
+  /// with align_gain > 0 its w_z is first stairs_align_rate at its yaw in `world`.
+  static void govern(const World& world, const ReliefGovernor& cfg, const std::array<GroundUnderBase, 2>& g,
+                     std::array<Twist2, 2>& cmd);
   const HeightGrid* ground_ = nullptr;  ///< set_ground's heights, or nullptr
 };
 
 /// Reduced-order model: the command, plus Gaussian tracking noise redrawn every high-level period, passes a
-/// first-order lag (time constants lag_tau_*) with a rate limit (acc_limit_*), after the relief governor; velocity actuators with
-/// force/torque limits then push the planar base toward it, so constraint and contact forces act on it. With
+/// first-order lag (time constants lag_tau_*) with a rate limit (acc_limit_*), after the relief governor;
+/// velocity actuators with force/torque limits then push the planar base toward it, so constraint and contact
+/// forces act on it. With
 /// locomotion.relief enabled and a ground set, each base's linear target is scaled by relief_effect's gain (the
 /// ground read once per high-level period) and its hazard (fall_per_m x commanded metres) accumulates against an
 /// Exp(1) draw of the episode: a base falls when the hazard passes it (a Poisson process's first arrival).
@@ -122,8 +126,9 @@ class ReducedOrderModel final : public LocomotionModel {
   bool fallen_ = false;
 };
 
-/// Full-body model: each robot's command passes the relief governor (locomotion.governor), then a first-order lag with rate limits (locomotion.command_filter_*;
-/// the high level's 20 Hz commands are bang-bang, the locomotion policy was trained on smooth ones); each
+/// Full-body model: each robot's command passes the relief governor (locomotion.governor), then a first-order
+/// lag with rate limits (locomotion.command_filter_*; the high level's 20 Hz commands are bang-bang, the
+/// locomotion policy was trained on smooth ones); each
 /// robot's frozen locomotion policy (an MlpPolicy of LocomotionLayout) runs every gait.policy_dt on the robot's
 /// state, the filtered command and, with quadruped.height_scan on, the relief's heights around it, setting the GaitController's residuals and frequency offsets; the TG and the
 /// PD controller run at every physics step and write the 24 joint torques.

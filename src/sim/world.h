@@ -114,7 +114,6 @@ class World {
   };
   ContactForces contact_forces_by_kind() const;
   std::array<double, kNumSystemBodies> contact_forces() const { return contact_forces_by_kind().total; }
-  std::array<double, kNumSystemBodies> ground_contact_forces() const { return contact_forces_by_kind().ground; }
   /// Norm of the force [N] the bar's joint at base 2's mount transmits this step (full body: from one extra
   /// mj_rnePostConstraint pass, so call it once per decision, not per physics step).
   double bar_constraint_force() const;

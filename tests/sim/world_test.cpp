@@ -109,8 +109,9 @@ TEST(World, ABoxStopsTheSystemAndReportsContact) {
     w.set_base_velocity_target(0, {0.5, 0.0}, 0.0);
     w.set_base_velocity_target(1, {0.5, 0.0}, 0.0);
     w.step();
-    max_force = std::max(max_force, w.contact_forces()[kBase1]);
-    EXPECT_DOUBLE_EQ(w.ground_contact_forces()[kBase1], 0.0) << "a box is an obstacle, not the ground";
+    const World::ContactForces f = w.contact_forces_by_kind();
+    max_force = std::max(max_force, f.total[kBase1]);
+    EXPECT_DOUBLE_EQ(f.ground[kBase1], 0.0) << "a box is an obstacle, not the ground";
   }
   EXPECT_GT(max_force, 1.0);
   EXPECT_LT(w.base_pose(0).x, 1.5 - 0.45 + 0.02) << "no deep penetration";
@@ -210,10 +211,10 @@ TEST(FullBodyWorld, LegsInsideTheReliefAreGroundContacts) {
   World w(compile_world_model(spec), spec);
   w.reset(SE2{0.0, 0.0, 0.0}, 0.0, 0.0);
   w.step();
-  const auto f = w.contact_forces(), ground = w.ground_contact_forces();
-  EXPECT_GT(f[kBase1], 1.0);
-  EXPECT_DOUBLE_EQ(ground[kBase1], f[kBase1]) << "every contact of robot 1 is with the relief";
-  EXPECT_DOUBLE_EQ(f[kBase2], 0.0);
+  const World::ContactForces f = w.contact_forces_by_kind();
+  EXPECT_GT(f.total[kBase1], 1.0);
+  EXPECT_DOUBLE_EQ(f.ground[kBase1], f.total[kBase1]) << "every contact of robot 1 is with the relief";
+  EXPECT_DOUBLE_EQ(f.total[kBase2], 0.0);
 }
 
 TEST(FullBodyWorld, ReliefIsGroundTheFeetWalkOn) {
