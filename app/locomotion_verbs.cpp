@@ -137,12 +137,13 @@ int run_bench_locomotion_relief(const std::string& config_path, const std::strin
                cases.size(), seconds, speed, walk.command_angle_deg);
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<ReliefTracking> r = bench_locomotion_relief(cfg, policy, cases, walk, kReliefSettleS, kReliefSeed);
-  std::printf("%-18s %9s %6s %6s %15s %10s %9s %9s %12s\n", "tile", "walked s", "runs", "falls", "stride rms m/s",
-              "rms m/s", "speed", "climb m", "steps/s");
+  std::printf("%-18s %9s %6s %6s %15s %10s %9s %9s %11s %12s\n", "tile", "walked s", "runs", "falls", "stride rms m/s",
+              "rms m/s", "speed", "climb m", "leg contact", "steps/s");
   json rows = json::array();
   for (const ReliefTracking& c : r) {
-    std::printf("%-18s %9.0f %6d %6d %15.3f %10.3f %9.3f %9.2f %12.0f\n", c.name.c_str(), c.walked_s, c.episodes,
-                c.falls, c.stride_rms_lin, c.rms_lin, c.mean_speed, c.mean_climb, c.policy_steps_per_s);
+    std::printf("%-18s %9.0f %6d %6d %15.3f %10.3f %9.3f %9.2f %10.1f%% %12.0f\n", c.name.c_str(), c.walked_s,
+                c.episodes, c.falls, c.stride_rms_lin, c.rms_lin, c.mean_speed, c.mean_climb,
+                100.0 * c.leg_contact_fraction, c.policy_steps_per_s);
     rows.push_back({{"tile", c.name},
                     {"walked_s", c.walked_s},
                     {"episodes", c.episodes},
@@ -151,6 +152,7 @@ int run_bench_locomotion_relief(const std::string& config_path, const std::strin
                     {"rms_lin", c.rms_lin},
                     {"mean_speed", c.mean_speed},
                     {"mean_climb", c.mean_climb},
+                    {"leg_contact_fraction", c.leg_contact_fraction},
                     {"policy_steps_per_s", c.policy_steps_per_s}});
   }
   std::printf(

@@ -209,7 +209,8 @@ quadruped:               # the full-body robot (ours, ANYmal-class; docs/design.
   hip_mass: 2.0          # kg per leg
   thigh_mass: 1.6
   shank_mass: 0.5        # foot included
-  link_radius: 0.04      # thigh and shank capsules, m
+  link_radius: 0.04      # thigh capsules, m
+  shank_radius: 0.03     # shank capsules, m, from the knee down to the top of the foot sphere
   foot_radius: 0.03      # m
   foot_friction: 1.0     # foot-ground sliding friction (training randomises it, locomotion_task.friction_range)
   haa_range: 0.7         # |HAA| limit, rad
@@ -235,6 +236,10 @@ quadruped:               # the full-body robot (ours, ANYmal-class; docs/design.
 gait:                    # the foot-trajectory generator under the locomotion policy
   frequency: 2.5         # nominal stride frequency f_0, Hz (open-loop TG: stable trot at 2.5, falls within ~6 s at 1.8)
   swing_height: 0.08     # apex of the cubic swing-height curve, m
+  terrain_following: false  # ours, relief: each foot of the TG aims at the ground under its landing point relative to
+                         # the ground under the hips (read from the relief, as the height scan reads it), and a swing
+                         # clears the highest ground on its path by swing_height; off: the TG's feet walk a flat floor
+  terrain_offset_max: 0.25  # bound of a foot's terrain offset and of a swing's extra apex, m
   phase_offsets: [0.0, 3.14159265358979, 3.14159265358979, 0.0]  # LF, RF, LH, RH: a trot
   step_gain: 1.0         # step length = gain x commanded foot velocity x stance time (feed-forward, ours)
   feedback_gain: 0.1     # Raibert foot placement: a swing foot lands gain x (v - v_cmd) further, s

@@ -265,7 +265,7 @@ std::vector<ReliefTracking> bench_locomotion_relief(const Config& cfg, std::shar
     ReliefTracking rt;
     rt.name = c.name;
     double sum_stride = 0.0, sum_raw = 0.0, sum_speed = 0.0, climb = 0.0;
-    long n = 0, policy_steps = 0;
+    long n = 0, policy_steps = 0, contact_steps = 0;
     const auto t0 = std::chrono::steady_clock::now();
     while (rt.walked_s < walk.seconds) {
       drv.restart({v_cmd.x(), v_cmd.y(), 0.0});
@@ -279,6 +279,7 @@ std::vector<ReliefTracking> bench_locomotion_relief(const Config& cfg, std::shar
         const StepResult r = drv.env.step(drv.action.data(), drv.obs.data());
         fell = r.terminated;
         done = r.done();
+        contact_steps += drv.env.last_collisions() > 0 ? 1 : 0;
         if (done) break;
         largest = std::max(largest, std::abs(drv.env.ground_height() - ground0));
         if (k < settle) continue;
@@ -304,6 +305,7 @@ std::vector<ReliefTracking> bench_locomotion_relief(const Config& cfg, std::shar
     rt.mean_speed = n > 0 ? sum_speed / n : 0.0;
     rt.mean_climb = rt.episodes > 0 ? climb / rt.episodes : 0.0;
     rt.policy_steps_per_s = policy_steps / seconds_since(t0);
+    rt.leg_contact_fraction = policy_steps > 0 ? static_cast<double>(contact_steps) / policy_steps : 0.0;
     out.push_back(rt);
   }
   return out;

@@ -84,11 +84,12 @@ struct ReliefTracking {
   std::string name;
   int episodes = 0, falls = 0;
   double walked_s = 0.0;
-  double stride_rms_lin = 0.0;      ///< RMS of |stride-averaged v_xy - v_cmd| after settle_s [m/s]
-  double rms_lin = 0.0;             ///< the same of every sample [m/s]
-  double mean_climb = 0.0;          ///< mean over episodes of the largest change of ground height under the hips [m]
-  double mean_speed = 0.0;          ///< mean base velocity along the command after settle_s [m/s]
-  double policy_steps_per_s = 0.0;  ///< policy steps (physics, policy and PD included) per second, one thread
+  double stride_rms_lin = 0.0;        ///< RMS of |stride-averaged v_xy - v_cmd| after settle_s [m/s]
+  double rms_lin = 0.0;               ///< the same of every sample [m/s]
+  double mean_climb = 0.0;            ///< mean over episodes of the largest change of ground height under the hips [m]
+  double mean_speed = 0.0;            ///< mean base velocity along the command after settle_s [m/s]
+  double leg_contact_fraction = 0.0;  ///< share of policy steps ending with a torso, thigh or shank contact
+  double policy_steps_per_s = 0.0;    ///< policy steps (physics, policy and PD included) per second, one thread
 };
 
 /// Runs every case of `cases` with `policy` under `cfg` (seeded `seed`), walking as `walk` says (its speed, seconds,

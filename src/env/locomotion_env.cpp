@@ -272,6 +272,7 @@ StepResult LocomotionEnv::step(const float* action, float* obs) {
   for (int k = 0; k < LocomotionLayout::kActionDim; ++k)
     a[k] = std::isfinite(action[k]) ? std::clamp(action[k], -1.0f, 1.0f) : 0.0f;
   gait_.apply_action(a.data());
+  gait_.set_relief(&slabs_);  // here, not at construction: the env may have moved since
 
   double torque_sq = 0.0;
   int collisions = 0;
@@ -292,6 +293,7 @@ StepResult LocomotionEnv::step(const float* action, float* obs) {
     if (g == robot_.torso_geom) torso_contact = true;
     if (std::find(robot_.foot_geom.begin(), robot_.foot_geom.end(), g) == robot_.foot_geom.end()) ++collisions;
   }
+  last_collisions_ = collisions;
   if (state_diverged(m_, d_)) {
     ++diverged_resets_;
     finish(true, obs, r);

@@ -94,6 +94,9 @@ class LocomotionEnv {
   const GaitController& controller() const { return gait_; }
   double episode_time() const { return steps_ * policy_dt_; }
   int diverged_resets() const { return diverged_resets_; }
+  /// Contacts of the robot's torso, thighs or shanks (anything but a foot) at the last physics step of the last
+  /// step(): the collision term's count.
+  int last_collisions() const { return last_collisions_; }
   /// LocomotionLayout::obs_dim of the config's quadruped.height_scan.
   int obs_dim() const { return LocomotionLayout::obs_dim(cfg_.quadruped.height_scan); }
   const mjModel* model() const { return m_; }
@@ -139,6 +142,7 @@ class LocomotionEnv {
   double return_ = 0.0;
   std::optional<LocomotionEpisode> finished_;
   int diverged_resets_ = 0;
+  int last_collisions_ = 0;
 };
 
 /// N locomotion envs stepped by a worker pool, with flat buffers for the learner.

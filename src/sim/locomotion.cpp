@@ -210,6 +210,7 @@ void FullBodyModel::pre_physics_step(World& world, double dt) {
       policy_->act(obs_.data(), action.data());
       gait_[i].apply_action(action.data());
     }
+    gait_[i].set_relief(&world.spec().relief);
     gait_[i].drive(s, dt, r, d);
   }
   ++step_;

@@ -22,6 +22,12 @@ double wrap_phase(double phi) {
   phi = std::fmod(phi, kTwoPi);
   return phi < 0.0 ? phi + kTwoPi : phi;
 }
+
+/// The HAA joint of `leg` in the base frame's (x, y) [m].
+Eigen::Vector2d hip_in_base(const QuadrupedConfig& cfg, int leg) {
+  return {leg_front_sign(leg) * cfg.hip_x, leg_side_sign(leg) * cfg.hip_y};
+}
+
 }  // namespace
 
 const char* leg_name(int leg) {
@@ -130,11 +136,11 @@ std::string quadruped_body_mjcf(const QuadrupedConfig& cfg, const SystemConfig& 
     x += fmt::format("<body name=\"{}_shank\" pos=\"0 0 {}\">\n", n, -cfg.thigh_length);
     x += fmt::format("<joint name=\"{}_KFE\" type=\"hinge\" axis=\"0 1 0\" range=\"{} {}\" {}/>\n", n, cfg.kfe_range[0],
                      cfg.kfe_range[1], jdef);
-    const double shank_end = cfg.shank_length - 2.0 * cfg.foot_radius;
+    const double shank_end = cfg.shank_length - cfg.foot_radius - cfg.shank_radius;  // its cap meets the foot
     x += fmt::format(
         "<geom name=\"{}_shank\" type=\"capsule\" fromto=\"0 0 0 0 0 {}\" size=\"{}\" mass=\"{}\" {} rgba=\".35 .35 "
         ".35 1\"/>\n",
-        n, -shank_end, 0.75 * cfg.link_radius, std::max(cfg.shank_mass - kFootMass, 0.01), bits);
+        n, -shank_end, cfg.shank_radius, std::max(cfg.shank_mass - kFootMass, 0.01), bits);
     x += fmt::format(
         "<geom name=\"{}_foot\" type=\"sphere\" size=\"{}\" pos=\"0 0 {}\" mass=\"{}\" friction=\"{} 0.005 0.0001\" {} "
         "rgba=\".1 .1 .1 1\"/>\n",
@@ -262,7 +268,11 @@ void GaitController::reset() {
     phase_[k] = wrap_phase(gait_.phase_offsets[k]);
     freq_[k] = gait_.frequency;
     landing_[k].setZero();
+    apex_[k] = gait_.swing_height;
+    foothold_[k] = aim_[k] = offset_[k] = 0.0;
   }
+  ground_ref_ = 0.0;
+  terrain_started_ = false;
   advance(0.0, RobotState{});
 }
 
@@ -295,18 +305,78 @@ Eigen::Vector3d GaitController::foot_target(int leg, double phi) const {
       phi < kPi ? landing_[leg] : Eigen::Vector2d((1.0 - blend) * landing_[leg] + blend * feedback_);
   p.x() += fb.x();
   p.y() += fb.y();
-  p.z() += swing_height(phi, gait_.swing_height);
+  p.z() += offset_[leg] + swing_height(phi, apex_[leg]);
   return p;
+}
+
+double GaitController::ground_at(const RobotState& s, const Eigen::Vector2d& v) const {
+  if (relief_ == nullptr || relief_->empty()) return 0.0;
+  const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
+  return relief_height(*relief_, s.xy.x() + c * v.x() - sn * v.y(), s.xy.y() + sn * v.x() + c * v.y());
+}
+
+GaitController::SwingGround GaitController::swing_ground(int leg, const RobotState& s) const {
+  if (relief_ == nullptr || relief_->empty()) return {};
+  constexpr int kPathSamples = 8;  // points along the swing, ends included: a 30 cm run is sampled every 4-5 cm
+  const double t_swing = 0.5 / gait_.frequency;
+  const Eigen::Vector2d hip = hip_in_base(robot_, leg);
+  const Eigen::Vector2d lift = hip + foot_target(leg, kPi).head<2>();
+  const Eigen::Vector2d land =
+      hip + foot_target(leg, kTwoPi - 1e-9).head<2>() + t_swing * Eigen::Vector2d(cmd_.vx, cmd_.vy);
+  Eigen::Vector2d dir = land - lift;
+  const double len = dir.norm();
+  dir = len > 1e-9 ? Eigen::Vector2d(dir / len) : Eigen::Vector2d(1.0, 0.0);
+  const Eigen::Vector2d a = lift - robot_.foot_radius * dir, b = land + robot_.foot_radius * dir;
+  SwingGround g;
+  g.land = ground_at(s, land);
+  g.path_max = g.land;
+  for (int i = 0; i < kPathSamples; ++i)
+    g.path_max = std::max(g.path_max, ground_at(s, a + (b - a) * (static_cast<double>(i) / (kPathSamples - 1))));
+  return g;
+}
+
+void GaitController::follow_terrain(double dt, const RobotState& s, const std::array<bool, kNumLegs>& lifted,
+                                    const std::array<bool, kNumLegs>& landed) {
+  double hips = 0.0;
+  for (int k = 0; k < kNumLegs; ++k) hips += ground_at(s, hip_in_base(robot_, k)) / static_cast<double>(kNumLegs);
+  if (!terrain_started_) {  // the first step after reset(): every foot stands on the ground below it
+    for (int k = 0; k < kNumLegs; ++k)
+      foothold_[k] = aim_[k] = ground_at(s, hip_in_base(robot_, k) + foot_target(k, phase_[k]).head<2>());
+    ground_ref_ = hips;
+    terrain_started_ = true;
+  }
+  ground_ref_ += (1.0 - std::exp(-dt * 2.0 * gait_.frequency)) * (hips - ground_ref_);  // lag of 0.5 / f_0
+  const double bound = gait_.terrain_offset_max;
+  for (int k = 0; k < kNumLegs; ++k) {
+    if (landed[k]) foothold_[k] = aim_[k];
+    if (lifted[k]) {
+      const SwingGround g = swing_ground(k, s);
+      aim_[k] = g.land;
+      apex_[k] = gait_.swing_height + std::min(std::max(g.path_max - std::max(foothold_[k], g.land), 0.0), bound);
+    }
+    double ground = foothold_[k];
+    if (phase_[k] >= kPi) {  // swing: from the foothold to the aim along the foot's forward progress
+      const double blend = 0.5 * (1.0 - std::cos(phase_[k] - kPi));
+      ground = (1.0 - blend) * foothold_[k] + blend * aim_[k];
+    }
+    offset_[k] = std::clamp(ground - ground_ref_, -bound, bound);
+  }
 }
 
 void GaitController::advance(double dt, const RobotState& s) {
   feedback_ = gait_.feedback_gain * Eigen::Vector2d(s.v_base_in_base.x() - cmd_.vx, s.v_base_in_base.y() - cmd_.vy);
   const double limit = gait_.feedback_limit;
   feedback_ = feedback_.cwiseMax(-limit).cwiseMin(limit);
+  std::array<bool, kNumLegs> lifted{}, landed{};
   for (int k = 0; k < kNumLegs; ++k) {
     const double before = phase_[k];
     phase_[k] = wrap_phase(phase_[k] + kTwoPi * freq_[k] * dt);
-    if (before >= kPi && phase_[k] < kPi) landing_[k] = feedback_;  // touch-down
+    landed[k] = before >= kPi && phase_[k] < kPi;
+    lifted[k] = before < kPi && phase_[k] >= kPi;
+    if (landed[k]) landing_[k] = feedback_;  // touch-down
+  }
+  if (gait_.terrain_following && dt > 0.0) follow_terrain(dt, s, lifted, landed);
+  for (int k = 0; k < kNumLegs; ++k) {
     std::array<double, 3> q{};
     leg_inverse_kinematics(robot_, k, foot_target(k, phase_[k]), q);
     for (int j = 0; j < 3; ++j) q_target_[3 * k + j] = q[j] + residual_[3 * k + j];

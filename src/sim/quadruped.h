@@ -135,6 +135,9 @@ class GaitController {
   /// Phases back to the trot offsets, no residuals, no last action, zero command.
   void reset();
   void set_command(const Twist2& cmd_in_base) { cmd_ = cmd_in_base; }
+  /// The relief the robot walks on (nullptr or empty: flat ground), read by the terrain-following TG
+  /// (gait.terrain_following); it must outlive the controller or the next call.
+  void set_relief(const std::vector<Slab>* relief) { relief_ = relief; }
   const Twist2& command() const { return cmd_; }
   /// Takes a policy action (kActionDim values, clamped to [-1, 1]): joint residuals and frequency offsets.
   void apply_action(const float* action);
@@ -151,6 +154,16 @@ class GaitController {
   void observe(const RobotState& s, float* obs) const;
 
   const std::array<double, kNumLegs>& phases() const { return phase_; }
+  /// Each leg's swing apex above the line from its lift-off to its landing height [m]: swing_height, raised at
+  /// lift-off by the terrain-following TG where the path's ground stands above both ends.
+  const std::array<double, kNumLegs>& swing_apex() const { return apex_; }
+  /// Each leg's terrain offset [m]: the height its TG foot target is raised by (0 with terrain_following off or
+  /// on flat ground). Stance: its foothold's ground less the reference; swing: from the ground it left to the
+  /// ground it aims at, along the foot's forward progress.
+  const std::array<double, kNumLegs>& terrain_offsets() const { return offset_; }
+  /// The reference ground [m]: the mean ground under the four hips through a first-order lag of one stance
+  /// time (0.5 / f_0), so that a hip crossing a nosing does not jolt the stance feet.
+  double reference_ground() const { return ground_ref_; }
   const std::array<double, kNumLegs>& frequencies() const { return freq_; }
   const std::array<double, kNumJoints>& joint_targets() const { return q_target_; }
   const std::array<double, kNumJoints>& nominal() const { return q_nominal_; }
@@ -159,6 +172,13 @@ class GaitController {
   /// feedback: a swing foot lands feedback_gain (v - v_cmd) further along the velocity error (Raibert's
   /// stepping rule), an offset the stance then sweeps back out.
   Eigen::Vector3d foot_target(int leg, double phi) const;
+  /// The ground of the swing `leg` starts now from the robot in state `s`, read from the relief: at the TG's
+  /// landing point (carried one swing time along the command) and the highest on the path from its lift-off
+  /// point, both ends widened by the foot radius. {0, 0} on flat ground.
+  struct SwingGround {
+    double land = 0.0, path_max = 0.0;
+  };
+  SwingGround swing_ground(int leg, const RobotState& s) const;
 
  private:
   QuadrupedConfig robot_;
@@ -169,6 +189,20 @@ class GaitController {
   std::array<Eigen::Vector2d, kNumLegs> landing_{};     // feedback each leg touched down with
   std::array<double, kNumJoints> residual_{}, q_target_{}, q_nominal_{};
   std::array<float, LocomotionLayout::kActionDim> last_action_{};
+  /// Reads the relief at world (x, y) of the robot at `s` from the base-frame point `v`; 0 on flat ground.
+  double ground_at(const RobotState& s, const Eigen::Vector2d& v) const;
+  /// The terrain offsets, reference ground, footholds and swing apexes for one step of `dt` (leg k lifted off
+  /// or touched down where `lifted[k]` / `landed[k]`).
+  void follow_terrain(double dt, const RobotState& s, const std::array<bool, kNumLegs>& lifted,
+                      const std::array<bool, kNumLegs>& landed);
+
+  std::array<double, kNumLegs> apex_{};        // swing apex per leg, latched at lift-off [m]
+  std::array<double, kNumLegs> foothold_{};    // ground under each stance foot (the one a swing left) [m]
+  std::array<double, kNumLegs> aim_{};         // ground each swing aims at, latched at lift-off [m]
+  std::array<double, kNumLegs> offset_{};      // terrain offset of each foot target [m]
+  double ground_ref_ = 0.0;                    // lagged mean ground under the hips [m]
+  bool terrain_started_ = false;               // footholds and reference read since reset()
+  const std::vector<Slab>* relief_ = nullptr;  // not owned
 };
 
 }  // namespace tandem

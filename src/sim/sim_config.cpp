@@ -84,6 +84,11 @@ QuadrupedConfig read_quadruped(const YamlMap& m) {
   require_order(m, "kfe_range[0]", c.kfe_range[0], "kfe_range", c.kfe_range[1]);
   if (c.kfe_range[1] >= 0.0)
     m.fail("kfe_range", fmt::format("must stay negative (knees bend backward), got upper {}", c.kfe_range[1]));
+  if (c.shank_length - c.foot_radius - c.shank_radius <= 0.0)
+    m.fail("shank_radius",
+           fmt::format("must leave a shank above the foot (shank_length - foot_radius - shank_radius > 0), "
+                       "got {} with shank_length {} and foot_radius {}",
+                       c.shank_radius, c.shank_length, c.foot_radius));
   const double reach = c.thigh_length + c.shank_length - 0.02;
   if (c.stand_height - c.foot_radius > reach)
     m.fail("stand_height", fmt::format("must leave the knees bent (foot centre within {} m of the hip), got {}", reach,

@@ -63,7 +63,8 @@ struct SimConfig {
   X(number, hip_mass, Bound::closed(0.01, 50.0), "per leg [kg] (the foot is in the shank)") \
   X(number, thigh_mass, Bound::closed(0.01, 50.0), "per leg [kg] (the foot is in the shank)") \
   X(number, shank_mass, Bound::closed(0.01, 50.0), "per leg [kg] (the foot is in the shank)") \
-  X(number, link_radius, Bound::closed(0.005, 0.3), "thigh and shank capsule radius [m]") \
+  X(number, link_radius, Bound::closed(0.005, 0.3), "thigh capsule radius [m]") \
+  X(number, shank_radius, Bound::closed(0.005, 0.3), "shank capsule radius, down to the top of the foot sphere [m]") \
   X(number, foot_radius, Bound::closed(0.005, 0.3), "[m]") \
   X(number, foot_friction, Bound::closed(0.01, 10.0), "foot-ground sliding friction") \
   X(number, haa_range, Bound::left_open(0.0, 3.14159), "|HAA| limit [rad]") \
@@ -113,6 +114,8 @@ struct QuadrupedConfig {
 #define TANDEM_GAIT_KEYS(X) \
   X(number, frequency, Bound::left_open(0.0, 10.0), "nominal stride frequency f_0 [Hz]") \
   X(number, swing_height, Bound::closed(0.0, 0.5), "apex of the swing-height curve [m]") \
+  X(flag, terrain_following, "the TG's feet follow the relief: each aims at the ground under its landing point, relative to the ground under the hips, and a swing clears the highest ground on its path") \
+  X(number, terrain_offset_max, Bound::closed(0.0, 0.5), "bound of a foot's terrain offset and of a swing's extra apex [m]") \
   X(array, phase_offsets, 4, Bound::closed(-6.3, 6.3), "LF, RF, LH, RH [rad] (trot)") \
   X(number, step_gain, Bound::closed(0.0, 5.0), "step length = step_gain * commanded foot velocity * stance time") \
   X(number, feedback_gain, Bound::closed(0.0, 5.0), "Raibert placement: a swing foot lands this x (v - v_cmd) further [s]") \

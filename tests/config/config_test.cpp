@@ -383,6 +383,8 @@ TEST(Config, QuadrupedAndGaitValuesAreValidated) {
                {"quadruped.stand_height", "knees bent", "0.9"});
   expect_parts(error_of(with_line("quadruped", "kfe_range", "kfe_range: [-2.6, 0.2]").text),
                {"quadruped.kfe_range", "negative"});
+  expect_parts(error_of(with_line("quadruped", "shank_length", "shank_length: 0.05").text),
+               {"quadruped.shank_radius", "shank above the foot", "shank_length 0.05"});
   expect_parts(error_of(with_line("locomotion_task", "physics_dt", "physics_dt: 0.003").text),
                {"locomotion_task.physics_dt", "gait.policy_dt"});
 }

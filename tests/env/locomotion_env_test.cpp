@@ -160,8 +160,17 @@ TEST(LocomotionRelief, AFixedMoundStartsTheRobotOnItsTop) {
   env.set_fixed_command(Twist2{});
   env.set_disturbances(false);
   const std::vector<float> zero(LocomotionLayout::kActionDim, 0.0f);
-  for (int k = 0; k < 50; ++k) EXPECT_FALSE(env.step(zero.data(), obs.data()).terminated) << k;
+  for (int k = 0; k < 50; ++k) {
+    EXPECT_FALSE(env.step(zero.data(), obs.data()).terminated) << k;
+    EXPECT_EQ(env.last_collisions(), 0) << "standing on its feet, step " << k;
+  }
   EXPECT_NEAR(env.robot_state().height - env.ground_height(), c.quadruped.stand_height, 0.05);
+  // Lowered onto its torso (the box's bottom 2 cm into the mound's top), the torso counts as a contact.
+  mjData* d = const_cast<mjData*>(env.data());
+  d->qpos[2] = env.ground_height() + 0.5 * c.quadruped.torso_size[2] - 0.02;
+  mj_forward(env.model(), d);
+  env.step(zero.data(), obs.data());
+  EXPECT_GE(env.last_collisions(), 1);
 }
 
 TEST(LocomotionRelief, TheCurriculumDemotesAfterAFallAndClampsItsLevels) {

@@ -85,6 +85,64 @@ TEST(GaitController, TrotPhasesAdvanceAtTheStrideFrequency) {
   EXPECT_NEAR(g.frequencies()[kLH], g.frequencies()[kRF], 1e-9);
 }
 
+/// A 10 cm block from x = `riser` to riser + 1 m, 4 m wide, on the floor.
+std::vector<Slab> block_from(double riser) {
+  Slab b;
+  b.centre = {riser + 0.5, 0.0, 0.05};
+  b.half = {0.5, 2.0, 0.05};
+  return {b};
+}
+
+TEST(GaitController, TerrainFollowingAimsEachFootAtItsGroundAboveTheHipsGround) {
+  Config cfg = testing::paper_config();
+  const std::vector<Slab> block = block_from(0.2);  // under the front hips (x = 0.3), not the hind ones (-0.3)
+  for (const bool on : {false, true}) {
+    cfg.gait.terrain_following = on;
+    GaitController g(cfg.quadruped, cfg.gait);
+    g.set_relief(&block);
+    g.advance(0.005, RobotState{});
+    // The hips' ground: (2 x 0.1 + 2 x 0) / 4 = 0.05; the front feet stand on the block, the hind on the floor.
+    const double front = on ? 0.05 : 0.0;
+    EXPECT_NEAR(g.reference_ground(), on ? 0.05 : 0.0, 1e-12);
+    EXPECT_NEAR(g.terrain_offsets()[kLF], front, 1e-12);
+    EXPECT_NEAR(g.terrain_offsets()[kRF], front, 1e-12);
+    EXPECT_NEAR(g.terrain_offsets()[kLH], -front, 1e-12);
+    EXPECT_NEAR(g.terrain_offsets()[kRH], -front, 1e-12);
+    // LF is in stance (phase 0.08 rad): its target is the nominal foot raised by its offset.
+    EXPECT_NEAR(g.foot_target(kLF, g.phases()[kLF]).z(), nominal_foot(cfg.quadruped, kLF).z() + front, 1e-12);
+  }
+  cfg.gait.terrain_following = true;
+  GaitController flat(cfg.quadruped, cfg.gait);
+  flat.advance(0.005, RobotState{});
+  for (int k = 0; k < kNumLegs; ++k) EXPECT_EQ(flat.terrain_offsets()[k], 0.0) << "no relief, leg " << k;
+}
+
+TEST(GaitController, ASwingClearsTheHighestGroundOnItsPathAndAimsAtItsLanding) {
+  Config cfg = testing::paper_config();
+  cfg.gait.terrain_following = true;
+  RobotState s;
+  s.v_base_in_base.x() = 0.5;  // on command: no placement feedback
+  // LF at 0.5 m/s (2.5 Hz: a 0.2 s stance and swing): step 0.1 m, so the TG lifts off at x = 0.30 - 0.05 = 0.25
+  // and lands at 0.30 + 0.05 + 0.2 x 0.5 = 0.45; the path with the foot's radius runs from 0.22 to 0.48.
+  struct Case {
+    double riser, land, path_max;
+  };
+  for (const Case c : {Case{0.40, 0.1, 0.1}, Case{0.46, 0.0, 0.1}, Case{0.50, 0.0, 0.0}}) {
+    const std::vector<Slab> block = block_from(c.riser);
+    GaitController g(cfg.quadruped, cfg.gait);
+    g.set_relief(&block);
+    g.set_command({0.5, 0.0, 0.0});
+    const GaitController::SwingGround ground = g.swing_ground(kLF, s);
+    EXPECT_NEAR(ground.land, c.land, 1e-12) << "riser at " << c.riser;
+    EXPECT_NEAR(ground.path_max, c.path_max, 1e-12) << "riser at " << c.riser;
+    // Through LF's lift-off (phase pi after 0.2 s) the apex latches: swing_height plus the path's ground above
+    // both ends (the foothold it left, on the floor, and its landing).
+    for (int k = 0; k < 41; ++k) g.advance(0.005, s);
+    ASSERT_GE(g.phases()[kLF], kPi);
+    EXPECT_NEAR(g.swing_apex()[kLF], cfg.gait.swing_height + c.path_max - c.land, 1e-12) << "riser at " << c.riser;
+  }
+}
+
 TEST(GaitController, StanceFootSweepsBackAtTheCommandedVelocity) {
   const Config cfg = testing::paper_config();
   GaitController g(cfg.quadruped, cfg.gait);
@@ -199,6 +257,27 @@ TEST(Quadruped, ModelCompilesWithTheStatedMass) {
   EXPECT_NEAR(mass, 47.4, 1e-6);
   EXPECT_EQ(s.model->nu, kNumJoints);
   EXPECT_EQ(s.model->nv, 6 + kNumJoints);
+}
+
+TEST(Quadruped, TheShankCapsuleHasItsRadiusAndMeetsTheFootSphere) {
+  for (const double r : {0.03, 0.018}) {
+    Config cfg = testing::paper_config();
+    cfg.quadruped.shank_radius = r;
+    const auto model =
+        compile_mjcf_model(locomotion_task_mjcf(cfg.quadruped, cfg.system, cfg.locomotion_task.physics_dt, 0.0));
+    const int shank = mj_name2id(model.get(), mjOBJ_GEOM, "r1_LF_shank");
+    const int foot = mj_name2id(model.get(), mjOBJ_GEOM, "r1_LF_foot");
+    ASSERT_GE(shank, 0);
+    ASSERT_GE(foot, 0);
+    EXPECT_NEAR(model->geom_size[3 * shank], r, 1e-12);
+    EXPECT_NEAR(model->geom_size[3 * foot], cfg.quadruped.foot_radius, 1e-12);
+    // Along the shank (its body's z): the capsule's lowest point (centre - half length - radius) is the foot
+    // sphere's top (its centre at -shank_length, plus foot_radius): 0.30 m below the knee for either radius.
+    const double capsule_bottom = model->geom_pos[3 * shank + 2] - model->geom_size[3 * shank + 1] - r;
+    const double foot_top = model->geom_pos[3 * foot + 2] + cfg.quadruped.foot_radius;
+    EXPECT_NEAR(capsule_bottom, foot_top, 1e-9) << "radius " << r;
+    EXPECT_NEAR(foot_top, -0.30, 1e-9);
+  }
 }
 
 TEST(Quadruped, StandsStillUnderPdAtTheNominalPose) {
