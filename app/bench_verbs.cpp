@@ -197,6 +197,9 @@ void add_bench_locomotion(CLI::App* bench, const Invocation& inv, VerbTable& ver
       ->check(in_range(1, 35));
   cmd->add_option("--stair-rise", f->walk.stair_rise, "with --relief: the stair tiles' rise [m]")
       ->check(in_range(0.02, 0.3));
+  cmd->add_flag(
+      "--pulls", f->walk.pulls,
+      "with --relief: walk under the locomotion task's pushes and mount pulls, the bar's (as sysid --relief)");
   add_json_option(cmd, f->json_out);
   verbs.add(cmd, [&inv, f] {
     if (f->relief) return run_bench_locomotion_relief(inv.config, f->policy, f->walk, f->json_out);

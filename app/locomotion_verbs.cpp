@@ -133,8 +133,8 @@ int run_bench_locomotion_relief(const std::string& config_path, const std::strin
   const auto policy = load_locomotion_policy(path, cfg.quadruped.height_scan);
   const std::vector<ReliefCase> cases = locomotion_relief_cases(cfg, walk);
   const double speed = walk.speed, seconds = walk.seconds;
-  std::fprintf(stderr, "bench locomotion --relief: %zu tiles, %.0f s of walking each at %.2f m/s, %.0f deg...\n",
-               cases.size(), seconds, speed, walk.command_angle_deg);
+  std::fprintf(stderr, "bench locomotion --relief: %zu tiles, %.0f s of walking each at %.2f m/s, %.0f deg%s...\n",
+               cases.size(), seconds, speed, walk.command_angle_deg, walk.pulls ? ", pushed and pulled" : "");
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<ReliefTracking> r = bench_locomotion_relief(cfg, policy, cases, walk, kReliefSettleS, kReliefSeed);
   std::printf("%-18s %9s %6s %6s %15s %10s %9s %9s %11s %12s\n", "tile", "walked s", "runs", "falls", "stride rms m/s",
@@ -163,6 +163,7 @@ int run_bench_locomotion_relief(const std::string& config_path, const std::strin
                            {"speed", speed},
                            {"seconds", seconds},
                            {"command_angle_deg", walk.command_angle_deg},
+                           {"pulls", walk.pulls},
                            {"cases", rows}},
                       2),
             json_out);
