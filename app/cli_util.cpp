@@ -98,13 +98,21 @@ fs::path OutputScope::file(const std::string& name) {
 }
 
 RolloutResult rollout_with(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const LoadedPolicy& policy,
-                           std::uint64_t seed) {
+                           std::uint64_t seed, const std::optional<RouteGuide>& route) {
   const auto act = [&](const float* o) {
     std::array<float, 6> a{};
     policy.fn(o, a.data(), 1);
     return a;
   };
-  return run_rollout(cfg, std::move(source), act, seed, true);
+  if (!route) return run_rollout(cfg, std::move(source), act, seed, true);
+  if (route->begin) route->begin(1);
+  double last_plan = -1e9;
+  const BeforeDecision replan = [&](CarryEnv& env) {
+    if (env.episode_time() - last_plan < route->replan_s - 1e-9) return;
+    last_plan = env.episode_time();
+    env.set_route(route->plan(0, env.world().object_pose(), env.next_waypoint()), route->lookahead);
+  };
+  return run_rollout(cfg, std::move(source), act, seed, true, replan);
 }
 
 LoadedPolicy load_policy(const Config& cfg, const std::string& method, const std::string& path, double L) {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -82,9 +83,10 @@ struct LoadedPolicy {
 /// The policy of `method` (scripted, ppo or mappo; the learned ones from checkpoint `path`, required); `L` > 0
 /// is the bar length the scripted controller plans for (else the config's).
 LoadedPolicy load_policy(const Config& cfg, const std::string& method, const std::string& path, double L);
-/// One recorded rollout of `policy` (batch 1) on `source`, seeded `seed` (env/rollout.h's run_rollout).
+/// One recorded rollout of `policy` (batch 1) on `source`, seeded `seed` (env/rollout.h's run_rollout); with
+/// `route`, re-planned every route->replan_s of the episode as `tandem eval --route` does, its trial 0.
 RolloutResult rollout_with(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const LoadedPolicy& policy,
-                           std::uint64_t seed);
+                           std::uint64_t seed, const std::optional<RouteGuide>& route = std::nullopt);
 
 /// What every verb reads beside its own flags: the global options and the command line as typed.
 struct Invocation {

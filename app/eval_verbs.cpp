@@ -101,7 +101,7 @@ struct RolloutFlags {
   std::string scenario, out = "out/rollout";
   std::uint64_t seed = 0;
   double duration = 0.0, snapshot_s = 5.0;
-  std::string method = "scripted", policy;
+  std::string method = "scripted", policy, route = "none";
 };
 
 /// How long the planner may sample, as --samples states it.
@@ -125,7 +125,9 @@ int run_rollout_verb(const std::string& config_path, const RolloutFlags& f) {
   const double L = source->bar_length() > 0.0 ? source->bar_length() : cfg.system.L;
   const LoadedPolicy policy = load_policy(cfg, f.method, f.policy, L);
   const auto t0 = std::chrono::steady_clock::now();
-  const RolloutResult r = rollout_with(cfg, source, policy, f.seed);
+  const RolloutResult r =
+      rollout_with(cfg, source, policy, f.seed,
+                   f.route == "none" ? std::nullopt : std::optional<RouteGuide>(make_route_guide(f.route, cfg, sc)));
   const double wall = since(t0);
 
   // Every output is made in memory first: a failure (an unwritable directory, text that is no JSON) leaves
@@ -242,6 +244,11 @@ void add_rollout_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
           "--snapshot-every", f->snapshot_s,
           fmt::format("footprint drawn every this many seconds (at most {:g} footprints per rollout)", kMaxFootprints))
       ->check(above(0, 3600));
+  rollout
+      ->add_option("--route", f->route,
+                   "none, global or explored: the route above the policy, as `eval --route` runs it (its trial "
+                   "--seed is this rollout)")
+      ->check(CLI::IsMember({"none", "global", "explored"}));
   verbs.add(rollout, [&inv, f] { return run_rollout_verb(inv.config, *f); });
 }
 

@@ -57,7 +57,7 @@ void measure_path_lengths(RolloutResult& r) {
 }
 
 RolloutResult run_rollout(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const Policy& policy,
-                          std::uint64_t seed, bool record_state) {
+                          std::uint64_t seed, bool record_state, const BeforeDecision& before) {
   const auto prototype = compile_world_model(source->world_spec(cfg));
   CarryEnv env(cfg, source, prototype, 0, seed);
   env.set_auto_reset(false);
@@ -65,6 +65,7 @@ RolloutResult run_rollout(const Config& cfg, std::shared_ptr<const EpisodeSource
   env.reset(obs.data());
   RolloutRecorder rec(env, record_state);
   for (;;) {
+    if (before) before(env);
     const std::array<float, 6> a = policy(obs.data());
     const StepResult r = env.step(a.data(), obs.data());
     rec.record(env, a, r.reward);

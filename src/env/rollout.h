@@ -65,9 +65,13 @@ class RolloutRecorder {
   bool record_state_;
 };
 
+/// Called before every decision of a rollout with its env (a route above the policy sets the env's route here).
+using BeforeDecision = std::function<void(CarryEnv& env)>;
+
 /// Runs one episode of `policy` on `source` with env seed `seed` (the env's rng is seeded seed + 0);
-/// `record_state` keeps every sample's full qpos (what a replay needs).
+/// `record_state` keeps every sample's full qpos (what a replay needs); `before`, when set, runs before each
+/// decision.
 RolloutResult run_rollout(const Config& cfg, std::shared_ptr<const EpisodeSource> source, const Policy& policy,
-                          std::uint64_t seed, bool record_state = false);
+                          std::uint64_t seed, bool record_state = false, const BeforeDecision& before = nullptr);
 
 }  // namespace tandem

@@ -255,6 +255,10 @@ run_tandem(hostile_bar_length_flag 2 ARGS eval --method scripted --scenario conf
            STDERR "--bar-length: must be in [0.5, 10], got 1e308")
 run_tandem(hostile_seed 2 ARGS rollout --method scripted --scenario configs/scenarios/boxes.yaml --seed -1
            STDERR "--seed: must be in [0, 2147483647], got -1")
+run_tandem(hostile_rollout_route 2 ARGS rollout --method scripted --scenario configs/scenarios/boxes.yaml --route bogus
+           STDERR "--route: bogus not in {none,global,explored}")
+run_tandem(rollout_route 0 ARGS rollout --method scripted --scenario configs/scenarios/boxes.yaml --route global
+           --duration 5 --out "${TMP}/rollout_route")
 # Writes.
 if(EXISTS /dev/full)
   run_tandem(hostile_json_full 2 ARGS eval --method scripted --scenario configs/scenarios/empty.yaml --trials 1 --duration 1

@@ -34,6 +34,25 @@ TEST(Rollout, ScriptedControllerCrossesTheEmptyScenario) {
   EXPECT_EQ(r.term_names.size(), r.term_sums.size());
 }
 
+TEST(Rollout, TheHookRunsBeforeEveryDecisionAndCanSetARoute) {
+  const Config cfg = testing::paper_config();
+  auto src =
+      std::make_shared<const ScenarioSource>(cfg, load_scenario(testing::repo_path("configs/scenarios/empty.yaml")));
+  const ScriptedController ctl(cfg.scripted, ObsLayout::from_config(cfg.observation), cfg.action, cfg.system.L);
+  const double dt_hl = cfg.sim.decimation() * cfg.sim.dt;
+  int calls = 0;
+  bool routed = false;
+  const BeforeDecision hook = [&](CarryEnv& env) {
+    EXPECT_NEAR(env.episode_time(), calls * dt_hl, 1e-9) << "one call per decision, before it";
+    if (calls++ == 0) env.set_route({{1.0, 2.0}, {3.0, 0.0}}, 1.5);
+    routed = routed || env.route_target().has_value();
+  };
+  const RolloutResult r = run_rollout(
+      cfg, src, [&](const float* o) { return ctl.act(o); }, 3, false, hook);
+  EXPECT_EQ(calls, static_cast<int>(std::lround(r.time_s / dt_hl)));
+  EXPECT_TRUE(routed);
+}
+
 TEST(Rollout, PathLengthsAndTurnsFromTheSamples) {
   RolloutResult r;
   RolloutSample s;
