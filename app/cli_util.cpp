@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "core/error.h"
 #include "core/io.h"
@@ -106,9 +107,9 @@ RolloutResult rollout_with(const Config& cfg, std::shared_ptr<const EpisodeSourc
   };
   if (!route) return run_rollout(cfg, std::move(source), act, seed, true);
   if (route->begin) route->begin(1);
-  double last_plan = -1e9;
+  double last_plan = -std::numeric_limits<double>::infinity();
   const BeforeDecision replan = [&](CarryEnv& env) {
-    if (env.episode_time() - last_plan < route->replan_s - 1e-9) return;
+    if (!route->due(env.episode_time(), last_plan)) return;
     last_plan = env.episode_time();
     env.set_route(route->plan(0, env.world().object_pose(), env.next_waypoint()), route->lookahead);
   };

@@ -126,7 +126,8 @@ double LocomotionEnv::ground_height() const {
   const mjtNum* R = d_->xmat + 9 * robot_.base_body;
   double h = 0.0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const double hx = leg_front_sign(leg) * cfg_.quadruped.hip_x, hy = leg_side_sign(leg) * cfg_.quadruped.hip_y;
+    const Eigen::Vector2d hip = hip_in_base(cfg_.quadruped, leg);
+    const double hx = hip.x(), hy = hip.y();
     h += relief_height(slabs_, p[0] + R[0] * hx + R[1] * hy, p[1] + R[3] * hx + R[4] * hy) / kNumLegs;
   }
   return h;

@@ -187,7 +187,7 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
         for (int j = b; j < e; ++j) {
           const int k = active[j];
           CarryEnv& env = *envs[k];
-          if (env.episode_time() - last_plan[k] < route->replan_s - 1e-9) continue;
+          if (!route->due(env.episode_time(), last_plan[k])) continue;
           last_plan[k] = env.episode_time();
           const auto p0 = std::chrono::steady_clock::now();
           // Deployed, the route starts where the pipeline estimates the object (the start pose before its first

@@ -111,6 +111,8 @@ struct RouteGuide {
   double replan_s = 1.0;
   double lookahead = 1.5;
   std::string name = "global";
+  /// Whether a trial last planned at `last_plan` (-infinity: never) plans again at episode time `now`.
+  bool due(double now, double last_plan) const { return now - last_plan >= replan_s - 1e-9; }
 };
 
 /// The global route over `scenario`'s static boxes (the map a robot team would hold; moving boxes are left to the

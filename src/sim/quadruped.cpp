@@ -23,11 +23,6 @@ double wrap_phase(double phi) {
   return phi < 0.0 ? phi + kTwoPi : phi;
 }
 
-/// The HAA joint of `leg` in the base frame's (x, y) [m].
-Eigen::Vector2d hip_in_base(const QuadrupedConfig& cfg, int leg) {
-  return {leg_front_sign(leg) * cfg.hip_x, leg_side_sign(leg) * cfg.hip_y};
-}
-
 }  // namespace
 
 const char* leg_name(int leg) {
@@ -70,6 +65,10 @@ bool leg_inverse_kinematics(const QuadrupedConfig& cfg, int leg, const Eigen::Ve
   const double phi = std::atan2(-x, -z_s);
   q[1] = phi - std::atan2(l2 * std::sin(q[2]), l1 + l2 * std::cos(q[2]));
   return reachable;
+}
+
+Eigen::Vector2d hip_in_base(const QuadrupedConfig& cfg, int leg) {
+  return {leg_front_sign(leg) * cfg.hip_x, leg_side_sign(leg) * cfg.hip_y};
 }
 
 Eigen::Vector3d nominal_foot(const QuadrupedConfig& cfg, int leg) {

@@ -38,6 +38,8 @@ Eigen::Vector3d leg_forward_kinematics(const QuadrupedConfig& cfg, int leg, cons
 /// Points out of reach are pulled onto the workspace boundary; returns false when that happened.
 bool leg_inverse_kinematics(const QuadrupedConfig& cfg, int leg, const Eigen::Vector3d& foot, std::array<double, 3>& q);
 
+/// The HAA joint of `leg` in the base frame's (x, y) [m].
+Eigen::Vector2d hip_in_base(const QuadrupedConfig& cfg, int leg);
 /// The foot centre's nominal position relative to the HAA joint: under the HFE, base at cfg.stand_height.
 Eigen::Vector3d nominal_foot(const QuadrupedConfig& cfg, int leg);
 /// Joint angles of the nominal stance (every foot at nominal_foot), leg-major.
