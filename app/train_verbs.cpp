@@ -107,8 +107,8 @@ void add_train_verb(CLI::App& app, const Invocation& inv, VerbTable& verbs) {
   train->add_option("--init", f->init, "start from this checkpoint (fine-tuning; iterations count from 0)")
       ->transform(input_file());
   train->add_flag("--init-widen", f->init_widen,
-                  "--init's checkpoint observed no motion channel (--task locomotion: no height scan): widen it (new "
-                  "inputs at zero weight, same actions)");
+                  "--init's checkpoint observed a prefix of this observation (without d_wp, or without the motion "
+                  "channel; --task locomotion: no height scan): widen it (new inputs at zero weight, same actions)");
   train
       ->add_option("--teacher", f->teacher,
                    "distil: this centralized checkpoint labels the transitions of the student (--method ppo or mappo; "

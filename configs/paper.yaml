@@ -90,6 +90,9 @@ paths:
   R_wp: 0.5              # a waypoint is reached within this radius of the object frame (paper: R_wp)
   connect_radius: 3.5    # graph edge between free points closer than this; 3.5 gives every level paths (ours)
   paths_per_source: 4    # Dijkstra targets kept per source node, for variety (ours)
+  tight_goal_prob: 0.0   # share of episodes whose path ends by an obstacle: a last waypoint closer than d_s_wp (ours; configs/goal_wall.yaml)
+  tight_goal_clearance: 0.3  # its clearance lies in [this, d_s_wp), and some yaw of the system fits there
+  tight_goal_reach: 3.0  # it lies 2 R_wp to this far from the path's last waypoint, on a straight line clear by tight_goal_clearance
 
 observation:
   HxW: [4.0, 6.0]        # height-map extent along object x and object y (paper: HxW)
@@ -106,6 +109,9 @@ observation:
   motion:                # a second map dz = z(t) - z(t - delay_s) from world-fixed maps: moving boxes leave a +/- band (ours; configs/generality.yaml)
     enabled: false
     delay_s: 1.0         # at h_res 0.3 m a box at 0.3 m/s moves one cell in 1 s
+  waypoint_distance:     # d_wp, the next waypoint's distance, one entry after the maps: a goal before a wall, not beyond it (ours; configs/goal_wall.yaml)
+    enabled: false
+    max: 2.0             # d_wp = min(distance, max): farther than this every waypoint reads the same
 
 action:
   v_min: -0.8            # scaled-tanh lower bound, m/s and rad/s (paper: v_min)
@@ -128,6 +134,7 @@ rewards:
   w_action_l2: 0.0       # action_l2: |a_t|^2 (ours; configs/ours.yaml)
   w_walk: 0.0            # agent_walk: max(0, (|v_base1| + |v_base2|) / 2 - |v_obj|) (ours; configs/walk.yaml)
   w_relief_sideways: 0.0 # relief_sideways: sum over bases on ground not level of (sideways speed)^2 (ours)
+  w_goal: 0.0            # goal_reached: 1 on the step that reaches the last waypoint, x dt: 40 pays 2 once (ours; configs/goal_wall.yaml)
   relief_level_tol: 0.03 # ground is not level under a base when it spans more than this within relief_probe, m
   relief_probe: 0.45     # half the base's length: the ground is sampled this far ahead, behind, beside, m
   d_min_obj: centre      # d_min of the object: centre (paper: the object frame) or bar (nearest point of the bar, ours)
@@ -478,6 +485,7 @@ train:
   teacher_moving_radius: 4.0   # `train --teacher-moving`: its teacher labels states with a moving box this near the object, m
   teacher_near_obstacles_only: false  # `train --teacher`: true labels only the states near an obstacle (configs/walk.yaml)
   teacher_obstacle_radius: 2.5 # with teacher_near_obstacles_only: a body of the system within this of an obstacle, m
+  teacher_goal_radius: 0.0     # no label with the object this near its last waypoint, m (0: off; configs/goal_wall.yaml)
 
 render:                  # `tandem render`: MuJoCo's renderer offscreen (EGL), frames piped to ffmpeg (ours)
   width: 640             # default frame width, px (--width)

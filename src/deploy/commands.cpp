@@ -26,6 +26,7 @@ Vec2 WaypointCommand::update(const SE2& object, const std::vector<Vec2>& route, 
   const Vec2 target = route.empty() ? wp : route_lookahead_target(route, wp, object.position(), radius_, lookahead);
   const Vec2 to_wp = target - object.position();
   if (to_wp.norm() > 1e-9) c_obj_ = rotate(to_wp, -object.yaw).normalized();
+  d_wp_ = route_length_to_waypoint(route, wp, object.position(), radius_, lookahead);
   return c_obj_;
 }
 

@@ -24,12 +24,15 @@ class WaypointCommand {
   /// True when the last waypoint was reached.
   bool done() const { return next_ >= static_cast<int>(waypoints_.size()); }
   int next_waypoint() const { return next_; }
+  /// The way left to the target waypoint as of the last update (env/route_target.h's route_length_to_waypoint).
+  double distance() const { return d_wp_; }
 
  private:
   std::vector<Vec2> waypoints_;
   double radius_;
   int next_;
   Vec2 c_obj_{1.0, 0.0};
+  double d_wp_ = 0.0;
 };
 
 /// The operator's stick: axes (forward, left) in [-1, 1] in the object frame; a deflection above the dead zone sets

@@ -167,6 +167,11 @@ bool DeployPipeline::observe(double now, float* obs) {
                                    static_cast<float>(cfg_.deploy.map.unknown_height), z);
     if (layout_.motion) write_motion_from_maps(z, obs + layout_.motion_offset());
   }
+  // The stick names a direction, not a goal: it reads as far as d_wp can.
+  if (layout_.waypoint_distance)
+    obs[layout_.waypoint_distance_index()] =
+        static_cast<float>(std::min(use_joystick_ ? cfg_.observation.waypoint_distance_max : waypoints_->distance(),
+                                    cfg_.observation.waypoint_distance_max));
   observed_ = true;
   return true;
 }

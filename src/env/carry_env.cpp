@@ -181,8 +181,10 @@ void CarryEnv::compute_state() {
   const int n = static_cast<int>(episode_.path.size());
   while (next_wp_ < n && (episode_.path[next_wp_] - object_.position()).norm() < cfg_.paths.R_wp) ++next_wp_;
   const std::optional<Vec2> target = route_target();
-  const Vec2 to_wp = (target ? *target : episode_.path[std::min(next_wp_, n - 1)]) - object_.position();
+  const Vec2& wp = episode_.path[std::min(next_wp_, n - 1)];
+  const Vec2 to_wp = (target ? *target : wp) - object_.position();
   if (to_wp.norm() > 1e-9) c_obj_ = rotate(to_wp, -object_.yaw).normalized();
+  d_wp_ = route_length_to_waypoint(route_, wp, object_.position(), cfg_.paths.R_wp, route_lookahead_);
 }
 
 void CarryEnv::write_observation(float* obs) {
@@ -222,6 +224,8 @@ void CarryEnv::write_observation(float* obs) {
   }
   augment_height_map(layout_, nc, cfg_.terrain.H_obs, L_, rng_, z);
   if (layout_.motion) augment_motion_map(layout_, nc, cfg_.terrain.H_obs, rng_, obs + layout_.motion_offset());
+  if (layout_.waypoint_distance)
+    obs[layout_.waypoint_distance_index()] = static_cast<float>(std::min(d_wp_, nc.waypoint_distance_max));
 }
 
 StepResult CarryEnv::step(const float* action, float* obs) {
@@ -317,6 +321,7 @@ StepResult CarryEnv::step(const float* action, float* obs) {
       s.on_relief[i] =
           !ground_level_at(source_->terrain().ground, pose, cfg_.rewards.relief_probe, cfg_.rewards.relief_level_tol);
     }
+  s.goal_reached = next_wp_ >= static_cast<int>(episode_.path.size());
   r.reward = evaluate_rewards(terms_, s, cfg_.rewards, last_terms_.data());
   for (std::size_t k = 0; k < terms_.size(); ++k) term_sums_[k] += last_terms_[k];
   return_ += r.reward;

@@ -104,6 +104,8 @@ class CarryEnv {
   /// Distance from the object's origin to the nearest moving box's footprint at the last step [m]; infinity when the
   /// episode has none (what train --teacher-moving picks its teacher by).
   double moving_box_distance() const;
+  /// Distance from the object's origin to the episode's last waypoint [m] (what train.teacher_goal_radius reads).
+  double goal_distance() const { return (episode_.path.back() - object_.position()).norm(); }
   /// The command latency of this episode, in physics steps (locomotion.randomization.latency_s).
   int latency_steps() const { return latency_steps_; }
 
@@ -137,6 +139,7 @@ class CarryEnv {
   Twist2 v_obj_in_obj_, v_obj_in_obj_prev_;
   SE2 object_;
   Vec2 c_obj_{1.0, 0.0};
+  double d_wp_ = 0.0;  ///< the way left to the next waypoint along the command (observation.waypoint_distance)
   std::array<double, 3> d_min_{}, contact_force_{}, ground_contact_force_{}, obstacle_contact_force_{};
   std::vector<Vec2> route_;  ///< set_route's points (empty: head for the next waypoint)
   double route_lookahead_ = 0.0;

@@ -35,6 +35,11 @@ void read_observation_motion(const YamlMap& m, ObservationConfig& c) {
   m.finish();
 }
 
+void read_observation_waypoint(const YamlMap& m, ObservationConfig& c) {
+  TANDEM_OBSERVATION_WAYPOINT_KEYS(TANDEM_CONFIG_READ)
+  m.finish();
+}
+
 void read_locomotion_task_noise(const YamlMap& m, LocomotionTaskConfig& c) {
   TANDEM_LOCOMOTION_TASK_NOISE_KEYS(TANDEM_CONFIG_READ)
   m.finish();
@@ -67,6 +72,7 @@ ObservationConfig read_observation(const YamlMap& m) {
     m.fail("h_res", fmt::format("must be <= min(H, W) = {}, got {}", std::min(c.H, c.W), c.h_res));
   read_observation_noise(m.map("noise"), c);
   read_observation_motion(m.map("motion"), c);
+  read_observation_waypoint(m.map("waypoint_distance"), c);
   m.finish();
   return c;
 }
@@ -138,6 +144,7 @@ std::vector<ConfigKeyDoc> observation_keys() {
       TANDEM_OBSERVATION_KEYS(TANDEM_CONFIG_DOC)};
   append_keys(keys, "noise.", {TANDEM_OBSERVATION_NOISE_KEYS(TANDEM_CONFIG_DOC)});
   append_keys(keys, "motion.", {TANDEM_OBSERVATION_MOTION_KEYS(TANDEM_CONFIG_DOC)});
+  append_keys(keys, "waypoint_distance.", {TANDEM_OBSERVATION_WAYPOINT_KEYS(TANDEM_CONFIG_DOC)});
   return keys;
 }
 std::vector<ConfigKeyDoc> action_keys() { return {TANDEM_ACTION_KEYS(TANDEM_CONFIG_DOC)}; }

@@ -37,6 +37,12 @@ inline constexpr double kMaxEpisodeS = 3600.0;
 #define TANDEM_OBSERVATION_MOTION_KEYS(X) \
   X(flag_at, motion, "enabled", "observe the motion channel (doubles the height map's entries)") \
   X(number_at, motion_delay_s, "delay_s", Bound::left_open(0.0, 10.0), "dz spans this much time [s]")
+
+/// The keys of `observation.waypoint_distance` (ours): d_wp, the object's distance to its next waypoint, one entry
+/// after the maps. The paper's command is a unit direction, so a goal just before a wall and one beyond it look alike.
+#define TANDEM_OBSERVATION_WAYPOINT_KEYS(X) \
+  X(flag_at, waypoint_distance, "enabled", "observe d_wp, the distance from the object frame to the next waypoint (one entry after the maps)") \
+  X(number_at, waypoint_distance_max, "max", Bound::left_open(0.0, 100.0), "d_wp reads min(distance, this) [m]")
 // clang-format on
 
 /// What the height map reads of relief (observation.relief).
@@ -50,6 +56,7 @@ struct ObservationConfig {
   TANDEM_OBSERVATION_KEYS(TANDEM_CONFIG_MEMBER)
   TANDEM_OBSERVATION_NOISE_KEYS(TANDEM_CONFIG_MEMBER)
   TANDEM_OBSERVATION_MOTION_KEYS(TANDEM_CONFIG_MEMBER)
+  TANDEM_OBSERVATION_WAYPOINT_KEYS(TANDEM_CONFIG_MEMBER)
 };
 
 // clang-format off
@@ -91,6 +98,7 @@ inline constexpr ChoiceNames<ObjectDistance, 2> kObjectDistanceNames = {
   X(number, w_action_l2, Bound::closed(-10000.0, 10000.0), "ours: |a_t|^2 (0 in the paper's recipe)") \
   X(number, w_walk, Bound::closed(-10000.0, 10000.0), "ours: the bases' mean speed above the object's [m/s] (0 in the paper's recipe)") \
   X(number, w_relief_sideways, Bound::closed(-10000.0, 10000.0), "ours: each base's squared sideways speed where the ground under it is not level [m^2/s^2] (0 in the paper's recipe)") \
+  X(number, w_goal, Bound::closed(-10000.0, 10000.0), "ours: paid once, on the step that reaches the last waypoint (0 in the paper's recipe)") \
   X(number, relief_level_tol, Bound::left_open(0.0, 5.0), "ground is not level under a base when its height within relief_probe of the base's centre spans more than this [m]") \
   X(number, relief_probe, Bound::left_open(0.0, 5.0), "the ground is sampled this far ahead, behind and to each side of a base's centre [m]") \
   X(number, alpha, Bound::closed(0.0, 1000.0), "distance penalty decay (paper: alpha)") \

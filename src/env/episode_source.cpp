@@ -16,6 +16,11 @@ namespace {
 constexpr int kBarSamples = 9;
 // A spawn yaw is taken at once when the system keeps at least this gap to every obstacle [m].
 constexpr double kSpawnComfortGap = 0.15;
+// A tight goal is drawn at most this many times per episode, and each draw tries this many yaws of the system.
+constexpr int kTightGoalAttempts = 50;
+constexpr int kTightGoalYaws = 16;
+// Spacing of the clearance samples along the segment to a tight goal, in distance-field cells (as paths.cpp).
+constexpr double kTightGoalStepCells = 0.5;
 }  // namespace
 
 BoxIndex::BoxIndex(const std::vector<Box>& boxes, double cell) : boxes_(&boxes), cell_(cell) {
@@ -80,6 +85,23 @@ double system_clearance(const Terrain& terrain, const SE2& object, const SystemC
   return gap;
 }
 
+std::optional<Vec2> draw_tight_goal(const Terrain& terrain, const Vec2& last, const PathConfig& cfg,
+                                    const SystemConfig& sys, std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double step = kTightGoalStepCells * terrain.height.resolution();
+  for (int a = 0; a < kTightGoalAttempts; ++a) {
+    const double r = 2.0 * cfg.R_wp + (cfg.tight_goal_reach - 2.0 * cfg.R_wp) * unit(rng);
+    const double phi = 2.0 * std::numbers::pi * unit(rng);
+    const Vec2 q = last + r * Vec2(std::cos(phi), std::sin(phi));
+    const double c = terrain.distance.query(q.x(), q.y());
+    if (c < cfg.tight_goal_clearance || c >= cfg.d_s_wp) continue;
+    if (segment_clearance(terrain.distance, last, q, step) < cfg.tight_goal_clearance) continue;
+    for (int k = 0; k < kTightGoalYaws; ++k)
+      if (system_clearance(terrain, SE2{q.x(), q.y(), std::numbers::pi * k / kTightGoalYaws}, sys) >= 0.0) return q;
+  }
+  return std::nullopt;
+}
+
 CurriculumSource::CurriculumSource(const Config& cfg, std::uint64_t seed) : cfg_(cfg) {
   std::mt19937_64 rng(seed);
   curriculum_ = generate_curriculum_terrain(cfg.terrain, rng);
@@ -99,6 +121,12 @@ EpisodeSpec CurriculumSource::sample(int level, std::mt19937& rng) const {
   e.path_length = p.length;
   e.level = p.level;
   e.duration_s = cfg_.terminations.episode_length_s;
+  if (cfg_.paths.tight_goal_prob > 0.0 &&
+      std::uniform_real_distribution<double>(0.0, 1.0)(rng) < cfg_.paths.tight_goal_prob)
+    if (const auto q = draw_tight_goal(curriculum_.terrain, e.path.back(), cfg_.paths, cfg_.system, rng)) {
+      e.path_length += (*q - e.path.back()).norm();
+      e.path.push_back(*q);
+    }
   const Vec2 d = p.waypoints[1] - p.waypoints[0];
   const double heading = std::atan2(d.y(), d.x());
   std::uniform_real_distribution<double> yaw_offset(-cfg_.spawn.yaw_range_deg, cfg_.spawn.yaw_range_deg);

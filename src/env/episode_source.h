@@ -3,6 +3,7 @@
 // Sources are immutable once built and shared by every env.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -52,6 +53,12 @@ class BoxIndex {
 /// The smallest gap [m] between the system's footprint (both bases as discs of their half-diagonal, the bar
 /// as sampled points of its radius) and the terrain's obstacles, for an object pose with both bases aligned.
 double system_clearance(const Terrain& terrain, const SE2& object, const SystemConfig& sys);
+
+/// A goal by an obstacle after a path's `last` waypoint (paths.tight_goal_*): a point 2 R_wp to tight_goal_reach
+/// from it, with clearance in [tight_goal_clearance, d_s_wp), joined to it by a segment clear by tight_goal_clearance,
+/// where the system fits at some yaw (system_clearance >= 0). nullopt when a bounded number of draws finds none.
+std::optional<Vec2> draw_tight_goal(const Terrain& terrain, const Vec2& last, const PathConfig& cfg,
+                                    const SystemConfig& sys, std::mt19937& rng);
 
 /// Episode provider shared by every env.
 class EpisodeSource {

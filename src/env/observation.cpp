@@ -14,6 +14,7 @@ ObsLayout ObsLayout::from_config(const ObservationConfig& cfg) {
   l.ny = static_cast<int>(std::floor(cfg.W / cfg.h_res + 1e-6)) + 1;
   l.h_res = cfg.h_res;
   l.motion = cfg.motion;
+  l.waypoint_distance = cfg.waypoint_distance;
   l.relief = cfg.relief;
   return l;
 }
@@ -31,6 +32,7 @@ std::vector<std::string> ObsLayout::names() const {
   if (motion)
     for (int i = 0; i < nx; ++i)
       for (int j = 0; j < ny; ++j) n.push_back(fmt::format("dz[{},{}]", i, j));
+  if (waypoint_distance) n.push_back("d_wp");
   return n;
 }
 
@@ -67,6 +69,7 @@ std::vector<AgentSlice> mappo_agent_slices(const ObsLayout& layout) {
       for (int i = 0; i < layout.nx; ++i)
         for (int j = j0; j < j0 + columns; ++j) o.push_back(at + i * layout.ny + j);
     }
+    if (layout.waypoint_distance) o.push_back(layout.waypoint_distance_index());
     for (int k = 0; k < 3; ++k) agents[agent].action_indices.push_back(3 * agent + k);
   }
   return agents;
@@ -172,6 +175,7 @@ SignedPermutation mirror_observation_map(const ObsLayout& layout) {
     for (int i = 0; i < layout.nx; ++i)
       for (int j = 0; j < layout.ny; ++j) set(at + i * layout.ny + j, at + i * layout.ny + (layout.ny - 1 - j), 1.0f);
   }
+  if (layout.waypoint_distance) set(layout.waypoint_distance_index(), layout.waypoint_distance_index(), 1.0f);
   return m;
 }
 

@@ -28,6 +28,7 @@ namespace tandem {
 ///   [19 + nx*ny, 19 + 2 nx*ny)   dz, only with observation.motion: z(t) - z(t - delay_s) at the same points,
 ///                                both from world-fixed maps (static obstacles cancel; a moving box shows as a
 ///                                band of + cells ahead of it and - cells behind)
+///   [19 + maps*nx*ny]            d_wp, only with observation.waypoint_distance: min(|next waypoint - object|, max) [m]
 struct ObsLayout {
   static constexpr int kObjTwist = 0;
   static constexpr int kCommand = 3;
@@ -43,15 +44,18 @@ struct ObsLayout {
   int ny = 21;  ///< points along object y: floor(W / h_res) + 1
   double h_res = 0.3;
   bool motion = false;                       ///< the dz channel follows the height map
+  bool waypoint_distance = false;            ///< d_wp follows the maps
   ReliefView relief = ReliefView::kHeights;  ///< what the map reads of relief (observation.relief)
 
   static ObsLayout from_config(const ObservationConfig& cfg);
   int height_points() const { return nx * ny; }
   /// Maps of height_points() each from kHeightMap on: z, then dz with `motion`.
   int maps() const { return motion ? 2 : 1; }
-  int dim() const { return kHeightMap + height_points() * maps(); }
+  int dim() const { return kHeightMap + height_points() * maps() + (waypoint_distance ? 1 : 0); }
   /// First index of the dz channel (valid with `motion`).
   int motion_offset() const { return kHeightMap + height_points(); }
+  /// Index of d_wp (valid with `waypoint_distance`).
+  int waypoint_distance_index() const { return kHeightMap + height_points() * maps(); }
   /// Object-frame position of height-map point (i, j).
   Vec2 point_in_obj(int i, int j) const { return {(i - 0.5 * (nx - 1)) * h_res, (j - 0.5 * (ny - 1)) * h_res}; }
   /// A name per index, e.g. "v_obj_in_obj.vx", "z[3,7]" (for logs and docs/design.md).
@@ -77,6 +81,7 @@ void write_observation_state(const ObservationState& s, float* obs);
 ///   local [0, 3)   <- [0, 3)    object twist          local [5, 8)  <- own base twist: [11, 14) or [14, 17)
 ///   local [3, 5)   <- [3, 5)    command               local [8]     <- own relative yaw: [17] or [18]
 ///   local [9, 9 + nx*c)         own half of the height map, row by row (i = 0..nx-1), columns j ascending:
+///                               (with the motion channel, its own half of dz after it; with d_wp, d_wp last)
 ///                               agent 1 j = 0..c-1 (y <= 0), agent 2 j = ny-c..ny-1 (y >= 0), c = ceil(ny/2).
 /// With an odd ny the centre column j = (ny-1)/2 (y = 0) is seen by both agents; for the paper's 14 x 21 map
 /// c = 11 and the local observation has 9 + 154 = 163 entries. The last action is not observed. Agent 1
@@ -87,7 +92,7 @@ std::vector<AgentSlice> mappo_agent_slices(const ObsLayout& layout);
 /// keeps the object frame (its y-axis still points from agent 1 to agent 2). On the observation:
 ///   object twist (vx, vy, wz) -> (vx, -vy, -wz); command (cx, cy) -> (cx, -cy);
 ///   last action and base twists: base 1's (vx, vy, wz) <-> base 2's (vx, -vy, -wz);
-///   psi_obj_base1 <-> -psi_obj_base2;  height point (i, j) <-> (i, ny - 1 - j).
+///   psi_obj_base1 <-> -psi_obj_base2;  height point (i, j) <-> (i, ny - 1 - j);  d_wp unchanged.
 SignedPermutation mirror_observation_map(const ObsLayout& layout);
 /// On the action: a' = (a3, -a4, -a5, a0, -a1, -a2) (0-based: base 1's and base 2's (vx, vy, wz) swap, y and
 /// yaw rate flip).

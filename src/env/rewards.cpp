@@ -66,6 +66,8 @@ double action_l2(const RewardState& s, const RewardConfig&) {
   return sq;
 }
 
+double goal_reached(const RewardState& s, const RewardConfig&) { return s.goal_reached ? 1.0 : 0.0; }
+
 double agent_walk(const RewardState& s, const RewardConfig&) {
   const double v_obj = std::hypot(s.v_obj_in_obj.vx, s.v_obj_in_obj.vy);
   return std::max(0.0, 0.5 * (s.speed_base1 + s.speed_base2) - v_obj);
@@ -96,6 +98,7 @@ std::vector<RewardTerm> make_reward_terms(const RewardConfig& c) {
       {"action_l2", "w_action_l2", c.w_action_l2, &action_l2},
       {"agent_walk", "w_walk", c.w_walk, &agent_walk},
       {"relief_sideways", "w_relief_sideways", c.w_relief_sideways, &relief_sideways},
+      {"goal_reached", "w_goal", c.w_goal, &goal_reached},
   };
 }
 

@@ -27,6 +27,7 @@ struct RewardState {
   double speed_base1 = 0.0, speed_base2 = 0.0;  ///< |v_xy| of each base [m/s]
   std::array<double, 2> sideways_speed{};       ///< each base's velocity along its own y axis [m/s]
   std::array<bool, 2> on_relief{};              ///< the ground under each base is not level (relief_level_tol)
+  bool goal_reached = false;                    ///< this step reached the episode's last waypoint
 };
 
 /// R_t = c . v_obj_xy / max(|v_obj_xy|, tracking_min_speed)  (w_1).
@@ -56,6 +57,9 @@ double agent_walk(const RewardState& s, const RewardConfig& cfg);
 /// Ours: P_sideways = sum over the bases whose ground is not level of v_y,base_i^2: stairs and ramps taken sideways,
 /// which the reduced-order bases do as easily as head-on and the legged robots fall on.
 double relief_sideways(const RewardState& s, const RewardConfig& cfg);
+/// Ours: R_goal = 1 on the step that reaches the last waypoint, else 0 (a one-off bonus: w_goal x dt_hl with
+/// scale_by_dt). Without it the paper's rewards pay nothing for ending an episode at its goal.
+double goal_reached(const RewardState& s, const RewardConfig& cfg);
 
 /// One row of the reward table.
 struct RewardTerm {

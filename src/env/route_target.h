@@ -19,4 +19,23 @@ inline Vec2 route_lookahead_target(const std::vector<Vec2>& route, const Vec2& n
   return route.back();
 }
 
+/// The way left to `next_waypoint` along the commanded line (observation.waypoint_distance's d_wp): from `object` to
+/// route_lookahead_target's point, then along the route to the first point within `reach` of the waypoint, then to
+/// the waypoint (straight on from the route's end when none is). An empty route: the straight distance.
+inline double route_length_to_waypoint(const std::vector<Vec2>& route, const Vec2& next_waypoint, const Vec2& object,
+                                       double reach, double lookahead) {
+  std::size_t t = 0;
+  while (t < route.size() && (route[t] - next_waypoint).norm() > reach && (route[t] - object).norm() < lookahead) ++t;
+  if (route.empty() || t == route.size() || (route[t] - next_waypoint).norm() <= reach) {
+    if (t < route.size() || route.empty()) return (next_waypoint - object).norm();
+    t = route.size() - 1;  // no point that far: the route's last point is the target
+  }
+  double d = (route[t] - object).norm();
+  for (std::size_t i = t + 1; i < route.size(); ++i) {
+    if ((route[i] - next_waypoint).norm() <= reach) return d + (next_waypoint - route[i - 1]).norm();
+    d += (route[i] - route[i - 1]).norm();
+  }
+  return d + (next_waypoint - route.back()).norm();
+}
+
 }  // namespace tandem

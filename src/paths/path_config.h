@@ -19,7 +19,10 @@ class YamlMap;
   X(number, l_max, Bound::closed(0.1, 1000.0), "longest path kept [m] (paper: l_max)")                          \
   X(number, R_wp, Bound::closed(0.01, 10.0), "a waypoint is reached within this radius of the object frame [m] (paper: R_wp)") \
   X(number, connect_radius, Bound::closed(0.1, 50.0), "free points closer than this are graph neighbours [m]")  \
-  X(integer, paths_per_source, Bound::closed(1, 1000), "Dijkstra targets kept per source node")
+  X(integer, paths_per_source, Bound::closed(1, 1000), "Dijkstra targets kept per source node")             \
+  X(number, tight_goal_prob, Bound::closed(0.0, 1.0), "share of training episodes whose path gains a last waypoint by an obstacle (ours)") \
+  X(number, tight_goal_clearance, Bound::closed(0.0, 10.0), "that waypoint's clearance lies in [this, d_s_wp) [m]") \
+  X(number, tight_goal_reach, Bound::closed(0.1, 50.0), "and it lies between 2 R_wp and this far from the path's last waypoint [m]")
 // clang-format on
 
 /// Path commands (paper III-C).

@@ -11,12 +11,9 @@
 namespace tandem {
 
 Teacher load_teacher(const Config& cfg, const std::string& path) {
-  // The student's own observation first, then (with the motion channel) the observation without it.
+  // The student's own observation first, then its prefixes (without d_wp, then without the motion channel).
   std::vector<Config> layouts = {cfg};
-  if (cfg.observation.motion) {
-    layouts.push_back(cfg);
-    layouts.back().observation.motion = false;
-  }
+  for (Config& c : observation_prefixes(cfg)) layouts.push_back(std::move(c));
   std::string reasons;
   for (const Config& c : layouts) {
     const PolicySpec spec = carry_policy_spec(c, "ppo");
@@ -36,6 +33,7 @@ Teachers::Teachers(const Config& cfg, const std::string& teacher, const std::str
     : moving_radius_(cfg.train.teacher_moving_radius),
       near_obstacles_only_(cfg.train.teacher_near_obstacles_only),
       obstacle_radius_(cfg.train.teacher_obstacle_radius),
+      goal_radius_(cfg.train.teacher_goal_radius),
       num_envs_(num_envs) {
   teachers_.push_back(load_teacher(cfg, teacher));
   if (!teacher_moving.empty()) teachers_.push_back(load_teacher(cfg, teacher_moving));
@@ -43,13 +41,16 @@ Teachers::Teachers(const Config& cfg, const std::string& teacher, const std::str
 }
 
 void Teachers::label(const float* obs, int obs_dim, const std::vector<double>& moving_box_distance,
-                     const std::vector<double>& obstacle_distance, float* actions, std::uint8_t* labelled) {
+                     const std::vector<double>& obstacle_distance, const std::vector<double>& goal_distance,
+                     float* actions, std::uint8_t* labelled) {
   TANDEM_CHECK(static_cast<int>(moving_box_distance.size()) == num_envs_, "one moving-box distance per env");
   TANDEM_CHECK(static_cast<int>(obstacle_distance.size()) == num_envs_, "one obstacle distance per env");
+  TANDEM_CHECK(static_cast<int>(goal_distance.size()) == num_envs_, "one goal distance per env");
   const int a = ObsLayout::kActionDim;
   for (int i = 0; i < num_envs_; ++i)
-    labelled[i] =
-        !near_obstacles_only_ || obstacle_distance[i] <= obstacle_radius_ || moving_box_distance[i] <= moving_radius_;
+    labelled[i] = (!near_obstacles_only_ || obstacle_distance[i] <= obstacle_radius_ ||
+                   moving_box_distance[i] <= moving_radius_) &&
+                  !(goal_radius_ > 0.0 && goal_distance[i] <= goal_radius_);
   for (std::size_t k = 0; k < teachers_.size(); ++k) {
     Teacher& t = teachers_[k];
     TANDEM_CHECK(t.obs_dim <= obs_dim, "a teacher reads a prefix of the student's observation");

@@ -20,13 +20,13 @@ namespace tandem {
 struct Teacher {
   std::string path;
   std::unique_ptr<Ppo> policy;
-  int obs_dim = 0;  ///< the first obs_dim entries of the student's observation (the motion channel comes last)
+  int obs_dim = 0;  ///< the first obs_dim entries of the student's observation (the motion channel, then d_wp, last)
 };
 
-/// Loads the centralized carry policy at `path` as a teacher for a student of config `cfg`: it observes either the
-/// student's observation or, when cfg.observation.motion is on, the observation without the motion channel (a
-/// prefix of it). Its networks must have the student's sizes (cfg.ppo). A file that loads as neither is a UserError
-/// naming the path and both reasons.
+/// Loads the centralized carry policy at `path` as a teacher for a student of config `cfg`: it observes the
+/// student's observation or one of its prefixes (observation_prefixes: without d_wp, then without the motion
+/// channel). Its networks must have the student's sizes (cfg.ppo). A file that loads as none is a UserError naming
+/// the path and every reason.
 Teacher load_teacher(const Config& cfg, const std::string& path);
 
 /// The teachers of a run and the rule that picks one per transition.
@@ -40,8 +40,11 @@ class Teachers {
   /// system's to the nearest obstacle (min of d_min over base1, base2, object), and whether it is labelled
   /// (`labelled`, num_envs): every env, unless cfg.train.teacher_near_obstacles_only leaves those farther than
   /// teacher_obstacle_radius (and no nearer a moving box than teacher_moving_radius) to the rewards.
+  /// With cfg.train.teacher_goal_radius > 0, an env whose object lies that near its episode's last waypoint
+  /// (`goal_distance`) is never labelled.
   void label(const float* obs, int obs_dim, const std::vector<double>& moving_box_distance,
-             const std::vector<double>& obstacle_distance, float* actions, std::uint8_t* labelled);
+             const std::vector<double>& obstacle_distance, const std::vector<double>& goal_distance, float* actions,
+             std::uint8_t* labelled);
   /// Transitions labelled by the moving teacher since the last call, and all labelled (for the log).
   std::pair<long, long> take_counts();
 
@@ -50,6 +53,7 @@ class Teachers {
   double moving_radius_ = 0.0;
   bool near_obstacles_only_ = false;
   double obstacle_radius_ = 0.0;
+  double goal_radius_ = 0.0;
   int num_envs_ = 0;
   std::vector<int> rows_;
   std::vector<float> in_, out_;

@@ -82,9 +82,25 @@ void check_method(const std::string& method) {
 std::string carry_layout_id(const Config& cfg, const std::string& method) {
   check_method(method);
   const ObsLayout l = ObsLayout::from_config(cfg.observation);
-  return fmt::format("carry-v1:obs{}:hmap{}x{}@{}{}:act{}{}", l.dim(), l.nx, l.ny, l.h_res,
-                     l.motion ? fmt::format(":dz{}", cfg.observation.motion_delay_s) : "", ObsLayout::kActionDim,
-                     method == "mappo" ? ":mappo" : "");
+  return fmt::format("carry-v1:obs{}:hmap{}x{}@{}{}{}:act{}{}", l.dim(), l.nx, l.ny, l.h_res,
+                     l.motion ? fmt::format(":dz{}", cfg.observation.motion_delay_s) : "",
+                     l.waypoint_distance ? fmt::format(":dwp{}", cfg.observation.waypoint_distance_max) : "",
+                     ObsLayout::kActionDim, method == "mappo" ? ":mappo" : "");
+}
+
+std::vector<Config> observation_prefixes(const Config& cfg) {
+  // d_wp is last and the motion channel before it, so dropping d_wp, then the motion channel, keeps a prefix.
+  std::vector<Config> prefixes;
+  Config c = cfg;
+  if (c.observation.waypoint_distance) {
+    c.observation.waypoint_distance = false;
+    prefixes.push_back(c);
+  }
+  if (c.observation.motion) {
+    c.observation.motion = false;
+    prefixes.push_back(c);
+  }
+  return prefixes;
 }
 
 PolicySpec carry_policy_spec(const Config& cfg, const std::string& method) {
@@ -161,6 +177,10 @@ class TrainTask {
   virtual std::vector<double> obstacle_distances() const {
     return std::vector<double>(num_envs(), std::numeric_limits<double>::infinity());
   }
+  /// Each env's distance from its object to its episode's last waypoint [m] (infinity: a task without goals).
+  virtual std::vector<double> goal_distances() const {
+    return std::vector<double>(num_envs(), std::numeric_limits<double>::infinity());
+  }
 };
 
 /// The TrainTask verbs every batched env answers the same way.
@@ -222,6 +242,11 @@ class CarryTask final : public BatchedTask<VecEnv> {
   std::vector<double> moving_box_distances() const override {
     std::vector<double> d(num_envs());
     for (int i = 0; i < num_envs(); ++i) d[i] = venv_.env(i).moving_box_distance();
+    return d;
+  }
+  std::vector<double> goal_distances() const override {
+    std::vector<double> d(num_envs());
+    for (int i = 0; i < num_envs(); ++i) d[i] = venv_.env(i).goal_distance();
     return d;
   }
   std::vector<double> obstacle_distances() const override {
@@ -545,7 +570,7 @@ std::vector<TaskEpisode> collect(Ppo& ppo, TrainTask& task, int steps, std::vect
     ppo.act(task.observations(), actions.data());
     if (teachers) {
       teachers->label(task.observations(), ppo.spec().obs_dim, task.moving_box_distances(), task.obstacle_distances(),
-                      labels.data(), labelled.data());
+                      task.goal_distances(), labels.data(), labelled.data());
       ppo.set_teacher_actions(labels.data(), labelled.data());
     }
     task.step(actions.data());
@@ -637,6 +662,28 @@ std::uint64_t rank_env_seed(std::uint64_t seed, int rank, int num_envs) {
   return seed + static_cast<std::uint64_t>(rank) * static_cast<std::uint64_t>(num_envs);
 }
 
+namespace {
+
+/// The spec of the checkpoint at `path` that --init-widen widens to `cfg`'s observation: the longest of
+/// observation_prefixes(cfg) it loads as. None is a UserError naming each layout tried and why it failed.
+PolicySpec widened_from(const Config& cfg, const std::string& method, const std::string& path) {
+  std::string reasons;
+  for (const Config& c : observation_prefixes(cfg)) {
+    const PolicySpec spec = carry_policy_spec(c, method);
+    Ppo probe(carry_ppo_config(c, method), spec, 1, cfg.seed);
+    try {
+      probe.load(path);
+    } catch (const UserError& e) {
+      reasons += fmt::format("\n  as {}: {}", spec.layout_id, e.what());
+      continue;
+    }
+    return spec;
+  }
+  throw UserError(fmt::format("--init-widen: checkpoint '{}' is no policy of a shorter observation:{}", path, reasons));
+}
+
+}  // namespace
+
 std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt) {
   const auto [max_it, save_interval] = run_length(cfg, opt);
   check_distillation(cfg, opt);
@@ -665,12 +712,12 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
     blind.enabled = false;
     widen_from = locomotion_policy_spec(blind);
   } else if (opt.init_widen) {
-    if (opt.task != "carry" || !cfg.observation.motion)
-      throw UserError("--init-widen widens a carry policy to observation.motion; this run is " + opt.task + " / " +
-                      opt.method + (cfg.observation.motion ? "" : " without the motion channel"));
-    Config without = cfg;
-    without.observation.motion = false;
-    widen_from = carry_policy_spec(without, opt.method);
+    if (opt.task != "carry" || (!cfg.observation.motion && !cfg.observation.waypoint_distance))
+      throw UserError(
+          "--init-widen widens a carry policy to observation.motion or observation.waypoint_distance; this run is " +
+          opt.task + " / " + opt.method +
+          (cfg.observation.motion || cfg.observation.waypoint_distance ? "" : " with neither"));
+    widen_from = widened_from(cfg, opt.method, opt.init_from);
   }
   const int it0 = load_start(ppo, task, out, opt, comm.get(), widen_from);
   std::unique_ptr<Teachers> teachers;

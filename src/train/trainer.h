@@ -88,6 +88,9 @@ PolicySpec locomotion_policy_spec(const HeightScanConfig& scan);
 /// The observation-layout id stored in checkpoints; a policy trained for another layout is refused. `method`
 /// "mappo" appends ":mappo" (its actor reads other inputs).
 std::string carry_layout_id(const Config& cfg, const std::string& method = "ppo");
+/// The configs whose carry observation is a proper prefix of `cfg`'s: without d_wp, then also without the motion
+/// channel (those of the two that are on), longest first.
+std::vector<Config> observation_prefixes(const Config& cfg);
 
 /// The policy of the carrying task for `method` ("ppo": centralized actor; "mappo": the agents of
 /// mappo_agent_slices); another method is a UserError.

@@ -286,6 +286,23 @@ TEST(ConfigErrors, HeightMapExtent) {
   expect_parts(error_of(e.text), {at(e.line), "observation.HxW must have 2 numbers, got 1"});
 }
 
+TEST(ConfigErrors, TightGoalsMustBeTighterThanTheWaypointsAndBeyondTheirReach) {
+  Edited e = with_line("paths", "tight_goal_prob", "tight_goal_prob: 0.3");
+  EXPECT_EQ(load_config_from_string(e.text, "ok.yaml").paths.tight_goal_prob, 0.3);
+  std::string text = e.text;
+  const std::string clearance = "tight_goal_clearance: 0.3 ";
+  const std::string reach = "tight_goal_reach: 3.0 ";
+  ASSERT_NE(text.find(clearance), std::string::npos);
+  ASSERT_NE(text.find(reach), std::string::npos);
+  std::string bad = text;
+  bad.replace(bad.find(clearance), clearance.size(), "tight_goal_clearance: 0.75 ");
+  expect_parts(error_of(bad),
+               {"paths.tight_goal_clearance must be < d_s_wp = 0.75 with tight_goal_prob > 0, got 0.75"});
+  bad = text;
+  bad.replace(bad.find(reach), reach.size(), "tight_goal_reach: 1.0 ");
+  expect_parts(error_of(bad), {"paths.tight_goal_reach must be > 2 R_wp = 1 with tight_goal_prob > 0, got 1"});
+}
+
 TEST(ConfigErrors, CurriculumStartLevelWithinLevels) {
   const Edited e = with_line("curriculum", "init_max_level", "init_max_level: 50");
   expect_parts(error_of(e.text), {at(e.line), "curriculum.init_max_level must be in [0, 49], got 50"});

@@ -28,6 +28,17 @@ TEST(WaypointCommand, PointsToTheNextWaypointInTheObjectFrame) {
   EXPECT_TRUE(w.done());
 }
 
+TEST(WaypointCommand, TheDistanceIsTheWayLeftToTheTargetWaypoint) {
+  WaypointCommand w({{0, 0}, {3, 0}, {3, 4}}, 0.5);
+  w.update({0, 0, 0});
+  EXPECT_NEAR(w.distance(), 3.0, 1e-12);
+  w.update({2.7, 0.0, 0});  // on to (3, 4): hypot(0.3, 4)
+  EXPECT_NEAR(w.distance(), std::hypot(0.3, 4.0), 1e-12);
+  // Along a route around a wall: (2.7, 0) -> (5, 0) -> (5, 4) -> (3, 4): 2.3 + 4 + 2.
+  w.update({2.7, 0.0, 0}, {{5, 0}, {5, 4}, {3, 4}}, 1.0);
+  EXPECT_NEAR(w.distance(), 8.3, 1e-12);
+}
+
 TEST(WaypointCommand, RejectsNonFiniteWaypoints) {
   EXPECT_THROW(WaypointCommand({{0, 0}, {NAN, 1}}, 0.5), UserError);
   EXPECT_THROW(WaypointCommand({}, 0.5), UserError);

@@ -203,6 +203,24 @@ TEST(DeployPipeline, ARouteSteersTheWaypointCommandButNeverPastTheNextWaypoint) 
   EXPECT_NEAR(obs[ObsLayout::kCommand + 1], 1.0, 1e-6);
 }
 
+TEST(DeployPipeline, TheWaypointDistanceIsTheWayLeftAndTheStickReadsItsMax) {
+  Config cfg = testing::paper_config();
+  cfg.observation.waypoint_distance = true;
+  cfg.observation.waypoint_distance_max = 10.0;
+  DeployPipeline pipe(cfg, paper_odometry_alignment(cfg.system.L));
+  const int at = pipe.layout().waypoint_distance_index();
+  ASSERT_EQ(pipe.layout().dim(), at + 1);
+  pipe.set_waypoints(0.0, {{0.0, 1.0}, {5.0, 1.0}});  // the object at (0, 1): 5 m to the target waypoint
+  for (int i = 0; i < 2; ++i) ASSERT_FALSE(pipe.set_robot(i, {0.0, {0, 0, 0}, {0.1, 0, 0}}).has_value());
+  ASSERT_FALSE(pipe.set_height_map(0.0, std::vector<float>(pipe.layout().height_points(), 0.0f)).has_value());
+  std::vector<float> obs(pipe.layout().dim());
+  ASSERT_TRUE(pipe.observe(0.05, obs.data()));
+  EXPECT_NEAR(obs[at], 5.0, 0.01) << "latency compensation carries the object 5 mm forward";
+  ASSERT_FALSE(pipe.set_joystick(0.05, 1.0, 0.0).has_value());
+  ASSERT_TRUE(pipe.observe(0.05, obs.data()));
+  EXPECT_FLOAT_EQ(obs[at], 10.0f) << "the stick names no goal";
+}
+
 TEST(DeployPipeline, WithTheMotionChannelADirectMapCarriesDzAfterZ) {
   Config cfg = testing::paper_config();
   cfg.observation.motion = true;

@@ -227,6 +227,25 @@ TEST(CarryEnv, ARouteSteersTheCommandButNeverPastTheNextWaypoint) {
   EXPECT_FALSE(f.env.route_target());
 }
 
+TEST(CarryEnv, TheWaypointDistanceIsTheWayLeftSaturatedAtItsMax) {
+  Config cfg = testing::small_config();
+  cfg.observation.waypoint_distance = true;
+  cfg.observation.waypoint_distance_max = 4.0;
+  EnvFixture f(cfg);  // kStraight: waypoints (3, 0), (6, 0); the object at the origin
+  const int at = ObsLayout::from_config(cfg.observation).waypoint_distance_index();
+  ASSERT_EQ(f.env.obs_dim(), at + 1);
+  EXPECT_NEAR(f.obs[at], 3.0, 1e-5) << "straight to (3, 0)";
+  // Along a route the way left is the route's: (0, 0) -> (0, 2) -> (3, 2) -> (3, 0), 2 + 3 + 2 = 7, read as 4.
+  f.env.set_route({{0.0, 2.0}, {3.0, 2.0}, {3.0, 0.0}}, 1.5);
+  f.step({0, 0, 0, 0, 0, 0});
+  EXPECT_NEAR(f.obs[at], 4.0, 1e-6);
+  cfg.observation.waypoint_distance_max = 10.0;
+  EnvFixture g(cfg);
+  g.env.set_route({{0.0, 2.0}, {3.0, 2.0}, {3.0, 0.0}}, 1.5);
+  g.step({0, 0, 0, 0, 0, 0});
+  EXPECT_NEAR(g.obs[at], 7.0, 0.02) << "the object barely moved under zero commands";
+}
+
 TEST(CarryEnv, TheMotionChannelShowsWhereAMovingBoxArrivedAndWhereItLeft) {
   Config cfg = testing::small_config();
   cfg.observation.motion = true;

@@ -39,6 +39,52 @@ TEST(SystemClearance, MeasuresTheNearestPartOfTheSystem) {
   EXPECT_NEAR(system_clearance(t, SE2{0, 0, std::numbers::pi / 2}, sys), 1.5 - r_base, 0.08);
 }
 
+TEST(TightGoal, LiesByAnObstacleWithinReachWhereTheSystemFits) {
+  const Config cfg = testing::paper_config();  // tight_goal_clearance 0.3, d_s_wp 0.75, reach 3, R_wp 0.5
+  // A 2 x 2 m box with its near face at x = 3; the path ends at (1, 0), 2 m from it.
+  const Terrain t = make_terrain({Box{4.0, 0.0, 2.0, 2.0, 1.0, 0.0}}, Rect{-6, -6, 10, 6}, 0.05);
+  const Vec2 last(1.0, 0.0);
+  std::mt19937 rng(3);
+  int found = 0;
+  for (int k = 0; k < 40; ++k) {
+    const auto q = draw_tight_goal(t, last, cfg.paths, cfg.system, rng);
+    if (!q) continue;
+    ++found;
+    const double c = t.distance.query(q->x(), q->y());
+    EXPECT_GE(c, cfg.paths.tight_goal_clearance);
+    EXPECT_LT(c, cfg.paths.d_s_wp);
+    const double r = (*q - last).norm();
+    EXPECT_GE(r, 2.0 * cfg.paths.R_wp);
+    EXPECT_LE(r, cfg.paths.tight_goal_reach);
+    EXPECT_GE(segment_clearance(t.distance, last, *q, 0.025), cfg.paths.tight_goal_clearance - 0.08);
+    double fit = -1.0;
+    for (int y = 0; y < 16; ++y)
+      fit = std::max(fit, system_clearance(t, SE2{q->x(), q->y(), std::numbers::pi * y / 16}, cfg.system));
+    EXPECT_GE(fit, 0.0) << "the system fits at the goal at some yaw";
+  }
+  EXPECT_GE(found, 30) << "a box face 2 m away leaves room for tight goals";
+  // Nothing within reach of the path's end: no tight goal.
+  const Terrain far = make_terrain({Box{12.0, 0.0, 1.0, 1.0, 1.0, 0.0}}, Rect{-6, -6, 14, 6}, 0.05);
+  EXPECT_FALSE(draw_tight_goal(far, last, cfg.paths, cfg.system, rng));
+}
+
+TEST(CurriculumSource, TightGoalsEndTheirShareOfThePathsByAnObstacle) {
+  Config cfg = testing::small_config();
+  const auto tight_share = [&](double prob) {
+    cfg.paths.tight_goal_prob = prob;
+    const CurriculumSource src(cfg, cfg.seed);
+    std::mt19937 rng(4);
+    int tight = 0;
+    for (int k = 0; k < 100; ++k) {
+      const EpisodeSpec e = src.sample(k % cfg.terrain.N_C, rng);
+      tight += src.terrain().distance.query(e.path.back().x(), e.path.back().y()) < cfg.paths.d_s_wp;
+    }
+    return tight;
+  };
+  EXPECT_EQ(tight_share(0.0), 0) << "every path's waypoints keep d_s_wp";
+  EXPECT_GE(tight_share(1.0), 30) << "most goals find an obstacle within reach on the curriculum's levels";
+}
+
 TEST(CurriculumSource, EpisodesStartOnTheirLevelAndClearOfBoxes) {
   const Config cfg = testing::small_config();
   const CurriculumSource src(cfg, cfg.seed);

@@ -231,6 +231,26 @@ TEST(ObsLayout, TheMotionChannelFollowsTheHeightMapAndMirrorsWithIt) {
   EXPECT_EQ(agents[1].obs_indices.back(), l.dim() - 1);
 }
 
+TEST(ObsLayout, TheWaypointDistanceIsOneEntryAfterTheMapsThatMirrorsToItself) {
+  ObservationConfig oc = testing::paper_config().observation;
+  oc.motion = true;
+  oc.waypoint_distance = true;
+  const ObsLayout l = ObsLayout::from_config(oc);
+  EXPECT_EQ(l.dim(), 19 + 2 * 14 * 21 + 1);
+  EXPECT_EQ(l.waypoint_distance_index(), 19 + 2 * 14 * 21);
+  EXPECT_EQ(l.names().back(), "d_wp");
+  const SignedPermutation m = mirror_observation_map(l);
+  EXPECT_EQ(m.index[l.waypoint_distance_index()], l.waypoint_distance_index());
+  EXPECT_EQ(m.sign[l.waypoint_distance_index()], 1.0f);
+  // MAPPO: both agents read d_wp, last.
+  for (const AgentSlice& a : mappo_agent_slices(l)) {
+    ASSERT_EQ(a.obs_indices.size(), 9u + 2u * 154u + 1u);
+    EXPECT_EQ(a.obs_indices.back(), l.waypoint_distance_index());
+  }
+  oc.motion = false;
+  EXPECT_EQ(ObsLayout::from_config(oc).waypoint_distance_index(), 19 + 14 * 21) << "right after z without dz";
+}
+
 TEST(MotionMap, IsTheDifferenceAndItsNoiseIsTwoMapsWorth) {
   const float now[3] = {1.0f, 0.0f, 1.0f}, past[3] = {0.0f, 1.0f, 1.0f};
   float dz[3];

@@ -132,13 +132,22 @@ TEST_F(RewardsTest, AgentWalkIsTheBasesMeanSpeedAboveTheObjects) {
   EXPECT_DOUBLE_EQ(agent_walk(s, cfg), 0.0);
 }
 
+TEST_F(RewardsTest, GoalReachedPaysOnceOnTheStepThatReachesTheGoal) {
+  RewardState s;
+  EXPECT_DOUBLE_EQ(goal_reached(s, cfg), 0.0);
+  s.goal_reached = true;
+  EXPECT_DOUBLE_EQ(goal_reached(s, cfg), 1.0);
+}
+
 TEST_F(RewardsTest, TableHasThePapersNineTermsAndWeightsThenOurs) {
   const auto terms = make_reward_terms(cfg);
-  ASSERT_EQ(terms.size(), 13u);
+  ASSERT_EQ(terms.size(), 14u);
   EXPECT_EQ(terms[9].name, "action_rate_sq");
   EXPECT_EQ(terms[10].name, "action_l2");
   EXPECT_EQ(terms[11].name, "agent_walk");
   EXPECT_EQ(terms[12].name, "relief_sideways");
+  EXPECT_EQ(terms[13].name, "goal_reached");
+  EXPECT_DOUBLE_EQ(terms[13].weight, 0.0);
   EXPECT_DOUBLE_EQ(terms[11].weight, 0.0);  // off in the paper's recipe
   EXPECT_DOUBLE_EQ(terms[12].weight, 0.0);
   EXPECT_DOUBLE_EQ(terms[9].weight, 0.0);  // off in the paper's recipe

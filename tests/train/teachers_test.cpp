@@ -54,7 +54,7 @@ TEST(Teachers, TheMovingTeacherLabelsTheStatesNearAMovingBox) {
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<float> labels(3 * k);
   std::vector<std::uint8_t> labelled(3);
-  teachers.label(obs.data(), d, {inf, 3.9, 4.1}, {inf, inf, inf}, labels.data(), labelled.data());
+  teachers.label(obs.data(), d, {inf, 3.9, 4.1}, {inf, inf, inf}, {inf, inf, inf}, labels.data(), labelled.data());
   EXPECT_EQ(labelled, std::vector<std::uint8_t>({1, 1, 1})) << "every state is labelled by default";
   const auto own = [&](const std::string& path, int row) {
     const Teacher t = load_teacher(cfg, path);
@@ -85,12 +85,43 @@ TEST(Teachers, NearObstaclesOnlyLeavesTheOpenToTheRewards) {
   std::vector<std::uint8_t> labelled(4, 9);
   // An obstacle 2.4 m away (labelled), 2.6 m (not), a moving box 3.9 m away in the open (labelled, by the moving
   // teacher), nothing near (not).
-  teachers.label(obs.data(), d, {inf, inf, 3.9, inf}, {2.4, 2.6, 8.0, inf}, labels.data(), labelled.data());
+  teachers.label(obs.data(), d, {inf, inf, 3.9, inf}, {2.4, 2.6, 8.0, inf}, {inf, inf, inf, inf}, labels.data(),
+                 labelled.data());
   EXPECT_EQ(labelled, std::vector<std::uint8_t>({1, 0, 1, 0}));
   EXPECT_NE(labels[0], -7.0f);
   EXPECT_EQ(labels[k], -7.0f) << "an unlabelled row is left as it was";
   EXPECT_EQ(labels[3 * k], -7.0f);
   EXPECT_EQ(teachers.take_counts(), std::make_pair(1L, 2L));
+}
+
+TEST(Teachers, TheGoalRadiusLeavesTheLastWaypointToTheRewards) {
+  Config cfg = motion_config();
+  cfg.train.teacher_goal_radius = 1.5;
+  Teachers teachers(cfg, saved_policy(cfg, 7, "goal"), "", 3);
+  const int d = carry_policy_spec(cfg, "ppo").obs_dim;
+  const std::vector<float> obs(static_cast<std::size_t>(3) * d, 0.5f);
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<float> labels(3 * ObsLayout::kActionDim);
+  std::vector<std::uint8_t> labelled(3, 9);
+  // The goal 1.4 m away (not labelled), 1.6 m (labelled), 1.5 m (on the radius: not labelled).
+  teachers.label(obs.data(), d, {inf, inf, inf}, {0.3, 0.3, 0.3}, {1.4, 1.6, 1.5}, labels.data(), labelled.data());
+  EXPECT_EQ(labelled, std::vector<std::uint8_t>({0, 1, 0}));
+  EXPECT_EQ(teachers.take_counts(), std::make_pair(0L, 1L));
+}
+
+TEST(Teachers, AStudentWithTheWaypointDistanceReadsEachPrefix) {
+  Config both = motion_config();
+  both.observation.waypoint_distance = true;
+  Config motion_only = both;
+  motion_only.observation.waypoint_distance = false;
+  Config neither = motion_only;
+  neither.observation.motion = false;
+  const int full = carry_policy_spec(both, "ppo").obs_dim;
+  EXPECT_EQ(full, carry_policy_spec(motion_only, "ppo").obs_dim + 1) << "d_wp is one entry";
+  EXPECT_EQ(load_teacher(both, saved_policy(both, 8, "dwp_both")).obs_dim, full);
+  EXPECT_EQ(load_teacher(both, saved_policy(motion_only, 9, "dwp_motion")).obs_dim, full - 1);
+  EXPECT_EQ(load_teacher(both, saved_policy(neither, 10, "dwp_neither")).obs_dim,
+            carry_policy_spec(neither, "ppo").obs_dim);
 }
 
 TEST(Teachers, AFileThatIsNoCarryPolicyIsAUserError) {

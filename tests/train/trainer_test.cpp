@@ -44,6 +44,39 @@ fs::path fresh_dir(const std::string& name) {
 TEST(Trainer, LayoutIdNamesTheObservation) {
   EXPECT_EQ(carry_layout_id(testing::paper_config()), "carry-v1:obs313:hmap14x21@0.3:act6");
   EXPECT_EQ(carry_layout_id(testing::paper_config(), "mappo"), "carry-v1:obs313:hmap14x21@0.3:act6:mappo");
+  Config c = testing::paper_config();
+  c.observation.motion = true;
+  c.observation.waypoint_distance = true;
+  EXPECT_EQ(carry_layout_id(c), "carry-v1:obs608:hmap14x21@0.3:dz1:dwp2:act6");
+}
+
+TEST(Trainer, ACarryPolicyWidensToTheWaypointDistanceFromEitherPrefix) {
+  Config c = tiny_config();
+  c.num_envs = 4;
+  c.ppo.num_steps_per_env = 4;
+  const fs::path narrow_dir = fresh_dir("carry_narrow"), wide_dir = fresh_dir("carry_dwp");
+  TrainOptions opt;
+  opt.out_dir = narrow_dir.string();
+  opt.max_iterations = 1;
+  opt.quiet = true;
+  train_policy(c, opt);  // neither the motion channel nor d_wp
+  opt.out_dir = wide_dir.string();
+  opt.init_from = (narrow_dir / "latest.pt").string();
+  opt.init_widen = true;
+  EXPECT_THROW(train_policy(c, opt), UserError) << "nothing to widen to";
+  EXPECT_FALSE(fs::exists(wide_dir));
+  c.observation.motion = true;
+  c.observation.waypoint_distance = true;
+  train_policy(c, opt);  // widened across both: the stored observation is the prefix without dz and d_wp
+  EXPECT_TRUE(fs::exists(wide_dir / "latest.pt"));
+  fs::remove_all(wide_dir);
+  c.observation.waypoint_distance = false;
+  opt.init_widen = false;
+  opt.out_dir = wide_dir.string();
+  opt.init_from = (narrow_dir / "latest.pt").string();
+  EXPECT_THROW(train_policy(c, opt), UserError) << "without --init-widen the shorter checkpoint does not fit";
+  fs::remove_all(narrow_dir);
+  fs::remove_all(wide_dir);
 }
 
 TEST(Trainer, MethodsPickTheActorAndValueNormalization) {
