@@ -93,6 +93,7 @@ paths:
   tight_goal_prob: 0.0   # share of episodes whose path ends by an obstacle: a last waypoint closer than d_s_wp (ours; configs/goal_wall.yaml)
   tight_goal_clearance: 0.3  # its clearance lies in [this, d_s_wp), and some yaw of the system fits there
   tight_goal_reach: 3.0  # it lies 2 R_wp to this far from the path's last waypoint, on a straight line clear by tight_goal_clearance
+  tight_goal_ahead_prob: 0.0  # share of them whose obstacle lies ahead of the approach (a goal before a wall), not beside it
 
 observation:
   HxW: [4.0, 6.0]        # height-map extent along object x and object y (paper: HxW)
@@ -448,6 +449,7 @@ planner:                 # the sampling-based baseline (paper: "Optimization-bas
     tight_weight: 2.0    # a move into a state that is not roomy costs 1 + this times its length (0: off)
     extent_margin: 4.0   # the grid covers start, waypoints and boxes grown by this, m
     max_states: 8000000  # grid states at most (cells x yaw bins)
+    waypoint_reach: 0.45 # a waypoint no free state lies within a cell of (a goal by a wall) is passed within this, m (< R_wp)
     replan_s: 1.0        # re-planned from the current configuration every second (the policy runs at 20 Hz)
     lookahead: 1.5       # the command points at the first route point this far ahead, m
 

@@ -21,6 +21,9 @@ constexpr int kTightGoalAttempts = 50;
 constexpr int kTightGoalYaws = 16;
 // Spacing of the clearance samples along the segment to a tight goal, in distance-field cells (as paths.cpp).
 constexpr double kTightGoalStepCells = 0.5;
+// An obstacle lies ahead of a tight goal when one more metre along the approach loses at least this much clearance.
+constexpr double kAheadLook = 1.0;
+constexpr double kAheadLoss = 0.5;
 }  // namespace
 
 BoxIndex::BoxIndex(const std::vector<Box>& boxes, double cell) : boxes_(&boxes), cell_(cell) {
@@ -89,12 +92,17 @@ std::optional<Vec2> draw_tight_goal(const Terrain& terrain, const Vec2& last, co
                                     const SystemConfig& sys, std::mt19937& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double step = kTightGoalStepCells * terrain.height.resolution();
+  const bool ahead = cfg.tight_goal_ahead_prob > 0.0 && unit(rng) < cfg.tight_goal_ahead_prob;
   for (int a = 0; a < kTightGoalAttempts; ++a) {
     const double r = 2.0 * cfg.R_wp + (cfg.tight_goal_reach - 2.0 * cfg.R_wp) * unit(rng);
     const double phi = 2.0 * std::numbers::pi * unit(rng);
     const Vec2 q = last + r * Vec2(std::cos(phi), std::sin(phi));
     const double c = terrain.distance.query(q.x(), q.y());
     if (c < cfg.tight_goal_clearance || c >= cfg.d_s_wp) continue;
+    if (ahead) {
+      const Vec2 beyond = q + kAheadLook * Vec2(std::cos(phi), std::sin(phi));
+      if (terrain.distance.query(beyond.x(), beyond.y()) > c - kAheadLoss) continue;
+    }
     if (segment_clearance(terrain.distance, last, q, step) < cfg.tight_goal_clearance) continue;
     for (int k = 0; k < kTightGoalYaws; ++k)
       if (system_clearance(terrain, SE2{q.x(), q.y(), std::numbers::pi * k / kTightGoalYaws}, sys) >= 0.0) return q;

@@ -56,7 +56,9 @@ double system_clearance(const Terrain& terrain, const SE2& object, const SystemC
 
 /// A goal by an obstacle after a path's `last` waypoint (paths.tight_goal_*): a point 2 R_wp to tight_goal_reach
 /// from it, with clearance in [tight_goal_clearance, d_s_wp), joined to it by a segment clear by tight_goal_clearance,
-/// where the system fits at some yaw (system_clearance >= 0). nullopt when a bounded number of draws finds none.
+/// where the system fits at some yaw (system_clearance >= 0); with tight_goal_ahead_prob, that share of them also
+/// loses at least half a metre of clearance one metre further on (the obstacle ahead: a goal before a wall).
+/// nullopt when a bounded number of draws finds none.
 std::optional<Vec2> draw_tight_goal(const Terrain& terrain, const Vec2& last, const PathConfig& cfg,
                                     const SystemConfig& sys, std::mt19937& rng);
 

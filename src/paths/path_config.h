@@ -22,7 +22,8 @@ class YamlMap;
   X(integer, paths_per_source, Bound::closed(1, 1000), "Dijkstra targets kept per source node")             \
   X(number, tight_goal_prob, Bound::closed(0.0, 1.0), "share of training episodes whose path gains a last waypoint by an obstacle (ours)") \
   X(number, tight_goal_clearance, Bound::closed(0.0, 10.0), "that waypoint's clearance lies in [this, d_s_wp) [m]") \
-  X(number, tight_goal_reach, Bound::closed(0.1, 50.0), "and it lies between 2 R_wp and this far from the path's last waypoint [m]")
+  X(number, tight_goal_reach, Bound::closed(0.1, 50.0), "and it lies between 2 R_wp and this far from the path's last waypoint [m]") \
+  X(number, tight_goal_ahead_prob, Bound::closed(0.0, 1.0), "share of the tight goals whose obstacle lies ahead, across the approach (a goal before a wall), not beside it")
 // clang-format on
 
 /// Path commands (paper III-C).

@@ -45,6 +45,7 @@ class YamlMap;
   X(number, tight_weight, Bound::closed(0.0, 100.0), "a move into a state that is not roomy costs 1 + this times its length") \
   X(number, extent_margin, Bound::closed(0.0, 50.0), "the grid covers start, waypoints and boxes grown by this [m]") \
   X(integer, max_states, Bound::closed(1000, 50000000), "grid states at most (a bigger scene is a UserError)") \
+  X(number, waypoint_reach, Bound::closed(0.0, 5.0), "a waypoint no free state lies within a cell of is passed within this; <= cell: off [m]") \
   X(number, replan_s, Bound::left_open(0.0, 60.0), "the route is re-planned from the current configuration this often [s]") \
   X(number, lookahead, Bound::closed(0.0, 20.0), "the policy's command points at the first route point this far ahead [m]")
 // clang-format on

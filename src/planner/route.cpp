@@ -28,6 +28,7 @@ RouteOptions route_options(const PlannerConfig& cfg) {
   o.tight_weight = cfg.route.tight_weight;
   o.extent_margin = cfg.route.extent_margin;
   o.max_states = cfg.route.max_states;
+  o.waypoint_reach = cfg.route.waypoint_reach;
   return o;
 }
 namespace {
@@ -381,22 +382,26 @@ class RouteGrid {
     return segment_free(a, b, grown_, false, scratch);
   }
 
-  /// True when state s is within one cell of waypoint k: it passes the waypoint.
-  bool reaches(int s, int k) const { return (xy_of(s) - waypoints_[k]).norm() <= o_.cell; }
+  /// The distance within which a state passes waypoint k: one cell, or RouteOptions::waypoint_reach for a waypoint
+  /// that no free state lies within one cell of (widen_blocked_waypoints).
+  double reach_of(int k) const { return reach_.empty() ? o_.cell : reach_[static_cast<std::size_t>(k)]; }
+  /// True when state s is within reach_of(k) of waypoint k: it passes the waypoint.
+  bool reaches(int s, int k) const { return (xy_of(s) - waypoints_[k]).norm() <= reach_of(k); }
   /// The waypoints passed at xy p by a route that had passed `layer` of them.
   int advance(int layer, const Vec2& p) const {
     const int m = static_cast<int>(waypoints_.size());
-    while (layer < m && (p - waypoints_[layer]).norm() <= o_.cell) ++layer;
+    while (layer < m && (p - waypoints_[layer]).norm() <= reach_of(layer)) ++layer;
     return layer;
   }
-  /// Calls f(s) for every state within one cell of waypoint k until f returns true; true when one did.
+  /// Calls f(s) for every state within reach_of(k) of waypoint k until f returns true; true when one did.
   template <class F>
   bool any_state_near(int k, const F& f) const {
     const Vec2& w = waypoints_[k];
-    const int ix0 = std::max(0, static_cast<int>(std::floor((w.x() - o_.cell - x0_) / o_.cell)));
-    const int iy0 = std::max(0, static_cast<int>(std::floor((w.y() - o_.cell - y0_) / o_.cell)));
-    const int ix1 = std::min(nx_ - 1, static_cast<int>(std::ceil((w.x() + o_.cell - x0_) / o_.cell)));
-    const int iy1 = std::min(ny_ - 1, static_cast<int>(std::ceil((w.y() + o_.cell - y0_) / o_.cell)));
+    const double r = reach_of(k);
+    const int ix0 = std::max(0, static_cast<int>(std::floor((w.x() - r - x0_) / o_.cell)));
+    const int iy0 = std::max(0, static_cast<int>(std::floor((w.y() - r - y0_) / o_.cell)));
+    const int ix1 = std::min(nx_ - 1, static_cast<int>(std::ceil((w.x() + r - x0_) / o_.cell)));
+    const int iy1 = std::min(ny_ - 1, static_cast<int>(std::ceil((w.y() + r - y0_) / o_.cell)));
     for (int iy = iy0; iy <= iy1; ++iy)
       for (int ix = ix0; ix <= ix1; ++ix)
         for (int b = 0; b < nb_; ++b) {
@@ -404,6 +409,15 @@ class RouteGrid {
           if (reaches(s, k) && f(s)) return true;
         }
     return false;
+  }
+  /// A waypoint with no free state within one cell (a goal by a wall, where the whole footprint does not fit on it)
+  /// is passed within RouteOptions::waypoint_reach instead, when that is wider: the env reaches it within R_wp.
+  template <class Free>
+  void widen_blocked_waypoints(const Free& is_free) {
+    reach_.assign(waypoints_.size(), o_.cell);
+    if (o_.waypoint_reach <= o_.cell) return;
+    for (int k = 0; k < static_cast<int>(waypoints_.size()); ++k)
+      if (!any_state_near(k, is_free)) reach_[static_cast<std::size_t>(k)] = o_.waypoint_reach;
   }
 
   // --- the route from a grid path -----------------------------------------------------------------------------
@@ -513,6 +527,7 @@ class RouteGrid {
   RouteOptions o_;
   SE2 anchor_;
   std::vector<Vec2> waypoints_;
+  std::vector<double> reach_;  ///< per waypoint: within this it is passed (widen_blocked_waypoints; empty: one cell)
   SystemGeometry nominal_, grown_, safe_, roomy_;
   bool prefer_roomy_ = false;
   int nb_ = 1;
@@ -537,10 +552,7 @@ class RoutePlanner : public RouteGrid {
     // Heuristic: the octile distance to the current waypoint less the reach tolerance, plus the rest of the
     // legs less theirs: admissible and consistent (octile is the grid's free-space length, and a step costs at
     // least its octile length).
-    tolerance_ = kOctilePerEuclid * o_.cell;
-    rest_.assign(waypoints_.size() + 1, 0.0);
-    for (int k = static_cast<int>(waypoints_.size()) - 2; k >= 0; --k)
-      rest_[k] = rest_[k + 1] + std::max(0.0, octile(waypoints_[k + 1] - waypoints_[k]) - 2.0 * tolerance_);
+    rest_.assign(waypoints_.size() + 1, 0.0);  // filled by search(), once each waypoint's reach is known
   }
 
   /// Searches, then places the waypoints on the grid path and simplifies it.
@@ -566,8 +578,10 @@ class RoutePlanner : public RouteGrid {
 
   double heuristic(const Vec2& p, int layer) const {
     if (layer >= static_cast<int>(waypoints_.size())) return 0.0;
-    return std::max(0.0, octile(waypoints_[layer] - p) - tolerance_) + rest_[layer];
+    return std::max(0.0, octile(waypoints_[layer] - p) - tolerance(layer)) + rest_[layer];
   }
+  /// How much shorter than the octile distance to waypoint k a path that reaches it may be.
+  double tolerance(int k) const { return kOctilePerEuclid * reach_of(k); }
 
   /// The grid state the search starts from: the start node, or (when it collides under the clearance) the
   /// nearest free state within start_search_cells that the nominal system reaches in a straight line; -1: none.
@@ -605,6 +619,10 @@ class RoutePlanner : public RouteGrid {
 
   /// A* from the start state to a state that has passed every waypoint; the nodes from start to goal, or empty.
   std::vector<int> search(long& expanded) {
+    widen_blocked_waypoints([this](int s) { return free(s); });
+    for (int k = static_cast<int>(waypoints_.size()) - 2; k >= 0; --k)
+      rest_[k] =
+          rest_[k + 1] + std::max(0.0, octile(waypoints_[k + 1] - waypoints_[k]) - tolerance(k) - tolerance(k + 1));
     for (int k = 0; k < static_cast<int>(waypoints_.size()); ++k)
       if (!has_free_state_near(k)) return {};  // spares a search of the whole grid
     const int s0 = start_state();
@@ -654,7 +672,6 @@ class RoutePlanner : public RouteGrid {
     return {};
   }
 
-  double tolerance_ = 0.0;
   std::vector<double> rest_;
   std::vector<Node> nodes_;
 };
@@ -673,6 +690,7 @@ class RouteField::Impl : public RouteGrid {
         safe(s);
         roomy(s);
       }
+    widen_blocked_waypoints([this](int s) { return known_free(s); });
     const int m = static_cast<int>(waypoints_.size());
     fields_.resize(static_cast<std::size_t>(m));
     for (int k = m - 1; k >= 0; --k) fields_[static_cast<std::size_t>(k)] = cost_to_go(k);

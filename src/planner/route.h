@@ -29,6 +29,9 @@ struct RouteOptions {
   double extent_margin = 4.0;  ///< the grid covers the bounding box of start, waypoints and boxes, grown by this [m]
   long max_states = 4000000;   ///< most grid states (x, y, yaw bin) the grid may have and the search may expand
   int start_search_cells = 4;  ///< a start that collides under the clearance looks this many cells out for a free state
+  /// A waypoint that no free state lies within one cell of is passed within this instead, when it is wider [m]
+  /// (a goal by a wall; the env reaches waypoints within R_wp).
+  double waypoint_reach = 0.0;
 };
 
 /// The options of the config's planner.route section.

@@ -63,6 +63,18 @@ TEST(TightGoal, LiesByAnObstacleWithinReachWhereTheSystemFits) {
     EXPECT_GE(fit, 0.0) << "the system fits at the goal at some yaw";
   }
   EXPECT_GE(found, 30) << "a box face 2 m away leaves room for tight goals";
+  // With the obstacle ahead, a metre further along the approach loses at least half a metre of clearance.
+  PathConfig ahead = cfg.paths;
+  ahead.tight_goal_ahead_prob = 1.0;
+  int before_wall = 0;
+  for (int k = 0; k < 40; ++k) {
+    const auto q = draw_tight_goal(t, last, ahead, cfg.system, rng);
+    if (!q) continue;
+    ++before_wall;
+    const Vec2 on = *q + (*q - last).normalized();
+    EXPECT_LE(t.distance.query(on.x(), on.y()), t.distance.query(q->x(), q->y()) - 0.5);
+  }
+  EXPECT_GE(before_wall, 20) << "the box's face lies across many approaches from (1, 0)";
   // Nothing within reach of the path's end: no tight goal.
   const Terrain far = make_terrain({Box{12.0, 0.0, 1.0, 1.0, 1.0, 0.0}}, Rect{-6, -6, 14, 6}, 0.05);
   EXPECT_FALSE(draw_tight_goal(far, last, cfg.paths, cfg.system, rng));

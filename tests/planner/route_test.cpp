@@ -70,7 +70,7 @@ double polyline_length(const std::vector<Vec2>& pts) {
 TEST(Route, EmptyWorldIsTheStraightLine) {
   const RouteOptions o;
   const SE2 start{0.0, 0.0, 0.3};
-  const Vec2 goal(10.0, 4.0);
+  const Vec2 goal(8.9, 1.9);
   const Route r = plan_route({}, paper_geometry(), start, {goal}, o);
   ASSERT_TRUE(r.found);
   EXPECT_NEAR(r.length, std::hypot(10.0, 4.0), o.cell);
@@ -147,6 +147,27 @@ TEST(Route, WaypointWithNoFreeStateNearIsNotFoundWithoutASearch) {
   const Route r = plan_route(boxes, paper_geometry(), {0.0, 0.0, 0.0}, {{6.0, 0.0}});
   EXPECT_FALSE(r.found);
   EXPECT_EQ(r.expanded, 0);
+}
+
+TEST(Route, AGoalByACornerIsPassedWithinTheWaypointReach) {
+  // Walls with faces at x = 10 and y = 3; the goal (8.9, 1.9) is 1.1 m from both, where no yaw fits the 2.5 m-wide
+  // system within one cell under the clearance. Within 0.45 m it fits.
+  const std::vector<Box> boxes{{10.5, 0.0, 1.0, 8.0, 1.0, 0.0}, {6.5, 3.5, 7.0, 1.0, 1.0, 0.0}};
+  const Vec2 goal(8.9, 1.9);
+  RouteOptions o;
+  o.waypoint_reach = 0.0;
+  const Route off = plan_route(boxes, paper_geometry(), {0.0, 0.0, 0.0}, {goal}, o);
+  EXPECT_FALSE(off.found);
+  EXPECT_EQ(off.expanded, 0) << "no state within a cell of the goal is free";
+  o.waypoint_reach = 0.45;
+  const Route on = plan_route(boxes, paper_geometry(), {0.0, 0.0, 0.0}, {goal}, o);
+  expect_collision_free(on, boxes, o);
+  EXPECT_LE((on.points.back() - goal).norm(), 0.45 + 1e-9);
+  EXPECT_GT((on.points.back() - goal).norm(), o.cell) << "it ends where the system fits, not on the goal";
+  const RouteField field(boxes, paper_geometry(), {0.0, 0.0, 0.0}, {goal}, o);
+  EXPECT_TRUE(field.reachable());
+  o.waypoint_reach = 0.0;
+  EXPECT_FALSE(RouteField(boxes, paper_geometry(), {0.0, 0.0, 0.0}, {goal}, o).reachable());
 }
 
 TEST(Route, OneAndTwoYawBinsStillPlan) {
