@@ -136,6 +136,8 @@ rewards:
   w_walk: 0.0            # agent_walk: max(0, (|v_base1| + |v_base2|) / 2 - |v_obj|) (ours; configs/walk.yaml)
   w_relief_sideways: 0.0 # relief_sideways: sum over bases on ground not level of (sideways speed)^2 (ours)
   w_goal: 0.0            # goal_reached: 1 on the step that reaches the last waypoint, x dt: 40 pays 2 once (ours; configs/goal_wall.yaml)
+  w_abreast: 0.0         # abreast_near_goal: min(|theta|, pi - |theta|)^2 of the command's angle theta in the object frame, near the goal (ours)
+  abreast_goal_radius: 2.0  # ... with the object this near its last waypoint, m
   relief_level_tol: 0.03 # ground is not level under a base when it spans more than this within relief_probe, m
   relief_probe: 0.45     # half the base's length: the ground is sampled this far ahead, behind, beside, m
   d_min_obj: centre      # d_min of the object: centre (paper: the object frame) or bar (nearest point of the bar, ours)

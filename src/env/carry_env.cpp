@@ -322,6 +322,7 @@ StepResult CarryEnv::step(const float* action, float* obs) {
           !ground_level_at(source_->terrain().ground, pose, cfg_.rewards.relief_probe, cfg_.rewards.relief_level_tol);
     }
   s.goal_reached = next_wp_ >= static_cast<int>(episode_.path.size());
+  s.goal_distance = goal_distance();
   r.reward = evaluate_rewards(terms_, s, cfg_.rewards, last_terms_.data());
   for (std::size_t k = 0; k < terms_.size(); ++k) term_sums_[k] += last_terms_[k];
   return_ += r.reward;

@@ -99,6 +99,8 @@ inline constexpr ChoiceNames<ObjectDistance, 2> kObjectDistanceNames = {
   X(number, w_walk, Bound::closed(-10000.0, 10000.0), "ours: the bases' mean speed above the object's [m/s] (0 in the paper's recipe)") \
   X(number, w_relief_sideways, Bound::closed(-10000.0, 10000.0), "ours: each base's squared sideways speed where the ground under it is not level [m^2/s^2] (0 in the paper's recipe)") \
   X(number, w_goal, Bound::closed(-10000.0, 10000.0), "ours: paid once, on the step that reaches the last waypoint (0 in the paper's recipe)") \
+  X(number, w_abreast, Bound::closed(-10000.0, 10000.0), "ours: the bar's squared angle off across the command, near the goal [rad^2] (0 in the paper's recipe)") \
+  X(number, abreast_goal_radius, Bound::closed(0.0, 100.0), "w_abreast charges with the object this near its last waypoint [m]") \
   X(number, relief_level_tol, Bound::left_open(0.0, 5.0), "ground is not level under a base when its height within relief_probe of the base's centre spans more than this [m]") \
   X(number, relief_probe, Bound::left_open(0.0, 5.0), "the ground is sampled this far ahead, behind and to each side of a base's centre [m]") \
   X(number, alpha, Bound::closed(0.0, 1000.0), "distance penalty decay (paper: alpha)") \

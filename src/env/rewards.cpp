@@ -68,6 +68,13 @@ double action_l2(const RewardState& s, const RewardConfig&) {
 
 double goal_reached(const RewardState& s, const RewardConfig&) { return s.goal_reached ? 1.0 : 0.0; }
 
+double abreast_near_goal(const RewardState& s, const RewardConfig& cfg) {
+  if (s.goal_distance > cfg.abreast_goal_radius) return 0.0;
+  const double t = std::abs(std::atan2(s.c_obj.y(), s.c_obj.x()));
+  const double e = std::min(t, std::numbers::pi - t);
+  return e * e;
+}
+
 double agent_walk(const RewardState& s, const RewardConfig&) {
   const double v_obj = std::hypot(s.v_obj_in_obj.vx, s.v_obj_in_obj.vy);
   return std::max(0.0, 0.5 * (s.speed_base1 + s.speed_base2) - v_obj);
@@ -99,6 +106,7 @@ std::vector<RewardTerm> make_reward_terms(const RewardConfig& c) {
       {"agent_walk", "w_walk", c.w_walk, &agent_walk},
       {"relief_sideways", "w_relief_sideways", c.w_relief_sideways, &relief_sideways},
       {"goal_reached", "w_goal", c.w_goal, &goal_reached},
+      {"abreast_near_goal", "w_abreast", c.w_abreast, &abreast_near_goal},
   };
 }
 

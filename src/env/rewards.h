@@ -28,6 +28,7 @@ struct RewardState {
   std::array<double, 2> sideways_speed{};       ///< each base's velocity along its own y axis [m/s]
   std::array<bool, 2> on_relief{};              ///< the ground under each base is not level (relief_level_tol)
   bool goal_reached = false;                    ///< this step reached the episode's last waypoint
+  double goal_distance = 0.0;                   ///< from the object to the episode's last waypoint [m]
 };
 
 /// R_t = c . v_obj_xy / max(|v_obj_xy|, tracking_min_speed)  (w_1).
@@ -60,6 +61,10 @@ double relief_sideways(const RewardState& s, const RewardConfig& cfg);
 /// Ours: R_goal = 1 on the step that reaches the last waypoint, else 0 (a one-off bonus: w_goal x dt_hl with
 /// scale_by_dt). Without it the paper's rewards pay nothing for ending an episode at its goal.
 double goal_reached(const RewardState& s, const RewardConfig& cfg);
+/// Ours: P_abreast = min(|theta|, pi - |theta|)^2, theta = atan2(c_y, c_x), with the object within
+/// abreast_goal_radius of its last waypoint, else 0: near the goal the bar should lie across the command (abreast),
+/// the pose in which the object gets nearest a wall ahead; the paper's w_2 pays the opposite (single file).
+double abreast_near_goal(const RewardState& s, const RewardConfig& cfg);
 
 /// One row of the reward table.
 struct RewardTerm {

@@ -139,15 +139,32 @@ TEST_F(RewardsTest, GoalReachedPaysOnceOnTheStepThatReachesTheGoal) {
   EXPECT_DOUBLE_EQ(goal_reached(s, cfg), 1.0);
 }
 
+TEST_F(RewardsTest, AbreastNearGoalChargesTheBarsAngleOffAcrossTheCommandNearTheGoalOnly) {
+  RewardState s;
+  s.goal_distance = 1.5;  // within abreast_goal_radius (2 m)
+  s.c_obj = {1.0, 0.0};   // the command straight ahead: abreast
+  EXPECT_DOUBLE_EQ(abreast_near_goal(s, cfg), 0.0);
+  s.c_obj = {-1.0, 0.0};  // straight behind: abreast too
+  EXPECT_NEAR(abreast_near_goal(s, cfg), 0.0, 1e-12);
+  s.c_obj = {0.0, 1.0};  // along the bar: single file, (pi/2)^2
+  EXPECT_NEAR(abreast_near_goal(s, cfg), std::numbers::pi * std::numbers::pi / 4.0, 1e-12);
+  s.c_obj = {1.0, 1.0};  // 45 deg: (pi/4)^2
+  EXPECT_NEAR(abreast_near_goal(s, cfg), std::numbers::pi * std::numbers::pi / 16.0, 1e-12);
+  s.goal_distance = 2.5;  // farther than the radius: nothing
+  EXPECT_DOUBLE_EQ(abreast_near_goal(s, cfg), 0.0);
+}
+
 TEST_F(RewardsTest, TableHasThePapersNineTermsAndWeightsThenOurs) {
   const auto terms = make_reward_terms(cfg);
-  ASSERT_EQ(terms.size(), 14u);
+  ASSERT_EQ(terms.size(), 15u);
   EXPECT_EQ(terms[9].name, "action_rate_sq");
   EXPECT_EQ(terms[10].name, "action_l2");
   EXPECT_EQ(terms[11].name, "agent_walk");
   EXPECT_EQ(terms[12].name, "relief_sideways");
   EXPECT_EQ(terms[13].name, "goal_reached");
   EXPECT_DOUBLE_EQ(terms[13].weight, 0.0);
+  EXPECT_EQ(terms[14].name, "abreast_near_goal");
+  EXPECT_DOUBLE_EQ(terms[14].weight, 0.0);
   EXPECT_DOUBLE_EQ(terms[11].weight, 0.0);  // off in the paper's recipe
   EXPECT_DOUBLE_EQ(terms[12].weight, 0.0);
   EXPECT_DOUBLE_EQ(terms[9].weight, 0.0);  // off in the paper's recipe

@@ -70,7 +70,7 @@ double polyline_length(const std::vector<Vec2>& pts) {
 TEST(Route, EmptyWorldIsTheStraightLine) {
   const RouteOptions o;
   const SE2 start{0.0, 0.0, 0.3};
-  const Vec2 goal(8.9, 1.9);
+  const Vec2 goal(10.0, 4.0);
   const Route r = plan_route({}, paper_geometry(), start, {goal}, o);
   ASSERT_TRUE(r.found);
   EXPECT_NEAR(r.length, std::hypot(10.0, 4.0), o.cell);
