@@ -334,7 +334,7 @@ StepResult CarryEnv::step(const float* action, float* obs) {
   ground_contact_steps_ += above(ground_contact_force_);
 
   TerminationState ts;
-  ts.goal_reached = next_wp_ >= static_cast<int>(episode_.path.size());
+  ts.goal_reached = s.goal_reached;
   ts.max_tilt = std::max(world_->base_tilt(0), world_->base_tilt(1));
   ts.min_base_height = std::min(world_->base_height(0), world_->base_height(1));
   ts.low_level_fell = loco_->fallen();

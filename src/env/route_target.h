@@ -24,12 +24,12 @@ inline Vec2 route_lookahead_target(const std::vector<Vec2>& route, const Vec2& n
 /// the waypoint (straight on from the route's end when none is). An empty route: the straight distance.
 inline double route_length_to_waypoint(const std::vector<Vec2>& route, const Vec2& next_waypoint, const Vec2& object,
                                        double reach, double lookahead) {
+  if (route.empty()) return (next_waypoint - object).norm();
+  // The look-ahead target's index, as route_lookahead_target picks it.
   std::size_t t = 0;
   while (t < route.size() && (route[t] - next_waypoint).norm() > reach && (route[t] - object).norm() < lookahead) ++t;
-  if (route.empty() || t == route.size() || (route[t] - next_waypoint).norm() <= reach) {
-    if (t < route.size() || route.empty()) return (next_waypoint - object).norm();
-    t = route.size() - 1;  // no point that far: the route's last point is the target
-  }
+  if (t < route.size() && (route[t] - next_waypoint).norm() <= reach) return (next_waypoint - object).norm();
+  if (t == route.size()) t = route.size() - 1;  // no point that far: the route's last point is the target
   double d = (route[t] - object).norm();
   for (std::size_t i = t + 1; i < route.size(); ++i) {
     if ((route[i] - next_waypoint).norm() <= reach) return d + (next_waypoint - route[i - 1]).norm();
