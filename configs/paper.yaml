@@ -94,6 +94,7 @@ paths:
   tight_goal_clearance: 0.3  # its clearance lies in [this, d_s_wp), and some yaw of the system fits there
   tight_goal_reach: 3.0  # it lies 2 R_wp to this far from the path's last waypoint, on a straight line clear by tight_goal_clearance
   tight_goal_ahead_prob: 0.0  # share of them whose obstacle lies ahead of the approach (a goal before a wall), not beside it
+  tight_goal_start_prob: 0.0  # share of those episodes that start at the path's last waypoint, at any yaw (the goal maybe behind)
 
 observation:
   HxW: [4.0, 6.0]        # height-map extent along object x and object y (paper: HxW)

@@ -129,19 +129,26 @@ EpisodeSpec CurriculumSource::sample(int level, std::mt19937& rng) const {
   e.path_length = p.length;
   e.level = p.level;
   e.duration_s = cfg_.terminations.episode_length_s;
+  bool start_by_goal = false;  // the episode starts at the path's last waypoint, at any yaw
   if (cfg_.paths.tight_goal_prob > 0.0 &&
       std::uniform_real_distribution<double>(0.0, 1.0)(rng) < cfg_.paths.tight_goal_prob)
     if (const auto q = draw_tight_goal(curriculum_.terrain, e.path.back(), cfg_.paths, cfg_.system, rng)) {
       e.path_length += (*q - e.path.back()).norm();
       e.path.push_back(*q);
+      if (cfg_.paths.tight_goal_start_prob > 0.0 &&
+          std::uniform_real_distribution<double>(0.0, 1.0)(rng) < cfg_.paths.tight_goal_start_prob) {
+        e.path = {e.path[e.path.size() - 2], *q};
+        e.path_length = (*q - e.path[0]).norm();
+        start_by_goal = true;
+      }
     }
-  const Vec2 d = p.waypoints[1] - p.waypoints[0];
+  const Vec2 d = e.path[1] - e.path[0];
   const double heading = std::atan2(d.y(), d.x());
-  std::uniform_real_distribution<double> yaw_offset(-cfg_.spawn.yaw_range_deg, cfg_.spawn.yaw_range_deg);
+  const double yaw_range = start_by_goal ? 180.0 : cfg_.spawn.yaw_range_deg;
+  std::uniform_real_distribution<double> yaw_offset(-yaw_range, yaw_range);
   double best_gap = -std::numeric_limits<double>::infinity();
   for (int a = 0; a < cfg_.spawn.attempts; ++a) {
-    const SE2 pose{p.waypoints[0].x(), p.waypoints[0].y(),
-                   wrap_angle(heading + yaw_offset(rng) * std::numbers::pi / 180.0)};
+    const SE2 pose{e.path[0].x(), e.path[0].y(), wrap_angle(heading + yaw_offset(rng) * std::numbers::pi / 180.0)};
     const double gap = system_clearance(curriculum_.terrain, pose, cfg_.system);
     if (gap > best_gap) {
       best_gap = gap;

@@ -94,6 +94,22 @@ TEST(CurriculumSource, TightGoalsEndTheirShareOfThePathsByAnObstacle) {
     return tight;
   };
   EXPECT_EQ(tight_share(0.0), 0) << "every path's waypoints keep d_s_wp";
+  // Started by the goal: two waypoints, the start on the first, the goal within reach of it.
+  cfg.paths.tight_goal_prob = 1.0;
+  cfg.paths.tight_goal_start_prob = 1.0;
+  const CurriculumSource by_goal(cfg, cfg.seed);
+  std::mt19937 rng(5);
+  int short_episodes = 0;
+  for (int k = 0; k < 40; ++k) {
+    const EpisodeSpec e = by_goal.sample(k % cfg.terrain.N_C, rng);
+    if (e.path.size() != 2u) continue;
+    ++short_episodes;
+    EXPECT_NEAR((e.start.position() - e.path[0]).norm(), 0.0, 1e-12);
+    EXPECT_LE(e.path_length, cfg.paths.tight_goal_reach + 1e-9);
+    EXPECT_LT(by_goal.terrain().distance.query(e.path[1].x(), e.path[1].y()), cfg.paths.d_s_wp);
+  }
+  EXPECT_GE(short_episodes, 12);
+  cfg.paths.tight_goal_start_prob = 0.0;
   EXPECT_GE(tight_share(1.0), 30) << "most goals find an obstacle within reach on the curriculum's levels";
 }
 
