@@ -204,14 +204,12 @@ int run_eval(const std::string& config_path, const EvalFlags& f) {
   std::fprintf(human, "  time to goal %.2f +- %.2f s; control %.0f Hz; %.0f decisions/s on one core; %.1f s wall\n",
                r.time_to_goal.mean, r.time_to_goal.std, r.control_rate_hz, r.decisions_per_s, r.wall_s);
   // The walk and the turn rate are means over successes: none reads "--", not nan.
-  const auto over_successes = [](double v, const char* fmt_spec) {
-    return std::isfinite(v) ? fmt::format(fmt::runtime(fmt_spec), v) : std::string("--");
-  };
+  const auto over_successes = [](double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v) : std::string("--"); };
   std::fprintf(human,
                "  path efficiency: shortest route %.2f m, SPL %.3f, collision-free SPL %.3f; agents walk %sx the "
                "object's path, their bases turn %s rad/s\n",
-               r.shortest_route_m, r.spl, r.spl_collision_free, over_successes(r.agent_path_ratio, "{:.2f}").c_str(),
-               over_successes(r.base_turn_rate, "{:.2f}").c_str());
+               r.shortest_route_m, r.spl, r.spl_collision_free, over_successes(r.agent_path_ratio).c_str(),
+               over_successes(r.base_turn_rate).c_str());
   if (r.falls > 0 || cfg.locomotion.model == LocomotionFidelity::kFullBody)
     std::fprintf(human, "  falls: %d in %.0f simulated seconds (%.2f per 1,000 s)\n", r.falls, r.simulated_s,
                  r.simulated_s > 0.0 ? 1000.0 * r.falls / r.simulated_s : 0.0);

@@ -184,7 +184,8 @@ void CarryEnv::compute_state() {
   const Vec2& wp = episode_.path[std::min(next_wp_, n - 1)];
   const Vec2 to_wp = (target ? *target : wp) - object_.position();
   if (to_wp.norm() > 1e-9) c_obj_ = rotate(to_wp, -object_.yaw).normalized();
-  d_wp_ = route_length_to_waypoint(route_, wp, object_.position(), cfg_.paths.R_wp, route_lookahead_);
+  if (layout_.waypoint_distance)
+    d_wp_ = route_length_to_waypoint(route_, wp, object_.position(), cfg_.paths.R_wp, route_lookahead_);
 }
 
 void CarryEnv::write_observation(float* obs) {

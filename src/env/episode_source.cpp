@@ -19,8 +19,6 @@ constexpr double kSpawnComfortGap = 0.15;
 // A tight goal is drawn at most this many times per episode, and each draw tries this many yaws of the system.
 constexpr int kTightGoalAttempts = 50;
 constexpr int kTightGoalYaws = 16;
-// Spacing of the clearance samples along the segment to a tight goal, in distance-field cells (as paths.cpp).
-constexpr double kTightGoalStepCells = 0.5;
 // An obstacle lies ahead of a tight goal when one more metre along the approach loses at least this much clearance.
 constexpr double kAheadLook = 1.0;
 constexpr double kAheadLoss = 0.5;
@@ -91,16 +89,17 @@ double system_clearance(const Terrain& terrain, const SE2& object, const SystemC
 std::optional<Vec2> draw_tight_goal(const Terrain& terrain, const Vec2& last, const PathConfig& cfg,
                                     const SystemConfig& sys, std::mt19937& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const double step = kTightGoalStepCells * terrain.height.resolution();
+  const double step = kClearanceStepCells * terrain.height.resolution();
   const bool ahead = cfg.tight_goal_ahead_prob > 0.0 && unit(rng) < cfg.tight_goal_ahead_prob;
   for (int a = 0; a < kTightGoalAttempts; ++a) {
     const double r = 2.0 * cfg.R_wp + (cfg.tight_goal_reach - 2.0 * cfg.R_wp) * unit(rng);
     const double phi = 2.0 * std::numbers::pi * unit(rng);
-    const Vec2 q = last + r * Vec2(std::cos(phi), std::sin(phi));
+    const Vec2 dir(std::cos(phi), std::sin(phi));
+    const Vec2 q = last + r * dir;
     const double c = terrain.distance.query(q.x(), q.y());
     if (c < cfg.tight_goal_clearance || c >= cfg.d_s_wp) continue;
     if (ahead) {
-      const Vec2 beyond = q + kAheadLook * Vec2(std::cos(phi), std::sin(phi));
+      const Vec2 beyond = q + kAheadLook * dir;
       if (terrain.distance.query(beyond.x(), beyond.y()) > c - kAheadLoss) continue;
     }
     if (segment_clearance(terrain.distance, last, q, step) < cfg.tight_goal_clearance) continue;

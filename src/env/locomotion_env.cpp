@@ -128,7 +128,8 @@ double LocomotionEnv::ground_height() const {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const Eigen::Vector2d hip = hip_in_base(cfg_.quadruped, leg);
     const double hx = hip.x(), hy = hip.y();
-    h += relief_height(slabs_, p[0] + R[0] * hx + R[1] * hy, p[1] + R[3] * hx + R[4] * hy) / kNumLegs;
+    h += relief_height(slabs_, p[0] + R[0] * hx + R[1] * hy, p[1] + R[3] * hx + R[4] * hy) /
+         static_cast<double>(kNumLegs);
   }
   return h;
 }

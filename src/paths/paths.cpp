@@ -16,10 +16,6 @@ namespace {
 /// Rejection-sampling draws allowed per requested free point before giving up with fewer points.
 constexpr int kSampleAttemptsPerPoint = 50;
 
-/// Spacing of the clearance samples along a graph edge, in distance-field cells: half a cell, so that no
-/// obstacle cell can fall between two samples.
-constexpr double kClearanceStepCells = 0.5;
-
 struct Edge {
   int to;
   double w;

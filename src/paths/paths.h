@@ -42,6 +42,10 @@ struct PathLibrary {
   const Path& sample(int level, std::mt19937& rng) const;
 };
 
+/// Spacing of segment_clearance's samples along a segment, in distance-field cells: half a cell, so that no obstacle
+/// cell can fall between two samples.
+inline constexpr double kClearanceStepCells = 0.5;
+
 /// Clearance of the straight segment a-b: the smallest distance-field value sampled along it.
 double segment_clearance(const DistanceField& field, const Vec2& a, const Vec2& b, double step);
 

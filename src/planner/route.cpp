@@ -383,7 +383,7 @@ class RouteGrid {
   }
 
   /// The distance within which a state passes waypoint k: one cell, or RouteOptions::waypoint_reach for a waypoint
-  /// that no free state lies within one cell of (widen_blocked_waypoints).
+  /// that no free state lies within one cell of (set_waypoint_reach).
   double reach_of(int k) const { return reach_.empty() ? o_.cell : reach_[static_cast<std::size_t>(k)]; }
   /// True when state s is within reach_of(k) of waypoint k: it passes the waypoint.
   bool reaches(int s, int k) const { return (xy_of(s) - waypoints_[k]).norm() <= reach_of(k); }
@@ -410,14 +410,22 @@ class RouteGrid {
         }
     return false;
   }
-  /// A waypoint with no free state within one cell (a goal by a wall, where the whole footprint does not fit on it)
-  /// is passed within RouteOptions::waypoint_reach instead, when that is wider: the env reaches it within R_wp.
+  /// Sets each waypoint's reach: one cell, or, for a waypoint with no free state within one cell (a goal by a wall,
+  /// where the whole footprint does not fit on it), RouteOptions::waypoint_reach when that is wider (the env reaches
+  /// waypoints within R_wp). True when every waypoint has a free state within its reach (else no route passes it).
   template <class Free>
-  void widen_blocked_waypoints(const Free& is_free) {
+  bool set_waypoint_reach(const Free& is_free) {
     reach_.assign(waypoints_.size(), o_.cell);
-    if (o_.waypoint_reach <= o_.cell) return;
-    for (int k = 0; k < static_cast<int>(waypoints_.size()); ++k)
-      if (!any_state_near(k, is_free)) reach_[static_cast<std::size_t>(k)] = o_.waypoint_reach;
+    bool all = true;
+    for (int k = 0; k < static_cast<int>(waypoints_.size()); ++k) {
+      if (any_state_near(k, is_free)) continue;
+      if (o_.waypoint_reach > o_.cell) {
+        reach_[static_cast<std::size_t>(k)] = o_.waypoint_reach;
+        if (any_state_near(k, is_free)) continue;
+      }
+      all = false;
+    }
+    return all;
   }
 
   // --- the route from a grid path -----------------------------------------------------------------------------
@@ -527,7 +535,7 @@ class RouteGrid {
   RouteOptions o_;
   SE2 anchor_;
   std::vector<Vec2> waypoints_;
-  std::vector<double> reach_;  ///< per waypoint: within this it is passed (widen_blocked_waypoints; empty: one cell)
+  std::vector<double> reach_;  ///< per waypoint: within this it is passed (set_waypoint_reach; empty: one cell)
   SystemGeometry nominal_, grown_, safe_, roomy_;
   bool prefer_roomy_ = false;
   int nb_ = 1;
@@ -612,19 +620,13 @@ class RoutePlanner : public RouteGrid {
     return -1;
   }
 
-  /// True when some free grid state lies within one cell of waypoint k (else no search can pass it).
-  bool has_free_state_near(int k) {
-    return any_state_near(k, [this](int s) { return free(s); });
-  }
-
   /// A* from the start state to a state that has passed every waypoint; the nodes from start to goal, or empty.
   std::vector<int> search(long& expanded) {
-    widen_blocked_waypoints([this](int s) { return free(s); });
+    // A waypoint no free state lies near spares a search of the whole grid.
+    if (!set_waypoint_reach([this](int s) { return free(s); })) return {};
     for (int k = static_cast<int>(waypoints_.size()) - 2; k >= 0; --k)
       rest_[k] =
           rest_[k + 1] + std::max(0.0, octile(waypoints_[k + 1] - waypoints_[k]) - tolerance(k) - tolerance(k + 1));
-    for (int k = 0; k < static_cast<int>(waypoints_.size()); ++k)
-      if (!has_free_state_near(k)) return {};  // spares a search of the whole grid
     const int s0 = start_state();
     if (s0 < 0) return {};
     const int m = static_cast<int>(waypoints_.size());
@@ -690,7 +692,7 @@ class RouteField::Impl : public RouteGrid {
         safe(s);
         roomy(s);
       }
-    widen_blocked_waypoints([this](int s) { return known_free(s); });
+    set_waypoint_reach([this](int s) { return known_free(s); });  // an unreachable waypoint leaves its field empty
     const int m = static_cast<int>(waypoints_.size());
     fields_.resize(static_cast<std::size_t>(m));
     for (int k = m - 1; k >= 0; --k) fields_[static_cast<std::size_t>(k)] = cost_to_go(k);

@@ -15,18 +15,9 @@ Teacher load_teacher(const Config& cfg, const std::string& path) {
   std::vector<Config> layouts = {cfg};
   for (Config& c : observation_prefixes(cfg)) layouts.push_back(std::move(c));
   std::string reasons;
-  for (const Config& c : layouts) {
-    const PolicySpec spec = carry_policy_spec(c, "ppo");
-    auto policy = std::make_unique<Ppo>(cfg.ppo, spec, 1, cfg.seed);
-    try {
-      policy->load(path);
-    } catch (const UserError& e) {
-      reasons += fmt::format("{}  as {}: {}", reasons.empty() ? "" : "\n", spec.layout_id, e.what());
-      continue;
-    }
-    return {path, std::move(policy), spec.obs_dim};
-  }
-  throw UserError(fmt::format("teacher '{}' is no centralized carry policy of this observation:\n{}", path, reasons));
+  if (auto p = load_as_first_layout(layouts, "ppo", path, reasons))
+    return {path, std::move(p->policy), p->spec.obs_dim};
+  throw UserError(fmt::format("teacher '{}' is no centralized carry policy of this observation:{}", path, reasons));
 }
 
 Teachers::Teachers(const Config& cfg, const std::string& teacher, const std::string& teacher_moving, int num_envs)

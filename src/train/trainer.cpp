@@ -103,6 +103,22 @@ std::vector<Config> observation_prefixes(const Config& cfg) {
   return prefixes;
 }
 
+std::optional<LoadedCarryPolicy> load_as_first_layout(const std::vector<Config>& layouts, const std::string& method,
+                                                      const std::string& path, std::string& reasons) {
+  for (const Config& c : layouts) {
+    LoadedCarryPolicy p{carry_policy_spec(c, method), nullptr};
+    p.policy = std::make_unique<Ppo>(carry_ppo_config(c, method), p.spec, 1, c.seed);
+    try {
+      p.policy->load(path);
+    } catch (const UserError& e) {
+      reasons += fmt::format("\n  as {}: {}", p.spec.layout_id, e.what());
+      continue;
+    }
+    return p;
+  }
+  return std::nullopt;
+}
+
 PolicySpec carry_policy_spec(const Config& cfg, const std::string& method) {
   const ObsLayout layout = ObsLayout::from_config(cfg.observation);
   PolicySpec spec;
@@ -668,17 +684,7 @@ namespace {
 /// observation_prefixes(cfg) it loads as. None is a UserError naming each layout tried and why it failed.
 PolicySpec widened_from(const Config& cfg, const std::string& method, const std::string& path) {
   std::string reasons;
-  for (const Config& c : observation_prefixes(cfg)) {
-    const PolicySpec spec = carry_policy_spec(c, method);
-    Ppo probe(carry_ppo_config(c, method), spec, 1, cfg.seed);
-    try {
-      probe.load(path);
-    } catch (const UserError& e) {
-      reasons += fmt::format("\n  as {}: {}", spec.layout_id, e.what());
-      continue;
-    }
-    return spec;
-  }
+  if (auto p = load_as_first_layout(observation_prefixes(cfg), method, path, reasons)) return p->spec;
   throw UserError(fmt::format("--init-widen: checkpoint '{}' is no policy of a shorter observation:{}", path, reasons));
 }
 

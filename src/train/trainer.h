@@ -5,6 +5,7 @@
 // (iteration count and curriculum levels continue), and a clean stop with a checkpoint on request.
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -91,6 +92,15 @@ std::string carry_layout_id(const Config& cfg, const std::string& method = "ppo"
 /// The configs whose carry observation is a proper prefix of `cfg`'s: without d_wp, then also without the motion
 /// channel (those of the two that are on), longest first.
 std::vector<Config> observation_prefixes(const Config& cfg);
+/// A carry policy loaded from a checkpoint, with the spec of the layout it loaded as.
+struct LoadedCarryPolicy {
+  PolicySpec spec;
+  std::unique_ptr<Ppo> policy;
+};
+/// The checkpoint at `path` loaded as the first of `layouts` (carry_policy_spec(layout, method)) that fits it; none:
+/// nullopt, with "\n  as <layout id>: <why>" appended to `reasons` for each layout tried.
+std::optional<LoadedCarryPolicy> load_as_first_layout(const std::vector<Config>& layouts, const std::string& method,
+                                                      const std::string& path, std::string& reasons);
 
 /// The policy of the carrying task for `method` ("ppo": centralized actor; "mappo": the agents of
 /// mappo_agent_slices); another method is a UserError.
