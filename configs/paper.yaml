@@ -114,6 +114,9 @@ observation:
   waypoint_distance:     # d_wp, the next waypoint's distance, one entry after the maps: a goal before a wall, not beyond it (ours; configs/goal_wall.yaml)
     enabled: false
     max: 2.0             # d_wp = min(distance, max): farther than this every waypoint reads the same
+  turn:                  # the task turned by pi, agents swapped, while the command lies behind the object frame (ours)
+    enabled: false
+    hysteresis: 0.3      # turned below c_x = -0.3, back above +0.3: a command along the bar keeps its frame
 
 action:
   v_min: -0.8            # scaled-tanh lower bound, m/s and rad/s (paper: v_min)

@@ -35,7 +35,8 @@ DeployPipeline::DeployPipeline(const Config& cfg, const std::array<SE2, 2>& worl
       map_stamp_{-kNever, -kNever},
       direct_map_stamp_(-kNever),
       joystick_(cfg.deploy.joystick.deadzone),
-      command_stamp_(-kNever) {}
+      command_stamp_(-kNever),
+      turn_(layout_, cfg.observation, cfg.action) {}
 
 std::optional<std::string> DeployPipeline::reject(int& counter, std::string reason) {
   ++counter;
@@ -172,6 +173,7 @@ bool DeployPipeline::observe(double now, float* obs) {
     obs[layout_.waypoint_distance_index()] =
         static_cast<float>(std::min(use_joystick_ ? cfg_.observation.waypoint_distance_max : waypoints_->distance(),
                                     cfg_.observation.waypoint_distance_max));
+  turn_.observe(c_obj_.x(), obs);
   observed_ = true;
   return true;
 }
@@ -219,9 +221,12 @@ DeployDecision DeployPipeline::act(double now, const float* raw) {
       }
   }
   d.action_in_obj = {};
-  if (!d.stopped)
+  if (!d.stopped) {
+    std::array<float, 6> plain;
+    turn_.act(raw, plain.data());
     for (int k = 0; k < 6; ++k)
-      d.action_in_obj[k] = std::clamp(static_cast<double>(raw[k]), cfg_.action.v_min, cfg_.action.v_max);
+      d.action_in_obj[k] = std::clamp(static_cast<double>(plain[k]), cfg_.action.v_min, cfg_.action.v_max);
+  }
   // As CarryEnv::step: each base's object-frame velocity rotated into its base frame.
   for (int i = 0; i < 2; ++i) {
     const double psi = observed_ ? state_.psi_obj_base[i] : 0.0;

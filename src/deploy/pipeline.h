@@ -143,6 +143,7 @@ class DeployPipeline {
   bool use_joystick_ = false;
   double command_stamp_;
   std::array<double, 6> last_action_{};
+  TurnFrame turn_;  ///< observation.turn: the frame the policy sees and acts in, as CarryEnv's
   ObjectState state_{};
   Vec2 c_obj_ = Vec2::Zero();
   bool observed_ = false;

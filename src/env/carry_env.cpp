@@ -24,7 +24,8 @@ CarryEnv::CarryEnv(const Config& cfg, std::shared_ptr<const EpisodeSource> sourc
       layout_(ObsLayout::from_config(cfg.observation)),
       terms_(make_reward_terms(cfg.rewards)),
       env_id_(env_id),
-      rng_(static_cast<std::mt19937::result_type>(seed + static_cast<std::uint64_t>(env_id))) {
+      rng_(static_cast<std::mt19937::result_type>(seed + static_cast<std::uint64_t>(env_id))),
+      turn_(layout_, cfg.observation, cfg.action) {
   TANDEM_CHECK(source_ != nullptr, "an env needs an episode source");
   const WorldSpec spec = source_->world_spec(cfg);
   L_ = spec.system.L;
@@ -95,6 +96,7 @@ void CarryEnv::reset(float* obs) {
 void CarryEnv::start_episode() {
   episode_ = source_->sample(level_, rng_);
   route_.clear();
+  turn_.reset();
   world_->reset(episode_.start, 0.0, 0.0);
   const LowLevelRandomization& rnd = cfg_.locomotion.randomization;
   latency_steps_ = 0;
@@ -227,6 +229,13 @@ void CarryEnv::write_observation(float* obs) {
   if (layout_.motion) augment_motion_map(layout_, nc, cfg_.terrain.H_obs, rng_, obs + layout_.motion_offset());
   if (layout_.waypoint_distance)
     obs[layout_.waypoint_distance_index()] = static_cast<float>(std::min(d_wp_, nc.waypoint_distance_max));
+  turn_.observe(c_obj_.x(), obs);
+}
+
+std::array<float, 6> CarryEnv::applied_action() const {
+  std::array<float, 6> a;
+  for (int k = 0; k < ObsLayout::kActionDim; ++k) a[k] = static_cast<float>(action_[k]);
+  return a;
 }
 
 StepResult CarryEnv::step(const float* action, float* obs) {
@@ -237,6 +246,9 @@ StepResult CarryEnv::step(const float* action, float* obs) {
       finish_episode(EndReason::kInvalidAction, obs, r);
       return r;
     }
+  std::array<float, ObsLayout::kActionDim> plain;
+  turn_.act(action, plain.data());
+  action = plain.data();
   last_action_ = action_;
   for (int k = 0; k < ObsLayout::kActionDim; ++k)
     action_[k] = std::clamp(static_cast<double>(action[k]), cfg_.action.v_min, cfg_.action.v_max);

@@ -98,6 +98,11 @@ class CarryEnv {
   double bar_constraint_force() const { return world_->full_body() ? world_->bar_constraint_force() : bar_force_; }
   /// Contact force on base1, base2, bar during the last step (max over physics steps) [N].
   const std::array<double, 3>& contact_forces() const { return contact_force_; }
+  /// The base velocities applied at the last step, clamped to the action bounds, object frame, agents as the world
+  /// labels them (with observation.turn, the policy's action turned back).
+  std::array<float, 6> applied_action() const;
+  /// True while the observation and the action are in the turned frame (observation.turn).
+  bool turned() const { return turn_.turned(); }
   /// Distance to the nearest obstacle of base1, base2 and the object at the last step [m] (the object's at its
   /// origin or along the bar, rewards.d_min_obj).
   const std::array<double, 3>& d_min() const { return d_min_; }
@@ -140,6 +145,7 @@ class CarryEnv {
   SE2 object_;
   Vec2 c_obj_{1.0, 0.0};
   double d_wp_ = 0.0;  ///< the way left to the next waypoint along the command (observation.waypoint_distance)
+  TurnFrame turn_;     ///< observation.turn: the frame the policy sees and acts in
   std::array<double, 3> d_min_{}, contact_force_{}, ground_contact_force_{}, obstacle_contact_force_{};
   std::vector<Vec2> route_;  ///< set_route's points (empty: head for the next waypoint)
   double route_lookahead_ = 0.0;

@@ -43,6 +43,12 @@ inline constexpr double kMaxEpisodeS = 3600.0;
 #define TANDEM_OBSERVATION_WAYPOINT_KEYS(X) \
   X(flag_at, waypoint_distance, "enabled", "observe d_wp, the distance from the object frame to the next waypoint (one entry after the maps)") \
   X(number_at, waypoint_distance_max, "max", Bound::left_open(0.0, 100.0), "d_wp reads min(distance, this) [m]")
+
+/// The keys of `observation.turn` (ours): the policy sees the task turned by pi with the agents swapped (an exact
+/// symmetry of the pair) whenever that puts the command ahead of the object frame's x-axis, not behind it.
+#define TANDEM_OBSERVATION_TURN_KEYS(X) \
+  X(flag_at, turn, "enabled", "observe and act in the turned frame while the command lies behind the object frame (c_x < 0)") \
+  X(number_at, turn_hysteresis, "hysteresis", Bound::closed(0.0, 1.0), "the frame turns once c_x < -this and turns back once c_x > this: a command along the bar keeps the frame it has")
 // clang-format on
 
 /// What the height map reads of relief (observation.relief).
@@ -57,6 +63,7 @@ struct ObservationConfig {
   TANDEM_OBSERVATION_NOISE_KEYS(TANDEM_CONFIG_MEMBER)
   TANDEM_OBSERVATION_MOTION_KEYS(TANDEM_CONFIG_MEMBER)
   TANDEM_OBSERVATION_WAYPOINT_KEYS(TANDEM_CONFIG_MEMBER)
+  TANDEM_OBSERVATION_TURN_KEYS(TANDEM_CONFIG_MEMBER)
 };
 
 // clang-format off

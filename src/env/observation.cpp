@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace tandem {
 
@@ -148,7 +149,13 @@ void augment_height_map(const ObsLayout& layout, const ObservationConfig& cfg, d
   }
 }
 
-SignedPermutation mirror_observation_map(const ObsLayout& layout) {
+namespace {
+
+/// The form both symmetries share on the observation: the agents swap; every twist (the object's, each base's, each
+/// last action) is scaled entry-wise by `twist`, the command by `command`; each relative yaw takes the other's
+/// value times `psi`; height point (i, j) takes (flip_rows ? nx - 1 - i : i, ny - 1 - j) in every map; d_wp stays.
+SignedPermutation agents_swapped_map(const ObsLayout& layout, const std::array<float, 3>& twist,
+                                     const std::array<float, 2>& command, float psi, bool flip_rows) {
   SignedPermutation m;
   m.index.resize(static_cast<std::size_t>(layout.dim()));
   m.sign.assign(m.index.size(), 1.0f);
@@ -156,29 +163,77 @@ SignedPermutation mirror_observation_map(const ObsLayout& layout) {
     m.index[static_cast<std::size_t>(to)] = from;
     m.sign[static_cast<std::size_t>(to)] = sign;
   };
-  const auto twist = [&](int to, int from) {  // (vx, vy, wz) -> (vx, -vy, -wz)
-    set(to, from, 1.0f);
-    set(to + 1, from + 1, -1.0f);
-    set(to + 2, from + 2, -1.0f);
+  const auto set_twist = [&](int to, int from) {
+    for (int k = 0; k < 3; ++k) set(to + k, from + k, twist[k]);
   };
-  twist(ObsLayout::kObjTwist, ObsLayout::kObjTwist);
-  set(ObsLayout::kCommand, ObsLayout::kCommand, 1.0f);
-  set(ObsLayout::kCommand + 1, ObsLayout::kCommand + 1, -1.0f);
-  twist(ObsLayout::kLastAction, ObsLayout::kLastAction + 3);
-  twist(ObsLayout::kLastAction + 3, ObsLayout::kLastAction);
-  twist(ObsLayout::kBase1Twist, ObsLayout::kBase2Twist);
-  twist(ObsLayout::kBase2Twist, ObsLayout::kBase1Twist);
-  set(ObsLayout::kPsi1, ObsLayout::kPsi2, -1.0f);
-  set(ObsLayout::kPsi2, ObsLayout::kPsi1, -1.0f);
+  set_twist(ObsLayout::kObjTwist, ObsLayout::kObjTwist);
+  set(ObsLayout::kCommand, ObsLayout::kCommand, command[0]);
+  set(ObsLayout::kCommand + 1, ObsLayout::kCommand + 1, command[1]);
+  set_twist(ObsLayout::kLastAction, ObsLayout::kLastAction + 3);
+  set_twist(ObsLayout::kLastAction + 3, ObsLayout::kLastAction);
+  set_twist(ObsLayout::kBase1Twist, ObsLayout::kBase2Twist);
+  set_twist(ObsLayout::kBase2Twist, ObsLayout::kBase1Twist);
+  set(ObsLayout::kPsi1, ObsLayout::kPsi2, psi);
+  set(ObsLayout::kPsi2, ObsLayout::kPsi1, psi);
   for (int c = 0; c < layout.maps(); ++c) {
     const int at = ObsLayout::kHeightMap + c * layout.height_points();
     for (int i = 0; i < layout.nx; ++i)
-      for (int j = 0; j < layout.ny; ++j) set(at + i * layout.ny + j, at + i * layout.ny + (layout.ny - 1 - j), 1.0f);
+      for (int j = 0; j < layout.ny; ++j)
+        set(at + i * layout.ny + j, at + (flip_rows ? layout.nx - 1 - i : i) * layout.ny + (layout.ny - 1 - j), 1.0f);
   }
   if (layout.waypoint_distance) set(layout.waypoint_distance_index(), layout.waypoint_distance_index(), 1.0f);
   return m;
 }
 
+}  // namespace
+
+SignedPermutation mirror_observation_map(const ObsLayout& layout) {
+  // (vx, vy, wz) -> (vx, -vy, -wz); (cx, cy) -> (cx, -cy); psi_1 <-> -psi_2; (i, j) <-> (i, ny - 1 - j).
+  return agents_swapped_map(layout, {1.0f, -1.0f, -1.0f}, {1.0f, -1.0f}, -1.0f, false);
+}
+
 SignedPermutation mirror_action_map() { return {{3, 4, 5, 0, 1, 2}, {1.0f, -1.0f, -1.0f, 1.0f, -1.0f, -1.0f}}; }
+
+SignedPermutation turn_observation_map(const ObsLayout& layout) {
+  // (vx, vy, wz) -> (-vx, -vy, wz); (cx, cy) -> (-cx, -cy); psi_1 <-> psi_2 (turn_observation adds -pi);
+  // (i, j) <-> (nx - 1 - i, ny - 1 - j).
+  return agents_swapped_map(layout, {-1.0f, -1.0f, 1.0f}, {-1.0f, -1.0f}, 1.0f, true);
+}
+
+SignedPermutation turn_action_map() { return {{3, 4, 5, 0, 1, 2}, {-1.0f, -1.0f, 1.0f, -1.0f, -1.0f, 1.0f}}; }
+
+void turn_observation(const ObsLayout& layout, const SignedPermutation& map, const float* in, float* out) {
+  TANDEM_CHECK(map.size() == layout.dim(), "turn map of the layout's size");
+  map.apply(in, out);
+  for (int k : {ObsLayout::kPsi1, ObsLayout::kPsi2})
+    out[k] = static_cast<float>(wrap_angle(static_cast<double>(out[k]) - std::numbers::pi));
+}
+
+TurnFrame::TurnFrame(const ObsLayout& layout, const ObservationConfig& cfg, const ActionConfig& action)
+    : layout_(layout), hysteresis_(cfg.turn_hysteresis) {
+  if (!cfg.turn) return;
+  if (action.v_min != -action.v_max)
+    throw UserError(fmt::format("observation.turn needs action.v_min = -action.v_max, got v_min {} and v_max {}",
+                                action.v_min, action.v_max));
+  obs_map_ = turn_observation_map(layout);
+  action_map_ = turn_action_map();
+  scratch_.resize(static_cast<std::size_t>(layout.dim()));
+}
+
+void TurnFrame::observe(double c_x, float* obs) {
+  if (!enabled()) return;
+  if (c_x < -hysteresis_) turned_ = true;
+  if (c_x > hysteresis_) turned_ = false;
+  if (!turned_) return;
+  std::copy_n(obs, scratch_.size(), scratch_.begin());
+  turn_observation(layout_, obs_map_, scratch_.data(), obs);
+}
+
+void TurnFrame::act(const float* in, float* out) const {
+  if (turned_)
+    action_map_.apply(in, out);
+  else
+    std::copy_n(in, ObsLayout::kActionDim, out);
+}
 
 }  // namespace tandem

@@ -98,6 +98,44 @@ SignedPermutation mirror_observation_map(const ObsLayout& layout);
 /// yaw rate flip).
 SignedPermutation mirror_action_map();
 
+/// The task's turn symmetry: turning the object frame by pi about its z-axis and swapping the agents' labels keeps
+/// the object frame's convention (its y-axis from agent 1 to agent 2) and the physics (the robots are alike). On the
+/// observation: object twist (vx, vy, wz) -> (-vx, -vy, wz); command (cx, cy) -> (-cx, -cy); last action and base
+/// twists: base 1's (vx, vy, wz) <-> base 2's (-vx, -vy, wz); height point (i, j) <-> (nx - 1 - i, ny - 1 - j) (the
+/// map is centred on the object); d_wp unchanged; and psi_obj_base1 <-> psi_obj_base2 - pi, which no signed
+/// permutation writes: turn_observation adds it. The map is that permutation with psi's swap.
+SignedPermutation turn_observation_map(const ObsLayout& layout);
+/// On the action: a' = (-a3, -a4, a5, -a0, -a1, a2): the bases swap, their x and y velocities flip.
+SignedPermutation turn_action_map();
+/// Writes the turned image of `in` into `out` (they must not overlap): turn_observation_map(layout), then each
+/// relative yaw psi' = wrap(psi - pi). Applied twice it gives `in` back (up to the wrap of a yaw at +-pi).
+void turn_observation(const ObsLayout& layout, const SignedPermutation& map, const float* in, float* out);
+
+/// observation.turn: which frame the policy sees, shared by CarryEnv and the deploy pipeline. Turned (the task's turn
+/// symmetry) once the plain command's c_x falls below -hysteresis, plain again once it rises above +hysteresis, so the
+/// policy always sees its command ahead of or across the bar and never behind; off, it passes everything through.
+class TurnFrame {
+ public:
+  TurnFrame() = default;
+  /// Off unless cfg.turn; on, action.v_min must be -action.v_max (the turned action flips signs): else a UserError.
+  TurnFrame(const ObsLayout& layout, const ObservationConfig& cfg, const ActionConfig& action);
+  bool enabled() const { return !obs_map_.empty(); }
+  bool turned() const { return turned_; }
+  /// A new episode starts plain.
+  void reset() { turned_ = false; }
+  /// Updates the frame from the plain observation's command x and, while turned, turns `obs` in place.
+  void observe(double c_x, float* obs);
+  /// Writes the plain frame's action for the policy's `in` (turned back while turned); `out` may not be `in`.
+  void act(const float* in, float* out) const;
+
+ private:
+  ObsLayout layout_;
+  double hysteresis_ = 0.0;
+  bool turned_ = false;
+  SignedPermutation obs_map_, action_map_;
+  std::vector<float> scratch_;
+};
+
 /// Writes the noiseless height map seen from `object`: the static boxes and, with layout.relief, the relief (the
 /// higher of the two), plus the moving boxes, relative to the relief's height under the object (legged_gym's scan is
 /// relative to the base; on flat ground the heights as they are).

@@ -7,16 +7,16 @@ namespace tandem {
 
 RolloutRecorder::RolloutRecorder(const CarryEnv& env, bool record_state) : record_state_(record_state) {
   for (const RewardTerm& t : env.reward_terms()) out_.term_names.push_back(t.name);
-  record(env, {}, 0.0);
+  record(env, 0.0);
 }
 
-void RolloutRecorder::record(const CarryEnv& env, const std::array<float, 6>& action, double reward) {
+void RolloutRecorder::record(const CarryEnv& env, double reward) {
   RolloutSample s;
   s.t = env.episode_time();
   s.object = env.world().object_pose();
   s.base1 = env.world().base_pose(0);
   s.base2 = env.world().base_pose(1);
-  s.action = action;
+  s.action = env.applied_action();
   s.reward = reward;
   s.d_min = env.d_min();
   s.contact_force = env.contact_forces();
@@ -68,7 +68,7 @@ RolloutResult run_rollout(const Config& cfg, std::shared_ptr<const EpisodeSource
     if (before) before(env);
     const std::array<float, 6> a = policy(obs.data());
     const StepResult r = env.step(a.data(), obs.data());
-    rec.record(env, a, r.reward);
+    rec.record(env, r.reward);
     if (r.done()) break;
   }
   return rec.finish(env, *env.take_finished_episode());

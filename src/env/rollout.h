@@ -55,8 +55,8 @@ class RolloutRecorder {
  public:
   /// Records the env's current (start) state; `record_state` also keeps each sample's full qpos.
   explicit RolloutRecorder(const CarryEnv& env, bool record_state = false);
-  /// Records the state after a step taken with `action` that earned `reward`.
-  void record(const CarryEnv& env, const std::array<float, 6>& action, double reward);
+  /// Records the state after a step that earned `reward`, with the action the env applied (CarryEnv::applied_action).
+  void record(const CarryEnv& env, double reward);
   /// The result, from the finished episode's log.
   RolloutResult finish(const CarryEnv& env, const EpisodeLog& log);
 

@@ -232,7 +232,7 @@ EvalResult evaluate(const Config& cfg, const Scenario& scenario, const BatchPoli
         else
           std::copy_n(batch_act.data() + 6 * j, 6, a.begin());
         const StepResult r = envs[k]->step(a.data(), obs.data() + static_cast<std::size_t>(k) * obs_dim);
-        recorders[k].record(*envs[k], a, r.reward);
+        recorders[k].record(*envs[k], r.reward);
         if (r.done()) {
           results[k] = recorders[k].finish(*envs[k], *envs[k]->take_finished_episode());
           done[j] = 1;

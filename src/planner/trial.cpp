@@ -229,7 +229,7 @@ PlannerTrial run_low_level(const Config& cfg, Scenario sc, const PlannerTrialOpt
     std::array<float, 6> a;
     for (int j = 0; j < 6; ++j) a[j] = static_cast<float>(std::clamp(a6[j], cfg.action.v_min, cfg.action.v_max));
     const StepResult r = env.step(a.data(), obs.data());
-    rec.record(env, a, r.reward);
+    rec.record(env, r.reward);
     if (r.done()) {
       out.rollout = rec.finish(env, *env.take_finished_episode());
       out.end = out.rollout.success ? "goal" : end_reason_name(out.rollout.reason);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "support/test_config.h"
 
@@ -219,6 +220,29 @@ TEST(DeployPipeline, TheWaypointDistanceIsTheWayLeftAndTheStickReadsItsMax) {
   ASSERT_FALSE(pipe.set_joystick(0.05, 1.0, 0.0).has_value());
   ASSERT_TRUE(pipe.observe(0.05, obs.data()));
   EXPECT_FLOAT_EQ(obs[at], 10.0f) << "the stick names no goal";
+}
+
+TEST(DeployPipeline, WithTheTurnAGoalBehindIsSeenAheadAndTheActionTurnedBack) {
+  Config cfg = testing::paper_config();
+  cfg.observation.turn = true;
+  DeployPipeline pipe(cfg, paper_odometry_alignment(cfg.system.L));
+  pipe.set_waypoints(0.0, {{0.0, 1.0}, {-5.0, 1.0}});  // the object at (0, 1), yaw 0: the goal straight behind
+  for (int i = 0; i < 2; ++i) ASSERT_FALSE(pipe.set_robot(i, {0.0, {0, 0, 0}, {0.1, 0, 0}}).has_value());
+  ASSERT_FALSE(pipe.set_height_map(0.0, std::vector<float>(pipe.layout().height_points(), 0.0f)).has_value());
+  std::vector<float> seen;
+  const DeployDecision d = pipe.decide(0.05, [&](const float* o, float* a) {
+    seen.assign(o, o + pipe.layout().dim());
+    for (int k = 0; k < 6; ++k) a[k] = 0.1f * (k + 1);
+  });
+  ASSERT_FALSE(d.stopped);
+  // Turned: the command reads ahead, the object's v_x (0.1 forward) backward, and base 1's relative yaw is base 2's
+  // minus pi.
+  EXPECT_FLOAT_EQ(seen[ObsLayout::kCommand], 1.0f);
+  EXPECT_NEAR(seen[ObsLayout::kObjTwist], -0.1f, 1e-6);
+  EXPECT_NEAR(std::abs(seen[ObsLayout::kPsi1]), std::numbers::pi, 1e-6);
+  // The action (0.1 .. 0.6) turned back: base 1 = (-a3, -a4, a5), base 2 = (-a0, -a1, a2).
+  const std::array<double, 6> plain = {-0.4, -0.5, 0.6, -0.1, -0.2, 0.3};
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(d.action_in_obj[k], plain[k], 1e-6) << "entry " << k;
 }
 
 TEST(DeployPipeline, WithTheMotionChannelADirectMapCarriesDzAfterZ) {

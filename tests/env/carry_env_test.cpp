@@ -435,5 +435,62 @@ obstacles:
   EXPECT_GT(worst_wrong, 0.2);
 }
 
+TEST(CarryEnv, WithTheTurnAGoalBehindIsSeenAheadAndTheActionTurnedBack) {
+  // The goal lies behind the object frame (start yaw 180, goal at +x): with observation.turn the policy sees the
+  // turned image of the plain observation, command ahead, and its actions are turned back before they are applied.
+  const char* behind = R"(
+name: behind
+duration_s: 20
+start: {x: 0.0, y: 0.0, yaw_deg: 180.0}
+waypoints: [[6.0, 0.5]]
+obstacles:
+  - {x: 2.0, y: 2.0, size_x: 1.0, size_y: 1.0, height: 1.0}
+)";
+  Config plain = testing::small_config();
+  Config turn = plain;
+  turn.observation.turn = true;
+  EnvFixture a(plain, behind), b(turn, behind);
+  const ObsLayout& layout = a.env.layout();
+  const SignedPermutation T_o = turn_observation_map(layout), T_a = turn_action_map();
+  EXPECT_FALSE(a.env.turned());
+  EXPECT_TRUE(b.env.turned());
+  EXPECT_LT(a.obs[ObsLayout::kCommand], -0.9f);
+  EXPECT_GT(b.obs[ObsLayout::kCommand], 0.9f);
+  std::vector<float> expected(a.obs.size());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-0.8f, 0.8f);
+  double worst = 0.0;
+  for (int t = 0; t < 30; ++t) {
+    std::array<float, 6> act{}, act_turned{};
+    for (float& x : act) x = u(rng);
+    T_a.apply(act.data(), act_turned.data());
+    a.step(act);
+    b.step(act_turned);  // the turned frame's image of the same action
+    for (int k = 0; k < 6; ++k) EXPECT_FLOAT_EQ(b.env.applied_action()[k], a.env.applied_action()[k]);
+    ASSERT_TRUE(b.env.turned());  // the goal stays behind the plain frame (c_x < -0.3) in these 1.5 s
+    turn_observation(layout, T_o, a.obs.data(), expected.data());
+    for (std::size_t i = 0; i < expected.size(); ++i) worst = std::max(worst, double(std::abs(expected[i] - b.obs[i])));
+  }
+  EXPECT_LT(worst, 1e-5) << "the same world, its observation turned";
+  EXPECT_NEAR(b.env.world().object_pose().x, a.env.world().object_pose().x, 1e-9);
+}
+
+TEST(CarryEnv, TheTurnKeepsItsFrameWhileTheCommandLiesAlongTheBar) {
+  // Start yaw 90: the goal along object -y (single file), c_x = 0 within the hysteresis: not turned.
+  const char* along = R"(
+name: along
+duration_s: 20
+start: {x: 0.0, y: 0.0, yaw_deg: 90.0}
+waypoints: [[6.0, 0.0]]
+)";
+  Config cfg = testing::small_config();
+  cfg.observation.turn = true;
+  EnvFixture f(cfg, along);
+  EXPECT_FALSE(f.env.turned());
+  EXPECT_NEAR(f.obs[ObsLayout::kCommand + 1], -1.0f, 1e-6);
+  cfg.action.v_min = -0.5;  // the turned action must fit the same bounds
+  EXPECT_THROW(EnvFixture(cfg, along), UserError);
+}
+
 }  // namespace
 }  // namespace tandem

@@ -211,6 +211,55 @@ TEST(MirrorMaps, AreInvolutionsWithTheDocumentedEntries) {
   EXPECT_EQ(am, (std::array<float, 6>{4, -5, -6, 1, -2, -3}));
 }
 
+TEST(TurnMaps, HaveTheDocumentedEntriesAndTurningTwiceIsTheIdentity) {
+  ObservationConfig oc = testing::paper_config().observation;
+  oc.motion = true;
+  oc.waypoint_distance = true;
+  const ObsLayout layout = ObsLayout::from_config(oc);
+  const SignedPermutation T_o = turn_observation_map(layout), T_a = turn_action_map();
+  ASSERT_EQ(T_o.size(), layout.dim());
+  EXPECT_TRUE(T_o.is_involution());  // the permutation part; psi's shift by pi is added by turn_observation
+  EXPECT_TRUE(T_a.is_involution());
+  std::vector<float> o(layout.dim()), m(layout.dim()), back(layout.dim());
+  for (int i = 0; i < layout.dim(); ++i) o[i] = static_cast<float>(i + 1);
+  o[ObsLayout::kPsi1] = 0.5f;
+  o[ObsLayout::kPsi2] = -2.5f;
+  turn_observation(layout, T_o, o.data(), m.data());
+  // 0, 1 flip, 2 keeps; 3, 4 flip; (5,6,7) <-> (-8,-9,10); (11,12,13) <-> (-14,-15,16).
+  const std::vector<float> head = {-1, -2, 3, -4, -5, -9, -10, 11, -6, -7, 8, -15, -16, 17, -12, -13, 14};
+  for (int i = 0; i < 17; ++i) EXPECT_EQ(m[i], head[i]) << "entry " << i;
+  // psi_obj_base1' = psi_obj_base2 - pi wrapped: -2.5 - pi + 2 pi = 0.6416; psi_obj_base2' = 0.5 - pi = -2.6416.
+  EXPECT_NEAR(m[ObsLayout::kPsi1], -2.5 + std::numbers::pi, 1e-6);
+  EXPECT_NEAR(m[ObsLayout::kPsi2], 0.5 - std::numbers::pi, 1e-6);
+  // Height point (i, j) <-> (13 - i, 20 - j), in both maps; d_wp keeps.
+  EXPECT_EQ(m[19 + 21 * 3 + 2], o[19 + 21 * 10 + 18]);
+  EXPECT_EQ(m[layout.motion_offset() + 21 * 3 + 2], o[layout.motion_offset() + 21 * 10 + 18]);
+  EXPECT_EQ(m[layout.waypoint_distance_index()], o[layout.waypoint_distance_index()]);
+  turn_observation(layout, T_o, m.data(), back.data());
+  for (int i = 0; i < layout.dim(); ++i) EXPECT_NEAR(back[i], o[i], 1e-5) << "entry " << i;
+  const std::array<float, 6> a = {1, 2, 3, 4, 5, 6};
+  std::array<float, 6> at{};
+  T_a.apply(a.data(), at.data());
+  EXPECT_EQ(at, (std::array<float, 6>{-4, -5, 6, -1, -2, 3}));
+}
+
+TEST(TurnMaps, TheTurnedMapIsTheMapSeenFromTheTurnedFrame) {
+  // The map is centred on the object, so turning the frame by pi reads the same cells in the opposite order.
+  const ObsLayout l = ObsLayout::from_config(testing::paper_config().observation);
+  const Terrain t =
+      make_terrain({Box{1.5, 0.6, 0.6, 0.6, 1.0, 0.3}, Box{-1.2, -2.0, 0.9, 0.6, 0.5, -0.4}}, Rect{-5, -5, 5, 5}, 0.1);
+  std::vector<float> o(l.dim(), 0.0f), turned(l.dim()), seen(l.dim(), 0.0f);
+  sample_height_map(l, SE2{0.2, -0.1, 0.7}, t, {}, o.data() + ObsLayout::kHeightMap);
+  sample_height_map(l, SE2{0.2, -0.1, 0.7 + std::numbers::pi}, t, {}, seen.data() + ObsLayout::kHeightMap);
+  turn_observation(l, turn_observation_map(l), o.data(), turned.data());
+  int occupied = 0;
+  for (int k = ObsLayout::kHeightMap; k < l.dim(); ++k) {
+    EXPECT_FLOAT_EQ(turned[k], seen[k]) << "height entry " << k;
+    occupied += seen[k] > 0.0f;
+  }
+  EXPECT_GT(occupied, 5) << "the boxes are in view";
+}
+
 TEST(ObsLayout, TheMotionChannelFollowsTheHeightMapAndMirrorsWithIt) {
   ObservationConfig oc = testing::paper_config().observation;
   oc.motion = true;
