@@ -173,6 +173,18 @@ TEST(Config, LoadFromStringMatchesLoadFromFile) {
   EXPECT_EQ(a.num_envs, b.num_envs);
 }
 
+TEST(Config, EveryOverlayInTheRepositoryLoads) {
+  // Each recipe the docs cite must stay loadable as the keys move; paper_results.yaml is the paper's table, not a
+  // config.
+  int loaded = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(testing::repo_path("configs"))) {
+    if (entry.path().extension() != ".yaml" || entry.path().filename() == "paper_results.yaml") continue;
+    EXPECT_NO_THROW(load_config(entry.path().string())) << entry.path();
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 25);
+}
+
 TEST(Config, MissingFileIsAUserError) { EXPECT_THROW(load_config("/nonexistent/paper.yaml"), UserError); }
 
 TEST(Config, TheHelpersEditTheRightLine) {

@@ -80,6 +80,22 @@ TEST(Scenario, EveryShippedFileLoadsWithExpectedCounts) {
   }
 }
 
+TEST(Scenario, EveryScenarioFileInTheRepositoryLoadsUnderItsOwnName) {
+  // Every folder of configs/ holds scenarios (benchmarks, validation, probes); reports key their rows by name.
+  std::map<std::string, std::string> names;
+  for (const auto& dir : std::filesystem::directory_iterator(std::filesystem::path(TANDEM_SOURCE_DIR) / "configs")) {
+    if (!dir.is_directory()) continue;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(dir.path())) {
+      if (entry.path().extension() != ".yaml") continue;
+      Scenario s;
+      ASSERT_NO_THROW(s = load_scenario(entry.path().string())) << entry.path();
+      const auto [it, fresh] = names.emplace(s.name, entry.path().string());
+      EXPECT_TRUE(fresh) << s.name << " names both " << it->second << " and " << entry.path();
+    }
+  }
+  EXPECT_GE(names.size(), 100u);
+}
+
 TEST(Scenario, CorridorFilesHaveTheirInnerGap) {
   const std::map<std::string, double> gap = {
       {"corridor", 2.0}, {"corridor_3p0", 3.0}, {"corridor_2p5", 2.5}, {"corridor_2p0", 2.0}};

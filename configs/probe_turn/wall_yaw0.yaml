@@ -1,0 +1,10 @@
+# Diagnostic of the turn symmetry (docs/results.md, "Goals by a wall"): the object starts 0.74 m short of a goal
+# 0.6 m before an 8 m wall, abreast, the object frame's x-axis toward the wall.
+name: probe_turn_wall_yaw0
+class: goal_wall
+description: "diagnostic: 0.74 m short of a goal before a wall, object yaw 0 deg"
+duration_s: 20
+start: {x: 8.66, y: 0.0, yaw_deg: 0}
+waypoints: [[9.4, 0.0]]
+obstacles:
+  - {x: 10.5, y: 0.0, size_x: 1.0, size_y: 8.0, height: 1.0}
