@@ -161,6 +161,7 @@ SimPair::SimPair(const std::string& config_path, const std::string& scenario_pat
   auto source = std::make_shared<const tandem::ScenarioSource>(cfg, tandem::load_scenario(resolve(scenario_path)));
   impl_ = std::make_unique<Impl>(cfg, std::move(source), seed, perfect);
   impl_->env.set_auto_reset(false);
+  impl_->env.set_frame_turns(false);  // the deploy node's pipeline turns the frame (observation.turn)
   impl_->env.reset(impl_->obs.data());
   impl_->sensing.reset(impl_->env.world());
 }

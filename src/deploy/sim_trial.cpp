@@ -96,7 +96,8 @@ DeployedTrial::Snapshot DeployedTrial::sense(const CarryEnv& env) {
   return s;
 }
 
-void DeployedTrial::reset(const CarryEnv& env) {
+void DeployedTrial::reset(CarryEnv& env) {
+  env.set_frame_turns(false);
   sensing_.reset(env.world());
   pipeline_ = std::make_unique<DeployPipeline>(cfg_, sensing_.world_from_odom());
   pipeline_->set_waypoints(env.episode_time(), env.episode().path);

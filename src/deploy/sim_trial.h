@@ -44,8 +44,9 @@ class DeployedTrial {
   /// beyond the latency simulated.
   DeployedTrial(const Config& cfg, std::shared_ptr<const EpisodeSource> source, Perception perception, double latency_s,
                 std::uint64_t seed);
-  /// Starts over for the env's new episode (call after env.reset).
-  void reset(const CarryEnv& env);
+  /// Starts over for the env's new episode (call after env.reset). The pipeline sees and acts in observation.turn's
+  /// frame, so the simulated world is set to take plain actions (CarryEnv::set_frame_turns(false)).
+  void reset(CarryEnv& env);
   /// Senses the env's current state, delivers what the latency lets through, and writes the pipeline's observation
   /// (the env's layout); when the watchdog stops, `obs` is zeros and act() commands zero.
   void observe(const CarryEnv& env, float* obs);

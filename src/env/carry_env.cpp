@@ -232,6 +232,10 @@ void CarryEnv::write_observation(float* obs) {
   turn_.observe(c_obj_.x(), obs);
 }
 
+void CarryEnv::set_frame_turns(bool on) {
+  turn_ = on ? TurnFrame(layout_, cfg_.observation, cfg_.action) : TurnFrame();
+}
+
 std::array<float, 6> CarryEnv::applied_action() const {
   std::array<float, 6> a;
   for (int k = 0; k < ObsLayout::kActionDim; ++k) a[k] = static_cast<float>(action_[k]);

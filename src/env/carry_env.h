@@ -103,6 +103,9 @@ class CarryEnv {
   std::array<float, 6> applied_action() const;
   /// True while the observation and the action are in the turned frame (observation.turn).
   bool turned() const { return turn_.turned(); }
+  /// Whether this env turns its frame as observation.turn says (the default) or always observes and acts plain: the
+  /// simulated world under a deploy pipeline, which turns the frame itself. Takes effect at once.
+  void set_frame_turns(bool on);
   /// Distance to the nearest obstacle of base1, base2 and the object at the last step [m] (the object's at its
   /// origin or along the bar, rewards.d_min_obj).
   const std::array<double, 3>& d_min() const { return d_min_; }

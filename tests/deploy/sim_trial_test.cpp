@@ -87,6 +87,42 @@ TEST(DeployedTrial, PrivilegedPipelineAtZeroLatencyEqualsTheEnvsObservation) {
   EXPECT_EQ(trial.stats().cells, trial.stats().cells_within);
 }
 
+TEST(DeployedTrial, WithTheTurnThePipelineTurnsTheFrameAndTheWorldTakesThePlainAction) {
+  // The goal behind the object frame: the pipeline, not the simulated world, turns the frame. Against the training
+  // env (which turns itself) fed the policy's own actions: the same observations, actions and world, step for step.
+  const Scenario behind = load_scenario_from_string(R"(
+name: behind
+duration_s: 20
+start: {x: 0.0, y: 0.0, yaw_deg: 180.0}
+waypoints: [[6.0, 0.5]]
+obstacles:
+  - {x: 2.0, y: 2.0, size_x: 1.0, size_y: 1.0, height: 1.0}
+)",
+                                                    "behind.yaml");
+  Config cfg = testing::small_config();
+  cfg.observation.turn = true;
+  Sim s(cfg, behind), ref(cfg, behind);
+  DeployedTrial trial(s.cfg, s.source, Perception::kPrivileged, 0.0, 5);
+  trial.reset(s.env);
+  EXPECT_FALSE(s.env.turned());
+  ASSERT_TRUE(ref.env.turned());
+  std::vector<float> deployed(s.env.obs_dim());
+  for (int step = 0; step < 30; ++step) {
+    trial.observe(s.env, deployed.data());
+    EXPECT_GT(deployed[ObsLayout::kCommand], 0.9f) << "step " << step;
+    for (int k = 0; k < s.env.obs_dim(); ++k)
+      ASSERT_NEAR(deployed[k], ref.obs[k], 1e-5) << "step " << step << " entry " << k;
+    const std::array<float, 6> raw{0.4f, 0.1f, 0.3f, 0.4f, -0.1f, -0.2f};
+    const std::array<float, 6> a = trial.act(s.env, raw.data());
+    s.env.step(a.data(), s.obs.data());
+    ref.env.step(raw.data(), ref.obs.data());
+    for (int k = 0; k < 6; ++k) ASSERT_FLOAT_EQ(s.env.applied_action()[k], ref.env.applied_action()[k]);
+  }
+  EXPECT_NEAR(s.env.world().object_pose().x, ref.env.world().object_pose().x, 1e-9);
+  // Forward in the turned frame is world +x: toward the goal, which lies behind the plain frame.
+  EXPECT_GT(s.env.world().object_pose().x, 0.3);
+}
+
 TEST(DeployedTrial, OnboardPipelineSeesTheBoxesAndDelaysItsInputs) {
   Sim s(testing::small_config(), "configs/scenarios/boxes.yaml");
   DeployedTrial trial(s.cfg, s.source, Perception::kOnboard, 0.1, 5);
