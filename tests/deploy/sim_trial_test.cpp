@@ -90,15 +90,7 @@ TEST(DeployedTrial, PrivilegedPipelineAtZeroLatencyEqualsTheEnvsObservation) {
 TEST(DeployedTrial, WithTheTurnThePipelineTurnsTheFrameAndTheWorldTakesThePlainAction) {
   // The goal behind the object frame: the pipeline, not the simulated world, turns the frame. Against the training
   // env (which turns itself) fed the policy's own actions: the same observations, actions and world, step for step.
-  const Scenario behind = load_scenario_from_string(R"(
-name: behind
-duration_s: 20
-start: {x: 0.0, y: 0.0, yaw_deg: 180.0}
-waypoints: [[6.0, 0.5]]
-obstacles:
-  - {x: 2.0, y: 2.0, size_x: 1.0, size_y: 1.0, height: 1.0}
-)",
-                                                    "behind.yaml");
+  const Scenario behind = load_scenario_from_string(testing::kGoalBehind, "behind.yaml");
   Config cfg = testing::small_config();
   cfg.observation.turn = true;
   Sim s(cfg, behind), ref(cfg, behind);

@@ -438,18 +438,10 @@ obstacles:
 TEST(CarryEnv, WithTheTurnAGoalBehindIsSeenAheadAndTheActionTurnedBack) {
   // The goal lies behind the object frame (start yaw 180, goal at +x): with observation.turn the policy sees the
   // turned image of the plain observation, command ahead, and its actions are turned back before they are applied.
-  const char* behind = R"(
-name: behind
-duration_s: 20
-start: {x: 0.0, y: 0.0, yaw_deg: 180.0}
-waypoints: [[6.0, 0.5]]
-obstacles:
-  - {x: 2.0, y: 2.0, size_x: 1.0, size_y: 1.0, height: 1.0}
-)";
   Config plain = testing::small_config();
   Config turn = plain;
   turn.observation.turn = true;
-  EnvFixture a(plain, behind), b(turn, behind);
+  EnvFixture a(plain, testing::kGoalBehind), b(turn, testing::kGoalBehind);
   const ObsLayout& layout = a.env.layout();
   const SignedPermutation T_o = turn_observation_map(layout), T_a = turn_action_map();
   EXPECT_FALSE(a.env.turned());

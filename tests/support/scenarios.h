@@ -14,4 +14,15 @@ moving_obstacles:
   - {size_x: 1.0, size_y: 1.0, height: 1.0, keyframes: [{t: 0, x: 1.5, y: -3}, {t: 4, x: 1.5, y: 3}]}
 )";
 
+/// The goal behind the object frame: the object at the origin facing -x (yaw 180), the goal 6 m away at +x, a 1 m
+/// box beside the way (what observation.turn is for).
+inline constexpr const char* kGoalBehind = R"(
+name: behind
+duration_s: 20
+start: {x: 0.0, y: 0.0, yaw_deg: 180.0}
+waypoints: [[6.0, 0.5]]
+obstacles:
+  - {x: 2.0, y: 2.0, size_x: 1.0, size_y: 1.0, height: 1.0}
+)";
+
 }  // namespace tandem::testing
