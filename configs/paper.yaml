@@ -117,6 +117,13 @@ observation:
   turn:                  # the task turned by pi, agents swapped, while the command lies behind the object frame (ours)
     enabled: false
     hysteresis: 0.3      # turned below c_x = -0.3, back above +0.3: a command along the bar keeps its frame
+  goal_yaw:              # the yaw the next waypoint leaves room for, two entries after d_wp (ours; configs/goal_yaw.yaml)
+    enabled: false
+    radius: 3.5          # a = 1 within this of the waypoint along the command (d_wp), m
+    ramp: 1.5            # ... down to a = 0 this much farther out, m
+    fit_clearance: 0.05  # a yaw fits at the waypoint when the system keeps this clearance there, m
+    max_fit_fraction: 0.5  # a yaw is asked for only where at most half the yaws fit (and one does); else a = 0
+    yaw_samples: 36      # object yaws tried over [0, pi): 5 deg apart
 
 action:
   v_min: -0.8            # scaled-tanh lower bound, m/s and rad/s (paper: v_min)
@@ -142,6 +149,7 @@ rewards:
   w_goal: 0.0            # goal_reached: 1 on the step that reaches the last waypoint, x dt: 40 pays 2 once (ours; configs/goal_wall.yaml)
   w_abreast: 0.0         # abreast_near_goal: min(|theta|, pi - |theta|)^2 of the command's angle theta in the object frame, near the goal (ours)
   abreast_goal_radius: 2.0  # ... with the object this near its last waypoint, m
+  w_goal_yaw: 0.0        # goal_yaw_alignment: a (1 - cos 2 dpsi) / 2, the bar off the yaw observation.goal_yaw asks for (ours)
   relief_level_tol: 0.03 # ground is not level under a base when it spans more than this within relief_probe, m
   relief_probe: 0.45     # half the base's length: the ground is sampled this far ahead, behind, beside, m
   d_min_obj: centre      # d_min of the object: centre (paper: the object frame) or bar (nearest point of the bar, ours)

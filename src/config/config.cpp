@@ -59,6 +59,11 @@ void check_across_sections(const Config& c, const YamlMap& root) {
         .map("moving_boxes")
         .fail("max_boxes", fmt::format("must leave the static boxes a slot: below sim.box_slots ({}), got {}",
                                        c.sim.box_slots, mv.max_boxes));
+  if (c.rewards.w_goal_yaw != 0.0 && !c.observation.goal_yaw)
+    root.map("rewards").fail("w_goal_yaw",
+                             fmt::format("charges the yaw observation.goal_yaw asks for, and that is off: set "
+                                         "observation.goal_yaw.enabled or 0 here, got {}",
+                                         c.rewards.w_goal_yaw));
   const double cells =
       std::ceil(c.observation.H / c.observation.h_res) * std::ceil(c.observation.W / c.observation.h_res);
   if (cells > kMaxHeightMapCells)

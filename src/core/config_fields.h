@@ -9,7 +9,8 @@
 //   range   (name, bound, doc)     double[2], lo <= hi, both in `bound`
 //   array   (name, n, bound, doc)  double[n], each in `bound`
 //   choice  (name, Enum, names, doc)  an enum, spelt in the YAML as one of `names` (a ChoiceNames<Enum>)
-//   number_at (name, "key", bound, doc), flag_at (name, "key", doc): a member whose YAML key is spelt otherwise
+//   number_at (name, "key", bound, doc), integer_at (the same, an int), flag_at (name, "key", doc): a member whose
+//           YAML key is spelt otherwise
 //           (the keys of a nested map kept in the parent struct: observation.noise.lin_vel is noise_lin_vel)
 // A bound may use what the reader has in scope: an argument, or a key read before it (`c.N_C`). Checks across
 // keys (order, fit, budgets) stay in the reader after the reads. Nested sections are plain members read by hand.
@@ -79,6 +80,7 @@ inline void append_keys(std::vector<ConfigKeyDoc>& keys, const std::string& pref
 #define TANDEM_CONFIG_MEMBER_array(name, n, bound, doc) double name[n];
 #define TANDEM_CONFIG_MEMBER_choice(name, Enum, names, doc) Enum name;
 #define TANDEM_CONFIG_MEMBER_number_at(name, key, bound, doc) double name;
+#define TANDEM_CONFIG_MEMBER_integer_at(name, key, bound, doc) int name;
 #define TANDEM_CONFIG_MEMBER_flag_at(name, key, doc) bool name;
 
 #define TANDEM_CONFIG_READ(kind, ...) TANDEM_CONFIG_READ_##kind(__VA_ARGS__)
@@ -90,6 +92,7 @@ inline void append_keys(std::vector<ConfigKeyDoc>& keys, const std::string& pref
 #define TANDEM_CONFIG_READ_array(name, n, bound, doc) read_array(m, #name, c.name, bound);
 #define TANDEM_CONFIG_READ_choice(name, Enum, names, doc) c.name = read_choice(m, #name, names);
 #define TANDEM_CONFIG_READ_number_at(name, key, bound, doc) c.name = m.number(key, bound);
+#define TANDEM_CONFIG_READ_integer_at(name, key, bound, doc) c.name = m.integer(key, bound);
 #define TANDEM_CONFIG_READ_flag_at(name, key, doc) c.name = m.boolean(key);
 
 #define TANDEM_CONFIG_DOC(kind, ...) TANDEM_CONFIG_DOC_##kind(__VA_ARGS__)
@@ -101,4 +104,5 @@ inline void append_keys(std::vector<ConfigKeyDoc>& keys, const std::string& pref
 #define TANDEM_CONFIG_DOC_array(name, n, bound, doc) {"array of " #n, #name, #bound, doc},
 #define TANDEM_CONFIG_DOC_choice(name, Enum, names, doc) {"choice", #name, choice_list(names), doc},
 #define TANDEM_CONFIG_DOC_number_at(name, key, bound, doc) {"number", key, #bound, doc},
+#define TANDEM_CONFIG_DOC_integer_at(name, key, bound, doc) {"integer", key, #bound, doc},
 #define TANDEM_CONFIG_DOC_flag_at(name, key, doc) {"flag", key, "", doc},

@@ -68,7 +68,7 @@ namespace {
 constexpr std::size_t kMaxListLength = 4096;
 
 /// Overlays deeper than this are taken for a cycle of `base:` references.
-constexpr int kMaxOverlayDepth = 8;
+constexpr int kMaxOverlayDepth = 16;
 
 /// The most nodes a file may hold with its aliases expanded (the largest scenario holds about 10^5): more is an
 /// alias bomb, which every later walk of the tree (merging, dumping the resolved config) would expand.

@@ -36,7 +36,13 @@ DeployPipeline::DeployPipeline(const Config& cfg, const std::array<SE2, 2>& worl
       direct_map_stamp_(-kNever),
       joystick_(cfg.deploy.joystick.deadzone),
       command_stamp_(-kNever),
-      turn_(layout_, cfg.observation, cfg.action) {}
+      turn_(layout_, cfg.observation, cfg.action) {
+  // psi_fit needs the distance field of the goal's surroundings, which the pipeline's elevation maps do not hold.
+  if (layout_.goal_yaw)
+    throw UserError(
+        "observation.goal_yaw is not in the deploy pipeline (it reads the yaw a waypoint leaves room for from a "
+        "known map); run this policy with tandem eval, without --perception onboard or the pipeline");
+}
 
 std::optional<std::string> DeployPipeline::reject(int& counter, std::string reason) {
   ++counter;

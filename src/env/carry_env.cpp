@@ -110,6 +110,7 @@ void CarryEnv::start_episode() {
   loco_->reset(*world_);
   steps_ = 0;
   next_wp_ = 1;
+  goal_yaw_wp_ = -1;
   action_ = {};
   last_action_ = {};
   return_ = 0.0;
@@ -186,8 +187,21 @@ void CarryEnv::compute_state() {
   const Vec2& wp = episode_.path[std::min(next_wp_, n - 1)];
   const Vec2 to_wp = (target ? *target : wp) - object_.position();
   if (to_wp.norm() > 1e-9) c_obj_ = rotate(to_wp, -object_.yaw).normalized();
-  if (layout_.waypoint_distance)
+  if (layout_.waypoint_distance || layout_.goal_yaw)
     d_wp_ = route_length_to_waypoint(route_, wp, object_.position(), cfg_.paths.R_wp, route_lookahead_);
+  if (layout_.goal_yaw) update_goal_yaw(std::min(next_wp_, n - 1));
+}
+
+void CarryEnv::update_goal_yaw(int waypoint) {
+  const ObservationConfig& nc = cfg_.observation;
+  if (waypoint != goal_yaw_wp_) {
+    psi_fit_ = goal_fit_yaw(source_->terrain(), episode_.path[waypoint], cfg_.system, nc.goal_yaw_samples,
+                            nc.goal_yaw_fit_clearance, nc.goal_yaw_max_fit_fraction);
+    goal_yaw_wp_ = waypoint;
+  }
+  goal_yaw_a_ =
+      psi_fit_ ? std::clamp((nc.goal_yaw_radius + nc.goal_yaw_ramp - d_wp_) / nc.goal_yaw_ramp, 0.0, 1.0) : 0.0;
+  goal_yaw_dpsi_ = psi_fit_ ? wrap_angle(*psi_fit_ - object_.yaw) : 0.0;
 }
 
 void CarryEnv::write_observation(float* obs) {
@@ -229,6 +243,10 @@ void CarryEnv::write_observation(float* obs) {
   if (layout_.motion) augment_motion_map(layout_, nc, cfg_.terrain.H_obs, rng_, obs + layout_.motion_offset());
   if (layout_.waypoint_distance)
     obs[layout_.waypoint_distance_index()] = static_cast<float>(std::min(d_wp_, nc.waypoint_distance_max));
+  if (layout_.goal_yaw) {
+    obs[layout_.goal_yaw_index()] = static_cast<float>(goal_yaw_a_ * std::cos(2.0 * goal_yaw_dpsi_));
+    obs[layout_.goal_yaw_index() + 1] = static_cast<float>(goal_yaw_a_ * std::sin(2.0 * goal_yaw_dpsi_));
+  }
   turn_.observe(c_obj_.x(), obs);
 }
 
@@ -340,6 +358,8 @@ StepResult CarryEnv::step(const float* action, float* obs) {
     }
   s.goal_reached = next_wp_ >= static_cast<int>(episode_.path.size());
   s.goal_distance = goal_distance();
+  s.goal_yaw_weight = goal_yaw_a_;
+  s.goal_yaw_error = goal_yaw_dpsi_;
   r.reward = evaluate_rewards(terms_, s, cfg_.rewards, last_terms_.data());
   for (std::size_t k = 0; k < terms_.size(); ++k) term_sums_[k] += last_terms_[k];
   return_ += r.reward;

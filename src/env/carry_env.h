@@ -121,6 +121,8 @@ class CarryEnv {
   void start_episode();
   void stream_obstacles();
   void compute_state();
+  /// observation.goal_yaw's a and dpsi for the next waypoint (its psi_fit computed once per waypoint).
+  void update_goal_yaw(int waypoint);
   void write_observation(float* obs);
   void finish_episode(EndReason reason, float* obs, StepResult& r);
   std::vector<Box> moving_boxes_now(double t) const;
@@ -147,8 +149,11 @@ class CarryEnv {
   Twist2 v_obj_in_obj_, v_obj_in_obj_prev_;
   SE2 object_;
   Vec2 c_obj_{1.0, 0.0};
-  double d_wp_ = 0.0;  ///< the way left to the next waypoint along the command (observation.waypoint_distance)
-  TurnFrame turn_;     ///< observation.turn: the frame the policy sees and acts in
+  double d_wp_ = 0.0;     ///< the way left to the next waypoint along the command (observation.waypoint_distance)
+  int goal_yaw_wp_ = -1;  ///< the waypoint psi_fit_ belongs to (-1: none yet this episode)
+  std::optional<double> psi_fit_;  ///< observation.goal_yaw's psi_fit there (nullopt: it constrains no yaw)
+  double goal_yaw_a_ = 0.0, goal_yaw_dpsi_ = 0.0;  ///< its a and dpsi now
+  TurnFrame turn_;                                 ///< observation.turn: the frame the policy sees and acts in
   std::array<double, 3> d_min_{}, contact_force_{}, ground_contact_force_{}, obstacle_contact_force_{};
   std::vector<Vec2> route_;  ///< set_route's points (empty: head for the next waypoint)
   double route_lookahead_ = 0.0;

@@ -45,6 +45,11 @@ void read_observation_turn(const YamlMap& m, ObservationConfig& c) {
   m.finish();
 }
 
+void read_observation_goal_yaw(const YamlMap& m, ObservationConfig& c) {
+  TANDEM_OBSERVATION_GOAL_YAW_KEYS(TANDEM_CONFIG_READ)
+  m.finish();
+}
+
 void read_locomotion_task_noise(const YamlMap& m, LocomotionTaskConfig& c) {
   TANDEM_LOCOMOTION_TASK_NOISE_KEYS(TANDEM_CONFIG_READ)
   m.finish();
@@ -79,6 +84,7 @@ ObservationConfig read_observation(const YamlMap& m) {
   read_observation_motion(m.map("motion"), c);
   read_observation_waypoint(m.map("waypoint_distance"), c);
   read_observation_turn(m.map("turn"), c);
+  read_observation_goal_yaw(m.map("goal_yaw"), c);
   m.finish();
   return c;
 }
@@ -152,6 +158,7 @@ std::vector<ConfigKeyDoc> observation_keys() {
   append_keys(keys, "motion.", {TANDEM_OBSERVATION_MOTION_KEYS(TANDEM_CONFIG_DOC)});
   append_keys(keys, "waypoint_distance.", {TANDEM_OBSERVATION_WAYPOINT_KEYS(TANDEM_CONFIG_DOC)});
   append_keys(keys, "turn.", {TANDEM_OBSERVATION_TURN_KEYS(TANDEM_CONFIG_DOC)});
+  append_keys(keys, "goal_yaw.", {TANDEM_OBSERVATION_GOAL_YAW_KEYS(TANDEM_CONFIG_DOC)});
   return keys;
 }
 std::vector<ConfigKeyDoc> action_keys() { return {TANDEM_ACTION_KEYS(TANDEM_CONFIG_DOC)}; }

@@ -44,6 +44,17 @@ inline constexpr double kMaxEpisodeS = 3600.0;
   X(flag_at, waypoint_distance, "enabled", "observe d_wp, the distance from the object frame to the next waypoint (one entry after the maps)") \
   X(number_at, waypoint_distance_max, "max", Bound::left_open(0.0, 100.0), "d_wp reads min(distance, this) [m]")
 
+/// The keys of `observation.goal_yaw` (ours): the object yaw the next waypoint leaves room for, two entries after d_wp.
+/// A waypoint by a wall or in a bay takes the system at a few yaws only; a local map shows the wall but not which
+/// yaw the goal needs before the pair is there. Read from the known map (the terrain's distance field).
+#define TANDEM_OBSERVATION_GOAL_YAW_KEYS(X) \
+  X(flag_at, goal_yaw, "enabled", "observe (a cos 2 dpsi, a sin 2 dpsi), dpsi = psi_fit - psi_obj: the yaw of most clearance at the next waypoint, where few yaws fit there (two entries after d_wp)") \
+  X(number_at, goal_yaw_radius, "radius", Bound::closed(0.0, 100.0), "a = 1 with the object within this of the waypoint along the command (d_wp) [m]") \
+  X(number_at, goal_yaw_ramp, "ramp", Bound::left_open(0.0, 100.0), "... falling linearly to a = 0 this much farther out [m]") \
+  X(number_at, goal_yaw_fit_clearance, "fit_clearance", Bound::closed(0.0, 10.0), "a yaw fits at the waypoint when the system keeps this clearance there [m]") \
+  X(number_at, goal_yaw_max_fit_fraction, "max_fit_fraction", Bound::left_open(0.0, 1.0), "the waypoint constrains the yaw when at most this share of the yaws fits (and one does); else a = 0") \
+  X(integer_at, goal_yaw_samples, "yaw_samples", Bound::closed(2, 720), "object yaws tried over [0, pi)")
+
 /// The keys of `observation.turn` (ours): the policy sees the task turned by pi with the agents swapped (an exact
 /// symmetry of the pair) whenever that puts the command ahead of the object frame's x-axis, not behind it.
 #define TANDEM_OBSERVATION_TURN_KEYS(X) \
@@ -64,6 +75,7 @@ struct ObservationConfig {
   TANDEM_OBSERVATION_MOTION_KEYS(TANDEM_CONFIG_MEMBER)
   TANDEM_OBSERVATION_WAYPOINT_KEYS(TANDEM_CONFIG_MEMBER)
   TANDEM_OBSERVATION_TURN_KEYS(TANDEM_CONFIG_MEMBER)
+  TANDEM_OBSERVATION_GOAL_YAW_KEYS(TANDEM_CONFIG_MEMBER)
 };
 
 // clang-format off
@@ -108,6 +120,7 @@ inline constexpr ChoiceNames<ObjectDistance, 2> kObjectDistanceNames = {
   X(number, w_goal, Bound::closed(-10000.0, 10000.0), "ours: paid once, on the step that reaches the last waypoint (0 in the paper's recipe)") \
   X(number, w_abreast, Bound::closed(-10000.0, 10000.0), "ours: the bar's squared angle off across the command, near the goal [rad^2] (0 in the paper's recipe)") \
   X(number, abreast_goal_radius, Bound::closed(0.0, 100.0), "w_abreast charges with the object this near its last waypoint [m]") \
+  X(number, w_goal_yaw, Bound::closed(-10000.0, 10000.0), "ours: a (1 - cos 2 dpsi) / 2, the bar off the yaw the next waypoint leaves room for (observation.goal_yaw's a and dpsi; 0 in the paper's recipe)") \
   X(number, relief_level_tol, Bound::left_open(0.0, 5.0), "ground is not level under a base when its height within relief_probe of the base's centre spans more than this [m]") \
   X(number, relief_probe, Bound::left_open(0.0, 5.0), "the ground is sampled this far ahead, behind and to each side of a base's centre [m]") \
   X(number, alpha, Bound::closed(0.0, 1000.0), "distance penalty decay (paper: alpha)") \

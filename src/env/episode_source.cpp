@@ -86,6 +86,24 @@ double system_clearance(const Terrain& terrain, const SE2& object, const SystemC
   return gap;
 }
 
+std::optional<double> goal_fit_yaw(const Terrain& terrain, const Vec2& waypoint, const SystemConfig& sys, int samples,
+                                   double fit_clearance, double max_fit_fraction) {
+  TANDEM_CHECK(samples >= 1, "goal_fit_yaw needs at least one yaw");
+  double best = -std::numeric_limits<double>::infinity(), best_yaw = 0.0;
+  int fits = 0;
+  for (int k = 0; k < samples; ++k) {
+    const double yaw = std::numbers::pi * k / samples;
+    const double c = system_clearance(terrain, SE2{waypoint.x(), waypoint.y(), yaw}, sys);
+    fits += c >= fit_clearance;
+    if (c > best) {
+      best = c;
+      best_yaw = yaw;
+    }
+  }
+  if (fits == 0 || fits > max_fit_fraction * samples) return std::nullopt;
+  return best_yaw;
+}
+
 std::optional<Vec2> draw_tight_goal(const Terrain& terrain, const Vec2& last, const PathConfig& cfg,
                                     const SystemConfig& sys, std::mt19937& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);

@@ -54,6 +54,12 @@ class BoxIndex {
 /// as sampled points of its radius) and the terrain's obstacles, for an object pose with both bases aligned.
 double system_clearance(const Terrain& terrain, const SE2& object, const SystemConfig& sys);
 
+/// observation.goal_yaw's psi_fit at `waypoint`: of `samples` object yaws k pi / samples, the one of most
+/// system_clearance, in [0, pi). nullopt where the waypoint constrains no yaw: more than `max_fit_fraction` of the
+/// yaws fit (keep `fit_clearance`), or none does (no yaw is worth asking for).
+std::optional<double> goal_fit_yaw(const Terrain& terrain, const Vec2& waypoint, const SystemConfig& sys, int samples,
+                                   double fit_clearance, double max_fit_fraction);
+
 /// A goal by an obstacle after a path's `last` waypoint (paths.tight_goal_*): a point 2 R_wp to tight_goal_reach
 /// from it, with clearance in [tight_goal_clearance, d_s_wp), joined to it by a segment clear by tight_goal_clearance,
 /// where the system fits at some yaw (system_clearance >= 0); with tight_goal_ahead_prob, that share of them also

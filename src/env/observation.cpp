@@ -16,6 +16,7 @@ ObsLayout ObsLayout::from_config(const ObservationConfig& cfg) {
   l.h_res = cfg.h_res;
   l.motion = cfg.motion;
   l.waypoint_distance = cfg.waypoint_distance;
+  l.goal_yaw = cfg.goal_yaw;
   l.relief = cfg.relief;
   return l;
 }
@@ -34,6 +35,10 @@ std::vector<std::string> ObsLayout::names() const {
     for (int i = 0; i < nx; ++i)
       for (int j = 0; j < ny; ++j) n.push_back(fmt::format("dz[{},{}]", i, j));
   if (waypoint_distance) n.push_back("d_wp");
+  if (goal_yaw) {
+    n.push_back("goal_yaw.cos2");
+    n.push_back("goal_yaw.sin2");
+  }
   return n;
 }
 
@@ -71,6 +76,8 @@ std::vector<AgentSlice> mappo_agent_slices(const ObsLayout& layout) {
         for (int j = j0; j < j0 + columns; ++j) o.push_back(at + i * layout.ny + j);
     }
     if (layout.waypoint_distance) o.push_back(layout.waypoint_distance_index());
+    if (layout.goal_yaw)
+      for (int k = 0; k < 2; ++k) o.push_back(layout.goal_yaw_index() + k);
     for (int k = 0; k < 3; ++k) agents[agent].action_indices.push_back(3 * agent + k);
   }
   return agents;
@@ -153,9 +160,11 @@ namespace {
 
 /// The form both symmetries share on the observation: the agents swap; every twist (the object's, each base's, each
 /// last action) is scaled entry-wise by `twist`, the command by `command`; each relative yaw takes the other's
-/// value times `psi`; height point (i, j) takes (flip_rows ? nx - 1 - i : i, ny - 1 - j) in every map; d_wp stays.
+/// value times `psi`; height point (i, j) takes (flip_rows ? nx - 1 - i : i, ny - 1 - j) in every map; d_wp stays;
+/// the goal yaw's sine is scaled by `goal_yaw_sin`, its cosine stays.
 SignedPermutation agents_swapped_map(const ObsLayout& layout, const std::array<float, 3>& twist,
-                                     const std::array<float, 2>& command, float psi, bool flip_rows) {
+                                     const std::array<float, 2>& command, float psi, bool flip_rows,
+                                     float goal_yaw_sin) {
   SignedPermutation m;
   m.index.resize(static_cast<std::size_t>(layout.dim()));
   m.sign.assign(m.index.size(), 1.0f);
@@ -182,22 +191,27 @@ SignedPermutation agents_swapped_map(const ObsLayout& layout, const std::array<f
         set(at + i * layout.ny + j, at + (flip_rows ? layout.nx - 1 - i : i) * layout.ny + (layout.ny - 1 - j), 1.0f);
   }
   if (layout.waypoint_distance) set(layout.waypoint_distance_index(), layout.waypoint_distance_index(), 1.0f);
+  if (layout.goal_yaw) {
+    set(layout.goal_yaw_index(), layout.goal_yaw_index(), 1.0f);
+    set(layout.goal_yaw_index() + 1, layout.goal_yaw_index() + 1, goal_yaw_sin);
+  }
   return m;
 }
 
 }  // namespace
 
 SignedPermutation mirror_observation_map(const ObsLayout& layout) {
-  // (vx, vy, wz) -> (vx, -vy, -wz); (cx, cy) -> (cx, -cy); psi_1 <-> -psi_2; (i, j) <-> (i, ny - 1 - j).
-  return agents_swapped_map(layout, {1.0f, -1.0f, -1.0f}, {1.0f, -1.0f}, -1.0f, false);
+  // (vx, vy, wz) -> (vx, -vy, -wz); (cx, cy) -> (cx, -cy); psi_1 <-> -psi_2; (i, j) <-> (i, ny - 1 - j);
+  // dpsi -> -dpsi.
+  return agents_swapped_map(layout, {1.0f, -1.0f, -1.0f}, {1.0f, -1.0f}, -1.0f, false, -1.0f);
 }
 
 SignedPermutation mirror_action_map() { return {{3, 4, 5, 0, 1, 2}, {1.0f, -1.0f, -1.0f, 1.0f, -1.0f, -1.0f}}; }
 
 SignedPermutation turn_observation_map(const ObsLayout& layout) {
   // (vx, vy, wz) -> (-vx, -vy, wz); (cx, cy) -> (-cx, -cy); psi_1 <-> psi_2 (turn_observation adds -pi);
-  // (i, j) <-> (nx - 1 - i, ny - 1 - j).
-  return agents_swapped_map(layout, {-1.0f, -1.0f, 1.0f}, {-1.0f, -1.0f}, 1.0f, true);
+  // (i, j) <-> (nx - 1 - i, ny - 1 - j); dpsi -> dpsi - pi, the same 2 dpsi.
+  return agents_swapped_map(layout, {-1.0f, -1.0f, 1.0f}, {-1.0f, -1.0f}, 1.0f, true, 1.0f);
 }
 
 SignedPermutation turn_action_map() { return {{3, 4, 5, 0, 1, 2}, {-1.0f, -1.0f, 1.0f, -1.0f, -1.0f, 1.0f}}; }

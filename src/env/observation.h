@@ -29,6 +29,9 @@ namespace tandem {
 ///                                both from world-fixed maps (static obstacles cancel; a moving box shows as a
 ///                                band of + cells ahead of it and - cells behind)
 ///   [19 + maps*nx*ny]            d_wp, only with observation.waypoint_distance: min(|next waypoint - object|, max) [m]
+///   [goal_yaw_index(), +2)        only with observation.goal_yaw: (a cos 2 dpsi, a sin 2 dpsi), dpsi = psi_fit -
+///                                psi_obj, psi_fit the yaw of most clearance at the next waypoint (modulo pi: the
+///                                turned pair fits alike) and a in [0, 1] how near it is, 0 where it constrains no yaw
 struct ObsLayout {
   static constexpr int kObjTwist = 0;
   static constexpr int kCommand = 3;
@@ -45,17 +48,20 @@ struct ObsLayout {
   double h_res = 0.3;
   bool motion = false;                       ///< the dz channel follows the height map
   bool waypoint_distance = false;            ///< d_wp follows the maps
+  bool goal_yaw = false;                     ///< the goal-yaw pair follows d_wp (or the maps)
   ReliefView relief = ReliefView::kHeights;  ///< what the map reads of relief (observation.relief)
 
   static ObsLayout from_config(const ObservationConfig& cfg);
   int height_points() const { return nx * ny; }
   /// Maps of height_points() each from kHeightMap on: z, then dz with `motion`.
   int maps() const { return motion ? 2 : 1; }
-  int dim() const { return kHeightMap + height_points() * maps() + (waypoint_distance ? 1 : 0); }
+  int dim() const { return goal_yaw_index() + (goal_yaw ? 2 : 0); }
   /// First index of the dz channel (valid with `motion`).
   int motion_offset() const { return kHeightMap + height_points(); }
   /// Index of d_wp (valid with `waypoint_distance`).
   int waypoint_distance_index() const { return kHeightMap + height_points() * maps(); }
+  /// Index of a cos 2 dpsi, a sin 2 dpsi following it (valid with `goal_yaw`).
+  int goal_yaw_index() const { return waypoint_distance_index() + (waypoint_distance ? 1 : 0); }
   /// Object-frame position of height-map point (i, j).
   Vec2 point_in_obj(int i, int j) const { return {(i - 0.5 * (nx - 1)) * h_res, (j - 0.5 * (ny - 1)) * h_res}; }
   /// A name per index, e.g. "v_obj_in_obj.vx", "z[3,7]" (for logs and docs/design.md).
@@ -81,7 +87,7 @@ void write_observation_state(const ObservationState& s, float* obs);
 ///   local [0, 3)   <- [0, 3)    object twist          local [5, 8)  <- own base twist: [11, 14) or [14, 17)
 ///   local [3, 5)   <- [3, 5)    command               local [8]     <- own relative yaw: [17] or [18]
 ///   local [9, 9 + nx*c)         own half of the height map, row by row (i = 0..nx-1), columns j ascending:
-///                               (with the motion channel, its own half of dz after it; with d_wp, d_wp last)
+///                               (with the motion channel, its own half of dz after it; then d_wp and the goal yaw)
 ///                               agent 1 j = 0..c-1 (y <= 0), agent 2 j = ny-c..ny-1 (y >= 0), c = ceil(ny/2).
 /// With an odd ny the centre column j = (ny-1)/2 (y = 0) is seen by both agents; for the paper's 14 x 21 map
 /// c = 11 and the local observation has 9 + 154 = 163 entries. The last action is not observed. Agent 1
@@ -92,7 +98,8 @@ std::vector<AgentSlice> mappo_agent_slices(const ObsLayout& layout);
 /// keeps the object frame (its y-axis still points from agent 1 to agent 2). On the observation:
 ///   object twist (vx, vy, wz) -> (vx, -vy, -wz); command (cx, cy) -> (cx, -cy);
 ///   last action and base twists: base 1's (vx, vy, wz) <-> base 2's (vx, -vy, -wz);
-///   psi_obj_base1 <-> -psi_obj_base2;  height point (i, j) <-> (i, ny - 1 - j);  d_wp unchanged.
+///   psi_obj_base1 <-> -psi_obj_base2;  height point (i, j) <-> (i, ny - 1 - j);  d_wp unchanged;
+///   goal yaw (a cos 2 dpsi, a sin 2 dpsi) -> (a cos 2 dpsi, -a sin 2 dpsi).
 SignedPermutation mirror_observation_map(const ObsLayout& layout);
 /// On the action: a' = (a3, -a4, -a5, a0, -a1, -a2) (0-based: base 1's and base 2's (vx, vy, wz) swap, y and
 /// yaw rate flip).
@@ -102,7 +109,7 @@ SignedPermutation mirror_action_map();
 /// the object frame's convention (its y-axis from agent 1 to agent 2) and the physics (the robots are alike). On the
 /// observation: object twist (vx, vy, wz) -> (-vx, -vy, wz); command (cx, cy) -> (-cx, -cy); last action and base
 /// twists: base 1's (vx, vy, wz) <-> base 2's (-vx, -vy, wz); height point (i, j) <-> (nx - 1 - i, ny - 1 - j) (the
-/// map is centred on the object); d_wp unchanged; and psi_obj_base1 <-> psi_obj_base2 - pi, which no signed
+/// map is centred on the object); d_wp and the goal yaw unchanged (2 dpsi moves by 2 pi); and psi_obj_base1 <-> psi_obj_base2 - pi, which no signed
 /// permutation writes: turn_observation adds it. The map is that permutation with psi's swap.
 SignedPermutation turn_observation_map(const ObsLayout& layout);
 /// On the action: a' = (-a3, -a4, a5, -a0, -a1, a2): the bases swap, their x and y velocities flip.

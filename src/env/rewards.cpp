@@ -75,6 +75,10 @@ double abreast_near_goal(const RewardState& s, const RewardConfig& cfg) {
   return e * e;
 }
 
+double goal_yaw_alignment(const RewardState& s, const RewardConfig&) {
+  return s.goal_yaw_weight * 0.5 * (1.0 - std::cos(2.0 * s.goal_yaw_error));
+}
+
 double agent_walk(const RewardState& s, const RewardConfig&) {
   const double v_obj = std::hypot(s.v_obj_in_obj.vx, s.v_obj_in_obj.vy);
   return std::max(0.0, 0.5 * (s.speed_base1 + s.speed_base2) - v_obj);
@@ -107,6 +111,7 @@ std::vector<RewardTerm> make_reward_terms(const RewardConfig& c) {
       {"relief_sideways", "w_relief_sideways", c.w_relief_sideways, &relief_sideways},
       {"goal_reached", "w_goal", c.w_goal, &goal_reached},
       {"abreast_near_goal", "w_abreast", c.w_abreast, &abreast_near_goal},
+      {"goal_yaw_alignment", "w_goal_yaw", c.w_goal_yaw, &goal_yaw_alignment},
   };
 }
 

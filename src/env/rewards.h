@@ -29,6 +29,8 @@ struct RewardState {
   std::array<bool, 2> on_relief{};              ///< the ground under each base is not level (relief_level_tol)
   bool goal_reached = false;                    ///< this step reached the episode's last waypoint
   double goal_distance = 0.0;                   ///< from the object to the episode's last waypoint [m]
+  double goal_yaw_weight = 0.0;                 ///< observation.goal_yaw's a in [0, 1] (0 without it)
+  double goal_yaw_error = 0.0;                  ///< its dpsi = psi_fit - psi_obj [rad]
 };
 
 /// R_t = c . v_obj_xy / max(|v_obj_xy|, tracking_min_speed)  (w_1).
@@ -65,6 +67,9 @@ double goal_reached(const RewardState& s, const RewardConfig& cfg);
 /// abreast_goal_radius of its last waypoint, else 0: near the goal the bar should lie across the command (abreast),
 /// the pose in which the object gets nearest a wall ahead; the paper's w_2 pays the opposite (single file).
 double abreast_near_goal(const RewardState& s, const RewardConfig& cfg);
+/// Ours: P_goal_yaw = a (1 - cos 2 dpsi) / 2 (observation.goal_yaw's a and dpsi): 0 with the bar at the yaw the next
+/// waypoint leaves room for or turned by pi, a across it; nothing where the waypoint constrains no yaw (a = 0).
+double goal_yaw_alignment(const RewardState& s, const RewardConfig& cfg);
 
 /// One row of the reward table.
 struct RewardTerm {

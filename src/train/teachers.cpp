@@ -11,7 +11,7 @@
 namespace tandem {
 
 Teacher load_teacher(const Config& cfg, const std::string& path) {
-  // The student's own observation first, then its prefixes (without d_wp, then without the motion channel).
+  // The student's own observation first, then its prefixes (observation_prefixes).
   std::vector<Config> layouts = {cfg};
   for (Config& c : observation_prefixes(cfg)) layouts.push_back(std::move(c));
   std::string reasons;

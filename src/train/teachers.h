@@ -20,11 +20,12 @@ namespace tandem {
 struct Teacher {
   std::string path;
   std::unique_ptr<Ppo> policy;
-  int obs_dim = 0;  ///< the first obs_dim entries of the student's observation (the motion channel, then d_wp, last)
+  int obs_dim =
+      0;  ///< the first obs_dim entries of the student's observation (the motion channel, d_wp, the goal yaw last)
 };
 
 /// Loads the centralized carry policy at `path` as a teacher for a student of config `cfg`: it observes the
-/// student's observation or one of its prefixes (observation_prefixes: without d_wp, then without the motion
+/// student's observation or one of its prefixes (observation_prefixes: without the goal yaw, d_wp, the motion
 /// channel). Its networks must have the student's sizes (cfg.ppo). A file that loads as none is a UserError naming
 /// the path and every reason.
 Teacher load_teacher(const Config& cfg, const std::string& path);

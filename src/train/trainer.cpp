@@ -82,16 +82,21 @@ void check_method(const std::string& method) {
 std::string carry_layout_id(const Config& cfg, const std::string& method) {
   check_method(method);
   const ObsLayout l = ObsLayout::from_config(cfg.observation);
-  return fmt::format("carry-v1:obs{}:hmap{}x{}@{}{}{}:act{}{}", l.dim(), l.nx, l.ny, l.h_res,
+  return fmt::format("carry-v1:obs{}:hmap{}x{}@{}{}{}{}:act{}{}", l.dim(), l.nx, l.ny, l.h_res,
                      l.motion ? fmt::format(":dz{}", cfg.observation.motion_delay_s) : "",
                      l.waypoint_distance ? fmt::format(":dwp{}", cfg.observation.waypoint_distance_max) : "",
-                     ObsLayout::kActionDim, method == "mappo" ? ":mappo" : "");
+                     l.goal_yaw ? ":gyaw" : "", ObsLayout::kActionDim, method == "mappo" ? ":mappo" : "");
 }
 
 std::vector<Config> observation_prefixes(const Config& cfg) {
-  // d_wp is last and the motion channel before it, so dropping d_wp, then the motion channel, keeps a prefix.
+  // The goal yaw is last, d_wp before it and the motion channel before that, so dropping them in that order keeps a
+  // prefix.
   std::vector<Config> prefixes;
   Config c = cfg;
+  if (c.observation.goal_yaw) {
+    c.observation.goal_yaw = false;
+    prefixes.push_back(c);
+  }
   if (c.observation.waypoint_distance) {
     c.observation.waypoint_distance = false;
     prefixes.push_back(c);
@@ -718,11 +723,12 @@ std::vector<TrainLogRow> train_policy(const Config& cfg, const TrainOptions& opt
     blind.enabled = false;
     widen_from = locomotion_policy_spec(blind);
   } else if (opt.init_widen) {
-    if (opt.task != "carry" || (!cfg.observation.motion && !cfg.observation.waypoint_distance))
+    const bool widens = cfg.observation.motion || cfg.observation.waypoint_distance || cfg.observation.goal_yaw;
+    if (opt.task != "carry" || !widens)
       throw UserError(
-          "--init-widen widens a carry policy to observation.motion or observation.waypoint_distance; this run is " +
-          opt.task + " / " + opt.method +
-          (cfg.observation.motion || cfg.observation.waypoint_distance ? "" : " with neither"));
+          "--init-widen widens a carry policy to observation.motion, observation.waypoint_distance or "
+          "observation.goal_yaw; this run is " +
+          opt.task + " / " + opt.method + (widens ? "" : " with none of them"));
     widen_from = widened_from(cfg, opt.method, opt.init_from);
   }
   const int it0 = load_start(ppo, task, out, opt, comm.get(), widen_from);

@@ -89,8 +89,8 @@ PolicySpec locomotion_policy_spec(const HeightScanConfig& scan);
 /// The observation-layout id stored in checkpoints; a policy trained for another layout is refused. `method`
 /// "mappo" appends ":mappo" (its actor reads other inputs).
 std::string carry_layout_id(const Config& cfg, const std::string& method = "ppo");
-/// The configs whose carry observation is a proper prefix of `cfg`'s: without d_wp, then also without the motion
-/// channel (those of the two that are on), longest first.
+/// The configs whose carry observation is a proper prefix of `cfg`'s: without the goal yaw, then also without d_wp,
+/// then also without the motion channel (those that are on), longest first.
 std::vector<Config> observation_prefixes(const Config& cfg);
 /// A carry policy loaded from a checkpoint, with the spec of the layout it loaded as.
 struct LoadedCarryPolicy {

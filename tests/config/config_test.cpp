@@ -315,6 +315,12 @@ TEST(ConfigErrors, TightGoalsMustBeTighterThanTheWaypointsAndBeyondTheirReach) {
   expect_parts(error_of(bad), {"paths.tight_goal_reach must be > 2 R_wp = 1 with tight_goal_prob > 0, got 1"});
 }
 
+TEST(ConfigErrors, TheGoalYawTermNeedsTheGoalYawObserved) {
+  const Edited e = with_line("rewards", "w_goal_yaw", "w_goal_yaw: -1.0");
+  expect_parts(error_of(e.text), {at(e.line), "rewards.w_goal_yaw charges the yaw observation.goal_yaw asks for",
+                                  "observation.goal_yaw.enabled", "got -1"});
+}
+
 TEST(ConfigErrors, CurriculumStartLevelWithinLevels) {
   const Edited e = with_line("curriculum", "init_max_level", "init_max_level: 50");
   expect_parts(error_of(e.text), {at(e.line), "curriculum.init_max_level must be in [0, 49], got 50"});

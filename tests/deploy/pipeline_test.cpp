@@ -222,6 +222,17 @@ TEST(DeployPipeline, TheWaypointDistanceIsTheWayLeftAndTheStickReadsItsMax) {
   EXPECT_FLOAT_EQ(obs[at], 10.0f) << "the stick names no goal";
 }
 
+TEST(DeployPipeline, RefusesTheGoalYawWhichReadsAKnownMap) {
+  Config cfg = testing::paper_config();
+  cfg.observation.goal_yaw = true;
+  try {
+    DeployPipeline pipe(cfg, paper_odometry_alignment(cfg.system.L));
+    FAIL() << "the pipeline took observation.goal_yaw";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("observation.goal_yaw"), std::string::npos) << e.what();
+  }
+}
+
 TEST(DeployPipeline, WithTheTurnAGoalBehindIsSeenAheadAndTheActionTurnedBack) {
   Config cfg = testing::paper_config();
   cfg.observation.turn = true;

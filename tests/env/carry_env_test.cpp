@@ -1,5 +1,6 @@
 #include "env/carry_env.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -244,6 +245,49 @@ TEST(CarryEnv, TheWaypointDistanceIsTheWayLeftSaturatedAtItsMax) {
   g.env.set_route({{0.0, 2.0}, {3.0, 2.0}, {3.0, 0.0}}, 1.5);
   g.step({0, 0, 0, 0, 0, 0});
   EXPECT_NEAR(g.obs[at], 7.0, 0.02) << "the object barely moved under zero commands";
+}
+
+TEST(CarryEnv, TheGoalYawAsksForTheBarAlongAWallNearAGoalBeforeIt) {
+  // The goal 0.6 m before a wall across the way, at x = 6; the pair starts at yaw 30 deg, 6 m or 4 m from it.
+  const auto wall_ahead = [](double start_x) {
+    return fmt::format(R"(
+name: wall_ahead
+duration_s: 30
+start: {{x: {}, y: 0.0, yaw_deg: 30.0}}
+waypoints: [[6.0, 0.0]]
+obstacles:
+  - {{x: 7.1, y: 0.0, size_x: 1.0, size_y: 8.0, height: 1.0}}
+)",
+                       start_x);
+  };
+  Config cfg = testing::small_config();
+  cfg.spawn.yaw_jitter_deg = 0.0;
+  cfg.spawn.pos_jitter = 0.0;
+  cfg.observation.goal_yaw = true;
+  cfg.observation.goal_yaw_radius = 3.0;
+  cfg.observation.goal_yaw_ramp = 2.0;
+  cfg.observation.goal_yaw_samples = 36;
+  cfg.observation.goal_yaw_fit_clearance = 0.05;
+  cfg.observation.goal_yaw_max_fit_fraction = 0.5;
+  cfg.rewards.w_goal_yaw = -1.0;
+  EnvFixture far(cfg, wall_ahead(0.0));
+  const int g = far.env.layout().goal_yaw_index();
+  ASSERT_EQ(far.env.obs_dim(), g + 2);
+  // d_wp = 6 m: a = (3 + 2 - 6) / 2 < 0, so nothing yet.
+  EXPECT_FLOAT_EQ(far.obs[g], 0.0f);
+  EXPECT_FLOAT_EQ(far.obs[g + 1], 0.0f);
+  // 4 m from the goal at yaw 30 deg: a = 1/2, psi_fit = 0, dpsi = -30 deg: (cos -60 deg, sin -60 deg) / 2.
+  EnvFixture near(cfg, wall_ahead(2.0));
+  EXPECT_NEAR(near.obs[g], 0.5 * std::cos(-std::numbers::pi / 3), 0.01);
+  EXPECT_NEAR(near.obs[g + 1], 0.5 * std::sin(-std::numbers::pi / 3), 0.01);
+  // The reward charges it: a (1 - cos 2 dpsi) / 2 = 1/2 x 1/4, times w_goal_yaw = -1 and dt = 0.05.
+  near.step({0, 0, 0, 0, 0, 0});
+  const std::vector<RewardTerm> terms = make_reward_terms(cfg.rewards);
+  const auto at =
+      std::find_if(terms.begin(), terms.end(), [](const RewardTerm& t) { return t.name == "goal_yaw_alignment"; }) -
+      terms.begin();
+  ASSERT_LT(at, static_cast<long>(terms.size()));
+  EXPECT_NEAR(near.env.last_terms()[at], -0.125 * 0.05, 0.002);
 }
 
 TEST(CarryEnv, TheMotionChannelShowsWhereAMovingBoxArrivedAndWhereItLeft) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 #include "core/error.h"
 #include "support/test_config.h"
@@ -37,6 +38,37 @@ TEST(SystemClearance, MeasuresTheNearestPartOfTheSystem) {
   EXPECT_NEAR(system_clearance(t, SE2{0, 0, 0}, sys), std::hypot(2.5, 0.5) - r_base, 0.08);
   // Turned +90 degrees, object y is world -x: base 1 sits at (1, 0), 1.5 m from the face.
   EXPECT_NEAR(system_clearance(t, SE2{0, 0, std::numbers::pi / 2}, sys), 1.5 - r_base, 0.08);
+}
+
+TEST(GoalFitYaw, IsTheYawOfMostClearanceWhereFewYawsFit) {
+  const SystemConfig sys = testing::paper_config().system;
+  const double r_base = 0.5 * std::hypot(sys.base_length, sys.base_width);
+  // A wall along y whose face is at x = 1. A waypoint 0.6 m + the base disc before it keeps 0.6 m with the bar along y
+  // (object yaw 0); turned by theta a base is sin(theta) nearer the face, so 0.05 m is kept up to 33 deg either way:
+  // 13 of 36 yaws fit, fewer than half, and yaw 0 is asked for.
+  const Terrain wall = make_terrain({Box{1.5, 0.0, 1.0, 8.0, 1.0, 0.0}}, Rect{-6, -6, 4, 6}, 0.05);
+  const std::optional<double> yaw = goal_fit_yaw(wall, {1.0 - 0.6 - r_base, 0.0}, sys, 36, 0.05, 0.5);
+  ASSERT_TRUE(yaw);
+  EXPECT_NEAR(*yaw, 0.0, 1e-12);
+  // 1.3 m from the face, up to 56 deg fits: 23 of 36 yaws, more than half, so none is asked for; nor far from it,
+  // nor where no yaw fits (the bar's centre 0.1 m from the face).
+  EXPECT_FALSE(goal_fit_yaw(wall, {1.0 - 1.3, 0.0}, sys, 36, 0.05, 0.5));
+  EXPECT_TRUE(goal_fit_yaw(wall, {1.0 - 1.3, 0.0}, sys, 36, 0.05, 0.7)) << "a looser share asks again";
+  EXPECT_FALSE(goal_fit_yaw(wall, {-4.0, 0.0}, sys, 36, 0.05, 0.5));
+  EXPECT_FALSE(goal_fit_yaw(wall, {0.9, 0.0}, sys, 36, 0.05, 0.5));
+  // A bay 3.2 m wide along x (walls at y = +-1.6) with its back at x = 1: the bar must lie across it, along y...
+  const Terrain bay = make_terrain(
+      {Box{1.5, 0.0, 1.0, 8.0, 1.0, 0.0}, Box{0.0, 2.1, 2.0, 1.0, 1.0, 0.0}, Box{0.0, -2.1, 2.0, 1.0, 1.0, 0.0}},
+      Rect{-6, -6, 4, 6}, 0.05);
+  const std::optional<double> in_bay = goal_fit_yaw(bay, {0.3, 0.0}, sys, 36, 0.05, 0.5);
+  ASSERT_TRUE(in_bay);
+  EXPECT_LT(std::min(*in_bay, std::numbers::pi - *in_bay), 0.2) << "within a few samples of yaw 0 (mod pi)";
+  // ... and in a 1.2 m corridor along x, along it (yaw pi / 2: object y along world -x).
+  const Terrain corridor =
+      make_terrain({Box{0.0, 1.1, 8.0, 1.0, 1.0, 0.0}, Box{0.0, -1.1, 8.0, 1.0, 1.0, 0.0}}, Rect{-6, -6, 6, 6}, 0.05);
+  const std::optional<double> along = goal_fit_yaw(corridor, {0.0, 0.0}, sys, 36, 0.05, 0.5);
+  ASSERT_TRUE(along);
+  EXPECT_NEAR(*along, std::numbers::pi / 2, 1e-12);
 }
 
 TEST(TightGoal, LiesByAnObstacleWithinReachWhereTheSystemFits) {

@@ -300,6 +300,34 @@ TEST(ObsLayout, TheWaypointDistanceIsOneEntryAfterTheMapsThatMirrorsToItself) {
   EXPECT_EQ(ObsLayout::from_config(oc).waypoint_distance_index(), 19 + 14 * 21) << "right after z without dz";
 }
 
+TEST(ObsLayout, TheGoalYawIsTwoEntriesLastThatTheMirrorFlipsInSineAndTheTurnKeeps) {
+  ObservationConfig oc = testing::paper_config().observation;
+  oc.waypoint_distance = true;
+  oc.goal_yaw = true;
+  const ObsLayout l = ObsLayout::from_config(oc);
+  const int g = 19 + 14 * 21 + 1;
+  EXPECT_EQ(l.goal_yaw_index(), g) << "after d_wp";
+  EXPECT_EQ(l.dim(), g + 2);
+  EXPECT_EQ(l.names()[g], "goal_yaw.cos2");
+  EXPECT_EQ(l.names().back(), "goal_yaw.sin2");
+  // Mirrored, dpsi -> -dpsi: the cosine stays and the sine flips; turned, dpsi -> dpsi - pi: both stay.
+  const SignedPermutation mirror = mirror_observation_map(l), turn = turn_observation_map(l);
+  for (int k : {g, g + 1}) {
+    EXPECT_EQ(mirror.index[k], k);
+    EXPECT_EQ(turn.index[k], k);
+    EXPECT_EQ(turn.sign[k], 1.0f);
+  }
+  EXPECT_EQ(mirror.sign[g], 1.0f);
+  EXPECT_EQ(mirror.sign[g + 1], -1.0f);
+  for (const AgentSlice& a : mappo_agent_slices(l)) {
+    ASSERT_EQ(a.obs_indices.size(), 9u + 154u + 3u);
+    EXPECT_EQ(a.obs_indices[a.obs_indices.size() - 2], g);
+    EXPECT_EQ(a.obs_indices.back(), g + 1);
+  }
+  oc.waypoint_distance = false;
+  EXPECT_EQ(ObsLayout::from_config(oc).goal_yaw_index(), 19 + 14 * 21) << "right after z without d_wp";
+}
+
 TEST(MotionMap, IsTheDifferenceAndItsNoiseIsTwoMapsWorth) {
   const float now[3] = {1.0f, 0.0f, 1.0f}, past[3] = {0.0f, 1.0f, 1.0f};
   float dz[3];

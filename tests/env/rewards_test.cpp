@@ -154,9 +154,26 @@ TEST_F(RewardsTest, AbreastNearGoalChargesTheBarsAngleOffAcrossTheCommandNearThe
   EXPECT_DOUBLE_EQ(abreast_near_goal(s, cfg), 0.0);
 }
 
+TEST_F(RewardsTest, GoalYawAlignmentChargesTheBarOffTheAskedYawModuloPiScaledByA) {
+  RewardState s;
+  s.goal_yaw_weight = 1.0;
+  s.goal_yaw_error = 0.0;  // at the asked yaw
+  EXPECT_DOUBLE_EQ(goal_yaw_alignment(s, cfg), 0.0);
+  s.goal_yaw_error = std::numbers::pi;  // turned by pi: the same footprint
+  EXPECT_NEAR(goal_yaw_alignment(s, cfg), 0.0, 1e-12);
+  s.goal_yaw_error = std::numbers::pi / 2;  // across it: the most, 1
+  EXPECT_NEAR(goal_yaw_alignment(s, cfg), 1.0, 1e-12);
+  s.goal_yaw_error = -std::numbers::pi / 4;  // 45 deg either way: (1 - cos 90 deg) / 2 = 1/2
+  EXPECT_NEAR(goal_yaw_alignment(s, cfg), 0.5, 1e-12);
+  s.goal_yaw_weight = 0.25;  // a quarter of the way into the ramp
+  EXPECT_NEAR(goal_yaw_alignment(s, cfg), 0.125, 1e-12);
+  s.goal_yaw_weight = 0.0;  // no yaw asked for
+  EXPECT_DOUBLE_EQ(goal_yaw_alignment(s, cfg), 0.0);
+}
+
 TEST_F(RewardsTest, TableHasThePapersNineTermsAndWeightsThenOurs) {
   const auto terms = make_reward_terms(cfg);
-  ASSERT_EQ(terms.size(), 15u);
+  ASSERT_EQ(terms.size(), 16u);
   EXPECT_EQ(terms[9].name, "action_rate_sq");
   EXPECT_EQ(terms[10].name, "action_l2");
   EXPECT_EQ(terms[11].name, "agent_walk");
@@ -165,6 +182,8 @@ TEST_F(RewardsTest, TableHasThePapersNineTermsAndWeightsThenOurs) {
   EXPECT_DOUBLE_EQ(terms[13].weight, 0.0);
   EXPECT_EQ(terms[14].name, "abreast_near_goal");
   EXPECT_DOUBLE_EQ(terms[14].weight, 0.0);
+  EXPECT_EQ(terms[15].name, "goal_yaw_alignment");
+  EXPECT_DOUBLE_EQ(terms[15].weight, 0.0);
   EXPECT_DOUBLE_EQ(terms[11].weight, 0.0);  // off in the paper's recipe
   EXPECT_DOUBLE_EQ(terms[12].weight, 0.0);
   EXPECT_DOUBLE_EQ(terms[9].weight, 0.0);  // off in the paper's recipe

@@ -83,7 +83,7 @@ TEST_F(VecEnvTest, ScriptedControlClimbsTheCurriculumAndEpisodesAreLogged) {
     for (const EpisodeLog& log : v.drain_episode_logs()) {
       ++episodes;
       successes += log.success;
-      ASSERT_EQ(log.term_sums.size(), 15u);  // the paper's nine terms and ours (env/rewards.h)
+      ASSERT_EQ(log.term_sums.size(), 16u);  // the paper's nine terms and ours (env/rewards.h)
     }
   }
   EXPECT_GT(episodes, 16);

@@ -48,6 +48,14 @@ TEST(Trainer, LayoutIdNamesTheObservation) {
   c.observation.motion = true;
   c.observation.waypoint_distance = true;
   EXPECT_EQ(carry_layout_id(c), "carry-v1:obs608:hmap14x21@0.3:dz1:dwp2:act6");
+  c.observation.goal_yaw = true;
+  EXPECT_EQ(carry_layout_id(c), "carry-v1:obs610:hmap14x21@0.3:dz1:dwp2:gyaw:act6");
+  // Its prefixes drop the goal yaw, then d_wp, then the motion channel: each a shorter start of the observation.
+  const std::vector<Config> prefixes = observation_prefixes(c);
+  ASSERT_EQ(prefixes.size(), 3u);
+  EXPECT_EQ(carry_layout_id(prefixes[0]), "carry-v1:obs608:hmap14x21@0.3:dz1:dwp2:act6");
+  EXPECT_EQ(carry_layout_id(prefixes[1]), "carry-v1:obs607:hmap14x21@0.3:dz1:act6");
+  EXPECT_EQ(carry_layout_id(prefixes[2]), "carry-v1:obs313:hmap14x21@0.3:act6");
 }
 
 TEST(Trainer, ACarryPolicyWidensToTheWaypointDistanceFromEitherPrefix) {
