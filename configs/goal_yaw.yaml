@@ -9,7 +9,9 @@
 #   tandem --config configs/goal_yaw.yaml --set seed=S train --out runs/NAME --init D --init-widen \
 #     --teacher models/ppo_centralized.pt --teacher-moving models/ppo_generality.pt --iterations 200
 # (D: the goal_turn seed of that number: models/ppo_goal_turn.pt for seed 3, models/seeds/ppo_goal_turn_sS.pt else).
-# Evaluate with this file. The deploy pipeline refuses it: psi_fit reads a known map, not the onboard one.
+# Seed 1 is models/ppo_goal_yaw.pt, picked on configs/validation_hard (27.1-27.4 min a seed, three side by side at
+# one thread each). Evaluate with this file. The deploy pipeline refuses it: psi_fit reads a known map, not the
+# onboard one.
 base: goal_turn.yaml
 
 observation:
