@@ -150,6 +150,7 @@ rewards:
   w_abreast: 0.0         # abreast_near_goal: min(|theta|, pi - |theta|)^2 of the command's angle theta in the object frame, near the goal (ours)
   abreast_goal_radius: 2.0  # ... with the object this near its last waypoint, m
   w_goal_yaw: 0.0        # goal_yaw_alignment: a (1 - cos 2 dpsi) / 2, the bar off the yaw observation.goal_yaw asks for (ours)
+  goal_yaw_safety_shrink: 0.0  # w_3's d_s_base lowered by observation.goal_yaw's a times this, m (ours)
   relief_level_tol: 0.03 # ground is not level under a base when it spans more than this within relief_probe, m
   relief_probe: 0.45     # half the base's length: the ground is sampled this far ahead, behind, beside, m
   d_min_obj: centre      # d_min of the object: centre (paper: the object frame) or bar (nearest point of the bar, ours)

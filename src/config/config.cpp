@@ -59,6 +59,10 @@ void check_across_sections(const Config& c, const YamlMap& root) {
         .map("moving_boxes")
         .fail("max_boxes", fmt::format("must leave the static boxes a slot: below sim.box_slots ({}), got {}",
                                        c.sim.box_slots, mv.max_boxes));
+  if (c.rewards.goal_yaw_safety_shrink > c.rewards.d_s_base)
+    root.map("rewards").fail(
+        "goal_yaw_safety_shrink",
+        fmt::format("must be <= d_s_base ({}), got {}", c.rewards.d_s_base, c.rewards.goal_yaw_safety_shrink));
   if (c.rewards.w_goal_yaw != 0.0 && !c.observation.goal_yaw)
     root.map("rewards").fail("w_goal_yaw",
                              fmt::format("charges the yaw observation.goal_yaw asks for, and that is off: set "

@@ -360,6 +360,7 @@ StepResult CarryEnv::step(const float* action, float* obs) {
   s.goal_distance = goal_distance();
   s.goal_yaw_weight = goal_yaw_a_;
   s.goal_yaw_error = goal_yaw_dpsi_;
+  s.base_safety_shrink = goal_yaw_a_ * cfg_.rewards.goal_yaw_safety_shrink;
   r.reward = evaluate_rewards(terms_, s, cfg_.rewards, last_terms_.data());
   for (std::size_t k = 0; k < terms_.size(); ++k) term_sums_[k] += last_terms_[k];
   return_ += r.reward;

@@ -121,6 +121,7 @@ inline constexpr ChoiceNames<ObjectDistance, 2> kObjectDistanceNames = {
   X(number, w_abreast, Bound::closed(-10000.0, 10000.0), "ours: the bar's squared angle off across the command, near the goal [rad^2] (0 in the paper's recipe)") \
   X(number, abreast_goal_radius, Bound::closed(0.0, 100.0), "w_abreast charges with the object this near its last waypoint [m]") \
   X(number, w_goal_yaw, Bound::closed(-10000.0, 10000.0), "ours: a (1 - cos 2 dpsi) / 2, the bar off the yaw the next waypoint leaves room for (observation.goal_yaw's a and dpsi; 0 in the paper's recipe)") \
+  X(number, goal_yaw_safety_shrink, Bound::closed(0.0, 10.0), "ours: w_3's d_s_base is lowered by observation.goal_yaw's a times this, near a waypoint that admits few yaws and so lies near obstacles [m] (0 in the paper's recipe)") \
   X(number, relief_level_tol, Bound::left_open(0.0, 5.0), "ground is not level under a base when its height within relief_probe of the base's centre spans more than this [m]") \
   X(number, relief_probe, Bound::left_open(0.0, 5.0), "the ground is sampled this far ahead, behind and to each side of a base's centre [m]") \
   X(number, alpha, Bound::closed(0.0, 1000.0), "distance penalty decay (paper: alpha)") \

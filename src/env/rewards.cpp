@@ -17,7 +17,8 @@ double align_object_to_command(const RewardState& s, const RewardConfig&) {
 }
 
 double distance_from_obstacles(const RewardState& s, const RewardConfig& cfg) {
-  const std::array<double, 3> d_s = {cfg.d_s_base, cfg.d_s_base, cfg.d_s_obj};
+  const double d_s_base = cfg.d_s_base - s.base_safety_shrink;
+  const std::array<double, 3> d_s = {d_s_base, d_s_base, cfg.d_s_obj};
   double p = 0.0;
   for (int i = 0; i < 3; ++i)
     if (s.d_min[i] < cfg.delta) p += std::min(std::exp(-cfg.alpha * (s.d_min[i] - d_s[i])), cfg.distance_penalty_cap);

@@ -31,13 +31,15 @@ struct RewardState {
   double goal_distance = 0.0;                   ///< from the object to the episode's last waypoint [m]
   double goal_yaw_weight = 0.0;                 ///< observation.goal_yaw's a in [0, 1] (0 without it)
   double goal_yaw_error = 0.0;                  ///< its dpsi = psi_fit - psi_obj [rad]
+  double base_safety_shrink = 0.0;  ///< d_s_base is lowered by this for w_3 (rewards.goal_yaw_safety_shrink) [m]
 };
 
 /// R_t = c . v_obj_xy / max(|v_obj_xy|, tracking_min_speed)  (w_1).
 double tracking_command(const RewardState& s, const RewardConfig& cfg);
 /// R_a = (|atan2(c_y, c_x)| - pi/2)^2: zero when the bar (object y) lies along the command  (w_2).
 double align_object_to_command(const RewardState& s, const RewardConfig& cfg);
-/// P_dist = sum over base1, base2, object of exp(-alpha (d_min_i - d_s_i)) where d_min_i < delta  (w_3).
+/// P_dist = sum over base1, base2, object of exp(-alpha (d_min_i - d_s_i)) where d_min_i < delta  (w_3); each base's
+/// d_s_i is d_s_base - base_safety_shrink.
 double distance_from_obstacles(const RewardState& s, const RewardConfig& cfg);
 /// P_int = exp(|a_2 - a_5| - 1): the two bases pulling apart along the bar  (w_4).
 double internal_forces(const RewardState& s, const RewardConfig& cfg);

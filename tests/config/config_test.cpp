@@ -321,6 +321,11 @@ TEST(ConfigErrors, TheGoalYawTermNeedsTheGoalYawObserved) {
                                   "observation.goal_yaw.enabled", "got -1"});
 }
 
+TEST(ConfigErrors, TheGoalSafetyShrinkKeepsTheBasesRadiusNonNegative) {
+  const Edited e = with_line("rewards", "goal_yaw_safety_shrink", "goal_yaw_safety_shrink: 0.7");
+  expect_parts(error_of(e.text), {at(e.line), "rewards.goal_yaw_safety_shrink must be <= d_s_base (0.6), got 0.7"});
+}
+
 TEST(ConfigErrors, CurriculumStartLevelWithinLevels) {
   const Edited e = with_line("curriculum", "init_max_level", "init_max_level: 50");
   expect_parts(error_of(e.text), {at(e.line), "curriculum.init_max_level must be in [0, 49], got 50"});

@@ -51,6 +51,11 @@ TEST_F(RewardsTest, DistanceFromObstaclesUsesEachFramesSafetyRadius) {
   EXPECT_NEAR(distance_from_obstacles(s, cfg), 1.0, 1e-12);
   s.d_min = {2.0, 2.0, 2.0};  // at delta exactly: outside the strict inequality
   EXPECT_NEAR(distance_from_obstacles(s, cfg), 0.0, 1e-12);
+  // Near a goal that admits few yaws the bases' radius shrinks: 0.6 - 0.3, so base1 at 0.6 pays exp(-10 * 0.3), base2
+  // at 1.0 exp(-10 * 0.7); the object's radius stays.
+  s.base_safety_shrink = 0.3;
+  s.d_min = {0.6, 1.0, 0.2};
+  EXPECT_NEAR(distance_from_obstacles(s, cfg), std::exp(-3.0) + std::exp(-7.0) + 1.0, 1e-12);
 }
 
 TEST_F(RewardsTest, InternalForcesReadsTheTwoLateralVelocities) {
