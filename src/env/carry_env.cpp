@@ -184,12 +184,13 @@ void CarryEnv::compute_state() {
   const int n = static_cast<int>(episode_.path.size());
   while (next_wp_ < n && (episode_.path[next_wp_] - object_.position()).norm() < cfg_.paths.R_wp) ++next_wp_;
   const std::optional<Vec2> target = route_target();
-  const Vec2& wp = episode_.path[std::min(next_wp_, n - 1)];
+  const int w = std::min(next_wp_, n - 1);  // the waypoint ahead (the last once all are reached)
+  const Vec2& wp = episode_.path[w];
   const Vec2 to_wp = (target ? *target : wp) - object_.position();
   if (to_wp.norm() > 1e-9) c_obj_ = rotate(to_wp, -object_.yaw).normalized();
   if (layout_.waypoint_distance || layout_.goal_yaw)
     d_wp_ = route_length_to_waypoint(route_, wp, object_.position(), cfg_.paths.R_wp, route_lookahead_);
-  if (layout_.goal_yaw) update_goal_yaw(std::min(next_wp_, n - 1));
+  if (layout_.goal_yaw) update_goal_yaw(w);
 }
 
 void CarryEnv::update_goal_yaw(int waypoint) {

@@ -109,8 +109,9 @@ SignedPermutation mirror_action_map();
 /// the object frame's convention (its y-axis from agent 1 to agent 2) and the physics (the robots are alike). On the
 /// observation: object twist (vx, vy, wz) -> (-vx, -vy, wz); command (cx, cy) -> (-cx, -cy); last action and base
 /// twists: base 1's (vx, vy, wz) <-> base 2's (-vx, -vy, wz); height point (i, j) <-> (nx - 1 - i, ny - 1 - j) (the
-/// map is centred on the object); d_wp and the goal yaw unchanged (2 dpsi moves by 2 pi); and psi_obj_base1 <-> psi_obj_base2 - pi, which no signed
-/// permutation writes: turn_observation adds it. The map is that permutation with psi's swap.
+/// map is centred on the object); d_wp and the goal yaw unchanged (2 dpsi moves by 2 pi); and psi_obj_base1 <->
+/// psi_obj_base2 - pi, which no signed permutation writes: turn_observation adds it. The map is that permutation with
+/// psi's swap.
 SignedPermutation turn_observation_map(const ObsLayout& layout);
 /// On the action: a' = (-a3, -a4, a5, -a0, -a1, a2): the bases swap, their x and y velocities flip.
 SignedPermutation turn_action_map();

@@ -20,8 +20,7 @@ namespace tandem {
 struct Teacher {
   std::string path;
   std::unique_ptr<Ppo> policy;
-  int obs_dim =
-      0;  ///< the first obs_dim entries of the student's observation (the motion channel, d_wp, the goal yaw last)
+  int obs_dim = 0;  ///< the first obs_dim entries of the student's observation (observation_prefixes)
 };
 
 /// Loads the centralized carry policy at `path` as a teacher for a student of config `cfg`: it observes the
