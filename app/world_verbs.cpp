@@ -117,9 +117,11 @@ json terrain_json(const Config& cfg, const CurriculumTerrain& ct, const PathStat
             {"mean_length", st.mean_length},
             {"min_clearance", st.min_clearance},
             {"passage_paths", st.passage_paths},
+            {"bay_paths", st.bay_paths},
             {"narrow_gap_max", kNarrowGap},
             {"narrow_gap_fraction_upper", st.narrow_gap_fraction_upper}}},
           {"passages", ct.passages.size()},
+          {"bays", std::count_if(ct.passages.begin(), ct.passages.end(), [](const Passage& p) { return p.bay; })},
           {"relief_patches",
            {{"mounds", ct.relief_mounds},
             {"ramp_ridges", ct.relief_ramp_ridges},
@@ -167,6 +169,11 @@ int run_terrain(const std::string& config_path, const std::string& out_dir, int 
       "%zu passages, %d passage paths; paths crossing a gap <= %.1f m: %.1f %% over the upper half of the "
       "levels\n",
       ct.passages.size(), st.passage_paths, kNarrowGap, 100.0 * st.narrow_gap_fraction_upper);
+  if (st.bay_paths > 0)
+    std::printf("%ld bays, %d of the passage paths end in one\n",
+                static_cast<long>(
+                    std::count_if(ct.passages.begin(), ct.passages.end(), [](const Passage& p) { return p.bay; })),
+                st.bay_paths);
   if (!ct.terrain.relief.empty())
     std::printf("relief patches: %d stair mounds, %d ramp ridges, %d stair ridges\n", ct.relief_mounds,
                 ct.relief_ramp_ridges, ct.relief_stair_ridges);

@@ -80,6 +80,12 @@ terrain:
     narrow_first_level: 20
     narrow_gap: [1.7, 1.9]     # narrower than the pair abreast: it passes in single file, m
     narrow_approach_angle_deg: 20.0  # a narrow gate's lanes within +-this of its normal (approach_angle_deg's 20 deg)
+    bay_prob: 0.0        # chance a sub-terrain from bay_first_level on holds a bay, not a gate (ours; configs/goal_bay.yaml)
+    bay_first_level: 20
+    bay_width: [3.1, 3.8]      # between the side walls: the pair abreast (2.5 m across, 3.03 m as system_clearance's discs) fits, m
+    bay_depth: [1.6, 2.6]      # mouth to back wall, m
+    bay_goal_depth: [0.55, 0.9]  # the lanes' goal this far out from the back wall: the pair in single file (2.9 m long) cannot reach it, m
+    bay_approach: [3.0, 7.0]   # a bay lane starts this far out from the mouth, m
 
 paths:
   n_p: 2000              # free points sampled over the terrain (paper: n_p)
@@ -95,6 +101,7 @@ paths:
   tight_goal_reach: 3.0  # it lies 2 R_wp to this far from the path's last waypoint, on a straight line clear by tight_goal_clearance
   tight_goal_ahead_prob: 0.0  # share of them whose obstacle lies ahead of the approach (a goal before a wall), not beside it
   tight_goal_start_prob: 0.0  # share of those episodes that start at the path's last waypoint, at any yaw (the goal maybe behind)
+  bay_path_prob: 0.0     # share of the episodes on a level with bays that walk a bay's lane to its goal (ours; configs/goal_bay.yaml)
 
 observation:
   HxW: [4.0, 6.0]        # height-map extent along object x and object y (paper: HxW)
@@ -503,6 +510,7 @@ train:
   teacher_near_obstacles_only: false  # `train --teacher`: true labels only the states near an obstacle (configs/walk.yaml)
   teacher_obstacle_radius: 2.5 # with teacher_near_obstacles_only: a body of the system within this of an obstacle, m
   teacher_goal_radius: 0.0     # no label with the object this near its last waypoint, m (0: off; configs/goal_wall.yaml)
+  teacher_goal_yaw_off: false  # no label where observation.goal_yaw asks for a yaw (configs/goal_bay.yaml)
 
 render:                  # `tandem render`: MuJoCo's renderer offscreen (EGL), frames piped to ffmpeg (ours)
   width: 640             # default frame width, px (--width)

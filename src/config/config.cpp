@@ -68,6 +68,18 @@ void check_across_sections(const Config& c, const YamlMap& root) {
                              fmt::format("charges the yaw observation.goal_yaw asks for, and that is off: set "
                                          "observation.goal_yaw.enabled or 0 here, got {}",
                                          c.rewards.w_goal_yaw));
+  if (c.train.teacher_goal_yaw_off && !c.observation.goal_yaw)
+    root.map("train").fail("teacher_goal_yaw_off",
+                           "leaves the teachers off where observation.goal_yaw asks for a yaw, and that is off: set "
+                           "observation.goal_yaw.enabled or false here, got true");
+  if (c.paths.bay_path_prob > 0.0 &&
+      !(c.terrain.passages.bay_prob > 0.0 && c.terrain.passages.bay_first_level < c.terrain.N_C &&
+        c.terrain.layout == TerrainLayout::kPassages))
+    root.map("paths").fail("bay_path_prob",
+                           fmt::format("draws a bay's lanes, and the curriculum holds no bay (terrain.layout "
+                                       "passages, passages.bay_prob > 0, bay_first_level below N_C): set those or 0 "
+                                       "here, got {}",
+                                       c.paths.bay_path_prob));
   const double cells =
       std::ceil(c.observation.H / c.observation.h_res) * std::ceil(c.observation.W / c.observation.h_res);
   if (cells > kMaxHeightMapCells)

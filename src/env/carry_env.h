@@ -114,6 +114,8 @@ class CarryEnv {
   double moving_box_distance() const;
   /// Distance from the object's origin to the episode's last waypoint [m] (what train.teacher_goal_radius reads).
   double goal_distance() const { return (episode_.path.back() - object_.position()).norm(); }
+  /// observation.goal_yaw's a at the last step: how strongly the next waypoint asks for its yaw (0: not at all).
+  double goal_yaw_weight() const { return goal_yaw_a_; }
   /// The command latency of this episode, in physics steps (locomotion.randomization.latency_s).
   int latency_steps() const { return latency_steps_; }
 

@@ -140,14 +140,19 @@ CurriculumSource::CurriculumSource(const Config& cfg, std::uint64_t seed) : cfg_
 }
 
 EpisodeSpec CurriculumSource::sample(int level, std::mt19937& rng) const {
-  const Path& p = paths_.sample(level, rng);
+  // No draw without bays, so that the episodes of the recipes before them stay what they were.
+  const Path* bay =
+      cfg_.paths.bay_path_prob > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng) < cfg_.paths.bay_path_prob
+          ? paths_.sample_bay(level, rng)
+          : nullptr;
+  const Path& p = bay ? *bay : paths_.sample(level, rng);
   EpisodeSpec e;
   e.path = p.waypoints;
   e.path_length = p.length;
   e.level = p.level;
   e.duration_s = cfg_.terminations.episode_length_s;
   bool start_by_goal = false;  // the episode starts at the path's last waypoint, at any yaw
-  if (cfg_.paths.tight_goal_prob > 0.0 &&
+  if (!bay && cfg_.paths.tight_goal_prob > 0.0 &&
       std::uniform_real_distribution<double>(0.0, 1.0)(rng) < cfg_.paths.tight_goal_prob)
     if (const auto q = draw_tight_goal(curriculum_.terrain, e.path.back(), cfg_.paths, cfg_.system, rng)) {
       e.path_length += (*q - e.path.back()).norm();

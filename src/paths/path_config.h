@@ -24,7 +24,8 @@ class YamlMap;
   X(number, tight_goal_clearance, Bound::closed(0.0, 10.0), "that waypoint's clearance lies in [this, d_s_wp) [m]") \
   X(number, tight_goal_reach, Bound::closed(0.1, 50.0), "and it lies between 2 R_wp and this far from the path's last waypoint [m]") \
   X(number, tight_goal_ahead_prob, Bound::closed(0.0, 1.0), "share of the tight goals whose obstacle lies ahead, across the approach (a goal before a wall), not beside it") \
-  X(number, tight_goal_start_prob, Bound::closed(0.0, 1.0), "share of the tight-goal episodes that start at the path's last waypoint at any yaw: the goal 1-3 m off, maybe behind the bar")
+  X(number, tight_goal_start_prob, Bound::closed(0.0, 1.0), "share of the tight-goal episodes that start at the path's last waypoint at any yaw: the goal 1-3 m off, maybe behind the bar") \
+  X(number, bay_path_prob, Bound::closed(0.0, 1.0), "share of the training episodes on a level with bays (terrain.passages.bay_prob) that walk a bay's lane to its goal inside")
 // clang-format on
 
 /// Path commands (paper III-C).

@@ -108,6 +108,14 @@ const Path& PathLibrary::sample(int level, std::mt19937& rng) const {
   return paths.front();
 }
 
+const Path* PathLibrary::sample_bay(int level, std::mt19937& rng) const {
+  if (level < 0 || level >= static_cast<int>(bay_by_level.size())) return nullptr;
+  const auto& ids = bay_by_level[static_cast<std::size_t>(level)];
+  if (ids.empty()) return nullptr;
+  std::uniform_int_distribution<std::size_t> pick(0, ids.size() - 1);
+  return &paths[static_cast<std::size_t>(ids[pick(rng)])];
+}
+
 double segment_clearance(const DistanceField& field, const Vec2& a, const Vec2& b, double step) {
   TANDEM_CHECK(step > 0.0, "clearance sampling step must be positive");
   const double len = (b - a).norm();
@@ -122,9 +130,10 @@ double segment_clearance(const DistanceField& field, const Vec2& a, const Vec2& 
 
 namespace {
 
-/// Files `path` under its level.
-void add_path(PathLibrary& lib, Path path) {
-  lib.by_level[static_cast<std::size_t>(path.level)].push_back(static_cast<int>(lib.paths.size()));
+/// Files `path` under its level (a bay's lane apart).
+void add_path(PathLibrary& lib, Path path, bool bay = false) {
+  (bay ? lib.bay_by_level : lib.by_level)[static_cast<std::size_t>(path.level)].push_back(
+      static_cast<int>(lib.paths.size()));
   lib.paths.push_back(std::move(path));
 }
 
@@ -191,24 +200,27 @@ void add_dijkstra_paths(const CurriculumTerrain& terrain, const PathConfig& cfg,
 
 /// The passage lanes (layout passages), already clear of the random boxes by construction, checked here against
 /// every obstacle: waypoints d_s_wp clear, segments min(d_s_wp, 0.4 gap). Returns how many were kept.
-int add_passage_lanes(const CurriculumTerrain& terrain, const PathConfig& cfg, double step, PathLibrary& lib) {
+int add_passage_lanes(const CurriculumTerrain& terrain, const PathConfig& cfg, double step, PathLibrary& lib,
+                      int& bay_kept) {
   const DistanceField& field = terrain.terrain.distance;
   int kept = 0;
   for (const Passage& passage : terrain.passages)
     for (const auto& lane : passage.lanes) {
+      const Vec2& goal = lane.back();
+      const double d_wp = passage.bay ? std::min(cfg.d_s_wp, field.query(goal.x(), goal.y())) : cfg.d_s_wp;
       bool ok = true;
       for (std::size_t w = 0; w < lane.size() && ok; ++w) {
-        ok = field.query(lane[w].x(), lane[w].y()) >= cfg.d_s_wp;
-        if (ok && w > 0)
-          ok = segment_clearance(field, lane[w - 1], lane[w], step) >= std::min(cfg.d_s_wp, 0.4 * passage.gap);
+        ok = field.query(lane[w].x(), lane[w].y()) >= d_wp;
+        if (ok && w > 0) ok = segment_clearance(field, lane[w - 1], lane[w], step) >= std::min(d_wp, 0.4 * passage.gap);
       }
       if (!ok) continue;
       Path path;
       path.waypoints = lane;
       for (std::size_t w = 1; w < lane.size(); ++w) path.length += (lane[w] - lane[w - 1]).norm();
       path.level = passage.level;
-      add_path(lib, std::move(path));
+      add_path(lib, std::move(path), passage.bay);
       ++kept;
+      bay_kept += passage.bay;
     }
   return kept;
 }
@@ -263,11 +275,14 @@ PathLibrary build_path_library(const CurriculumTerrain& terrain, const PathConfi
   const auto adj = connect(pts, terrain.terrain.distance, cfg, step, edges);
   PathLibrary lib;
   lib.by_level.resize(static_cast<std::size_t>(terrain.levels));
+  lib.bay_by_level.resize(static_cast<std::size_t>(terrain.levels));
   add_dijkstra_paths(terrain, cfg, pts, adj, rng, lib);
-  const int passage_paths = add_passage_lanes(terrain, cfg, step, lib);
+  int bay_paths = 0;
+  const int passage_paths = add_passage_lanes(terrain, cfg, step, lib, bay_paths);
   if (stats) {
     *stats = path_stats(terrain, lib, step);
     stats->passage_paths = passage_paths;
+    stats->bay_paths = bay_paths;
     stats->free_points = static_cast<int>(pts.size());
     stats->edges = edges;
   }

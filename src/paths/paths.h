@@ -25,7 +25,8 @@ struct PathStats {
   int paths = 0;
   double min_length = 0.0, max_length = 0.0, mean_length = 0.0;
   double min_clearance = 0.0;  ///< smallest distance-field value along any kept path
-  int passage_paths = 0;       ///< paths made from the terrain's passage lanes (layout passages)
+  int passage_paths = 0;       ///< paths made from the terrain's passage lanes (layout passages), bays' included
+  int bay_paths = 0;           ///< of those, the bays' (filed apart: PathLibrary::sample_bay)
   /// Per level: the fraction of its paths that cross a passage opening of gap <= kNarrowGap.
   std::vector<double> narrow_gap_fraction;
   double narrow_gap_fraction_upper = 0.0;  ///< the same over the upper half of the levels
@@ -37,9 +38,12 @@ inline constexpr double kNarrowGap = 2.5;
 /// All kept paths, indexed by level.
 struct PathLibrary {
   std::vector<Path> paths;
-  std::vector<std::vector<int>> by_level;  ///< path indices per level
+  std::vector<std::vector<int>> by_level;      ///< path indices per level (bay lanes left out)
+  std::vector<std::vector<int>> bay_by_level;  ///< the bays' lanes per level (paths.bay_path_prob draws them)
   /// A random path of `level`, or of the nearest level that has one. Requires a non-empty library.
   const Path& sample(int level, std::mt19937& rng) const;
+  /// A random bay lane of `level` itself, or nullptr when that level has none.
+  const Path* sample_bay(int level, std::mt19937& rng) const;
 };
 
 /// Spacing of segment_clearance's samples along a segment, in distance-field cells: half a cell, so that no obstacle
@@ -51,7 +55,8 @@ double segment_clearance(const DistanceField& field, const Vec2& a, const Vec2& 
 
 /// Builds the library on the curriculum terrain: the paper's Dijkstra paths, then every passage lane whose
 /// waypoints keep d_s_wp and whose segments keep min(d_s_wp, 0.4 gap) from the obstacles, at its gate's level.
-/// Deterministic given `rng`.
+/// A bay's lane ends at a goal nearer its walls than d_s_wp: there the goal's own clearance takes d_s_wp's place
+/// (no point of the lane is tighter than its goal). Deterministic given `rng`.
 PathLibrary build_path_library(const CurriculumTerrain& terrain, const PathConfig& cfg, std::mt19937_64& rng,
                                PathStats* stats = nullptr);
 

@@ -247,7 +247,7 @@ double narrowest_crossed_gap(const std::vector<Vec2>& polyline, const std::vecto
 
 double CurriculumTerrain::passage_gap(int level) const {
   for (const Passage& p : passages)
-    if (p.level == level && !p.elbow && !p.narrow && !p.relief) return p.gap;
+    if (p.level == level && !p.elbow && !p.narrow && !p.relief && !p.bay) return p.gap;
   return 0.0;
 }
 
@@ -468,6 +468,59 @@ std::vector<Passage> make_elbow(const TerrainConfig& cfg, const Rect& sub, const
   return {};
 }
 
+/// A bay in sub-terrain `sub` (its three walls appended to `boxes`) and its lanes, or nothing. In the frame of
+/// the mouth's centre M, u points into the bay and v across it: side walls of thickness t at |v| in [w/2, w/2 + t]
+/// for u in [0, d], the back wall at u in [d, d + t] across both. Every lane comes in: it starts bay_approach
+/// before the mouth, within approach_angle_deg of u and lateral_offset off the axis, and ends at the goal
+/// M + u (d - bay_goal_depth). The passage is the mouth, of gap w.
+std::vector<Passage> make_bay(const TerrainConfig& cfg, const Rect& sub, const Rect& bounds, int level,
+                              std::mt19937_64& rng, std::vector<Box>& boxes) {
+  const PassageConfig& pc = cfg.passages;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  const Vec2 centre{0.5 * (sub.min_x + sub.max_x), 0.5 * (sub.min_y + sub.max_y)};
+  for (int attempt = 0; attempt < kGateAttempts; ++attempt) {
+    const double w = uniform(pc.bay_width[0], pc.bay_width[1]), d = uniform(pc.bay_depth[0], pc.bay_depth[1]);
+    const double t = uniform(cfg.s_min, cfg.s_max);
+    const double goal_depth = uniform(pc.bay_goal_depth[0], pc.bay_goal_depth[1]);
+    const double theta = uniform(-std::numbers::pi, std::numbers::pi);
+    const Vec2 u{std::cos(theta), std::sin(theta)}, v{-u.y(), u.x()};
+    // The walls' bounding box [0, d + t] along u, centred on the sub-terrain, then jittered.
+    const Vec2 jitter(uniform(-pc.centre_jitter, pc.centre_jitter), uniform(-pc.centre_jitter, pc.centre_jitter));
+    const Vec2 M = centre + jitter - u * (0.5 * (d + t));
+    const double h = 0.5 * w;
+    const std::array<Box, 3> walls = {
+        box_in_frame(M, u, v, 0.0, d, h, h + t, cfg.H_obs),         // side wall, +v
+        box_in_frame(M, u, v, 0.0, d, -h - t, -h, cfg.H_obs),       // side wall, -v
+        box_in_frame(M, u, v, d, d + t, -h - t, h + t, cfg.H_obs),  // back wall
+    };
+    if (!std::all_of(walls.begin(), walls.end(), [&](const Box& b) { return box_inside(b, sub); })) continue;
+    Passage p;
+    p.a = M + v * h;
+    p.b = M - v * h;
+    p.gap = w;
+    p.level = level;
+    p.bay = true;
+    const Vec2 goal = M + u * (d - goal_depth);
+    const double max_angle = pc.approach_angle_deg * std::numbers::pi / 180.0;
+    for (int k = 0; k < pc.lanes_per_gate; ++k)
+      for (int la_try = 0; la_try < kLaneAttempts; ++la_try) {
+        const Vec2 dir = rotate(u, uniform(-max_angle, max_angle));
+        const Vec2 across{-dir.y(), dir.x()};
+        std::vector<Vec2> lane = {M - dir * uniform(pc.bay_approach[0], pc.bay_approach[1]) +
+                                      across * uniform(-pc.lateral_offset, pc.lateral_offset),
+                                  goal};
+        if (lane_inside(lane, bounds)) {
+          p.lanes.push_back(std::move(lane));
+          break;
+        }
+      }
+    boxes.insert(boxes.end(), walls.begin(), walls.end());
+    return {p};
+  }
+  return {};
+}
+
 /// True when `b` comes within `clearance` of a lane of a passage near it (box footprint as its circumcircle).
 bool blocks_a_lane(const Box& b, const std::vector<Passage>& passages, double clearance) {
   const Vec2 c{b.x, b.y};
@@ -644,11 +697,15 @@ CurriculumTerrain generate_curriculum_terrain(const TerrainConfig& cfg, std::mt1
         const int first = static_cast<int>(boxes.size());
         // No draw without elbows, so that the terrains of the recipes without them stay what they were.
         const bool elbow = pc.elbow_prob > 0.0 && l >= pc.elbow_first_level && unit(rng) < pc.elbow_prob;
-        // Likewise no draw without narrow gates.
-        const bool narrow = !elbow && pc.narrow_prob > 0.0 && l >= pc.narrow_first_level && unit(rng) < pc.narrow_prob;
+        // Likewise no draw without bays, nor without narrow gates.
+        const bool bay = !elbow && pc.bay_prob > 0.0 && l >= pc.bay_first_level && unit(rng) < pc.bay_prob;
+        const bool narrow =
+            !elbow && !bay && pc.narrow_prob > 0.0 && l >= pc.narrow_first_level && unit(rng) < pc.narrow_prob;
         const double gate_gap = narrow ? uniform(pc.narrow_gap[0], pc.narrow_gap[1]) : gap;
-        auto gates = elbow ? make_elbow(cfg, ct.sub_terrain(l, row), bounds, l, rng, boxes)
-                           : make_gate(cfg, ct.sub_terrain(l, row), bounds, gate_gap, narrow, l, rng, boxes);
+        const Rect sub = ct.sub_terrain(l, row);
+        auto gates = elbow ? make_elbow(cfg, sub, bounds, l, rng, boxes)
+                     : bay ? make_bay(cfg, sub, bounds, l, rng, boxes)
+                           : make_gate(cfg, sub, bounds, gate_gap, narrow, l, rng, boxes);
         gate_of[static_cast<std::size_t>(l)][row] = {first, static_cast<int>(boxes.size())};
         for (Passage& p : gates) {
           p.narrow = narrow;

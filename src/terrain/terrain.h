@@ -111,7 +111,7 @@ bool segments_intersect(const Vec2& p1, const Vec2& p2, const Vec2& q1, const Ve
 /// A gate of two facing boxes (layout passages): `a`-`b` is its opening between their inner faces, of width
 /// `gap`; `lanes` are polylines through it (start, maybe the gap centre, exit, maybe a turn's end). An elbow
 /// (an L corridor) has `a`-`b` from the bend's inner to its outer corner, `gap` its width, and lanes through
-/// the bend point.
+/// the bend point. A bay's lanes end at its goal (passages.bay_*).
 struct Passage {
   Vec2 a = Vec2::Zero(), b = Vec2::Zero();
   double gap = 0.0;
@@ -119,6 +119,7 @@ struct Passage {
   bool elbow = false;
   bool narrow = false;  ///< its gap drawn from passages.narrow_gap, not its level's
   bool relief = false;  ///< lanes along a relief ridge (a, b across its foot, gap its width), not a gate
+  bool bay = false;     ///< a bay (a, b across its mouth, gap its width): every lane ends at its goal inside
   std::vector<std::vector<Vec2>> lanes;
 };
 
@@ -136,7 +137,7 @@ struct CurriculumTerrain {
   std::vector<double> target_occupancy;    ///< D_l = D_max * l / (N_C - 1), per level
   std::vector<double> measured_occupancy;  ///< measured on the height grid, per level (mean over rows)
   int relief_mounds = 0, relief_ramp_ridges = 0, relief_stair_ridges = 0;  ///< relief patches placed, by kind
-  /// The gap of `level`'s first gate [m] (elbows, narrow gates and ridges left out), 0 when the level has none.
+  /// The gap of `level`'s first gate [m] (elbows, narrow gates, bays and ridges left out), 0 when the level has none.
   double passage_gap(int level) const;
   /// Curriculum level of the sub-terrain holding a point (clamped to [0, levels-1]).
   int level_at(const Vec2& p) const;

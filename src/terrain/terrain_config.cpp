@@ -18,6 +18,9 @@ PassageConfig read_passages(const YamlMap& m, int N_C) {
   if (c.elbow_lateral_offset >= 0.5 * c.elbow_width[0])
     m.fail("elbow_lateral_offset", fmt::format("must be below half the narrowest elbow_width ({}), got {}",
                                                0.5 * c.elbow_width[0], c.elbow_lateral_offset));
+  if (c.bay_prob > 0.0 && c.bay_goal_depth[1] >= c.bay_depth[0])
+    m.fail("bay_goal_depth", fmt::format("must lie inside the shallowest bay (below bay_depth's {}), got up to {}",
+                                         c.bay_depth[0], c.bay_goal_depth[1]));
   m.finish();
   return c;
 }

@@ -21,7 +21,8 @@ inline constexpr double kMaxTerrainBoxes = 1.0e5;
 /// line of random orientation, its gap narrowing linearly from gap_max to gap_min over the levels, and
 /// `lanes_per_gate` paths through it (start `approach` before the gap, end `exit` past it, sometimes a turn
 /// after) or, with `elbow_prob`, an L corridor of four walls whose lanes round its bend; the paper's random boxes fill the rest to the level's occupancy, kept `lane_clearance` off the lanes. With `narrow_prob` a gate
-/// takes a gap from `narrow_gap` whatever its level: the pair must pass it in single file.
+/// takes a gap from `narrow_gap` whatever its level: the pair must pass it in single file. With `bay_prob` a
+/// sub-terrain holds a bay instead: a goal between three walls that fits the pair abreast and not in single file.
 // clang-format off
 /// The keys of `terrain.passages`, one line each (core/config_fields.h); read with the curriculum's N_C in scope.
 #define TANDEM_PASSAGE_KEYS(X) \
@@ -53,7 +54,13 @@ inline constexpr double kMaxTerrainBoxes = 1.0e5;
   X(number, narrow_prob, Bound::closed(0.0, 1.0), "chance a gate from narrow_first_level on takes a gap drawn from narrow_gap, not its level's") \
   X(integer, narrow_first_level, Bound::closed(0, kMaxLevels), "first level of narrow gates (at or past N_C: none)") \
   X(range, narrow_gap, Bound::closed(0.5, 20.0), "gap of a narrow gate, narrower than the pair abreast: single file [m]") \
-  X(number, narrow_approach_angle_deg, Bound::closed(0.0, 80.0), "a narrow gate's lanes come within +-this of its normal [deg]")
+  X(number, narrow_approach_angle_deg, Bound::closed(0.0, 80.0), "a narrow gate's lanes come within +-this of its normal [deg]") \
+  X(number, bay_prob, Bound::closed(0.0, 1.0), "chance a sub-terrain from bay_first_level on holds a bay in place of its gate: three walls round a goal the pair reaches abreast only") \
+  X(integer, bay_first_level, Bound::closed(0, kMaxLevels), "first level of bays (at or past N_C: none)") \
+  X(range, bay_width, Bound::closed(0.5, 20.0), "a bay's width between its side walls [m]") \
+  X(range, bay_depth, Bound::closed(0.5, 20.0), "its depth from the mouth to the back wall's face [m]") \
+  X(range, bay_goal_depth, Bound::closed(0.1, 20.0), "its lanes' goal this far out from the back wall, on its centre line [m]") \
+  X(range, bay_approach, Bound::closed(0.1, 30.0), "a bay lane starts this far out from the mouth, within approach_angle_deg of the bay's axis [m]")
 // clang-format on
 
 struct PassageConfig {

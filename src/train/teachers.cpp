@@ -25,6 +25,7 @@ Teachers::Teachers(const Config& cfg, const std::string& teacher, const std::str
       near_obstacles_only_(cfg.train.teacher_near_obstacles_only),
       obstacle_radius_(cfg.train.teacher_obstacle_radius),
       goal_radius_(cfg.train.teacher_goal_radius),
+      goal_yaw_off_(cfg.train.teacher_goal_yaw_off),
       num_envs_(num_envs) {
   teachers_.push_back(load_teacher(cfg, teacher));
   if (!teacher_moving.empty()) teachers_.push_back(load_teacher(cfg, teacher_moving));
@@ -33,15 +34,17 @@ Teachers::Teachers(const Config& cfg, const std::string& teacher, const std::str
 
 void Teachers::label(const float* obs, int obs_dim, const std::vector<double>& moving_box_distance,
                      const std::vector<double>& obstacle_distance, const std::vector<double>& goal_distance,
-                     float* actions, std::uint8_t* labelled) {
+                     const std::vector<double>& goal_yaw_weight, float* actions, std::uint8_t* labelled) {
   TANDEM_CHECK(static_cast<int>(moving_box_distance.size()) == num_envs_, "one moving-box distance per env");
   TANDEM_CHECK(static_cast<int>(obstacle_distance.size()) == num_envs_, "one obstacle distance per env");
   TANDEM_CHECK(static_cast<int>(goal_distance.size()) == num_envs_, "one goal distance per env");
+  TANDEM_CHECK(static_cast<int>(goal_yaw_weight.size()) == num_envs_, "one goal-yaw weight per env");
   const int a = ObsLayout::kActionDim;
   for (int i = 0; i < num_envs_; ++i)
     labelled[i] = (!near_obstacles_only_ || obstacle_distance[i] <= obstacle_radius_ ||
                    moving_box_distance[i] <= moving_radius_) &&
-                  !(goal_radius_ > 0.0 && goal_distance[i] <= goal_radius_);
+                  !(goal_radius_ > 0.0 && goal_distance[i] <= goal_radius_) &&
+                  !(goal_yaw_off_ && goal_yaw_weight[i] > 0.0);
   for (std::size_t k = 0; k < teachers_.size(); ++k) {
     Teacher& t = teachers_[k];
     TANDEM_CHECK(t.obs_dim <= obs_dim, "a teacher reads a prefix of the student's observation");

@@ -41,10 +41,11 @@ class Teachers {
   /// (`labelled`, num_envs): every env, unless cfg.train.teacher_near_obstacles_only leaves those farther than
   /// teacher_obstacle_radius (and no nearer a moving box than teacher_moving_radius) to the rewards.
   /// With cfg.train.teacher_goal_radius > 0, an env whose object lies that near its episode's last waypoint
-  /// (`goal_distance`) is never labelled.
+  /// (`goal_distance`) is never labelled; with teacher_goal_yaw_off, nor one whose goal yaw is asked for
+  /// (`goal_yaw_weight`, observation.goal_yaw's a, > 0).
   void label(const float* obs, int obs_dim, const std::vector<double>& moving_box_distance,
-             const std::vector<double>& obstacle_distance, const std::vector<double>& goal_distance, float* actions,
-             std::uint8_t* labelled);
+             const std::vector<double>& obstacle_distance, const std::vector<double>& goal_distance,
+             const std::vector<double>& goal_yaw_weight, float* actions, std::uint8_t* labelled);
   /// Transitions labelled by the moving teacher since the last call, and all labelled (for the log).
   std::pair<long, long> take_counts();
 
@@ -54,6 +55,7 @@ class Teachers {
   bool near_obstacles_only_ = false;
   double obstacle_radius_ = 0.0;
   double goal_radius_ = 0.0;
+  bool goal_yaw_off_ = false;
   int num_envs_ = 0;
   std::vector<int> rows_;
   std::vector<float> in_, out_;

@@ -20,7 +20,8 @@ class YamlMap;
   X(number, teacher_moving_radius, Bound::left_open(0.0, 100.0), "train --teacher-moving labels the transitions whose object lies within this distance of a moving box [m]") \
   X(flag, teacher_near_obstacles_only, "train --teacher labels only the transitions within teacher_obstacle_radius of an obstacle; the others learn from the rewards alone") \
   X(number, teacher_obstacle_radius, Bound::left_open(0.0, 100.0), "with teacher_near_obstacles_only: the largest of d_min_base1, d_min_base2, d_min_obj that is still labelled [m]") \
-  X(number, teacher_goal_radius, Bound::closed(0.0, 100.0), "train --teacher never labels a transition whose object lies within this of its episode's last waypoint: there the rewards alone teach (0: off) [m]")
+  X(number, teacher_goal_radius, Bound::closed(0.0, 100.0), "train --teacher never labels a transition whose object lies within this of its episode's last waypoint: there the rewards alone teach (0: off) [m]") \
+  X(flag, teacher_goal_yaw_off, "train --teacher never labels a transition where observation.goal_yaw asks for a yaw (its a > 0): the teachers never saw it")
 // clang-format on
 
 /// log.csv's columns before the reward terms' term_<name> columns, in order (tandem train writes them, tandem plot

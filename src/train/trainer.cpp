@@ -202,6 +202,8 @@ class TrainTask {
   virtual std::vector<double> goal_distances() const {
     return std::vector<double>(num_envs(), std::numeric_limits<double>::infinity());
   }
+  /// Each env's observation.goal_yaw weight a (0: no yaw asked for, or a task without it).
+  virtual std::vector<double> goal_yaw_weights() const { return std::vector<double>(num_envs(), 0.0); }
 };
 
 /// The TrainTask verbs every batched env answers the same way.
@@ -269,6 +271,11 @@ class CarryTask final : public BatchedTask<VecEnv> {
     std::vector<double> d(num_envs());
     for (int i = 0; i < num_envs(); ++i) d[i] = venv_.env(i).goal_distance();
     return d;
+  }
+  std::vector<double> goal_yaw_weights() const override {
+    std::vector<double> a(num_envs());
+    for (int i = 0; i < num_envs(); ++i) a[i] = venv_.env(i).goal_yaw_weight();
+    return a;
   }
   std::vector<double> obstacle_distances() const override {
     std::vector<double> d(num_envs());
@@ -591,7 +598,7 @@ std::vector<TaskEpisode> collect(Ppo& ppo, TrainTask& task, int steps, std::vect
     ppo.act(task.observations(), actions.data());
     if (teachers) {
       teachers->label(task.observations(), ppo.spec().obs_dim, task.moving_box_distances(), task.obstacle_distances(),
-                      task.goal_distances(), labels.data(), labelled.data());
+                      task.goal_distances(), task.goal_yaw_weights(), labels.data(), labelled.data());
       ppo.set_teacher_actions(labels.data(), labelled.data());
     }
     task.step(actions.data());

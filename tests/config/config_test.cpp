@@ -321,6 +321,28 @@ TEST(ConfigErrors, TheGoalYawTermNeedsTheGoalYawObserved) {
                                   "observation.goal_yaw.enabled", "got -1"});
 }
 
+TEST(ConfigErrors, TheTeachersGoalYawGateNeedsTheGoalYawObserved) {
+  const Edited e = with_line("train", "teacher_goal_yaw_off", "teacher_goal_yaw_off: true");
+  expect_parts(error_of(e.text), {at(e.line), "train.teacher_goal_yaw_off leaves the teachers off",
+                                  "observation.goal_yaw.enabled", "got true"});
+}
+
+TEST(ConfigErrors, BayLanesNeedBaysInTheCurriculum) {
+  const Edited e = with_line("paths", "bay_path_prob", "bay_path_prob: 0.2");
+  expect_parts(error_of(e.text),
+               {at(e.line), "paths.bay_path_prob draws a bay's lanes", "the curriculum holds no bay", "got 0.2"});
+}
+
+TEST(ConfigErrors, ABaysGoalLiesInsideTheShallowestBay) {
+  const Edited e = with_line("terrain", "bay_goal_depth", "bay_goal_depth: [0.55, 1.7]");
+  std::string text = e.text;
+  const std::size_t at_prob = text.find("bay_prob: 0.0");
+  ASSERT_NE(at_prob, std::string::npos);
+  text.replace(at_prob, 13, "bay_prob: 0.5");  // the depths are checked where bays are drawn
+  expect_parts(error_of(text), {at(e.line), "terrain.passages.bay_goal_depth must lie inside the shallowest bay",
+                                "below bay_depth's 1.6", "got up to 1.7"});
+}
+
 TEST(ConfigErrors, TheGoalSafetyShrinkKeepsTheBasesRadiusNonNegative) {
   const Edited e = with_line("rewards", "goal_yaw_safety_shrink", "goal_yaw_safety_shrink: 0.7");
   expect_parts(error_of(e.text), {at(e.line), "rewards.goal_yaw_safety_shrink must be <= d_s_base (0.6), got 0.7"});

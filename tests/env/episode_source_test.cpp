@@ -145,6 +145,88 @@ TEST(CurriculumSource, TightGoalsEndTheirShareOfThePathsByAnObstacle) {
   EXPECT_GE(tight_share(1.0), 30) << "most goals find an obstacle within reach on the curriculum's levels";
 }
 
+/// small_config with passages and a bay in every sub-terrain from level 1 on.
+Config bay_config() {
+  Config cfg = testing::small_config();
+  cfg.terrain.layout = TerrainLayout::kPassages;
+  cfg.terrain.passages.first_level = 1;
+  cfg.terrain.passages.bay_prob = 1.0;
+  cfg.terrain.passages.bay_first_level = 1;
+  return cfg;
+}
+
+TEST(Bays, EachGoalFitsThePairAbreastOnlyAndAsksForThatYaw) {
+  const Config cfg = bay_config();
+  const CurriculumSource src(cfg, cfg.seed);
+  const PassageConfig& pc = cfg.terrain.passages;
+  int bays = 0, lanes = 0;
+  for (const Passage& p : src.curriculum().passages) {
+    if (!p.bay) continue;
+    ++bays;
+    EXPECT_GE(p.level, pc.bay_first_level);
+    EXPECT_GE(p.gap, pc.bay_width[0]);
+    EXPECT_LE(p.gap, pc.bay_width[1]);
+    const Vec2 mouth = 0.5 * (p.a + p.b), across = (p.a - p.b).normalized();
+    for (const auto& lane : p.lanes) {
+      ASSERT_EQ(lane.size(), 2u) << "a bay lane runs from its start to the goal";
+      const Vec2& goal = lane.back();
+      ++lanes;
+      // The goal lies on the bay's centre line, inside the mouth; the start outside it, on the other side.
+      const Vec2 in = goal - mouth;
+      EXPECT_NEAR(in.dot(across), 0.0, 1e-9);
+      EXPECT_GT(in.norm(), pc.bay_depth[0] - pc.bay_goal_depth[1] - 1e-9);
+      EXPECT_LT((lane.front() - mouth).dot(in), 0.0);
+      EXPECT_GE((lane.front() - mouth).norm(), pc.bay_approach[0] - pc.lateral_offset);
+      // Abreast (the bar, the object's y-axis, across the bay) the system fits; in single file (the bar along
+      // the bay's axis) it does not.
+      const double yaw_abreast = std::atan2(across.y(), across.x()) - 0.5 * std::numbers::pi;
+      EXPECT_GT(system_clearance(src.terrain(), SE2{goal.x(), goal.y(), yaw_abreast}, cfg.system), 0.0);
+      EXPECT_LT(
+          system_clearance(src.terrain(), SE2{goal.x(), goal.y(), yaw_abreast + 0.5 * std::numbers::pi}, cfg.system),
+          0.0);
+      // So observation.goal_yaw asks for the bar across the bay.
+      const ObservationConfig& nc = cfg.observation;
+      const auto psi = goal_fit_yaw(src.terrain(), goal, cfg.system, nc.goal_yaw_samples, nc.goal_yaw_fit_clearance,
+                                    nc.goal_yaw_max_fit_fraction);
+      ASSERT_TRUE(psi);
+      EXPECT_LT(std::abs(std::sin(*psi - yaw_abreast)), std::sin(0.2)) << "psi_fit is the abreast yaw, modulo pi";
+    }
+  }
+  EXPECT_GE(bays, 8) << "one bay in each of the 10 sub-terrains from level 1, unless its walls found no room";
+  EXPECT_GE(src.path_stats().bay_paths, bays * pc.lanes_per_gate / 2);
+  EXPECT_LE(src.path_stats().bay_paths, lanes);
+}
+
+TEST(Bays, TheirShareOfTheEpisodesWalksABayLaneAndNoTightGoal) {
+  Config cfg = bay_config();
+  cfg.paths.tight_goal_prob = 1.0;
+  const CurriculumSource without(cfg, cfg.seed);
+  cfg.paths.bay_path_prob = 0.5;
+  const CurriculumSource with(cfg, cfg.seed);
+  const auto in_bay = [](const CurriculumSource& src, const EpisodeSpec& e) {
+    for (const Passage& p : src.curriculum().passages)
+      for (const auto& lane : p.lanes)
+        if (p.bay && (lane.back() - e.path.back()).norm() < 1e-9) return true;
+    return false;
+  };
+  std::mt19937 rng(8);
+  int bay_episodes = 0, none_without = 0;
+  for (int k = 0; k < 200; ++k) {
+    const int level = 1 + k % (cfg.terrain.N_C - 1);
+    const EpisodeSpec e = with.sample(level, rng);
+    if (in_bay(with, e)) {
+      ++bay_episodes;
+      EXPECT_EQ(e.path.size(), 2u) << "no tight goal after a bay's goal";
+      EXPECT_EQ(e.level, level);
+    }
+    none_without += in_bay(without, without.sample(level, rng));
+  }
+  EXPECT_EQ(none_without, 0) << "bay_path_prob 0: bay lanes are filed apart and never drawn";
+  EXPECT_GT(bay_episodes, 70);
+  EXPECT_LT(bay_episodes, 130);
+  EXPECT_EQ(with.paths().sample_bay(0, rng), nullptr) << "level 0 holds no bay";
+}
+
 TEST(CurriculumSource, EpisodesStartOnTheirLevelAndClearOfBoxes) {
   const Config cfg = testing::small_config();
   const CurriculumSource src(cfg, cfg.seed);

@@ -413,5 +413,63 @@ TEST(NarrowGaps, ElbowsOffLeaveTheTerrainAsItWas) {
   for (std::size_t i = 0; i < ta.terrain.boxes.size(); ++i) EXPECT_EQ(ta.terrain.boxes[i].x, tb.terrain.boxes[i].x);
 }
 
+TEST(Bays, ThreeWallsRoundAGoalTheLibraryFilesApart) {
+  TerrainConfig tc = passage_terrain(8);
+  tc.passages.bay_prob = 1.0;
+  tc.passages.bay_first_level = 5;
+  std::mt19937_64 rng(6);
+  const CurriculumTerrain ct = generate_curriculum_terrain(tc, rng);
+  const PassageConfig& pc = tc.passages;
+  int bays = 0, lanes = 0;
+  for (const Passage& p : ct.passages) {
+    EXPECT_EQ(p.bay, p.level >= pc.bay_first_level) << "level " << p.level;
+    EXPECT_FALSE(p.bay && (p.narrow || p.elbow));
+    if (!p.bay) continue;
+    ++bays;
+    // a-b spans the mouth between the side walls' inner faces.
+    EXPECT_NEAR((p.b - p.a).norm(), p.gap, 1e-9);
+    EXPECT_LT(ct.terrain.distance.query(p.a.x(), p.a.y()), 0.15);
+    EXPECT_LT(ct.terrain.distance.query(p.b.x(), p.b.y()), 0.15);
+    for (const auto& lane : p.lanes) {
+      ++lanes;
+      const Vec2& goal = lane.back();
+      // The goal is bay_goal_depth from the back wall, and at least half the width from each side wall.
+      const double c = ct.terrain.distance.query(goal.x(), goal.y());
+      EXPECT_GE(c, std::min(pc.bay_goal_depth[0], 0.5 * p.gap) - 0.15);
+      EXPECT_LE(c, pc.bay_goal_depth[1] + 0.15);
+    }
+  }
+  EXPECT_GE(bays, 5);  // levels 5-7, two rows: a bay that finds no room in its sub-terrain is left out
+  EXPECT_EQ(ct.passage_gap(7), 0.0) << "a level of bays alone has no gate gap";
+  PathStats st;
+  const PathLibrary lib = build_path_library(ct, small_paths(), rng, &st);
+  EXPECT_GE(st.bay_paths, lanes / 2) << "the goal's own clearance takes d_s_wp's place";
+  EXPECT_LE(st.bay_paths, lanes);
+  int filed = 0;
+  for (int l = 0; l < ct.levels; ++l) {
+    for (const int id : lib.bay_by_level[static_cast<std::size_t>(l)]) {
+      ++filed;
+      EXPECT_EQ(lib.paths[static_cast<std::size_t>(id)].level, l);
+      EXPECT_GE(l, pc.bay_first_level);
+    }
+    for (const int id : lib.by_level[static_cast<std::size_t>(l)]) {
+      const Vec2& end = lib.paths[static_cast<std::size_t>(id)].waypoints.back();
+      EXPECT_GE(ct.terrain.distance.query(end.x(), end.y()), small_paths().d_s_wp - 1e-9)
+          << "no bay lane among the level's own paths";
+    }
+  }
+  EXPECT_EQ(filed, st.bay_paths);
+}
+
+TEST(Bays, OffLeaveTheTerrainAsItWas) {
+  TerrainConfig off = passage_terrain(6), far = passage_terrain(6);
+  far.passages.bay_prob = 1.0;
+  far.passages.bay_first_level = far.N_C;  // on, but never reached: no draw either
+  std::mt19937_64 a(9), b(9);
+  const CurriculumTerrain ta = generate_curriculum_terrain(off, a), tb = generate_curriculum_terrain(far, b);
+  ASSERT_EQ(ta.terrain.boxes.size(), tb.terrain.boxes.size());
+  for (std::size_t i = 0; i < ta.terrain.boxes.size(); ++i) EXPECT_EQ(ta.terrain.boxes[i].x, tb.terrain.boxes[i].x);
+}
+
 }  // namespace
 }  // namespace tandem

@@ -54,7 +54,8 @@ TEST(Teachers, TheMovingTeacherLabelsTheStatesNearAMovingBox) {
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<float> labels(3 * k);
   std::vector<std::uint8_t> labelled(3);
-  teachers.label(obs.data(), d, {inf, 3.9, 4.1}, {inf, inf, inf}, {inf, inf, inf}, labels.data(), labelled.data());
+  teachers.label(obs.data(), d, {inf, 3.9, 4.1}, {inf, inf, inf}, {inf, inf, inf}, {0.0, 0.0, 0.0}, labels.data(),
+                 labelled.data());
   EXPECT_EQ(labelled, std::vector<std::uint8_t>({1, 1, 1})) << "every state is labelled by default";
   const auto own = [&](const std::string& path, int row) {
     const Teacher t = load_teacher(cfg, path);
@@ -85,8 +86,8 @@ TEST(Teachers, NearObstaclesOnlyLeavesTheOpenToTheRewards) {
   std::vector<std::uint8_t> labelled(4, 9);
   // An obstacle 2.4 m away (labelled), 2.6 m (not), a moving box 3.9 m away in the open (labelled, by the moving
   // teacher), nothing near (not).
-  teachers.label(obs.data(), d, {inf, inf, 3.9, inf}, {2.4, 2.6, 8.0, inf}, {inf, inf, inf, inf}, labels.data(),
-                 labelled.data());
+  teachers.label(obs.data(), d, {inf, inf, 3.9, inf}, {2.4, 2.6, 8.0, inf}, {inf, inf, inf, inf}, {0.0, 0.0, 0.0, 0.0},
+                 labels.data(), labelled.data());
   EXPECT_EQ(labelled, std::vector<std::uint8_t>({1, 0, 1, 0}));
   EXPECT_NE(labels[0], -7.0f);
   EXPECT_EQ(labels[k], -7.0f) << "an unlabelled row is left as it was";
@@ -104,9 +105,32 @@ TEST(Teachers, TheGoalRadiusLeavesTheLastWaypointToTheRewards) {
   std::vector<float> labels(3 * ObsLayout::kActionDim);
   std::vector<std::uint8_t> labelled(3, 9);
   // The goal 1.4 m away (not labelled), 1.6 m (labelled), 1.5 m (on the radius: not labelled).
-  teachers.label(obs.data(), d, {inf, inf, inf}, {0.3, 0.3, 0.3}, {1.4, 1.6, 1.5}, labels.data(), labelled.data());
+  teachers.label(obs.data(), d, {inf, inf, inf}, {0.3, 0.3, 0.3}, {1.4, 1.6, 1.5}, {0.0, 0.0, 0.0}, labels.data(),
+                 labelled.data());
   EXPECT_EQ(labelled, std::vector<std::uint8_t>({0, 1, 0}));
   EXPECT_EQ(teachers.take_counts(), std::make_pair(0L, 1L));
+}
+
+TEST(Teachers, GoalYawOffLeavesTheAskedYawToTheRewards) {
+  Config cfg = motion_config();
+  cfg.observation.goal_yaw = true;
+  const double inf = std::numeric_limits<double>::infinity();
+  const int d = carry_policy_spec(cfg, "ppo").obs_dim;
+  const std::vector<float> obs(static_cast<std::size_t>(3) * d, 0.5f);
+  std::vector<float> labels(3 * ObsLayout::kActionDim);
+  std::vector<std::uint8_t> labelled(3, 9);
+  const std::string path = saved_policy(cfg, 11, "goal_yaw");
+  // a = 0 (no yaw asked for), 0.01 (the ramp's first centimetres), 1 (the yaw asked for in full).
+  Teachers on(cfg, path, "", 3);
+  on.label(obs.data(), d, {inf, inf, inf}, {0.3, 0.3, 0.3}, {inf, inf, inf}, {0.0, 0.01, 1.0}, labels.data(),
+           labelled.data());
+  EXPECT_EQ(labelled, std::vector<std::uint8_t>({1, 1, 1})) << "off by default: the goal yaw changes nothing";
+  cfg.train.teacher_goal_yaw_off = true;
+  Teachers off(cfg, path, "", 3);
+  off.label(obs.data(), d, {inf, inf, inf}, {0.3, 0.3, 0.3}, {inf, inf, inf}, {0.0, 0.01, 1.0}, labels.data(),
+            labelled.data());
+  EXPECT_EQ(labelled, std::vector<std::uint8_t>({1, 0, 0}));
+  EXPECT_EQ(off.take_counts(), std::make_pair(0L, 1L));
 }
 
 TEST(Teachers, AStudentWithTheWaypointDistanceReadsEachPrefix) {

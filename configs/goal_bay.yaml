@@ -1,0 +1,24 @@
+# Goals in a bay. configs/goal_yaw.yaml's policies are told the yaw a bay's goal needs and still walk into every
+# bay in single file (0 % on the hard benchmark's bay and the validation's): no training episode ends in a bay, so
+# single file through a gap between boxes, learnt over the whole curriculum, never fails there. This overlay puts
+# bays in the curriculum (terrain.passages.bay_*: a quarter of the sub-terrains from level 20 on hold three walls
+# round a goal that fits the pair abreast and not in single file, in place of their gate), walks a bay's lane in
+# a share of the episodes on those levels (paths.bay_path_prob), and leaves the teachers off wherever the goal yaw
+# is asked for: they never saw it, and they pass gaps in single file. Measured: docs/results.md, "Goals by a wall".
+#   tandem --config configs/goal_bay.yaml --set seed=S train --out runs/NAME --init D \
+#     --teacher models/ppo_centralized.pt --teacher-moving models/ppo_generality.pt --iterations 200
+# (D: the goal_yaw seed of that number: models/ppo_goal_yaw.pt for seed 1, models/seeds/ppo_goal_yaw_sS.pt else).
+# Evaluate with this file or configs/goal_yaw.yaml (the observation is the same). The deploy pipeline refuses it,
+# as it does goal_yaw.yaml.
+base: goal_yaw.yaml
+
+terrain:
+  passages:
+    bay_prob: 0.25       # a quarter of the passage sub-terrains from level 20 on: about one bay a level
+    bay_first_level: 20
+
+paths:
+  bay_path_prob: 0.15    # on a level with a bay, 15 % of the episodes end in it (the tight goals stay 30 % of the rest)
+
+train:
+  teacher_goal_yaw_off: true  # no teacher label where the goal yaw is asked for: the rewards alone teach it
