@@ -102,6 +102,9 @@ paths:
   tight_goal_ahead_prob: 0.0  # share of them whose obstacle lies ahead of the approach (a goal before a wall), not beside it
   tight_goal_start_prob: 0.0  # share of those episodes that start at the path's last waypoint, at any yaw (the goal maybe behind)
   bay_path_prob: 0.0     # share of the episodes on a level with bays that walk a bay's lane to its goal (ours; configs/goal_bay.yaml)
+  bay_start_prob: 0.0    # share of those that start abreast on the lane, near the goal (a reverse curriculum, ours)
+  bay_start_reach: [1.0, 4.0]  # that start this far before the goal along the lane, m
+  bay_start_yaw_deg: 15.0  # its object yaw within +-this of the lane's heading (the bar across the lane)
 
 observation:
   HxW: [4.0, 6.0]        # height-map extent along object x and object y (paper: HxW)

@@ -80,6 +80,10 @@ void check_across_sections(const Config& c, const YamlMap& root) {
                                        "passages, passages.bay_prob > 0, bay_first_level below N_C): set those or 0 "
                                        "here, got {}",
                                        c.paths.bay_path_prob));
+  if (c.paths.bay_start_prob > 0.0 && c.paths.bay_path_prob == 0.0)
+    root.map("paths").fail("bay_start_prob", fmt::format("starts bay episodes by their goal, and bay_path_prob is 0 "
+                                                         "(no bay episode): set it or 0 here, got {}",
+                                                         c.paths.bay_start_prob));
   const double cells =
       std::ceil(c.observation.H / c.observation.h_res) * std::ceil(c.observation.W / c.observation.h_res);
   if (cells > kMaxHeightMapCells)

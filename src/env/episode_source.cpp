@@ -152,6 +152,18 @@ EpisodeSpec CurriculumSource::sample(int level, std::mt19937& rng) const {
   e.level = p.level;
   e.duration_s = cfg_.terminations.episode_length_s;
   bool start_by_goal = false;  // the episode starts at the path's last waypoint, at any yaw
+  double yaw_range = cfg_.spawn.yaw_range_deg;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  if (bay && cfg_.paths.bay_start_prob > 0.0 && unit(rng) < cfg_.paths.bay_start_prob) {
+    // Started on the lane near the goal, the bar across it: the reverse curriculum's first step.
+    const PathConfig& pc = cfg_.paths;
+    const Vec2 goal = e.path.back(), dir = (goal - e.path.front()).normalized();
+    const double r =
+        std::min(pc.bay_start_reach[0] + (pc.bay_start_reach[1] - pc.bay_start_reach[0]) * unit(rng), e.path_length);
+    e.path = {goal - r * dir, goal};
+    e.path_length = r;
+    yaw_range = pc.bay_start_yaw_deg;
+  }
   if (!bay && cfg_.paths.tight_goal_prob > 0.0 &&
       std::uniform_real_distribution<double>(0.0, 1.0)(rng) < cfg_.paths.tight_goal_prob)
     if (const auto q = draw_tight_goal(curriculum_.terrain, e.path.back(), cfg_.paths, cfg_.system, rng)) {
@@ -166,7 +178,7 @@ EpisodeSpec CurriculumSource::sample(int level, std::mt19937& rng) const {
     }
   const Vec2 d = e.path[1] - e.path[0];
   const double heading = std::atan2(d.y(), d.x());
-  const double yaw_range = start_by_goal ? 180.0 : cfg_.spawn.yaw_range_deg;
+  if (start_by_goal) yaw_range = 180.0;
   std::uniform_real_distribution<double> yaw_offset(-yaw_range, yaw_range);
   double best_gap = -std::numeric_limits<double>::infinity();
   for (int a = 0; a < cfg_.spawn.attempts; ++a) {

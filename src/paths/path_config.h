@@ -25,7 +25,10 @@ class YamlMap;
   X(number, tight_goal_reach, Bound::closed(0.1, 50.0), "and it lies between 2 R_wp and this far from the path's last waypoint [m]") \
   X(number, tight_goal_ahead_prob, Bound::closed(0.0, 1.0), "share of the tight goals whose obstacle lies ahead, across the approach (a goal before a wall), not beside it") \
   X(number, tight_goal_start_prob, Bound::closed(0.0, 1.0), "share of the tight-goal episodes that start at the path's last waypoint at any yaw: the goal 1-3 m off, maybe behind the bar") \
-  X(number, bay_path_prob, Bound::closed(0.0, 1.0), "share of the training episodes on a level with bays (terrain.passages.bay_prob) that walk a bay's lane to its goal inside")
+  X(number, bay_path_prob, Bound::closed(0.0, 1.0), "share of the training episodes on a level with bays (terrain.passages.bay_prob) that walk a bay's lane to its goal inside") \
+  X(number, bay_start_prob, Bound::closed(0.0, 1.0), "share of those that start on the lane bay_start_reach before the goal, the bar across the lane: the pair need only keep it so") \
+  X(range, bay_start_reach, Bound::closed(0.0, 30.0), "that start's distance before the goal, along the lane [m]") \
+  X(number, bay_start_yaw_deg, Bound::closed(0.0, 180.0), "its object yaw within +-this of the lane's heading (the spawn's yaw_range_deg for it) [deg]")
 // clang-format on
 
 /// Path commands (paper III-C).

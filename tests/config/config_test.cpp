@@ -333,6 +333,12 @@ TEST(ConfigErrors, BayLanesNeedBaysInTheCurriculum) {
                {at(e.line), "paths.bay_path_prob draws a bay's lanes", "the curriculum holds no bay", "got 0.2"});
 }
 
+TEST(ConfigErrors, BayStartsNeedBayEpisodes) {
+  const Edited e = with_line("paths", "bay_start_prob", "bay_start_prob: 0.5");
+  expect_parts(error_of(e.text),
+               {at(e.line), "paths.bay_start_prob starts bay episodes by their goal", "bay_path_prob is 0", "got 0.5"});
+}
+
 TEST(ConfigErrors, ABaysGoalLiesInsideTheShallowestBay) {
   const Edited e = with_line("terrain", "bay_goal_depth", "bay_goal_depth: [0.55, 1.7]");
   std::string text = e.text;

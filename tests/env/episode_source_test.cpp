@@ -227,6 +227,26 @@ TEST(Bays, TheirShareOfTheEpisodesWalksABayLaneAndNoTightGoal) {
   EXPECT_EQ(with.paths().sample_bay(0, rng), nullptr) << "level 0 holds no bay";
 }
 
+TEST(Bays, StartedByTheirGoalTheBarLiesAcrossTheLane) {
+  Config cfg = bay_config();
+  cfg.paths.bay_path_prob = 1.0;
+  cfg.paths.bay_start_prob = 1.0;
+  const CurriculumSource src(cfg, cfg.seed);
+  const PathConfig& pc = cfg.paths;
+  std::mt19937 rng(3);
+  for (int k = 0; k < 40; ++k) {
+    const EpisodeSpec e = src.sample(1 + k % (cfg.terrain.N_C - 1), rng);
+    ASSERT_EQ(e.path.size(), 2u);
+    EXPECT_GE(e.path_length, pc.bay_start_reach[0] - 1e-9);
+    EXPECT_LE(e.path_length, pc.bay_start_reach[1] + 1e-9);
+    EXPECT_NEAR((e.path[1] - e.path[0]).norm(), e.path_length, 1e-9);
+    // The object's x-axis within bay_start_yaw_deg of the way to the goal: the bar, its y-axis, across it.
+    const Vec2 d = e.path[1] - e.path[0];
+    const double off = wrap_angle(e.start.yaw - std::atan2(d.y(), d.x()));
+    EXPECT_LE(std::abs(off), pc.bay_start_yaw_deg * std::numbers::pi / 180.0 + 1e-9);
+  }
+}
+
 TEST(CurriculumSource, EpisodesStartOnTheirLevelAndClearOfBoxes) {
   const Config cfg = testing::small_config();
   const CurriculumSource src(cfg, cfg.seed);
