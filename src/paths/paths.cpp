@@ -109,11 +109,15 @@ const Path& PathLibrary::sample(int level, std::mt19937& rng) const {
 }
 
 const Path* PathLibrary::sample_bay(int level, std::mt19937& rng) const {
-  if (level < 0 || level >= static_cast<int>(bay_by_level.size())) return nullptr;
-  const auto& ids = bay_by_level[static_cast<std::size_t>(level)];
-  if (ids.empty()) return nullptr;
-  std::uniform_int_distribution<std::size_t> pick(0, ids.size() - 1);
-  return &paths[static_cast<std::size_t>(ids[pick(rng)])];
+  const int levels = static_cast<int>(bay_by_level.size());
+  for (int k = 0; k <= kBayLevelReach; ++k)
+    for (const int l : {level - k, level + k}) {
+      if (l < 0 || l >= levels || bay_by_level[static_cast<std::size_t>(l)].empty()) continue;
+      const auto& ids = bay_by_level[static_cast<std::size_t>(l)];
+      std::uniform_int_distribution<std::size_t> pick(0, ids.size() - 1);
+      return &paths[static_cast<std::size_t>(ids[pick(rng)])];
+    }
+  return nullptr;
 }
 
 double segment_clearance(const DistanceField& field, const Vec2& a, const Vec2& b, double step) {

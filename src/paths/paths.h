@@ -42,8 +42,11 @@ struct PathLibrary {
   std::vector<std::vector<int>> bay_by_level;  ///< the bays' lanes per level (paths.bay_path_prob draws them)
   /// A random path of `level`, or of the nearest level that has one. Requires a non-empty library.
   const Path& sample(int level, std::mt19937& rng) const;
-  /// A random bay lane of `level` itself, or nullptr when that level has none.
+  /// A random bay lane of `level`, or of the nearest level within kBayLevelReach that has one; nullptr when none
+  /// does (below the bays' first level, say).
   const Path* sample_bay(int level, std::mt19937& rng) const;
+  /// How many levels away sample_bay looks for a bay: a level without one borrows a neighbour's, no harder.
+  static constexpr int kBayLevelReach = 2;
 };
 
 /// Spacing of segment_clearance's samples along a segment, in distance-field cells: half a cell, so that no obstacle

@@ -217,14 +217,23 @@ TEST(Bays, TheirShareOfTheEpisodesWalksABayLaneAndNoTightGoal) {
     if (in_bay(with, e)) {
       ++bay_episodes;
       EXPECT_EQ(e.path.size(), 2u) << "no tight goal after a bay's goal";
-      EXPECT_EQ(e.level, level);
+      EXPECT_LE(std::abs(e.level - level), PathLibrary::kBayLevelReach);
     }
     none_without += in_bay(without, without.sample(level, rng));
   }
   EXPECT_EQ(none_without, 0) << "bay_path_prob 0: bay lanes are filed apart and never drawn";
   EXPECT_GT(bay_episodes, 70);
   EXPECT_LT(bay_episodes, 130);
-  EXPECT_EQ(with.paths().sample_bay(0, rng), nullptr) << "level 0 holds no bay";
+  const Path* borrowed = with.paths().sample_bay(0, rng);
+  ASSERT_NE(borrowed, nullptr) << "level 0 holds no bay: it borrows one from a level within reach";
+  EXPECT_LE(borrowed->level, PathLibrary::kBayLevelReach);
+  cfg.terrain.passages.bay_first_level = 4;
+  cfg.paths.tight_goal_prob = 0.0;
+  const CurriculumSource late(cfg, cfg.seed);
+  EXPECT_EQ(late.paths().sample_bay(1, rng), nullptr) << "no bay within two levels of level 1";
+  const Path* near = late.paths().sample_bay(2, rng);
+  ASSERT_NE(near, nullptr);
+  EXPECT_GE(near->level, 4);
 }
 
 TEST(Bays, StartedByTheirGoalTheBarLiesAcrossTheLane) {
