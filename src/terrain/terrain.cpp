@@ -280,6 +280,19 @@ bool lane_inside(const std::vector<Vec2>& lane, const Rect& bounds) {
   return std::all_of(lane.begin(), lane.end(), [&](const Vec2& q) { return inner.contains(q); });
 }
 
+/// Draws a lane with `draw` up to kLaneAttempts times and keeps the first that lies inside `bounds` in `lanes`;
+/// none when every draw leaves them.
+template <class Draw>
+void add_lane_inside(const Rect& bounds, std::vector<std::vector<Vec2>>& lanes, Draw draw) {
+  for (int attempt = 0; attempt < kLaneAttempts; ++attempt) {
+    std::vector<Vec2> lane = draw();
+    if (lane_inside(lane, bounds)) {
+      lanes.push_back(std::move(lane));
+      return;
+    }
+  }
+}
+
 /// A lane's last leg, as passages.turn_prob draws it: a point passages.exit on from `exit` along `dir` turned by
 /// passages.turn_deg to a random side, appended to `lane`; nothing otherwise.
 void maybe_turn(const PassageConfig& pc, const Vec2& exit, const Vec2& dir, std::mt19937_64& rng,
@@ -372,7 +385,7 @@ std::vector<Passage> make_gate(const TerrainConfig& cfg, const Rect& sub, const 
       const Vec2 leave = forward ? centres.back() : centres.front();
       const Vec2 n_in = forward ? n : Vec2(-n_last);
       const Vec2 n_out = forward ? n_last : Vec2(-n);
-      for (int la_try = 0; la_try < kLaneAttempts; ++la_try) {
+      add_lane_inside(bounds, out.front().lanes, [&] {
         const Vec2 dir_in = rotate(n_in, uniform(-max_angle, max_angle));
         const Vec2 dir_out = chain ? rotate(n_out, uniform(-max_angle, max_angle)) : dir_in;
         const Vec2 across{-dir_in.y(), dir_in.x()};
@@ -388,11 +401,8 @@ std::vector<Passage> make_gate(const TerrainConfig& cfg, const Rect& sub, const 
         const Vec2 exit = leave + dir_out * uniform(pc.exit[0], pc.exit[1]);
         lane.push_back(exit);
         maybe_turn(pc, exit, dir_out, rng, lane);
-        if (lane_inside(lane, bounds)) {
-          out.front().lanes.push_back(std::move(lane));
-          break;
-        }
-      }
+        return lane;
+      });
     }
     boxes.insert(boxes.end(), gate_boxes.begin(), gate_boxes.end());
     return out;
@@ -448,19 +458,15 @@ std::vector<Passage> make_elbow(const TerrainConfig& cfg, const Rect& sub, const
       const bool forward = k % 2 == 0;  // both ways round the bend
       const Vec2 in = forward ? Vec2(-u) : v, out = forward ? v : Vec2(-u);
       const double len_in = forward ? leg_in : leg_out, len_out = forward ? leg_out : leg_in;
-      for (int la_try = 0; la_try < kLaneAttempts; ++la_try) {
+      add_lane_inside(bounds, p.lanes, [&] {
         // Starts at least elbow_start_min into the leg (the system fits there), ends anywhere from that far
         // into the other leg to an exit length past its mouth.
         const double a = uniform(std::min(pc.elbow_start_min, len_in), len_in);
         const double b = uniform(std::min(pc.elbow_start_min, len_out), len_out + pc.exit[1]);
         const Vec2 across = rotate(in, 0.5 * std::numbers::pi);
-        std::vector<Vec2> lane = {c + in * a + across * uniform(-pc.elbow_lateral_offset, pc.elbow_lateral_offset), c,
-                                  c + out * b};
-        if (lane_inside(lane, bounds)) {
-          p.lanes.push_back(std::move(lane));
-          break;
-        }
-      }
+        return std::vector<Vec2>{c + in * a + across * uniform(-pc.elbow_lateral_offset, pc.elbow_lateral_offset), c,
+                                 c + out * b};
+      });
     }
     boxes.insert(boxes.end(), walls.begin(), walls.end());
     return {p};
@@ -504,17 +510,13 @@ std::vector<Passage> make_bay(const TerrainConfig& cfg, const Rect& sub, const R
     const Vec2 goal = M + u * (d - goal_depth);
     const double max_angle = pc.approach_angle_deg * std::numbers::pi / 180.0;
     for (int k = 0; k < pc.lanes_per_gate; ++k)
-      for (int la_try = 0; la_try < kLaneAttempts; ++la_try) {
+      add_lane_inside(bounds, p.lanes, [&] {
         const Vec2 dir = rotate(u, uniform(-max_angle, max_angle));
         const Vec2 across{-dir.y(), dir.x()};
-        std::vector<Vec2> lane = {M - dir * uniform(pc.bay_approach[0], pc.bay_approach[1]) +
-                                      across * uniform(-pc.lateral_offset, pc.lateral_offset),
-                                  goal};
-        if (lane_inside(lane, bounds)) {
-          p.lanes.push_back(std::move(lane));
-          break;
-        }
-      }
+        return std::vector<Vec2>{M - dir * uniform(pc.bay_approach[0], pc.bay_approach[1]) +
+                                     across * uniform(-pc.lateral_offset, pc.lateral_offset),
+                                 goal};
+      });
     boxes.insert(boxes.end(), walls.begin(), walls.end());
     return {p};
   }
@@ -567,17 +569,14 @@ Passage ridge_lanes(const PassageConfig& pc, const ReliefPatch& p, int level, co
   const double offset = std::min(pc.lateral_offset, 0.25 * p.width);
   for (int k = 0; k < pc.lanes_per_gate; ++k) {
     const Vec2 d = k % 2 == 0 ? p.dir : Vec2(-p.dir);
-    for (int la_try = 0; la_try < kLaneAttempts; ++la_try) {
+    add_lane_inside(bounds, out.lanes, [&] {
       const Vec2 exit = p.centre + d * (p.half_length + uniform(pc.exit[0], pc.exit[1]));
       std::vector<Vec2> lane = {
           p.centre - d * (p.half_length + uniform(pc.approach[0], pc.approach[1])) + across * uniform(-offset, offset),
           p.centre, exit};
       maybe_turn(pc, exit, d, rng, lane);
-      if (lane_inside(lane, bounds)) {
-        out.lanes.push_back(std::move(lane));
-        break;
-      }
-    }
+      return lane;
+    });
   }
   return out;
 }
