@@ -182,7 +182,9 @@ TEST(PathLibraryDeathTest, SampleFromEmptyLibraryAborts) {
   EXPECT_DEATH(lib.sample(0, rng), "empty path library");
 }
 
-TEST(PathLibrary, PaperConfigBuildsQuickly) {
+// The build's wall time is printed, not asserted: a timed test fails on a loaded machine (under ASan beside a
+// build it took 3.7 s). `tandem terrain` reports it as a measurement.
+TEST(PathLibrary, PaperConfigBuildsAValidLibrary) {
   const Config cfg = load_config(std::string(TANDEM_SOURCE_DIR) + "/configs/paper.yaml");
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
@@ -217,7 +219,7 @@ TEST(PathLibrary, PaperConfigBuildsQuickly) {
   EXPECT_GE(stats.min_length, cfg.paths.l_min);
   EXPECT_LE(stats.max_length, cfg.paths.l_max);
   EXPECT_GE(stats.min_clearance, cfg.paths.d_s_wp);
-  EXPECT_LT(terrain_ms + paths_ms, 3000.0);
+  EXPECT_EQ(levels_with_paths, ct.levels);
 }
 
 }  // namespace
