@@ -121,7 +121,7 @@ json terrain_json(const Config& cfg, const CurriculumTerrain& ct, const PathStat
             {"narrow_gap_max", kNarrowGap},
             {"narrow_gap_fraction_upper", st.narrow_gap_fraction_upper}}},
           {"passages", ct.passages.size()},
-          {"bays", std::count_if(ct.passages.begin(), ct.passages.end(), [](const Passage& p) { return p.bay; })},
+          {"bays", ct.bays()},
           {"relief_patches",
            {{"mounds", ct.relief_mounds},
             {"ramp_ridges", ct.relief_ramp_ridges},
@@ -169,11 +169,7 @@ int run_terrain(const std::string& config_path, const std::string& out_dir, int 
       "%zu passages, %d passage paths; paths crossing a gap <= %.1f m: %.1f %% over the upper half of the "
       "levels\n",
       ct.passages.size(), st.passage_paths, kNarrowGap, 100.0 * st.narrow_gap_fraction_upper);
-  if (st.bay_paths > 0)
-    std::printf("%ld bays, %d of the passage paths end in one\n",
-                static_cast<long>(
-                    std::count_if(ct.passages.begin(), ct.passages.end(), [](const Passage& p) { return p.bay; })),
-                st.bay_paths);
+  if (st.bay_paths > 0) std::printf("%d bays, %d of the passage paths end in one\n", ct.bays(), st.bay_paths);
   if (!ct.terrain.relief.empty())
     std::printf("relief patches: %d stair mounds, %d ramp ridges, %d stair ridges\n", ct.relief_mounds,
                 ct.relief_ramp_ridges, ct.relief_stair_ridges);

@@ -140,11 +140,10 @@ CurriculumSource::CurriculumSource(const Config& cfg, std::uint64_t seed) : cfg_
 }
 
 EpisodeSpec CurriculumSource::sample(int level, std::mt19937& rng) const {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
   // No draw without bays, so that the episodes of the recipes before them stay what they were.
   const Path* bay =
-      cfg_.paths.bay_path_prob > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng) < cfg_.paths.bay_path_prob
-          ? paths_.sample_bay(level, rng)
-          : nullptr;
+      cfg_.paths.bay_path_prob > 0.0 && unit(rng) < cfg_.paths.bay_path_prob ? paths_.sample_bay(level, rng) : nullptr;
   const Path& p = bay ? *bay : paths_.sample(level, rng);
   EpisodeSpec e;
   e.path = p.waypoints;
@@ -153,7 +152,6 @@ EpisodeSpec CurriculumSource::sample(int level, std::mt19937& rng) const {
   e.duration_s = cfg_.terminations.episode_length_s;
   bool start_by_goal = false;  // the episode starts at the path's last waypoint, at any yaw
   double yaw_range = cfg_.spawn.yaw_range_deg;
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   if (bay && cfg_.paths.bay_start_prob > 0.0 && unit(rng) < cfg_.paths.bay_start_prob) {
     // Started on the lane near the goal, the bar across it: the reverse curriculum's first step.
     const PathConfig& pc = cfg_.paths;
@@ -164,13 +162,11 @@ EpisodeSpec CurriculumSource::sample(int level, std::mt19937& rng) const {
     e.path_length = r;
     yaw_range = pc.bay_start_yaw_deg;
   }
-  if (!bay && cfg_.paths.tight_goal_prob > 0.0 &&
-      std::uniform_real_distribution<double>(0.0, 1.0)(rng) < cfg_.paths.tight_goal_prob)
+  if (!bay && cfg_.paths.tight_goal_prob > 0.0 && unit(rng) < cfg_.paths.tight_goal_prob)
     if (const auto q = draw_tight_goal(curriculum_.terrain, e.path.back(), cfg_.paths, cfg_.system, rng)) {
       e.path_length += (*q - e.path.back()).norm();
       e.path.push_back(*q);
-      if (cfg_.paths.tight_goal_start_prob > 0.0 &&
-          std::uniform_real_distribution<double>(0.0, 1.0)(rng) < cfg_.paths.tight_goal_start_prob) {
+      if (cfg_.paths.tight_goal_start_prob > 0.0 && unit(rng) < cfg_.paths.tight_goal_start_prob) {
         e.path = {e.path[e.path.size() - 2], *q};
         e.path_length = (*q - e.path[0]).norm();
         start_by_goal = true;

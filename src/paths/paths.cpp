@@ -91,33 +91,36 @@ std::vector<std::vector<Edge>> connect(const std::vector<Vec2>& pts, const Dista
 
 }  // namespace
 
-const Path& PathLibrary::sample(int level, std::mt19937& rng) const {
-  TANDEM_CHECK(!paths.empty(), "sampling from an empty path library");
-  const int levels = static_cast<int>(by_level.size());
-  TANDEM_CHECK(levels > 0, "path library has no levels");
-  const int l0 = std::clamp(level, 0, levels - 1);
-  for (int k = 0; k < levels; ++k) {
-    for (const int l : {l0 - k, l0 + k}) {
-      if (l < 0 || l >= levels || by_level[static_cast<std::size_t>(l)].empty()) continue;
-      const auto& ids = by_level[static_cast<std::size_t>(l)];
-      std::uniform_int_distribution<std::size_t> pick(0, ids.size() - 1);
-      return paths[static_cast<std::size_t>(ids[pick(rng)])];
-    }
-  }
-  TANDEM_CHECK(false, "paths exist but none is indexed by level");
-  return paths.front();
-}
+namespace {
 
-const Path* PathLibrary::sample_bay(int level, std::mt19937& rng) const {
-  const int levels = static_cast<int>(bay_by_level.size());
-  for (int k = 0; k <= kBayLevelReach; ++k)
+/// A random path of `index`'s level `level`, or of the nearest level at most `reach` away that has one (the lower
+/// first at equal distance); nullptr when none does.
+const Path* sample_nearest(const std::vector<Path>& paths, const std::vector<std::vector<int>>& index, int level,
+                           int reach, std::mt19937& rng) {
+  const int levels = static_cast<int>(index.size());
+  for (int k = 0; k <= reach; ++k)
     for (const int l : {level - k, level + k}) {
-      if (l < 0 || l >= levels || bay_by_level[static_cast<std::size_t>(l)].empty()) continue;
-      const auto& ids = bay_by_level[static_cast<std::size_t>(l)];
+      if (l < 0 || l >= levels || index[static_cast<std::size_t>(l)].empty()) continue;
+      const auto& ids = index[static_cast<std::size_t>(l)];
       std::uniform_int_distribution<std::size_t> pick(0, ids.size() - 1);
       return &paths[static_cast<std::size_t>(ids[pick(rng)])];
     }
   return nullptr;
+}
+
+}  // namespace
+
+const Path& PathLibrary::sample(int level, std::mt19937& rng) const {
+  TANDEM_CHECK(!paths.empty(), "sampling from an empty path library");
+  const int levels = static_cast<int>(by_level.size());
+  TANDEM_CHECK(levels > 0, "path library has no levels");
+  const Path* p = sample_nearest(paths, by_level, std::clamp(level, 0, levels - 1), levels - 1, rng);
+  TANDEM_CHECK(p != nullptr, "paths exist but none is indexed by level");
+  return *p;
+}
+
+const Path* PathLibrary::sample_bay(int level, std::mt19937& rng) const {
+  return sample_nearest(paths, bay_by_level, level, kBayLevelReach, rng);
 }
 
 double segment_clearance(const DistanceField& field, const Vec2& a, const Vec2& b, double step) {
@@ -204,8 +207,7 @@ void add_dijkstra_paths(const CurriculumTerrain& terrain, const PathConfig& cfg,
 
 /// The passage lanes (layout passages), already clear of the random boxes by construction, checked here against
 /// every obstacle: waypoints d_s_wp clear, segments min(d_s_wp, 0.4 gap). Returns how many were kept.
-int add_passage_lanes(const CurriculumTerrain& terrain, const PathConfig& cfg, double step, PathLibrary& lib,
-                      int& bay_kept) {
+int add_passage_lanes(const CurriculumTerrain& terrain, const PathConfig& cfg, double step, PathLibrary& lib) {
   const DistanceField& field = terrain.terrain.distance;
   int kept = 0;
   for (const Passage& passage : terrain.passages)
@@ -224,7 +226,6 @@ int add_passage_lanes(const CurriculumTerrain& terrain, const PathConfig& cfg, d
       path.level = passage.level;
       add_path(lib, std::move(path), passage.bay);
       ++kept;
-      bay_kept += passage.bay;
     }
   return kept;
 }
@@ -281,12 +282,11 @@ PathLibrary build_path_library(const CurriculumTerrain& terrain, const PathConfi
   lib.by_level.resize(static_cast<std::size_t>(terrain.levels));
   lib.bay_by_level.resize(static_cast<std::size_t>(terrain.levels));
   add_dijkstra_paths(terrain, cfg, pts, adj, rng, lib);
-  int bay_paths = 0;
-  const int passage_paths = add_passage_lanes(terrain, cfg, step, lib, bay_paths);
+  const int passage_paths = add_passage_lanes(terrain, cfg, step, lib);
   if (stats) {
     *stats = path_stats(terrain, lib, step);
     stats->passage_paths = passage_paths;
-    stats->bay_paths = bay_paths;
+    for (const auto& ids : lib.bay_by_level) stats->bay_paths += static_cast<int>(ids.size());
     stats->free_points = static_cast<int>(pts.size());
     stats->edges = edges;
   }

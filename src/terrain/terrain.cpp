@@ -251,6 +251,10 @@ double CurriculumTerrain::passage_gap(int level) const {
   return 0.0;
 }
 
+int CurriculumTerrain::bays() const {
+  return static_cast<int>(std::count_if(passages.begin(), passages.end(), [](const Passage& p) { return p.bay; }));
+}
+
 int CurriculumTerrain::level_at(const Vec2& p) const {
   TANDEM_CHECK(levels > 0 && sub_size > 0.0, "curriculum terrain is empty");
   const double l = std::floor((p.x() - border) / sub_size);

@@ -139,6 +139,8 @@ struct CurriculumTerrain {
   int relief_mounds = 0, relief_ramp_ridges = 0, relief_stair_ridges = 0;  ///< relief patches placed, by kind
   /// The gap of `level`'s first gate [m] (elbows, narrow gates, bays and ridges left out), 0 when the level has none.
   double passage_gap(int level) const;
+  /// How many of the passages are bays (passages.bay_*).
+  int bays() const;
   /// Curriculum level of the sub-terrain holding a point (clamped to [0, levels-1]).
   int level_at(const Vec2& p) const;
   /// The rectangle of sub-terrain (level, row).
